@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file
+/// Umbrella header: all of doorgeom except the opt-in adapters (adapters/opencv.hpp,
+/// adapters/pcl.hpp), which need the foreign libraries.
+
+#include "doorgeom/version.hpp"
+
+#include "doorgeom/core/camera.hpp"
+#include "doorgeom/core/check.hpp"
+#include "doorgeom/core/cloud_view.hpp"
+#include "doorgeom/core/constants.hpp"
+#include "doorgeom/core/image_view.hpp"
+#include "doorgeom/core/line.hpp"
+#include "doorgeom/core/plane.hpp"
+#include "doorgeom/core/polygon.hpp"
+#include "doorgeom/core/random.hpp"
+#include "doorgeom/core/segment.hpp"
+#include "doorgeom/core/traits.hpp"
+#include "doorgeom/core/types.hpp"
+
+#include "doorgeom/eval/cluster_metrics.hpp"
+#include "doorgeom/eval/detection_metrics.hpp"

@@ -1,0 +1,135 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Tests: one GoogleTest binary for the core library (every tests/test_*.cpp), one per optional peer
+# (tests/test_*_opencv.cpp, tests/test_*_pcl.cpp), Python peer checks, header self-containment,
+# a strict-warnings translation unit, compile-fail tests for adapters, and consumer projects.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(DOORGEOM_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Real sensor data for optional checks (skipped when absent)")
+
+file(GLOB DOORGEOM_ALL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+set(DOORGEOM_CORE_TESTS "")
+set(DOORGEOM_OPENCV_TESTS "")
+set(DOORGEOM_PCL_TESTS "")
+foreach(src IN LISTS DOORGEOM_ALL_TESTS)
+  if(src MATCHES "_opencv\\.cpp$")
+    list(APPEND DOORGEOM_OPENCV_TESTS ${src})
+  elseif(src MATCHES "_pcl\\.cpp$")
+    list(APPEND DOORGEOM_PCL_TESTS ${src})
+  elseif(NOT src MATCHES "test_strict_umbrella\\.cpp$")
+    list(APPEND DOORGEOM_CORE_TESTS ${src})
+  endif()
+endforeach()
+
+function(doorgeom_test_binary name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE doorgeom::doorgeom doorgeom_project_options GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DOORGEOM_SHARED_DATA_DIR="${DOORGEOM_SHARED_DATA_DIR}"
+    DOORGEOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endfunction()
+
+doorgeom_test_binary(doorgeom_tests ${DOORGEOM_CORE_TESTS})
+
+if(OpenCV_FOUND AND DOORGEOM_OPENCV_TESTS)
+  doorgeom_test_binary(doorgeom_tests_opencv ${DOORGEOM_OPENCV_TESTS})
+  target_link_libraries(doorgeom_tests_opencv PRIVATE ${OpenCV_LIBS})
+  target_include_directories(doorgeom_tests_opencv SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(doorgeom_tests_opencv PRIVATE DOORGEOM_HAVE_OPENCV=1)
+else()
+  add_test(NAME opencv_tests_skipped
+           COMMAND ${CMAKE_COMMAND} -E echo "OpenCV not found: OpenCV peer tests skipped")
+  set_tests_properties(opencv_tests_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()
+
+if(PCL_FOUND AND DOORGEOM_PCL_TESTS)
+  doorgeom_test_binary(doorgeom_tests_pcl ${DOORGEOM_PCL_TESTS})
+  target_link_libraries(doorgeom_tests_pcl PRIVATE ${PCL_LIBRARIES})
+  target_include_directories(doorgeom_tests_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(doorgeom_tests_pcl PRIVATE DOORGEOM_HAVE_PCL=1)
+else()
+  add_test(NAME pcl_tests_skipped
+           COMMAND ${CMAKE_COMMAND} -E echo "PCL not found: PCL peer tests skipped")
+  set_tests_properties(pcl_tests_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()
+
+# --- Every public header compiles on its own. ----------------------------------------------------
+file(GLOB_RECURSE DOORGEOM_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/doorgeom/*.hpp)
+set(DOORGEOM_HEADER_TUS "")
+set(DOORGEOM_OPENCV_HEADER_TUS "")
+set(DOORGEOM_PCL_HEADER_TUS "")
+foreach(h IN LISTS DOORGEOM_HEADERS)
+  string(MAKE_C_IDENTIFIER "${h}" id)
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+  file(CONFIGURE OUTPUT ${tu} CONTENT "#include \"${h}\"\n#include \"${h}\"\nint ${id}_compiles() { return 0; }\n")
+  if(h MATCHES "^doorgeom/adapters/opencv")
+    list(APPEND DOORGEOM_OPENCV_HEADER_TUS ${tu})
+  elseif(h MATCHES "^doorgeom/adapters/pcl")
+    list(APPEND DOORGEOM_PCL_HEADER_TUS ${tu})
+  else()
+    list(APPEND DOORGEOM_HEADER_TUS ${tu})
+  endif()
+endforeach()
+add_library(doorgeom_header_check OBJECT ${DOORGEOM_HEADER_TUS})
+target_link_libraries(doorgeom_header_check PRIVATE doorgeom::doorgeom doorgeom_project_options)
+if(OpenCV_FOUND)
+  add_library(doorgeom_header_check_opencv OBJECT ${DOORGEOM_OPENCV_HEADER_TUS})
+  target_link_libraries(doorgeom_header_check_opencv PRIVATE doorgeom::doorgeom ${OpenCV_LIBS})
+  target_include_directories(doorgeom_header_check_opencv SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+endif()
+if(PCL_FOUND)
+  add_library(doorgeom_header_check_pcl OBJECT ${DOORGEOM_PCL_HEADER_TUS})
+  target_link_libraries(doorgeom_header_check_pcl PRIVATE doorgeom::doorgeom ${PCL_LIBRARIES})
+  target_include_directories(doorgeom_header_check_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+endif()
+
+# --- The umbrella header under the strictest warnings, as an error. ------------------------------
+add_executable(doorgeom_strict_umbrella test_strict_umbrella.cpp)
+target_link_libraries(doorgeom_strict_umbrella PRIVATE doorgeom::doorgeom)
+target_compile_options(doorgeom_strict_umbrella PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror>)
+add_test(NAME strict_umbrella COMMAND doorgeom_strict_umbrella)
+
+# --- Compile-fail tests: an unadapted or half-adapted point type gives a readable error. ---------
+foreach(cf unregistered_point incomplete_traits)
+  add_executable(compile_fail_${cf} EXCLUDE_FROM_ALL compile_fail/${cf}.cpp)
+  target_link_libraries(compile_fail_${cf} PRIVATE doorgeom::doorgeom)
+  add_test(NAME compile_fail_${cf}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target compile_fail_${cf})
+endforeach()
+set_tests_properties(compile_fail_unregistered_point PROPERTIES
+  PASS_REGULAR_EXPRESSION "doorgeom: specialize doorgeom::point_traits<T>")
+set_tests_properties(compile_fail_incomplete_traits PROPERTIES
+  PASS_REGULAR_EXPRESSION "doorgeom: point_traits<T> must provide")
+
+# --- Consumer projects: find_package after install, and add_subdirectory. ------------------------
+foreach(mode find_package subdirectory)
+  add_test(NAME consumer_${mode}
+    COMMAND ${CMAKE_COMMAND}
+      -DMODE=${mode}
+      -DDOORGEOM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DDOORGEOM_BINARY_DIR=${PROJECT_BINARY_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  set_tests_properties(consumer_${mode} PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "consumer ok")
+endforeach()
+
+# --- Python peers (Debian's python3-shapely, python3-sklearn): skipped with exit code 77. --------
+add_executable(doorgeom_peer_dump peers/peer_dump.cpp)
+target_link_libraries(doorgeom_peer_dump PRIVATE doorgeom::doorgeom doorgeom_project_options)
+find_program(DOORGEOM_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT DOORGEOM_SYSTEM_PYTHON)
+  find_program(DOORGEOM_SYSTEM_PYTHON NAMES python3)
+endif()
+file(GLOB DOORGEOM_PY_PEERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/peers/test_*.py)
+foreach(py IN LISTS DOORGEOM_PY_PEERS)
+  get_filename_component(name ${py} NAME_WE)
+  add_test(NAME peer_${name}
+           COMMAND ${DOORGEOM_SYSTEM_PYTHON} ${py} $<TARGET_FILE:doorgeom_peer_dump>
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(peer_${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()

@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# A downstream project, as a user would write it.
+cmake_minimum_required(VERSION 3.16)
+project(doorgeom_consumer LANGUAGES CXX)
+if(CONSUMER_MODE STREQUAL "find_package")
+  find_package(doorgeom 0.1 CONFIG REQUIRED)
+else()
+  add_subdirectory(${DOORGEOM_SOURCE_DIR} doorgeom)
+  foreach(opt TESTS BENCH EXAMPLES INSTALL)
+    if(DOORGEOM_BUILD_${opt} OR (opt STREQUAL "INSTALL" AND DOORGEOM_INSTALL))
+      message(FATAL_ERROR "DOORGEOM_${opt} must default OFF in a parent project")
+    endif()
+  endforeach()
+endif()
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE doorgeom::doorgeom)

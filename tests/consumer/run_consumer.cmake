@@ -1,0 +1,32 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Builds and runs the consumer project in tests/consumer against doorgeom, either after
+# `cmake --install` (MODE=find_package) or by add_subdirectory (MODE=subdirectory).
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(args -S ${DOORGEOM_SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+         -DCONSUMER_MODE=${MODE})
+if(MODE STREQUAL "find_package")
+  execute_process(COMMAND ${CMAKE_COMMAND} --install ${DOORGEOM_BINARY_DIR} --prefix ${WORK_DIR}/prefix
+                  RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "install failed: ${rc}")
+  endif()
+  list(APPEND args -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
+else()
+  list(APPEND args -DDOORGEOM_SOURCE_DIR=${DOORGEOM_SOURCE_DIR})
+endif()
+foreach(step configure build run)
+  if(step STREQUAL "configure")
+    set(cmd ${CMAKE_COMMAND} ${args})
+  elseif(step STREQUAL "build")
+    set(cmd ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+  else()
+    set(cmd ${WORK_DIR}/build/consumer)
+  endif()
+  execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}${err}")
+  if(rc)
+    message(FATAL_ERROR "consumer ${step} failed (${rc})")
+  endif()
+endforeach()
+message("consumer ok (${MODE})")
