@@ -166,32 +166,46 @@ inline Scalar area(const std::array<vec2<Scalar>, N>& p) noexcept {
 }
 
 /// True when the polygon is convex (either orientation, collinear vertices allowed) with
-/// non-zero area.
+/// non-zero area. All turns having one sign is not enough (a pentagram has that too): the edge
+/// directions must also turn once around, not twice or more. A vertex where the boundary doubles
+/// back on itself (a spike) makes the polygon non-convex.
 template <class Scalar>
 inline bool is_convex(const polygon<Scalar>& p) noexcept {
   const std::size_t n = p.size();
   if (n < 3) return false;
   int sign = 0;
+  Scalar turning = 0;  // total turning angle of the edge directions
   for (std::size_t i = 0; i < n; ++i) {
-    const Scalar c = cross2<Scalar>(p[(i + 1) % n] - p[i], p[(i + 2) % n] - p[(i + 1) % n]);
-    if (c == Scalar(0)) continue;
+    const vec2<Scalar> e0 = p[(i + 1) % n] - p[i], e1 = p[(i + 2) % n] - p[(i + 1) % n];
+    const Scalar c = cross2<Scalar>(e0, e1);
+    if (c == Scalar(0)) {
+      if (e0.dot(e1) < Scalar(0)) return false;  // doubles back
+      continue;
+    }
     const int s = c > 0 ? 1 : -1;
     if (sign != 0 && s != sign) return false;
     sign = s;
+    turning += std::atan2(std::abs(c), e0.dot(e1));
   }
-  return sign != 0 && std::abs(signed_area(p)) > Scalar(0);
+  // A simple convex polygon turns by 2 pi in total; a star winding k times by 2 k pi.
+  return sign != 0 && turning < Scalar(3) * Scalar(3.14159265358979323846) &&
+         std::abs(signed_area(p)) > Scalar(0);
 }
 
 /// True when `x` lies inside or on the boundary of the convex polygon `p` (either orientation).
+/// A polygon without area (fewer than three vertices, all collinear or coincident, or a
+/// non-finite vertex) contains nothing.
 template <class Scalar>
 inline bool contains(const polygon<Scalar>& p, const vec2<Scalar>& x) noexcept {
   const std::size_t n = p.size();
   if (n < 3 || !all_finite(x)) return false;
-  const Scalar orient = signed_area(p) < Scalar(0) ? Scalar(-1) : Scalar(1);
+  const Scalar sa = signed_area(p);
+  if (!(std::abs(sa) > Scalar(0))) return false;
+  const Scalar orient = sa < Scalar(0) ? Scalar(-1) : Scalar(1);
   for (std::size_t i = 0; i < n; ++i) {
     const vec2<Scalar>& a = p[i];
     const vec2<Scalar>& b = p[(i + 1) % n];
-    if (orient * cross2<Scalar>(b - a, x - a) < Scalar(0)) return false;
+    if (!(orient * cross2<Scalar>(b - a, x - a) >= Scalar(0))) return false;
   }
   return true;
 }
@@ -275,18 +289,22 @@ inline Scalar iou(const quad<Scalar>& p, const quad<Scalar>& q) noexcept {
 /// Exact area of the union of convex polygons (either orientation each), by integrating the
 /// boundary portions that lie outside every other polygon (Green's theorem). A boundary edge
 /// shared by two polygons with the same direction is counted once; shared edges with opposite
-/// directions (adjacent polygons) cancel. O(N^2 m^2) for N polygons of m vertices: meant for the
-/// handful of doors in one image.
+/// directions (adjacent polygons) cancel. Polygons without a finite positive area (fewer than
+/// three vertices, collinear, NaN or infinite vertices) are ignored. O(N^2 m^2) for N polygons of m
+/// vertices: meant for the handful of doors in one image.
 template <class Scalar>
 inline Scalar union_area(const std::vector<polygon<Scalar>>& polys) {
   // Normalise orientation once, relative to a common origin.
   std::vector<polygon<Scalar>> ps;
   ps.reserve(polys.size());
   vec2<Scalar> origin = vec2<Scalar>::Zero();
+  Scalar scale = 0;  // magnitude of the un-shifted coordinates, for the collinearity tolerance
   bool have_origin = false;
   for (const auto& p : polys) {
-    if (p.size() < 3 || !(std::abs(signed_area(p)) > Scalar(0))) continue;
+    const Scalar pa = std::abs(signed_area(p));
+    if (p.size() < 3 || !(pa > Scalar(0)) || !std::isfinite(pa)) continue;  // no finite area
     if (!have_origin) origin = p[0], have_origin = true;
+    scale = std::max(scale, origin.cwiseAbs().maxCoeff());
     polygon<Scalar> q(p.size());
     detail::normalised_copy(p.data(), p.size(), origin, q.data());
     ps.push_back(std::move(q));
@@ -313,8 +331,10 @@ inline Scalar union_area(const std::vector<polygon<Scalar>>& polys) {
           if (!(glen > Scalar(0))) continue;
           const Scalar da = cross2<Scalar>(g, a - c) / glen;  // signed distance of a (inside >= 0)
           const Scalar db = cross2<Scalar>(g, b - c) / glen;
+          // Relative to the coordinates' magnitude (before and after the shift to `origin`), so
+          // that the test is scale-free: an absolute floor would swallow polygons near 1e-6 in float.
           const Scalar tol = Scalar(64) * std::numeric_limits<Scalar>::epsilon() *
-                             std::max({Scalar(1), a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(),
+                             std::max({scale, a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(),
                                        c.cwiseAbs().maxCoeff()});
           if (std::abs(da) <= tol && std::abs(db) <= tol) {
             // The edge runs along Q's boundary edge f: it is removed only when both run the same

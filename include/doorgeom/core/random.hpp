@@ -35,10 +35,12 @@ class random_engine {
 
   explicit random_engine(std::uint64_t seed = 0) noexcept { reseed(seed); }
 
-  /// Restart the sequence from `seed`.
+  /// Restart the sequence from `seed` (also drops a cached normal deviate, so a reseeded engine
+  /// behaves exactly like a new one).
   void reseed(std::uint64_t seed) noexcept {
     std::uint64_t sm = seed;
     for (auto& word : s_) word = splitmix64(sm);
+    has_spare_ = false;
   }
 
   static constexpr result_type min() noexcept { return 0; }
@@ -86,11 +88,13 @@ class random_engine {
   /// Uniform double in [0, 1) with 53 random bits.
   double uniform01() noexcept { return static_cast<double>((*this)() >> 11) * 0x1.0p-53; }
 
-  /// Uniform real in [lo, hi).
+  /// Uniform real in [lo, hi) (lo when lo == hi). Rounding lo + (hi - lo) u to `Scalar` can give
+  /// hi itself; such a draw is mapped to the largest Scalar below hi, so hi is never returned.
   template <class Scalar = double>
   Scalar uniform(Scalar lo, Scalar hi) noexcept {
-    return static_cast<Scalar>(static_cast<double>(lo) +
-                               (static_cast<double>(hi) - static_cast<double>(lo)) * uniform01());
+    const Scalar r = static_cast<Scalar>(
+        static_cast<double>(lo) + (static_cast<double>(hi) - static_cast<double>(lo)) * uniform01());
+    return (r < hi || !(lo < hi)) ? r : std::nextafter(hi, lo);
   }
 
   /// Normal deviate N(mean, stddev^2) by the Box-Muller transform (one value per call; the

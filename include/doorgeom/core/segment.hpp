@@ -135,28 +135,34 @@ inline std::array<Scalar, 4> endpoint_distances(const segment<Scalar>& s,
   return {(s.a - t.a).norm(), (s.a - t.b).norm(), (s.b - t.a).norm(), (s.b - t.b).norm()};
 }
 
-/// The smallest of the four endpoint distances: the gap between the facing endpoints.
+/// The smallest of the four endpoint distances: the gap between the facing endpoints. NaN when a
+/// coordinate is NaN (std::min alone would keep or drop the NaN depending on endpoint order).
 template <class Scalar>
 inline Scalar min_endpoint_distance(const segment<Scalar>& s, const segment<Scalar>& t) noexcept {
   const auto d = endpoint_distances(s, t);
-  return std::min(std::min(d[0], d[1]), std::min(d[2], d[3]));
+  Scalar m = d[0];
+  for (const Scalar x : d)
+    if (x < m || std::isnan(x)) m = x;
+  return m;
 }
 
 /// Projection interval [lo, hi] of the segment onto the axis `dir` (not necessarily unit: the
-/// interval is in units of |dir|).
+/// interval is in units of |dir|). Both ends are NaN when either projection is NaN.
 template <class Scalar>
 inline std::array<Scalar, 2> projection_interval(const segment<Scalar>& s,
                                                  const vec2<Scalar>& dir) noexcept {
   const Scalar p = s.a.dot(dir), q = s.b.dot(dir);
+  if (std::isnan(p) || std::isnan(q)) return {constants<Scalar>::nan(), constants<Scalar>::nan()};
   return {std::min(p, q), std::max(p, q)};
 }
 
 /// Signed overlap of the two segments' projections onto the unit axis `dir`: positive is the
-/// length they share, negative the gap between them.
+/// length they share, negative the gap between them. NaN when a projection is NaN.
 template <class Scalar>
 inline Scalar overlap_along(const segment<Scalar>& s, const segment<Scalar>& t,
                             const vec2<Scalar>& dir) noexcept {
   const auto i = projection_interval(s, dir), j = projection_interval(t, dir);
+  if (std::isnan(i[0]) || std::isnan(j[0])) return constants<Scalar>::nan();
   return std::min(i[1], j[1]) - std::max(i[0], j[0]);
 }
 
