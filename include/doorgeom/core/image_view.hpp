@@ -123,16 +123,20 @@ inline auto make_view(Eigen::PlainObjectBase<Derived>& m) {
   static_assert(Derived::IsRowMajor || Derived::ColsAtCompileTime == 1,
                 "doorgeom: make_view needs a row-major Eigen matrix (Eigen::RowMajor)");
   using T = typename Derived::Scalar;
+  // rowStride(), not outerStride(): a column vector's outer stride is its length, but its rows
+  // are consecutive elements.
   return image_view<T>(m.data(), static_cast<int>(m.cols()), static_cast<int>(m.rows()),
-                       static_cast<std::ptrdiff_t>(m.outerStride()));
+                       static_cast<std::ptrdiff_t>(m.rowStride()));
 }
 template <class Derived>
 inline auto make_view(const Eigen::PlainObjectBase<Derived>& m) {
   static_assert(Derived::IsRowMajor || Derived::ColsAtCompileTime == 1,
                 "doorgeom: make_view needs a row-major Eigen matrix (Eigen::RowMajor)");
   using T = const typename Derived::Scalar;
+  // rowStride(), not outerStride(): a column vector's outer stride is its length, but its rows
+  // are consecutive elements.
   return image_view<T>(m.data(), static_cast<int>(m.cols()), static_cast<int>(m.rows()),
-                       static_cast<std::ptrdiff_t>(m.outerStride()));
+                       static_cast<std::ptrdiff_t>(m.rowStride()));
 }
 template <class M, int Options, class Stride>
 inline auto make_view(const Eigen::Map<M, Options, Stride>& m) {

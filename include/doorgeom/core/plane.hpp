@@ -41,9 +41,14 @@ struct plane {
   plane() = default;
   plane(const vec3<Scalar>& n, Scalar d_) : normal(n), d(d_) {}
 
-  /// The plane through `p` with normal `n` (normalised here; a zero `n` gives a NaN plane).
+  /// The plane through `p` with normal `n` (normalised here; a zero or NaN `n` gives a NaN plane,
+  /// whose distances are NaN, so no point ever counts as lying on it. Eigen's normalized() would
+  /// keep a zero normal, a plane that every point lies on).
   static plane from_point_normal(const vec3<Scalar>& p, const vec3<Scalar>& n) {
-    const vec3<Scalar> u = n.normalized();
+    const Scalar len = n.norm();
+    if (!(len > Scalar(0)))
+      return plane(vec3<Scalar>::Constant(constants<Scalar>::nan()), constants<Scalar>::nan());
+    const vec3<Scalar> u = n / len;
     return plane(u, -u.dot(p));
   }
 

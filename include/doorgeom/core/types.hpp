@@ -22,11 +22,13 @@ inline Scalar cross2(const vec2<Scalar>& a, const vec2<Scalar>& b) noexcept {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-/// True when every coordinate is finite (no NaN, no infinity).
+/// True when every coordinate is finite (no NaN, no infinity). Any Eigen expression (row/column
+/// indexing, so also expressions without linear access such as Identity()).
 template <class Derived>
 inline bool all_finite(const Eigen::MatrixBase<Derived>& v) noexcept {
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (!std::isfinite(static_cast<double>(v.derived().coeff(i)))) return false;
+  for (Eigen::Index c = 0; c < v.cols(); ++c)
+    for (Eigen::Index r = 0; r < v.rows(); ++r)
+      if (!std::isfinite(static_cast<double>(v.derived().coeff(r, c)))) return false;
   return true;
 }
 
