@@ -2,7 +2,7 @@
 // doorgeom/core/polygon.hpp over float and double: areas, convexity, containment, hulls, corner
 // ordering (bow-ties), convex clipping, IoU (identical 1, disjoint 0, nested, scale and translation
 // invariance near 1e-6 and 1e6) and the exact union area, checked against hand values, against
-// inclusion-exclusion over convex intersections, and against a fine raster.
+// inclusion-exclusion over convex intersections, and against a fine scanline raster.
 #include <gtest/gtest.h>
 
 #include <doorgeom/core/polygon.hpp>
@@ -83,21 +83,38 @@ double union_by_inclusion_exclusion(const std::vector<poly<double>>& ps) {
   return total;
 }
 
+// Union area by scanlines: the union's exact cross-section length at the centre of each of `rows`
+// horizontal strips of [y0, y1], times the strip height (a fine raster in y, exact in x).
 template <class S>
-double union_by_raster(const std::vector<poly<S>>& ps, double x0, double y0, double x1, double y1,
-                       int n) {
-  const double hx = (x1 - x0) / n, hy = (y1 - y0) / n;
-  long inside = 0;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const v2<S> c(S(x0 + (i + 0.5) * hx), S(y0 + (j + 0.5) * hy));
-      for (const auto& p : ps)
-        if (doorgeom::contains(p, c)) {
-          ++inside;
-          break;
+double union_by_scanlines(const std::vector<poly<S>>& ps, double y0, double y1, int rows) {
+  const double h = (y1 - y0) / rows;
+  std::vector<std::pair<double, double>> iv;
+  double total = 0;
+  for (int j = 0; j < rows; ++j) {
+    const double y = y0 + (j + 0.5) * h;
+    iv.clear();
+    for (const auto& p : ps) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (std::size_t e = 0; e < p.size(); ++e) {
+        const double ax = double(p[e].x()), ay = double(p[e].y());
+        const double bx = double(p[(e + 1) % p.size()].x()), by = double(p[(e + 1) % p.size()].y());
+        if ((ay <= y && y < by) || (by <= y && y < ay)) {
+          const double x = ax + (y - ay) / (by - ay) * (bx - ax);
+          lo = std::min(lo, x);
+          hi = std::max(hi, x);
         }
+      }
+      if (lo < hi) iv.emplace_back(lo, hi);
     }
-  return double(inside) * hx * hy;
+    std::sort(iv.begin(), iv.end());
+    double end = -std::numeric_limits<double>::infinity();
+    for (const auto& r : iv) {
+      if (r.second <= end) continue;
+      total += (r.second - std::max(r.first, end)) * h;
+      end = r.second;
+    }
+  }
+  return total;
 }
 
 template <class Scalar>
@@ -614,15 +631,16 @@ TYPED_TEST(core_polygon, union_area_matches_inclusion_exclusion) {
 TYPED_TEST(core_polygon, union_area_matches_a_fine_raster) {
   using S = TypeParam;
   doorgeom::random_engine rng(99);
-  for (int trial = 0; trial < 3; ++trial) {
+  for (int trial = 0; trial < 20; ++trial) {
     std::vector<poly<S>> ps;
-    for (int i = 0; i < 3; ++i) ps.push_back(random_convex<S>(rng, 4, 1.0));
-    const double raster = union_by_raster(ps, -2, -2, 2, 2, 800);  // 5e-3 px
+    const std::size_t n = 2 + rng.uniform_index(4);
+    for (std::size_t i = 0; i < n; ++i) ps.push_back(random_convex<S>(rng, 3 + rng.uniform_index(4), 1.0));
+    const double raster = union_by_scanlines(ps, -2.5, 2.5, 4000);
     const double exact = double(doorgeom::union_area(ps));
-    // Error of a centre-sampled raster: about perimeter * pixel / 2 in the worst case.
-    EXPECT_NEAR(exact, raster, 0.02 * std::max(1.0, exact)) << "trial " << trial;
+    EXPECT_NEAR(exact, raster, 1e-4 * std::max(1.0, exact)) << "trial " << trial;
   }
-  // The plus sign, rasterized.
+  // The plus sign: the strips are exact.
   const std::vector<poly<S>> plus{rect<S>(0, 1, 3, 2), rect<S>(1, 0, 2, 3)};
-  EXPECT_NEAR(union_by_raster(plus, 0, 0, 3, 3, 300), 5.0, 1e-9);
+  EXPECT_NEAR(union_by_scanlines(plus, 0, 3, 300), 5.0, 1e-9);
+  EXPECT_NEAR(double(doorgeom::union_area(plus)), 5.0, 1e-5);
 }
