@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "image_io.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_FAILURE_USERMSG
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wall"
+#pragma GCC diagnostic ignored "-Wextra"
+#pragma GCC diagnostic ignored "-Wpedantic"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#endif
+#include <stb_image.h>
+#include <stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace doorgeom::tool {
+
+bool read_image(const std::string& path, loaded_image& out, std::string& error) {
+  out = loaded_image{};
+  int w = 0, h = 0, c = 0;
+  if (stbi_is_16_bit(path.c_str())) {
+    stbi_us* p = stbi_load_16(path.c_str(), &w, &h, &c, 0);
+    if (!p) {
+      error = path + ": cannot read image (" + stbi_failure_reason() + ")";
+      return false;
+    }
+    out.data16.assign(p, p + static_cast<std::size_t>(w) * h * c);
+    stbi_image_free(p);
+    out.bit_depth = 16;
+  } else {
+    stbi_uc* p = stbi_load(path.c_str(), &w, &h, &c, 0);
+    if (!p) {
+      error = path + ": cannot read image (" + stbi_failure_reason() + ")";
+      return false;
+    }
+    out.data8.assign(p, p + static_cast<std::size_t>(w) * h * c);
+    stbi_image_free(p);
+  }
+  out.width = w;
+  out.height = h;
+  out.channels = c;
+  return true;
+}
+
+namespace {
+int sample(const loaded_image& in, std::size_t i) {
+  return in.bit_depth == 16 ? in.data16[i] >> 8 : in.data8[i];
+}
+}  // namespace
+
+doorgeom::image<std::uint8_t> to_gray8(const loaded_image& in) {
+  doorgeom::image<std::uint8_t> g(in.width, in.height);
+  const std::size_t n = static_cast<std::size_t>(in.width) * in.height;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t b = i * static_cast<std::size_t>(in.channels);
+    int v;
+    if (in.channels >= 3)
+      v = (299 * sample(in, b) + 587 * sample(in, b + 1) + 114 * sample(in, b + 2) + 500) / 1000;
+    else
+      v = sample(in, b);
+    g.data()[i] = static_cast<std::uint8_t>(v);
+  }
+  return g;
+}
+
+std::vector<std::uint8_t> to_rgb8(const loaded_image& in) {
+  const std::size_t n = static_cast<std::size_t>(in.width) * in.height;
+  std::vector<std::uint8_t> rgb(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t b = i * static_cast<std::size_t>(in.channels);
+    for (int k = 0; k < 3; ++k)
+      rgb[3 * i + k] = static_cast<std::uint8_t>(sample(in, in.channels >= 3 ? b + k : b));
+  }
+  return rgb;
+}
+
+bool write_png_gray8(const std::string& path, doorgeom::image_view<const std::uint8_t> img) {
+  return stbi_write_png(path.c_str(), img.width(), img.height(), 1, img.data(),
+                        static_cast<int>(img.stride())) != 0;
+}
+
+bool write_png_rgb8(const std::string& path, int width, int height, const std::uint8_t* rgb) {
+  return stbi_write_png(path.c_str(), width, height, 3, rgb, 3 * width) != 0;
+}
+
+namespace {
+std::uint32_t crc32(const unsigned char* p, std::size_t n, std::uint32_t crc = 0xFFFFFFFFu) {
+  for (std::size_t i = 0; i < n; ++i) {
+    crc ^= p[i];
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return crc;
+}
+void put32(std::vector<unsigned char>& v, std::uint32_t x) {
+  for (int s = 24; s >= 0; s -= 8) v.push_back(static_cast<unsigned char>(x >> s));
+}
+void chunk(std::ofstream& f, const char* type, const std::vector<unsigned char>& data) {
+  std::vector<unsigned char> buf;
+  put32(buf, static_cast<std::uint32_t>(data.size()));
+  buf.insert(buf.end(), type, type + 4);
+  buf.insert(buf.end(), data.begin(), data.end());
+  const std::uint32_t crc = crc32(buf.data() + 4, buf.size() - 4) ^ 0xFFFFFFFFu;
+  put32(buf, crc);
+  f.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+}
+}  // namespace
+
+bool write_png_gray16(const std::string& path, doorgeom::image_view<const std::uint16_t> img) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f) return false;
+  static const unsigned char sig[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+  f.write(reinterpret_cast<const char*>(sig), 8);
+  std::vector<unsigned char> ihdr;
+  put32(ihdr, static_cast<std::uint32_t>(img.width()));
+  put32(ihdr, static_cast<std::uint32_t>(img.height()));
+  ihdr.insert(ihdr.end(), {16, 0, 0, 0, 0});  // 16-bit gray, deflate, adaptive filter, no interlace
+  chunk(f, "IHDR", ihdr);
+  // Raw scanlines: filter byte 0 then big-endian samples.
+  std::vector<unsigned char> raw;
+  raw.reserve(static_cast<std::size_t>(img.height()) * (1 + 2 * static_cast<std::size_t>(img.width())));
+  for (int y = 0; y < img.height(); ++y) {
+    raw.push_back(0);
+    for (int x = 0; x < img.width(); ++x) {
+      raw.push_back(static_cast<unsigned char>(img(x, y) >> 8));
+      raw.push_back(static_cast<unsigned char>(img(x, y) & 0xFF));
+    }
+  }
+  // zlib stream of stored deflate blocks (<= 65535 bytes each) and an Adler-32 trailer.
+  std::vector<unsigned char> z{0x78, 0x01};
+  std::size_t pos = 0;
+  do {
+    const std::size_t len = std::min<std::size_t>(65535, raw.size() - pos);
+    const bool last = pos + len == raw.size();
+    z.push_back(last ? 1 : 0);
+    z.push_back(static_cast<unsigned char>(len & 0xFF));
+    z.push_back(static_cast<unsigned char>(len >> 8));
+    z.push_back(static_cast<unsigned char>(~len & 0xFF));
+    z.push_back(static_cast<unsigned char>((~len >> 8) & 0xFF));
+    z.insert(z.end(), raw.begin() + static_cast<std::ptrdiff_t>(pos),
+             raw.begin() + static_cast<std::ptrdiff_t>(pos + len));
+    pos += len;
+  } while (pos < raw.size());
+  std::uint32_t a = 1, b = 0;
+  for (unsigned char c : raw) {
+    a = (a + c) % 65521u;
+    b = (b + a) % 65521u;
+  }
+  put32(z, (b << 16) | a);
+  chunk(f, "IDAT", z);
+  chunk(f, "IEND", {});
+  return static_cast<bool>(f);
+}
+
+}  // namespace doorgeom::tool
