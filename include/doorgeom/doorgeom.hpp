@@ -19,5 +19,10 @@
 #include "doorgeom/core/traits.hpp"
 #include "doorgeom/core/types.hpp"
 
+#include "doorgeom/segments/fill_ratio.hpp"
+#include "doorgeom/segments/merge.hpp"
+
+#include "doorgeom/detect/line_door_detector.hpp"
+
 #include "doorgeom/eval/cluster_metrics.hpp"
 #include "doorgeom/eval/detection_metrics.hpp"

@@ -1,0 +1,372 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file
+/// Monocular line-segment door detector (lsd-door-detection-indoor-vehicle, "Real-time Door
+/// Detection for Indoor Autonomous Vehicle", §3).
+///
+/// The door model has three key segments, the left and right verticals LV, RV and the head line
+/// HL, plus two extra ones, the skirting lines SL, SR that a doorway interrupts (§3.1). The
+/// pipeline:
+///   1. split the segments into vertical and non-vertical (assumption 1) and merge collinear
+///      verticals (§3.3, segments/merge.hpp);
+///   2. Algorithm 1 (§3.4): verticals sorted by the x of their top endpoint; a pair (i, j) is
+///      kept when D_ij, the x distance of the tops, lies in [0.05 W, 0.8 W] and the five
+///      requirements of §3.4.1 hold (theta_lr < ParallelThres; len_l, len_r > LengthThres; tops in
+///      the upper half, bottoms in the lower half of the image; lengths similar);
+///   3. head line (§3.4.2): among the non-vertical segments with both endpoints in the rectangle
+///      above the two tops, the one whose extension p_l p_r has the highest fill ratio FR
+///      (Algorithm 2, segments/fill_ratio.hpp), if FR >= 0.6;
+///   4. skirting lines (§3.5): non-vertical segments whose right (left) endpoint lies in a
+///      rectangle at LV's (RV's) bottom endpoint; the one nearest to that endpoint;
+///   5. score (§3.6): s_b = S_b * Delta * lambda, lambda = cos angle(lv, rv); s_e = S_e when SL
+///      and SR are collinear; the score is s_b + s_e, the confidence score / (S_b + S_e);
+///   6. filters (§3.6): of two overlapping doors the lower score goes; doors shorter than
+///      r = 0.6 times the best door's height go.
+///
+/// Corrections and choices (the paper is silent or, for Delta, wrong):
+/// - Delta: the printed Delta = max(d_l, d_r) / w would reward a head line that falls short of
+///   the corners, against the text ("the certainty of the up part"); doorgeom uses
+///   Delta = 1 - max(d_l, d_r) / w clamped to [0, 1], so a head line that reaches both corners
+///   scores 1 (tested). d_l, d_r are the distances from the head segment's endpoints to the
+///   top-left / top-right corners, w the distance between those corners.
+/// - ParallelThres, LengthThres, the rectangles' sizes, S_b and S_e are not given; the values
+///   below are doorgeom's, relative to the image or door size so that they hold at any resolution.
+/// - The bottom corners are the intersections of LV and RV with the line through their bottom
+///   endpoints (the paper drops the foot line from the model, §3.1).
+/// - "Overlap" in the filter means an intersection of positive area (IoU > overlap_iou, 0 by
+///   default); the height of a door is the mean length of its left and right edges.
+/// - The paper keeps every candidate that survives the filters; `min_confidence` (0 in the paper
+///   preset) lets a user demand more, e.g. the skirting-line evidence.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "doorgeom/core/check.hpp"
+#include "doorgeom/core/constants.hpp"
+#include "doorgeom/core/image_view.hpp"
+#include "doorgeom/core/line.hpp"
+#include "doorgeom/core/polygon.hpp"
+#include "doorgeom/core/segment.hpp"
+#include "doorgeom/segments/fill_ratio.hpp"
+#include "doorgeom/segments/merge.hpp"
+
+namespace doorgeom {
+
+/// Parameters of the line-segment door detector. Defaults are the paper's values where it gives
+/// them (marked "paper") and doorgeom's documented choices elsewhere.
+struct line_door_params {
+  // §3.3 — vertical / non-vertical split and merging
+  double vertical_tolerance_deg = 10.0;  ///< max angle to the image's vertical axis (assumption 1)
+  bool merge_verticals = true;           ///< merge collinear verticals (paper: yes, verticals only)
+  merge_params merge{};                  ///< merging thresholds
+  // §3.4.1 — pairs of verticals
+  double min_width_ratio = 0.05;     ///< D_ij >= 0.05 W_im (paper)
+  double max_width_ratio = 0.8;      ///< D_ij <= 0.8 W_im (paper)
+  double parallel_thres_deg = 4.0;   ///< ParallelThres: theta_lr below this, degrees
+  double length_thres_ratio = 0.2;   ///< LengthThres = this * image height
+  double length_similarity = 0.5;    ///< min(len_l, len_r) / max(len_l, len_r) at least this
+  // §3.4.2 — head line
+  double head_margin_x = 0.15;       ///< search rectangle extends this * D_ij beyond the tops in x
+  double head_margin_y = 0.15;       ///< ... and this * mean vertical length above/below the tops
+  double fill_ratio_min = 0.6;       ///< FR threshold (paper)
+  fill_ratio_params fill{};          ///< vertical reach of the FR walk (paper: the pixels above/below)
+  // §3.5 — skirting lines
+  double skirting_margin_x = 0.25;   ///< rectangle half-width at a bottom endpoint, * door width
+  double skirting_margin_y = 0.06;   ///< rectangle half-height, * mean vertical length
+  double skirting_collinear_deg = 6.0;    ///< SL, SR collinear: angle at most this
+  double skirting_collinear_dist = 0.02;  ///< ... and endpoint offsets at most this * image height
+  // §3.6 — scoring and filters
+  double basic_score = 1.0;          ///< S_b: score of a perfect basic part
+  double extra_score = 1.0;          ///< S_e: score for collinear skirting lines
+  double overlap_iou = 0.0;          ///< two doors overlap when their IoU exceeds this
+  double height_ratio = 0.6;         ///< r: doors shorter than r * the best door's height go (paper)
+  double min_confidence = 0.0;       ///< keep doors with confidence >= this (paper: no threshold)
+
+  /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
+  static line_door_params paper() { return line_door_params{}; }
+
+  void validate() const {
+    DOORGEOM_CHECK(vertical_tolerance_deg > 0 && vertical_tolerance_deg < 45,
+                   "line_door_params: vertical_tolerance_deg must be in (0, 45)");
+    merge.validate();
+    DOORGEOM_CHECK(min_width_ratio >= 0 && min_width_ratio < max_width_ratio && max_width_ratio <= 1,
+                   "line_door_params: need 0 <= min_width_ratio < max_width_ratio <= 1");
+    DOORGEOM_CHECK(parallel_thres_deg >= 0 && parallel_thres_deg <= 90,
+                   "line_door_params: parallel_thres_deg must be in [0, 90]");
+    DOORGEOM_CHECK(length_thres_ratio >= 0 && length_thres_ratio <= 1,
+                   "line_door_params: length_thres_ratio must be in [0, 1]");
+    DOORGEOM_CHECK(length_similarity >= 0 && length_similarity <= 1,
+                   "line_door_params: length_similarity must be in [0, 1]");
+    DOORGEOM_CHECK(head_margin_x >= 0 && head_margin_y >= 0,
+                   "line_door_params: head_margin_x and head_margin_y must be >= 0");
+    DOORGEOM_CHECK(fill_ratio_min >= 0 && fill_ratio_min <= 1,
+                   "line_door_params: fill_ratio_min must be in [0, 1]");
+    fill.validate();
+    DOORGEOM_CHECK(skirting_margin_x >= 0 && skirting_margin_y >= 0,
+                   "line_door_params: skirting margins must be >= 0");
+    DOORGEOM_CHECK(skirting_collinear_deg >= 0 && skirting_collinear_dist >= 0,
+                   "line_door_params: skirting collinearity tolerances must be >= 0");
+    DOORGEOM_CHECK(basic_score > 0, "line_door_params: basic_score (S_b) must be > 0");
+    DOORGEOM_CHECK(extra_score >= 0, "line_door_params: extra_score (S_e) must be >= 0");
+    DOORGEOM_CHECK(overlap_iou >= 0 && overlap_iou < 1, "line_door_params: overlap_iou must be in [0, 1)");
+    DOORGEOM_CHECK(height_ratio >= 0 && height_ratio <= 1, "line_door_params: height_ratio must be in [0, 1]");
+    DOORGEOM_CHECK(min_confidence >= 0 && min_confidence <= 1,
+                   "line_door_params: min_confidence must be in [0, 1]");
+  }
+};
+
+/// One detected door.
+template <class Scalar>
+struct line_door {
+  /// Corners clockwise on screen from the top-left: TL, TR, BR, BL (pixels).
+  quad<Scalar> corners;
+  segment<Scalar> left, right, head;            ///< LV, RV (top to bottom) and HL as detected
+  std::optional<segment<Scalar>> skirting_left;  ///< SL
+  std::optional<segment<Scalar>> skirting_right; ///< SR
+  double fill_ratio = 0;   ///< FR of the extended head line
+  double delta = 0;        ///< Delta = 1 - max(d_l, d_r) / w
+  double lambda = 0;       ///< lambda = cos angle(lv, rv)
+  double basic = 0;        ///< s_b
+  double extra = 0;        ///< s_e
+  double score = 0;        ///< s_b + s_e
+  double confidence = 0;   ///< score / (S_b + S_e), in [0, 1]
+  /// Mean length of the left and right edges of the door quadrilateral.
+  Scalar height() const {
+    return ((corners[3] - corners[0]).norm() + (corners[2] - corners[1]).norm()) / Scalar(2);
+  }
+};
+
+/// Why a candidate was dropped, for overlays and debugging.
+enum class rejection { none, overlap, height, confidence };
+
+template <class Scalar>
+struct line_door_result {
+  std::vector<line_door<Scalar>> doors;        ///< kept, by decreasing score
+  std::vector<line_door<Scalar>> rejected;     ///< candidates dropped by the filters
+  std::vector<rejection> rejected_by;          ///< reason per rejected candidate
+  std::size_t vertical_segments = 0;           ///< after merging
+  std::size_t vertical_pairs = 0;              ///< pairs passing §3.4.1
+  std::size_t candidates = 0;                  ///< pairs with a head line
+};
+
+/// Reusable buffers: after the first frame, a frame with no more segments allocates nothing.
+template <class Scalar>
+struct line_door_workspace {
+  std::vector<segment<Scalar>> verticals_raw, verticals, others;
+  std::vector<std::size_t> others_by_x;
+  merge_workspace merge;
+  std::vector<line_door<Scalar>> candidates;
+  std::vector<std::size_t> order;
+};
+
+namespace detail {
+
+template <class Scalar>
+inline bool in_rect(const vec2<Scalar>& p, double x0, double x1, double y0, double y1) noexcept {
+  const double x = static_cast<double>(p.x()), y = static_cast<double>(p.y());
+  return x >= x0 && x <= x1 && y >= y0 && y <= y1;
+}
+
+/// The nearest non-vertical segment whose `right_end` (or left end) lies in the rectangle.
+template <class Scalar>
+inline std::optional<segment<Scalar>> find_skirting(const std::vector<segment<Scalar>>& others,
+                                                    const vec2<Scalar>& bottom, bool right_end,
+                                                    double mx, double my) {
+  std::optional<segment<Scalar>> best;
+  double best_d = std::numeric_limits<double>::infinity();
+  const double bx = static_cast<double>(bottom.x()), by = static_cast<double>(bottom.y());
+  // The rectangle lies on the outer side of the vertical: left of LV, right of RV (plus a
+  // little slack inside, for frames and casings).
+  const double x0 = right_end ? bx - mx : bx - 0.2 * mx, x1 = right_end ? bx + 0.2 * mx : bx + mx;
+  for (const auto& s : others) {
+    const vec2<Scalar>& e = (s.a.x() > s.b.x()) == right_end ? s.a : s.b;
+    if (!in_rect(e, x0, x1, by - my, by + my)) continue;
+    const double d = static_cast<double>((e - bottom).norm());
+    if (d < best_d) best_d = d, best = s;
+  }
+  return best;
+}
+
+}  // namespace detail
+
+/// Detect doors from line segments and an edge image (non-zero = edge) of a width x height frame:
+/// the part of the pipeline after the front end, for users who bring their own segment detector.
+template <class Scalar, class E>
+inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
+                              image_view<const E> edges, int width, int height,
+                              const line_door_params& p, line_door_workspace<Scalar>& ws,
+                              line_door_result<Scalar>& out) {
+  p.validate();
+  DOORGEOM_CHECK(width >= 0 && height >= 0, "detect_line_doors: width and height must be >= 0");
+  out.doors.clear();
+  out.rejected.clear();
+  out.rejected_by.clear();
+  out.vertical_segments = out.vertical_pairs = out.candidates = 0;
+  if (width == 0 || height == 0 || segments.empty()) return;
+  const double W = width, H = height, deg = constants<double>::deg_to_rad();
+
+  // 1. split (verticals oriented top -> bottom) and merge.
+  ws.verticals_raw.clear();
+  ws.others.clear();
+  const is_near_vertical vertical{p.vertical_tolerance_deg};
+  for (const auto& s : segments) {
+    if (is_degenerate(s) || !all_finite(s.a) || !all_finite(s.b)) continue;
+    if (vertical(s))
+      ws.verticals_raw.push_back(s.a.y() <= s.b.y() ? s : segment<Scalar>(s.b, s.a));
+    else
+      ws.others.push_back(s);
+  }
+  if (p.merge_verticals) {
+    merge_collinear(ws.verticals_raw, p.merge, ws.merge, ws.verticals);
+    for (auto& s : ws.verticals)
+      if (s.a.y() > s.b.y()) std::swap(s.a, s.b);
+  } else {
+    ws.verticals = ws.verticals_raw;
+  }
+  out.vertical_segments = ws.verticals.size();
+
+  // Per-segment requirements of §3.4.1 (length, top in upper half, bottom in lower half).
+  const double len_thres = p.length_thres_ratio * H;
+  auto& V = ws.verticals;
+  V.erase(std::remove_if(V.begin(), V.end(),
+                         [&](const segment<Scalar>& s) {
+                           return !(static_cast<double>(length(s)) > len_thres) ||
+                                  !(static_cast<double>(s.a.y()) < H / 2) ||
+                                  !(static_cast<double>(s.b.y()) > H / 2);
+                         }),
+          V.end());
+  std::sort(V.begin(), V.end(), [](const segment<Scalar>& s, const segment<Scalar>& t) {
+    return s.a.x() < t.a.x() || (s.a.x() == t.a.x() && s.a.y() < t.a.y());
+  });
+  // Non-verticals sorted by their smaller x, for the rectangle queries.
+  auto& O = ws.others;
+  std::sort(O.begin(), O.end(), [](const segment<Scalar>& s, const segment<Scalar>& t) {
+    return std::min(s.a.x(), s.b.x()) < std::min(t.a.x(), t.b.x());
+  });
+
+  // 2-5. pairs, head lines, skirting, scores.
+  ws.candidates.clear();
+  const double dmin = p.min_width_ratio * W, dmax = p.max_width_ratio * W;
+  for (std::size_t i = 0; i < V.size(); ++i) {
+    const auto& lv = V[i];
+    for (std::size_t j = i + 1; j < V.size(); ++j) {
+      const auto& rv = V[j];
+      const double D = static_cast<double>(rv.a.x() - lv.a.x());
+      if (D > dmax) break;
+      if (D < dmin) continue;
+      const double theta = static_cast<double>(angle_between(lv, rv));
+      if (!(theta < p.parallel_thres_deg * deg)) continue;
+      const double ll = static_cast<double>(length(lv)), lr = static_cast<double>(length(rv));
+      if (std::min(ll, lr) < p.length_similarity * std::max(ll, lr)) continue;
+      ++out.vertical_pairs;
+
+      const double mean_len = (ll + lr) / 2;
+      const double x0 = static_cast<double>(lv.a.x()) - p.head_margin_x * D;
+      const double x1 = static_cast<double>(rv.a.x()) + p.head_margin_x * D;
+      const double y0 = static_cast<double>(std::min(lv.a.y(), rv.a.y())) - p.head_margin_y * mean_len;
+      const double y1 = static_cast<double>(std::max(lv.a.y(), rv.a.y())) + p.head_margin_y * mean_len;
+      const segment<Scalar>* best_head = nullptr;
+      fill_ratio_result<Scalar> best_fr;
+      for (const auto& s : O) {
+        if (static_cast<double>(std::min(s.a.x(), s.b.x())) > x1) break;
+        if (!detail::in_rect(s.a, x0, x1, y0, y1) || !detail::in_rect(s.b, x0, x1, y0, y1)) continue;
+        const auto fr = fill_ratio(s, lv, rv, edges, p.fill);
+        if (fr.valid && fr.ratio >= p.fill_ratio_min && (!best_head || fr.ratio > best_fr.ratio)) {
+          best_head = &s;
+          best_fr = fr;
+        }
+      }
+      if (!best_head) continue;
+
+      line_door<Scalar> d;
+      d.left = lv;
+      d.right = rv;
+      d.head = *best_head;
+      d.fill_ratio = best_fr.ratio;
+      const auto bottom = line<Scalar>::through(lv.b, rv.b);
+      const auto bl = intersect(bottom, line<Scalar>::through(lv));
+      const auto br = intersect(bottom, line<Scalar>::through(rv));
+      if (!bl || !br) continue;
+      vec2<Scalar> tl = best_fr.extended.a, tr = best_fr.extended.b;
+      if (tl.x() > tr.x()) std::swap(tl, tr);
+      d.corners = {tl, tr, *br, *bl};
+      // Delta = 1 - max(d_l, d_r) / w (see the file comment for the correction).
+      const double w = static_cast<double>((tr - tl).norm());
+      const vec2<Scalar>& hl_left = d.head.a.x() <= d.head.b.x() ? d.head.a : d.head.b;
+      const vec2<Scalar>& hl_right = d.head.a.x() <= d.head.b.x() ? d.head.b : d.head.a;
+      const double dl = static_cast<double>((hl_left - tl).norm());
+      const double dr = static_cast<double>((hl_right - tr).norm());
+      d.delta = w > 0 ? std::clamp(1.0 - std::max(dl, dr) / w, 0.0, 1.0) : 0.0;
+      d.lambda = std::cos(theta);
+      d.basic = p.basic_score * d.delta * d.lambda;
+
+      const double smx = p.skirting_margin_x * D, smy = p.skirting_margin_y * mean_len;
+      d.skirting_left = detail::find_skirting(O, lv.b, true, smx, smy);
+      d.skirting_right = detail::find_skirting(O, rv.b, false, smx, smy);
+      const bool skirting = d.skirting_left && d.skirting_right &&
+                            collinear(*d.skirting_left, *d.skirting_right,
+                                      static_cast<Scalar>(p.skirting_collinear_deg * deg),
+                                      static_cast<Scalar>(p.skirting_collinear_dist * H));
+      d.extra = skirting ? p.extra_score : 0.0;
+      d.score = d.basic + d.extra;
+      d.confidence = d.score / (p.basic_score + p.extra_score);
+      ws.candidates.push_back(d);
+    }
+  }
+  out.candidates = ws.candidates.size();
+
+  // 6. filters: overlap (greedy by score), then height relative to the best door, then confidence.
+  auto& C = ws.candidates;
+  ws.order.resize(C.size());
+  for (std::size_t k = 0; k < C.size(); ++k) ws.order[k] = k;
+  std::stable_sort(ws.order.begin(), ws.order.end(),
+                   [&](std::size_t a, std::size_t b) { return C[a].score > C[b].score; });
+  auto reject = [&](const line_door<Scalar>& d, rejection why) {
+    out.rejected.push_back(d);
+    out.rejected_by.push_back(why);
+  };
+  for (std::size_t k : ws.order) {
+    bool overlaps = false;
+    for (const auto& kept : out.doors)
+      if (static_cast<double>(iou(kept.corners, C[k].corners)) > p.overlap_iou) {
+        overlaps = true;
+        break;
+      }
+    if (overlaps)
+      reject(C[k], rejection::overlap);
+    else
+      out.doors.push_back(C[k]);
+  }
+  if (!out.doors.empty()) {
+    const double h_best = static_cast<double>(out.doors.front().height());
+    std::size_t keep = 0;
+    for (std::size_t k = 0; k < out.doors.size(); ++k) {
+      const auto& d = out.doors[k];
+      if (static_cast<double>(d.height()) < p.height_ratio * h_best)
+        reject(d, rejection::height);
+      else if (d.confidence < p.min_confidence)
+        reject(d, rejection::confidence);
+      else
+        out.doors[keep++] = d;
+    }
+    out.doors.resize(keep);
+  }
+}
+
+/// Convenience overload returning the result.
+template <class Scalar, class E>
+[[nodiscard]] inline line_door_result<Scalar> detect_line_doors(
+    const std::vector<segment<Scalar>>& segments, image_view<const E> edges,
+    const line_door_params& p = {}) {
+  line_door_workspace<Scalar> ws;
+  line_door_result<Scalar> out;
+  detect_line_doors(segments, edges, edges.width(), edges.height(), p, ws, out);
+  return out;
+}
+
+}  // namespace doorgeom

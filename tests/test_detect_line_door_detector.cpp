@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include <doorgeom/detect/line_door_detector.hpp>
+
+namespace dg = doorgeom;
+using seg = dg::segment<double>;
+
+namespace {
+constexpr int W = 640, H = 480;
+
+// A hand-made frame: segments as a detector would return them, and the edge image they came from.
+struct frame {
+  std::vector<seg> segments;
+  dg::image<std::uint8_t> edges{W, H, 0};
+
+  void add(const seg& s, bool draw = true) {
+    segments.push_back(s);
+    if (!draw) return;
+    const int n = static_cast<int>(std::ceil(dg::length(s))) + 1;
+    for (int k = 0; k <= n; ++k) {
+      const auto p = s.a + (s.b - s.a) * (double(k) / n);
+      const int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
+      if (x >= 0 && y >= 0 && x < W && y < H) edges(x, y) = 255;
+    }
+  }
+  // A door: verticals at x0, x1 from y_top to y_bottom, head line, skirting either side.
+  void door(double x0, double x1, double y_top, double y_bot, bool skirting = true) {
+    add(seg(x0, y_top, x0, y_bot));
+    add(seg(x1, y_top, x1, y_bot));
+    add(seg(x0, y_top, x1, y_top));
+    if (skirting) {
+      add(seg(std::max(0.0, x0 - 150), y_bot, x0 - 2, y_bot));
+      add(seg(x1 + 2, y_bot, std::min(W - 1.0, x1 + 150), y_bot));
+    }
+  }
+  dg::line_door_result<double> detect(const dg::line_door_params& p = {}) const {
+    return dg::detect_line_doors(segments, dg::image_view<const std::uint8_t>(edges.view()), p);
+  }
+};
+}  // namespace
+
+TEST(detect_line_door, perfect_door_is_found_with_exact_corners_and_full_score) {
+  frame f;
+  f.door(250, 350, 60, 420);
+  const auto r = f.detect();
+  ASSERT_EQ(r.doors.size(), 1u);
+  const auto& d = r.doors[0];
+  EXPECT_NEAR(d.corners[0].x(), 250, 1e-9);  // TL
+  EXPECT_NEAR(d.corners[0].y(), 60, 1e-9);
+  EXPECT_NEAR(d.corners[1].x(), 350, 1e-9);  // TR
+  EXPECT_NEAR(d.corners[2].y(), 420, 1e-9);  // BR
+  EXPECT_NEAR(d.corners[3].x(), 250, 1e-9);  // BL
+  EXPECT_DOUBLE_EQ(d.delta, 1.0);
+  EXPECT_DOUBLE_EQ(d.lambda, 1.0);
+  EXPECT_DOUBLE_EQ(d.fill_ratio, 1.0);
+  EXPECT_DOUBLE_EQ(d.extra, 1.0);
+  EXPECT_DOUBLE_EQ(d.confidence, 1.0);
+  ASSERT_TRUE(d.skirting_left && d.skirting_right);
+  EXPECT_NEAR(d.height(), 360, 1e-9);
+}
+
+TEST(detect_line_door, delta_rewards_a_head_line_that_reaches_the_corners) {
+  // Same door twice, once with a head segment covering the whole top, once a short piece of it
+  // (the edge image still shows the whole head line, so FR is 1 for both).
+  frame full, short_piece;
+  full.door(250, 350, 60, 420);
+  short_piece.add(seg(250, 60, 250, 420));
+  short_piece.add(seg(350, 60, 350, 420));
+  short_piece.add(seg(250, 60, 350, 60));
+  short_piece.segments.back() = seg(280, 60, 320, 60);  // detector saw only the middle
+  const auto a = full.detect(), b = short_piece.detect();
+  ASSERT_EQ(a.doors.size(), 1u);
+  ASSERT_EQ(b.doors.size(), 1u);
+  EXPECT_GT(a.doors[0].basic, b.doors[0].basic);
+  EXPECT_NEAR(b.doors[0].delta, 1.0 - 30.0 / 100.0, 1e-9);  // printed formula would give 0.3
+}
+
+TEST(detect_line_door, fire_cabinet_without_interrupted_skirting_gets_no_extra_score) {
+  frame f;
+  f.door(250, 350, 150, 300, false);     // a cabinet: verticals do not reach the floor
+  f.add(seg(0, 420, W - 1, 420));        // continuous skirting under it
+  dg::line_door_params p;
+  p.length_thres_ratio = 0.2;
+  const auto r = f.detect(p);
+  ASSERT_EQ(r.doors.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.doors[0].extra, 0.0);
+  EXPECT_DOUBLE_EQ(r.doors[0].confidence, 0.5);
+  p.min_confidence = 0.75;  // demanding the skirting evidence rejects it
+  EXPECT_TRUE(f.detect(p).doors.empty());
+}
+
+TEST(detect_line_door, head_line_below_fill_ratio_threshold_gives_no_door) {
+  frame f;
+  f.add(seg(250, 60, 250, 420));
+  f.add(seg(350, 60, 350, 420));
+  f.add(seg(250, 60, 290, 60));  // only 40 % of the head line shows in the edges
+  EXPECT_TRUE(f.detect().doors.empty());
+  EXPECT_EQ(f.detect().vertical_pairs, 1u);
+}
+
+TEST(detect_line_door, overlapping_candidates_keep_the_higher_score) {
+  frame f;
+  f.door(250, 350, 60, 420);
+  f.add(seg(290, 65, 290, 410));          // an inner vertical (a glass panel's edge, say) ...
+  f.add(seg(295, 60, 345, 60), false);    // ... and a head-line fragment above it
+  // Candidate (290, 350) scores Delta = 1 - 5/60 and overlaps the door: it must go.
+  const auto r = f.detect();
+  ASSERT_EQ(r.doors.size(), 1u);
+  EXPECT_NEAR(r.doors[0].corners[1].x(), 350, 1e-9);
+  EXPECT_FALSE(r.rejected.empty());
+  for (auto why : r.rejected_by) EXPECT_NE(why, dg::rejection::none);
+}
+
+TEST(detect_line_door, short_doors_are_filtered_relative_to_the_best) {
+  frame f;
+  f.door(100, 200, 40, 440);  // height 400
+  f.door(400, 470, 180, 380);  // height 200 < 0.6 * 400
+  dg::line_door_params p;
+  p.length_thres_ratio = 0.1;
+  const auto r = f.detect(p);
+  ASSERT_EQ(r.doors.size(), 1u);
+  EXPECT_NEAR(r.doors[0].corners[0].x(), 100, 1e-9);
+  p.height_ratio = 0.4;
+  EXPECT_EQ(f.detect(p).doors.size(), 2u);
+}
+
+TEST(detect_line_door, broken_verticals_are_merged_first) {
+  frame f;
+  f.door(250, 350, 60, 420);
+  // Neither piece alone qualifies: one ends above the image's middle, the other starts below it.
+  f.segments[0] = seg(250, 60, 250, 235);
+  f.segments.push_back(seg(250.5, 241, 250.5, 420));
+  EXPECT_EQ(f.detect().doors.size(), 1u);
+  dg::line_door_params p;
+  p.merge_verticals = false;  // each piece alone is too short or misses a half
+  EXPECT_TRUE(f.detect(p).doors.empty());
+}
+
+TEST(detect_line_door, degenerate_inputs_give_empty_results) {
+  frame empty;
+  EXPECT_TRUE(empty.detect().doors.empty());
+  frame one;
+  one.add(seg(100, 10, 100, 400));
+  EXPECT_TRUE(one.detect().doors.empty());
+  frame all_vertical;
+  for (int x = 0; x < W; x += 7) all_vertical.add(seg(x, 10, x, 470));
+  EXPECT_TRUE(all_vertical.detect().doors.empty());  // no head lines at all
+  frame bad;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  bad.segments = {seg(nan, 0, 1, 1), seg(5, 5, 5, 5), seg(0, 0, 0, 1e300)};
+  EXPECT_TRUE(bad.detect().doors.empty());
+  // A 1-pixel-wide and a 0x0 frame.
+  const dg::image<std::uint8_t> thin(1, 480, 255), none;
+  const std::vector<seg> s{seg(0, 10, 0, 400), seg(0, 10, 0, 10)};
+  EXPECT_TRUE(dg::detect_line_doors(s, dg::image_view<const std::uint8_t>(thin.view())).doors.empty());
+  EXPECT_TRUE(dg::detect_line_doors(s, dg::image_view<const std::uint8_t>(none.view())).doors.empty());
+}
+
+TEST(detect_line_door, doors_touching_the_border_are_handled) {
+  frame f;
+  f.door(0, 120, 0, 479);
+  const auto r = f.detect();
+  ASSERT_EQ(r.doors.size(), 1u);
+  EXPECT_NEAR(r.doors[0].corners[0].x(), 0, 1e-9);
+}
+
+TEST(detect_line_door, invalid_parameters_throw_naming_them) {
+  frame f;
+  f.door(250, 350, 60, 420);
+  dg::line_door_params p;
+  p.fill_ratio_min = 1.5;
+  try {
+    (void)f.detect(p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("fill_ratio_min"), std::string::npos);
+  }
+  p = {};
+  p.min_width_ratio = 0.9;
+  EXPECT_THROW((void)f.detect(p), dg::invalid_argument);
+  p = {};
+  p.basic_score = 0;
+  EXPECT_THROW((void)f.detect(p), dg::invalid_argument);
+}
+
+TEST(detect_line_door, workspace_reuse_and_float_scalar) {
+  frame f;
+  f.door(250, 350, 60, 420);
+  dg::line_door_workspace<double> ws;
+  dg::line_door_result<double> r1, r2;
+  const dg::image_view<const std::uint8_t> e(f.edges.view());
+  dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params{}, ws, r1);
+  dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params{}, ws, r2);
+  ASSERT_EQ(r1.doors.size(), r2.doors.size());
+  EXPECT_EQ(r1.doors[0].corners[2], r2.doors[0].corners[2]);
+  std::vector<dg::segment<float>> sf;
+  for (const auto& s : f.segments) sf.push_back(s.cast<float>());
+  const auto rf = dg::detect_line_doors(sf, e);
+  ASSERT_EQ(rf.doors.size(), 1u);
+  EXPECT_NEAR(rf.doors[0].corners[2].x(), 350.f, 1e-3f);
+}

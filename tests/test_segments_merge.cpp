@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include <doorgeom/core/random.hpp>
+#include <doorgeom/segments/merge.hpp>
+
+namespace dg = doorgeom;
+using seg = dg::segment<double>;
+
+TEST(segments_merge, two_pieces_of_a_vertical_become_one) {
+  const std::vector<seg> in{seg(100, 50, 100.5, 200), seg(100.6, 208, 101, 400)};
+  const auto out = dg::merge_collinear(in);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].a.y(), 50, 0.5);  // oriented top to bottom
+  EXPECT_NEAR(out[0].b.y(), 400, 0.5);
+  EXPECT_NEAR(out[0].a.x(), 100, 1.0);
+}
+
+TEST(segments_merge, gap_offset_and_angle_limits_hold) {
+  dg::merge_params p;
+  p.max_gap = 10;
+  p.max_line_distance = 2;
+  p.max_angle_deg = 3;
+  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(0, 111, 0, 200)}, p).size(), 2u);
+  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(0, 109, 0, 200)}, p).size(), 1u);
+  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(3, 105, 3, 200)}, p).size(), 2u);
+  // 5 degrees apart: not merged even though touching.
+  const double t = 5 * 3.141592653589793 / 180;
+  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100),
+                                                 seg(0, 100, 100 * std::sin(t), 100 + 100 * std::cos(t))},
+                                p)
+                .size(),
+            2u);
+  // Overlapping collinear pieces merge.
+  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(0.5, 50, 0.5, 150)}, p).size(), 1u);
+}
+
+TEST(segments_merge, selection_predicate_leaves_the_rest_untouched) {
+  const std::vector<seg> in{seg(0, 10, 40, 10), seg(45, 10, 90, 10), seg(200, 0, 200, 100),
+                            seg(200, 105, 200, 300)};
+  const auto out = dg::merge_collinear(in, dg::merge_params{}, dg::is_near_vertical{10});
+  ASSERT_EQ(out.size(), 3u);  // horizontals pass through, verticals merge
+  EXPECT_EQ(out[0].a, in[0].a);
+  EXPECT_EQ(out[1].b, in[1].b);
+  EXPECT_NEAR(dg::length(out[2]), 300, 1e-9);
+  EXPECT_EQ(dg::merge_collinear(in).size(), 2u);  // select_all merges the horizontals too
+}
+
+TEST(segments_merge, degenerate_and_empty_inputs) {
+  EXPECT_TRUE(dg::merge_collinear(std::vector<seg>{}).empty());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<seg> in{seg(5, 5, 5, 5), seg(nan, 0, 0, 10), seg(5, 5, 5, 50)};
+  const auto out = dg::merge_collinear(in);
+  ASSERT_EQ(out.size(), 3u);  // degenerate ones pass through, nothing merges with them
+  EXPECT_EQ(out[0].a, in[0].a);
+}
+
+TEST(segments_merge, invalid_parameters_throw_naming_them) {
+  dg::merge_params p;
+  p.max_gap = -1;
+  try {
+    (void)dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 1)}, p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("max_gap"), std::string::npos);
+  }
+  p = {};
+  p.max_angle_deg = 91;
+  EXPECT_THROW((void)dg::merge_collinear(std::vector<seg>{}, p), dg::invalid_argument);
+}
+
+// Randomized: the swept index gives exactly the brute-force grouping.
+TEST(segments_merge, equals_brute_force_on_random_broken_lines) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    dg::random_engine rng(seed);
+    std::vector<seg> in;
+    for (int line = 0; line < 25; ++line) {
+      const double x = rng.uniform(0.0, 640.0), y = rng.uniform(0.0, 480.0);
+      const double ang = rng.uniform(0.0, 3.141592653589793);
+      const double dx = std::cos(ang), dy = std::sin(ang);
+      double t = 0;
+      const int pieces = 1 + static_cast<int>(rng.uniform_index(5));
+      for (int k = 0; k < pieces; ++k) {
+        const double len = rng.uniform(5.0, 80.0);
+        const double off = rng.normal(0.0, 1.0);
+        in.emplace_back(x + t * dx - off * dy, y + t * dy + off * dx, x + (t + len) * dx - off * dy,
+                        y + (t + len) * dy + off * dx);
+        t += len + rng.uniform(-5.0, 20.0);
+      }
+    }
+    rng.shuffle(in.begin(), in.end());
+    const auto fast = dg::merge_collinear(in);
+    const auto slow = dg::merge_collinear_brute_force(in);
+    ASSERT_EQ(fast.size(), slow.size()) << "seed " << seed;
+    for (std::size_t i = 0; i < fast.size(); ++i) {
+      EXPECT_EQ(fast[i].a, slow[i].a) << "seed " << seed;
+      EXPECT_EQ(fast[i].b, slow[i].b) << "seed " << seed;
+    }
+    EXPECT_LT(fast.size(), in.size()) << "seed " << seed;  // something merged
+  }
+}
+
+TEST(segments_merge, workspace_reuse_gives_identical_results) {
+  dg::merge_workspace ws;
+  std::vector<seg> out1, out2;
+  const std::vector<seg> in{seg(0, 0, 0, 100), seg(0, 105, 0, 200), seg(50, 0, 50, 10)};
+  dg::merge_collinear(in, dg::merge_params{}, ws, out1);
+  dg::merge_collinear(in, dg::merge_params{}, ws, out2);
+  ASSERT_EQ(out1.size(), out2.size());
+  EXPECT_EQ(out1[0].b, out2[0].b);
+}
