@@ -22,8 +22,18 @@ foreach(src IN LISTS DOORGEOM_ALL_TESTS)
   endif()
 endforeach()
 
+# Every test binary links the allocation counter (tests/support), which replaces global new/delete
+# so that tests can prove a hot path allocates nothing. Under ASan the sanitizer's own allocator
+# must stay in charge, so the replacement is left out there and those checks skip.
 function(doorgeom_test_binary name)
   add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  if(DOORGEOM_SANITIZE MATCHES "address")
+    target_sources(${name} PRIVATE support/allocation_counter_off.cpp)
+    target_compile_definitions(${name} PRIVATE DOORGEOM_NO_ALLOCATION_COUNTER=1)
+  else()
+    target_sources(${name} PRIVATE support/allocation_counter.cpp)
+  endif()
   target_link_libraries(${name} PRIVATE doorgeom::doorgeom doorgeom_project_options GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DOORGEOM_SHARED_DATA_DIR="${DOORGEOM_SHARED_DATA_DIR}"

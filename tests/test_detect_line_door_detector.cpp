@@ -200,3 +200,30 @@ TEST(detect_line_door, workspace_reuse_and_float_scalar) {
   ASSERT_EQ(rf.doors.size(), 1u);
   EXPECT_NEAR(rf.doors[0].corners[2].x(), 350.f, 1e-3f);
 }
+
+#include "allocation_counter.hpp"
+
+TEST(detect_line_door, same_sized_frame_allocates_nothing_after_the_first) {
+#ifdef DOORGEOM_NO_ALLOCATION_COUNTER
+  GTEST_SKIP() << "allocation counter disabled in sanitizer builds";
+#endif
+  frame f;
+  f.door(250, 350, 60, 420);
+  f.door(450, 540, 70, 410);
+  f.add(seg(290, 65, 290, 410));
+  dg::line_door_workspace<double> ws;
+  dg::line_door_result<double> r;
+  const dg::image_view<const std::uint8_t> e(f.edges.view());
+  dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params{}, ws, r);
+  {
+    doorgeom::test::count_allocations scope;
+    dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params{}, ws, r);
+    EXPECT_EQ(scope.count(), 0u);
+  }
+  EXPECT_EQ(r.doors.size(), 2u);
+  {  // the counter itself works
+    doorgeom::test::count_allocations scope;
+    std::vector<int> v(10);
+    EXPECT_GE(scope.count(), 1u);
+  }
+}

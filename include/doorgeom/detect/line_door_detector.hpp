@@ -272,10 +272,17 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       const double y1 = static_cast<double>(std::max(lv.a.y(), rv.a.y())) + p.head_margin_y * mean_len;
       const segment<Scalar>* best_head = nullptr;
       fill_ratio_result<Scalar> best_fr;
-      for (const auto& s : O) {
+      // Both endpoints must lie in the rectangle, so only segments whose smaller x is >= x0 qualify.
+      auto first = std::lower_bound(O.begin(), O.end(), x0, [](const segment<Scalar>& s, double x) {
+        return static_cast<double>(std::min(s.a.x(), s.b.x())) < x;
+      });
+      for (auto it = first; it != O.end(); ++it) {
+        const auto& s = *it;
         if (static_cast<double>(std::min(s.a.x(), s.b.x())) > x1) break;
         if (!detail::in_rect(s.a, x0, x1, y0, y1) || !detail::in_rect(s.b, x0, x1, y0, y1)) continue;
-        const auto fr = fill_ratio(s, lv, rv, edges, p.fill);
+        // Stop the walk once it cannot beat the threshold or the best head line so far.
+        const double bar = std::max(p.fill_ratio_min, best_head ? best_fr.ratio : 0.0);
+        const auto fr = fill_ratio(s, lv, rv, edges, p.fill, bar);
         if (fr.valid && fr.ratio >= p.fill_ratio_min && (!best_head || fr.ratio > best_fr.ratio)) {
           best_head = &s;
           best_fr = fr;
@@ -324,8 +331,10 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
   auto& C = ws.candidates;
   ws.order.resize(C.size());
   for (std::size_t k = 0; k < C.size(); ++k) ws.order[k] = k;
-  std::stable_sort(ws.order.begin(), ws.order.end(),
-                   [&](std::size_t a, std::size_t b) { return C[a].score > C[b].score; });
+  // std::sort with an index tie-break: deterministic like stable_sort, without its buffer.
+  std::sort(ws.order.begin(), ws.order.end(), [&](std::size_t a, std::size_t b) {
+    return C[a].score > C[b].score || (C[a].score == C[b].score && a < b);
+  });
   auto reject = [&](const line_door<Scalar>& d, rejection why) {
     out.rejected.push_back(d);
     out.rejected_by.push_back(why);

@@ -44,38 +44,57 @@ struct fill_ratio_result {
   bool valid = false;                ///< false when the extension does not exist
 };
 
+namespace detail {
+/// floor(v + 0.5) without a libm call (v is finite and far inside the long range here).
+inline long round_half_up(double v) noexcept {
+  const double u = v + 0.5;
+  long r = static_cast<long>(u);
+  return r - (u < static_cast<double>(r));
+}
+}  // namespace detail
+
 /// Fill ratio of the pixel walk from p to q on `edges` (the inner loop of Algorithm 2).
+/// With `stop_below` > 0 the walk stops as soon as FR >= stop_below has become impossible
+/// (then `valid` stays true, `ratio` is below stop_below, and `filled` counts only what was
+/// walked); the pipeline uses this to reject weak head lines early.
 template <class Scalar, class T>
 inline fill_ratio_result<Scalar> fill_ratio_of(const vec2<Scalar>& p, const vec2<Scalar>& q,
                                                image_view<const T> edges,
-                                               const fill_ratio_params& params = {}) {
+                                               const fill_ratio_params& params = {},
+                                               double stop_below = 0) {
   params.validate();
   fill_ratio_result<Scalar> r;
   r.extended = segment<Scalar>(p, q);
   if (!all_finite(p) || !all_finite(q)) return r;
-  const double dx = static_cast<double>(q.x() - p.x()), dy = static_cast<double>(q.y() - p.y());
+  const double px = static_cast<double>(p.x()), py = static_cast<double>(p.y());
+  const double dx = static_cast<double>(q.x()) - px, dy = static_cast<double>(q.y()) - py;
   const double steps_d = std::max(std::abs(dx), std::abs(dy));
   if (!(steps_d <= 1e7)) return r;  // absurd extensions (nearly parallel lines) are not walked
-  const long steps = std::max(1L, std::lround(steps_d));
+  const long steps = std::max(1L, detail::round_half_up(steps_d));
+  const long n = steps + 1;
   const bool horizontal = std::abs(dx) >= std::abs(dy);
   const int reach = params.vertical_reach;
-  std::size_t filled = 0;
-  for (long k = 0; k <= steps; ++k) {
-    const double t = double(k) / double(steps);
-    const long x = std::lround(static_cast<double>(p.x()) + t * dx);
-    const long y = std::lround(static_cast<double>(p.y()) + t * dy);
+  const long w = edges.width(), h = edges.height();
+  // Across-walk neighbours: in y for a near-horizontal walk (the paper), in x otherwise.
+  const long ox = horizontal ? 0 : 1, oy = horizontal ? 1 : 0;
+  const double sx = dx / double(steps), sy = dy / double(steps);
+  const long need = stop_below > 0 ? static_cast<long>(std::ceil(stop_below * double(n) - 1e-9)) : 0;
+  long filled = 0;
+  for (long k = 0; k < n; ++k) {
+    const long x = detail::round_half_up(px + double(k) * sx);
+    const long y = detail::round_half_up(py + double(k) * sy);
     bool hit = false;
-    // Neighbours across the walk: in y for a near-horizontal walk (the paper), in x otherwise.
     for (int o = -reach; o <= reach && !hit; ++o) {
-      const long xx = horizontal ? x : x + o, yy = horizontal ? y + o : y;
-      if (xx >= 0 && yy >= 0 && xx < edges.width() && yy < edges.height())
+      const long xx = x + o * ox, yy = y + o * oy;
+      if (xx >= 0 && yy >= 0 && xx < w && yy < h)
         hit = edges(static_cast<int>(xx), static_cast<int>(yy)) != T(0);
     }
     filled += hit;
+    if (filled + (n - 1 - k) < need) break;  // FR >= stop_below can no longer be reached
   }
-  r.filled = filled;
-  r.length = static_cast<std::size_t>(steps + 1);
-  r.ratio = double(filled) / double(r.length);
+  r.filled = static_cast<std::size_t>(filled);
+  r.length = static_cast<std::size_t>(n);
+  r.ratio = double(filled) / double(n);
   r.valid = true;
   return r;
 }
@@ -86,7 +105,8 @@ inline fill_ratio_result<Scalar> fill_ratio(const segment<Scalar>& head,
                                             const segment<Scalar>& left,
                                             const segment<Scalar>& right,
                                             image_view<const T> edges,
-                                            const fill_ratio_params& params = {}) {
+                                            const fill_ratio_params& params = {},
+                                            double stop_below = 0) {
   params.validate();
   fill_ratio_result<Scalar> r;
   if (is_degenerate(head) || is_degenerate(left) || is_degenerate(right)) return r;
@@ -94,7 +114,7 @@ inline fill_ratio_result<Scalar> fill_ratio(const segment<Scalar>& head,
   const auto pl = intersect(l, line<Scalar>::through(left));
   const auto pr = intersect(l, line<Scalar>::through(right));
   if (!pl || !pr) return r;
-  return fill_ratio_of(*pl, *pr, edges, params);
+  return fill_ratio_of(*pl, *pr, edges, params, stop_below);
 }
 
 }  // namespace doorgeom
