@@ -19,5 +19,11 @@
 #include "doorgeom/core/traits.hpp"
 #include "doorgeom/core/types.hpp"
 
+#include "doorgeom/cluster/dbscan.hpp"
+
 #include "doorgeom/eval/cluster_metrics.hpp"
 #include "doorgeom/eval/detection_metrics.hpp"
+
+#include "doorgeom/segments/angle_filter.hpp"
+#include "doorgeom/segments/dbscan.hpp"
+#include "doorgeom/segments/ransac_line.hpp"

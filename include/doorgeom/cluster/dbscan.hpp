@@ -1,0 +1,313 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file
+/// DBSCAN (Ester, Kriegel, Sander, Xu, KDD 1996), generic over a neighbour query, with a grid
+/// index for 2-D and 3-D points (monocular-depth thesis §4.2.4 uses DBSCAN [34] for segments; the
+/// segment front-end is segments/dbscan.hpp).
+///
+/// Semantics (Ester et al.): N_eps(p) = { q : d(p, q) <= eps } includes p itself. p is a *core*
+/// item when |N_eps(p)| >= MinPts (`min_pts`, scikit-learn's `min_samples`). A cluster is a maximal
+/// set of items density-connected through core items; a non-core item within eps of a core item
+/// is a *border* item of that cluster; every other item is *noise* (label -1).
+///
+/// Labels and border ties: clusters are numbered 0, 1, ... in the order of their lowest-index
+/// core item, and each cluster is expanded completely before the next is started. A border item
+/// within eps of core items of two clusters therefore belongs to the cluster with the lower
+/// number, i.e. the one whose lowest-index core item is smaller. This is exactly the order
+/// scikit-learn's `dbscan_inner` produces, so the labels are not only equal to scikit-learn's up to
+/// relabelling but identical (tests/peers/test_sklearn_dbscan.py checks both). The result does not
+/// depend on the order in which a query reports the neighbours of an item.
+///
+/// Invalid items: a query never reports an item with non-finite coordinates, not even as its own
+/// neighbour, so such items are always noise and never connect clusters (scikit-learn rejects NaN
+/// input instead).
+///
+/// The neighbour query concept (\c Query) that `dbscan` is generic over:
+/// \code
+/// struct my_query {
+///   std::size_t size() const;                  // number of items
+///   // Calls visit(j) (returning bool) for every item j with d(i, j) <= eps, i itself included when
+///   // i is valid, each j once, in any order; stops as soon as visit returns false.
+///   // Must be symmetric: j is reported for i exactly when i is reported for j.
+///   template <class Visit> void for_each_neighbour(std::size_t i, Visit&& visit) const;
+/// };
+/// \endcode
+/// `point_grid_query` (uniform grid, cell side eps) and `brute_force_query` (any distance functor,
+/// O(n) per query: the reference) are provided.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "doorgeom/core/check.hpp"
+#include "doorgeom/core/types.hpp"
+
+namespace doorgeom {
+
+/// Label of noise items.
+inline constexpr int dbscan_noise = -1;
+
+/// DBSCAN parameters (Ester et al. 1996; the thesis §4.2.4 gives no values, these are
+/// scikit-learn's defaults, the implementation the thesis used).
+struct dbscan_params {
+  double eps = 0.5;         ///< eps: neighbourhood radius, same unit as the coordinates; > 0
+  std::size_t min_pts = 5;  ///< MinPts: |N_eps(p)| >= min_pts makes p core, p counted; >= 1
+};
+
+/// Result of a DBSCAN run.
+struct dbscan_result {
+  std::vector<int> labels;            ///< cluster id in [0, cluster_count), or dbscan_noise
+  std::vector<std::uint8_t> is_core;  ///< 1 for core items
+  std::size_t cluster_count = 0;      ///< number of clusters
+};
+
+/// Caller-owned scratch memory: repeated calls on same-sized input do not allocate.
+struct dbscan_workspace {
+  std::vector<std::size_t> stack;
+};
+
+/// DBSCAN over any neighbour query (see the file comment for the concept), writing into `out` so
+/// that repeated calls reuse its memory. Two passes: core flags (each query stops at min_pts
+/// neighbours), then expansion from every unlabelled core item in index order.
+/// Throws if min_pts < 1.
+template <class Query>
+void dbscan_into(const Query& query, std::size_t min_pts, dbscan_result& out,
+                 dbscan_workspace& ws) {
+  DOORGEOM_CHECK(min_pts >= 1, "min_pts must be >= 1");
+  const std::size_t n = query.size();
+  out.labels.assign(n, dbscan_noise);
+  out.is_core.assign(n, 0);
+  out.cluster_count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t count = 0;
+    query.for_each_neighbour(i, [&](std::size_t) { return ++count < min_pts; });
+    out.is_core[i] = count >= min_pts ? 1 : 0;
+  }
+  int cluster = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out.labels[i] != dbscan_noise || !out.is_core[i]) continue;
+    ws.stack.clear();
+    out.labels[i] = cluster;
+    ws.stack.push_back(i);
+    while (!ws.stack.empty()) {
+      const std::size_t p = ws.stack.back();
+      ws.stack.pop_back();
+      query.for_each_neighbour(p, [&](std::size_t j) {
+        if (out.labels[j] == dbscan_noise) {
+          out.labels[j] = cluster;
+          if (out.is_core[j]) ws.stack.push_back(j);
+        }
+        return true;
+      });
+    }
+    ++cluster;
+  }
+  out.cluster_count = static_cast<std::size_t>(cluster);
+}
+
+/// DBSCAN over any neighbour query; see dbscan_into.
+template <class Query>
+[[nodiscard]] dbscan_result dbscan(const Query& query, std::size_t min_pts) {
+  dbscan_result out;
+  dbscan_workspace ws;
+  dbscan_into(query, min_pts, out, ws);
+  return out;
+}
+
+/// The O(n) per item reference query: every valid j with distance(i, j) <= eps. `distance(i, j)`
+/// takes two indices; it is always called with i <= j so that a distance that is symmetric only
+/// up to rounding still gives a symmetric neighbour relation. `valid(i)` excludes items.
+template <class Distance, class Valid>
+struct brute_force_query {
+  std::size_t n = 0;
+  double eps = 0;
+  Distance distance;
+  Valid valid;
+
+  std::size_t size() const noexcept { return n; }
+  template <class Visit>
+  void for_each_neighbour(std::size_t i, Visit&& visit) const {
+    if (!valid(i)) return;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!valid(j)) continue;
+      const double d = static_cast<double>(i <= j ? distance(i, j) : distance(j, i));
+      if (d <= eps && !visit(j)) return;
+    }
+  }
+};
+
+template <class Distance, class Valid>
+brute_force_query<Distance, Valid> make_brute_force_query(std::size_t n, double eps,
+                                                          Distance distance, Valid valid) {
+  DOORGEOM_CHECK(eps > 0, "eps must be > 0");
+  return {n, eps, std::move(distance), std::move(valid)};
+}
+
+/// Uniform-grid neighbour query for points in D = 2 or 3 dimensions: cells of side eps, so the
+/// neighbours of a point lie in the 3^D cells around its own; only occupied cells are stored
+/// (sorted keys, no hash), so memory is O(n) whatever the extent. Points with a non-finite
+/// coordinate are left out (always noise). Build is O(n log n); a query visits 3^(D-1) runs of
+/// consecutive cells found by binary search. Squared distances are compared with eps^2.
+/// The query keeps its own copy of the (valid) points, sorted by cell for locality.
+template <class Scalar, int D>
+class point_grid_query {
+  static_assert(D == 2 || D == 3, "doorgeom: point_grid_query supports 2-D and 3-D points");
+
+ public:
+  using point = Eigen::Matrix<Scalar, D, 1>;
+  using key = std::array<std::int64_t, D>;
+
+  point_grid_query() = default;
+  point_grid_query(const point* points, std::size_t n, double eps) { build(points, n, eps); }
+  point_grid_query(const std::vector<point>& points, double eps) {
+    build(points.data(), points.size(), eps);
+  }
+
+  /// (Re)build on new points; reuses the memory of a previous build. Throws if eps <= 0.
+  void build(const point* points, std::size_t n, double eps) {
+    DOORGEOM_CHECK(eps > 0 && std::isfinite(eps), "eps must be > 0 and finite");
+    n_ = n;
+    eps2_ = eps * eps;
+    cell_of_.assign(n, invalid_cell);
+    pos_of_.assign(n, 0);
+    std::array<double, D> lo;
+    lo.fill(std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!all_finite(points[i])) continue;
+      for (int d = 0; d < D; ++d) lo[d] = std::min(lo[d], static_cast<double>(points[i][d]));
+    }
+    // Cell coordinates floor((x - lo) / eps), clamped: clamping is monotone and keeps points
+    // within eps in cells at most one apart, so it only costs speed on absurd extents.
+    const double inv = 1.0 / eps, cap = 4.0e18;
+    entries_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!all_finite(points[i])) continue;
+      key k;
+      for (int d = 0; d < D; ++d) {
+        const double c = std::floor((static_cast<double>(points[i][d]) - lo[d]) * inv);
+        k[static_cast<std::size_t>(d)] = static_cast<std::int64_t>(std::min(c, cap));
+      }
+      entries_.push_back({k, i});
+    }
+    std::sort(entries_.begin(), entries_.end(),
+              [](const entry& a, const entry& b) { return a.k < b.k || (a.k == b.k && a.i < b.i); });
+    cell_keys_.clear();
+    cell_start_.clear();
+    sorted_points_.resize(entries_.size());
+    sorted_index_.resize(entries_.size());
+    for (std::size_t e = 0; e < entries_.size(); ++e) {
+      if (e == 0 || !(entries_[e].k == entries_[e - 1].k)) {
+        cell_keys_.push_back(entries_[e].k);
+        cell_start_.push_back(e);
+      }
+      sorted_points_[e] = points[entries_[e].i];
+      sorted_index_[e] = entries_[e].i;
+      cell_of_[entries_[e].i] = cell_keys_.size() - 1;
+      pos_of_[entries_[e].i] = e;
+    }
+    cell_start_.push_back(entries_.size());
+  }
+
+  std::size_t size() const noexcept { return n_; }
+
+  template <class Visit>
+  void for_each_neighbour(std::size_t i, Visit&& visit) const {
+    const std::size_t c = cell_of_[i];
+    if (c == invalid_cell) return;
+    const key& k = cell_keys_[c];
+    // The query point is read from the sorted copy (bitwise the input value).
+    const point p = sorted_points_[pos_of_[i]];
+    constexpr int rows = D == 2 ? 3 : 9;
+    for (int r = 0; r < rows; ++r) {
+      key lo_key = k;
+      lo_key[0] += r % 3 - 1;
+      if (D == 3) lo_key[1] += r / 3 - 1;
+      key hi_key = lo_key;
+      lo_key[D - 1] -= 1;
+      hi_key[D - 1] += 1;
+      auto it = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), lo_key);
+      for (; it != cell_keys_.end() && !(hi_key < *it); ++it) {
+        const auto cell = static_cast<std::size_t>(it - cell_keys_.begin());
+        for (std::size_t e = cell_start_[cell]; e < cell_start_[cell + 1]; ++e) {
+          if ((sorted_points_[e] - p).squaredNorm() <= eps2_) {
+            if (!visit(sorted_index_[e])) return;
+          }
+        }
+      }
+    }
+  }
+
+  /// Number of occupied cells (for tests and benchmarks).
+  std::size_t cell_count() const noexcept { return cell_keys_.size(); }
+
+ private:
+  static constexpr std::size_t invalid_cell = std::numeric_limits<std::size_t>::max();
+  struct entry {
+    key k;
+    std::size_t i;
+  };
+
+  std::size_t n_ = 0;
+  double eps2_ = 0;
+  std::vector<entry> entries_;
+  std::vector<key> cell_keys_;
+  std::vector<std::size_t> cell_start_;
+  std::vector<point> sorted_points_;
+  std::vector<std::size_t> sorted_index_;
+  std::vector<std::size_t> cell_of_;
+  std::vector<std::size_t> pos_of_;
+};
+
+/// Workspace for point DBSCAN: the grid index and the expansion stack.
+template <class Scalar, int D>
+struct point_dbscan_workspace {
+  point_grid_query<Scalar, D> grid;
+  dbscan_workspace dbscan;
+};
+
+/// DBSCAN on 2-D or 3-D points with Euclidean distance and a grid index (file comment). Labels
+/// equal scikit-learn's `DBSCAN(eps, min_samples=min_pts).fit(points).labels_` for finite input.
+/// Empty input gives no clusters. Throws if eps <= 0 or min_pts < 1.
+template <class Scalar, int D>
+void dbscan_points_into(const std::vector<Eigen::Matrix<Scalar, D, 1>>& points,
+                        const dbscan_params& params, dbscan_result& out,
+                        point_dbscan_workspace<Scalar, D>& ws) {
+  DOORGEOM_CHECK(params.eps > 0, "eps must be > 0");
+  DOORGEOM_CHECK(params.min_pts >= 1, "min_pts must be >= 1");
+  ws.grid.build(points.data(), points.size(), params.eps);
+  dbscan_into(ws.grid, params.min_pts, out, ws.dbscan);
+}
+
+/// DBSCAN on 2-D or 3-D points; see dbscan_points_into.
+template <class Scalar, int D>
+[[nodiscard]] dbscan_result dbscan_points(const std::vector<Eigen::Matrix<Scalar, D, 1>>& points,
+                                          const dbscan_params& params) {
+  dbscan_result out;
+  point_dbscan_workspace<Scalar, D> ws;
+  dbscan_points_into(points, params, out, ws);
+  return out;
+}
+
+/// The O(n^2) reference for dbscan_points (same neighbour predicate, no index).
+template <class Scalar, int D>
+[[nodiscard]] dbscan_result dbscan_points_brute_force(
+    const std::vector<Eigen::Matrix<Scalar, D, 1>>& points, const dbscan_params& params) {
+  DOORGEOM_CHECK(params.eps > 0, "eps must be > 0");
+  const double eps2 = params.eps * params.eps;
+  // Distances are squared distances compared against eps^2 (as in the grid): pass sqrt-free
+  // values through a query whose eps is eps^2.
+  auto q = make_brute_force_query(
+      points.size(), eps2,
+      [&](std::size_t i, std::size_t j) { return (points[i] - points[j]).squaredNorm(); },
+      [&](std::size_t i) { return all_finite(points[i]); });
+  return dbscan(q, params.min_pts);
+}
+
+}  // namespace doorgeom
