@@ -114,6 +114,17 @@ TEST(segments_dbscan, index_equals_brute_force_randomized) {
         index_equals_brute_force<double, standard_segment_distance>(segs, eps, min_pts, what.c_str());
         index_equals_brute_force<double, modified_segment_distance>(segs, eps, min_pts, what.c_str());
       }
+    {  // A far-away segment makes the dense cell array too large: the sparse path.
+      auto sparse = segs;
+      sparse.emplace_back(1e7, 1e7, 1e7 + 20, 1e7);
+      sparse.emplace_back(1e7 + 3, 1e7 + 1, 1e7 + 30, 1e7 + 2);
+      doorgeom::segment_index_query<double, modified_segment_distance> q;
+      q.build(sparse.data(), sparse.size(), 3.0, modified_segment_distance{});
+      ASSERT_FALSE(q.dense());
+      if (seed % 3 != 0) ASSERT_GT(q.large_count(), 0u);  // the 200 px diagonals
+      index_equals_brute_force<double, modified_segment_distance>(sparse, 3.0, 2, what.c_str());
+      index_equals_brute_force<double, standard_segment_distance>(sparse, 3.0, 1, what.c_str());
+    }
     const auto f = cast_all<float>(segs);
     index_equals_brute_force<float, modified_segment_distance>(f, 4.0, 2, what.c_str());
     index_equals_brute_force<float, standard_segment_distance>(f, 4.0, 2, what.c_str());
@@ -134,6 +145,20 @@ struct counting_distance {
     return modified_segment_distance{}(s, t);
   }
 };
+
+TEST(segments_dbscan, prepared_gate_equals_the_angle_definition) {
+  // Away from the boundary (0.01 deg), tan-gate and atan2 angle agree.
+  const auto segs = doorgeom_test::random_segments(600, 5, 100, 30);
+  const modified_segment_distance d;
+  for (std::size_t i = 0; i + 1 < segs.size(); ++i) {
+    const double theta = doorgeom::rad2deg(doorgeom::angle_between(segs[i], segs[i + 1]));
+    if (std::abs(theta - 10) < 0.01) continue;
+    ASSERT_EQ(d(segs[i], segs[i + 1]) < inf, theta <= 10) << theta;
+  }
+  EXPECT_LT((modified_segment_distance{90}(segment2d(0, 0, 10, 0), segment2d(0, 1, 0, 10))), inf);
+  EXPECT_EQ((modified_segment_distance{0}(segment2d(0, 0, 10, 0), segment2d(0, 1, 10, 1.01))), inf);
+  EXPECT_LT((modified_segment_distance{0}(segment2d(0, 0, 10, 0), segment2d(0, 1, 10, 1))), inf);
+}
 
 TEST(segments_dbscan, index_is_sub_quadratic) {
   const auto segs = doorgeom_test::tiled_fragment_scenes(2000, 7);

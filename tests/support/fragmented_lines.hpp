@@ -4,9 +4,12 @@
 // Appendix A, Figures A.1-A.5): ground-truth lines in a 600 x 400 image, each broken into noisy
 // fragments the way LSD breaks an edge, the fragment's line index as its ground-truth label.
 // Shared by tests/test_segments_table41.cpp, the benchmarks and tests/peers/peer_dump.cpp.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include <doorgeom/core/random.hpp>
 #include <doorgeom/core/segment.hpp>
@@ -134,6 +137,30 @@ inline std::vector<doorgeom::segment2d> tiled_fragment_scenes(std::size_t n, std
     ++tile;
   }
   return out;
+}
+
+// Gaussian blobs (sigma 0.8) plus 25% uniform clutter; the box side and the number of blobs grow
+// with sqrt(n) and n so that the density stays that of 4000 points in 20^D with 8 blobs.
+template <int D>
+std::vector<Eigen::Matrix<double, D, 1>> blob_points(std::size_t n, std::uint64_t seed) {
+  doorgeom::random_engine rng(seed);
+  const double side = 20.0 * std::pow(double(n) / 4000.0, 1.0 / D);
+  const std::size_t blobs = std::max<std::size_t>(1, (8 * n + 3999) / 4000);
+  std::vector<Eigen::Matrix<double, D, 1>> centres(blobs), pts;
+  for (auto& c : centres)
+    for (int d = 0; d < D; ++d) c[d] = rng.uniform(0.0, side);
+  pts.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Matrix<double, D, 1> p;
+    if (rng.uniform01() < 0.25) {
+      for (int d = 0; d < D; ++d) p[d] = rng.uniform(0.0, side);
+    } else {
+      const auto& c = centres[rng.uniform_index(centres.size())];
+      for (int d = 0; d < D; ++d) p[d] = c[d] + rng.normal(0.0, 0.8);
+    }
+    pts.push_back(p);
+  }
+  return pts;
 }
 
 }  // namespace doorgeom_test

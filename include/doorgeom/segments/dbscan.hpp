@@ -54,7 +54,9 @@
 ///   endpoints are the pair with the smallest such distance, so the gap between consecutive
 ///   fragments is what counts -- the relaxation that joins fragments across a gap, where D_perp
 ///   is infinite.
-/// - The angle gate uses the thesis' 10 degrees, inclusive (theta <= max_angle clusters).
+/// - The angle gate uses the thesis' 10 degrees, inclusive (theta <= max_angle clusters). It is
+///   evaluated as |u x v| <= tan(max_angle) |u . v| on the direction vectors u, v, which is the
+///   same condition (no atan2 per pair).
 ///
 /// ## Degenerate segments
 /// A zero-length segment has no orientation, so the angle gate cannot be evaluated on it; a
@@ -72,7 +74,9 @@
 /// test is the same `distance(s_min, s_max) <= eps` as in the brute force (always called with the
 /// lower index first), so the neighbour sets, and hence the labels, are identical. Segments whose
 /// expanded box covers more than 64 cells (rare, very long diagonal ones) are kept in a list that
-/// every query scans. The cell side is max(eps, mean expanded box side).
+/// every query scans. The cell side is max(eps, mean expanded box side). The cells are a dense
+/// array of per-cell lists (built by counting sort) unless that array would be much larger than
+/// the entries (sparse scenes, far outliers); then sorted (cell, segment) keys are searched.
 ///
 /// The segment distance concept (`Distance`):
 /// \code
@@ -81,6 +85,7 @@
 ///   template <class Scalar>
 ///   Scalar operator()(const segment<Scalar>& s, const segment<Scalar>& t) const;
 ///   void validate() const;   // optional: throws doorgeom::invalid_argument on bad parameters
+///   auto prepare() const;    // optional: an equivalent functor that is cheaper per pair
 /// };
 /// \endcode
 
@@ -156,6 +161,23 @@ struct standard_segment_distance {
   void validate() const noexcept {}
 };
 
+/// D_mod with its angle bound prepared: the gate theta <= max_angle is evaluated as
+/// |u x v| <= tan(max_angle) |u . v| (equivalent for max_angle < 90 degrees; always true at 90),
+/// which avoids an atan2 per pair. Made by modified_segment_distance::prepare().
+struct prepared_modified_segment_distance {
+  double tan_max_angle = 0;  ///< tan(max_angle)
+  bool all_angles = false;   ///< max_angle >= 90 degrees: no gate
+  template <class Scalar>
+  Scalar operator()(const segment<Scalar>& s, const segment<Scalar>& t) const noexcept {
+    if (is_degenerate(s) || is_degenerate(t)) return constants<Scalar>::infinity();
+    const vec2<Scalar> u = s.b - s.a, v = t.b - t.a;
+    const double c = std::abs(static_cast<double>(cross2(u, v)));
+    const double d = std::abs(static_cast<double>(u.dot(v)));
+    if (!all_angles && !(c <= tan_max_angle * d)) return constants<Scalar>::infinity();
+    return std::min(perpendicular_segment_distance(s, t), axis_manhattan_distance(s, t));
+  }
+};
+
 /// The thesis' modified segment distance D_mod (§4.2.4): infinite beyond the angle gate, else
 /// min(D_perp, M); see the file comment.
 struct modified_segment_distance {
@@ -165,12 +187,16 @@ struct modified_segment_distance {
     DOORGEOM_CHECK(max_angle_deg >= 0 && max_angle_deg <= 90,
                    "max_angle_deg must be in [0, 90]");
   }
+  /// The same distance with tan(max_angle) computed once (used by the DBSCAN front-ends).
+  prepared_modified_segment_distance prepare() const noexcept {
+    prepared_modified_segment_distance p;
+    p.all_angles = max_angle_deg >= 90;
+    p.tan_max_angle = p.all_angles ? 0.0 : std::tan(deg2rad(max_angle_deg));
+    return p;
+  }
   template <class Scalar>
   Scalar operator()(const segment<Scalar>& s, const segment<Scalar>& t) const noexcept {
-    const Scalar theta = angle_between(s, t);
-    if (!(static_cast<double>(theta) <= deg2rad(max_angle_deg)))
-      return constants<Scalar>::infinity();
-    return std::min(perpendicular_segment_distance(s, t), axis_manhattan_distance(s, t));
+    return prepare()(s, t);
   }
 };
 
@@ -197,6 +223,21 @@ template <class D>
 void validate_distance(const D& d) {
   if constexpr (has_validate<D>::value) d.validate();
 }
+template <class D, class = void>
+struct has_prepare : std::false_type {};
+template <class D>
+struct has_prepare<D, std::void_t<decltype(std::declval<const D&>().prepare())>>
+    : std::true_type {};
+/// `d.prepare()` when the policy offers it (a cheaper equivalent functor), else `d` itself.
+template <class D>
+auto prepare_distance(const D& d) {
+  if constexpr (has_prepare<D>::value)
+    return d.prepare();
+  else
+    return d;
+}
+template <class D>
+using prepared_distance_t = decltype(prepare_distance(std::declval<const D&>()));
 }  // namespace detail
 
 /// Neighbour query over segments with the eps-expanded bounding-box grid described in the file
@@ -214,7 +255,7 @@ class segment_index_query {
     segs_ = segs;
     n_ = n;
     eps_ = eps;
-    distance_ = distance;
+    distance_ = detail::prepare_distance(distance);
     valid_.assign(n, 0);
     box_.resize(n);
     double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x;
@@ -247,6 +288,8 @@ class segment_index_query {
     entries_.clear();
     large_.clear();
     range_.resize(n);
+    std::uint32_t max_cx = 0, max_cy = 0;
+    std::uint64_t entry_count = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (!valid_[i]) continue;
       const box& b = box_[i];
@@ -256,23 +299,44 @@ class segment_index_query {
       r.y0 = cell_y(b.y0 - margin_);
       r.y1 = cell_y(b.y1 + margin_);
       range_[i] = r;
-      const std::uint64_t cells =
-          std::uint64_t(r.x1 - r.x0 + 1) * std::uint64_t(r.y1 - r.y0 + 1);
-      if (cells > large_cells) {
+      if (is_large(r)) {
         large_.push_back(i);
         continue;
       }
-      for (std::uint32_t y = r.y0; y <= r.y1; ++y)
-        for (std::uint32_t x = r.x0; x <= r.x1; ++x) entries_.push_back({pack(x, y), i});
+      entry_count += cells_of(r);
+      max_cx = std::max(max_cx, r.x1);
+      max_cy = std::max(max_cy, r.y1);
     }
-    std::sort(entries_.begin(), entries_.end(), [](const entry& a, const entry& b) {
-      return a.k < b.k || (a.k == b.k && a.i < b.i);
-    });
-    keys_.resize(entries_.size());
-    items_.resize(entries_.size());
-    for (std::size_t e = 0; e < entries_.size(); ++e) {
-      keys_[e] = entries_[e].k;
-      items_[e] = entries_[e].i;
+    // Dense grid (counting sort into per-cell lists, O(n)) when it is not much larger than the
+    // entries; otherwise sorted (cell, segment) keys, so that memory stays O(entries).
+    width_ = std::uint64_t(max_cx) + 1;
+    const std::uint64_t cells = width_ * (std::uint64_t(max_cy) + 1);
+    dense_ = cells <= 4 * entry_count + 4096;
+    items_.resize(entry_count);
+    if (dense_) {
+      cell_start_.assign(cells + 1, 0);
+      for (std::size_t i = 0; i < n; ++i)
+        if (valid_[i] && !is_large(range_[i])) for_cells(range_[i], [&](std::uint64_t c) { ++cell_start_[c + 1]; });
+      for (std::uint64_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+      fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+      for (std::size_t i = 0; i < n; ++i)
+        if (valid_[i] && !is_large(range_[i]))
+          for_cells(range_[i], [&](std::uint64_t c) { items_[fill_[c]++] = i; });
+      keys_.clear();
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        if (valid_[i] && !is_large(range_[i]))
+          for (std::uint32_t y = range_[i].y0; y <= range_[i].y1; ++y)
+            for (std::uint32_t x = range_[i].x0; x <= range_[i].x1; ++x)
+              entries_.push_back({pack(x, y), i});
+      std::sort(entries_.begin(), entries_.end(), [](const entry& a, const entry& b) {
+        return a.k < b.k || (a.k == b.k && a.i < b.i);
+      });
+      keys_.resize(entries_.size());
+      for (std::size_t e = 0; e < entries_.size(); ++e) {
+        keys_[e] = entries_[e].k;
+        items_[e] = entries_[e].i;
+      }
     }
   }
 
@@ -283,28 +347,37 @@ class segment_index_query {
     if (!valid_[i]) return;
     const box& bi = box_[i];
     const cell_range& ri = range_[i];
-    const bool i_large = std::uint64_t(ri.x1 - ri.x0 + 1) * std::uint64_t(ri.y1 - ri.y0 + 1) >
-                         large_cells;
-    if (i_large) {
+    if (is_large(ri)) {
       // A large query scans everything (there are few of these).
       for (std::size_t j = 0; j < n_; ++j)
         if (valid_[j] && boxes_near(bi, box_[j]) && near(i, j) && !visit(j)) return;
       return;
     }
-    // Cells of the query's own (unexpanded) box.
+    // Cells of the query's own (unexpanded) box; j is reported only from the lowest cell shared
+    // by i's box and j's expanded box.
     const std::uint32_t qx0 = cell_x(bi.x0), qx1 = cell_x(bi.x1);
     const std::uint32_t qy0 = cell_y(bi.y0), qy1 = cell_y(bi.y1);
-    for (std::uint32_t y = qy0; y <= qy1; ++y) {
-      auto it = std::lower_bound(keys_.begin(), keys_.end(), pack(qx0, y));
-      const std::uint64_t last = pack(qx1, y);
-      for (; it != keys_.end() && *it <= last; ++it) {
-        const auto e = static_cast<std::size_t>(it - keys_.begin());
-        const std::size_t j = items_[e];
-        const cell_range& rj = range_[j];
-        // Report j only from the lowest cell shared by i's box and j's expanded box.
-        const std::uint64_t first = pack(std::max(qx0, rj.x0), std::max(qy0, rj.y0));
-        if (*it != first) continue;
-        if (boxes_near(bi, box_[j]) && near(i, j) && !visit(j)) return;
+    auto consider = [&](std::uint32_t x, std::uint32_t y, std::size_t j) {
+      const cell_range& rj = range_[j];
+      if (x != std::max(qx0, rj.x0) || y != std::max(qy0, rj.y0)) return true;
+      return !(boxes_near(bi, box_[j]) && near(i, j)) || visit(j);
+    };
+    if (dense_) {
+      const std::uint64_t height = cell_start_.size() > 1 ? (cell_start_.size() - 1) / width_ : 0;
+      for (std::uint32_t y = qy0; y <= qy1 && y < height; ++y)
+        for (std::uint32_t x = qx0; x <= qx1 && x < width_; ++x) {
+          const std::uint64_t c = std::uint64_t(y) * width_ + x;
+          for (std::size_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e)
+            if (!consider(x, y, items_[e])) return;
+        }
+    } else {
+      for (std::uint32_t y = qy0; y <= qy1; ++y) {
+        auto it = std::lower_bound(keys_.begin(), keys_.end(), pack(qx0, y));
+        const std::uint64_t last = pack(qx1, y);
+        for (; it != keys_.end() && *it <= last; ++it) {
+          const auto e = static_cast<std::size_t>(it - keys_.begin());
+          if (!consider(static_cast<std::uint32_t>(*it & 0xFFFFFFFFu), y, items_[e])) return;
+        }
       }
     }
     for (const std::size_t j : large_)
@@ -312,7 +385,8 @@ class segment_index_query {
   }
 
   /// Index statistics (for tests and benchmarks).
-  std::size_t entry_count() const noexcept { return entries_.size(); }
+  std::size_t entry_count() const noexcept { return items_.size(); }
+  bool dense() const noexcept { return dense_; }
   std::size_t large_count() const noexcept { return large_.size(); }
 
  private:
@@ -327,6 +401,15 @@ class segment_index_query {
     std::uint64_t k;
     std::size_t i;
   };
+  static std::uint64_t cells_of(const cell_range& r) noexcept {
+    return std::uint64_t(r.x1 - r.x0 + 1) * std::uint64_t(r.y1 - r.y0 + 1);
+  }
+  static bool is_large(const cell_range& r) noexcept { return cells_of(r) > large_cells; }
+  template <class F>
+  void for_cells(const cell_range& r, F&& f) const {
+    for (std::uint32_t y = r.y0; y <= r.y1; ++y)
+      for (std::uint32_t x = r.x0; x <= r.x1; ++x) f(std::uint64_t(y) * width_ + x);
+  }
   static std::uint64_t pack(std::uint32_t x, std::uint32_t y) noexcept {
     return (std::uint64_t(y) << 32) | std::uint64_t(x);
   }
@@ -350,7 +433,7 @@ class segment_index_query {
   const segment<Scalar>* segs_ = nullptr;
   std::size_t n_ = 0;
   double eps_ = 0, margin_ = 0, cell_ = 1, inv_cell_ = 1, lo_x_ = 0, lo_y_ = 0;
-  Distance distance_{};
+  detail::prepared_distance_t<Distance> distance_{};
   std::vector<std::uint8_t> valid_;
   std::vector<box> box_;
   std::vector<cell_range> range_;
@@ -358,6 +441,9 @@ class segment_index_query {
   std::vector<std::uint64_t> keys_;
   std::vector<std::size_t> items_;
   std::vector<std::size_t> large_;
+  std::vector<std::size_t> cell_start_, fill_;
+  std::uint64_t width_ = 1;
+  bool dense_ = true;
 };
 
 /// Workspace for segment DBSCAN: the index and the expansion stack.
@@ -400,9 +486,10 @@ template <class Scalar, class Distance = modified_segment_distance>
   DOORGEOM_CHECK(params.eps > 0, "eps must be > 0");
   DOORGEOM_CHECK(params.min_pts >= 1, "min_pts must be >= 1");
   detail::validate_distance(distance);
+  const auto prepared = detail::prepare_distance(distance);
   auto q = make_brute_force_query(
       segments.size(), params.eps,
-      [&](std::size_t i, std::size_t j) { return distance(segments[i], segments[j]); },
+      [&](std::size_t i, std::size_t j) { return prepared(segments[i], segments[j]); },
       [&](std::size_t i) { return is_clusterable(segments[i]); });
   return dbscan(q, params.min_pts);
 }
