@@ -121,7 +121,9 @@ TEST(segments_dbscan, index_equals_brute_force_randomized) {
       doorgeom::segment_index_query<double, modified_segment_distance> q;
       q.build(sparse.data(), sparse.size(), 3.0, modified_segment_distance{});
       ASSERT_FALSE(q.dense());
-      if (seed % 3 != 0) ASSERT_GT(q.large_count(), 0u);  // the 200 px diagonals
+      if (seed % 3 != 0) {
+        ASSERT_GT(q.large_count(), 0u) << what;  // the 200 px diagonals
+      }
       index_equals_brute_force<double, modified_segment_distance>(sparse, 3.0, 2, what.c_str());
       index_equals_brute_force<double, standard_segment_distance>(sparse, 3.0, 1, what.c_str());
     }
