@@ -9,7 +9,8 @@ import time
 
 
 def run_bench(bench, benchmark_filter, min_time="0.5"):
-    """Runs doorgeom_bench; returns (peer_dir, {benchmark name: real time in seconds})."""
+    """Runs doorgeom_bench; returns (peer_dir, {benchmark name: CPU time in seconds}). CPU time,
+    not wall time: the machine is shared, and best_time below measures Python's CPU time too."""
     peer_dir = tempfile.mkdtemp(prefix="doorgeom_peer_")
     env = dict(os.environ, DOORGEOM_PEER_DIR=peer_dir)
     out = subprocess.run([bench, f"--benchmark_filter={benchmark_filter}", "--benchmark_format=json",
@@ -20,18 +21,18 @@ def run_bench(bench, benchmark_filter, min_time="0.5"):
     for b in json.loads(out)["benchmarks"]:
         if b.get("run_type") == "aggregate" or "BigO" in b["name"] or "RMS" in b["name"]:
             continue
-        times[b["name"]] = b["real_time"] * scale[b["time_unit"]]
+        times[b["name"]] = b["cpu_time"] * scale[b["time_unit"]]
     return peer_dir, times
 
 
 def best_time(fn, repeat=3, budget=20.0):
-    """Best wall time of `repeat` calls (fewer when one call exceeds the budget); returns
-    (seconds, last result)."""
+    """Best CPU time (time.process_time: all threads of this process) of `repeat` calls (fewer
+    when they exceed the budget); returns (seconds, last result)."""
     best, result, spent = float("inf"), None, 0.0
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         result = fn()
-        dt = time.perf_counter() - t0
+        dt = time.process_time() - t0
         best, spent = min(best, dt), spent + dt
         if spent > budget:
             break

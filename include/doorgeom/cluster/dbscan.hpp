@@ -41,6 +41,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -73,9 +74,23 @@ struct dbscan_workspace {
   std::vector<std::size_t> stack;
 };
 
+namespace detail {
+template <class Q, class = void>
+struct has_label_tracking : std::false_type {};
+template <class Q>
+struct has_label_tracking<
+    Q, std::void_t<decltype(std::declval<const Q&>().reset_labels()),
+                   decltype(std::declval<const Q&>().on_labelled(std::size_t{})),
+                   decltype(bool(std::declval<const Q&>().may_reach_unlabelled(std::size_t{})))>>
+    : std::true_type {};
+}  // namespace detail
+
 /// DBSCAN over any neighbour query (see the file comment for the concept), writing into `out` so
 /// that repeated calls reuse its memory. Two passes: core flags (each query stops at min_pts
 /// neighbours), then expansion from every unlabelled core item in index order.
+/// Optional query hooks (used by point_grid_query): `reset_labels()`, `on_labelled(j)` and
+/// `may_reach_unlabelled(p)` (false only when every neighbour of p is already labelled) let the
+/// expansion skip queries that cannot label anything; the labels are the same.
 /// Throws if min_pts < 1.
 template <class Query>
 void dbscan_into(const Query& query, std::size_t min_pts, dbscan_result& out,
@@ -90,18 +105,25 @@ void dbscan_into(const Query& query, std::size_t min_pts, dbscan_result& out,
     query.for_each_neighbour(i, [&](std::size_t) { return ++count < min_pts; });
     out.is_core[i] = count >= min_pts ? 1 : 0;
   }
+  constexpr bool tracking = detail::has_label_tracking<Query>::value;
+  if constexpr (tracking) query.reset_labels();
   int cluster = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (out.labels[i] != dbscan_noise || !out.is_core[i]) continue;
     ws.stack.clear();
     out.labels[i] = cluster;
+    if constexpr (tracking) query.on_labelled(i);
     ws.stack.push_back(i);
     while (!ws.stack.empty()) {
       const std::size_t p = ws.stack.back();
       ws.stack.pop_back();
+      if constexpr (tracking) {
+        if (!query.may_reach_unlabelled(p)) continue;
+      }
       query.for_each_neighbour(p, [&](std::size_t j) {
         if (out.labels[j] == dbscan_noise) {
           out.labels[j] = cluster;
+          if constexpr (tracking) query.on_labelled(j);
           if (out.is_core[j]) ws.stack.push_back(j);
         }
         return true;
@@ -153,8 +175,11 @@ brute_force_query<Distance, Valid> make_brute_force_query(std::size_t n, double 
 /// Uniform-grid neighbour query for points in D = 2 or 3 dimensions: cells of side eps, so the
 /// neighbours of a point lie in the 3^D cells around its own; only occupied cells are stored
 /// (sorted keys, no hash), so memory is O(n) whatever the extent. Points with a non-finite
-/// coordinate are left out (always noise). Build is O(n log n); a query visits 3^(D-1) runs of
-/// consecutive cells found by binary search. Squared distances are compared with eps^2.
+/// coordinate are left out (always noise). Build is O(n log n) and lists each occupied cell's
+/// occupied neighbour cells once; a query scans those. Squared distances are compared with eps^2.
+/// It also tracks unlabelled points per cell so that dbscan_into skips expanding core points
+/// whose whole neighbourhood is already labelled (same labels, far fewer distance tests in
+/// dense clusters).
 /// The query keeps its own copy of the (valid) points, sorted by cell for locality.
 template <class Scalar, int D>
 class point_grid_query {
@@ -162,7 +187,7 @@ class point_grid_query {
 
  public:
   using point = Eigen::Matrix<Scalar, D, 1>;
-  using key = std::array<std::int64_t, D>;
+  using key = std::uint64_t;
 
   point_grid_query() = default;
   point_grid_query(const point* points, std::size_t n, double eps) { build(points, n, eps); }
@@ -183,27 +208,28 @@ class point_grid_query {
       if (!all_finite(points[i])) continue;
       for (int d = 0; d < D; ++d) lo[d] = std::min(lo[d], static_cast<double>(points[i][d]));
     }
-    // Cell coordinates floor((x - lo) / eps), clamped: clamping is monotone and keeps points
-    // within eps in cells at most one apart, so it only costs speed on absurd extents.
-    const double inv = 1.0 / eps, cap = 4.0e18;
+    // Cell coordinates floor((x - lo) / eps), clamped to `bits` bits and packed into one 64-bit
+    // key (last dimension lowest): clamping is monotone and keeps points within eps in cells at
+    // most one apart, so it only costs speed on absurd extents, never exactness.
+    const double inv = 1.0 / eps, cap = double(max_coord);
     entries_.clear();
     for (std::size_t i = 0; i < n; ++i) {
       if (!all_finite(points[i])) continue;
-      key k;
+      key k = 0;
       for (int d = 0; d < D; ++d) {
         const double c = std::floor((static_cast<double>(points[i][d]) - lo[d]) * inv);
-        k[static_cast<std::size_t>(d)] = static_cast<std::int64_t>(std::min(c, cap));
+        k = (k << bits) | static_cast<key>(std::clamp(c, 0.0, cap));
       }
       entries_.push_back({k, i});
     }
     std::sort(entries_.begin(), entries_.end(),
-              [](const entry& a, const entry& b) { return a.k < b.k || (a.k == b.k && a.i < b.i); });
+              [](const entry& x, const entry& y) { return x.k < y.k || (x.k == y.k && x.i < y.i); });
     cell_keys_.clear();
     cell_start_.clear();
     sorted_points_.resize(entries_.size());
     sorted_index_.resize(entries_.size());
     for (std::size_t e = 0; e < entries_.size(); ++e) {
-      if (e == 0 || !(entries_[e].k == entries_[e - 1].k)) {
+      if (e == 0 || entries_[e].k != entries_[e - 1].k) {
         cell_keys_.push_back(entries_[e].k);
         cell_start_.push_back(e);
       }
@@ -213,6 +239,56 @@ class point_grid_query {
       pos_of_[entries_[e].i] = e;
     }
     cell_start_.push_back(entries_.size());
+    // The occupied cells around each cell (3^D block), found once by binary search per run of
+    // consecutive keys (the last dimension).
+    const std::size_t cells = cell_keys_.size();
+    nbr_start_.assign(1, 0);
+    nbr_cells_.clear();
+    constexpr int rows = D == 2 ? 3 : 9;
+    const key mask = max_coord;
+    for (std::size_t c = 0; c < cells; ++c) {
+      const key k = cell_keys_[c];
+      const key last = k & mask;
+      for (int r = 0; r < rows; ++r) {
+        // Offsets of the leading dimensions; skip rows outside [0, max_coord].
+        const std::int64_t o0 = r % 3 - 1, o1 = r / 3 - 1;
+        const std::int64_t c0 = std::int64_t((k >> (bits * (D - 1))) & mask) + o0;
+        if (c0 < 0 || c0 > std::int64_t(max_coord)) continue;
+        key prefix = key(c0);
+        if (D == 3) {
+          const std::int64_t c1 = std::int64_t((k >> bits) & mask) + o1;
+          if (c1 < 0 || c1 > std::int64_t(max_coord)) continue;
+          prefix = (prefix << bits) | key(c1);
+        }
+        const key lo_key = (prefix << bits) | (last > 0 ? last - 1 : 0);
+        const key hi_key = (prefix << bits) | (last < max_coord ? last + 1 : max_coord);
+        auto it = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), lo_key);
+        for (; it != cell_keys_.end() && *it <= hi_key; ++it)
+          nbr_cells_.push_back(static_cast<std::size_t>(it - cell_keys_.begin()));
+      }
+      // Own cell first: the core test (which stops at min_pts) usually ends there.
+      for (std::size_t q = nbr_start_.back(); q < nbr_cells_.size(); ++q)
+        if (nbr_cells_[q] == c) std::swap(nbr_cells_[q], nbr_cells_[nbr_start_.back()]);
+      nbr_start_.push_back(nbr_cells_.size());
+    }
+  }
+
+  /// Label-tracking hooks for dbscan_into (see there): per-cell counts of unlabelled points.
+  /// They mutate internal counters: one dbscan_into at a time per query object.
+  void reset_labels() const {
+    unlabelled_.resize(cell_keys_.size());
+    for (std::size_t c = 0; c < cell_keys_.size(); ++c)
+      unlabelled_[c] = cell_start_[c + 1] - cell_start_[c];
+  }
+  void on_labelled(std::size_t i) const {
+    if (cell_of_[i] != invalid_cell) --unlabelled_[cell_of_[i]];
+  }
+  bool may_reach_unlabelled(std::size_t i) const {
+    const std::size_t c = cell_of_[i];
+    if (c == invalid_cell) return false;
+    for (std::size_t k = nbr_start_[c]; k < nbr_start_[c + 1]; ++k)
+      if (unlabelled_[nbr_cells_[k]] != 0) return true;
+    return false;
   }
 
   std::size_t size() const noexcept { return n_; }
@@ -221,24 +297,13 @@ class point_grid_query {
   void for_each_neighbour(std::size_t i, Visit&& visit) const {
     const std::size_t c = cell_of_[i];
     if (c == invalid_cell) return;
-    const key& k = cell_keys_[c];
     // The query point is read from the sorted copy (bitwise the input value).
     const point p = sorted_points_[pos_of_[i]];
-    constexpr int rows = D == 2 ? 3 : 9;
-    for (int r = 0; r < rows; ++r) {
-      key lo_key = k;
-      lo_key[0] += r % 3 - 1;
-      if (D == 3) lo_key[1] += r / 3 - 1;
-      key hi_key = lo_key;
-      lo_key[D - 1] -= 1;
-      hi_key[D - 1] += 1;
-      auto it = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), lo_key);
-      for (; it != cell_keys_.end() && !(hi_key < *it); ++it) {
-        const auto cell = static_cast<std::size_t>(it - cell_keys_.begin());
-        for (std::size_t e = cell_start_[cell]; e < cell_start_[cell + 1]; ++e) {
-          if ((sorted_points_[e] - p).squaredNorm() <= eps2_) {
-            if (!visit(sorted_index_[e])) return;
-          }
+    for (std::size_t k = nbr_start_[c]; k < nbr_start_[c + 1]; ++k) {
+      const std::size_t cell = nbr_cells_[k];
+      for (std::size_t e = cell_start_[cell]; e < cell_start_[cell + 1]; ++e) {
+        if ((sorted_points_[e] - p).squaredNorm() <= eps2_) {
+          if (!visit(sorted_index_[e])) return;
         }
       }
     }
@@ -249,6 +314,8 @@ class point_grid_query {
 
  private:
   static constexpr std::size_t invalid_cell = std::numeric_limits<std::size_t>::max();
+  static constexpr int bits = D == 2 ? 32 : 21;
+  static constexpr key max_coord = (key(1) << bits) - 1;
   struct entry {
     key k;
     std::size_t i;
@@ -263,6 +330,8 @@ class point_grid_query {
   std::vector<std::size_t> sorted_index_;
   std::vector<std::size_t> cell_of_;
   std::vector<std::size_t> pos_of_;
+  std::vector<std::size_t> nbr_start_, nbr_cells_;
+  mutable std::vector<std::size_t> unlabelled_;
 };
 
 /// Workspace for point DBSCAN: the grid index and the expansion stack.
