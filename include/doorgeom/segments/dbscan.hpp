@@ -106,19 +106,52 @@
 
 namespace doorgeom {
 
-/// The perpendicular distance from `s`'s line to the endpoint `p`, when the foot of the
-/// perpendicular lies on `s` (its parameter along s.a -> s.b is in [0, 1]); +inf otherwise.
-/// +inf for a degenerate `s`.
+namespace detail {
+/// Per-segment quantities shared by the distance terms (one sqrt per segment).
 template <class Scalar>
-inline Scalar perpendicular_foot_distance(const vec2<Scalar>& p, const segment<Scalar>& s) noexcept {
-  const vec2<Scalar> d = s.b - s.a;
-  const Scalar len2 = d.squaredNorm();
-  if (!(len2 > Scalar(0))) return constants<Scalar>::infinity();
-  const vec2<Scalar> w = p - s.a;
-  const Scalar t = w.dot(d);
-  if (!(t >= Scalar(0) && t <= len2)) return constants<Scalar>::infinity();
-  return std::abs(cross2(d, w)) / std::sqrt(len2);
+struct segment_frame {
+  vec2<Scalar> a, d;  // start and b - a
+  Scalar len2, len;
+  explicit segment_frame(const segment<Scalar>& s) noexcept
+      : a(s.a), d(s.b - s.a), len2(d.squaredNorm()), len(std::sqrt(len2)) {}
+  // f(p, s): perpendicular distance when the foot lies on the segment, else +inf.
+  Scalar foot(const vec2<Scalar>& p) const noexcept {
+    if (!(len2 > Scalar(0))) return constants<Scalar>::infinity();
+    const vec2<Scalar> w = p - a;
+    const Scalar t = w.dot(d);
+    if (!(t >= Scalar(0) && t <= len2)) return constants<Scalar>::infinity();
+    return std::abs(cross2(d, w)) / len;
+  }
+};
+
+template <class Scalar>
+inline Scalar perpendicular_distance(const segment<Scalar>& s, const segment_frame<Scalar>& fs,
+                                     const segment<Scalar>& t,
+                                     const segment_frame<Scalar>& ft) noexcept {
+  return std::min(std::min(fs.foot(t.a), fs.foot(t.b)), std::min(ft.foot(s.a), ft.foot(s.b)));
 }
+
+template <class Scalar>
+inline Scalar manhattan_distance(const segment<Scalar>& s, const segment_frame<Scalar>& fs,
+                                 const segment<Scalar>& t,
+                                 const segment_frame<Scalar>& ft) noexcept {
+  vec2<Scalar> u1 = fs.len > Scalar(0) ? vec2<Scalar>(fs.d / fs.len) : vec2<Scalar>::Zero();
+  vec2<Scalar> u2 = ft.len > Scalar(0) ? vec2<Scalar>(ft.d / ft.len) : vec2<Scalar>::Zero();
+  if (u1.dot(u2) < Scalar(0)) u2 = -u2;
+  vec2<Scalar> u = u1 + u2;
+  const Scalar norm = u.norm();
+  u = norm > Scalar(0) ? vec2<Scalar>(u / norm) : vec2<Scalar>(vec2<Scalar>::UnitX());
+  const vec2<Scalar> ps[2] = {s.a, s.b}, qs[2] = {t.a, t.b};
+  Scalar best = constants<Scalar>::infinity();
+  for (const auto& p : ps)
+    for (const auto& q : qs) {
+      const vec2<Scalar> e = p - q;
+      // |e.u| + |e.n| with n = (-u.y, u.x)
+      best = std::min(best, Scalar(std::abs(e.dot(u)) + std::abs(u.x() * e.y() - u.y() * e.x())));
+    }
+  return best;
+}
+}  // namespace detail
 
 /// D_perp(s, t): the thesis' first ("perpendicular") segment distance (§4.2.4) as defined in this
 /// file's comment: the smallest perpendicular distance from one segment's line to an endpoint of
@@ -127,29 +160,17 @@ inline Scalar perpendicular_foot_distance(const vec2<Scalar>& p, const segment<S
 template <class Scalar>
 inline Scalar perpendicular_segment_distance(const segment<Scalar>& s,
                                              const segment<Scalar>& t) noexcept {
-  return std::min(std::min(perpendicular_foot_distance(t.a, s), perpendicular_foot_distance(t.b, s)),
-                  std::min(perpendicular_foot_distance(s.a, t), perpendicular_foot_distance(s.b, t)));
+  return detail::perpendicular_distance(s, detail::segment_frame<Scalar>(s), t,
+                                        detail::segment_frame<Scalar>(t));
 }
 
 /// M(s, t): Manhattan distance between the facing endpoints in the axes (u, n) of the two
 /// segments' bisector direction (§4.2.4 modification; file comment). Degenerate segments fall
-/// back to the image axes.
+/// back to the other's direction or the image axes.
 template <class Scalar>
 inline Scalar axis_manhattan_distance(const segment<Scalar>& s, const segment<Scalar>& t) noexcept {
-  vec2<Scalar> u1 = direction(s), u2 = direction(t);
-  if (u1.dot(u2) < Scalar(0)) u2 = -u2;
-  vec2<Scalar> u = u1 + u2;
-  const Scalar norm = u.norm();
-  u = norm > Scalar(0) ? vec2<Scalar>(u / norm) : vec2<Scalar>(vec2<Scalar>::UnitX());
-  const vec2<Scalar> nrm(-u.y(), u.x());
-  const vec2<Scalar> ps[2] = {s.a, s.b}, qs[2] = {t.a, t.b};
-  Scalar best = constants<Scalar>::infinity();
-  for (const auto& p : ps)
-    for (const auto& q : qs) {
-      const vec2<Scalar> d = p - q;
-      best = std::min(best, Scalar(std::abs(d.dot(u)) + std::abs(d.dot(nrm))));
-    }
-  return best;
+  return detail::manhattan_distance(s, detail::segment_frame<Scalar>(s), t,
+                                    detail::segment_frame<Scalar>(t));
 }
 
 /// The thesis' first segment distance D_perp (§4.2.4); see the file comment.
@@ -170,11 +191,12 @@ struct prepared_modified_segment_distance {
   template <class Scalar>
   Scalar operator()(const segment<Scalar>& s, const segment<Scalar>& t) const noexcept {
     if (is_degenerate(s) || is_degenerate(t)) return constants<Scalar>::infinity();
-    const vec2<Scalar> u = s.b - s.a, v = t.b - t.a;
-    const double c = std::abs(static_cast<double>(cross2(u, v)));
-    const double d = std::abs(static_cast<double>(u.dot(v)));
+    const detail::segment_frame<Scalar> fs(s), ft(t);
+    const double c = std::abs(static_cast<double>(cross2(fs.d, ft.d)));
+    const double d = std::abs(static_cast<double>(fs.d.dot(ft.d)));
     if (!all_angles && !(c <= tan_max_angle * d)) return constants<Scalar>::infinity();
-    return std::min(perpendicular_segment_distance(s, t), axis_manhattan_distance(s, t));
+    return std::min(detail::perpendicular_distance(s, fs, t, ft),
+                    detail::manhattan_distance(s, fs, t, ft));
   }
 };
 
