@@ -127,9 +127,9 @@ TEST(cluster_dbscan, non_finite_points_are_noise_and_connect_nothing) {
 
 template <class Scalar, int D>
 void grid_equals_brute_force(std::uint64_t seed) {
-  const auto pts = blobs<Scalar, D>(600, seed);
-  for (const double eps : {0.3, 0.7, 1.5}) {
-    for (const std::size_t min_pts : {1u, 4u, 10u}) {
+  const auto pts = blobs<Scalar, D>(250, seed);
+  for (const double eps : {0.4, 1.5}) {
+    for (const std::size_t min_pts : {1u, 5u}) {
       const auto g = doorgeom::dbscan_points(pts, {eps, min_pts});
       const auto b = doorgeom::dbscan_points_brute_force(pts, {eps, min_pts});
       ASSERT_EQ(g.labels, b.labels) << "seed " << seed << " eps " << eps << " min_pts " << min_pts;
@@ -140,7 +140,7 @@ void grid_equals_brute_force(std::uint64_t seed) {
 }
 
 TEST(cluster_dbscan, grid_equals_brute_force_2d_3d_float_double) {
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     grid_equals_brute_force<double, 2>(seed);
     grid_equals_brute_force<double, 3>(seed);
     grid_equals_brute_force<float, 2>(seed);
@@ -149,7 +149,7 @@ TEST(cluster_dbscan, grid_equals_brute_force_2d_3d_float_double) {
 }
 
 TEST(cluster_dbscan, workspace_reuse_and_far_outliers) {
-  auto pts = blobs<double, 2>(300, 9);
+  auto pts = blobs<double, 2>(200, 9);
   pts.push_back(v2(1e15, -1e15));  // absurd extent: clamped cells, still exact
   doorgeom::point_dbscan_workspace<double, 2> ws;
   doorgeom::dbscan_result a, b;

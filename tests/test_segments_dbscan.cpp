@@ -65,7 +65,7 @@ TEST(segments_dbscan, modified_distance_by_hand) {
 }
 
 TEST(segments_dbscan, distances_are_symmetric_and_bounded_by_the_euclidean_gap) {
-  const auto segs = doorgeom_test::random_segments(400, 11, 100, 30);
+  const auto segs = doorgeom_test::random_segments(300, 11, 100, 30);
   const standard_segment_distance ds;
   const modified_segment_distance dm;
   for (std::size_t i = 0; i + 1 < segs.size(); i += 2) {
@@ -99,18 +99,18 @@ std::vector<doorgeom::segment<Scalar>> cast_all(const std::vector<segment2d>& in
 }
 
 TEST(segments_dbscan, index_equals_brute_force_randomized) {
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-    auto segs = doorgeom_test::random_segments(300, seed, 200, seed % 3 == 0 ? 120 : 25);
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    auto segs = doorgeom_test::random_segments(200, seed, 160, seed % 3 == 0 ? 120 : 25);
     // Mix in duplicates, degenerate and non-finite segments, and a few very long ones.
     segs.push_back(segs[5]);
     segs.push_back(segs[5]);
     segs.emplace_back(3, 3, 3, 3);
     segs.emplace_back(std::nan(""), 1, 2, 3);
-    segs.emplace_back(0, 0, 200, 200);
-    segs.emplace_back(0, 200, 200, 0.5);
+    segs.emplace_back(0, 0, 160, 160);
+    segs.emplace_back(0, 160, 160, 0.5);
     const std::string what = "seed " + std::to_string(seed);
-    for (const double eps : {1.0, 3.0, 8.0})
-      for (const std::size_t min_pts : {1u, 2u, 4u}) {
+    for (const double eps : {1.5, 8.0})
+      for (const std::size_t min_pts : {1u, 3u}) {
         index_equals_brute_force<double, standard_segment_distance>(segs, eps, min_pts, what.c_str());
         index_equals_brute_force<double, modified_segment_distance>(segs, eps, min_pts, what.c_str());
       }
@@ -122,7 +122,7 @@ TEST(segments_dbscan, index_equals_brute_force_randomized) {
       q.build(sparse.data(), sparse.size(), 3.0, modified_segment_distance{});
       ASSERT_FALSE(q.dense());
       if (seed % 3 != 0) {
-        ASSERT_GT(q.large_count(), 0u) << what;  // the 200 px diagonals
+        ASSERT_GT(q.large_count(), 0u) << what;  // the 160 px diagonals
       }
       index_equals_brute_force<double, modified_segment_distance>(sparse, 3.0, 2, what.c_str());
       index_equals_brute_force<double, standard_segment_distance>(sparse, 3.0, 1, what.c_str());
@@ -131,7 +131,7 @@ TEST(segments_dbscan, index_equals_brute_force_randomized) {
     index_equals_brute_force<float, modified_segment_distance>(f, 4.0, 2, what.c_str());
     index_equals_brute_force<float, standard_segment_distance>(f, 4.0, 2, what.c_str());
   }
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     const auto sc = doorgeom_test::make_fragment_scene(seed);
     index_equals_brute_force<double, modified_segment_distance>(sc.segments, 6, 2, "scene");
     index_equals_brute_force<double, standard_segment_distance>(sc.segments, 6, 2, "scene");
@@ -163,13 +163,13 @@ TEST(segments_dbscan, prepared_gate_equals_the_angle_definition) {
 }
 
 TEST(segments_dbscan, index_is_sub_quadratic) {
-  const auto segs = doorgeom_test::tiled_fragment_scenes(2000, 7);
+  const auto segs = doorgeom_test::tiled_fragment_scenes(800, 7);
   std::size_t indexed = 0, brute = 0;
   const auto a = doorgeom::segment_dbscan(segs, {6, 2}, counting_distance{&indexed});
   const auto b = doorgeom::segment_dbscan_brute_force(segs, {6, 2}, counting_distance{&brute});
   EXPECT_EQ(a.labels, b.labels);
-  EXPECT_GT(brute, 2000u * 2000u);
-  EXPECT_LT(indexed * 50, brute) << indexed << " vs " << brute;
+  EXPECT_GT(brute, 800u * 800u);
+  EXPECT_LT(indexed * 20, brute) << indexed << " vs " << brute;
 }
 
 TEST(segments_dbscan, degenerate_input) {

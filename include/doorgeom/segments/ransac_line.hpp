@@ -241,7 +241,7 @@ template <class Scalar>
 struct line_prototype_workspace {
   std::vector<vec2<Scalar>> points;
   ransac_workspace ransac;
-  std::vector<std::size_t> members;
+  std::vector<std::size_t> members, start, fill, cluster;
 };
 
 /// Append the points interpolated along `s` (§4.2.5): k = max(1, ceil(length / spacing))
@@ -315,24 +315,22 @@ template <class Scalar>
   int max_label = -1;
   for (const int l : labels) max_label = std::max(max_label, l);
   std::vector<line_prototype<Scalar>> out;
-  // Bucket members by label without a per-cluster allocation: counting sort into ws.members.
-  std::vector<std::size_t> start(static_cast<std::size_t>(max_label + 2), 0);
+  // Bucket members by label (counting sort into ws.members), no per-cluster allocation.
+  auto& start = ws.start;
+  start.assign(static_cast<std::size_t>(max_label + 2), 0);
   for (const int l : labels)
     if (l >= 0) ++start[static_cast<std::size_t>(l) + 1];
   for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
   ws.members.resize(start.back());
-  {
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < labels.size(); ++i)
-      if (labels[i] >= 0) ws.members[fill[static_cast<std::size_t>(labels[i])]++] = i;
-  }
-  std::vector<std::size_t> members;
+  ws.fill.assign(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (labels[i] >= 0) ws.members[ws.fill[static_cast<std::size_t>(labels[i])]++] = i;
   for (int c = 0; c <= max_label; ++c) {
     const auto cu = static_cast<std::size_t>(c);
     if (start[cu] == start[cu + 1]) continue;
-    members.assign(ws.members.begin() + static_cast<std::ptrdiff_t>(start[cu]),
-                   ws.members.begin() + static_cast<std::ptrdiff_t>(start[cu + 1]));
-    auto p = fit_line_prototype(segments, members, params, ws, static_cast<std::uint64_t>(c));
+    ws.cluster.assign(ws.members.begin() + static_cast<std::ptrdiff_t>(start[cu]),
+                      ws.members.begin() + static_cast<std::ptrdiff_t>(start[cu + 1]));
+    auto p = fit_line_prototype(segments, ws.cluster, params, ws, static_cast<std::uint64_t>(c));
     if (!p) continue;
     p->cluster = c;
     out.push_back(*p);
