@@ -32,6 +32,17 @@ TEST(segments_angle_filter, thesis_bounds) {
   EXPECT_EQ(doorgeom::classify_orientation(segment2d(s.b, s.a)), segment_orientation::vertical);
 }
 
+TEST(segments_angle_filter, exactly_axis_aligned_segments_float_and_double) {
+  // pi/2 rad converts to slightly more than 90 degrees; the bound 90 must still include it.
+  EXPECT_EQ(doorgeom::classify_orientation(segment2d(5, 5, 5, 40)), segment_orientation::vertical);
+  EXPECT_EQ(doorgeom::classify_orientation(doorgeom::segment2f(5, 5, 5, 40)),
+            segment_orientation::vertical);
+  EXPECT_EQ(doorgeom::classify_orientation(segment2d(5, 40, 5, 5)), segment_orientation::vertical);
+  EXPECT_EQ(doorgeom::classify_orientation(segment2d(0, 3, 7, 3)), segment_orientation::horizontal);
+  EXPECT_EQ(doorgeom::classify_orientation(doorgeom::segment2f(7, 3, 0, 3)),
+            segment_orientation::horizontal);
+}
+
 TEST(segments_angle_filter, groups_in_input_order_and_degenerate_are_outliers) {
   const double nan = std::nan("");
   const std::vector<segment2d> segs{at_angle(88), at_angle(5), at_angle(45), segment2d(1, 1, 1, 1),

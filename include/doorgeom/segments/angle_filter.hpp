@@ -13,6 +13,8 @@
 /// horizontal_max_deg] = [0, 30]. Bounds are inclusive. Everything else, and every degenerate
 /// segment (zero length or a NaN coordinate: its angle is NaN), is an outlier.
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -60,12 +62,16 @@ inline void validate(const angle_filter_params& p) {
 template <class Scalar>
 inline segment_orientation classify_orientation(const segment<Scalar>& s,
                                                 const angle_filter_params& p = {}) noexcept {
-  const double alpha = rad2deg(static_cast<double>(angle_to_horizontal(s)));
+  // Clamped: pi/2 in radians converts to a hair above 90 degrees, and an exactly vertical
+  // segment must stay inside [80, 90].
+  const double raw = rad2deg(static_cast<double>(angle_to_horizontal(s)));
+  if (std::isnan(raw)) return segment_orientation::outlier;  // degenerate
+  const double alpha = std::min(90.0, std::max(0.0, raw));
   if (alpha >= p.vertical_min_deg && alpha <= p.vertical_max_deg)
     return segment_orientation::vertical;
   if (alpha >= p.horizontal_min_deg && alpha <= p.horizontal_max_deg)
     return segment_orientation::horizontal;
-  return segment_orientation::outlier;  // also NaN (degenerate)
+  return segment_orientation::outlier;
 }
 
 /// Indices into the input of each group, in input order.
