@@ -19,5 +19,11 @@
 #include "doorgeom/core/traits.hpp"
 #include "doorgeom/core/types.hpp"
 
+#include "doorgeom/image/canny.hpp"
+#include "doorgeom/image/gaussian.hpp"
+#include "doorgeom/image/gradient.hpp"
+#include "doorgeom/image/lsd.hpp"
+
 #include "doorgeom/eval/cluster_metrics.hpp"
 #include "doorgeom/eval/detection_metrics.hpp"
+#include "doorgeom/eval/segment_metrics.hpp"

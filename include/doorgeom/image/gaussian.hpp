@@ -1,0 +1,307 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file
+/// Separable Gaussian smoothing: the 5x5 low-pass that lsd-door-detection-indoor-vehicle §3.2
+/// applies before LSD ("we use a 5x5 Gaussian low-pass filter to smooth the image"), for any odd
+/// kernel size and sigma, on `image_view` of `uint8_t`, `uint16_t` and `float`.
+///
+/// Choices (the paper gives the size only):
+/// - sigma <= 0 derives sigma from the size with the rule OpenCV documents for
+///   `getGaussianKernel`: sigma = 0.3 ((ksize - 1) / 2 - 1) + 0.8 (1.1 for 5x5), since the paper's
+///   implementation is OpenCV's `GaussianBlur(5x5, sigma 0)`.
+/// - Borders are mirrored without repeating the edge pixel (... c b | a b c d ...), OpenCV's
+///   default border.
+/// - `uint8_t` is filtered in fixed point (kernel quantised to 8 fractional bits, each pass
+///   rounded), which agrees with `cv::GaussianBlur` to +-1 grey level; `uint16_t` and `float` are
+///   filtered in `float` and rounded / stored.
+/// - `float` NaN means "no data": a NaN pixel stays NaN, a valid pixel becomes the Gaussian
+///   average of its *valid* neighbours (normalised convolution; exact, since numerator and
+///   denominator are both separable).
+///
+/// `gaussian_blur(src, dst, params, workspace)` writes into a caller-owned view of the same size and
+/// allocates nothing once the workspace has seen an image of that width.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include "doorgeom/core/check.hpp"
+#include "doorgeom/core/image_view.hpp"
+
+namespace doorgeom {
+
+/// Parameters of the separable Gaussian low-pass.
+struct gaussian_params {
+  int ksize = 5;       ///< kernel size in pixels, odd >= 1 (5x5: lsd-door-detection §3.2)
+  double sigma = 0.0;  ///< standard deviation in pixels; <= 0: 0.3((ksize-1)/2-1)+0.8 (not in the paper)
+};
+
+/// The sigma actually used for `p` (see the file comment).
+inline double effective_sigma(const gaussian_params& p) noexcept {
+  return p.sigma > 0 ? p.sigma : 0.3 * ((p.ksize - 1) * 0.5 - 1.0) + 0.8;
+}
+
+/// Normalised 1-D Gaussian kernel of `ksize` taps (odd): g_i ∝ exp(-(i - r)^2 / (2 sigma^2)),
+/// r = (ksize - 1) / 2, sum 1. Throws when ksize is even or < 1.
+inline std::vector<double> gaussian_kernel(int ksize, double sigma) {
+  DOORGEOM_CHECK(ksize >= 1 && ksize % 2 == 1, "gaussian_kernel: ksize must be odd and >= 1");
+  gaussian_params p{ksize, sigma};
+  const double s = effective_sigma(p);
+  DOORGEOM_CHECK(s > 0 && std::isfinite(s), "gaussian_kernel: sigma must be finite");
+  std::vector<double> k(static_cast<std::size_t>(ksize));
+  const int r = ksize / 2;
+  double sum = 0;
+  for (int i = 0; i < ksize; ++i) {
+    const double d = i - r;
+    k[static_cast<std::size_t>(i)] = std::exp(-d * d / (2 * s * s));
+    sum += k[static_cast<std::size_t>(i)];
+  }
+  for (double& v : k) v /= sum;
+  return k;
+}
+
+/// Reusable buffers of `gaussian_blur`.
+struct gaussian_workspace {
+  std::vector<float> kernel_f;
+  std::vector<std::uint16_t> kernel_q;  ///< Q8 kernel for uint8 input
+  std::vector<float> row_f, acc_f, num_f, den_f;
+  std::vector<std::uint16_t> row_q;
+  std::vector<std::uint32_t> acc_q;
+  std::vector<std::uint16_t> tmp_q;     ///< horizontal pass, uint8 path (width * height)
+  std::vector<float> tmp_f, tmp_w;      ///< horizontal pass, float paths
+  int cached_ksize = -1;
+  double cached_sigma = -1;
+};
+
+namespace detail {
+
+/// Mirror an index into [0, n) without repeating the edge (reflect-101); n >= 1.
+inline int reflect101(int i, int n) noexcept {
+  if (n == 1) return 0;
+  while (i < 0 || i >= n) {
+    if (i < 0) i = -i;
+    if (i >= n) i = 2 * n - 2 - i;
+  }
+  return i;
+}
+
+inline void prepare_gaussian_kernel(const gaussian_params& p, gaussian_workspace& ws) {
+  if (ws.cached_ksize == p.ksize && ws.cached_sigma == p.sigma) return;
+  const std::vector<double> k = gaussian_kernel(p.ksize, p.sigma);
+  ws.kernel_f.assign(k.begin(), k.end());
+  // Quantise to Q8 (sum 256): round each tap, then put the rounding remainder on the centre tap.
+  ws.kernel_q.resize(k.size());
+  int sum = 0;
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    ws.kernel_q[i] = static_cast<std::uint16_t>(std::lround(k[i] * 256.0));
+    sum += ws.kernel_q[i];
+  }
+  ws.kernel_q[k.size() / 2] = static_cast<std::uint16_t>(ws.kernel_q[k.size() / 2] + (256 - sum));
+  ws.cached_ksize = p.ksize;
+  ws.cached_sigma = p.sigma;
+}
+
+template <class T>
+inline void fill_padded_row(const T* src, int w, int r, T* pad) noexcept {
+  for (int x = 0; x < w; ++x) pad[x + r] = src[x];
+  for (int i = 1; i <= r; ++i) {
+    pad[r - i] = src[reflect101(-i, w)];
+    pad[r + w - 1 + i] = src[reflect101(w - 1 + i, w)];
+  }
+}
+
+// uint8: horizontal pass into Q8 uint16 (max 255 * 256 < 2^16), vertical pass into Q16 uint32.
+inline void gaussian_u8(image_view<const std::uint8_t> src, image_view<std::uint8_t> dst,
+                        gaussian_workspace& ws) {
+  const int w = src.width(), h = src.height(), K = static_cast<int>(ws.kernel_q.size()), r = K / 2;
+  const std::uint16_t* kq = ws.kernel_q.data();
+  ws.row_q.resize(static_cast<std::size_t>(w + 2 * r));
+  ws.tmp_q.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  ws.acc_q.resize(static_cast<std::size_t>(w));
+  std::uint16_t* pad = ws.row_q.data();
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* s = src.row(y);
+    for (int x = 0; x < w; ++x) pad[x + r] = s[x];
+    for (int i = 1; i <= r; ++i) {
+      pad[r - i] = s[reflect101(-i, w)];
+      pad[r + w - 1 + i] = s[reflect101(w - 1 + i, w)];
+    }
+    std::uint16_t* t = ws.tmp_q.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    const std::uint16_t kc = kq[r];
+    for (int x = 0; x < w; ++x) t[x] = static_cast<std::uint16_t>(kc * pad[x + r]);
+    for (int k = 0; k < r; ++k) {  // symmetric taps k and K-1-k
+      const std::uint16_t kk = kq[k];
+      const std::uint16_t* a = pad + k;
+      const std::uint16_t* b = pad + (K - 1 - k);
+      for (int x = 0; x < w; ++x) t[x] = static_cast<std::uint16_t>(t[x] + kk * (a[x] + b[x]));
+    }
+  }
+  std::uint32_t* acc = ws.acc_q.data();
+  for (int y = 0; y < h; ++y) {
+    const std::uint16_t* rows_c =
+        ws.tmp_q.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    const std::uint32_t kc = kq[r];
+    for (int x = 0; x < w; ++x) acc[x] = kc * rows_c[x] + (1u << 15);
+    for (int k = 0; k < r; ++k) {
+      const std::uint16_t* a = ws.tmp_q.data() +
+          static_cast<std::size_t>(reflect101(y - r + k, h)) * static_cast<std::size_t>(w);
+      const std::uint16_t* b = ws.tmp_q.data() +
+          static_cast<std::size_t>(reflect101(y + r - k, h)) * static_cast<std::size_t>(w);
+      const std::uint32_t kk = kq[k];
+      for (int x = 0; x < w; ++x) acc[x] += kk * (static_cast<std::uint32_t>(a[x]) + b[x]);
+    }
+    std::uint8_t* d = dst.row(y);
+    for (int x = 0; x < w; ++x) d[x] = static_cast<std::uint8_t>(acc[x] >> 16);
+  }
+}
+
+template <class T>
+inline T store_pixel(float v) noexcept {
+  if constexpr (std::is_same<T, float>::value) {
+    return v;
+  } else {
+    return static_cast<T>(std::min(65535.0f, std::max(0.0f, v + 0.5f)));
+  }
+}
+
+// uint16 and NaN-free float: float arithmetic, same structure as the uint8 path.
+template <class T>
+inline void gaussian_float(image_view<const T> src, image_view<T> dst, gaussian_workspace& ws) {
+  const int w = src.width(), h = src.height(), K = static_cast<int>(ws.kernel_f.size()), r = K / 2;
+  const float* kf = ws.kernel_f.data();
+  ws.row_f.resize(static_cast<std::size_t>(w + 2 * r));
+  ws.tmp_f.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  ws.acc_f.resize(static_cast<std::size_t>(w));
+  float* pad = ws.row_f.data();
+  for (int y = 0; y < h; ++y) {
+    const T* s = src.row(y);
+    for (int x = 0; x < w; ++x) pad[x + r] = static_cast<float>(s[x]);
+    for (int i = 1; i <= r; ++i) {
+      pad[r - i] = static_cast<float>(s[reflect101(-i, w)]);
+      pad[r + w - 1 + i] = static_cast<float>(s[reflect101(w - 1 + i, w)]);
+    }
+    float* t = ws.tmp_f.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    for (int x = 0; x < w; ++x) t[x] = kf[r] * pad[x + r];
+    for (int k = 0; k < r; ++k) {
+      const float kk = kf[k];
+      const float* a = pad + k;
+      const float* b = pad + (K - 1 - k);
+      for (int x = 0; x < w; ++x) t[x] += kk * (a[x] + b[x]);
+    }
+  }
+  float* acc = ws.acc_f.data();
+  for (int y = 0; y < h; ++y) {
+    const float* c = ws.tmp_f.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    for (int x = 0; x < w; ++x) acc[x] = kf[r] * c[x];
+    for (int k = 0; k < r; ++k) {
+      const float* a = ws.tmp_f.data() +
+          static_cast<std::size_t>(reflect101(y - r + k, h)) * static_cast<std::size_t>(w);
+      const float* b = ws.tmp_f.data() +
+          static_cast<std::size_t>(reflect101(y + r - k, h)) * static_cast<std::size_t>(w);
+      const float kk = kf[k];
+      for (int x = 0; x < w; ++x) acc[x] += kk * (a[x] + b[x]);
+    }
+    T* d = dst.row(y);
+    for (int x = 0; x < w; ++x) d[x] = store_pixel<T>(acc[x]);
+  }
+}
+
+// float with NaN: normalised convolution over the valid pixels; NaN inputs stay NaN.
+inline void gaussian_float_nan(image_view<const float> src, image_view<float> dst,
+                               gaussian_workspace& ws) {
+  const int w = src.width(), h = src.height(), K = static_cast<int>(ws.kernel_f.size()), r = K / 2;
+  const float* kf = ws.kernel_f.data();
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  ws.tmp_f.resize(n);
+  ws.tmp_w.resize(n);
+  ws.num_f.resize(static_cast<std::size_t>(w));
+  ws.den_f.resize(static_cast<std::size_t>(w));
+  for (int y = 0; y < h; ++y) {
+    const float* s = src.row(y);
+    float* t = ws.tmp_f.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    float* tw = ws.tmp_w.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    for (int x = 0; x < w; ++x) {
+      float num = 0, den = 0;
+      for (int k = 0; k < K; ++k) {
+        const float v = s[reflect101(x - r + k, w)];
+        if (!std::isnan(v)) {
+          num += kf[k] * v;
+          den += kf[k];
+        }
+      }
+      t[x] = num;
+      tw[x] = den;
+    }
+  }
+  for (int y = 0; y < h; ++y) {
+    float* num = ws.num_f.data();
+    float* den = ws.den_f.data();
+    std::fill(num, num + w, 0.0f);
+    std::fill(den, den + w, 0.0f);
+    for (int k = 0; k < K; ++k) {
+      const std::size_t off =
+          static_cast<std::size_t>(reflect101(y - r + k, h)) * static_cast<std::size_t>(w);
+      const float* a = ws.tmp_f.data() + off;
+      const float* b = ws.tmp_w.data() + off;
+      for (int x = 0; x < w; ++x) {
+        num[x] += kf[k] * a[x];
+        den[x] += kf[k] * b[x];
+      }
+    }
+    const float* s = src.row(y);
+    float* d = dst.row(y);
+    for (int x = 0; x < w; ++x)
+      d[x] = (std::isnan(s[x]) || !(den[x] > 0)) ? std::numeric_limits<float>::quiet_NaN()
+                                                 : num[x] / den[x];
+  }
+}
+
+}  // namespace detail
+
+/// Gaussian low-pass of `src` into `dst` (same size; may not alias `src`), separable with the
+/// kernel of `gaussian_kernel(params.ksize, params.sigma)` (lsd-door-detection §3.2).
+/// Types: `uint8_t`, `uint16_t`, `float` (NaN = no data, see the file comment).
+/// Throws when the sizes differ or ksize is even or < 1. A 0x0 image is a no-op.
+template <class T>
+inline void gaussian_blur(image_view<const T> src, image_view<T> dst, const gaussian_params& params,
+                          gaussian_workspace& ws) {
+  static_assert(std::is_same<T, std::uint8_t>::value || std::is_same<T, std::uint16_t>::value ||
+                    std::is_same<T, float>::value,
+                "doorgeom: gaussian_blur supports uint8_t, uint16_t and float");
+  DOORGEOM_CHECK(params.ksize >= 1 && params.ksize % 2 == 1,
+                 "gaussian_blur: params.ksize must be odd and >= 1");
+  DOORGEOM_CHECK(src.width() == dst.width() && src.height() == dst.height(),
+                 "gaussian_blur: dst must have the size of src");
+  detail::prepare_gaussian_kernel(params, ws);
+  if (src.empty()) return;
+  if constexpr (std::is_same<T, std::uint8_t>::value) {
+    detail::gaussian_u8(src, dst, ws);
+  } else if constexpr (std::is_same<T, float>::value) {
+    bool has_nan = false;
+    for (int y = 0; y < src.height() && !has_nan; ++y) {
+      const float* s = src.row(y);
+      for (int x = 0; x < src.width(); ++x) has_nan |= std::isnan(s[x]);
+    }
+    if (has_nan)
+      detail::gaussian_float_nan(src, dst, ws);
+    else
+      detail::gaussian_float<float>(src, dst, ws);
+  } else {
+    detail::gaussian_float<T>(src, dst, ws);
+  }
+}
+
+/// Convenience overload: returns a new image (allocates).
+template <class T>
+[[nodiscard]] inline image<T> gaussian_blur(image_view<const T> src, const gaussian_params& params = {}) {
+  image<T> out(src.width(), src.height());
+  gaussian_workspace ws;
+  gaussian_blur<T>(src, out.view(), params, ws);
+  return out;
+}
+
+}  // namespace doorgeom

@@ -1,0 +1,781 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file
+/// LSD, a line segment detector with a false-detection control (von Gioi, Jakubowicz, Morel and
+/// Randall, "LSD: A Fast Line Segment Detector with a False Detection Control", IEEE TPAMI 32(4),
+/// 2010, and "LSD: a Line Segment Detector", IPOL 2 (2012) 35-55), the detector of
+/// lsd-door-detection-indoor-vehicle §3.2-3.3. Written for doorgeom from the published algorithm.
+///
+/// The algorithm (section numbers of the IPOL description):
+/// 1. Gaussian sub-sampling (§4.1): the image is resampled by `scale` S = 0.8 after a Gaussian
+///    of sigma = Σ / S, Σ = `sigma_scale` = 0.6 (kernel truncated where it falls below 1e-3 of its
+///    peak; borders mirrored). S = 1 skips the filter.
+/// 2. Gradient (§4.2) on 2x2 windows: g_x = (B + D - A - C) / 2, g_y = (C + D - A - B) / 2 for
+///    A = i(x, y), B = i(x+1, y), C = i(x, y+1), D = i(x+1, y+1), located at (x + 0.5, y + 0.5).
+///    The level-line angle is atan2(g_x, -g_y). Pixels with |g| <= ρ = q / sin τ (q = `quant` =
+///    2, τ = `angle_tolerance` = 22.5°) are "no angle" (NOTDEF), as are the last row and column.
+/// 3. Pseudo-ordering (§4.3): pixels are visited by decreasing |g| in `n_bins` = 1024 bins over
+///    [0, max |g|] (raster order within a bin).
+/// 4. Region growing (§4.4): from each unused seed, 8-connected unused pixels whose level-line
+///    angle is within τ of the region angle θ_r join; θ_r is the direction of the sum of the
+///    members' unit level-line vectors, updated after each join.
+/// 5. Rectangle approximation (§4.5): centre = |g|-weighted centroid, direction = principal axis
+///    of the |g|-weighted second moments, oriented along θ_r; length and width cover the pixels.
+/// 6. NFA (§4.6): with n pixels in the rectangle, k of them aligned with its direction up to
+///    p π, NFA = N_T · B(n, k, p), B the binomial tail, N_T = 11 (N M)^{5/2} for an N x M
+///    (sub-sampled) image. The region is kept when -log10 NFA > `log_eps` = 0 (ε = 1).
+/// 7. Refinement (§4.7): when the density k_region / (length · width) < D = 0.7, the region is
+///    regrown from its seed with τ' = 2 x the standard deviation of the angles near the seed,
+///    then, while the density is still below D, shrunk to a radius 0.75 x smaller around the
+///    seed. Regions with fewer than -log10 N_T / log10 p pixels are dropped before step 5.
+/// 8. Rectangle improvement (§4.8) when NFA is not yet below ε: finer precisions p/2, ..., p/32,
+///    thinner rectangles (-0.5 px), each side moved in by 0.5 px, finer precisions again.
+///
+/// doorgeom's engineering choices (results as the algorithm above; documented and tested):
+/// - Angles are never computed per pixel: each pixel keeps its unit level-line vector u, and
+///   "angle within t of θ" is tested as u · v >= cos t (v the unit direction, or the region's
+///   running sum s via (u · s)^2 >= cos^2 t |s|^2), which is the same test without atan2.
+/// - Float arithmetic for pixels, double for the rectangle and NFA; the binomial tail is summed
+///   in log space from the first term (log-gamma) until the remaining terms are below 1e-6 of
+///   the sum.
+/// - The rectangle's band is [w_min, w_max] around the centroid line (the region's exact extent,
+///   at least 1 px), and the output line is the centroid line moved with the band's sides in
+///   step 8 (IPOL keeps the band symmetric around the centroid).
+/// - Coordinates: integer coordinates are pixel centres of the *input* image (x right, y down);
+///   a sub-sampled pixel i sits at i / S in the input. A pixel counts in a rectangle when its
+///   centre lies inside (1e-4 px slack).
+/// - Input types `uint8_t`, `uint16_t`, `float`. Intensities are used as they are (q is in
+///   input units). `float` NaN is no data: it spreads over the sub-sampling kernel and makes
+///   those gradients NOTDEF.
+///
+/// Output: segments a -> b along the level-line direction (on screen, with y down, the brighter
+/// side is on the left of a -> b), their width and -log10(NFA) (larger is
+/// more meaningful).
+///
+/// A caller-owned `lsd_workspace` makes a detection on an image of the same size allocate
+/// nothing: the first call sizes every buffer for the worst case of that image size.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <cstring>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "doorgeom/core/check.hpp"
+#include "doorgeom/core/constants.hpp"
+#include "doorgeom/core/image_view.hpp"
+#include "doorgeom/core/segment.hpp"
+
+namespace doorgeom {
+
+/// LSD parameters; defaults are the published ones (IPOL 2012 §4, TPAMI 2010 §4).
+struct lsd_params {
+  double scale = 0.8;              ///< S: sub-sampling scale in (0, 1], 1 = none (IPOL §4.1)
+  double sigma_scale = 0.6;        ///< Σ: Gaussian sigma = Σ / S, in sub-sampled pixels (§4.1)
+  double quant = 2.0;              ///< q: gradient quantisation error bound, grey levels (§4.2)
+  double angle_tolerance = 22.5;   ///< τ: region-growing angle tolerance, degrees (§4.4); p = τ/180
+  double log_eps = 0.0;            ///< -log10 ε: detection threshold on -log10 NFA (§4.6)
+  double density_threshold = 0.7;  ///< D: minimal density of aligned points in the rectangle (§4.7)
+  int n_bins = 1024;               ///< number of bins of the gradient pseudo-ordering (§4.3)
+  bool refine = true;              ///< density check and region refinement of §4.7
+};
+
+/// One detected segment.
+struct lsd_segment {
+  segment2f segment;      ///< endpoints in input pixels (pixel centres at integers)
+  float width = 0;        ///< rectangle width, input pixels
+  float log_nfa = 0;      ///< -log10(NFA) of the validated rectangle (> log_eps)
+  float precision = 0;    ///< p: the angle tolerance / pi that validated it
+};
+
+/// Reusable buffers of `detect_line_segments`. Not thread-safe: one per thread.
+struct lsd_workspace {
+  struct region_point {
+    std::int32_t index;  ///< index in the framed arrays
+    std::int32_t x, y;   ///< sub-sampled pixel coordinates
+  };
+  // Sub-sampling.
+  std::vector<float> kernel_x, kernel_y;
+  std::vector<std::int32_t> tap_x, tap_y;      ///< mirrored source index of every tap
+  std::vector<std::int32_t> start_x, start_y;  ///< unmirrored index of the first tap
+  std::vector<float> vertical, sub;
+  // Framed per-pixel arrays, stride (Ws + 2), (Hs + 2) rows.
+  std::vector<std::uint8_t> status;  ///< 0 unused, 1 used, 2 no angle
+  std::vector<std::int16_t> dir;     ///< unit level-line vectors, interleaved (x, y), Q14
+  std::vector<float> mag;
+  // Ordering.
+  std::vector<std::int32_t> candidates, order, histogram;
+  // Regions and output.
+  std::vector<region_point> region;
+  std::vector<lsd_segment> segments;
+  // Cached geometry.
+  int in_w = -1, in_h = -1, sub_w = 0, sub_h = 0, kernel_taps = 0;
+  double cached_scale = -1, cached_sigma_scale = -1;
+};
+
+namespace detail {
+
+struct lsd_rect {
+  double cx = 0, cy = 0;      // centroid (sub-sampled pixels)
+  double dx = 1, dy = 0;      // unit direction
+  double lmin = 0, lmax = 0;  // extent along (dx, dy) from the centroid
+  double wmin = 0, wmax = 0;  // band along the normal (-dy, dx)
+  double offset = 0;          // output line offset along the normal
+  double p = 0;               // precision p; angle tolerance p * pi
+  double length() const noexcept { return lmax - lmin; }
+  double width() const noexcept { return wmax - wmin; }
+};
+
+// log10 of the binomial tail sum_{i=k}^{n} C(n,i) p^i (1-p)^{n-i}, 0 < p < 1, 0 <= k <= n.
+inline double log10_binomial_tail(std::int64_t n, std::int64_t k, double p) noexcept {
+  if (k <= 0) return 0.0;
+  if (k > n) return -std::numeric_limits<double>::infinity();
+  const double dn = static_cast<double>(n), dk = static_cast<double>(k);
+  const double log_first = std::lgamma(dn + 1) - std::lgamma(dk + 1) - std::lgamma(dn - dk + 1) +
+                           dk * std::log(p) + (dn - dk) * std::log1p(-p);
+  const double q = p / (1.0 - p);
+  double term = 1.0, sum = 1.0;
+  for (std::int64_t i = k; i < n; ++i) {
+    const double r = static_cast<double>(n - i) / static_cast<double>(i + 1) * q;
+    term *= r;
+    sum += term;
+    // Ratios decrease with i, so once r < 1 the rest is below term * r / (1 - r).
+    if (r < 1.0 && term * r / (1.0 - r) < 1e-6 * sum) break;
+  }
+  return (log_first + std::log(sum)) / std::log(10.0);
+}
+
+class lsd_engine {
+ public:
+  lsd_engine(lsd_workspace& ws, const lsd_params& p) : ws_(ws), p_(p) {}
+
+  template <class T>
+  void run(image_view<const T> img) {
+    ws_.segments.clear();
+    const int w = img.width(), h = img.height();
+    prepare(w, h);
+    if (ws_.sub_w < 2 || ws_.sub_h < 2) return;
+    subsample(img);
+    gradient();
+    if (n_defined_ == 0) return;
+    pseudo_order();
+    search();
+  }
+
+ private:
+  static constexpr std::uint8_t unused = 0, used = 1, notdef = 2;
+  static constexpr double unit_q = 16384.0;  // Q14 unit vectors
+
+  void prepare(int w, int h) {
+    const double S = p_.scale;
+    if (ws_.in_w == w && ws_.in_h == h && ws_.cached_scale == S &&
+        ws_.cached_sigma_scale == p_.sigma_scale)
+      return;
+    ws_.in_w = w;
+    ws_.in_h = h;
+    ws_.cached_scale = S;
+    ws_.cached_sigma_scale = p_.sigma_scale;
+    if (w == 0 || h == 0) {
+      ws_.sub_w = ws_.sub_h = 0;
+      return;
+    }
+    if (S < 1.0) {
+      ws_.sub_w = static_cast<int>(std::ceil(w * S));
+      ws_.sub_h = static_cast<int>(std::ceil(h * S));
+      const double sigma = p_.sigma_scale / S;
+      const int half = static_cast<int>(std::ceil(sigma * std::sqrt(2.0 * std::log(1000.0))));
+      ws_.kernel_taps = 2 * half + 1;
+      build_kernel(w, ws_.sub_w, sigma, half, ws_.kernel_x, ws_.tap_x, ws_.start_x);
+      build_kernel(h, ws_.sub_h, sigma, half, ws_.kernel_y, ws_.tap_y, ws_.start_y);
+      ws_.vertical.resize(static_cast<std::size_t>(ws_.sub_h) * static_cast<std::size_t>(w + 2 * half + 2));
+    } else {
+      ws_.sub_w = w;
+      ws_.sub_h = h;
+      ws_.kernel_taps = 0;
+    }
+    const std::size_t ns = static_cast<std::size_t>(ws_.sub_w) * static_cast<std::size_t>(ws_.sub_h);
+    ws_.sub.resize(ns);
+    const std::size_t nf =
+        static_cast<std::size_t>(ws_.sub_w + 2) * static_cast<std::size_t>(ws_.sub_h + 2);
+    ws_.status.resize(nf);
+    ws_.dir.resize(2 * nf);
+    ws_.mag.resize(nf);
+    std::fill(ws_.status.begin(), ws_.status.end(), notdef);
+    std::fill(ws_.dir.begin(), ws_.dir.end(), std::int16_t(0));
+    std::fill(ws_.mag.begin(), ws_.mag.end(), 0.0f);
+    // Worst cases for this size, so that later calls never grow a buffer.
+    ws_.candidates.resize(ns + 1);
+    ws_.order.resize(ns);
+    ws_.region.resize(ns);
+    ws_.segments.reserve(ns / 2 + 1);
+  }
+
+  // Sub-sampling kernel of output sample i: a Gaussian centred on x_in = i / S.
+  // idx: the mirrored source index of every tap; start: the first tap's unmirrored index.
+  void build_kernel(int n_in, int n_out, double sigma, int half, std::vector<float>& k,
+                    std::vector<std::int32_t>& idx, std::vector<std::int32_t>& start) const {
+    const int taps = 2 * half + 1;
+    k.resize(static_cast<std::size_t>(n_out) * static_cast<std::size_t>(taps));
+    idx.resize(k.size());
+    start.resize(static_cast<std::size_t>(n_out));
+    for (int i = 0; i < n_out; ++i) {
+      const double xs = i / p_.scale;
+      const double xc = std::floor(xs + 0.5);
+      double sum = 0;
+      for (int t = 0; t < taps; ++t) {
+        const double d = (t - half) - (xs - xc);
+        const double g = std::exp(-d * d / (2 * sigma * sigma));
+        k[static_cast<std::size_t>(i) * taps + t] = static_cast<float>(g);
+        sum += g;
+        // Half-sample symmetric border: ... c b a | a b c ..., period 2 n_in.
+        idx[static_cast<std::size_t>(i) * taps + t] =
+            static_cast<std::int32_t>(mirror(static_cast<int>(xc) - half + t, n_in));
+      }
+      start[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(xc) - half;
+      for (int t = 0; t < taps; ++t)
+        k[static_cast<std::size_t>(i) * taps + t] =
+            static_cast<float>(k[static_cast<std::size_t>(i) * taps + t] / sum);
+    }
+  }
+  template <class T>
+  void subsample(image_view<const T> img) {
+    const int w = img.width(), Ws = ws_.sub_w, Hs = ws_.sub_h;
+    float* sub = ws_.sub.data();
+    if (ws_.kernel_taps == 0) {
+      for (int y = 0; y < Hs; ++y) {
+        const T* s = img.row(y);
+        float* d = sub + static_cast<std::size_t>(y) * Ws;
+        for (int x = 0; x < Ws; ++x) d[x] = static_cast<float>(s[x]);
+      }
+      return;
+    }
+    const int K = ws_.kernel_taps, half = K / 2;
+    // Vertical pass over full input rows (vectorises across x) into a row padded by `half`
+    // mirrored samples on each side, then the horizontal pass with contiguous taps.
+    const int pw = w + 2 * half + 2;  // one spare sample per side: x_c can reach w
+    for (int j = 0; j < Hs; ++j) {
+      float* __restrict v = ws_.vertical.data() + static_cast<std::size_t>(j) * pw + half + 1;
+      const float* ky = ws_.kernel_y.data() + static_cast<std::size_t>(j) * K;
+      const std::int32_t* iy = ws_.tap_y.data() + static_cast<std::size_t>(j) * K;
+      {
+        const T* __restrict s = img.row(iy[0]);
+        const float k0 = ky[0];
+        for (int x = 0; x < w; ++x) v[x] = k0 * static_cast<float>(s[x]);
+      }
+      for (int t = 1; t < K; ++t) {
+        const T* __restrict s = img.row(iy[t]);
+        const float kt = ky[t];
+        for (int x = 0; x < w; ++x) v[x] += kt * static_cast<float>(s[x]);
+      }
+      for (int i = 1; i <= half + 1; ++i) {  // half-sample symmetric, as the kernel indices
+        v[-i] = v[mirror(-i, w)];
+        v[w - 1 + i] = v[mirror(w - 1 + i, w)];
+      }
+    }
+    if (K == 7)
+      horizontal<7>(w);
+    else
+      horizontal<0>(w);
+  }
+
+  static int mirror(int j, int n) noexcept {
+    const long period = 2L * n;
+    long m = j % period;
+    if (m < 0) m += period;
+    if (m >= n) m = period - 1 - m;
+    return static_cast<int>(m);
+  }
+
+  template <int KC>
+  void horizontal(int w) {
+    const int K = KC > 0 ? KC : ws_.kernel_taps, half = K / 2, Ws = ws_.sub_w, Hs = ws_.sub_h;
+    const int pw = w + 2 * half + 2;
+    for (int j = 0; j < Hs; ++j) {
+      const float* __restrict v = ws_.vertical.data() + static_cast<std::size_t>(j) * pw + half + 1;
+      float* __restrict d = ws_.sub.data() + static_cast<std::size_t>(j) * Ws;
+      const float* __restrict kx = ws_.kernel_x.data();
+      const std::int32_t* start = ws_.start_x.data();
+      for (int i = 0; i < Ws; ++i, kx += K) {
+        const float* src = v + start[i];
+        float acc = 0;
+        for (int t = 0; t < K; ++t) acc += kx[t] * src[t];
+        d[i] = acc;
+      }
+    }
+  }
+
+  // §4.2. Writes every interior pixel (x < Ws - 1, y < Hs - 1); the frame, the last row and the
+  // last column were set to "no angle" once by prepare() and are never written.
+  void gradient() {
+    const int Ws = ws_.sub_w, Hs = ws_.sub_h, F = Ws + 2;
+    const double tau = p_.angle_tolerance * constants<double>::deg_to_rad();
+    const float rho = static_cast<float>(p_.quant / std::sin(tau));
+    const float rho2 = rho * rho;
+    const float unit = static_cast<float>(unit_q);
+    float maxm = 0;
+    std::size_t nc = 0;
+    std::int32_t* cand = ws_.candidates.data();
+    for (int y = 0; y + 1 < Hs; ++y) {
+      const float* __restrict r0 = ws_.sub.data() + static_cast<std::size_t>(y) * Ws;
+      const float* __restrict r1 = r0 + Ws;
+      const std::size_t base = static_cast<std::size_t>(y + 1) * F + 1;
+      std::int16_t* __restrict u = ws_.dir.data() + 2 * base;
+      float* __restrict mg = ws_.mag.data() + base;
+      std::uint8_t* __restrict st = ws_.status.data() + base;
+      const int n = Ws - 1;
+      int x = 0;
+#if defined(__SSE2__)
+      // Four pixels at a time; the same arithmetic as the scalar loop below.
+      {
+        const __m128 half = _mm_set1_ps(0.5f), vr2 = _mm_set1_ps(rho2), vu = _mm_set1_ps(unit);
+        const __m128 one = _mm_set1_ps(1.0f);
+        const __m128i two = _mm_set1_epi8(2);
+        __m128 vmax = _mm_setzero_ps();
+        for (; x + 4 <= n; x += 4) {
+          const __m128 a0 = _mm_loadu_ps(r0 + x), b0 = _mm_loadu_ps(r0 + x + 1);
+          const __m128 a1 = _mm_loadu_ps(r1 + x), b1 = _mm_loadu_ps(r1 + x + 1);
+          const __m128 c1 = _mm_sub_ps(b1, a0), c2 = _mm_sub_ps(b0, a1);
+          const __m128 gx = _mm_mul_ps(half, _mm_add_ps(c1, c2));
+          const __m128 gy = _mm_mul_ps(half, _mm_sub_ps(c1, c2));
+          const __m128 m2 = _mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy));
+          const __m128 def = _mm_cmpgt_ps(m2, vr2);
+          const __m128 m = _mm_sqrt_ps(_mm_or_ps(_mm_and_ps(def, m2), _mm_andnot_ps(def, one)));
+          const __m128 inv = _mm_div_ps(vu, m);
+          const __m128 vx = _mm_and_ps(def, _mm_mul_ps(_mm_sub_ps(_mm_setzero_ps(), gy), inv));
+          const __m128 vy = _mm_and_ps(def, _mm_mul_ps(gx, inv));
+          const __m128 mm = _mm_and_ps(def, m);
+          vmax = _mm_max_ps(vmax, mm);
+          _mm_storeu_ps(mg + x, mm);
+          const __m128i ix = _mm_cvtps_epi32(vx), iy = _mm_cvtps_epi32(vy);
+          const __m128i packed = _mm_packs_epi32(_mm_unpacklo_epi32(ix, iy), _mm_unpackhi_epi32(ix, iy));
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(u + 2 * x), packed);
+          const __m128i d16 = _mm_packs_epi32(_mm_castps_si128(def), _mm_castps_si128(def));
+          const __m128i d8 = _mm_packs_epi16(d16, d16);
+          const int word = _mm_cvtsi128_si32(_mm_andnot_si128(d8, two));
+          std::memcpy(st + x, &word, 4);
+          int bits = _mm_movemask_ps(def);
+          while (bits != 0) {
+            const int k = lowest_bit(static_cast<unsigned>(bits));
+            bits &= bits - 1;
+            cand[nc++] = static_cast<std::int32_t>(base + static_cast<std::size_t>(x + k));
+          }
+        }
+        float lanes[4];
+        _mm_storeu_ps(lanes, vmax);
+        for (float l : lanes) maxm = std::max(maxm, l);
+      }
+#endif
+      for (; x < n; ++x) {
+        const float c1 = r1[x + 1] - r0[x], c2 = r0[x + 1] - r1[x];
+        const float gx = 0.5f * (c1 + c2), gy = 0.5f * (c1 - c2);
+        const float m2 = gx * gx + gy * gy;
+        const bool def = m2 > rho2;
+        const float m = std::sqrt(def ? m2 : 1.0f);
+        const float inv = unit / m;
+        // Level-line direction (cos, sin) of atan2(gx, -gy), rounded to Q14.
+        const float vx = def ? -gy * inv : 0.0f, vy = def ? gx * inv : 0.0f;
+        u[2 * x] = static_cast<std::int16_t>(std::lrint(vx));
+        u[2 * x + 1] = static_cast<std::int16_t>(std::lrint(vy));
+        mg[x] = def ? m : 0.0f;
+        st[x] = def ? unused : notdef;
+        maxm = std::max(maxm, mg[x]);
+        if (def) cand[nc++] = static_cast<std::int32_t>(base + static_cast<std::size_t>(x));
+      }
+    }
+    max_mag_ = maxm;
+    n_defined_ = nc;
+  }
+
+  void pseudo_order() {
+    const int nb = p_.n_bins;
+    ws_.histogram.assign(static_cast<std::size_t>(nb) + 1, 0);
+    const float f = static_cast<float>(nb) / max_mag_;
+    auto bin = [&](std::int32_t i) {
+      int b = static_cast<int>(ws_.mag[static_cast<std::size_t>(i)] * f);
+      return b >= nb ? nb - 1 : b;
+    };
+    const std::int32_t* cand = ws_.candidates.data();
+    for (std::size_t c = 0; c < n_defined_; ++c) ++ws_.histogram[static_cast<std::size_t>(nb - 1 - bin(cand[c])) + 1];
+    for (int b = 0; b < nb; ++b)
+      ws_.histogram[static_cast<std::size_t>(b) + 1] += ws_.histogram[static_cast<std::size_t>(b)];
+    for (std::size_t c = 0; c < n_defined_; ++c) {
+      const std::int32_t i = cand[c];
+      ws_.order[static_cast<std::size_t>(ws_.histogram[static_cast<std::size_t>(nb - 1 - bin(i))]++)] = i;
+    }
+  }
+
+  // Alignment of a Q14 vector u with the running sum s: angle <= t, c = cos t,
+  // d = u . s, s2 = |s|^2, c2 = c^2 |u|^2.
+  static bool aligned_sum(float d, float s2, float c, float c2) noexcept {
+    if (c >= 0) return d > 0 && d * d >= c2 * s2;
+    return d >= 0 || d * d <= c2 * s2;
+  }
+
+  // §4.4 region growing from `seed` with tolerance t, given as c = cos t.
+  void grow(std::int32_t seed, int sx, int sy, float c) {
+    const int F = ws_.sub_w + 2;
+    const float c2 = c * c * static_cast<float>(unit_q * unit_q);  // |u|^2 = unit_q^2
+    const std::int32_t off[8] = {-F - 1, -F, -F + 1, -1, 1, F - 1, F, F + 1};
+    static constexpr int ox[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
+    static constexpr int oy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
+    lsd_workspace::region_point* __restrict reg = ws_.region.data();
+    std::uint8_t* __restrict st = ws_.status.data();
+    const std::int16_t* __restrict u = ws_.dir.data();
+    std::size_t n = 0;
+    reg[n++] = {seed, sx, sy};
+    st[seed] = used;
+    float Sx = u[2 * seed], Sy = u[2 * seed + 1];
+    for (std::size_t r = 0; r < n; ++r) {
+      const lsd_workspace::region_point pt = reg[r];
+      // Branch-free gather of the unused neighbours, then the (few) alignment tests.
+      unsigned mask = 0;
+      for (int k = 0; k < 8; ++k) mask |= static_cast<unsigned>(st[pt.index + off[k]] == unused) << k;
+      while (mask != 0) {
+        const int k = lowest_bit(mask);
+        mask &= mask - 1;
+        const std::int32_t q = pt.index + off[k];
+        const float qx = u[2 * q], qy = u[2 * q + 1];
+        const float d = qx * Sx + qy * Sy;
+        if (!aligned_sum(d, Sx * Sx + Sy * Sy, c, c2)) continue;
+        st[q] = used;
+        reg[n++] = {q, pt.x + ox[k], pt.y + oy[k]};
+        Sx += qx;
+        Sy += qy;
+      }
+    }
+    reg_n_ = n;
+  }
+
+  struct region_span {
+    lsd_workspace::region_point* first;
+    std::size_t n;
+    lsd_workspace::region_point* begin() const noexcept { return first; }
+    lsd_workspace::region_point* end() const noexcept { return first + n; }
+    std::size_t size() const noexcept { return n; }
+    lsd_workspace::region_point& operator[](std::size_t i) const noexcept { return first[i]; }
+  };
+  region_span region() const noexcept { return {ws_.region.data(), reg_n_}; }
+
+  static int lowest_bit(unsigned m) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+    return __builtin_ctz(m);
+#else
+    int k = 0;
+    while (!(m & 1u)) {
+      m >>= 1;
+      ++k;
+    }
+    return k;
+#endif
+  }
+
+  lsd_rect region_to_rect(double p) const {
+    const region_span reg = region();
+    const float* mg = ws_.mag.data();
+    double sw = 0, sx = 0, sy = 0, Ux = 0, Uy = 0;
+    for (const auto& pt : reg) {
+      const double m = mg[pt.index];
+      sw += m;
+      sx += m * pt.x;
+      sy += m * pt.y;
+      Ux += ws_.dir[2 * static_cast<std::size_t>(pt.index)];
+      Uy += ws_.dir[2 * static_cast<std::size_t>(pt.index) + 1];
+    }
+    lsd_rect r;
+    r.cx = sx / sw;
+    r.cy = sy / sw;
+    double sxx = 0, syy = 0, sxy = 0;
+    for (const auto& pt : reg) {
+      const double m = mg[pt.index], ex = pt.x - r.cx, ey = pt.y - r.cy;
+      sxx += m * ex * ex;
+      syy += m * ey * ey;
+      sxy += m * ex * ey;
+    }
+    const double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+    r.dx = std::cos(theta);
+    r.dy = std::sin(theta);
+    if (r.dx * Ux + r.dy * Uy < 0) {
+      r.dx = -r.dx;
+      r.dy = -r.dy;
+    }
+    r.lmin = r.lmax = r.wmin = r.wmax = 0;
+    for (const auto& pt : reg) {
+      const double ex = pt.x - r.cx, ey = pt.y - r.cy;
+      const double l = ex * r.dx + ey * r.dy, w = -ex * r.dy + ey * r.dx;
+      r.lmin = std::min(r.lmin, l);
+      r.lmax = std::max(r.lmax, l);
+      r.wmin = std::min(r.wmin, w);
+      r.wmax = std::max(r.wmax, w);
+    }
+    if (r.width() < 1.0) {
+      const double mid = 0.5 * (r.wmin + r.wmax);
+      r.wmin = mid - 0.5;
+      r.wmax = mid + 0.5;
+    }
+    r.p = p;
+    return r;
+  }
+
+  double density(const lsd_rect& r) const noexcept {
+    const double a = r.length() * r.width();
+    return a > 0 ? static_cast<double>(reg_n_) / a
+                 : std::numeric_limits<double>::infinity();
+  }
+
+  // -log10 NFA of rectangle r: count the pixels with centres inside and those aligned.
+  double rect_log_nfa(const lsd_rect& r) const {
+    const int Ws = ws_.sub_w, Hs = ws_.sub_h, F = Ws + 2;
+    constexpr double eps = 1e-4;
+    double ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
+    for (double l : {r.lmin, r.lmax})
+      for (double w : {r.wmin, r.wmax}) {
+        const double y = r.cy + l * r.dy + w * r.dx;
+        ylo = std::min(ylo, y);
+        yhi = std::max(yhi, y);
+      }
+    const int y0 = std::max(0, static_cast<int>(std::ceil(ylo - eps)));
+    const int y1 = std::min(Hs - 1, static_cast<int>(std::floor(yhi + eps)));
+    // Aligned: u . d >= cos(p pi), in Q14 x Q14 = Q28 integers.
+    const std::int32_t idx = static_cast<std::int32_t>(std::lround(r.dx * unit_q));
+    const std::int32_t idy = static_cast<std::int32_t>(std::lround(r.dy * unit_q));
+    const double cp = std::cos(r.p * constants<double>::pi());
+    const std::int32_t icp = static_cast<std::int32_t>(std::ceil(cp * unit_q * unit_q));
+    const bool need_status = !(cp > 0);
+    std::int64_t n = 0, k = 0;
+    for (int y = y0; y <= y1; ++y) {
+      const double ry = y - r.cy;
+      double xlo = -std::numeric_limits<double>::infinity(), xhi = -xlo;
+      // Along the direction: (x - cx) dx + ry dy in [lmin, lmax].
+      if (std::abs(r.dx) > 1e-12) {
+        double a = r.cx + (r.lmin - ry * r.dy) / r.dx, b = r.cx + (r.lmax - ry * r.dy) / r.dx;
+        if (a > b) std::swap(a, b);
+        xlo = std::max(xlo, a);
+        xhi = std::min(xhi, b);
+      } else {
+        const double t = ry * r.dy;
+        if (t < r.lmin - eps || t > r.lmax + eps) continue;
+      }
+      // Across: -(x - cx) dy + ry dx in [wmin, wmax].
+      if (std::abs(r.dy) > 1e-12) {
+        double a = r.cx - (r.wmin - ry * r.dx) / r.dy, b = r.cx - (r.wmax - ry * r.dx) / r.dy;
+        if (a > b) std::swap(a, b);
+        xlo = std::max(xlo, a);
+        xhi = std::min(xhi, b);
+      } else {
+        const double t = ry * r.dx;
+        if (t < r.wmin - eps || t > r.wmax + eps) continue;
+      }
+      const int x0 = std::max(0, static_cast<int>(std::ceil(xlo - eps)));
+      const int x1 = std::min(Ws - 1, static_cast<int>(std::floor(xhi + eps)));
+      if (x1 < x0) continue;
+      n += x1 - x0 + 1;
+      const std::size_t base = static_cast<std::size_t>(y + 1) * F + 1;
+      const std::int16_t* u = ws_.dir.data() + 2 * base;
+      int kk = 0;
+      if (!need_status) {
+        for (int x = x0; x <= x1; ++x) kk += (u[2 * x] * idx + u[2 * x + 1] * idy >= icp) ? 1 : 0;
+      } else {
+        const std::uint8_t* st = ws_.status.data() + base;
+        for (int x = x0; x <= x1; ++x)
+          kk += (st[x] != notdef && u[2 * x] * idx + u[2 * x + 1] * idy >= icp) ? 1 : 0;
+      }
+      k += kk;
+    }
+    if (n == 0) return -log_nt_;
+    return -(log_nt_ + log10_binomial_tail(n, k, r.p));
+  }
+
+  // §4.8: try to lower the NFA (raise -log10 NFA) by finer precision and thinner rectangles.
+  double improve(lsd_rect& rec) const {
+    double best = rect_log_nfa(rec);
+    if (best > p_.log_eps) return best;
+    auto try_steps = [&](auto step) {
+      lsd_rect r = rec;
+      for (int i = 0; i < 5; ++i) {
+        if (!step(r)) break;
+        const double v = rect_log_nfa(r);
+        if (v > best) {
+          best = v;
+          rec = r;
+        }
+      }
+    };
+    try_steps([](lsd_rect& r) { r.p *= 0.5; return true; });
+    if (best > p_.log_eps) return best;
+    try_steps([](lsd_rect& r) {
+      if (r.width() - 0.5 < 0.5) return false;
+      r.wmin += 0.25;
+      r.wmax -= 0.25;
+      return true;
+    });
+    if (best > p_.log_eps) return best;
+    try_steps([](lsd_rect& r) {
+      if (r.width() - 0.5 < 0.5) return false;
+      r.wmin += 0.5;
+      r.offset += 0.25;
+      return true;
+    });
+    if (best > p_.log_eps) return best;
+    try_steps([](lsd_rect& r) {
+      if (r.width() - 0.5 < 0.5) return false;
+      r.wmax -= 0.5;
+      r.offset -= 0.25;
+      return true;
+    });
+    if (best > p_.log_eps) return best;
+    try_steps([](lsd_rect& r) { r.p *= 0.5; return true; });
+    return best;
+  }
+
+  // §4.7. Returns false when the region is rejected.
+  bool refine(lsd_rect& rec, double tau) {
+    if (density(rec) >= p_.density_threshold) return true;
+    region_span reg = region();
+    const lsd_workspace::region_point seed = reg[0];
+    const float su = ws_.dir[2 * static_cast<std::size_t>(seed.index)];
+    const float sv = ws_.dir[2 * static_cast<std::size_t>(seed.index) + 1];
+    const double radius = rec.width();
+    double sum = 0, sum2 = 0;
+    int n = 0;
+    for (const auto& pt : reg) {
+      ws_.status[static_cast<std::size_t>(pt.index)] = unused;
+      const double ddx = pt.x - seed.x, ddy = pt.y - seed.y;
+      if (ddx * ddx + ddy * ddy < radius * radius) {
+        const float u = ws_.dir[2 * static_cast<std::size_t>(pt.index)];
+        const float v = ws_.dir[2 * static_cast<std::size_t>(pt.index) + 1];
+        const double a = std::atan2(static_cast<double>(su * v - sv * u),
+                                    static_cast<double>(su * u + sv * v));
+        sum += a;
+        sum2 += a * a;
+        ++n;
+      }
+    }
+    const double mean = n > 0 ? sum / n : 0.0;
+    const double var = n > 0 ? std::max(0.0, sum2 / n - mean * mean) : 0.0;
+    const double tau2 = 2.0 * std::sqrt(var);
+    grow(seed.index, seed.x, seed.y, static_cast<float>(std::cos(tau2)));
+    reg = region();
+    if (reg.size() < 2) return false;
+    rec = region_to_rect(rec.p);
+    if (density(rec) >= p_.density_threshold) return true;
+    // Shrink the region around the seed.
+    const double e1x = rec.cx + rec.lmin * rec.dx, e1y = rec.cy + rec.lmin * rec.dy;
+    const double e2x = rec.cx + rec.lmax * rec.dx, e2y = rec.cy + rec.lmax * rec.dy;
+    double rad = std::max(std::hypot(e1x - seed.x, e1y - seed.y), std::hypot(e2x - seed.x, e2y - seed.y));
+    (void)tau;
+    while (density(rec) < p_.density_threshold) {
+      rad *= 0.75;
+      std::size_t keep = 0;
+      for (std::size_t i = 0; i < reg.size(); ++i) {
+        const double ddx = reg[i].x - seed.x, ddy = reg[i].y - seed.y;
+        if (ddx * ddx + ddy * ddy <= rad * rad)
+          reg[keep++] = reg[i];
+        else
+          ws_.status[static_cast<std::size_t>(reg[i].index)] = unused;
+      }
+      reg.n = reg_n_ = keep;
+      if (reg.size() < 2) return false;
+      rec = region_to_rect(rec.p);
+    }
+    return true;
+  }
+
+  void search() {
+    const double tau = p_.angle_tolerance * constants<double>::deg_to_rad();
+    const double prob = p_.angle_tolerance / 180.0;
+    const int Ws = ws_.sub_w, Hs = ws_.sub_h, F = Ws + 2;
+    log_nt_ = 2.5 * (std::log10(static_cast<double>(Ws)) + std::log10(static_cast<double>(Hs))) +
+              std::log10(11.0);
+    const std::size_t min_size = static_cast<std::size_t>(-log_nt_ / std::log10(prob));
+    const double inv = p_.scale < 1.0 ? 1.0 / p_.scale : 1.0;
+    const float cos_tau = static_cast<float>(std::cos(tau));
+    for (std::size_t o = 0; o < n_defined_; ++o) {
+      const std::int32_t seed = ws_.order[o];
+#if defined(__GNUC__) || defined(__clang__)
+      // Seeds jump around the image: fetch a later seed's neighbourhood ahead of time.
+      if (o + 8 < n_defined_) {
+        const std::int32_t ahead = ws_.order[o + 8];
+        __builtin_prefetch(ws_.status.data() + ahead - F);
+        __builtin_prefetch(ws_.status.data() + ahead + F);
+        __builtin_prefetch(ws_.dir.data() + 2 * (ahead - F));
+        __builtin_prefetch(ws_.dir.data() + 2 * ahead);
+        __builtin_prefetch(ws_.dir.data() + 2 * (ahead + F));
+      }
+#endif
+      if (ws_.status[static_cast<std::size_t>(seed)] != unused) continue;
+      const int sy = seed / F - 1, sx = seed % F - 1;
+      grow(seed, sx, sy, cos_tau);
+      if (reg_n_ < min_size) continue;
+      lsd_rect rec = region_to_rect(prob);
+      if (p_.refine && !refine(rec, tau)) continue;
+      const double lnfa = improve(rec);
+      if (!(lnfa > p_.log_eps)) continue;
+      const double nx = -rec.dy, ny = rec.dx;
+      const double ax = rec.cx + rec.lmin * rec.dx + rec.offset * nx + 0.5;
+      const double ay = rec.cy + rec.lmin * rec.dy + rec.offset * ny + 0.5;
+      const double bx = rec.cx + rec.lmax * rec.dx + rec.offset * nx + 0.5;
+      const double by = rec.cy + rec.lmax * rec.dy + rec.offset * ny + 0.5;
+      lsd_segment s;
+      s.segment = segment2f(static_cast<float>(ax * inv), static_cast<float>(ay * inv),
+                            static_cast<float>(bx * inv), static_cast<float>(by * inv));
+      s.width = static_cast<float>(rec.width() * inv);
+      s.log_nfa = static_cast<float>(lnfa);
+      s.precision = static_cast<float>(rec.p);
+      ws_.segments.push_back(s);
+    }
+  }
+
+  lsd_workspace& ws_;
+  const lsd_params& p_;
+  float max_mag_ = 0;
+  std::size_t n_defined_ = 0;
+  std::size_t reg_n_ = 0;  // size of the current region in ws_.region
+  double log_nt_ = 0;
+};
+
+}  // namespace detail
+
+/// Check `p` (throws doorgeom::invalid_argument naming the field).
+inline void check_lsd_params(const lsd_params& p) {
+  DOORGEOM_CHECK(p.scale > 0 && p.scale <= 1, "lsd: params.scale must be in (0, 1]");
+  DOORGEOM_CHECK(p.sigma_scale > 0 && std::isfinite(p.sigma_scale), "lsd: params.sigma_scale must be > 0");
+  DOORGEOM_CHECK(p.quant >= 0 && std::isfinite(p.quant), "lsd: params.quant must be >= 0");
+  DOORGEOM_CHECK(p.angle_tolerance > 0 && p.angle_tolerance < 180,
+                 "lsd: params.angle_tolerance must be in (0, 180) degrees");
+  DOORGEOM_CHECK(std::isfinite(p.log_eps), "lsd: params.log_eps must be finite");
+  DOORGEOM_CHECK(p.density_threshold >= 0 && p.density_threshold <= 1,
+                 "lsd: params.density_threshold must be in [0, 1]");
+  DOORGEOM_CHECK(p.n_bins >= 1, "lsd: params.n_bins must be >= 1");
+}
+
+/// Detect line segments in `img` (LSD, see the file comment). The result lives in `ws` and stays
+/// valid until the next call with the same workspace; a call on an image of the size of the
+/// previous one allocates nothing. A 0x0, 1x1 or constant image gives no segment.
+template <class T>
+inline const std::vector<lsd_segment>& detect_line_segments(image_view<const T> img,
+                                                            const lsd_params& params,
+                                                            lsd_workspace& ws) {
+  static_assert(std::is_same<T, std::uint8_t>::value || std::is_same<T, std::uint16_t>::value ||
+                    std::is_same<T, float>::value,
+                "doorgeom: detect_line_segments supports uint8_t, uint16_t and float");
+  check_lsd_params(params);
+  detail::lsd_engine(ws, params).run<T>(img);
+  return ws.segments;
+}
+
+/// Convenience overload: its own workspace, returns a copy (allocates).
+template <class T>
+[[nodiscard]] inline std::vector<lsd_segment> detect_line_segments(image_view<const T> img,
+                                                                   const lsd_params& params = {}) {
+  lsd_workspace ws;
+  return detect_line_segments<T>(img, params, ws);
+}
+
+}  // namespace doorgeom
