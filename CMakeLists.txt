@@ -63,7 +63,9 @@ endif()
 
 # Optional peers, detected once for tests, benchmarks and examples alike.
 if(DOORGEOM_BUILD_TESTS OR DOORGEOM_BUILD_BENCH OR DOORGEOM_BUILD_EXAMPLES)
-  find_package(OpenCV QUIET COMPONENTS core imgproc)
+  # imgcodecs (cv::imread in the OpenCV tests) and ximgproc (FastLineDetector, EdgeDrawing peers in
+  # the benchmarks) are optional: OpenCV_LIBS lists them when they are installed.
+  find_package(OpenCV QUIET COMPONENTS core imgproc OPTIONAL_COMPONENTS imgcodecs ximgproc)
   # Debian 12's PCL pulls in VTK, whose exported targets name MPI::MPI_C: give it C and MPI.
   include(CheckLanguage)
   check_language(C)

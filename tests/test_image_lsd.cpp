@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <doorgeom/eval/segment_metrics.hpp>
+#include <doorgeom/image/lsd.hpp>
+
+#include "image_scenes.hpp"
+
+using namespace doorgeom;
+
+namespace {
+std::vector<segment2f> just_segments(const std::vector<lsd_segment>& v) {
+  std::vector<segment2f> out;
+  for (const auto& s : v) out.push_back(s.segment);
+  return out;
+}
+}  // namespace
+
+TEST(image_lsd, step_edge_gives_one_segment_along_it) {
+  const auto img = test_scenes::step_edge(100, 80, 50);
+  const auto segs = detect_line_segments<std::uint8_t>(img.view());
+  ASSERT_EQ(segs.size(), 1u);
+  const auto& s = segs[0];
+  // The edge lies between columns 49 and 50.
+  EXPECT_NEAR(s.segment.a.x(), 49.5f, 0.6f);
+  EXPECT_NEAR(s.segment.b.x(), 49.5f, 0.6f);
+  EXPECT_GT(length(s.segment), 0.85f * 80);
+  EXPECT_GT(s.log_nfa, 0.0f);
+  EXPECT_GE(s.width, 1.0f);
+  // Orientation convention: on screen (y down) the brighter side is on the left of a -> b, so a
+  // dark-left / bright-right vertical edge runs downwards.
+  EXPECT_LT(s.segment.a.y(), s.segment.b.y());
+}
+
+TEST(image_lsd, step_edge_without_subsampling) {
+  lsd_params p;
+  p.scale = 1.0;
+  const auto img = test_scenes::step_edge(90, 60, 30);
+  const auto segs = detect_line_segments<std::uint8_t>(img.view(), p);
+  ASSERT_EQ(segs.size(), 1u);
+  EXPECT_NEAR(segs[0].segment.a.x(), 29.5f, 0.3f);
+  EXPECT_NEAR(segs[0].segment.b.x(), 29.5f, 0.3f);
+}
+
+TEST(image_lsd, degenerate_images_give_nothing) {
+  for (int w : {0, 1, 2, 7})
+    for (int h : {0, 1, 2, 5}) {
+      std::vector<std::uint8_t> px(static_cast<std::size_t>(w * h), 77);
+      const image_view<const std::uint8_t> v(px.data(), w, h);
+      EXPECT_TRUE(detect_line_segments<std::uint8_t>(v).empty()) << w << "x" << h;
+    }
+  const image<std::uint8_t> constant(320, 240, 128);
+  EXPECT_TRUE(detect_line_segments<std::uint8_t>(constant.view()).empty());
+  const image<float> nan_img(64, 48, std::numeric_limits<float>::quiet_NaN());
+  EXPECT_TRUE(detect_line_segments<float>(nan_img.view()).empty());
+}
+
+TEST(image_lsd, pixel_types_agree) {
+  test_scenes::scene_params sp;
+  sp.width = 320;
+  sp.height = 240;
+  sp.seed = 7;
+  const auto sc = test_scenes::quads(sp);
+  image<std::uint16_t> u16(sc.img.width(), sc.img.height());
+  image<float> f32(sc.img.width(), sc.img.height());
+  for (int y = 0; y < sc.img.height(); ++y)
+    for (int x = 0; x < sc.img.width(); ++x) u16(x, y) = f32(x, y) = sc.img(x, y);
+  const auto a = detect_line_segments<std::uint8_t>(sc.img.view());
+  const auto b = detect_line_segments<std::uint16_t>(u16.view());
+  const auto c = detect_line_segments<float>(f32.view());
+  ASSERT_FALSE(a.empty());
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), c.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].segment.a, b[i].segment.a);
+    EXPECT_EQ(a[i].segment.b, c[i].segment.b);
+    EXPECT_EQ(a[i].log_nfa, c[i].log_nfa);
+  }
+}
+
+TEST(image_lsd, nan_is_no_data) {
+  image<float> img(100, 120, 50.0f);
+  for (int y = 0; y < 120; ++y)
+    for (int x = 50; x < 100; ++x) img(x, y) = 200.0f;
+  for (int y = 60; y < 120; ++y)
+    for (int x = 0; x < 100; ++x) img(x, y) = std::numeric_limits<float>::quiet_NaN();
+  const auto segs = detect_line_segments<float>(img.view());
+  ASSERT_EQ(segs.size(), 1u);
+  for (const auto& pt : {segs[0].segment.a, segs[0].segment.b}) {
+    EXPECT_NEAR(pt.x(), 49.5f, 0.6f);
+    EXPECT_LT(pt.y(), 60.0f);  // nothing detected in the no-data half
+  }
+  EXPECT_GT(length(segs[0].segment), 40.0f);
+}
+
+TEST(image_lsd, finds_the_edges_of_a_clean_scene) {
+  test_scenes::scene_params sp;
+  sp.seed = 11;
+  const auto sc = test_scenes::quads(sp);
+  const auto segs = just_segments(detect_line_segments<std::uint8_t>(sc.img.view()));
+  const double recall = segment_coverage(sc.truth, segs).ratio();
+  const double precision = segment_coverage(segs, sc.truth).ratio();
+  EXPECT_GT(recall, 0.9);
+  EXPECT_GT(precision, 0.9);
+  for (const auto& s : detect_line_segments<std::uint8_t>(sc.img.view())) {
+    EXPECT_GT(s.log_nfa, 0.0f);
+    EXPECT_GT(s.precision, 0.0f);
+    EXPECT_LE(s.precision, 0.125f + 1e-6f);
+  }
+}
+
+TEST(image_lsd, refinement_off_and_stricter_epsilon) {
+  test_scenes::scene_params sp;
+  sp.seed = 3;
+  sp.noise_sigma = 6;
+  sp.texture = 25;
+  const auto sc = test_scenes::quads(sp);
+  lsd_params plain;
+  lsd_params no_refine;
+  no_refine.refine = false;
+  lsd_params strict;
+  strict.log_eps = 20;
+  const auto a = detect_line_segments<std::uint8_t>(sc.img.view(), plain);
+  const auto b = detect_line_segments<std::uint8_t>(sc.img.view(), no_refine);
+  const auto c = detect_line_segments<std::uint8_t>(sc.img.view(), strict);
+  EXPECT_FALSE(b.empty());
+  EXPECT_LT(c.size(), a.size());
+  for (const auto& s : c) EXPECT_GT(s.log_nfa, 20.0f);
+}
+
+TEST(image_lsd, workspace_reuse_is_deterministic) {
+  test_scenes::scene_params sp;
+  sp.seed = 5;
+  sp.texture = 20;
+  sp.noise_sigma = 3;
+  const auto sc = test_scenes::quads(sp);
+  const auto fresh = detect_line_segments<std::uint8_t>(sc.img.view());
+  lsd_workspace ws;
+  const auto small = test_scenes::step_edge(50, 40, 20);
+  for (int round = 0; round < 3; ++round) {
+    const auto& again = detect_line_segments<std::uint8_t>(sc.img.view(), lsd_params{}, ws);
+    ASSERT_EQ(again.size(), fresh.size());
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      EXPECT_EQ(again[i].segment.a, fresh[i].segment.a);
+      EXPECT_EQ(again[i].segment.b, fresh[i].segment.b);
+    }
+    // A different size in between must not leave stale state behind.
+    EXPECT_EQ(detect_line_segments<std::uint8_t>(small.view(), lsd_params{}, ws).size(), 1u);
+  }
+}
+
+TEST(image_lsd, rejects_bad_parameters) {
+  const image<std::uint8_t> img(10, 10, 0);
+  auto bad = [&](auto mutate) {
+    lsd_params p;
+    mutate(p);
+    EXPECT_THROW((void)detect_line_segments<std::uint8_t>(img.view(), p), doorgeom::invalid_argument);
+  };
+  bad([](lsd_params& p) { p.scale = 0; });
+  bad([](lsd_params& p) { p.scale = 1.5; });
+  bad([](lsd_params& p) { p.sigma_scale = 0; });
+  bad([](lsd_params& p) { p.quant = -1; });
+  bad([](lsd_params& p) { p.angle_tolerance = 0; });
+  bad([](lsd_params& p) { p.angle_tolerance = 180; });
+  bad([](lsd_params& p) { p.density_threshold = 1.5; });
+  bad([](lsd_params& p) { p.n_bins = 0; });
+  bad([](lsd_params& p) { p.log_eps = std::numeric_limits<double>::infinity(); });
+}
+
+TEST(image_lsd, spiral_does_not_overflow) {
+  const auto img = test_scenes::spiral(1200, 1000, 25);
+  const auto segs = detect_line_segments<std::uint8_t>(img.view());
+  EXPECT_GT(segs.size(), 100u);
+  for (const auto& s : segs) {
+    for (const auto& pt : {s.segment.a, s.segment.b}) {
+      EXPECT_TRUE(std::isfinite(pt.x()) && std::isfinite(pt.y()));
+      EXPECT_GE(pt.x(), -1.0f);
+      EXPECT_LE(pt.x(), 1200.0f);
+      EXPECT_GE(pt.y(), -1.0f);
+      EXPECT_LE(pt.y(), 1000.0f);
+    }
+    EXPECT_TRUE(std::isfinite(s.log_nfa));
+    EXPECT_GT(s.width, 0.0f);
+  }
+}
+
+TEST(image_lsd, large_8000x8000_image) {
+  // A dark square on a bright background, far larger than any camera frame.
+  const int n = 8000;
+  image<std::uint8_t> img(n, n, 190);
+  for (int y = 2000; y < 6000; ++y)
+    for (int x = 1500; x < 6500; ++x) img(x, y) = 60;
+  const std::vector<segment2f> truth = {
+      {1499.5f, 1999.5f, 6499.5f, 1999.5f}, {6499.5f, 1999.5f, 6499.5f, 5999.5f},
+      {6499.5f, 5999.5f, 1499.5f, 5999.5f}, {1499.5f, 5999.5f, 1499.5f, 1999.5f}};
+  const auto segs = just_segments(detect_line_segments<std::uint8_t>(img.view()));
+  EXPECT_GE(segs.size(), 4u);
+  EXPECT_GT(segment_coverage(truth, segs).ratio(), 0.97);
+  EXPECT_GT(segment_coverage(segs, truth).ratio(), 0.97);
+}
