@@ -34,6 +34,8 @@ std::vector<std::uint8_t> to_rgb8(const loaded_image& in);
 
 bool write_png_gray8(const std::string& path, doorgeom::image_view<const std::uint8_t> img);
 bool write_png_rgb8(const std::string& path, int width, int height, const std::uint8_t* rgb);
+/// PNG-encode interleaved 8-bit RGB into memory (for embedding in SVG overlays).
+std::vector<unsigned char> encode_png_rgb8(int width, int height, const std::uint8_t* rgb);
 /// 16-bit grayscale PNG (big-endian samples, zlib stream of stored blocks: valid, uncompressed).
 bool write_png_gray16(const std::string& path, doorgeom::image_view<const std::uint16_t> img);
 

@@ -19,6 +19,11 @@
 #include "doorgeom/core/traits.hpp"
 #include "doorgeom/core/types.hpp"
 
+#include "doorgeom/image/canny.hpp"
+#include "doorgeom/image/gaussian.hpp"
+#include "doorgeom/image/gradient.hpp"
+#include "doorgeom/image/lsd.hpp"
+
 #include "doorgeom/segments/fill_ratio.hpp"
 #include "doorgeom/segments/merge.hpp"
 
@@ -26,3 +31,4 @@
 
 #include "doorgeom/eval/cluster_metrics.hpp"
 #include "doorgeom/eval/detection_metrics.hpp"
+#include "doorgeom/eval/segment_metrics.hpp"

@@ -52,6 +52,9 @@
 #include "doorgeom/core/line.hpp"
 #include "doorgeom/core/polygon.hpp"
 #include "doorgeom/core/segment.hpp"
+#include "doorgeom/image/canny.hpp"
+#include "doorgeom/image/gaussian.hpp"
+#include "doorgeom/image/lsd.hpp"
 #include "doorgeom/segments/fill_ratio.hpp"
 #include "doorgeom/segments/merge.hpp"
 
@@ -89,6 +92,11 @@ struct line_door_params {
 
   /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
   static line_door_params paper() { return line_door_params{}; }
+  /// doorgeom's improved defaults (see the README for the measurements behind them).
+  static line_door_params improved() {
+    line_door_params p;
+    return p;
+  }
 
   void validate() const {
     DOORGEOM_CHECK(vertical_tolerance_deg > 0 && vertical_tolerance_deg < 45,
@@ -193,6 +201,26 @@ inline std::optional<segment<Scalar>> find_skirting(const std::vector<segment<Sc
 }
 
 }  // namespace detail
+
+/// The image front end of §3.2-3.3: a 5x5 Gaussian low-pass, LSD on the smoothed image, and a
+/// Canny edge map of it for the fill ratio (the paper's edge image; thresholds are not given,
+/// OpenCV's customary 50 / 150 on the smoothed image are used).
+struct line_door_frontend_params {
+  gaussian_params blur{5, 0.0};  ///< §3.2: 5x5 Gaussian (sigma from the kernel size)
+  lsd_params lsd{};              ///< §3.3: LSD with its published defaults
+  canny_params canny{};          ///< edge image img_e for Algorithm 2
+};
+
+/// Everything a frame needs, reused from frame to frame: after the first frame, a frame of the
+/// same size allocates nothing.
+struct line_door_detector_workspace {
+  gaussian_workspace blur;
+  lsd_workspace lsd;
+  canny_workspace canny;
+  image<std::uint8_t> smoothed, edges;
+  std::vector<segment2f> segments;
+  line_door_workspace<float> doors;
+};
 
 /// Detect doors from line segments and an edge image (non-zero = edge) of a width x height frame:
 /// the part of the pipeline after the front end, for users who bring their own segment detector.
@@ -375,6 +403,44 @@ template <class Scalar, class E>
   line_door_workspace<Scalar> ws;
   line_door_result<Scalar> out;
   detect_line_doors(segments, edges, edges.width(), edges.height(), p, ws, out);
+  return out;
+}
+
+/// Front end only (§3.2-3.3): smoothed image, LSD segments and the Canny edge map into `ws`.
+inline void line_door_frontend(image_view<const std::uint8_t> gray,
+                               const line_door_frontend_params& fp,
+                               line_door_detector_workspace& ws) {
+  const int w = gray.width(), h = gray.height();
+  if (ws.smoothed.width() != w || ws.smoothed.height() != h) {
+    ws.smoothed.resize(w, h);
+    ws.edges.resize(w, h);
+  }
+  ws.segments.clear();
+  if (gray.empty()) return;
+  gaussian_blur(gray, ws.smoothed.view(), fp.blur, ws.blur);
+  const image_view<const std::uint8_t> smoothed(ws.smoothed.view());
+  const auto& found = detect_line_segments(smoothed, fp.lsd, ws.lsd);
+  for (const auto& s : found) ws.segments.push_back(s.segment);
+  canny(smoothed, ws.edges.view(), fp.canny, ws.canny);
+}
+
+/// The whole pipeline on a grayscale frame: front end, then detect_line_doors.
+inline void detect_line_doors(image_view<const std::uint8_t> gray, const line_door_params& p,
+                              const line_door_frontend_params& fp,
+                              line_door_detector_workspace& ws, line_door_result<float>& out) {
+  p.validate();
+  line_door_frontend(gray, fp, ws);
+  detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
+                    gray.height(), p, ws.doors, out);
+}
+
+/// Convenience overload (allocates its workspace).
+[[nodiscard]] inline line_door_result<float> detect_line_doors(
+    image_view<const std::uint8_t> gray, const line_door_params& p = {},
+    const line_door_frontend_params& fp = {}) {
+  line_door_detector_workspace ws;
+  line_door_result<float> out;
+  detect_line_doors(gray, p, fp, ws, out);
   return out;
 }
 
