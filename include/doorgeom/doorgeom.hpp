@@ -21,3 +21,11 @@
 
 #include "doorgeom/eval/cluster_metrics.hpp"
 #include "doorgeom/eval/detection_metrics.hpp"
+
+#include "doorgeom/io/pcd_write.hpp"
+
+#include "doorgeom/synth/presets.hpp"
+#include "doorgeom/synth/render.hpp"
+#include "doorgeom/synth/scene.hpp"
+#include "doorgeom/synth/sensors.hpp"
+#include "doorgeom/synth/synth.hpp"
