@@ -88,8 +88,7 @@ TEST(synth_render, corridor_floor_depth_equals_floor_plane) {
 
 TEST(synth_render, organized_cloud_reprojects_onto_its_pixels) {
   for (const std::string name : {"door_leaf_3d", "hallway_sweep", "corridor_lines"}) {
-    ds::shot sh = ds::presets::make(name, 5, 2);
-    const ds::frame f = ds::render(sh);
+    const ds::frame f = ds::render(ds::scaled(ds::presets::make(name, 5, 2), 0.5));
     const auto& cam = f.depth_camera;
     ASSERT_EQ(f.cloud.width, static_cast<std::size_t>(cam.width)) << name;
     ASSERT_EQ(f.cloud.height, static_cast<std::size_t>(cam.height)) << name;
@@ -129,8 +128,8 @@ TEST(synth_render, ideal_cloud_points_lie_on_the_scene_planes) {
 
 TEST(synth_render, same_shot_gives_identical_bytes) {
   for (const std::string& name : ds::presets::names()) {
-    const ds::frame a = ds::render(ds::presets::make(name, 11, 3));
-    const ds::frame b = ds::render(ds::presets::make(name, 11, 3));
+    const ds::frame a = ds::render(ds::scaled(ds::presets::make(name, 11, 3), 0.5));
+    const ds::frame b = ds::render(ds::scaled(ds::presets::make(name, 11, 3), 0.5));
     ASSERT_EQ(a.rgb.pixels().size(), b.rgb.pixels().size());
     EXPECT_EQ(0, std::memcmp(a.rgb.data(), b.rgb.data(), 3 * a.rgb.pixels().size())) << name;
     EXPECT_EQ(a.gray.pixels(), b.gray.pixels()) << name;
@@ -147,11 +146,11 @@ TEST(synth_render, same_shot_gives_identical_bytes) {
 }
 
 TEST(synth_render, different_seeds_give_different_frames) {
-  const ds::frame a = ds::render(ds::presets::corridor_lines(1, 0));
-  const ds::frame b = ds::render(ds::presets::corridor_lines(2, 0));
+  const ds::frame a = ds::render(ds::scaled(ds::presets::corridor_lines(1, 0), 0.25));
+  const ds::frame b = ds::render(ds::scaled(ds::presets::corridor_lines(2, 0), 0.25));
   EXPECT_NE(a.gray.pixels(), b.gray.pixels());
   // the noise seed alone changes the image but not the scene's labels
-  ds::shot s1 = ds::presets::door_leaf_3d(1, 0), s2 = ds::presets::door_leaf_3d(1, 0);
+  ds::shot s1 = ds::scaled(ds::presets::door_leaf_3d(1, 0), 0.25), s2 = s1;
   s2.noise_seed += 1;
   const ds::frame c = ds::render(s1), d = ds::render(s2);
   EXPECT_NE(c.gray.pixels(), d.gray.pixels());
@@ -161,7 +160,7 @@ TEST(synth_render, different_seeds_give_different_frames) {
 TEST(synth_render, noise_free_images_have_no_noise) {
   ds::render_options opt;
   opt.noise_free = true;
-  ds::shot s1 = ds::presets::door_leaf_3d(1, 4), s2 = s1;
+  ds::shot s1 = ds::scaled(ds::presets::door_leaf_3d(1, 4), 0.25), s2 = s1;
   s2.noise_seed = 12345;
   const ds::frame a = ds::render(s1, opt), b = ds::render(s2, opt);
   EXPECT_EQ(a.gray.pixels(), b.gray.pixels());

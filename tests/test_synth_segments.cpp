@@ -159,7 +159,7 @@ TEST(synth_segments, segments_are_finite_and_inside_the_image) {
   for (const std::string& name : ds::presets::names()) {
     ds::render_options opt;
     opt.images = true;
-    const ds::frame f = ds::render(ds::presets::make(name, 2, 1), opt);
+    const ds::frame f = ds::render(ds::scaled(ds::presets::make(name, 2, 1), 0.5), opt);
     for (const auto& s : f.truth.segments) {
       ASSERT_TRUE(doorgeom::all_finite(s.seg.a) && doorgeom::all_finite(s.seg.b)) << name;
       for (const vec2d& p : {s.seg.a, s.seg.b}) {

@@ -77,6 +77,20 @@ struct shot {
   std::uint64_t noise_seed = 0;                      ///< seed of image noise and sensor noise
 };
 
+/// The same shot with the colour camera's resolution scaled by `factor` (same field of view):
+/// quick previews and fast tests. The ToF depth camera keeps its own resolution.
+inline shot scaled(shot sh, double factor) {
+  DOORGEOM_CHECK(factor > 0 && std::isfinite(factor), "scaled: factor must be finite and > 0");
+  pinhole_camerad& c = sh.camera;
+  c.width = std::max(1, static_cast<int>(std::lround(c.width * factor)));
+  c.height = std::max(1, static_cast<int>(std::lround(c.height * factor)));
+  c.fx *= factor;
+  c.fy *= factor;
+  c.cx = (c.cx + 0.5) * factor - 0.5;
+  c.cy = (c.cy + 0.5) * factor - 0.5;
+  return sh;
+}
+
 /// What to compute.
 struct render_options {
   bool images = true;         ///< rgb and gray
