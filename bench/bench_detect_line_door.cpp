@@ -91,3 +91,71 @@ void bm_detect_line_doors_from_segments(benchmark::State& state) {
 }
 BENCHMARK(bm_detect_line_doors_from_segments)->Args({640, 320})->Args({640, 480});
 }  // namespace
+
+// ---- The whole pipeline on rendered corridor frames, per stage, beside OpenCV's LSD alone. ----
+#include <doorgeom/synth/corridor_views.hpp>
+#ifdef DOORGEOM_HAVE_OPENCV
+#include <opencv2/imgproc.hpp>
+#endif
+
+namespace {
+const dg::image<std::uint8_t>& corridor_gray(int height) {
+  static dg::image<std::uint8_t> g480, g320;
+  auto& g = height == 480 ? g480 : g320;
+  if (g.empty()) {
+    dg::synth::render_options opt;
+    opt.depth = opt.labels = opt.segments = false;
+    g = dg::synth::render(dg::synth::presets::corridor_door_views(2026, height == 480 ? 8 : 7), opt).gray;
+  }
+  return g;
+}
+
+enum stage { smooth, lsd, canny, doors, total };
+void bm_line_door_pipeline(benchmark::State& state) {
+  const auto& g = corridor_gray(static_cast<int>(state.range(0)));
+  const auto which = static_cast<stage>(state.range(1));
+  const dg::image_view<const std::uint8_t> v(g.view());
+  const auto params = dg::line_door_params::improved();
+  const dg::line_door_frontend_params fp;
+  dg::line_door_detector_workspace ws;
+  dg::line_door_result<float> r;
+  dg::detect_line_doors(v, params, fp, ws, r);  // warm the workspace; fills smoothed/edges/segments
+  const dg::image_view<const std::uint8_t> smoothed(ws.smoothed.view());
+  for (auto _ : state) {
+    switch (which) {
+      case smooth: dg::gaussian_blur(v, ws.smoothed.view(), fp.blur, ws.blur); break;
+      case lsd: benchmark::DoNotOptimize(dg::detect_line_segments(smoothed, fp.lsd, ws.lsd).data()); break;
+      case canny: dg::canny(smoothed, ws.edges.view(), fp.canny, ws.canny); break;
+      case doors:
+        dg::detect_line_doors(ws.segments, dg::image_view<const std::uint8_t>(ws.edges.view()), g.width(),
+                              g.height(), params, ws.doors, r);
+        break;
+      case total: dg::detect_line_doors(v, params, fp, ws, r); break;
+    }
+    benchmark::ClobberMemory();
+  }
+  static const char* names[] = {"smooth", "lsd", "canny", "doors", "total"};
+  state.SetLabel(names[which]);
+  state.counters["segments"] = double(ws.segments.size());
+  state.counters["doors"] = double(r.doors.size());
+}
+BENCHMARK(bm_line_door_pipeline)
+    ->ArgsProduct({{320, 480}, {smooth, lsd, canny, doors, total}})
+    ->Unit(benchmark::kMillisecond);
+
+#ifdef DOORGEOM_HAVE_OPENCV
+void bm_opencv_lsd_alone(benchmark::State& state) {
+  const auto& g = corridor_gray(static_cast<int>(state.range(0)));
+  const cv::Mat m(g.height(), g.width(), CV_8UC1, const_cast<std::uint8_t*>(g.data()));
+  auto lsd = cv::createLineSegmentDetector(cv::LSD_REFINE_STD);
+  std::vector<cv::Vec4f> lines;
+  for (auto _ : state) {
+    lsd->detect(m, lines);
+    benchmark::DoNotOptimize(lines.data());
+  }
+  state.SetLabel("opencv LSD alone (peer)");
+  state.counters["segments"] = double(lines.size());
+}
+BENCHMARK(bm_opencv_lsd_alone)->Arg(320)->Arg(480)->Unit(benchmark::kMillisecond);
+#endif
+}  // namespace

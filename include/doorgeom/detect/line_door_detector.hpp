@@ -89,12 +89,25 @@ struct line_door_params {
   double overlap_iou = 0.0;          ///< two doors overlap when their IoU exceeds this
   double height_ratio = 0.6;         ///< r: doors shorter than r * the best door's height go (paper)
   double min_confidence = 0.0;       ///< keep doors with confidence >= this (paper: no threshold)
+  double min_delta = 0.0;            ///< drop candidates with Delta below this before the overlap
+                                     ///< filter (doorgeom; paper: 0, no such rule)
+  bool bottom_from_skirting = false; ///< bottom corners on the skirting line when SL, SR are
+                                     ///< collinear (doorgeom; paper: the verticals' bottom ends)
 
   /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
   static line_door_params paper() { return line_door_params{}; }
   /// doorgeom's improved defaults (see the README for the measurements behind them).
+  /// Measured on corridor_door_views (seed 7, 100 frames; reported on held-out seed 1, README):
+  /// the paper's model finds nearly every in-scope door but keeps many wall panels and half-door
+  /// pairings; demanding the skirting evidence (confidence >= 0.75 means s_e was earned), with
+  /// wider skirting rectangles for frames and casings, and putting the bottom corners on the
+  /// skirting line roughly doubles the precision for a smaller loss of recall.
   static line_door_params improved() {
     line_door_params p;
+    p.min_confidence = 0.75;
+    p.bottom_from_skirting = true;
+    p.skirting_margin_x = 0.4;
+    p.skirting_margin_y = 0.1;
     return p;
   }
 
@@ -125,6 +138,7 @@ struct line_door_params {
     DOORGEOM_CHECK(height_ratio >= 0 && height_ratio <= 1, "line_door_params: height_ratio must be in [0, 1]");
     DOORGEOM_CHECK(min_confidence >= 0 && min_confidence <= 1,
                    "line_door_params: min_confidence must be in [0, 1]");
+    DOORGEOM_CHECK(min_delta >= 0 && min_delta <= 1, "line_door_params: min_delta must be in [0, 1]");
   }
 };
 
@@ -339,6 +353,7 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       d.delta = w > 0 ? std::clamp(1.0 - std::max(dl, dr) / w, 0.0, 1.0) : 0.0;
       d.lambda = std::cos(theta);
       d.basic = p.basic_score * d.delta * d.lambda;
+      if (d.delta < p.min_delta) continue;
 
       const double smx = p.skirting_margin_x * D, smy = p.skirting_margin_y * mean_len;
       d.skirting_left = detail::find_skirting(O, lv.b, true, smx, smy);
@@ -348,6 +363,20 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
                                       static_cast<Scalar>(p.skirting_collinear_deg * deg),
                                       static_cast<Scalar>(p.skirting_collinear_dist * H));
       d.extra = skirting ? p.extra_score : 0.0;
+      if (skirting && p.bottom_from_skirting) {
+        // The skirting lines run along the wall-floor line: where LV and RV meet it is where the
+        // door meets the floor, even when LSD cut a vertical short above it.
+        const auto& sl = *d.skirting_left;
+        const auto& sr = *d.skirting_right;
+        const auto floor = line<Scalar>::through(sl.a.x() < sl.b.x() ? sl.a : sl.b,
+                                                 sr.a.x() > sr.b.x() ? sr.a : sr.b);
+        const auto fl = intersect(floor, line<Scalar>::through(lv));
+        const auto fr = intersect(floor, line<Scalar>::through(rv));
+        if (fl && fr) {
+          d.corners[3] = *fl;
+          d.corners[2] = *fr;
+        }
+      }
       d.score = d.basic + d.extra;
       d.confidence = d.score / (p.basic_score + p.extra_score);
       ws.candidates.push_back(d);
