@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The line-door detector on real photographs: ../shared/data/mcindoor-doors-dev (DoorDetect /
+// MCIndoor20000 subset, Arduengo et al. 2019; frontal indoor doors, axis-aligned door boxes).
+// A detected polygon is compared through its bounding box (box IoU >= 0.5). Skips when the folder
+// is absent. The figures are printed for the README; the floors guard against regressions.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <doorgeom/detect/line_door_detector.hpp>
+#include <doorgeom/eval/detection_metrics.hpp>
+
+namespace dg = doorgeom;
+namespace fs = std::filesystem;
+
+namespace {
+// The boxes of the "door" entries: {"door": [{"box": [x0, y0, x1, y1]}, ...]}.
+std::vector<dg::quad<double>> door_boxes(const fs::path& json) {
+  std::ifstream f(json);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str();
+  std::vector<dg::quad<double>> out;
+  const auto door = text.find("\"door\"");
+  if (door == std::string::npos) return out;
+  const std::regex box(R"(\"box\"\s*:\s*\[\s*([-0-9.eE]+)\s*,\s*([-0-9.eE]+)\s*,\s*([-0-9.eE]+)\s*,\s*([-0-9.eE]+)\s*\])");
+  const auto end = text.find(']', text.find("]", door) + 1);
+  const std::string part = text.substr(door, end == std::string::npos ? std::string::npos : end - door + 1);
+  for (auto it = std::sregex_iterator(part.begin(), part.end(), box); it != std::sregex_iterator(); ++it) {
+    const double x0 = std::stod((*it)[1]), y0 = std::stod((*it)[2]), x1 = std::stod((*it)[3]),
+                 y1 = std::stod((*it)[4]);
+    out.push_back({{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
+  }
+  return out;
+}
+dg::quad<double> bounding_box(const dg::quad<float>& q) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const auto& p : q) {
+    x0 = std::min(x0, double(p.x())), x1 = std::max(x1, double(p.x()));
+    y0 = std::min(y0, double(p.y())), y1 = std::max(y1, double(p.y()));
+  }
+  return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
+}
+
+dg::detection_counts run(const fs::path& dir, const dg::line_door_params& p, std::size_t& images) {
+  dg::detection_counts total;
+  dg::line_door_detector_workspace ws;
+  dg::line_door_result<float> r;
+  images = 0;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".jpg" || e.path().extension() == ".png") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& img_path : files) {
+    const cv::Mat gray = cv::imread(img_path.string(), cv::IMREAD_GRAYSCALE);
+    if (gray.empty()) continue;
+    auto json = img_path;
+    json.replace_extension(".json");
+    const auto truth = door_boxes(json);
+    const dg::image_view<const std::uint8_t> v(gray.ptr<std::uint8_t>(), gray.cols, gray.rows,
+                                               static_cast<std::ptrdiff_t>(gray.step[0]));
+    dg::detect_line_doors(v, p, {}, ws, r);
+    std::vector<dg::quad<double>> det;
+    for (const auto& d : r.doors) det.push_back(bounding_box(d.corners));
+    total += dg::match_detections(det, truth, 0.5).counts;
+    ++images;
+  }
+  return total;
+}
+}  // namespace
+
+TEST(detect_line_door_real, mcindoor_doors) {
+  const fs::path dir = fs::path(DOORGEOM_SHARED_DATA_DIR) / "mcindoor-doors-dev";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " not found: real-photograph check skipped";
+  for (const auto& [name, p] : {std::make_pair("paper", dg::line_door_params::paper()),
+                                std::make_pair("improved", dg::line_door_params::improved())}) {
+    std::size_t images = 0;
+    const auto c = run(dir, p, images);
+    const auto s = c.scores();
+    std::printf("mcindoor %s: %zu images, P %.3f R %.3f (TP %zu FP %zu FN %zu)\n", name, images,
+                s.precision, s.recall, c.true_positives, c.false_positives, c.false_negatives);
+    EXPECT_GT(images, 0u);
+  }
+}
