@@ -63,7 +63,9 @@ endif()
 
 # Optional peers, detected once for tests, benchmarks and examples alike.
 if(DOORGEOM_BUILD_TESTS OR DOORGEOM_BUILD_BENCH OR DOORGEOM_BUILD_EXAMPLES)
-  find_package(OpenCV QUIET COMPONENTS core imgproc)
+  # imgcodecs (cv::imread in the OpenCV tests) and ximgproc (FastLineDetector, EdgeDrawing peers in
+  # the benchmarks) are optional: OpenCV_LIBS lists them when they are installed.
+  find_package(OpenCV QUIET COMPONENTS core imgproc OPTIONAL_COMPONENTS imgcodecs ximgproc)
   # Debian 12's PCL pulls in VTK, whose exported targets name MPI::MPI_C: give it C and MPI.
   include(CheckLanguage)
   check_language(C)
@@ -71,7 +73,7 @@ if(DOORGEOM_BUILD_TESTS OR DOORGEOM_BUILD_BENCH OR DOORGEOM_BUILD_EXAMPLES)
     enable_language(C)
     find_package(MPI QUIET COMPONENTS C)
   endif()
-  find_package(PCL QUIET COMPONENTS common filters features segmentation surface search kdtree)
+  find_package(PCL QUIET COMPONENTS common io filters features segmentation surface search kdtree)
   find_path(DOORGEOM_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb)
   find_package(Python3 QUIET COMPONENTS Interpreter)
   message(STATUS "doorgeom peers: OpenCV=${OpenCV_FOUND} PCL=${PCL_FOUND} stb=${DOORGEOM_STB_INCLUDE_DIR}")

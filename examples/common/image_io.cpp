@@ -95,6 +95,18 @@ bool write_png_rgb8(const std::string& path, int width, int height, const std::u
   return stbi_write_png(path.c_str(), width, height, 3, rgb, 3 * width) != 0;
 }
 
+std::vector<unsigned char> encode_png_rgb8(int width, int height, const std::uint8_t* rgb) {
+  std::vector<unsigned char> out;
+  stbi_write_png_to_func(
+      [](void* ctx, void* data, int size) {
+        auto* v = static_cast<std::vector<unsigned char>*>(ctx);
+        const auto* d = static_cast<const unsigned char*>(data);
+        v->insert(v->end(), d, d + size);
+      },
+      &out, width, height, 3, rgb, 3 * width);
+  return out;
+}
+
 namespace {
 std::uint32_t crc32(const unsigned char* p, std::size_t n, std::uint32_t crc = 0xFFFFFFFFu) {
   for (std::size_t i = 0; i < n; ++i) {

@@ -19,16 +19,31 @@
 #include "doorgeom/core/traits.hpp"
 #include "doorgeom/core/types.hpp"
 
-#include "doorgeom/segments/fill_ratio.hpp"
-#include "doorgeom/segments/merge.hpp"
-
-#include "doorgeom/detect/line_door_detector.hpp"
-
-#include "doorgeom/cluster/dbscan.hpp"
-
-#include "doorgeom/eval/cluster_metrics.hpp"
-#include "doorgeom/eval/detection_metrics.hpp"
+#include "doorgeom/image/canny.hpp"
+#include "doorgeom/image/gaussian.hpp"
+#include "doorgeom/image/gradient.hpp"
+#include "doorgeom/image/lsd.hpp"
 
 #include "doorgeom/segments/angle_filter.hpp"
 #include "doorgeom/segments/dbscan.hpp"
+#include "doorgeom/segments/fill_ratio.hpp"
+#include "doorgeom/segments/merge.hpp"
 #include "doorgeom/segments/ransac_line.hpp"
+
+#include "doorgeom/cluster/dbscan.hpp"
+
+#include "doorgeom/detect/line_door_detector.hpp"
+
+#include "doorgeom/eval/cluster_metrics.hpp"
+#include "doorgeom/eval/detection_metrics.hpp"
+#include "doorgeom/eval/segment_metrics.hpp"
+
+#include "doorgeom/io/pcd_write.hpp"
+
+#include "doorgeom/synth/corridor_views.hpp"
+#include "doorgeom/synth/presets.hpp"
+#include "doorgeom/synth/render.hpp"
+#include "doorgeom/synth/scene.hpp"
+#include "doorgeom/synth/score_doors.hpp"
+#include "doorgeom/synth/sensors.hpp"
+#include "doorgeom/synth/synth.hpp"

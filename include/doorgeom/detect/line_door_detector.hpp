@@ -52,6 +52,9 @@
 #include "doorgeom/core/line.hpp"
 #include "doorgeom/core/polygon.hpp"
 #include "doorgeom/core/segment.hpp"
+#include "doorgeom/image/canny.hpp"
+#include "doorgeom/image/gaussian.hpp"
+#include "doorgeom/image/lsd.hpp"
 #include "doorgeom/segments/fill_ratio.hpp"
 #include "doorgeom/segments/merge.hpp"
 
@@ -86,9 +89,27 @@ struct line_door_params {
   double overlap_iou = 0.0;          ///< two doors overlap when their IoU exceeds this
   double height_ratio = 0.6;         ///< r: doors shorter than r * the best door's height go (paper)
   double min_confidence = 0.0;       ///< keep doors with confidence >= this (paper: no threshold)
+  double min_delta = 0.0;            ///< drop candidates with Delta below this before the overlap
+                                     ///< filter (doorgeom; paper: 0, no such rule)
+  bool bottom_from_skirting = false; ///< bottom corners on the skirting line when SL, SR are
+                                     ///< collinear (doorgeom; paper: the verticals' bottom ends)
 
   /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
   static line_door_params paper() { return line_door_params{}; }
+  /// doorgeom's improved defaults (see the README for the measurements behind them).
+  /// Measured on corridor_door_views (seed 7, 100 frames; reported on held-out seed 1, README):
+  /// the paper's model finds nearly every in-scope door but keeps many wall panels and half-door
+  /// pairings; demanding the skirting evidence (confidence >= 0.75 means s_e was earned), with
+  /// wider skirting rectangles for frames and casings, and putting the bottom corners on the
+  /// skirting line roughly doubles the precision for a smaller loss of recall.
+  static line_door_params improved() {
+    line_door_params p;
+    p.min_confidence = 0.75;
+    p.bottom_from_skirting = true;
+    p.skirting_margin_x = 0.4;
+    p.skirting_margin_y = 0.1;
+    return p;
+  }
 
   void validate() const {
     DOORGEOM_CHECK(vertical_tolerance_deg > 0 && vertical_tolerance_deg < 45,
@@ -117,6 +138,7 @@ struct line_door_params {
     DOORGEOM_CHECK(height_ratio >= 0 && height_ratio <= 1, "line_door_params: height_ratio must be in [0, 1]");
     DOORGEOM_CHECK(min_confidence >= 0 && min_confidence <= 1,
                    "line_door_params: min_confidence must be in [0, 1]");
+    DOORGEOM_CHECK(min_delta >= 0 && min_delta <= 1, "line_door_params: min_delta must be in [0, 1]");
   }
 };
 
@@ -193,6 +215,26 @@ inline std::optional<segment<Scalar>> find_skirting(const std::vector<segment<Sc
 }
 
 }  // namespace detail
+
+/// The image front end of §3.2-3.3: a 5x5 Gaussian low-pass, LSD on the smoothed image, and a
+/// Canny edge map of it for the fill ratio (the paper's edge image; thresholds are not given,
+/// OpenCV's customary 50 / 150 on the smoothed image are used).
+struct line_door_frontend_params {
+  gaussian_params blur{5, 0.0};  ///< §3.2: 5x5 Gaussian (sigma from the kernel size)
+  lsd_params lsd{};              ///< §3.3: LSD with its published defaults
+  canny_params canny{};          ///< edge image img_e for Algorithm 2
+};
+
+/// Everything a frame needs, reused from frame to frame: after the first frame, a frame of the
+/// same size allocates nothing.
+struct line_door_detector_workspace {
+  gaussian_workspace blur;
+  lsd_workspace lsd;
+  canny_workspace canny;
+  image<std::uint8_t> smoothed, edges;
+  std::vector<segment2f> segments;
+  line_door_workspace<float> doors;
+};
 
 /// Detect doors from line segments and an edge image (non-zero = edge) of a width x height frame:
 /// the part of the pipeline after the front end, for users who bring their own segment detector.
@@ -311,6 +353,7 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       d.delta = w > 0 ? std::clamp(1.0 - std::max(dl, dr) / w, 0.0, 1.0) : 0.0;
       d.lambda = std::cos(theta);
       d.basic = p.basic_score * d.delta * d.lambda;
+      if (d.delta < p.min_delta) continue;
 
       const double smx = p.skirting_margin_x * D, smy = p.skirting_margin_y * mean_len;
       d.skirting_left = detail::find_skirting(O, lv.b, true, smx, smy);
@@ -320,6 +363,20 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
                                       static_cast<Scalar>(p.skirting_collinear_deg * deg),
                                       static_cast<Scalar>(p.skirting_collinear_dist * H));
       d.extra = skirting ? p.extra_score : 0.0;
+      if (skirting && p.bottom_from_skirting) {
+        // The skirting lines run along the wall-floor line: where LV and RV meet it is where the
+        // door meets the floor, even when LSD cut a vertical short above it.
+        const auto& sl = *d.skirting_left;
+        const auto& sr = *d.skirting_right;
+        const auto floor = line<Scalar>::through(sl.a.x() < sl.b.x() ? sl.a : sl.b,
+                                                 sr.a.x() > sr.b.x() ? sr.a : sr.b);
+        const auto fl = intersect(floor, line<Scalar>::through(lv));
+        const auto fr = intersect(floor, line<Scalar>::through(rv));
+        if (fl && fr) {
+          d.corners[3] = *fl;
+          d.corners[2] = *fr;
+        }
+      }
       d.score = d.basic + d.extra;
       d.confidence = d.score / (p.basic_score + p.extra_score);
       ws.candidates.push_back(d);
@@ -375,6 +432,44 @@ template <class Scalar, class E>
   line_door_workspace<Scalar> ws;
   line_door_result<Scalar> out;
   detect_line_doors(segments, edges, edges.width(), edges.height(), p, ws, out);
+  return out;
+}
+
+/// Front end only (§3.2-3.3): smoothed image, LSD segments and the Canny edge map into `ws`.
+inline void line_door_frontend(image_view<const std::uint8_t> gray,
+                               const line_door_frontend_params& fp,
+                               line_door_detector_workspace& ws) {
+  const int w = gray.width(), h = gray.height();
+  if (ws.smoothed.width() != w || ws.smoothed.height() != h) {
+    ws.smoothed.resize(w, h);
+    ws.edges.resize(w, h);
+  }
+  ws.segments.clear();
+  if (gray.empty()) return;
+  gaussian_blur(gray, ws.smoothed.view(), fp.blur, ws.blur);
+  const image_view<const std::uint8_t> smoothed(ws.smoothed.view());
+  const auto& found = detect_line_segments(smoothed, fp.lsd, ws.lsd);
+  for (const auto& s : found) ws.segments.push_back(s.segment);
+  canny(smoothed, ws.edges.view(), fp.canny, ws.canny);
+}
+
+/// The whole pipeline on a grayscale frame: front end, then detect_line_doors.
+inline void detect_line_doors(image_view<const std::uint8_t> gray, const line_door_params& p,
+                              const line_door_frontend_params& fp,
+                              line_door_detector_workspace& ws, line_door_result<float>& out) {
+  p.validate();
+  line_door_frontend(gray, fp, ws);
+  detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
+                    gray.height(), p, ws.doors, out);
+}
+
+/// Convenience overload (allocates its workspace).
+[[nodiscard]] inline line_door_result<float> detect_line_doors(
+    image_view<const std::uint8_t> gray, const line_door_params& p = {},
+    const line_door_frontend_params& fp = {}) {
+  line_door_detector_workspace ws;
+  line_door_result<float> out;
+  detect_line_doors(gray, p, fp, ws, out);
   return out;
 }
 

@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `doorgeom detect lines`: the monocular line-segment door detector (lsd-door-detection-indoor-
+// vehicle) on one image file, with JSON output and an overlay picture.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <doorgeom/detect/line_door_detector.hpp>
+
+#include "cli.hpp"
+#include "draw.hpp"
+#include "image_io.hpp"
+#include "json.hpp"
+#include "line_door_options.hpp"
+
+namespace doorgeom::tool {
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+double ms_since(clock_type::time_point t0) {
+  return std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
+}
+
+void write_segment(json_writer& j, const segment2f& s) {
+  j.raw("[");
+  j.number(s.a.x());
+  j.raw(", ");
+  j.number(s.a.y());
+  j.raw(", ");
+  j.number(s.b.x());
+  j.raw(", ");
+  j.number(s.b.y());
+  j.raw("]");
+}
+
+void write_door(json_writer& j, const line_door<float>& d, const char* indent) {
+  j.raw(indent);
+  j.raw("{");
+  j.key("polygon");
+  j.raw("[");
+  for (std::size_t k = 0; k < 4; ++k) {
+    j.raw(k ? ", [" : "[");
+    j.number(d.corners[k].x());
+    j.raw(", ");
+    j.number(d.corners[k].y());
+    j.raw("]");
+  }
+  j.raw("], ");
+  const std::pair<const char*, double> fields[] = {
+      {"score", d.score}, {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio},
+      {"delta", d.delta}, {"lambda", d.lambda},         {"basic_score", d.basic},
+      {"extra_score", d.extra}};
+  for (const auto& f : fields) {
+    j.key(f.first);
+    j.number(f.second);
+    j.raw(", ");
+  }
+  j.key("left");
+  write_segment(j, d.left);
+  j.raw(", ");
+  j.key("right");
+  write_segment(j, d.right);
+  j.raw(", ");
+  j.key("head");
+  write_segment(j, d.head);
+  for (const auto& [name, sk] : {std::make_pair("skirting_left", &d.skirting_left),
+                                 std::make_pair("skirting_right", &d.skirting_right)}) {
+    j.raw(", ");
+    j.key(name);
+    if (*sk)
+      write_segment(j, **sk);
+    else
+      j.raw("null");
+  }
+  j.raw("}");
+}
+
+const char* rejection_name(rejection r) {
+  switch (r) {
+    case rejection::overlap: return "overlap";
+    case rejection::height: return "height";
+    case rejection::confidence: return "confidence";
+    default: return "none";
+  }
+}
+
+void draw_overlay(const std::string& path, const loaded_image& img,
+                  const line_door_result<float>& r, const std::vector<segment2f>& segments) {
+  canvas c(img.width, img.height);
+  const auto rgb = to_rgb8(img);
+  for (std::size_t i = 0; i < rgb.size(); ++i)  // dim the photo so the drawing stands out
+    c.pixels[i] = static_cast<std::uint8_t>(rgb[i] * 3 / 5);
+  for (const auto& s : segments) c.line(s.a.x(), s.a.y(), s.b.x(), s.b.y(), {90, 140, 255}, 1);
+  for (const auto& d : r.rejected) c.polygon(d.corners, {255, 170, 0}, 1);
+  for (const auto& d : r.doors) {
+    c.fill_convex(d.corners, {0, 230, 80}, 0.25);
+    c.polygon(d.corners, {0, 255, 90}, 3);
+    c.line(d.head.a.x(), d.head.a.y(), d.head.b.x(), d.head.b.y(), {255, 40, 40}, 3);
+    for (const auto* sk : {&d.skirting_left, &d.skirting_right})
+      if (*sk) c.line((*sk)->a.x(), (*sk)->a.y(), (*sk)->b.x(), (*sk)->b.y(), {255, 0, 255}, 3);
+  }
+  const bool svg = path.size() > 4 && path.substr(path.size() - 4) == ".svg";
+  if (!svg) {
+    if (!write_png_rgb8(path, c.width, c.height, c.pixels.data()))
+      throw usage_error{"cannot write overlay " + path};
+    return;
+  }
+  // SVG: the photo embedded as PNG, vector outlines on top.
+  const auto png = encode_png_rgb8(img.width, img.height, c.pixels.data());
+  static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string enc;
+  for (std::size_t i = 0; i < png.size(); i += 3) {
+    const unsigned v = (unsigned(png[i]) << 16) | (i + 1 < png.size() ? unsigned(png[i + 1]) << 8 : 0u) |
+                       (i + 2 < png.size() ? unsigned(png[i + 2]) : 0u);
+    enc += b64[(v >> 18) & 63];
+    enc += b64[(v >> 12) & 63];
+    enc += i + 1 < png.size() ? b64[(v >> 6) & 63] : '=';
+    enc += i + 2 < png.size() ? b64[v & 63] : '=';
+  }
+  std::ofstream f(path);
+  if (!f) throw usage_error{"cannot write overlay " + path};
+  f << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\""
+    << img.width << "\" height=\"" << img.height << "\">\n<image width=\"" << img.width
+    << "\" height=\"" << img.height << "\" xlink:href=\"data:image/png;base64," << enc << "\"/>\n";
+  for (const auto& d : r.doors) {
+    f << "<polygon fill=\"none\" stroke=\"#00ff5a\" stroke-width=\"2\" points=\"";
+    for (const auto& p : d.corners) f << p.x() << ',' << p.y() << ' ';
+    f << "\"><title>door score " << d.score << "</title></polygon>\n";
+  }
+  f << "</svg>\n";
+}
+
+int run_detect_lines(const std::vector<std::string>& args) {
+  std::string image_path, json_path, overlay_path, params_path;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* flag) -> std::string {
+      if (i + 1 >= args.size()) throw usage_error{std::string(flag) + " needs a value"};
+      return args[++i];
+    };
+    if (a == "--json") json_path = value("--json");
+    else if (a == "--overlay") overlay_path = value("--overlay");
+    else if (a == "--params") params_path = value("--params");
+    else if (!a.empty() && a[0] == '-') throw usage_error{"unknown option " + a};
+    else if (image_path.empty()) image_path = a;
+    else throw usage_error{"more than one image given"};
+  }
+  if (image_path.empty()) throw usage_error{"usage: doorgeom detect lines IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params FILE.json]"};
+  line_door_options opt;
+  if (!params_path.empty()) opt = load_line_door_options(params_path);
+
+  const auto t_start = clock_type::now();
+  loaded_image img;
+  std::string error;
+  if (!read_image(image_path, img, error)) throw usage_error{error};
+  const auto gray = to_gray8(img);
+  const double t_read = ms_since(t_start);
+
+  line_door_detector_workspace ws;
+  line_door_result<float> result;
+  auto t0 = clock_type::now();
+  ws.smoothed.resize(gray.width(), gray.height());
+  ws.edges.resize(gray.width(), gray.height());
+  gaussian_blur(gray.view(), ws.smoothed.view(), opt.frontend.blur, ws.blur);
+  const double t_blur = ms_since(t0);
+  t0 = clock_type::now();
+  const image_view<const std::uint8_t> smoothed(ws.smoothed.view());
+  ws.segments.clear();
+  for (const auto& s : detect_line_segments(smoothed, opt.frontend.lsd, ws.lsd)) ws.segments.push_back(s.segment);
+  const double t_lsd = ms_since(t0);
+  t0 = clock_type::now();
+  canny(smoothed, ws.edges.view(), opt.frontend.canny, ws.canny);
+  const double t_canny = ms_since(t0);
+  t0 = clock_type::now();
+  detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
+                    gray.height(), opt.doors, ws.doors, result);
+  const double t_doors = ms_since(t0);
+
+  json_writer j;
+  j.raw("{\n  ");
+  j.key("width");
+  j.number(gray.width());
+  j.raw(",\n  ");
+  j.key("height");
+  j.number(gray.height());
+  j.raw(",\n  ");
+  j.key("preset");
+  j.string(opt.preset);
+  j.raw(",\n  ");
+  j.key("doors");
+  j.raw("[");
+  for (std::size_t k = 0; k < result.doors.size(); ++k) {
+    j.raw(k ? ",\n" : "\n");
+    write_door(j, result.doors[k], "    ");
+  }
+  j.raw(result.doors.empty() ? "],\n  " : "\n  ],\n  ");
+  j.key("rejected");
+  j.raw("[");
+  for (std::size_t k = 0; k < result.rejected.size(); ++k) {
+    j.raw(k ? ",\n    {" : "\n    {");
+    j.key("reason");
+    j.string(rejection_name(result.rejected_by[k]));
+    j.raw(", ");
+    j.key("polygon");
+    j.raw("[");
+    for (std::size_t c = 0; c < 4; ++c) {
+      j.raw(c ? ", [" : "[");
+      j.number(result.rejected[k].corners[c].x());
+      j.raw(", ");
+      j.number(result.rejected[k].corners[c].y());
+      j.raw("]");
+    }
+    j.raw("], ");
+    j.key("score");
+    j.number(result.rejected[k].score);
+    j.raw("}");
+  }
+  j.raw(result.rejected.empty() ? "],\n  " : "\n  ],\n  ");
+  j.key("stats");
+  j.raw("{");
+  j.key("segments");
+  j.number(double(ws.segments.size()));
+  j.raw(", ");
+  j.key("verticals");
+  j.number(double(result.vertical_segments));
+  j.raw(", ");
+  j.key("vertical_pairs");
+  j.number(double(result.vertical_pairs));
+  j.raw(", ");
+  j.key("candidates");
+  j.number(double(result.candidates));
+  j.raw("},\n  ");
+  j.key("timing_ms");
+  j.raw("{");
+  const std::pair<const char*, double> times[] = {{"read", t_read},   {"smooth", t_blur},
+                                                  {"lsd", t_lsd},     {"canny", t_canny},
+                                                  {"doors", t_doors}, {"total", ms_since(t_start)}};
+  for (std::size_t k = 0; k < 6; ++k) {
+    if (k) j.raw(", ");
+    j.key(times[k].first);
+    j.number(times[k].second);
+  }
+  j.raw("}\n}\n");
+
+  if (!overlay_path.empty()) draw_overlay(overlay_path, img, result, ws.segments);
+  if (json_path.empty()) {
+    std::fwrite(j.out.data(), 1, j.out.size(), stdout);
+  } else {
+    std::ofstream f(json_path);
+    if (!f) throw usage_error{"cannot write " + json_path};
+    f << j.out;
+  }
+  return 0;
+}
+
+const register_command reg_detect_lines{
+    {"detect lines", "IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params FILE.json]",
+     "doors in one camera image by the line-segment door model (LSD + head line + skirting)",
+     run_detect_lines}};
+
+}  // namespace
+}  // namespace doorgeom::tool

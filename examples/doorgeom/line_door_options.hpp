@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Parameter files for the line-door tool commands: a flat JSON object, e.g.
+//   {"preset": "paper", "fill_ratio_min": 0.55, "lsd.quant": 2.0, "canny.low_threshold": 40}
+// "preset" ("paper" or "doorgeom") is applied first, then every other key overrides one field.
+// An unknown key or a non-number value is a usage error naming the key.
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <doorgeom/detect/line_door_detector.hpp>
+
+#include "cli.hpp"
+#include "json.hpp"
+
+namespace doorgeom::tool {
+
+struct line_door_options {
+  std::string preset = "doorgeom";
+  line_door_params doors = line_door_params::improved();
+  line_door_frontend_params frontend{};
+};
+
+inline line_door_options load_line_door_options(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw usage_error{path + ": cannot read parameter file"};
+  std::stringstream ss;
+  ss << f.rdbuf();
+  json doc;
+  try {
+    doc = json::parse(ss.str());
+  } catch (const std::exception& e) {
+    throw usage_error{path + ": " + e.what()};
+  }
+  if (!doc.is_object()) throw usage_error{path + ": expected a JSON object"};
+  line_door_options o;
+  if (const json* p = doc.find("preset")) {
+    if (p->type != json::kind::string || (p->s != "paper" && p->s != "doorgeom"))
+      throw usage_error{path + ": preset must be \"paper\" or \"doorgeom\""};
+    o.preset = p->s;
+    o.doors = p->s == "paper" ? line_door_params::paper() : line_door_params::improved();
+  }
+  auto& d = o.doors;
+  auto& fe = o.frontend;
+  const std::vector<std::pair<const char*, double*>> fields = {
+      {"vertical_tolerance_deg", &d.vertical_tolerance_deg},
+      {"merge.max_angle_deg", &d.merge.max_angle_deg},
+      {"merge.max_line_distance", &d.merge.max_line_distance},
+      {"merge.max_gap", &d.merge.max_gap},
+      {"min_width_ratio", &d.min_width_ratio},
+      {"max_width_ratio", &d.max_width_ratio},
+      {"parallel_thres_deg", &d.parallel_thres_deg},
+      {"length_thres_ratio", &d.length_thres_ratio},
+      {"length_similarity", &d.length_similarity},
+      {"head_margin_x", &d.head_margin_x},
+      {"head_margin_y", &d.head_margin_y},
+      {"fill_ratio_min", &d.fill_ratio_min},
+      {"skirting_margin_x", &d.skirting_margin_x},
+      {"skirting_margin_y", &d.skirting_margin_y},
+      {"skirting_collinear_deg", &d.skirting_collinear_deg},
+      {"skirting_collinear_dist", &d.skirting_collinear_dist},
+      {"basic_score", &d.basic_score},
+      {"extra_score", &d.extra_score},
+      {"overlap_iou", &d.overlap_iou},
+      {"height_ratio", &d.height_ratio},
+      {"min_confidence", &d.min_confidence},
+      {"blur.sigma", &fe.blur.sigma},
+      {"lsd.scale", &fe.lsd.scale},
+      {"lsd.sigma_scale", &fe.lsd.sigma_scale},
+      {"lsd.quant", &fe.lsd.quant},
+      {"lsd.angle_tolerance", &fe.lsd.angle_tolerance},
+      {"lsd.log_eps", &fe.lsd.log_eps},
+      {"lsd.density_threshold", &fe.lsd.density_threshold},
+      {"canny.low_threshold", &fe.canny.low_threshold},
+      {"canny.high_threshold", &fe.canny.high_threshold},
+  };
+  for (const auto& [key, value] : doc.o) {
+    if (key == "preset") continue;
+    double* target = nullptr;
+    for (const auto& field : fields)
+      if (key == field.first) target = field.second;
+    int* int_target = key == "fill.vertical_reach" ? &d.fill.vertical_reach
+                      : key == "blur.ksize"        ? &fe.blur.ksize
+                                                   : nullptr;
+    bool* bool_target = key == "merge_verticals" ? &d.merge_verticals : nullptr;
+    if (bool_target) {
+      if (value.type != json::kind::boolean) throw usage_error{path + ": " + key + " must be true or false"};
+      *bool_target = value.b;
+      continue;
+    }
+    if (!target && !int_target) throw usage_error{path + ": unknown parameter " + key};
+    if (!value.is_number()) throw usage_error{path + ": " + key + " must be a number"};
+    if (target) *target = value.n;
+    else *int_target = static_cast<int>(value.n);
+  }
+  d.validate();  // throws doorgeom::invalid_argument naming the field: exit status 2
+  return o;
+}
+
+}  // namespace doorgeom::tool
