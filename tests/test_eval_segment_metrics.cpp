@@ -29,3 +29,23 @@ TEST(eval_segment_metrics, empty_and_degenerate) {
   bad.step = 0;
   EXPECT_THROW((void)segment_coverage(dot, dot, bad), doorgeom::invalid_argument);
 }
+
+TEST(eval_segment_metrics, match_segments_endpoints_and_angle) {
+  const std::vector<segment2d> truth = {{0, 0, 100, 0}, {0, 50, 0, 150}};
+  const std::vector<segment2d> det = {
+      {1, 1, 60, 1.5},       // matches the first, covers [1, 60]
+      {55, -1, 99, -1},      // matches the first, covers [55, 99]
+      {0, 3, 100, 3},        // 3 px off: no
+      {0, 0, 100, 6},        // 3.4 degrees: no
+      {0.5, 40, 0.5, 160},   // beyond the second's ends by 10 px: no
+      {1, 60, 1, 140}};      // matches the second, covers 80 of 100
+  const auto r = match_segments(truth, det);
+  EXPECT_EQ(r.detections, 6u);
+  EXPECT_EQ(r.matched_detections, 3u);
+  EXPECT_NEAR(r.truth_length, 200.0, 1e-9);
+  EXPECT_NEAR(r.covered_truth_length, 98.0 + 80.0, 1e-6);
+  EXPECT_NEAR(r.precision(), 0.5, 1e-12);
+  const auto none = match_segments(std::vector<segment2d>{}, std::vector<segment2d>{});
+  EXPECT_EQ(none.precision(), 1.0);
+  EXPECT_EQ(none.recall(), 1.0);
+}

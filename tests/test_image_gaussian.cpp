@@ -17,8 +17,12 @@ TEST(image_gaussian, kernel_is_normalised_and_symmetric) {
     EXPECT_NEAR(std::accumulate(g.begin(), g.end(), 0.0), 1.0, 1e-12);
     for (int i = 0; i < k; ++i) EXPECT_DOUBLE_EQ(g[static_cast<std::size_t>(i)], g[static_cast<std::size_t>(k - 1 - i)]);
   }
-  // The paper's 5x5 with sigma derived from the size: 1.1.
-  EXPECT_NEAR(effective_sigma(gaussian_params{}), 1.1, 1e-12);
+  // sigma <= 0: OpenCV's fixed kernels for 3, 5, 7 (the paper's 5x5 is the binomial one), the
+  // size rule beyond.
+  EXPECT_EQ(gaussian_kernel(5, 0.0), (std::vector<double>{1 / 16.0, 4 / 16.0, 6 / 16.0, 4 / 16.0, 1 / 16.0}));
+  EXPECT_NEAR(effective_sigma(gaussian_params{9, 0.0}), 0.3 * 3 + 0.8, 1e-12);
+  const auto g9 = gaussian_kernel(9, 0.0);
+  EXPECT_NEAR(g9[3] / g9[4], std::exp(-1.0 / (2 * 1.7 * 1.7)), 1e-12);
   const auto g5 = gaussian_kernel(5, 1.1);
   EXPECT_NEAR(g5[1] / g5[2], std::exp(-1.0 / (2 * 1.21)), 1e-12);
   EXPECT_THROW((void)gaussian_kernel(4, 1.0), doorgeom::invalid_argument);

@@ -203,3 +203,14 @@ TEST(image_lsd, large_8000x8000_image) {
   EXPECT_GT(segment_coverage(truth, segs).ratio(), 0.97);
   EXPECT_GT(segment_coverage(segs, truth).ratio(), 0.97);
 }
+
+TEST(image_lsd, paper_preset_ends_segments_at_pixel_centres) {
+  const auto img = test_scenes::step_edge(100, 80, 50);
+  const auto ours = detect_line_segments<std::uint8_t>(img.view());
+  const auto paper = detect_line_segments<std::uint8_t>(img.view(), lsd_params::paper());
+  ASSERT_EQ(ours.size(), 1u);
+  ASSERT_EQ(paper.size(), 1u);
+  // 0.5 sub-sampled pixel = 0.625 input pixel at each end.
+  EXPECT_NEAR(length(ours[0].segment) - length(paper[0].segment), 2 * 0.5f / 0.8f, 1e-3f);
+  EXPECT_EQ(ours[0].log_nfa, paper[0].log_nfa);
+}

@@ -13,9 +13,18 @@
 /// - `segment_coverage(detected, truth)` is the length-weighted precision.
 /// Degenerate (zero-length) reference segments carry no length; empty sets give 0 / 0, reported
 /// as ratio 1 (nothing to find).
+///
+/// `match_segments(truth, detected)` is the stricter segment-level score: a detected segment
+/// matches a truth segment when their orientations differ by at most `max_angle_deg` (2 deg) and
+/// both detected endpoints lie within `max_distance` (2 px) of the truth's line, their projections
+/// onto it falling inside the truth segment extended by `max_distance`. Precision is the fraction
+/// of detected segments that match some truth segment; recall is the fraction of truth length
+/// covered by the projections of the detections that match it.
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "doorgeom/core/check.hpp"
@@ -81,6 +90,79 @@ template <class Scalar>
     }
     out.covered_length += len * covered / (n + 1);
   }
+  return out;
+}
+
+/// Tolerances of `match_segments`.
+struct segment_match_params {
+  double max_distance = 2.0;   ///< pixels, endpoint to the truth line and beyond its ends
+  double max_angle_deg = 2.0;  ///< orientation difference, degrees
+};
+
+/// Counts and lengths of `match_segments`; they add up over a data set (micro-average).
+struct segment_match_result {
+  std::size_t detections = 0;
+  std::size_t matched_detections = 0;
+  double truth_length = 0;
+  double covered_truth_length = 0;
+  double precision() const noexcept {
+    return detections > 0 ? static_cast<double>(matched_detections) / static_cast<double>(detections) : 1.0;
+  }
+  double recall() const noexcept { return truth_length > 0 ? covered_truth_length / truth_length : 1.0; }
+  segment_match_result& operator+=(const segment_match_result& o) noexcept {
+    detections += o.detections;
+    matched_detections += o.matched_detections;
+    truth_length += o.truth_length;
+    covered_truth_length += o.covered_truth_length;
+    return *this;
+  }
+};
+
+/// Segment-level precision and recall (see the file comment).
+template <class Scalar>
+[[nodiscard]] inline segment_match_result match_segments(const std::vector<segment<Scalar>>& truth,
+                                                         const std::vector<segment<Scalar>>& detected,
+                                                         const segment_match_params& p = {}) {
+  DOORGEOM_CHECK(p.max_distance >= 0, "match_segments: max_distance must be >= 0");
+  DOORGEOM_CHECK(p.max_angle_deg >= 0, "match_segments: max_angle_deg must be >= 0");
+  segment_match_result out;
+  out.detections = detected.size();
+  const double max_angle = p.max_angle_deg * constants<double>::deg_to_rad();
+  std::vector<char> matched(detected.size(), 0);
+  std::vector<std::pair<double, double>> spans;
+  for (const auto& t : truth) {
+    const segment<double> g = t.template cast<double>();
+    const double len = length(g);
+    if (!(len > 0)) continue;
+    out.truth_length += len;
+    const vec2<double> dir = (g.b - g.a) / len;
+    spans.clear();
+    for (std::size_t i = 0; i < detected.size(); ++i) {
+      const segment<double> d = detected[i].template cast<double>();
+      if (!(angle_between(g, d) <= max_angle)) continue;
+      if (!(distance_to_line(d.a, g) <= p.max_distance && distance_to_line(d.b, g) <= p.max_distance))
+        continue;
+      const double ta = (d.a - g.a).dot(dir), tb = (d.b - g.a).dot(dir);
+      const double lo = std::min(ta, tb), hi = std::max(ta, tb);
+      if (lo < -p.max_distance || hi > len + p.max_distance) continue;
+      matched[i] = 1;
+      spans.emplace_back(std::max(0.0, lo), std::min(len, hi));
+    }
+    std::sort(spans.begin(), spans.end());
+    double covered = 0, cur_lo = 0, cur_hi = -1;
+    for (const auto& sp : spans) {
+      if (sp.first > cur_hi) {
+        if (cur_hi > cur_lo) covered += cur_hi - cur_lo;
+        cur_lo = sp.first;
+        cur_hi = sp.second;
+      } else {
+        cur_hi = std::max(cur_hi, sp.second);
+      }
+    }
+    if (cur_hi > cur_lo) covered += cur_hi - cur_lo;
+    out.covered_truth_length += covered;
+  }
+  for (char m : matched) out.matched_detections += m ? 1 : 0;
   return out;
 }
 

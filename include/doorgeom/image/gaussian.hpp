@@ -6,14 +6,16 @@
 /// kernel size and sigma, on `image_view` of `uint8_t`, `uint16_t` and `float`.
 ///
 /// Choices (the paper gives the size only):
-/// - sigma <= 0 derives sigma from the size with the rule OpenCV documents for
-///   `getGaussianKernel`: sigma = 0.3 ((ksize - 1) / 2 - 1) + 0.8 (1.1 for 5x5), since the paper's
-///   implementation is OpenCV's `GaussianBlur(5x5, sigma 0)`.
+/// - sigma <= 0 follows what OpenCV documents for `getGaussianKernel`, since the paper's
+///   implementation is OpenCV's `GaussianBlur(5x5, sigma 0)`: sizes 3, 5 and 7 use the fixed
+///   kernels [1 2 1]/4, [1 4 6 4 1]/16 and [1 3.5 7 9 7 3.5 1]/32 (5x5: binomial, sigma ~ 1);
+///   other sizes use sigma = 0.3 ((ksize - 1) / 2 - 1) + 0.8.
 /// - Borders are mirrored without repeating the edge pixel (... c b | a b c d ...), OpenCV's
 ///   default border.
-/// - `uint8_t` is filtered in fixed point (kernel quantised to 8 fractional bits, each pass
-///   rounded), which agrees with `cv::GaussianBlur` to +-1 grey level; `uint16_t` and `float` are
-///   filtered in `float` and rounded / stored.
+/// - `uint8_t` is filtered in fixed point (kernel quantised to 16 fractional bits, the
+///   intermediate kept with 8 fractional bits, the result rounded), which agrees with
+///   `cv::GaussianBlur` to +-1 grey level; `uint16_t` and `float` are filtered in `float` and
+///   rounded / stored.
 /// - `float` NaN means "no data": a NaN pixel stays NaN, a valid pixel becomes the Gaussian
 ///   average of its *valid* neighbours (normalised convolution; exact, since numerator and
 ///   denominator are both separable).
@@ -37,18 +39,27 @@ namespace doorgeom {
 /// Parameters of the separable Gaussian low-pass.
 struct gaussian_params {
   int ksize = 5;       ///< kernel size in pixels, odd >= 1 (5x5: lsd-door-detection §3.2)
-  double sigma = 0.0;  ///< standard deviation in pixels; <= 0: 0.3((ksize-1)/2-1)+0.8 (not in the paper)
+  double sigma = 0.0;  ///< standard deviation in pixels; <= 0: OpenCV's rule (file comment; not in the paper)
 };
 
-/// The sigma actually used for `p` (see the file comment).
+/// The sigma of the sampled Gaussian for `p` when it is not one of the fixed kernels.
 inline double effective_sigma(const gaussian_params& p) noexcept {
   return p.sigma > 0 ? p.sigma : 0.3 * ((p.ksize - 1) * 0.5 - 1.0) + 0.8;
 }
 
 /// Normalised 1-D Gaussian kernel of `ksize` taps (odd): g_i ∝ exp(-(i - r)^2 / (2 sigma^2)),
-/// r = (ksize - 1) / 2, sum 1. Throws when ksize is even or < 1.
+/// r = (ksize - 1) / 2, sum 1; sigma <= 0 as in the file comment (fixed kernels for 3, 5, 7).
+/// Throws when ksize is even or < 1.
 inline std::vector<double> gaussian_kernel(int ksize, double sigma) {
   DOORGEOM_CHECK(ksize >= 1 && ksize % 2 == 1, "gaussian_kernel: ksize must be odd and >= 1");
+  if (!(sigma > 0) && ksize <= 7) {
+    switch (ksize) {
+      case 1: return {1.0};
+      case 3: return {0.25, 0.5, 0.25};
+      case 5: return {0.0625, 0.25, 0.375, 0.25, 0.0625};
+      default: return {0.03125, 0.109375, 0.21875, 0.28125, 0.21875, 0.109375, 0.03125};
+    }
+  }
   gaussian_params p{ksize, sigma};
   const double s = effective_sigma(p);
   DOORGEOM_CHECK(s > 0 && std::isfinite(s), "gaussian_kernel: sigma must be finite");
@@ -67,7 +78,7 @@ inline std::vector<double> gaussian_kernel(int ksize, double sigma) {
 /// Reusable buffers of `gaussian_blur`.
 struct gaussian_workspace {
   std::vector<float> kernel_f;
-  std::vector<std::uint16_t> kernel_q;  ///< Q8 kernel for uint8 input
+  std::vector<std::uint32_t> kernel_q;  ///< Q16 kernel for uint8 input
   std::vector<float> row_f, acc_f, num_f, den_f;
   std::vector<std::uint16_t> row_q;
   std::vector<std::uint32_t> acc_q;
@@ -93,14 +104,15 @@ inline void prepare_gaussian_kernel(const gaussian_params& p, gaussian_workspace
   if (ws.cached_ksize == p.ksize && ws.cached_sigma == p.sigma) return;
   const std::vector<double> k = gaussian_kernel(p.ksize, p.sigma);
   ws.kernel_f.assign(k.begin(), k.end());
-  // Quantise to Q8 (sum 256): round each tap, then put the rounding remainder on the centre tap.
+  // Quantise to Q16 (sum 2^16): round each tap, then put the remainder on the centre tap.
   ws.kernel_q.resize(k.size());
-  int sum = 0;
+  std::int64_t sum = 0;
   for (std::size_t i = 0; i < k.size(); ++i) {
-    ws.kernel_q[i] = static_cast<std::uint16_t>(std::lround(k[i] * 256.0));
+    ws.kernel_q[i] = static_cast<std::uint32_t>(std::llround(k[i] * 65536.0));
     sum += ws.kernel_q[i];
   }
-  ws.kernel_q[k.size() / 2] = static_cast<std::uint16_t>(ws.kernel_q[k.size() / 2] + (256 - sum));
+  ws.kernel_q[k.size() / 2] =
+      static_cast<std::uint32_t>(static_cast<std::int64_t>(ws.kernel_q[k.size() / 2]) + (65536 - sum));
   ws.cached_ksize = p.ksize;
   ws.cached_sigma = p.sigma;
 }
@@ -114,15 +126,18 @@ inline void fill_padded_row(const T* src, int w, int r, T* pad) noexcept {
   }
 }
 
-// uint8: horizontal pass into Q8 uint16 (max 255 * 256 < 2^16), vertical pass into Q16 uint32.
+// uint8: kernel in Q16 (taps sum to 2^16). Horizontal pass: 8-bit x Q16 summed in uint32, kept
+// as Q8 in uint16 (max 255 * 256 < 2^16); vertical pass: Q8 x Q16 in uint32 (max 65280 * 2^16 +
+// 2^23 < 2^32), rounded to 8 bits.
 inline void gaussian_u8(image_view<const std::uint8_t> src, image_view<std::uint8_t> dst,
                         gaussian_workspace& ws) {
   const int w = src.width(), h = src.height(), K = static_cast<int>(ws.kernel_q.size()), r = K / 2;
-  const std::uint16_t* kq = ws.kernel_q.data();
+  const std::uint32_t* kq = ws.kernel_q.data();
   ws.row_q.resize(static_cast<std::size_t>(w + 2 * r));
   ws.tmp_q.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
   ws.acc_q.resize(static_cast<std::size_t>(w));
   std::uint16_t* pad = ws.row_q.data();
+  std::uint32_t* acc = ws.acc_q.data();
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* s = src.row(y);
     for (int x = 0; x < w; ++x) pad[x + r] = s[x];
@@ -130,22 +145,22 @@ inline void gaussian_u8(image_view<const std::uint8_t> src, image_view<std::uint
       pad[r - i] = s[reflect101(-i, w)];
       pad[r + w - 1 + i] = s[reflect101(w - 1 + i, w)];
     }
-    std::uint16_t* t = ws.tmp_q.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-    const std::uint16_t kc = kq[r];
-    for (int x = 0; x < w; ++x) t[x] = static_cast<std::uint16_t>(kc * pad[x + r]);
+    const std::uint32_t kc = kq[r];
+    for (int x = 0; x < w; ++x) acc[x] = kc * pad[x + r] + 128u;
     for (int k = 0; k < r; ++k) {  // symmetric taps k and K-1-k
-      const std::uint16_t kk = kq[k];
+      const std::uint32_t kk = kq[k];
       const std::uint16_t* a = pad + k;
       const std::uint16_t* b = pad + (K - 1 - k);
-      for (int x = 0; x < w; ++x) t[x] = static_cast<std::uint16_t>(t[x] + kk * (a[x] + b[x]));
+      for (int x = 0; x < w; ++x) acc[x] += kk * static_cast<std::uint32_t>(a[x] + b[x]);
     }
+    std::uint16_t* t = ws.tmp_q.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    for (int x = 0; x < w; ++x) t[x] = static_cast<std::uint16_t>(acc[x] >> 8);
   }
-  std::uint32_t* acc = ws.acc_q.data();
   for (int y = 0; y < h; ++y) {
     const std::uint16_t* rows_c =
         ws.tmp_q.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
     const std::uint32_t kc = kq[r];
-    for (int x = 0; x < w; ++x) acc[x] = kc * rows_c[x] + (1u << 15);
+    for (int x = 0; x < w; ++x) acc[x] = kc * rows_c[x] + (1u << 23);
     for (int k = 0; k < r; ++k) {
       const std::uint16_t* a = ws.tmp_q.data() +
           static_cast<std::size_t>(reflect101(y - r + k, h)) * static_cast<std::size_t>(w);
@@ -155,7 +170,7 @@ inline void gaussian_u8(image_view<const std::uint8_t> src, image_view<std::uint
       for (int x = 0; x < w; ++x) acc[x] += kk * (static_cast<std::uint32_t>(a[x]) + b[x]);
     }
     std::uint8_t* d = dst.row(y);
-    for (int x = 0; x < w; ++x) d[x] = static_cast<std::uint8_t>(acc[x] >> 16);
+    for (int x = 0; x < w; ++x) d[x] = static_cast<std::uint8_t>(acc[x] >> 24);
   }
 }
 

@@ -85,6 +85,18 @@ struct lsd_params {
   double density_threshold = 0.7;  ///< D: minimal density of aligned points in the rectangle (§4.7)
   int n_bins = 1024;               ///< number of bins of the gradient pseudo-ordering (§4.3)
   bool refine = true;              ///< density check and region refinement of §4.7
+  /// Added to both ends of each output segment, in sub-sampled pixels. The paper ends segments
+  /// at the centres of the extreme pixels (0); doorgeom's default 0.5 ends them at the pixels'
+  /// outer edges, which the measurements in bench/README.md justify (endpoint recall +1%).
+  double endpoint_extension = 0.5;
+
+  /// Exactly the published parameters (IPOL 2012, TPAMI 2010), including endpoints at pixel
+  /// centres.
+  static lsd_params paper() noexcept {
+    lsd_params p;
+    p.endpoint_extension = 0.0;
+    return p;
+  }
 };
 
 /// One detected segment.
@@ -717,11 +729,13 @@ class lsd_engine {
       if (p_.refine && !refine(rec, tau)) continue;
       const double lnfa = improve(rec);
       if (!(lnfa > p_.log_eps)) continue;
-      const double nx = -rec.dy, ny = rec.dx;
-      const double ax = rec.cx + rec.lmin * rec.dx + rec.offset * nx + 0.5;
-      const double ay = rec.cy + rec.lmin * rec.dy + rec.offset * ny + 0.5;
-      const double bx = rec.cx + rec.lmax * rec.dx + rec.offset * nx + 0.5;
-      const double by = rec.cy + rec.lmax * rec.dy + rec.offset * ny + 0.5;
+      const double nx = -rec.dy, ny = rec.dx, e = p_.endpoint_extension;
+      const double lo = rec.lmin - e, hi = rec.lmax + e;
+      // +0.5: the 2x2 gradient of pixel (x, y) sits at (x + 0.5, y + 0.5).
+      const double ax = rec.cx + lo * rec.dx + rec.offset * nx + 0.5;
+      const double ay = rec.cy + lo * rec.dy + rec.offset * ny + 0.5;
+      const double bx = rec.cx + hi * rec.dx + rec.offset * nx + 0.5;
+      const double by = rec.cy + hi * rec.dy + rec.offset * ny + 0.5;
       lsd_segment s;
       s.segment = segment2f(static_cast<float>(ax * inv), static_cast<float>(ay * inv),
                             static_cast<float>(bx * inv), static_cast<float>(by * inv));
@@ -753,6 +767,8 @@ inline void check_lsd_params(const lsd_params& p) {
   DOORGEOM_CHECK(p.density_threshold >= 0 && p.density_threshold <= 1,
                  "lsd: params.density_threshold must be in [0, 1]");
   DOORGEOM_CHECK(p.n_bins >= 1, "lsd: params.n_bins must be >= 1");
+  DOORGEOM_CHECK(p.endpoint_extension >= 0 && std::isfinite(p.endpoint_extension),
+                 "lsd: params.endpoint_extension must be >= 0");
 }
 
 /// Detect line segments in `img` (LSD, see the file comment). The result lives in `ws` and stays
