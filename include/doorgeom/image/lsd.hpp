@@ -127,6 +127,7 @@ struct lsd_workspace {
   // Regions and output.
   std::vector<region_point> region;
   std::vector<lsd_segment> segments;
+  std::vector<double> log_factorial;  ///< ln(i!) table of the NFA, grown on demand
   // Cached geometry.
   int in_w = -1, in_h = -1, sub_w = 0, sub_h = 0, kernel_taps = 0;
   double cached_scale = -1, cached_sigma_scale = -1;
@@ -146,12 +147,16 @@ struct lsd_rect {
 };
 
 // log10 of the binomial tail sum_{i=k}^{n} C(n,i) p^i (1-p)^{n-i}, 0 < p < 1, 0 <= k <= n.
-inline double log10_binomial_tail(std::int64_t n, std::int64_t k, double p) noexcept {
+// `log_fact`, when given, holds ln(i!) for i = 0..n.
+inline double log10_binomial_tail(std::int64_t n, std::int64_t k, double p,
+                                  const double* log_fact = nullptr) noexcept {
   if (k <= 0) return 0.0;
   if (k > n) return -std::numeric_limits<double>::infinity();
   const double dn = static_cast<double>(n), dk = static_cast<double>(k);
-  const double log_first = std::lgamma(dn + 1) - std::lgamma(dk + 1) - std::lgamma(dn - dk + 1) +
-                           dk * std::log(p) + (dn - dk) * std::log1p(-p);
+  const double log_choose =
+      log_fact ? log_fact[n] - log_fact[k] - log_fact[n - k]
+               : std::lgamma(dn + 1) - std::lgamma(dk + 1) - std::lgamma(dn - dk + 1);
+  const double log_first = log_choose + dk * std::log(p) + (dn - dk) * std::log1p(-p);
   const double q = p / (1.0 - p);
   double term = 1.0, sum = 1.0;
   for (std::int64_t i = k; i < n; ++i) {
@@ -227,6 +232,7 @@ class lsd_engine {
     ws_.order.resize(ns);
     ws_.region.resize(ns);
     ws_.segments.reserve(ns / 2 + 1);
+    ws_.log_factorial.reserve(std::min<std::size_t>(4 * ns + 1024, std::size_t(1) << 20));
   }
 
   // Sub-sampling kernel of output sample i: a Gaussian centred on x_in = i / S.
@@ -592,7 +598,25 @@ class lsd_engine {
       const std::int16_t* u = ws_.dir.data() + 2 * base;
       int kk = 0;
       if (!need_status) {
-        for (int x = x0; x <= x1; ++x) kk += (u[2 * x] * idx + u[2 * x + 1] * idy >= icp) ? 1 : 0;
+        int x = x0;
+#if defined(__SSE2__)
+        // u . d for four pixels with one multiply-add of the interleaved Q14 pairs.
+        {
+          const __m128i dd = _mm_set1_epi32(static_cast<int>(
+              (static_cast<std::uint32_t>(static_cast<std::uint16_t>(idy)) << 16) |
+              static_cast<std::uint16_t>(idx)));
+          const __m128i thr = _mm_set1_epi32(icp - 1);
+          __m128i cnt = _mm_setzero_si128();
+          for (; x + 3 <= x1; x += 4) {
+            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(u + 2 * x));
+            cnt = _mm_sub_epi32(cnt, _mm_cmpgt_epi32(_mm_madd_epi16(v, dd), thr));
+          }
+          alignas(16) std::int32_t lanes[4];
+          _mm_store_si128(reinterpret_cast<__m128i*>(lanes), cnt);
+          kk += lanes[0] + lanes[1] + lanes[2] + lanes[3];
+        }
+#endif
+        for (; x <= x1; ++x) kk += (u[2 * x] * idx + u[2 * x + 1] * idy >= icp) ? 1 : 0;
       } else {
         const std::uint8_t* st = ws_.status.data() + base;
         for (int x = x0; x <= x1; ++x)
@@ -601,48 +625,140 @@ class lsd_engine {
       k += kk;
     }
     if (n == 0) return -log_nt_;
-    return -(log_nt_ + log10_binomial_tail(n, k, r.p));
+    return -(log_nt_ + log10_binomial_tail(n, k, r.p, log_factorials(n)));
+  }
+
+  // ln(i!) for i = 0..n from the workspace's table (extended on demand within its reserved
+  // capacity), or nullptr beyond it (log-gamma is used then).
+  const double* log_factorials(std::int64_t n) const {
+    auto& t = ws_.log_factorial;
+    if (n >= static_cast<std::int64_t>(t.capacity())) return nullptr;
+    if (t.empty()) t.push_back(0.0);
+    while (static_cast<std::int64_t>(t.size()) <= n)
+      t.push_back(t.back() + std::log(static_cast<double>(t.size())));
+    return t.data();
   }
 
   // §4.8: try to lower the NFA (raise -log10 NFA) by finer precision and thinner rectangles.
+  // -log10 NFA of each of m candidate rectangles sharing `base`'s centre, direction and length,
+  // with bands inside base's band and their own precisions (§4.8's variations), in one scan of
+  // base's pixels: candidate j counts the pixels whose w lies in its band.
+  void rect_log_nfa_batch(const lsd_rect& base, int m, const lsd_rect* cand, double* out) const {
+    const int Ws = ws_.sub_w, Hs = ws_.sub_h, F = Ws + 2;
+    constexpr double eps = 1e-4, row_eps = 1e-3;  // the row range is a superset of every band
+    double ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
+    for (double l : {base.lmin, base.lmax})
+      for (double w : {base.wmin, base.wmax}) {
+        const double y = base.cy + l * base.dy + w * base.dx;
+        ylo = std::min(ylo, y);
+        yhi = std::max(yhi, y);
+      }
+    const int y0 = std::max(0, static_cast<int>(std::ceil(ylo - row_eps)));
+    const int y1 = std::min(Hs - 1, static_cast<int>(std::floor(yhi + row_eps)));
+    const std::int32_t idx = static_cast<std::int32_t>(std::lround(base.dx * unit_q));
+    const std::int32_t idy = static_cast<std::int32_t>(std::lround(base.dy * unit_q));
+    std::int32_t icp[8];
+    double wlo[8], whi[8];
+    std::int64_t n[8] = {0}, k[8] = {0};
+    bool need_status = false;
+    for (int j = 0; j < m; ++j) {
+      const double cp = std::cos(cand[j].p * constants<double>::pi());
+      icp[j] = static_cast<std::int32_t>(std::ceil(cp * unit_q * unit_q));
+      need_status |= !(cp > 0);
+      wlo[j] = cand[j].wmin - eps;
+      whi[j] = cand[j].wmax + eps;
+    }
+    for (int y = y0; y <= y1; ++y) {
+      const double ry = y - base.cy;
+      double xlo = -std::numeric_limits<double>::infinity(), xhi = -xlo;
+      if (std::abs(base.dx) > 1e-12) {
+        double a = base.cx + (base.lmin - ry * base.dy) / base.dx;
+        double b = base.cx + (base.lmax - ry * base.dy) / base.dx;
+        if (a > b) std::swap(a, b);
+        xlo = std::max(xlo, a);
+        xhi = std::min(xhi, b);
+      } else {
+        const double t = ry * base.dy;
+        if (t < base.lmin - eps || t > base.lmax + eps) continue;
+      }
+      if (std::abs(base.dy) > 1e-12) {
+        double a = base.cx - (base.wmin - ry * base.dx) / base.dy;
+        double b = base.cx - (base.wmax - ry * base.dx) / base.dy;
+        if (a > b) std::swap(a, b);
+        xlo = std::max(xlo, a - row_eps);
+        xhi = std::min(xhi, b + row_eps);
+      }
+      const int x0 = std::max(0, static_cast<int>(std::ceil(xlo - eps)));
+      const int x1 = std::min(Ws - 1, static_cast<int>(std::floor(xhi + eps)));
+      if (x1 < x0) continue;
+      const std::size_t rb = static_cast<std::size_t>(y + 1) * F + 1;
+      const std::int16_t* u = ws_.dir.data() + 2 * rb;
+      const std::uint8_t* st = ws_.status.data() + rb;
+      const double w0 = -(x0 - base.cx) * base.dy + ry * base.dx;
+      for (int x = x0; x <= x1; ++x) {
+        const double w = w0 - (x - x0) * base.dy;
+        const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+        const bool def = !need_status || st[x] != notdef;
+        for (int j = 0; j < m; ++j) {
+          const bool in = w >= wlo[j] && w <= whi[j];
+          n[j] += in ? 1 : 0;
+          k[j] += (in && def && dot >= icp[j]) ? 1 : 0;
+        }
+      }
+    }
+    for (int j = 0; j < m; ++j)
+      out[j] = n[j] == 0 ? -log_nt_
+                         : -(log_nt_ + log10_binomial_tail(n[j], k[j], cand[j].p, log_factorials(n[j])));
+  }
+
+  // §4.8: when the rectangle is not yet meaningful, try finer precisions, a thinner rectangle and
+  // each side moved in; each stage's five variants are counted in one scan.
   double improve(lsd_rect& rec) const {
     double best = rect_log_nfa(rec);
     if (best > p_.log_eps) return best;
-    auto try_steps = [&](auto step) {
+    lsd_rect cand[5];
+    double v[5];
+    auto stage = [&](auto step) {
+      int m = 0;
       lsd_rect r = rec;
       for (int i = 0; i < 5; ++i) {
         if (!step(r)) break;
-        const double v = rect_log_nfa(r);
-        if (v > best) {
-          best = v;
-          rec = r;
-        }
+        cand[m++] = r;
       }
+      if (m == 0) return;
+      const lsd_rect base = rec;
+      rect_log_nfa_batch(base, m, cand, v);
+      for (int j = 0; j < m; ++j)
+        if (v[j] > best) {
+          best = v[j];
+          rec = cand[j];
+        }
     };
-    try_steps([](lsd_rect& r) { r.p *= 0.5; return true; });
+    auto finer = [](lsd_rect& r) { r.p *= 0.5; return true; };
+    stage(finer);
     if (best > p_.log_eps) return best;
-    try_steps([](lsd_rect& r) {
+    stage([](lsd_rect& r) {
       if (r.width() - 0.5 < 0.5) return false;
       r.wmin += 0.25;
       r.wmax -= 0.25;
       return true;
     });
     if (best > p_.log_eps) return best;
-    try_steps([](lsd_rect& r) {
+    stage([](lsd_rect& r) {
       if (r.width() - 0.5 < 0.5) return false;
       r.wmin += 0.5;
       r.offset += 0.25;
       return true;
     });
     if (best > p_.log_eps) return best;
-    try_steps([](lsd_rect& r) {
+    stage([](lsd_rect& r) {
       if (r.width() - 0.5 < 0.5) return false;
       r.wmax -= 0.5;
       r.offset -= 0.25;
       return true;
     });
     if (best > p_.log_eps) return best;
-    try_steps([](lsd_rect& r) { r.p *= 0.5; return true; });
+    stage(finer);
     return best;
   }
 
