@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,8 @@
 #include <doorgeom/image/canny.hpp>
 #include <doorgeom/image/gaussian.hpp>
 #include <doorgeom/image/lsd.hpp>
+#include <doorgeom/synth/presets.hpp>
+#include <doorgeom/synth/render.hpp>
 
 #include "image_scenes.hpp"
 
@@ -140,6 +143,55 @@ TEST(image_lsd_opencv, procedural_scenes_precision_and_recall_at_least_opencv_ls
   // OpenCV smooths more than the published algorithm (it blurs, then resamples bilinearly) and
   // fragments less; doorgeom keeps the published sigma_scale (see docs/image.md).
   EXPECT_GE(all_dg.recall(), all_cv.recall() - 0.005);
+}
+
+TEST(image_lsd_opencv, corridor_lines_precision_and_recall_against_opencv_lsd) {
+  // The synthetic corridor_lines preset (lsd-door-detection §4 conditions), 100 frames rendered at
+  // half resolution (320x240 / 320x160, to keep the suite fast), each in three variants: as
+  // rendered (blur 0.7 px, noise 2), with extra noise (sigma 6) and with extra blur (7x7,
+  // sigma 1.5). Ground truth: the visible feature edges of contrast >= 5 levels, >= 10 px long.
+  // Segment match: 2 px / 2 deg (eval/segment_metrics.hpp). Figures pooled per variant.
+  synth::render_options opt;
+  opt.depth = false;
+  opt.labels = false;
+  const char* names[3] = {"rendered", "noise+6", "blur1.5"};
+  segment_match_result m_cv[3], m_dg[3];
+  lsd_workspace ws;
+  gaussian_workspace gws;
+  for (std::size_t index = 0; index < 100; ++index) {
+    const auto frame = synth::render(synth::scaled(synth::presets::corridor_lines(11, index), 0.5), opt);
+    std::vector<segment2f> truth;
+    for (const auto& t : frame.truth.segments)
+      if (t.contrast >= 5 && length(t.seg) >= 10) truth.push_back(t.seg.cast<float>());
+    random_engine rng(1000 + index);
+    for (int v = 0; v < 3; ++v) {
+      image<std::uint8_t> img = frame.gray;
+      if (v == 1)
+        for (int y = 0; y < img.height(); ++y)
+          for (int x = 0; x < img.width(); ++x)
+            img(x, y) = static_cast<std::uint8_t>(std::clamp(std::lround(img(x, y) + rng.normal(0.0, 6.0)), 0L, 255L));
+      if (v == 2) gaussian_blur<std::uint8_t>(frame.gray.view(), img.view(), {7, 1.5}, gws);
+      const cv::Mat m = as_mat(img);
+      m_cv[v] += match_segments(truth, cv_lsd(m));
+      m_dg[v] += match_segments(truth, dg_lsd(m, ws));
+    }
+  }
+  segment_match_result all_cv, all_dg;
+  for (int v = 0; v < 3; ++v) {
+    std::printf("corridor_lines %-8s: doorgeom P %.4f R %.4f (%zu) vs OpenCV LSD P %.4f R %.4f (%zu)\n",
+                names[v], m_dg[v].precision(), m_dg[v].recall(), m_dg[v].detections,
+                m_cv[v].precision(), m_cv[v].recall(), m_cv[v].detections);
+    EXPECT_GE(m_dg[v].precision(), m_cv[v].precision()) << names[v];
+    all_cv += m_cv[v];
+    all_dg += m_dg[v];
+  }
+  std::printf("corridor_lines pooled  : doorgeom P %.4f R %.4f vs OpenCV LSD P %.4f R %.4f\n",
+              all_dg.precision(), all_dg.recall(), all_cv.precision(), all_cv.recall());
+  EXPECT_GE(all_dg.precision(), all_cv.precision());
+  // Recall: the goal (>= OpenCV's) is NOT met here; measured 0.8-2 points below in every
+  // variant (OpenCV's default LSD_REFINE_STD skips the NFA validation and smooths more). This
+  // bound guards against regressions until that gap is closed.
+  for (int v = 0; v < 3; ++v) EXPECT_GE(m_dg[v].recall(), m_cv[v].recall() - 0.03) << names[v];
 }
 
 TEST(image_lsd_opencv, canny_agrees_with_cv_canny) {
