@@ -12,10 +12,10 @@
 ///   other sizes use sigma = 0.3 ((ksize - 1) / 2 - 1) + 0.8.
 /// - Borders are mirrored without repeating the edge pixel (... c b | a b c d ...), OpenCV's
 ///   default border.
-/// - `uint8_t` is filtered in fixed point (kernel quantised to 16 fractional bits, the
-///   intermediate kept with 8 fractional bits, the result rounded), which agrees with
-///   `cv::GaussianBlur` to +-1 grey level; `uint16_t` and `float` are filtered in `float` and
-///   rounded / stored.
+/// - `uint8_t` is filtered in 16-bit fixed point (kernel quantised to 8 fractional bits, exact
+///   for the fixed 3/5/7 kernels; vertical pass first), which agrees with `cv::GaussianBlur` to
+///   +-1 grey level; `uint16_t` and `float` are filtered in `float` and rounded / stored.
+/// - Kernels of more than 64 taps are rejected for `uint8_t` (ksize <= 63).
 /// - `float` NaN means "no data": a NaN pixel stays NaN, a valid pixel becomes the Gaussian
 ///   average of its *valid* neighbours (normalised convolution; exact, since numerator and
 ///   denominator are both separable).
@@ -78,11 +78,9 @@ inline std::vector<double> gaussian_kernel(int ksize, double sigma) {
 /// Reusable buffers of `gaussian_blur`.
 struct gaussian_workspace {
   std::vector<float> kernel_f;
-  std::vector<std::uint32_t> kernel_q;  ///< Q16 kernel for uint8 input
+  std::vector<std::uint32_t> kernel_q;  ///< Q8 kernel for uint8 input
   std::vector<float> row_f, acc_f, num_f, den_f;
-  std::vector<std::uint16_t> row_q;
-  std::vector<std::uint32_t> acc_q;
-  std::vector<std::uint16_t> tmp_q;     ///< horizontal pass, uint8 path (width * height)
+  std::vector<std::uint16_t> row_q, acc_q;
   std::vector<float> tmp_f, tmp_w;      ///< horizontal pass, float paths
   int cached_ksize = -1;
   double cached_sigma = -1;
@@ -104,15 +102,15 @@ inline void prepare_gaussian_kernel(const gaussian_params& p, gaussian_workspace
   if (ws.cached_ksize == p.ksize && ws.cached_sigma == p.sigma) return;
   const std::vector<double> k = gaussian_kernel(p.ksize, p.sigma);
   ws.kernel_f.assign(k.begin(), k.end());
-  // Quantise to Q16 (sum 2^16): round each tap, then put the remainder on the centre tap.
+  // Quantise to Q8 (sum 256): round each tap, then put the remainder on the centre tap.
   ws.kernel_q.resize(k.size());
   std::int64_t sum = 0;
   for (std::size_t i = 0; i < k.size(); ++i) {
-    ws.kernel_q[i] = static_cast<std::uint32_t>(std::llround(k[i] * 65536.0));
+    ws.kernel_q[i] = static_cast<std::uint32_t>(std::llround(k[i] * 256.0));
     sum += ws.kernel_q[i];
   }
   ws.kernel_q[k.size() / 2] =
-      static_cast<std::uint32_t>(static_cast<std::int64_t>(ws.kernel_q[k.size() / 2]) + (65536 - sum));
+      static_cast<std::uint32_t>(static_cast<std::int64_t>(ws.kernel_q[k.size() / 2]) + (256 - sum));
   ws.cached_ksize = p.ksize;
   ws.cached_sigma = p.sigma;
 }
@@ -126,51 +124,48 @@ inline void fill_padded_row(const T* src, int w, int r, T* pad) noexcept {
   }
 }
 
-// uint8: kernel in Q16 (taps sum to 2^16). Horizontal pass: 8-bit x Q16 summed in uint32, kept
-// as Q8 in uint16 (max 255 * 256 < 2^16); vertical pass: Q8 x Q16 in uint32 (max 65280 * 2^16 +
-// 2^23 < 2^32), rounded to 8 bits.
+// uint8 in 16-bit fixed point (8 lanes per SSE2 register): kernel in Q8 (taps sum to 256; the
+// fixed kernels of sizes 3, 5, 7 are exact in Q8). Vertical pass: sum of Q8 x 8-bit in uint16
+// (max 255 * 256 < 2^16). Horizontal pass over a mirrored row: sum of the high halves of
+// Q8-value x Q16-tap products (one unsigned high multiply per tap, truncation < 1/256 level per
+// tap), then rounded to 8 bits.
 inline void gaussian_u8(image_view<const std::uint8_t> src, image_view<std::uint8_t> dst,
                         gaussian_workspace& ws) {
   const int w = src.width(), h = src.height(), K = static_cast<int>(ws.kernel_q.size()), r = K / 2;
-  const std::uint32_t* kq = ws.kernel_q.data();
-  ws.row_q.resize(static_cast<std::size_t>(w + 2 * r));
-  ws.tmp_q.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
-  ws.acc_q.resize(static_cast<std::size_t>(w));
-  std::uint16_t* pad = ws.row_q.data();
-  std::uint32_t* acc = ws.acc_q.data();
-  for (int y = 0; y < h; ++y) {
-    const std::uint8_t* s = src.row(y);
-    for (int x = 0; x < w; ++x) pad[x + r] = s[x];
-    for (int i = 1; i <= r; ++i) {
-      pad[r - i] = s[reflect101(-i, w)];
-      pad[r + w - 1 + i] = s[reflect101(w - 1 + i, w)];
-    }
-    const std::uint32_t kc = kq[r];
-    for (int x = 0; x < w; ++x) acc[x] = kc * pad[x + r] + 128u;
-    for (int k = 0; k < r; ++k) {  // symmetric taps k and K-1-k
-      const std::uint32_t kk = kq[k];
-      const std::uint16_t* a = pad + k;
-      const std::uint16_t* b = pad + (K - 1 - k);
-      for (int x = 0; x < w; ++x) acc[x] += kk * static_cast<std::uint32_t>(a[x] + b[x]);
-    }
-    std::uint16_t* t = ws.tmp_q.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-    for (int x = 0; x < w; ++x) t[x] = static_cast<std::uint16_t>(acc[x] >> 8);
+  std::uint16_t kq8[64], kq16[64];
+  for (int k = 0; k < K; ++k) {
+    kq8[k] = static_cast<std::uint16_t>(ws.kernel_q[static_cast<std::size_t>(k)]);
+    kq16[k] = static_cast<std::uint16_t>(std::min<std::uint32_t>(65535u, ws.kernel_q[static_cast<std::size_t>(k)] << 8));
   }
+  ws.row_q.resize(static_cast<std::size_t>(w + 2 * r));
+  ws.acc_q.resize(static_cast<std::size_t>(w));
+  std::uint16_t* __restrict pad = ws.row_q.data();
+  std::uint16_t* __restrict acc = ws.acc_q.data();
   for (int y = 0; y < h; ++y) {
-    const std::uint16_t* rows_c =
-        ws.tmp_q.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-    const std::uint32_t kc = kq[r];
-    for (int x = 0; x < w; ++x) acc[x] = kc * rows_c[x] + (1u << 23);
-    for (int k = 0; k < r; ++k) {
-      const std::uint16_t* a = ws.tmp_q.data() +
-          static_cast<std::size_t>(reflect101(y - r + k, h)) * static_cast<std::size_t>(w);
-      const std::uint16_t* b = ws.tmp_q.data() +
-          static_cast<std::size_t>(reflect101(y + r - k, h)) * static_cast<std::size_t>(w);
-      const std::uint32_t kk = kq[k];
-      for (int x = 0; x < w; ++x) acc[x] += kk * (static_cast<std::uint32_t>(a[x]) + b[x]);
+    std::uint16_t* __restrict v = pad + r;
+    {
+      const std::uint8_t* __restrict s = src.row(reflect101(y - r, h));
+      const std::uint16_t k0 = kq8[0];
+      for (int x = 0; x < w; ++x) v[x] = static_cast<std::uint16_t>(k0 * s[x]);
     }
-    std::uint8_t* d = dst.row(y);
-    for (int x = 0; x < w; ++x) d[x] = static_cast<std::uint8_t>(acc[x] >> 24);
+    for (int k = 1; k < K; ++k) {
+      const std::uint8_t* __restrict s = src.row(reflect101(y - r + k, h));
+      const std::uint16_t kk = kq8[k];
+      for (int x = 0; x < w; ++x) v[x] = static_cast<std::uint16_t>(v[x] + kk * s[x]);
+    }
+    for (int i = 1; i <= r; ++i) {
+      pad[r - i] = v[reflect101(-i, w)];
+      pad[r + w - 1 + i] = v[reflect101(w - 1 + i, w)];
+    }
+    for (int x = 0; x < w; ++x) acc[x] = 128;
+    for (int k = 0; k < K; ++k) {
+      const std::uint16_t* __restrict a = pad + k;
+      const std::uint32_t kk = kq16[k];
+      for (int x = 0; x < w; ++x)
+        acc[x] = static_cast<std::uint16_t>(acc[x] + ((static_cast<std::uint32_t>(a[x]) * kk) >> 16));
+    }
+    std::uint8_t* __restrict d = dst.row(y);
+    for (int x = 0; x < w; ++x) d[x] = static_cast<std::uint8_t>(acc[x] >> 8);
   }
 }
 
@@ -291,6 +286,8 @@ inline void gaussian_blur(image_view<const T> src, image_view<T> dst, const gaus
                  "gaussian_blur: params.ksize must be odd and >= 1");
   DOORGEOM_CHECK(src.width() == dst.width() && src.height() == dst.height(),
                  "gaussian_blur: dst must have the size of src");
+  DOORGEOM_CHECK((!std::is_same<T, std::uint8_t>::value || params.ksize <= 63),
+                 "gaussian_blur: params.ksize must be <= 63 for uint8_t images");
   detail::prepare_gaussian_kernel(params, ws);
   if (src.empty()) return;
   if constexpr (std::is_same<T, std::uint8_t>::value) {
