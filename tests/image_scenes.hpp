@@ -93,6 +93,18 @@ inline scene quads(const scene_params& p) {
         ymin = std::min(ymin, v.y());
         ymax = std::max(ymax, v.y());
       }
+      // Signed distance to the quad's boundary (positive inside): pixels more than a pixel from
+      // it are fully in or out, only the others are supersampled.
+      auto depth_in = [&](double px, double py) {
+        double dmin = 1e300;
+        for (int k = 0; k < 4; ++k) {
+          const auto& a = q[static_cast<std::size_t>(k)];
+          const auto& b = q[static_cast<std::size_t>((k + 1) % 4)];
+          const double ex = b.x() - a.x(), ey = b.y() - a.y();
+          dmin = std::min(dmin, (ex * (py - a.y()) - ey * (px - a.x())) / std::hypot(ex, ey));
+        }
+        return dmin;
+      };
       auto inside = [&](double px, double py) {
         for (int k = 0; k < 4; ++k) {
           const auto& a = q[static_cast<std::size_t>(k)];
@@ -103,7 +115,10 @@ inline scene quads(const scene_params& p) {
       };
       for (int y = std::max(0, int(ymin) - 1); y <= std::min(h - 1, int(ymax) + 1); ++y)
         for (int x = std::max(0, int(xmin) - 1); x <= std::min(w - 1, int(xmax) + 1); ++x) {
-          int n_in = 0;
+          const double dd = depth_in(x, y);
+          if (dd < -1.0) continue;
+          int n_in = dd > 1.0 ? 16 : 0;
+          if (dd <= 1.0)
           for (int sy4 = 0; sy4 < 4; ++sy4)
             for (int sx4 = 0; sx4 < 4; ++sx4)
               n_in += inside(x - 0.375 + 0.25 * sx4, y - 0.375 + 0.25 * sy4) ? 1 : 0;

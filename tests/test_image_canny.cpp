@@ -64,7 +64,10 @@ TEST(image_canny, hysteresis_keeps_weak_pixels_connected_to_strong_ones) {
 }
 
 TEST(image_canny, l2_norm_and_checks) {
-  const auto sc = test_scenes::quads({});
+  test_scenes::scene_params sp;
+  sp.width = 320;
+  sp.height = 240;
+  const auto sc = test_scenes::quads(sp);
   canny_params p;
   p.l2_gradient = true;
   const auto e = canny(sc.img.view(), p);

@@ -100,6 +100,8 @@ TEST(image_lsd, nan_is_no_data) {
 
 TEST(image_lsd, finds_the_edges_of_a_clean_scene) {
   test_scenes::scene_params sp;
+  sp.width = 320;
+  sp.height = 240;
   sp.seed = 11;
   const auto sc = test_scenes::quads(sp);
   const auto segs = just_segments(detect_line_segments<std::uint8_t>(sc.img.view()));
@@ -116,6 +118,8 @@ TEST(image_lsd, finds_the_edges_of_a_clean_scene) {
 
 TEST(image_lsd, refinement_off_and_stricter_epsilon) {
   test_scenes::scene_params sp;
+  sp.width = 320;
+  sp.height = 240;
   sp.seed = 3;
   sp.noise_sigma = 6;
   sp.texture = 25;
@@ -135,6 +139,8 @@ TEST(image_lsd, refinement_off_and_stricter_epsilon) {
 
 TEST(image_lsd, workspace_reuse_is_deterministic) {
   test_scenes::scene_params sp;
+  sp.width = 320;
+  sp.height = 240;
   sp.seed = 5;
   sp.texture = 20;
   sp.noise_sigma = 3;

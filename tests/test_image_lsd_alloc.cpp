@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -34,18 +35,21 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 using namespace doorgeom;
 
 namespace {
+volatile std::uintptr_t g_sink = 0;
 long allocations() { return g_allocations.load(std::memory_order_relaxed); }
 }  // namespace
 
 TEST(image_alloc, counting_hook_sees_allocations) {
   const long before = allocations();
-  auto* v = new std::vector<int>(100);
-  delete v;
-  EXPECT_GE(allocations() - before, 2);  // the hook is live: the test can fail
+  std::vector<int> v(100);
+  g_sink = reinterpret_cast<std::uintptr_t>(v.data());  // keep the allocation observable
+  EXPECT_GE(allocations() - before, 1);  // the hook is live: the tests below can fail
 }
 
 TEST(image_alloc, lsd_same_size_allocates_nothing) {
   test_scenes::scene_params sp;
+  sp.width = 320;
+  sp.height = 240;
   sp.texture = 25;
   sp.noise_sigma = 3;
   const auto first = test_scenes::quads(sp);
@@ -68,7 +72,10 @@ TEST(image_alloc, lsd_same_size_allocates_nothing) {
 }
 
 TEST(image_alloc, gaussian_and_canny_same_size_allocate_nothing) {
-  const auto sc = test_scenes::quads({});
+  test_scenes::scene_params sp;
+  sp.width = 320;
+  sp.height = 240;
+  const auto sc = test_scenes::quads(sp);
   image<std::uint8_t> out(sc.img.width(), sc.img.height());
   gaussian_workspace gws;
   canny_workspace cws;
