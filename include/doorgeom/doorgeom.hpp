@@ -24,6 +24,11 @@
 #include "doorgeom/image/gradient.hpp"
 #include "doorgeom/image/lsd.hpp"
 
+#include "doorgeom/segments/fill_ratio.hpp"
+#include "doorgeom/segments/merge.hpp"
+
+#include "doorgeom/detect/line_door_detector.hpp"
+
 #include "doorgeom/eval/cluster_metrics.hpp"
 #include "doorgeom/eval/detection_metrics.hpp"
 #include "doorgeom/eval/segment_metrics.hpp"
