@@ -29,6 +29,8 @@
 
 #include "doorgeom/detect/line_door_detector.hpp"
 
+#include "doorgeom/cluster/dbscan.hpp"
+
 #include "doorgeom/eval/cluster_metrics.hpp"
 #include "doorgeom/eval/detection_metrics.hpp"
 #include "doorgeom/eval/segment_metrics.hpp"
@@ -40,3 +42,7 @@
 #include "doorgeom/synth/scene.hpp"
 #include "doorgeom/synth/sensors.hpp"
 #include "doorgeom/synth/synth.hpp"
+
+#include "doorgeom/segments/angle_filter.hpp"
+#include "doorgeom/segments/dbscan.hpp"
+#include "doorgeom/segments/ransac_line.hpp"
