@@ -100,6 +100,8 @@ TEST(image_lsd, nan_is_no_data) {
 
 TEST(image_lsd, finds_the_edges_of_a_clean_scene) {
   test_scenes::scene_params sp;
+  sp.width = 320;
+  sp.height = 240;
   sp.seed = 11;
   const auto sc = test_scenes::quads(sp);
   const auto segs = just_segments(detect_line_segments<std::uint8_t>(sc.img.view()));
@@ -116,6 +118,8 @@ TEST(image_lsd, finds_the_edges_of_a_clean_scene) {
 
 TEST(image_lsd, refinement_off_and_stricter_epsilon) {
   test_scenes::scene_params sp;
+  sp.width = 320;
+  sp.height = 240;
   sp.seed = 3;
   sp.noise_sigma = 6;
   sp.texture = 25;
@@ -135,6 +139,8 @@ TEST(image_lsd, refinement_off_and_stricter_epsilon) {
 
 TEST(image_lsd, workspace_reuse_is_deterministic) {
   test_scenes::scene_params sp;
+  sp.width = 320;
+  sp.height = 240;
   sp.seed = 5;
   sp.texture = 20;
   sp.noise_sigma = 3;
@@ -202,4 +208,15 @@ TEST(image_lsd, large_8000x8000_image) {
   EXPECT_GE(segs.size(), 4u);
   EXPECT_GT(segment_coverage(truth, segs).ratio(), 0.97);
   EXPECT_GT(segment_coverage(segs, truth).ratio(), 0.97);
+}
+
+TEST(image_lsd, paper_preset_ends_segments_at_pixel_centres) {
+  const auto img = test_scenes::step_edge(100, 80, 50);
+  const auto ours = detect_line_segments<std::uint8_t>(img.view());
+  const auto paper = detect_line_segments<std::uint8_t>(img.view(), lsd_params::paper());
+  ASSERT_EQ(ours.size(), 1u);
+  ASSERT_EQ(paper.size(), 1u);
+  // 0.5 sub-sampled pixel = 0.625 input pixel at each end.
+  EXPECT_NEAR(length(ours[0].segment) - length(paper[0].segment), 2 * 0.5f / 0.8f, 1e-3f);
+  EXPECT_EQ(ours[0].log_nfa, paper[0].log_nfa);
 }
