@@ -6,6 +6,15 @@
 
 #include "doorgeom/version.hpp"
 
+#include "doorgeom/cloud/boundary.hpp"
+#include "doorgeom/cloud/convex_hull.hpp"
+#include "doorgeom/cloud/euclidean_cluster.hpp"
+#include "doorgeom/cloud/neighbours.hpp"
+#include "doorgeom/cloud/normals.hpp"
+#include "doorgeom/cloud/ransac_plane.hpp"
+#include "doorgeom/cloud/region_growing.hpp"
+#include "doorgeom/cloud/voxel_grid.hpp"
+
 #include "doorgeom/core/camera.hpp"
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/cloud_view.hpp"
@@ -19,5 +28,11 @@
 #include "doorgeom/core/traits.hpp"
 #include "doorgeom/core/types.hpp"
 
+#include "doorgeom/detect/door_leaf_detector.hpp"
+
 #include "doorgeom/eval/cluster_metrics.hpp"
 #include "doorgeom/eval/detection_metrics.hpp"
+
+#include "doorgeom/io/pcd_read.hpp"
+
+#include "doorgeom/rating/gaussian_rating.hpp"

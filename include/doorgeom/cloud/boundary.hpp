@@ -1,0 +1,295 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file
+/// Border points of a planar region and the two vertical frame lines
+/// (door-leaf-detection-3d-sensor §III-C and §III-D).
+///
+/// The paper finds "outer border points, which are meant to represent the door frame and inner
+/// border points around holes in the plane" from the normals of a small and a large neighbourhood.
+/// doorgeom makes the same distinction exactly and without a second normal pass: the region's
+/// points, already projected into their plane (2-D), are rasterised at `cell_size`; empty cells
+/// reachable from the raster's rim (4-connected) are *outside*, the other empty cells are *holes*
+/// (the handle's shadow or reflection, §III-D). A point is an outer border point when its cell
+/// touches (8-neighbourhood) an outside cell, an inner border point when it touches a hole of at
+/// least `min_hole_cells` cells. `cell_size` must exceed the point spacing (with the full-
+/// resolution refill of §III-C, 1 cm suits a 640x480 sensor out to 4 m).
+///
+/// `fit_vertical_lines`: "two vertical straight lines are again fitted with RANSAC into the point
+/// cloud of outer border points" (§III-C). Lines are s = a + b t in the plane frame (t up), so a
+/// vertical line has no singularity; a sample whose tilt exceeds `max_tilt` is rejected. The
+/// second line is fitted to the points that are not inliers of the first, at least
+/// `min_separation` away from it. Both are refined by least squares on their inliers.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "doorgeom/core/check.hpp"
+#include "doorgeom/core/random.hpp"
+
+namespace doorgeom {
+
+/// Parameters of find_borders.
+struct boundary_params {
+  float cell_size = 0.01f;          ///< raster cell edge in the plane, metres
+  std::size_t min_hole_cells = 3;   ///< smaller holes (sensor dropouts) give no inner border
+};
+
+/// Border labels of a set of 2-D points.
+struct boundary_result {
+  std::vector<std::uint32_t> outer;  ///< indices of outer border points (frame, §III-C)
+  std::vector<std::uint32_t> inner;  ///< indices of inner border points (holes, §III-D)
+  std::size_t hole_count = 0;        ///< holes of at least min_hole_cells cells
+  std::size_t hole_cells = 0;        ///< cells in those holes
+  std::size_t occupied_cells = 0;    ///< cells holding at least one point
+};
+
+/// Scratch for find_borders.
+struct boundary_workspace {
+  std::vector<std::int32_t> cell_of_point;
+  std::vector<std::int32_t> grid;   // -2 occupied, -1 unknown empty, 0 outside, k > 0 hole id
+  std::vector<std::uint32_t> stack, hole_size;
+  boundary_result result;
+};
+
+/// Outer and inner border points of the 2-D points `pts` (§III-C/D); see the file comment.
+inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& pts,
+                                           const boundary_params& params, boundary_workspace& ws) {
+  DOORGEOM_CHECK(std::isfinite(params.cell_size) && params.cell_size > 0.0f,
+                 "find_borders: cell_size must be finite and > 0");
+  auto& res = ws.result;
+  res.outer.clear();
+  res.inner.clear();
+  res.hole_count = res.hole_cells = res.occupied_cells = 0;
+  Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
+  Eigen::Vector2f hi = -lo;
+  std::size_t finite = 0;
+  for (const auto& p : pts) {
+    if (!std::isfinite(p.x() + p.y())) continue;
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+    ++finite;
+  }
+  if (finite == 0) return res;
+  const float inv = 1.0f / params.cell_size;
+  const double wd = std::floor(double(hi.x() - lo.x()) * inv) + 3.0;
+  const double hd = std::floor(double(hi.y() - lo.y()) * inv) + 3.0;
+  DOORGEOM_CHECK(wd * hd < 1e8, "find_borders: cell_size too small for the region's extent");
+  const auto W = static_cast<std::int64_t>(wd), H = static_cast<std::int64_t>(hd);
+  ws.grid.assign(static_cast<std::size_t>(W * H), -1);
+  ws.cell_of_point.assign(pts.size(), -1);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto& p = pts[i];
+    if (!std::isfinite(p.x() + p.y())) continue;
+    const auto cx = static_cast<std::int64_t>((p.x() - lo.x()) * inv) + 1;
+    const auto cy = static_cast<std::int64_t>((p.y() - lo.y()) * inv) + 1;
+    const auto c = static_cast<std::int32_t>(std::min(cy, H - 2) * W + std::min(cx, W - 2));
+    ws.cell_of_point[i] = c;
+    if (ws.grid[static_cast<std::size_t>(c)] != -2) ++res.occupied_cells;
+    ws.grid[static_cast<std::size_t>(c)] = -2;
+  }
+  // Flood fill the outside from the rim, then label holes.
+  auto flood = [&](std::size_t start, std::int32_t label) {
+    std::uint32_t count = 0;
+    ws.stack.clear();
+    ws.stack.push_back(static_cast<std::uint32_t>(start));
+    ws.grid[start] = label;
+    while (!ws.stack.empty()) {
+      const std::uint32_t c = ws.stack.back();
+      ws.stack.pop_back();
+      ++count;
+      const std::int64_t x = c % W, y = c / W;
+      const std::int64_t nb[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+      for (const auto& q : nb) {
+        if (q[0] < 0 || q[1] < 0 || q[0] >= W || q[1] >= H) continue;
+        const auto k = static_cast<std::size_t>(q[1] * W + q[0]);
+        if (ws.grid[k] != -1) continue;
+        ws.grid[k] = label;
+        ws.stack.push_back(static_cast<std::uint32_t>(k));
+      }
+    }
+    return count;
+  };
+  flood(0, 0);  // cell (0, 0) is on the empty rim
+  ws.hole_size.assign(1, 0);
+  for (std::size_t k = 0; k < ws.grid.size(); ++k)
+    if (ws.grid[k] == -1) ws.hole_size.push_back(flood(k, static_cast<std::int32_t>(ws.hole_size.size())));
+  for (std::size_t h = 1; h < ws.hole_size.size(); ++h)
+    if (ws.hole_size[h] >= params.min_hole_cells) {
+      ++res.hole_count;
+      res.hole_cells += ws.hole_size[h];
+    }
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const std::int32_t c = ws.cell_of_point[i];
+    if (c < 0) continue;
+    const std::int64_t x = c % W, y = c / W;
+    bool outer = false, inner = false;
+    for (std::int64_t dy = -1; dy <= 1; ++dy)
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        const std::int32_t g = ws.grid[static_cast<std::size_t>((y + dy) * W + x + dx)];
+        if (g == 0) outer = true;
+        else if (g > 0 && ws.hole_size[static_cast<std::size_t>(g)] >= params.min_hole_cells) inner = true;
+      }
+    if (outer) res.outer.push_back(static_cast<std::uint32_t>(i));
+    if (inner) res.inner.push_back(static_cast<std::uint32_t>(i));
+  }
+  return res;
+}
+
+/// Parameters of fit_vertical_lines (§III-C).
+struct vertical_lines_params {
+  float inlier_threshold = 0.02f;   ///< max distance of an inlier from the line, metres
+  float max_tilt = 0.1745f;         ///< max angle from the plane's vertical, rad (10 deg)
+  float min_separation = 0.3f;      ///< min distance between the two lines, metres
+  std::size_t min_inliers = 10;     ///< a line needs this many inliers
+  std::size_t iterations = 200;     ///< RANSAC samples per line
+  float max_gap = 0.1f;             ///< the line's extent is its longest run of inliers with
+                                    ///< gaps <= max_gap along t, metres (stray inliers excluded)
+  std::uint64_t seed = 0;           ///< random_engine seed
+};
+
+/// A near-vertical line s = a + b t in plane coordinates, with the t range of its inliers.
+struct vertical_line {
+  float a = 0, b = 0;               ///< s = a + b t
+  float t_min = 0, t_max = 0;       ///< extent of the inliers along t
+  std::size_t inliers = 0;
+  float s_at(float t) const noexcept { return a + b * t; }
+  /// Length of the inlier extent measured along the line.
+  float length() const noexcept { return (t_max - t_min) * std::sqrt(1.0f + b * b); }
+};
+
+/// The left (smaller s) and right frame lines.
+struct vertical_lines_result {
+  bool found = false;
+  vertical_line left, right;
+};
+
+/// Scratch for fit_vertical_lines.
+struct vertical_lines_workspace {
+  std::vector<std::uint32_t> pool, rest;
+  std::vector<float> ts;
+  vertical_lines_result result;
+};
+
+namespace detail {
+
+inline bool fit_one_vertical_line(const std::vector<Eigen::Vector2f>& pts,
+                                  const std::vector<std::uint32_t>& pool,
+                                  const vertical_lines_params& prm, random_engine& rng,
+                                  const vertical_line* other, vertical_line& out,
+                                  std::vector<float>& ts) {
+  const std::size_t m = pool.size();
+  if (m < std::max<std::size_t>(2, prm.min_inliers)) return false;
+  const float max_slope = std::tan(prm.max_tilt);
+  std::size_t best = 0;
+  float ba = 0, bb = 0;
+  const auto far_enough = [&](float a, float b, float t) {
+    if (!other) return true;
+    return std::abs((a + b * t) - other->s_at(t)) >= prm.min_separation;
+  };
+  const float other_mid = other ? 0.5f * (other->t_min + other->t_max) : 0.0f;
+  for (std::size_t it = 0; it < prm.iterations; ++it) {
+    std::uint32_t s[2];
+    rng.sample_distinct(m, 2, s);
+    const Eigen::Vector2f& p = pts[pool[s[0]]];
+    const Eigen::Vector2f& q = pts[pool[s[1]]];
+    const float dt = q.y() - p.y();
+    if (!(std::abs(dt) > 1e-6f)) continue;
+    const float b = (q.x() - p.x()) / dt;
+    if (!(std::abs(b) <= max_slope)) continue;
+    const float a = p.x() - b * p.y();
+    if (!far_enough(a, b, other_mid)) continue;
+    const float thr = prm.inlier_threshold * std::sqrt(1.0f + b * b);
+    std::size_t c = 0;
+    for (const auto i : pool) c += std::abs(pts[i].x() - (a + b * pts[i].y())) <= thr ? 1u : 0u;
+    if (c > best) { best = c; ba = a; bb = b; }
+  }
+  if (best < prm.min_inliers) return false;
+  // Least-squares refinement of s = a + b t on the inliers (twice, re-selecting inliers).
+  for (int round = 0; round < 2; ++round) {
+    const float thr = prm.inlier_threshold * std::sqrt(1.0f + bb * bb);
+    double st = 0, ss = 0, stt = 0, sts = 0;
+    std::size_t c = 0;
+    for (const auto i : pool) {
+      const auto& p = pts[i];
+      if (std::abs(p.x() - (ba + bb * p.y())) > thr) continue;
+      st += p.y(); ss += p.x(); stt += double(p.y()) * p.y(); sts += double(p.y()) * p.x();
+      ++c;
+    }
+    const double den = double(c) * stt - st * st;
+    if (c < 2 || !(std::abs(den) > 1e-12)) break;
+    const double b = (double(c) * sts - st * ss) / den;
+    if (!(std::abs(b) <= max_slope)) break;
+    bb = static_cast<float>(b);
+    ba = static_cast<float>((ss - b * st) / double(c));
+  }
+  out = vertical_line{};
+  out.a = ba;
+  out.b = bb;
+  const float thr = prm.inlier_threshold * std::sqrt(1.0f + bb * bb);
+  ts.clear();
+  for (const auto i : pool) {
+    const auto& p = pts[i];
+    if (std::abs(p.x() - (ba + bb * p.y())) <= thr) ts.push_back(p.y());
+  }
+  if (ts.empty()) return false;
+  std::sort(ts.begin(), ts.end());
+  // Longest run (by length along t) whose consecutive gaps are <= max_gap.
+  std::size_t rb = 0, best_b = 0, best_e = 0;
+  for (std::size_t k = 1; k <= ts.size(); ++k) {
+    if (k == ts.size() || ts[k] - ts[k - 1] > prm.max_gap) {
+      if (ts[k - 1] - ts[rb] > ts[best_e] - ts[best_b] || best_e == best_b) {
+        best_b = rb;
+        best_e = k - 1;
+      }
+      rb = k;
+    }
+  }
+  out.t_min = ts[best_b];
+  out.t_max = ts[best_e];
+  out.inliers = best_e - best_b + 1;
+  return out.inliers >= prm.min_inliers;
+}
+
+}  // namespace detail
+
+/// Two near-vertical lines through the points `subset` of `pts` (plane coordinates: s right,
+/// t up), §III-C. `found` is false when either line cannot be fitted.
+inline const vertical_lines_result& fit_vertical_lines(const std::vector<Eigen::Vector2f>& pts,
+                                                       const std::vector<std::uint32_t>& subset,
+                                                       const vertical_lines_params& params,
+                                                       vertical_lines_workspace& ws) {
+  DOORGEOM_CHECK(params.inlier_threshold > 0.0f, "fit_vertical_lines: inlier_threshold must be > 0");
+  DOORGEOM_CHECK(params.max_tilt >= 0.0f && params.max_tilt < 1.5f,
+                 "fit_vertical_lines: max_tilt must be in [0, 1.5) rad");
+  auto& res = ws.result;
+  res = vertical_lines_result{};
+  ws.pool.clear();
+  for (const auto i : subset)
+    if (i < pts.size() && std::isfinite(pts[i].x() + pts[i].y())) ws.pool.push_back(i);
+  random_engine rng(params.seed);
+  vertical_line first, second;
+  if (!detail::fit_one_vertical_line(pts, ws.pool, params, rng, nullptr, first, ws.ts)) return res;
+  ws.rest.clear();
+  const float thr = params.inlier_threshold * std::sqrt(1.0f + first.b * first.b);
+  for (const auto i : ws.pool)
+    if (std::abs(pts[i].x() - first.s_at(pts[i].y())) > thr) ws.rest.push_back(i);
+  if (!detail::fit_one_vertical_line(pts, ws.rest, params, rng, &first, second, ws.ts)) return res;
+  const float tm = 0.5f * (first.t_min + first.t_max);
+  if (first.s_at(tm) <= second.s_at(tm)) {
+    res.left = first;
+    res.right = second;
+  } else {
+    res.left = second;
+    res.right = first;
+  }
+  res.found = true;
+  return res;
+}
+
+}  // namespace doorgeom

@@ -1,0 +1,425 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file
+/// Closed-door leaf detection in 3-D point clouds (door-leaf-detection-3d-sensor, "Automated Door
+/// Detection with a 3D-Sensor"): the nine steps of its Fig. 2 composed from doorgeom's cloud
+/// primitives and the Gaussian rating.
+///
+///  1. voxel grid to centroids (§III-B)                      cloud/voxel_grid.hpp
+///  2. normals and curvature by local plane fit (§III-B)     cloud/normals.hpp
+///  3. normal-based region growing, lowest curvature first (§III-C)   cloud/region_growing.hpp
+///  4. early pruning (§V-A): too few points, not vertical, far from door-sized
+///  5. 2-D convex hull of the region, refill from the *input* cloud within a slab of
+///     +-refill_depth_margin and hull_margin (§III-C)          cloud/convex_hull.hpp
+///  6. RANSAC plane of the refilled points, projection onto it (§III-C)  cloud/ransac_plane.hpp
+///  7. outer and inner border points; two vertical RANSAC lines on the outer border give the
+///     leaf's width (bottom / top) and height (left / right) (§III-C)     cloud/boundary.hpp
+///  8. Euclidean clusters of the inner border points = handle candidates (§III-D), each rated by
+///     size (kwidth, kheight) and position (dfloor, dframe); the best is kept
+///                                                           cloud/euclidean_cluster.hpp
+///  9. Gaussian rating of Table I's eight measures, uniform combination, threshold (§III-E)
+///                                                           rating/gaussian_rating.hpp
+///
+/// Frames and choices (the paper leaves them open):
+/// - Points are in the sensor frame; `up` is the world's up direction in that frame (default
+///   (0, -1, 0): a level camera, y down, as in §IV-A "the vertical angle was fixed to 0").
+/// - The floor for dfloor is, in this order: the lowest large horizontal region found by step 3
+///   (the floor when visible); else the plane `sensor_height` below the sensor (§IV-A: the lens is
+///   0.74 m above the floor); else (sensor_height NaN) the bottom of the leaf.
+/// - Table I's "cloud-height" ideal of dheight is the vertical extent of the downsampled points
+///   within `visible_band` of the leaf plane and between its frame lines: when the leaf is cut off
+///   by the field of view, that is its visible height ("the algorithm rates the leaf with the
+///   maximum visual height").
+/// - Without a handle candidate kwidth, kheight, dfloor and dframe rate 0 (NaN measures).
+/// - dframe is the gap between the handle box and the nearer frame line, in metres.
+///
+/// Thread safety: a detector call only touches its own workspace; two threads with their own
+/// workspaces may run on the same cloud.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "doorgeom/cloud/boundary.hpp"
+#include "doorgeom/cloud/convex_hull.hpp"
+#include "doorgeom/cloud/euclidean_cluster.hpp"
+#include "doorgeom/cloud/neighbours.hpp"
+#include "doorgeom/cloud/normals.hpp"
+#include "doorgeom/cloud/ransac_plane.hpp"
+#include "doorgeom/cloud/region_growing.hpp"
+#include "doorgeom/cloud/voxel_grid.hpp"
+#include "doorgeom/core/check.hpp"
+#include "doorgeom/core/cloud_view.hpp"
+#include "doorgeom/core/plane.hpp"
+#include "doorgeom/rating/gaussian_rating.hpp"
+
+namespace doorgeom {
+
+/// Parameters of detect_door_leaves. Defaults: the paper's values where it gives them (Table I,
+/// threshold 0.8, sensor height 0.74 m) and doorgeom's choices where it gives none.
+struct door_leaf_params {
+  voxel_grid_params voxel{};                 ///< §III-B voxel grid (leaf 0.02 m)
+  normal_params normals{};                   ///< §III-B normals (radius 0.05 m)
+  region_growing_params growing{};           ///< §III-C region growing
+  float max_leaf_tilt = 0.2618f;             ///< max angle of the leaf plane from vertical, rad (15 deg)
+  float min_region_width = 0.3f;             ///< early pruning: region extent along u, metres
+  float max_region_width = 2.0f;             ///< early pruning, metres
+  float min_region_height = 0.4f;            ///< early pruning: extent along v, metres
+  float refill_depth_margin = 0.015f;        ///< §III-C "some millimeter depth in each direction", m
+  float refill_hull_margin = 0.02f;          ///< hull grown by this before the refill, metres
+  /// Depth-dependent tolerance c: the refill slab and the RANSAC threshold grow by c z^2 at the
+  /// region's range z (structured light quantizes depth in steps of about 2.85e-3 z^2 m at 1/8
+  /// pixel disparity, i.e. 7 cm at 5 m). 0 = the paper's fixed millimetres.
+  float depth_noise_coefficient = 0.0f;
+  ransac_plane_params ransac{};              ///< §III-C plane for the projection
+  boundary_params boundary{};                ///< §III-C/D border raster
+  /// The raster cell is max(boundary.cell_size, spacing_factor * s) with s = sqrt(hull area /
+  /// leaf points) the mean point spacing, so that far leaves (1 cm pixel spacing at 5 m) do not
+  /// turn into sieves of false holes.
+  float spacing_factor = 2.0f;
+  vertical_lines_params lines{};             ///< §III-C frame lines
+  /// Each side's height is the longest run (gaps <= lines.max_gap) of leaf points within
+  /// edge_band inside its frame line, metres: robust to the sparse, broken border of a far leaf
+  /// and to the rounded corners of Fig. 9(a).
+  float edge_band = 0.1f;
+  euclidean_cluster_params handle_cluster{0.025f, 3};  ///< §III-D clustering of inner borders
+  door_leaf_measures<double> measures{};     ///< Table I
+  Eigen::Vector3f up = Eigen::Vector3f(0.0f, -1.0f, 0.0f);  ///< world up in the sensor frame
+  float sensor_height = 0.74f;               ///< lens above the floor, m (§IV-A); NaN = unknown
+  float floor_max_tilt = 0.1745f;            ///< a floor region's normal within this of up, rad
+  /// When a floor is known (floor region or sensor_height) and a side of the leaf ends within
+  /// floor_snap above it, that side is taken to reach the floor (leaves stand on the floor; their
+  /// lowest centimetres are often occluded or lost in noise). 0 = off (the paper).
+  float floor_snap = 0.0f;
+  float visible_band = 0.3f;                 ///< "cloud-height" band about the leaf plane, metres
+  double confidence_threshold = 0.8;         ///< §IV-B: no false positives at or above 0.8
+  std::uint64_t seed = 0;                    ///< seeds the RANSAC steps
+
+  /// The paper's settings (Table I, threshold 0.8) with doorgeom's choices where it gives none.
+  static door_leaf_params paper() { return door_leaf_params{}; }
+  /// doorgeom's improved defaults (see bench/README.md, "Point clouds and door leaves").
+  static door_leaf_params improved() {
+    door_leaf_params p;
+    // Handle heights vary by a few centimetres between doors and the floor estimate carries the
+    // sensor's depth noise: a 1 cm deviation rates a handle 3 cm off at 0.01.
+    p.measures.handle_floor.deviation = 0.10;
+    // The shadow of a lever handle is wider than the rosette Table I assumes.
+    p.measures.handle_width.deviation = 0.10;
+    // The frame gap depends on the handle's backset (5-7 cm typical).
+    p.measures.handle_frame = gaussian_measure<double>::make({0.04}, 0.05);
+    // §II-C's DIN 18101 leaf heights 1.985 and 2.11 m instead of Table I's single 1.9 m.
+    p.measures.door_height = gaussian_measure<double>::make({1.985, 2.11}, 0.10);
+    // Far-range structured light: depth steps of 2.85e-3 z^2 (see depth_noise_coefficient).
+    p.depth_noise_coefficient = 0.0029f;
+    p.refill_hull_margin = 0.005f;
+    p.floor_snap = 0.3f;
+    // Coarser voxels and wider normals average the depth steps of far leaves (office1 at 5 m).
+    p.voxel.leaf_size = 0.025f;
+    p.normals.radius = 0.06f;
+    p.growing.radius = 0.04f;
+    return p;
+  }
+};
+
+/// One rated leaf candidate.
+struct door_leaf {
+  plane3f plane;                              ///< leaf plane (RANSAC, §III-C), normal to the sensor
+  plane_frame frame;                          ///< u right, v up in the leaf plane
+  std::array<Eigen::Vector3f, 4> corners{};   ///< bottom-left, bottom-right, top-right, top-left, m
+  double width = 0, height = 0;               ///< mean leaf width and height, metres
+  double width_bottom = 0, width_top = 0;     ///< width at the bottom and top of the frame lines
+  double height_left = 0, height_right = 0;   ///< lengths of the two frame lines
+  double visible_height = 0;                  ///< Table I "cloud-height" (see the file comment)
+  double floor_t = 0;                         ///< floor level along frame.v, metres
+  bool has_handle = false;                    ///< a handle candidate was found (§III-D)
+  std::array<Eigen::Vector3f, 4> handle_corners{};  ///< handle box in the leaf plane, metres
+  double handle_width = 0, handle_height = 0; ///< kwidth, kheight
+  double handle_floor = 0, handle_frame = 0;  ///< dfloor, dframe
+  std::array<double, 8> measured{};           ///< Table I order (door_leaf_measure_names)
+  std::array<double, 8> ratings{};            ///< per-measure C (NaN: ignored)
+  double confidence = 0;                      ///< uniform mean of the ratings (§III-E)
+  std::size_t region_points = 0;              ///< points of the grown region (downsampled)
+  std::size_t leaf_points = 0;                ///< refilled input points on the RANSAC plane
+};
+
+/// Detected doors (confidence >= threshold) and every rated candidate.
+struct door_leaf_result {
+  std::vector<door_leaf> doors;       ///< sorted by confidence, highest first
+  std::vector<door_leaf> candidates;  ///< all rated leaves (doors included), same order
+  std::size_t downsampled_points = 0; ///< after the voxel grid
+  std::size_t regions = 0;            ///< after region growing
+};
+
+/// Caller-owned scratch: repeated frames of the same size do not allocate (after the first).
+struct door_leaf_workspace {
+  voxel_grid_workspace voxel;
+  grid_index index;
+  normals_result normals;
+  normals_scratch normals_scratch_;
+  neighbour_graph graph;
+  region_growing_workspace growing;
+  hull_workspace hull;
+  std::vector<std::uint32_t> refill;
+  ransac_plane_workspace ransac;
+  std::vector<Eigen::Vector2f> leaf_2d;
+  boundary_workspace boundary;
+  vertical_lines_workspace lines;
+  std::vector<Eigen::Vector3f> inner_pts, region_pts;
+  std::vector<float> edge_t;
+  std::vector<double> floor_heights;
+  euclidean_cluster_workspace clusters;
+  door_leaf_result result;
+};
+
+namespace detail {
+
+inline void rate_leaf(door_leaf& d, const door_leaf_measures<double>& m) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  d.measured = {d.width, d.height, d.has_handle ? d.handle_width : nan,
+                d.has_handle ? d.handle_height : nan, d.has_handle ? d.handle_floor : nan,
+                d.has_handle ? d.handle_frame : nan, std::abs(d.height_left - d.height_right),
+                std::abs(d.width_bottom - d.width_top)};
+  const gaussian_measure<double>* ms[8] = {&m.door_width, &m.door_height, &m.handle_width,
+                                           &m.handle_height, &m.handle_floor, &m.handle_frame,
+                                           &m.height_discrepancy, &m.width_discrepancy};
+  for (int k = 0; k < 8; ++k)
+    d.ratings[static_cast<std::size_t>(k)] = gaussian_rate(
+        *ms[k], d.measured[static_cast<std::size_t>(k)],
+        k == 1 && m.visible_height_ideal ? d.visible_height : nan);
+  d.confidence = combine_ratings(d.ratings.begin(), d.ratings.end());
+}
+
+}  // namespace detail
+
+/// Detect closed door leaves in `cloud` (any cloud_view, organized or not; points in metres in
+/// the sensor frame). Results in `ws.result`, returned by reference.
+inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const door_leaf_params& prm,
+                                                  door_leaf_workspace& ws) {
+  DOORGEOM_CHECK(std::isfinite(prm.up.norm()) && prm.up.norm() > 0.0f,
+                 "detect_door_leaves: up must be a finite non-zero vector");
+  DOORGEOM_CHECK(prm.confidence_threshold >= 0.0 && prm.confidence_threshold <= 1.0,
+                 "detect_door_leaves: confidence_threshold must be in [0, 1]");
+  auto& res = ws.result;
+  res.doors.clear();
+  res.candidates.clear();
+  res.downsampled_points = res.regions = 0;
+  const Eigen::Vector3f up = prm.up.normalized();
+
+  // 1-3: voxel grid, normals, region growing.
+  const voxel_grid_result& vg = voxel_grid(cloud, prm.voxel, ws.voxel);
+  const cloud_view vcloud = vg.view();
+  res.downsampled_points = vg.points.size();
+  if (vg.points.size() < 3) return res;
+  DOORGEOM_CHECK(prm.growing.radius > 0.0f && prm.growing.radius <= prm.normals.radius,
+                 "detect_door_leaves: growing.radius must be in (0, normals.radius]");
+  ws.index.build(vcloud, prm.normals.radius);
+  estimate_normals(vcloud, ws.index, prm.normals, ws.normals, &ws.graph, prm.growing.radius,
+                   ws.normals_scratch_);
+  const region_growing_result& rg = region_growing(ws.normals, ws.graph, prm.growing, ws.growing);
+  res.regions = rg.regions();
+
+  // Floor candidates: the horizontal regions (their mean height along up).
+  auto& floors = ws.floor_heights;
+  floors.clear();
+  const float cos_floor = std::cos(prm.floor_max_tilt);
+  for (std::size_t r = 0; r < rg.regions(); ++r) {
+    Eigen::Vector3d nsum = Eigen::Vector3d::Zero();
+    double hsum = 0;
+    for (const std::uint32_t* it = rg.region_begin(r); it != rg.region_end(r); ++it) {
+      nsum += ws.normals.normals[*it].cast<double>();
+      hsum += up.dot(vg.points[*it]);
+    }
+    if (!(nsum.norm() > 0)) continue;
+    if (nsum.normalized().dot(up.cast<double>()) < cos_floor) continue;
+    floors.push_back(hsum / static_cast<double>(rg.region_size(r)));
+  }
+
+  const float sin_tilt = std::sin(prm.max_leaf_tilt);
+  for (std::size_t r = 0; r < rg.regions(); ++r) {
+    // 4: early pruning: vertical plane, door-like extent.
+    ws.region_pts.clear();
+    for (const std::uint32_t* it = rg.region_begin(r); it != rg.region_end(r); ++it)
+      ws.region_pts.push_back(vg.points[*it]);
+    const auto fit = fit_plane<float>(ws.region_pts.begin(), ws.region_pts.end());
+    if (!fit) continue;
+    if (std::abs(fit->model.normal.dot(up)) > sin_tilt) continue;
+    const plane_frame f0 = plane_frame::make(fit->model, up, fit->centroid);
+    Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), hi = -lo;
+    for (const auto& p : ws.region_pts) {
+      const Eigen::Vector2f st = f0.to_2d(p);
+      lo = lo.cwiseMin(st);
+      hi = hi.cwiseMax(st);
+    }
+    const Eigen::Vector2f ext = hi - lo;
+    if (ext.x() < prm.min_region_width || ext.x() > prm.max_region_width || ext.y() < prm.min_region_height)
+      continue;
+
+    // 5: hull and refill from the input cloud.
+    const float range = fit->centroid.norm();
+    const float depth_tol = prm.depth_noise_coefficient * range * range;
+    const auto& hull = region_hull(vcloud, rg.region_begin(r), rg.region_end(r), f0, ws.hull);
+    refill_from_hull(cloud, f0, hull, prm.refill_depth_margin + depth_tol, prm.refill_hull_margin,
+                     ws.refill);
+    if (ws.refill.size() < 3) continue;
+
+    // 6: RANSAC plane and projection.
+    ransac_plane_params rp = prm.ransac;
+    rp.threshold += depth_tol;
+    rp.seed = prm.seed ^ (0x9E3779B97F4A7C15ull * (r + 1));
+    const ransac_plane_result& rr = ransac_plane(cloud, ws.refill.begin(), ws.refill.end(), rp, ws.ransac);
+    if (!rr.found || std::abs(rr.model.normal.dot(up)) > sin_tilt) continue;
+    door_leaf d;
+    d.plane = rr.model;
+    d.frame = plane_frame::make(rr.model, up, fit->centroid);
+    d.region_points = rg.region_size(r);
+    d.leaf_points = rr.inliers.size();
+    ws.leaf_2d.clear();
+    for (const auto i : rr.inliers) ws.leaf_2d.push_back(d.frame.to_2d(cloud[i]));
+
+    // 7: borders and the two vertical frame lines.
+    boundary_params bp = prm.boundary;
+    const double hull_area = std::abs(detail::signed_area_raw(hull.data(), hull.size()));
+    const double spacing = std::sqrt(hull_area / static_cast<double>(std::max<std::size_t>(1, ws.leaf_2d.size())));
+    bp.cell_size = std::max(bp.cell_size, static_cast<float>(prm.spacing_factor * spacing));
+    const boundary_result& br = find_borders(ws.leaf_2d, bp, ws.boundary);
+    vertical_lines_params lp = prm.lines;
+    lp.seed = prm.seed ^ (0xBF58476D1CE4E5B9ull * (r + 1));
+    const vertical_lines_result& vl = fit_vertical_lines(ws.leaf_2d, br.outer, lp, ws.lines);
+    if (!vl.found) continue;
+    vertical_line L = vl.left;
+    vertical_line R = vl.right;
+    // Side heights from the leaf points along each line (see edge_band).
+    for (int side = 0; side < 2; ++side) {
+      vertical_line& ln = side == 0 ? L : R;
+      ws.edge_t.clear();
+      for (const auto& q : ws.leaf_2d) {
+        const float ds = side == 0 ? q.x() - ln.s_at(q.y()) : ln.s_at(q.y()) - q.x();
+        if (ds >= -prm.lines.inlier_threshold && ds <= prm.edge_band) ws.edge_t.push_back(q.y());
+      }
+      if (ws.edge_t.empty()) continue;
+      std::sort(ws.edge_t.begin(), ws.edge_t.end());
+      std::size_t rb = 0, bb = 0, be = 0;
+      for (std::size_t k = 1; k <= ws.edge_t.size(); ++k)
+        if (k == ws.edge_t.size() || ws.edge_t[k] - ws.edge_t[k - 1] > prm.lines.max_gap) {
+          if (ws.edge_t[k - 1] - ws.edge_t[rb] > ws.edge_t[be] - ws.edge_t[bb]) { bb = rb; be = k - 1; }
+          rb = k;
+        }
+      ln.t_min = ws.edge_t[bb];
+      ln.t_max = ws.edge_t[be];
+    }
+    // Floor level along the leaf's v axis (see the file comment).
+    const double up_v = up.dot(d.frame.v), up_o = up.dot(d.frame.origin);
+    const double leaf_bottom = std::min(L.t_min, R.t_min);
+    bool floor_known = false;
+    d.floor_t = leaf_bottom;
+    if (up_v > 0.5) {
+      double best_floor = std::numeric_limits<double>::quiet_NaN();
+      for (const double h : floors) {  // the highest horizontal region just below the leaf
+        const double t = (h - up_o) / up_v;
+        if (t <= leaf_bottom + 0.05 && t >= leaf_bottom - static_cast<double>(prm.floor_snap) - 0.1 &&
+            !(t <= best_floor))
+          best_floor = t;
+      }
+      float vis_min = std::numeric_limits<float>::max();
+      for (const auto& p : vg.points) {
+        if (!(std::abs(d.frame.height(p)) <= prm.visible_band)) continue;
+        const Eigen::Vector2f st = d.frame.to_2d(p);
+        if (st.x() >= L.s_at(st.y()) && st.x() <= R.s_at(st.y())) vis_min = std::min(vis_min, st.y());
+      }
+      const bool bottom_cut = leaf_bottom - static_cast<double>(vis_min) < 0.05;
+      if (std::isfinite(best_floor)) {
+        d.floor_t = best_floor;
+        floor_known = true;
+      } else if (bottom_cut && std::isfinite(prm.sensor_height)) {
+        d.floor_t = (-static_cast<double>(prm.sensor_height) - up_o) / up_v;
+        floor_known = true;
+      }
+    }
+    if (floor_known && prm.floor_snap > 0.0f)
+      for (vertical_line* ln : {&L, &R})
+        if (ln->t_min - d.floor_t <= prm.floor_snap) ln->t_min = static_cast<float>(d.floor_t);
+    if (!floor_known && prm.floor_snap > 0.0f)  // no floor seen: the lower side bottom is the floor
+      for (vertical_line* ln : {&L, &R})
+        if (ln->t_min - leaf_bottom <= prm.floor_snap) ln->t_min = static_cast<float>(leaf_bottom);
+
+    const float tb = std::max(L.t_min, R.t_min), tt = std::min(L.t_max, R.t_max);
+    d.width_bottom = R.s_at(tb) - L.s_at(tb);
+    d.width_top = R.s_at(tt) - L.s_at(tt);
+    d.width = 0.5 * (d.width_bottom + d.width_top);
+    d.height_left = L.length();
+    d.height_right = R.length();
+    d.height = 0.5 * (d.height_left + d.height_right);
+    d.corners = {d.frame.to_3d({L.s_at(L.t_min), L.t_min}), d.frame.to_3d({R.s_at(R.t_min), R.t_min}),
+                 d.frame.to_3d({R.s_at(R.t_max), R.t_max}), d.frame.to_3d({L.s_at(L.t_max), L.t_max})};
+
+    // Visible height ("cloud-height"): downsampled points near the leaf plane, between the lines.
+    float vmin = std::numeric_limits<float>::max(), vmax = -vmin;
+    for (const auto& p : vg.points) {
+      if (!(std::abs(d.frame.height(p)) <= prm.visible_band)) continue;
+      const Eigen::Vector2f st = d.frame.to_2d(p);
+      if (st.x() < L.s_at(st.y()) || st.x() > R.s_at(st.y())) continue;
+      vmin = std::min(vmin, st.y());
+      vmax = std::max(vmax, st.y());
+    }
+    d.visible_height = vmax > vmin ? double(vmax - vmin) : 0.0;
+
+    // 8: handle candidates from the inner border points.
+    ws.inner_pts.clear();
+    for (const auto i : br.inner) ws.inner_pts.emplace_back(ws.leaf_2d[i].x(), ws.leaf_2d[i].y(), 0.0f);
+    const euclidean_cluster_result& cl = euclidean_cluster(make_cloud_view(ws.inner_pts), prm.handle_cluster, ws.clusters);
+    double best = -1;
+    for (std::size_t c = 0; c < cl.clusters(); ++c) {
+      Eigen::Vector2f blo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), bhi = -blo;
+      for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
+        const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
+        blo = blo.cwiseMin(q);
+        bhi = bhi.cwiseMax(q);
+      }
+      const float tc = 0.5f * (blo.y() + bhi.y());
+      if (blo.x() < L.s_at(tc) || bhi.x() > R.s_at(tc)) continue;  // outside the frame lines
+      const double kw = bhi.x() - blo.x(), kh = bhi.y() - blo.y();
+      const double dfl = tc - d.floor_t;
+      const double dfr = std::min(blo.x() - L.s_at(tc), R.s_at(tc) - bhi.x());
+      const double r4[4] = {gaussian_rate(prm.measures.handle_width, kw),
+                            gaussian_rate(prm.measures.handle_height, kh),
+                            gaussian_rate(prm.measures.handle_floor, dfl),
+                            gaussian_rate(prm.measures.handle_frame, dfr)};
+      const double score = combine_ratings(r4, r4 + 4);
+      if (score > best) {
+        best = score;
+        d.has_handle = true;
+        d.handle_width = kw;
+        d.handle_height = kh;
+        d.handle_floor = dfl;
+        d.handle_frame = dfr;
+        d.handle_corners = {d.frame.to_3d({blo.x(), blo.y()}), d.frame.to_3d({bhi.x(), blo.y()}),
+                            d.frame.to_3d({bhi.x(), bhi.y()}), d.frame.to_3d({blo.x(), bhi.y()})};
+      }
+    }
+
+    // 9: rating.
+    detail::rate_leaf(d, prm.measures);
+    res.candidates.push_back(d);
+  }
+  std::stable_sort(res.candidates.begin(), res.candidates.end(),
+                   [](const door_leaf& a, const door_leaf& b) { return a.confidence > b.confidence; });
+  for (const auto& d : res.candidates)
+    if (d.confidence >= prm.confidence_threshold) res.doors.push_back(d);
+  return res;
+}
+
+/// Convenience overload that allocates its own workspace.
+[[nodiscard]] inline door_leaf_result detect_door_leaves(const cloud_view& cloud,
+                                                         const door_leaf_params& params = {}) {
+  door_leaf_workspace ws;
+  detect_door_leaves(cloud, params, ws);
+  return std::move(ws.result);
+}
+
+}  // namespace doorgeom

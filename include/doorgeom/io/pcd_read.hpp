@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// \file
+/// A dependency-free reader for the PCD point-cloud format (versions 0.6 and 0.7), for the 3-D
+/// door-leaf detector's inputs (door-leaf-detection-3d-sensor §II-B: the recordings are PCL
+/// clouds).
+///
+/// Supported: `DATA ascii`, `DATA binary` (row-major records) and `DATA binary_compressed`
+/// (a little-endian uint32 compressed size, a uint32 uncompressed size, then LZF-compressed data
+/// laid out field by field: all points' first field, then all points' second field, ...). The
+/// LZF decompressor is written here from the format's description (a control byte < 32 starts a
+/// literal run of ctrl + 1 bytes; otherwise the top 3 bits are a length - 2 (7 = "read one more
+/// length byte") and the low 5 bits plus the next byte an offset - 1 back into the output).
+///
+/// Only the x, y and z fields are read (any numeric type F/I/U of size 1, 2, 4 or 8, converted
+/// to float); other fields (rgb, normals, padding `_`) are skipped. WIDTH x HEIGHT is kept: a
+/// cloud with HEIGHT > 1 comes back organized. Malformed files throw doorgeom::invalid_argument
+/// with a message that starts with "read_pcd:"; the reader never reads past the buffer.
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "doorgeom/core/check.hpp"
+#include "doorgeom/core/cloud_view.hpp"
+
+namespace doorgeom {
+
+/// The header of a PCD file.
+struct pcd_header {
+  std::string version;             ///< e.g. "0.7"
+  std::vector<std::string> fields; ///< field names in order
+  std::vector<int> sizes;          ///< bytes per element of each field
+  std::vector<char> types;         ///< 'F', 'I' or 'U' per field
+  std::vector<int> counts;         ///< elements per field
+  std::size_t width = 0;           ///< WIDTH
+  std::size_t height = 1;          ///< HEIGHT (> 1: organized)
+  std::size_t points = 0;          ///< POINTS (= width * height)
+  std::string data;                ///< "ascii", "binary" or "binary_compressed"
+  std::size_t data_offset = 0;     ///< byte offset of the data section in the buffer
+  /// Bytes of one point's record (sum of size * count).
+  std::size_t record_size() const {
+    std::size_t s = 0;
+    for (std::size_t f = 0; f < sizes.size(); ++f)
+      s += static_cast<std::size_t>(sizes[f]) * static_cast<std::size_t>(counts[f]);
+    return s;
+  }
+};
+
+namespace detail {
+
+[[noreturn]] inline void pcd_fail(const std::string& what) {
+  throw ::doorgeom::invalid_argument("read_pcd: " + what);
+}
+
+/// LZF decompression of `in_len` bytes into `out` (capacity `out_len`). Returns the number of
+/// bytes written, or SIZE_MAX when the stream is malformed or does not fit.
+inline std::size_t lzf_decompress(const unsigned char* in, std::size_t in_len, unsigned char* out,
+                                  std::size_t out_len) noexcept {
+  constexpr std::size_t bad = std::numeric_limits<std::size_t>::max();
+  std::size_t ip = 0, op = 0;
+  while (ip < in_len) {
+    const unsigned ctrl = in[ip++];
+    if (ctrl < 32u) {  // literal run
+      const std::size_t len = ctrl + 1u;
+      if (ip + len > in_len || op + len > out_len) return bad;
+      std::memcpy(out + op, in + ip, len);
+      ip += len;
+      op += len;
+    } else {  // back reference
+      std::size_t len = ctrl >> 5;
+      if (len == 7) {
+        if (ip >= in_len) return bad;
+        len += in[ip++];
+      }
+      if (ip >= in_len) return bad;
+      const std::size_t back = ((static_cast<std::size_t>(ctrl & 0x1fu) << 8) | in[ip++]) + 1u;
+      len += 2;
+      if (back > op || op + len > out_len) return bad;
+      const std::size_t ref = op - back;
+      for (std::size_t k = 0; k < len; ++k) out[op + k] = out[ref + k];  // may overlap
+      op += len;
+    }
+  }
+  return op;
+}
+
+inline double pcd_load_value(const unsigned char* p, char type, int size) noexcept {
+  switch (type) {
+    case 'F':
+      if (size == 4) { float v; std::memcpy(&v, p, 4); return v; }
+      if (size == 8) { double v; std::memcpy(&v, p, 8); return v; }
+      break;
+    case 'I':
+      if (size == 1) { std::int8_t v; std::memcpy(&v, p, 1); return v; }
+      if (size == 2) { std::int16_t v; std::memcpy(&v, p, 2); return v; }
+      if (size == 4) { std::int32_t v; std::memcpy(&v, p, 4); return v; }
+      if (size == 8) { std::int64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+      break;
+    case 'U':
+      if (size == 1) { std::uint8_t v; std::memcpy(&v, p, 1); return v; }
+      if (size == 2) { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
+      if (size == 4) { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
+      if (size == 8) { std::uint64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+      break;
+    default:
+      break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace detail
+
+/// Parse the header of a PCD buffer (up to and including the DATA line).
+inline pcd_header parse_pcd_header(const void* data, std::size_t size) {
+  const char* s = static_cast<const char*>(data);
+  pcd_header h;
+  std::size_t pos = 0;
+  bool have_points = false, have_width = false, have_count = false, have_type = false;
+  while (pos < size) {
+    std::size_t end = pos;
+    while (end < size && s[end] != '\n') ++end;
+    std::string line(s + pos, end - pos);
+    pos = end < size ? end + 1 : end;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream is(line);
+    std::string key;
+    is >> key;
+    if (key == "VERSION") {
+      is >> h.version;
+    } else if (key == "FIELDS" || key == "COLUMNS") {
+      std::string f;
+      while (is >> f) h.fields.push_back(f);
+    } else if (key == "SIZE") {
+      int v;
+      while (is >> v) h.sizes.push_back(v);
+    } else if (key == "TYPE") {
+      std::string t;
+      while (is >> t) h.types.push_back(t.empty() ? '?' : t[0]);
+      have_type = true;
+    } else if (key == "COUNT") {
+      int v;
+      while (is >> v) h.counts.push_back(v);
+      have_count = true;
+    } else if (key == "WIDTH") {
+      long long v = -1;
+      is >> v;
+      if (v < 0) detail::pcd_fail("bad WIDTH");
+      h.width = static_cast<std::size_t>(v);
+      have_width = true;
+    } else if (key == "HEIGHT") {
+      long long v = -1;
+      is >> v;
+      if (v < 0) detail::pcd_fail("bad HEIGHT");
+      h.height = static_cast<std::size_t>(v);
+    } else if (key == "POINTS") {
+      long long v = -1;
+      is >> v;
+      if (v < 0) detail::pcd_fail("bad POINTS");
+      h.points = static_cast<std::size_t>(v);
+      have_points = true;
+    } else if (key == "VIEWPOINT") {
+      // The sensor pose is not used: points are returned in the file's frame.
+    } else if (key == "DATA") {
+      is >> h.data;
+      h.data_offset = pos;
+      break;
+    } else {
+      detail::pcd_fail("unknown header line '" + line.substr(0, 40) + "'");
+    }
+  }
+  if (h.data.empty()) detail::pcd_fail("no DATA line (not a PCD file?)");
+  if (h.data != "ascii" && h.data != "binary" && h.data != "binary_compressed")
+    detail::pcd_fail("unsupported DATA '" + h.data + "'");
+  if (h.fields.empty()) detail::pcd_fail("no FIELDS");
+  if (h.sizes.size() != h.fields.size()) detail::pcd_fail("SIZE does not match FIELDS");
+  if (!have_type) h.types.assign(h.fields.size(), 'F');
+  if (!have_count) h.counts.assign(h.fields.size(), 1);
+  if (h.types.size() != h.fields.size()) detail::pcd_fail("TYPE does not match FIELDS");
+  if (h.counts.size() != h.fields.size()) detail::pcd_fail("COUNT does not match FIELDS");
+  for (std::size_t f = 0; f < h.fields.size(); ++f) {
+    if (h.sizes[f] != 1 && h.sizes[f] != 2 && h.sizes[f] != 4 && h.sizes[f] != 8)
+      detail::pcd_fail("field size must be 1, 2, 4 or 8");
+    if (h.counts[f] < 1) detail::pcd_fail("field count must be >= 1");
+  }
+  if (!have_width) h.width = h.points;
+  if (!have_points) h.points = h.width * h.height;
+  if (h.height == 0 || h.width * h.height != h.points)
+    detail::pcd_fail("WIDTH * HEIGHT must equal POINTS");
+  return h;
+}
+
+/// Read the x, y, z coordinates of a PCD file held in memory (see the file comment for the
+/// supported layouts). A cloud with HEIGHT > 1 is organized (width x height, NaN kept).
+[[nodiscard]] inline point_cloud parse_pcd(const void* data, std::size_t size) {
+  const pcd_header h = parse_pcd_header(data, size);
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  int fx = -1, fy = -1, fz = -1;
+  std::vector<std::size_t> field_offset(h.fields.size());
+  std::size_t off = 0;
+  for (std::size_t f = 0; f < h.fields.size(); ++f) {
+    if (h.fields[f] == "x") fx = static_cast<int>(f);
+    if (h.fields[f] == "y") fy = static_cast<int>(f);
+    if (h.fields[f] == "z") fz = static_cast<int>(f);
+    field_offset[f] = off;
+    off += static_cast<std::size_t>(h.sizes[f]) * static_cast<std::size_t>(h.counts[f]);
+  }
+  if (fx < 0 || fy < 0 || fz < 0) detail::pcd_fail("the fields x, y and z are required");
+  const int xyz[3] = {fx, fy, fz};
+  const std::size_t n = h.points;
+  const std::size_t rec = h.record_size();
+
+  point_cloud cloud;
+  cloud.points.resize(n);
+  cloud.width = h.height > 1 ? h.width : 0;
+  cloud.height = h.height > 1 ? h.height : 1;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+
+  if (h.data == "ascii") {
+    // Values of one point are whitespace separated; points are usually one per line, but any
+    // whitespace is accepted. Column of each xyz value within a record:
+    std::size_t columns = 0;
+    std::size_t col[3] = {0, 0, 0};
+    for (std::size_t f = 0; f < h.fields.size(); ++f) {
+      for (int k = 0; k < 3; ++k)
+        if (static_cast<int>(f) == xyz[k]) col[k] = columns;
+      columns += static_cast<std::size_t>(h.counts[f]);
+    }
+    const char* p = reinterpret_cast<const char*>(bytes) + h.data_offset;
+    const char* end = reinterpret_cast<const char*>(bytes) + size;
+    std::string token;
+    for (std::size_t i = 0; i < n; ++i) {
+      float v[3] = {nan, nan, nan};
+      for (std::size_t c = 0; c < columns; ++c) {
+        while (p < end && (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')) ++p;
+        if (p >= end) detail::pcd_fail("ascii data ends early (point " + std::to_string(i) + ")");
+        const char* t = p;
+        while (p < end && !(*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')) ++p;
+        for (int k = 0; k < 3; ++k) {
+          if (c != col[k]) continue;
+          token.assign(t, static_cast<std::size_t>(p - t));
+          char* stop = nullptr;
+          const double d = std::strtod(token.c_str(), &stop);
+          if (stop == token.c_str()) detail::pcd_fail("bad ascii value '" + token + "'");
+          v[k] = static_cast<float>(d);
+        }
+      }
+      cloud.points[i] = Eigen::Vector3f(v[0], v[1], v[2]);
+    }
+    return cloud;
+  }
+
+  const unsigned char* body = bytes + h.data_offset;
+  const std::size_t body_size = size - h.data_offset;
+  if (h.data == "binary") {
+    if (rec != 0 && n > body_size / rec) detail::pcd_fail("binary data ends early");
+    for (std::size_t i = 0; i < n; ++i) {
+      const unsigned char* r = body + i * rec;
+      float v[3];
+      for (int k = 0; k < 3; ++k) {
+        const auto f = static_cast<std::size_t>(xyz[k]);
+        v[k] = static_cast<float>(detail::pcd_load_value(r + field_offset[f], h.types[f], h.sizes[f]));
+      }
+      cloud.points[i] = Eigen::Vector3f(v[0], v[1], v[2]);
+    }
+    return cloud;
+  }
+
+  // binary_compressed
+  if (body_size < 8) detail::pcd_fail("binary_compressed data ends early");
+  std::uint32_t csize = 0, usize = 0;
+  std::memcpy(&csize, body, 4);
+  std::memcpy(&usize, body + 4, 4);
+  if (csize > body_size - 8) detail::pcd_fail("binary_compressed: compressed size exceeds the file");
+  if (rec != 0 && n > std::numeric_limits<std::size_t>::max() / rec)
+    detail::pcd_fail("binary_compressed: size overflow");
+  if (static_cast<std::size_t>(usize) != n * rec)
+    detail::pcd_fail("binary_compressed: uncompressed size does not match POINTS");
+  std::vector<unsigned char> raw(usize);
+  if (usize > 0) {
+    const std::size_t got = detail::lzf_decompress(body + 8, csize, raw.data(), raw.size());
+    if (got != usize) detail::pcd_fail("binary_compressed: corrupt LZF data");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    float v[3];
+    for (int k = 0; k < 3; ++k) {
+      const auto f = static_cast<std::size_t>(xyz[k]);
+      const std::size_t elem = static_cast<std::size_t>(h.sizes[f]) * static_cast<std::size_t>(h.counts[f]);
+      // Field-major layout: field f's block starts at n * (offset of f within a record).
+      const unsigned char* p = raw.data() + n * field_offset[f] + i * elem;
+      v[k] = static_cast<float>(detail::pcd_load_value(p, h.types[f], h.sizes[f]));
+    }
+    cloud.points[i] = Eigen::Vector3f(v[0], v[1], v[2]);
+  }
+  return cloud;
+}
+
+/// Read the x, y, z coordinates of the PCD file at `path` (see parse_pcd).
+[[nodiscard]] inline point_cloud read_pcd(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) detail::pcd_fail("cannot open '" + path + "'");
+  std::vector<char> buf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_pcd(buf.data(), buf.size());
+}
+
+}  // namespace doorgeom
