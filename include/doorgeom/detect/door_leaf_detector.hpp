@@ -115,9 +115,11 @@ struct door_leaf_params {
     p.measures.handle_frame = gaussian_measure<double>::make({0.04}, 0.05);
     // §II-C's DIN 18101 leaf heights 1.985 and 2.11 m instead of Table I's single 1.9 m.
     p.measures.door_height = gaussian_measure<double>::make({1.985, 2.11}, 0.10);
-    // Far-range structured light: depth steps of 2.85e-3 z^2 (see depth_noise_coefficient).
+    // Far-range structured light: one depth step, 2.85e-3 z^2 (see depth_noise_coefficient).
+    // Limitation: a leaf recessed less than 1.5 cm + 2.9e-3 z^2 behind its wall (4.9 cm at
+    // 3.4 m) is refilled together with the wall strip next to it.
     p.depth_noise_coefficient = 0.0029f;
-    p.refill_hull_margin = 0.005f;
+    p.refill_hull_margin = 0.06f;
     p.floor_snap = 0.3f;
     // Coarser voxels and wider normals average the depth steps of far leaves (office1 at 5 m).
     p.voxel.leaf_size = 0.025f;
@@ -205,6 +207,10 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
                  "detect_door_leaves: up must be a finite non-zero vector");
   DOORGEOM_CHECK(prm.confidence_threshold >= 0.0 && prm.confidence_threshold <= 1.0,
                  "detect_door_leaves: confidence_threshold must be in [0, 1]");
+  DOORGEOM_CHECK(prm.growing.radius > 0.0f && prm.growing.radius <= prm.normals.radius,
+                 "detect_door_leaves: growing.radius must be in (0, normals.radius]");
+  DOORGEOM_CHECK(std::isfinite(prm.voxel.leaf_size) && prm.voxel.leaf_size > 0.0f,
+                 "detect_door_leaves: voxel.leaf_size must be finite and > 0");
   auto& res = ws.result;
   res.doors.clear();
   res.candidates.clear();
@@ -216,8 +222,6 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
   const cloud_view vcloud = vg.view();
   res.downsampled_points = vg.points.size();
   if (vg.points.size() < 3) return res;
-  DOORGEOM_CHECK(prm.growing.radius > 0.0f && prm.growing.radius <= prm.normals.radius,
-                 "detect_door_leaves: growing.radius must be in (0, normals.radius]");
   ws.index.build(vcloud, prm.normals.radius);
   estimate_normals(vcloud, ws.index, prm.normals, ws.normals, &ws.graph, prm.growing.radius,
                    ws.normals_scratch_);
@@ -316,7 +320,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     // Floor level along the leaf's v axis (see the file comment).
     const double up_v = up.dot(d.frame.v), up_o = up.dot(d.frame.origin);
     const double leaf_bottom = std::min(L.t_min, R.t_min);
-    bool floor_known = false;
+    bool floor_known = false, bottom_out_of_view = false;
     d.floor_t = leaf_bottom;
     if (up_v > 0.5) {
       double best_floor = std::numeric_limits<double>::quiet_NaN();
@@ -337,16 +341,15 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
         d.floor_t = best_floor;
         floor_known = true;
       } else if (bottom_cut && std::isfinite(prm.sensor_height)) {
+        // The leaf's bottom is out of view: the floor from the sensor height, no snapping.
         d.floor_t = (-static_cast<double>(prm.sensor_height) - up_o) / up_v;
-        floor_known = true;
+        bottom_out_of_view = true;
       }
     }
-    if (floor_known && prm.floor_snap > 0.0f)
+    const double snap_to = floor_known ? d.floor_t : leaf_bottom;
+    if (!bottom_out_of_view && prm.floor_snap > 0.0f)
       for (vertical_line* ln : {&L, &R})
-        if (ln->t_min - d.floor_t <= prm.floor_snap) ln->t_min = static_cast<float>(d.floor_t);
-    if (!floor_known && prm.floor_snap > 0.0f)  // no floor seen: the lower side bottom is the floor
-      for (vertical_line* ln : {&L, &R})
-        if (ln->t_min - leaf_bottom <= prm.floor_snap) ln->t_min = static_cast<float>(leaf_bottom);
+        if (ln->t_min - snap_to <= prm.floor_snap) ln->t_min = static_cast<float>(snap_to);
 
     const float tb = std::max(L.t_min, R.t_min), tt = std::min(L.t_max, R.t_max);
     d.width_bottom = R.s_at(tb) - L.s_at(tb);

@@ -62,6 +62,11 @@ namespace detail {
   throw ::doorgeom::invalid_argument("read_pcd: " + what);
 }
 
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+// GCC 12 warns about the bounds-checked copies below when inlined into small fixed buffers.
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
+#endif
 /// LZF decompression of `in_len` bytes into `out` (capacity `out_len`). Returns the number of
 /// bytes written, or SIZE_MAX when the stream is malformed or does not fit.
 inline std::size_t lzf_decompress(const unsigned char* in, std::size_t in_len, unsigned char* out,
@@ -86,13 +91,21 @@ inline std::size_t lzf_decompress(const unsigned char* in, std::size_t in_len, u
       const std::size_t back = ((static_cast<std::size_t>(ctrl & 0x1fu) << 8) | in[ip++]) + 1u;
       len += 2;
       if (back > op || op + len > out_len) return bad;
-      const std::size_t ref = op - back;
-      for (std::size_t k = 0; k < len; ++k) out[op + k] = out[ref + k];  // may overlap
+      unsigned char* dst = out + op;
+      const unsigned char* src = dst - back;
+      if (back >= len) {
+        std::memcpy(dst, src, len);
+      } else {
+        for (std::size_t k = 0; k < len; ++k) dst[k] = src[k];  // overlapping: repeats a pattern
+      }
       op += len;
     }
   }
   return op;
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 inline double pcd_load_value(const unsigned char* p, char type, int size) noexcept {
   switch (type) {

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+#include <doorgeom/cloud/region_growing.hpp>
+
+#include "cloud_test_scene.hpp"
+
+namespace {
+using V = Eigen::Vector3f;
+
+doorgeom::region_growing_result grow(const std::vector<V>& pts, const doorgeom::region_growing_params& p,
+                                     float normal_radius = 0.05f) {
+  const auto view = doorgeom::make_cloud_view(pts);
+  doorgeom::grid_index idx(view, normal_radius);
+  const auto normals = doorgeom::estimate_normals(view, doorgeom::normal_params{normal_radius});
+  return doorgeom::region_growing(normals, idx, p);
+}
+}  // namespace
+
+TEST(cloud_region_growing, two_perpendicular_planes_give_two_regions) {
+  std::vector<V> pts;
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j) {
+      pts.push_back(V(0.02f * i, 0.02f * j, 2.0f));                 // wall facing the sensor
+      pts.push_back(V(0.02f * i, 1.0f, 2.0f - 0.02f * (j + 1)));    // floor
+    }
+  doorgeom::region_growing_params p;
+  p.min_region_size = 100;
+  const auto r = grow(pts, p);
+  ASSERT_EQ(r.regions(), 2u);
+  // Each region is one plane (minus the crease, which has high curvature and differing normals).
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_GT(r.region_size(k), 2000u);
+    const bool wall = pts[*r.region_begin(k)].y() != 1.0f;
+    for (auto it = r.region_begin(k); it != r.region_end(k); ++it) {
+      if (wall) {
+        EXPECT_FLOAT_EQ(pts[*it].z(), 2.0f);
+      } else {
+        EXPECT_FLOAT_EQ(pts[*it].y(), 1.0f);
+      }
+    }
+  }
+  EXPECT_GE(r.region_size(0), r.region_size(1));  // largest first
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (r.labels[i] >= 0) {
+      EXPECT_LT(static_cast<std::size_t>(r.labels[i]), r.regions());
+    }
+}
+
+TEST(cloud_region_growing, parallel_planes_with_a_step_separate) {
+  // A door leaf 4 cm behind a wall: same normal, disconnected at the step.
+  std::vector<V> pts;
+  for (int i = 0; i < 80; ++i)
+    for (int j = 0; j < 60; ++j) {
+      const float x = 0.02f * i;
+      pts.push_back(V(x, 0.02f * j, x < 0.8f ? 3.0f : 3.04f));
+    }
+  doorgeom::region_growing_params p;
+  p.min_region_size = 50;
+  const auto r = grow(pts, p);
+  ASSERT_EQ(r.regions(), 2u);
+  EXPECT_NE(r.labels[0], r.labels[pts.size() - 1]);
+}
+
+TEST(cloud_region_growing, thresholds_and_min_size) {
+  const auto pts = doorgeom_test::plane_patch(40, 40, 0.02f, 2.0f, 9, 0.003f);
+  doorgeom::region_growing_params p;
+  p.min_region_size = 2000;  // larger than the cloud: nothing survives
+  EXPECT_EQ(grow(pts, p).regions(), 0u);
+  p.min_region_size = 10;
+  p.angle_threshold = 0.0f;  // no neighbour is exactly parallel: only singleton regions, dropped
+  EXPECT_EQ(grow(pts, p).regions(), 0u);
+  p.angle_threshold = 0.5f;
+  p.curvature_threshold = 1.0f;
+  const auto r = grow(pts, p);
+  ASSERT_EQ(r.regions(), 1u);
+  EXPECT_EQ(r.region_size(0), pts.size());
+  p.max_region_size = 100;
+  EXPECT_EQ(grow(pts, p).regions(), 0u);
+  p.angle_threshold = -1.0f;
+  EXPECT_THROW((void)grow(pts, p), doorgeom::invalid_argument);
+}
+
+TEST(cloud_region_growing, degenerate_inputs) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<V> all_nan(50, V(nan, nan, nan)), single = {V(0, 0, 1)}, line;
+  for (int i = 0; i < 100; ++i) line.push_back(V(0.01f * i, 0, 1));
+  doorgeom::region_growing_params p;
+  p.min_region_size = 1;
+  for (const auto* pts : {&all_nan, &single, &line}) {
+    const auto r = grow(*pts, p);
+    EXPECT_EQ(r.regions(), 0u);
+    EXPECT_EQ(r.labels.size(), pts->size());
+  }
+  // Determinism: the same cloud twice gives the same labels.
+  const auto pts = doorgeom_test::plane_patch(30, 30, 0.02f, 1.0f, 2, 0.004f);
+  EXPECT_EQ(grow(pts, {}).labels, grow(pts, {}).labels);
+}

@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <thread>
+#include <vector>
+
+#include <doorgeom/detect/door_leaf_detector.hpp>
+#include <doorgeom/io/pcd_read.hpp>
+
+#include "cloud_test_scene.hpp"
+
+namespace {
+using V = Eigen::Vector3f;
+using doorgeom::door_leaf_params;
+
+doorgeom_test::door_scene near_scene() {
+  doorgeom_test::door_scene s;
+  s.distance = 1.4f;
+  s.camera_height = 0.74f;  // §IV-A: the leaf's top is out of view
+  s.door_x = -0.43f;
+  return s;
+}
+}  // namespace
+
+TEST(detect_door_leaf, finds_a_framed_leaf_with_its_handle_paper_preset) {
+  const auto s = near_scene();
+  const auto cloud = s.render();
+  const auto res = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::paper());
+  ASSERT_EQ(res.doors.size(), 1u);
+  const auto& d = res.doors[0];
+  EXPECT_GE(d.confidence, 0.9);
+  EXPECT_NEAR(d.width, s.door_width, 0.04);
+  EXPECT_NEAR(d.plane.d, s.distance + s.recess, 0.02);
+  EXPECT_NEAR(d.plane.normal.z(), -1.0f, 0.01f);
+  ASSERT_TRUE(d.has_handle);
+  EXPECT_NEAR(d.handle_floor, s.handle_floor, 0.02);  // floor from the sensor height 0.74 m
+  EXPECT_NEAR(d.handle_width, s.handle_width, 0.03);
+  EXPECT_NEAR(d.handle_height, s.handle_height, 0.03);
+  // Corners: left edge at door_x, right edge at door_x + width, in the leaf plane.
+  EXPECT_NEAR(d.corners[0].x(), s.door_x, 0.03f);
+  EXPECT_NEAR(d.corners[1].x(), s.door_x + s.door_width, 0.03f);
+  for (const auto& c : d.corners) EXPECT_NEAR(c.z(), s.distance + s.recess, 0.02f);
+  for (double r : d.ratings) EXPECT_TRUE(std::isfinite(r));
+  // Visible height: the leaf is cut by the field of view, so dheight rates against it.
+  EXPECT_NEAR(d.height, d.visible_height, 0.05);
+  EXPECT_GT(d.ratings[1], 0.8);
+}
+
+TEST(detect_door_leaf, full_leaf_with_floor_improved_preset) {
+  doorgeom_test::door_scene s;  // camera 1.0 m high: the whole leaf and the floor in view
+  s.distance = 2.6f;             // the 4 cm recess exceeds the improved slab (1.5 cm + 2.9e-3 z^2)
+  s.noise_scale = 0.5f;
+  const auto cloud = s.render();
+  const auto res = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::improved());
+  ASSERT_FALSE(res.doors.empty());
+  const auto& d = res.doors[0];
+  EXPECT_NEAR(d.width, s.door_width, 0.05);
+  EXPECT_NEAR(d.height, s.door_height, 0.05);
+  ASSERT_TRUE(d.has_handle);
+  EXPECT_NEAR(d.handle_floor, s.handle_floor, 0.03);  // floor from the floor region
+}
+
+TEST(detect_door_leaf, no_handle_no_door_and_plain_wall) {
+  auto s = near_scene();
+  s.handle = false;
+  const auto r1 = doorgeom::detect_door_leaves(s.render().view(), door_leaf_params::paper());
+  EXPECT_TRUE(r1.doors.empty());  // four of eight measures rate 0
+  ASSERT_FALSE(r1.candidates.empty());
+  EXPECT_FALSE(r1.candidates[0].has_handle);
+  EXPECT_LE(r1.candidates[0].confidence, 0.5 + 1e-9);
+  s.door = false;
+  EXPECT_TRUE(doorgeom::detect_door_leaves(s.render().view(), door_leaf_params::paper()).doors.empty());
+}
+
+TEST(detect_door_leaf, threshold_and_ignored_measures) {
+  const auto cloud = near_scene().render();
+  auto p = door_leaf_params::paper();
+  p.confidence_threshold = 1.0;
+  const auto r = doorgeom::detect_door_leaves(cloud.view(), p);
+  EXPECT_TRUE(r.doors.empty());
+  ASSERT_FALSE(r.candidates.empty());
+  // Ignoring every handle measure (variance 0): the confidence is the mean of the other four.
+  p = door_leaf_params::paper();
+  p.measures.handle_width.deviation = p.measures.handle_height.deviation = 0;
+  p.measures.handle_floor.deviation = p.measures.handle_frame.deviation = 0;
+  const auto q = doorgeom::detect_door_leaves(cloud.view(), p);
+  ASSERT_FALSE(q.candidates.empty());
+  const auto& d = q.candidates[0];
+  EXPECT_TRUE(std::isnan(d.ratings[2]));
+  EXPECT_NEAR(d.confidence, (d.ratings[0] + d.ratings[1] + d.ratings[6] + d.ratings[7]) / 4.0, 1e-12);
+}
+
+TEST(detect_door_leaf, bad_input_is_well_defined) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<V> all_nan(640 * 480, V(nan, nan, nan)), single = {V(0, 0, 2)}, line, dup(5000, V(0.1f, 0.2f, 2.0f));
+  for (int i = 0; i < 5000; ++i) line.push_back(V(0.001f * i, 0, 2));
+  auto no_planes = [] {  // a sphere of radius 0.5: curved everywhere
+    std::vector<V> p;
+    for (int i = 0; i < 100; ++i)
+      for (int j = 0; j < 100; ++j) {
+        const float th = 3.14159f * (i + 0.5f) / 100, ph = 6.28318f * j / 100;
+        p.push_back(V(0.5f * std::sin(th) * std::cos(ph), 0.5f * std::cos(th), 3.0f + 0.5f * std::sin(th) * std::sin(ph)));
+      }
+    return p;
+  }();
+  for (const auto* pts : {&all_nan, &single, &line, &dup, &no_planes}) {
+    const auto r = doorgeom::detect_door_leaves(doorgeom::make_cloud_view(*pts, pts == &all_nan ? 640 : 0, pts == &all_nan ? 480 : 0));
+    EXPECT_TRUE(r.doors.empty());
+  }
+  EXPECT_TRUE(doorgeom::detect_door_leaves(doorgeom::cloud_view()).doors.empty());
+  auto p = door_leaf_params::paper();
+  p.voxel.leaf_size = 0.0f;
+  EXPECT_THROW((void)doorgeom::detect_door_leaves(doorgeom::make_cloud_view(dup), p), doorgeom::invalid_argument);
+  p = door_leaf_params::paper();
+  p.growing.radius = 1.0f;  // larger than the normals' radius
+  EXPECT_THROW((void)doorgeom::detect_door_leaves(doorgeom::make_cloud_view(dup), p), doorgeom::invalid_argument);
+  p = door_leaf_params::paper();
+  p.up = V::Zero();
+  EXPECT_THROW((void)doorgeom::detect_door_leaves(doorgeom::make_cloud_view(dup), p), doorgeom::invalid_argument);
+}
+
+TEST(detect_door_leaf, workspace_reuse_gives_identical_results_without_growth) {
+  const auto cloud = near_scene().render();
+  doorgeom::door_leaf_workspace ws;
+  const auto p = door_leaf_params::paper();
+  const auto first = doorgeom::detect_door_leaves(cloud.view(), p, ws).candidates;
+  const auto* vox = ws.voxel.result.points.data();
+  const auto cap = ws.refill.capacity();
+  const auto& again = doorgeom::detect_door_leaves(cloud.view(), p, ws);
+  ASSERT_EQ(again.candidates.size(), first.size());
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    EXPECT_EQ(again.candidates[k].confidence, first[k].confidence);
+    EXPECT_EQ(again.candidates[k].corners[0], first[k].corners[0]);
+  }
+  EXPECT_EQ(ws.voxel.result.points.data(), vox);
+  EXPECT_EQ(ws.refill.capacity(), cap);
+}
+
+TEST(detect_door_leaf, two_detectors_run_concurrently_on_one_cloud) {
+  const auto cloud = near_scene().render();
+  const auto view = cloud.view();
+  const auto ref = doorgeom::detect_door_leaves(view, door_leaf_params::paper());
+  doorgeom::door_leaf_result out[2];
+  std::thread t0([&] {
+    doorgeom::door_leaf_workspace ws;
+    for (int k = 0; k < 2; ++k) out[0] = doorgeom::detect_door_leaves(view, door_leaf_params::paper(), ws);
+  });
+  std::thread t1([&] {
+    doorgeom::door_leaf_workspace ws;
+    for (int k = 0; k < 2; ++k) out[1] = doorgeom::detect_door_leaves(view, door_leaf_params::paper(), ws);
+  });
+  t0.join();
+  t1.join();
+  for (const auto& o : out) {
+    ASSERT_EQ(o.candidates.size(), ref.candidates.size());
+    for (std::size_t k = 0; k < o.candidates.size(); ++k) EXPECT_EQ(o.candidates[k].confidence, ref.candidates[k].confidence);
+  }
+}
+
+TEST(detect_door_leaf, unorganized_view_of_the_same_points) {
+  const auto cloud = near_scene().render();
+  const auto org = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::paper());
+  const auto flat = doorgeom::detect_door_leaves(doorgeom::make_cloud_view(cloud.points), door_leaf_params::paper());
+  ASSERT_EQ(org.doors.size(), flat.doors.size());
+  if (!org.doors.empty()) {
+    EXPECT_EQ(org.doors[0].confidence, flat.doors[0].confidence);
+  }
+}
+
+TEST(detect_door_leaf, office1_real_cloud) {
+  const std::string path = std::string(DOORGEOM_SHARED_DATA_DIR) + "/pcl-office1/office1.pcd";
+  if (!std::ifstream(path)) GTEST_SKIP() << "shared data absent: " << path;
+  const auto cloud = doorgeom::read_pcd(path);
+  const auto res = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::improved());
+  ASSERT_FALSE(res.doors.empty()) << "the framed door was not reported";
+  const auto& d = res.doors[0];
+  // The closed door straight ahead, recessed behind the wall (the cloud's own metric puts it at
+  // about 5.1 m; see bench/README.md).
+  const V c = 0.25f * (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
+  EXPECT_NEAR(c.x(), -0.1f, 0.15f);
+  EXPECT_NEAR(c.z(), 5.12f, 0.1f);
+  EXPECT_GE(d.confidence, 0.8);
+  EXPECT_GE(d.width, 0.8);
+  EXPECT_LE(d.width, 1.05);  // measured 1.03 m: the cloud's leaf is wider than the 1.0 m bound
+  EXPECT_GE(d.height, 1.9);
+  EXPECT_LE(d.height, 2.2);
+}
