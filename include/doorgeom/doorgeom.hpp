@@ -34,5 +34,12 @@
 #include "doorgeom/eval/detection_metrics.hpp"
 
 #include "doorgeom/io/pcd_read.hpp"
+#include "doorgeom/io/pcd_write.hpp"
 
 #include "doorgeom/rating/gaussian_rating.hpp"
+
+#include "doorgeom/synth/presets.hpp"
+#include "doorgeom/synth/render.hpp"
+#include "doorgeom/synth/scene.hpp"
+#include "doorgeom/synth/sensors.hpp"
+#include "doorgeom/synth/synth.hpp"
