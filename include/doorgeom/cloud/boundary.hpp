@@ -11,7 +11,8 @@
 /// reachable from the raster's rim (4-connected) are *outside*, the other empty cells are *holes*
 /// (the handle's shadow or reflection, §III-D). A point is an outer border point when its cell
 /// touches (8-neighbourhood) an outside cell, an inner border point when it touches a hole of at
-/// least `min_hole_cells` cells. `cell_size` must exceed the point spacing (with the full-
+/// least `min_hole_cells` cells (with `holes_within_hull`, empty cells inside the convex hull
+/// count as holes too). `cell_size` must exceed the point spacing (with the full-
 /// resolution refill of §III-C, 1 cm suits a 640x480 sensor out to 4 m).
 ///
 /// `fit_vertical_lines`: "two vertical straight lines are again fitted with RANSAC into the point
@@ -30,6 +31,7 @@
 #include <Eigen/Core>
 
 #include "doorgeom/core/check.hpp"
+#include "doorgeom/core/polygon.hpp"
 #include "doorgeom/core/random.hpp"
 
 namespace doorgeom {
@@ -38,6 +40,12 @@ namespace doorgeom {
 struct boundary_params {
   float cell_size = 0.01f;          ///< raster cell edge in the plane, metres
   std::size_t min_hole_cells = 3;   ///< smaller holes (sensor dropouts) give no inner border
+  /// Empty cells whose centres lie inside the points' convex hull (shrunk by one cell) count as
+  /// holes even when they connect to the outside: a handle's shadow that reaches the leaf's edge
+  /// (seen from an angle, or a handle close to the frame, Table I dframe = 0.02 m) is a notch,
+  /// not a hole, and would otherwise give no inner border. false: holes are only the empty
+  /// regions enclosed by points.
+  bool holes_within_hull = true;
 };
 
 /// Border labels of a set of 2-D points.
@@ -54,6 +62,7 @@ struct boundary_workspace {
   std::vector<std::int32_t> cell_of_point;
   std::vector<std::int32_t> grid;   // -2 occupied, -1 unknown empty, 0 outside, k > 0 hole id
   std::vector<std::uint32_t> stack, hole_size;
+  std::vector<Eigen::Vector2f> hull_pts, hull;
   boundary_result result;
 };
 
@@ -115,7 +124,35 @@ inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& p
     }
     return count;
   };
+  if (params.holes_within_hull) {
+    // Mark the empty cells inside the shrunk hull so that the outside flood cannot enter them.
+    ws.hull_pts.clear();
+    for (const auto& p : pts)
+      if (std::isfinite(p.x() + p.y())) ws.hull_pts.push_back(p);
+    ws.hull.resize(ws.hull_pts.size() + 1);
+    ws.hull.resize(detail::convex_hull_raw(ws.hull_pts.data(), ws.hull_pts.size(), ws.hull.data()));
+    const std::size_t h = ws.hull.size();
+    if (h >= 3) {
+      const float inset = params.cell_size;
+      for (std::int64_t y = 0; y < H; ++y)
+        for (std::int64_t x = 0; x < W; ++x) {
+          const auto k = static_cast<std::size_t>(y * W + x);
+          if (ws.grid[k] != -1) continue;
+          const Eigen::Vector2f c(lo.x() + (static_cast<float>(x - 1) + 0.5f) * params.cell_size,
+                                  lo.y() + (static_cast<float>(y - 1) + 0.5f) * params.cell_size);
+          bool inside = true;
+          for (std::size_t e = 0; e < h && inside; ++e) {
+            const Eigen::Vector2f ab = ws.hull[(e + 1) % h] - ws.hull[e];
+            const float len = ab.norm();
+            inside = !(len > 0.0f) || cross2<float>(ab, c - ws.hull[e]) >= inset * len;
+          }
+          if (inside) ws.grid[k] = -3;  // inside: not reachable from the outside
+        }
+    }
+  }
   flood(0, 0);  // cell (0, 0) is on the empty rim
+  for (auto& g : ws.grid)
+    if (g == -3) g = -1;
   ws.hole_size.assign(1, 0);
   for (std::size_t k = 0; k < ws.grid.size(); ++k)
     if (ws.grid[k] == -1) ws.hole_size.push_back(flood(k, static_cast<std::int32_t>(ws.hole_size.size())));

@@ -98,6 +98,10 @@ struct door_leaf_params {
   /// lowest centimetres are often occluded or lost in noise). 0 = off (the paper).
   float floor_snap = 0.0f;
   float visible_band = 0.3f;                 ///< "cloud-height" band about the leaf plane, metres
+  /// A leaf side ending within this of the visible limit is cut by the field of view there; the
+  /// left/right height discrepancy is then measured at the uncut end only (at an angle, the view
+  /// cuts the two sides at different heights), metres.
+  float view_cut_tolerance = 0.05f;
   double confidence_threshold = 0.8;         ///< §IV-B: no false positives at or above 0.8
   std::uint64_t seed = 0;                    ///< seeds the RANSAC steps
 
@@ -111,6 +115,8 @@ struct door_leaf_params {
     p.measures.handle_floor.deviation = 0.10;
     // The shadow of a lever handle is wider than the rosette Table I assumes.
     p.measures.handle_width.deviation = 0.10;
+    // Handle sets on long backplates (about 0.2 m tall) leave taller holes than a rosette.
+    p.measures.handle_height.deviation = 0.10;
     // The frame gap depends on the handle's backset (5-7 cm typical).
     p.measures.handle_frame = gaussian_measure<double>::make({0.04}, 0.05);
     // §II-C's DIN 18101 leaf heights 1.985 and 2.11 m instead of Table I's single 1.9 m.
@@ -138,6 +144,7 @@ struct door_leaf {
   double width_bottom = 0, width_top = 0;     ///< width at the bottom and top of the frame lines
   double height_left = 0, height_right = 0;   ///< lengths of the two frame lines
   double visible_height = 0;                  ///< Table I "cloud-height" (see the file comment)
+  double height_discrepancy = 0;              ///< heightDis as rated (see view_cut_tolerance)
   double floor_t = 0;                         ///< floor level along frame.v, metres
   bool has_handle = false;                    ///< a handle candidate was found (§III-D)
   std::array<Eigen::Vector3f, 4> handle_corners{};  ///< handle box in the leaf plane, metres
@@ -185,7 +192,7 @@ inline void rate_leaf(door_leaf& d, const door_leaf_measures<double>& m) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   d.measured = {d.width, d.height, d.has_handle ? d.handle_width : nan,
                 d.has_handle ? d.handle_height : nan, d.has_handle ? d.handle_floor : nan,
-                d.has_handle ? d.handle_frame : nan, std::abs(d.height_left - d.height_right),
+                d.has_handle ? d.handle_frame : nan, d.height_discrepancy,
                 std::abs(d.width_bottom - d.width_top)};
   const gaussian_measure<double>* ms[8] = {&m.door_width, &m.door_height, &m.handle_width,
                                            &m.handle_height, &m.handle_floor, &m.handle_frame,
@@ -361,16 +368,40 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     d.corners = {d.frame.to_3d({L.s_at(L.t_min), L.t_min}), d.frame.to_3d({R.s_at(R.t_min), R.t_min}),
                  d.frame.to_3d({R.s_at(R.t_max), R.t_max}), d.frame.to_3d({L.s_at(L.t_max), L.t_max})};
 
-    // Visible height ("cloud-height"): downsampled points near the leaf plane, between the lines.
-    float vmin = std::numeric_limits<float>::max(), vmax = -vmin;
-    for (const auto& p : vg.points) {
-      if (!(std::abs(d.frame.height(p)) <= prm.visible_band)) continue;
-      const Eigen::Vector2f st = d.frame.to_2d(p);
-      if (st.x() < L.s_at(st.y()) || st.x() > R.s_at(st.y())) continue;
-      vmin = std::min(vmin, st.y());
-      vmax = std::max(vmax, st.y());
+    // Visible extent ("cloud-height") along each frame line: the downsampled points within
+    // visible_band of the leaf plane and edge_band inside the line. A side whose end reaches the
+    // visible limit (within view_cut_tolerance) is cut by the field of view there.
+    float vis_lo[2], vis_hi[2];
+    for (int side = 0; side < 2; ++side) {
+      const vertical_line& ln = side == 0 ? L : R;
+      vis_lo[side] = std::numeric_limits<float>::max();
+      vis_hi[side] = -vis_lo[side];
+      for (const auto& p : vg.points) {
+        if (!(std::abs(d.frame.height(p)) <= prm.visible_band)) continue;
+        const Eigen::Vector2f st = d.frame.to_2d(p);
+        const float ds = side == 0 ? st.x() - ln.s_at(st.y()) : ln.s_at(st.y()) - st.x();
+        if (ds < -prm.lines.inlier_threshold || ds > prm.edge_band) continue;
+        vis_lo[side] = std::min(vis_lo[side], st.y());
+        vis_hi[side] = std::max(vis_hi[side], st.y());
+      }
+      if (vis_hi[side] < vis_lo[side]) vis_lo[side] = vis_hi[side] = 0.5f * (ln.t_min + ln.t_max);
     }
-    d.visible_height = vmax > vmin ? double(vmax - vmin) : 0.0;
+    d.visible_height = 0.5 * (double(vis_hi[0] - vis_lo[0]) + double(vis_hi[1] - vis_lo[1]));
+    {
+      const float tol = prm.view_cut_tolerance;
+      const bool top_cut = L.t_max >= vis_hi[0] - tol && R.t_max >= vis_hi[1] - tol;
+      const bool bottom_cut = L.t_min <= vis_lo[0] + tol && R.t_min <= vis_lo[1] + tol;
+      // heightDis compares the sides where the view does not cut them (both ends cut: 0).
+      if (top_cut && bottom_cut) {
+        d.height_discrepancy = 0.0;
+      } else if (top_cut) {
+        d.height_discrepancy = std::abs(double(L.t_min) - double(R.t_min));
+      } else if (bottom_cut) {
+        d.height_discrepancy = std::abs(double(L.t_max) - double(R.t_max));
+      } else {
+        d.height_discrepancy = std::abs(d.height_left - d.height_right);
+      }
+    }
 
     // 8: handle candidates from the inner border points.
     ws.inner_pts.clear();
@@ -385,10 +416,12 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
         bhi = bhi.cwiseMax(q);
       }
       const float tc = 0.5f * (blo.y() + bhi.y());
-      if (blo.x() < L.s_at(tc) || bhi.x() > R.s_at(tc)) continue;  // outside the frame lines
+      // Outside the frame lines (a shadow may touch a line: tolerance 2 inlier thresholds).
+      const float slack = 2.0f * prm.lines.inlier_threshold;
+      if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) continue;
       const double kw = bhi.x() - blo.x(), kh = bhi.y() - blo.y();
       const double dfl = tc - d.floor_t;
-      const double dfr = std::min(blo.x() - L.s_at(tc), R.s_at(tc) - bhi.x());
+      const double dfr = std::max(0.0, double(std::min(blo.x() - L.s_at(tc), R.s_at(tc) - bhi.x())));
       const double r4[4] = {gaussian_rate(prm.measures.handle_width, kw),
                             gaussian_rate(prm.measures.handle_height, kh),
                             gaussian_rate(prm.measures.handle_floor, dfl),
