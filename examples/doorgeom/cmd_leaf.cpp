@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -115,9 +116,10 @@ int run_detect(const std::vector<std::string>& args) {
   return 0;
 }
 
-// Dataset layout read by eval leaf: DATASET_DIR/index.csv with a header line and rows
+// Dataset layouts read by eval leaf: DATASET_DIR/index.csv with a header line and rows
 // `file,label,distance,angle` (label 1 = a door, 0 = a negative scene; file relative to the
-// directory). Without index.csv every *.pcd counts as a door with unknown distance and angle.
+// directory); else a doorgeom-synth directory of the door_leaf_3d preset (labels from the frame
+// index); else every *.pcd counts as a door with unknown distance and angle.
 int run_eval(const std::vector<std::string>& args) {
   std::string dir;
   for (const auto& a : args)
@@ -142,8 +144,30 @@ int run_eval(const std::vector<std::string>& args) {
       rows.push_back({f, std::atoi(l.c_str()), std::atof(d.c_str()), std::atof(a.c_str())});
     }
   } else {
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().extension() == ".pcd") rows.push_back({e.path().filename().string(), 1, NAN, NAN});
+    // A doorgeom-synth directory of the door_leaf_3d preset: NNNNNN_cloud.pcd, where the frame
+    // index NNNNNN encodes the case (index % 105: 0-83 doors, type = c / 7, position = c % 7;
+    // 84-104 negatives). Other directories: every *.pcd counts as a door.
+    bool leaf3d = false;
+    {
+      std::ifstream js(fs::path(dir) / "dataset.json");
+      std::stringstream buf;
+      buf << js.rdbuf();
+      leaf3d = buf.str().find("\"door_leaf_3d\"") != std::string::npos;
+    }
+    static const double distances[7] = {0.9, 0.9, 0.9, 1.4, 1.4, 1.4, 2.2};
+    static const double angles[7] = {-20, 0, 20, -20, 0, 20, 0};
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().extension() != ".pcd") continue;
+      const std::string name = e.path().filename().string();
+      if (leaf3d) {
+        const unsigned long long k = std::strtoull(name.c_str(), nullptr, 10);
+        const unsigned long long c = k % 105;
+        const int pos = static_cast<int>(c < 84 ? c % 7 : (c - 84) % 7);
+        rows.push_back({name, c < 84 ? 1 : 0, distances[pos], angles[pos]});
+      } else {
+        rows.push_back({name, 1, NAN, NAN});
+      }
+    }
     std::sort(rows.begin(), rows.end(), [](const row& a, const row& b) { return a.file < b.file; });
   }
   const auto params = preset(args);
