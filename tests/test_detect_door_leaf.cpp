@@ -175,7 +175,7 @@ TEST(detect_door_leaf, office1_real_cloud) {
   if (!std::ifstream(path)) GTEST_SKIP() << "shared data absent: " << path;
   const auto cloud = doorgeom::read_pcd(path);
   const auto res = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::improved());
-  ASSERT_FALSE(res.doors.empty()) << "the framed door was not reported";
+  ASSERT_EQ(res.doors.size(), 1u) << "the framed door, once";
   const auto& d = res.doors[0];
   // The closed door straight ahead, recessed behind the wall (the cloud's own metric puts it at
   // about 5.1 m; see bench/README.md).

@@ -160,7 +160,8 @@ struct door_leaf {
 /// Detected doors (confidence >= threshold) and every rated candidate.
 struct door_leaf_result {
   std::vector<door_leaf> doors;       ///< sorted by confidence, highest first
-  std::vector<door_leaf> candidates;  ///< all rated leaves (doors included), same order
+  std::vector<door_leaf> candidates;  ///< all rated leaves (doors included), same order, one per
+                                      ///< leaf (duplicates of a better candidate dropped)
   std::size_t downsampled_points = 0; ///< after the voxel grid
   std::size_t regions = 0;            ///< after region growing
 };
@@ -445,6 +446,26 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
   }
   std::stable_sort(res.candidates.begin(), res.candidates.end(),
                    [](const door_leaf& a, const door_leaf& b) { return a.confidence > b.confidence; });
+  // One leaf can be grown as several regions whose refills cover the same leaf: a candidate whose
+  // centre lies on a better candidate's leaf (within 0.1 m of its plane, inside its frame lines)
+  // is the same leaf and is dropped.
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < res.candidates.size(); ++k) {
+    const door_leaf& d = res.candidates[k];
+    const Eigen::Vector3f c = 0.25f * (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
+    bool same = false;
+    for (std::size_t j = 0; j < kept && !same; ++j) {
+      const door_leaf& b = res.candidates[j];
+      if (!(std::abs(b.frame.height(c)) <= 0.1f)) continue;
+      const Eigen::Vector2f st = b.frame.to_2d(c);
+      const Eigen::Vector2f bl = b.frame.to_2d(b.corners[0]), br = b.frame.to_2d(b.corners[1]);
+      const Eigen::Vector2f tr = b.frame.to_2d(b.corners[2]), tl = b.frame.to_2d(b.corners[3]);
+      same = st.x() >= std::min(bl.x(), tl.x()) && st.x() <= std::max(br.x(), tr.x()) &&
+             st.y() >= std::min(bl.y(), br.y()) && st.y() <= std::max(tl.y(), tr.y());
+    }
+    if (!same) res.candidates[kept++] = d;
+  }
+  res.candidates.resize(kept);
   for (const auto& d : res.candidates)
     if (d.confidence >= prm.confidence_threshold) res.doors.push_back(d);
   return res;
