@@ -42,12 +42,18 @@ TEST(cloud_boundary, outer_and_inner_borders) {
   EXPECT_TRUE(doorgeom::find_borders(leaf_with_hole(0.4f, 0.412f, 1.0f, 1.012f), doorgeom::boundary_params{0.01f, 3}, ws).inner.empty());
 }
 
-TEST(cloud_boundary, hole_touching_the_edge_is_outside) {
+TEST(cloud_boundary, notch_at_the_edge_is_a_hole_only_within_the_hull) {
   const auto pts = leaf_with_hole(0.8f, 1.0f, 1.0f, 1.1f);  // a notch open to the right
   doorgeom::boundary_workspace ws;
-  const auto& b = doorgeom::find_borders(pts, {}, ws);
+  doorgeom::boundary_params enclosed_only;
+  enclosed_only.holes_within_hull = false;
+  const auto& b = doorgeom::find_borders(pts, enclosed_only, ws);
   EXPECT_EQ(b.hole_count, 0u);
   EXPECT_TRUE(b.inner.empty());
+  const auto& h = doorgeom::find_borders(pts, doorgeom::boundary_params{}, ws);  // the default
+  EXPECT_EQ(h.hole_count, 1u);  // the notch lies inside the convex hull: a handle at the edge
+  ASSERT_FALSE(h.inner.empty());
+  for (auto i : h.inner) EXPECT_GT(pts[i].x(), 0.77f);
 }
 
 TEST(cloud_boundary, degenerate_inputs) {
