@@ -12,8 +12,13 @@ namespace {
 struct tally {
   int hits = 0, doors = 0, false_positives = 0, negatives = 0;
 };
-tally run(const doorgeom::door_leaf_params& params) {
-  tally t;
+}  // namespace
+
+// Each shot is rendered once and run through both presets.
+TEST(detect_door_leaf_synth, reduced_table_two_floors) {
+  tally t[2];
+  const doorgeom::door_leaf_params params[2] = {doorgeom::door_leaf_params::improved(),
+                                                doorgeom::door_leaf_params::paper()};
   doorgeom::door_leaf_workspace ws;
   doorgeom::synth::render_options ro;
   ro.images = false;
@@ -21,30 +26,23 @@ tally run(const doorgeom::door_leaf_params& params) {
     for (int pos : {2, 4}) {  // 0.9 m at +20 deg, 1.4 m head-on
       const std::size_t c = static_cast<std::size_t>(type < 12 ? type * 7 + pos : 84 + (type - 12) * 7 + pos);
       const auto f = doorgeom::synth::render(doorgeom::synth::presets::door_leaf_3d(1, c), ro);
-      const bool det = !doorgeom::detect_door_leaves(f.cloud.view(), params, ws).doors.empty();
-      if (type < 12) {
-        ++t.doors;
-        t.hits += det;
-      } else {
-        ++t.negatives;
-        t.false_positives += det;
+      for (int k = 0; k < 2; ++k) {
+        const bool det = !doorgeom::detect_door_leaves(f.cloud.view(), params[k], ws).doors.empty();
+        if (type < 12) {
+          ++t[k].doors;
+          t[k].hits += det;
+        } else {
+          ++t[k].negatives;
+          t[k].false_positives += det;
+        }
       }
     }
-  return t;
-}
-}  // namespace
-
-TEST(detect_door_leaf_synth, reduced_table_two_improved_preset) {
-  const tally t = run(doorgeom::door_leaf_params::improved());
-  EXPECT_EQ(t.doors, 24);
-  EXPECT_EQ(t.false_positives, 0) << "false positives on the negative scenes at confidence 0.8";
-  // Measured 18 of 24 when this floor was set.
-  EXPECT_GE(t.hits, 17) << t.hits << " of " << t.doors << " doors detected";
-}
-
-TEST(detect_door_leaf_synth, reduced_table_two_paper_preset) {
-  const tally t = run(doorgeom::door_leaf_params::paper());
-  EXPECT_EQ(t.false_positives, 0);
-  // Measured 7 of 24 (Table I's 1 cm handle-height deviation rejects most handles).
-  EXPECT_GE(t.hits, 6) << t.hits << " of " << t.doors << " doors detected";
+  EXPECT_EQ(t[0].doors, 24);
+  EXPECT_EQ(t[0].negatives, 6);
+  // Improved preset: measured 18 of 24 when this floor was set; no false positive at 0.8.
+  EXPECT_EQ(t[0].false_positives, 0);
+  EXPECT_GE(t[0].hits, 17) << t[0].hits << " of " << t[0].doors << " doors detected (improved)";
+  // Paper preset: measured 7 of 24 (Table I's 1 cm handle-height deviation rejects most handles).
+  EXPECT_EQ(t[1].false_positives, 0);
+  EXPECT_GE(t[1].hits, 6) << t[1].hits << " of " << t[1].doors << " doors detected (paper)";
 }
