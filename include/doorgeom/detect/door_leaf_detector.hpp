@@ -23,13 +23,20 @@
 /// Frames and choices (the paper leaves them open):
 /// - Points are in the sensor frame; `up` is the world's up direction in that frame (default
 ///   (0, -1, 0): a level camera, y down, as in §IV-A "the vertical angle was fixed to 0").
-/// - The floor for dfloor is, in this order: the lowest large horizontal region found by step 3
-///   (the floor when visible); else the plane `sensor_height` below the sensor (§IV-A: the lens is
-///   0.74 m above the floor); else (sensor_height NaN) the bottom of the leaf.
-/// - Table I's "cloud-height" ideal of dheight is the vertical extent of the downsampled points
-///   within `visible_band` of the leaf plane and between its frame lines: when the leaf is cut off
-///   by the field of view, that is its visible height ("the algorithm rates the leaf with the
-///   maximum visual height").
+/// - The floor for dfloor is, in this order: the highest horizontal region found by step 3 that
+///   lies just below the leaf's bottom (at most floor_snap + 0.1 m below, 0.05 m above: tables
+///   and shelves elsewhere are not taken); else, when the leaf's bottom is cut by the field of
+///   view, the plane `sensor_height` below the sensor (§IV-A: the lens is 0.74 m above the
+///   floor); else the bottom of the leaf.
+/// - Table I's "cloud-height" ideal of dheight is the visible extent along the frame lines: the
+///   mean over both sides of the vertical extent of the downsampled points within
+///   `visible_band` of the leaf plane and `edge_band` inside the line. When the leaf is cut off by
+///   the field of view, that is its visible height ("the algorithm rates the leaf with the maximum
+///   visual height"). heightDis is measured where the view does not cut the sides (see
+///   view_cut_tolerance): seen at an angle, the view cuts the two sides at different heights.
+/// - Border holes include notches inside the leaf's convex hull (boundary_params::
+///   holes_within_hull), so that a handle shadow reaching the leaf's edge still counts (§III-D).
+/// - Several regions refilled onto the same leaf are reported once (the best).
 /// - Without a handle candidate kwidth, kheight, dfloor and dframe rate 0 (NaN measures).
 /// - dframe is the gap between the handle box and the nearer frame line, in metres.
 ///
