@@ -32,12 +32,25 @@
 
 #include "doorgeom/cluster/dbscan.hpp"
 
+#include "doorgeom/cloud/boundary.hpp"
+#include "doorgeom/cloud/convex_hull.hpp"
+#include "doorgeom/cloud/euclidean_cluster.hpp"
+#include "doorgeom/cloud/neighbours.hpp"
+#include "doorgeom/cloud/normals.hpp"
+#include "doorgeom/cloud/ransac_plane.hpp"
+#include "doorgeom/cloud/region_growing.hpp"
+#include "doorgeom/cloud/voxel_grid.hpp"
+
+#include "doorgeom/rating/gaussian_rating.hpp"
+
+#include "doorgeom/detect/door_leaf_detector.hpp"
 #include "doorgeom/detect/line_door_detector.hpp"
 
 #include "doorgeom/eval/cluster_metrics.hpp"
 #include "doorgeom/eval/detection_metrics.hpp"
 #include "doorgeom/eval/segment_metrics.hpp"
 
+#include "doorgeom/io/pcd_read.hpp"
 #include "doorgeom/io/pcd_write.hpp"
 
 #include "doorgeom/synth/corridor_views.hpp"
