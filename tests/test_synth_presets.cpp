@@ -67,7 +67,7 @@ TEST(synth_presets, corridor_lines_paper_conditions) {
     const ds::shot sh = ds::presets::corridor_lines(21, i);
     EXPECT_EQ(sh.camera.width, 640);
     EXPECT_EQ(sh.camera.height, i % 2 == 0 ? 480 : 320);  // the paper's 640x480 and 640x320
-    const ds::frame f = ds::render(ds::scaled(sh, 0.5));
+    const ds::frame f = ds::render(ds::scaled(sh, 0.25));
     common_checks(f, "corridor_lines");
     const double h = f.T_world_camera.translation().z();
     EXPECT_GE(h, 0.45);
@@ -93,13 +93,13 @@ TEST(synth_presets, door_leaf_3d_positions_and_types) {
     EXPECT_EQ(sh.camera.width, 640);
     EXPECT_EQ(sh.camera.height, 480);
     EXPECT_DOUBLE_EQ(sh.camera.fx, 525.0);  // PrimeSense nominal focal length
-    const ds::frame f = ds::render(ds::scaled(sh, 0.5));
+    const ds::frame f = ds::render(ds::scaled(sh, 0.25));
     common_checks(f, "door_leaf_3d");
     EXPECT_EQ(f.truth.sensor, ds::sensor_kind::structured_light);
     ASSERT_EQ(f.truth.doors.size(), 1u);
     const ds::door_truth& d = f.truth.doors[0];
     EXPECT_FALSE(d.open);
-    EXPECT_GT(d.leaf_pixels, 5000u);
+    EXPECT_GT(d.leaf_pixels, 1200u);
     // lens at 0.74 m, on the circle of the position's radius, looking horizontally at the door
     const vec3d eye = sh.T_world_camera.translation();
     EXPECT_NEAR(eye.z(), 0.74, 1e-9);
@@ -143,16 +143,16 @@ TEST(synth_presets, door_leaf_3d_negative_scenes) {
   const ds::distractor_kind expected[3] = {ds::distractor_kind::bricked_doorway, ds::distractor_kind::stacked_boxes,
                                            ds::distractor_kind::standing_banner};
   for (int neg = 0; neg < 3; ++neg) {
-    const ds::frame f = ds::render(ds::scaled(ds::presets::door_leaf_3d(4, 84 + 7 * static_cast<std::size_t>(neg) + 4), 0.5));
+    const ds::frame f = ds::render(ds::scaled(ds::presets::door_leaf_3d(4, 84 + 7 * static_cast<std::size_t>(neg) + 4), 0.25));
     common_checks(f, "door_leaf_3d negative");
     EXPECT_TRUE(f.truth.doors.empty());
     ASSERT_EQ(f.truth.distractors.size(), 1u);
     EXPECT_EQ(f.truth.distractors[0].kind, expected[neg]);
-    EXPECT_GT(f.truth.distractors[0].pixels, 1500u);
+    EXPECT_GT(f.truth.distractors[0].pixels, 350u);
   }
   // six recordings of one position: same scene, different noise
-  const ds::frame r0 = ds::render(ds::scaled(ds::presets::door_leaf_3d(4, 3), 0.25));
-  const ds::frame r1 = ds::render(ds::scaled(ds::presets::door_leaf_3d(4, 3 + 105), 0.25));
+  const ds::frame r0 = ds::render(ds::scaled(ds::presets::door_leaf_3d(4, 3), 0.125));
+  const ds::frame r1 = ds::render(ds::scaled(ds::presets::door_leaf_3d(4, 3 + 105), 0.125));
   EXPECT_EQ(r0.truth.doors[0].leaf_width, r1.truth.doors[0].leaf_width);
   EXPECT_NE(r0.gray.pixels(), r1.gray.pixels());
 }
@@ -163,7 +163,7 @@ TEST(synth_presets, open_doors_rgbd_sizes_and_open_doors) {
     const ds::shot sh = ds::presets::open_doors_rgbd(8, i);
     EXPECT_EQ(sh.camera.width, i % 2 == 0 ? 600 : 400);
     EXPECT_EQ(sh.camera.height, i % 2 == 0 ? 400 : 600);
-    const ds::frame f = ds::render(ds::scaled(sh, 0.5));
+    const ds::frame f = ds::render(ds::scaled(sh, 0.25));
     common_checks(f, "open_doors_rgbd");
     EXPECT_EQ(f.truth.sensor, ds::sensor_kind::monocular);
     EXPECT_EQ(finite_count(f.depth), f.depth.pixels().size());
@@ -189,7 +189,7 @@ TEST(synth_presets, hallway_sweep_translates_parallel_to_the_wall) {
     EXPECT_TRUE(seq[k].T_world_camera.linear().isApprox(seq[0].T_world_camera.linear(), 1e-12));
     EXPECT_EQ(seq[k].world.boxes.size(), seq[0].world.boxes.size());
   }
-  const ds::frame f = ds::render(ds::scaled(seq[5], 0.5));
+  const ds::frame f = ds::render(ds::scaled(seq[5], 0.25));
   common_checks(f, "hallway_sweep");
   EXPECT_EQ(f.depth.width(), 120);
   EXPECT_EQ(f.depth.height(), 120);
@@ -205,8 +205,8 @@ TEST(synth_presets, demonstration_opens_one_part_monotonically) {
   for (std::size_t seq : {1u, 2u, 4u}) {
     const auto shots = ds::sequences::demonstration(3, seq);
     double prev = -1;
-    for (std::size_t k = 0; k < shots.size(); k += 5) {
-      const ds::frame f = ds::render(ds::scaled(shots[k], 0.5));
+    for (std::size_t k = 0; k < shots.size(); k += 7) {
+      const ds::frame f = ds::render(ds::scaled(shots[k], 0.25));
       if (k == 0) common_checks(f, "demonstration");
       ASSERT_FALSE(f.truth.parts.empty());
       double moving = 0;
@@ -247,7 +247,7 @@ TEST(synth_presets, approach_drives_towards_the_door) {
     EXPECT_NEAR(sh.T_world_camera.translation().z(), 0.74, 1e-12);
   }
   EXPECT_NEAR(prev, 0.8, 0.01);
-  const ds::frame f = ds::render(ds::scaled(shots.back(), 0.5));
+  const ds::frame f = ds::render(ds::scaled(shots.back(), 0.25));
   common_checks(f, "approach");
   EXPECT_FALSE(ds::visible_doors(f.truth).empty());
 }

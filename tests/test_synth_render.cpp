@@ -27,7 +27,7 @@ ds::shot wall_shot(double yaw_deg, double pitch_deg, double roll_deg) {
   const ds::wall_frame w = ds::make_wall(vec3d(-10, 3, 0), vec3d(10, 3, 0), vec3d(0, 0, 0), 2.6, 0.2);
   ds::build_wall(s, w, {}, wall);
   s.lights.push_back(ds::light{vec3d(0, 1, 2.5), 1.0, 2.0});
-  sh.camera = doorgeom::pinhole_camerad::from_hfov(160, 120, doorgeom::deg2rad(70.0));
+  sh.camera = doorgeom::pinhole_camerad::from_hfov(96, 72, doorgeom::deg2rad(70.0));
   sh.T_world_camera = ds::camera_pose(vec3d(0.3, -0.5, 1.1), doorgeom::deg2rad(90.0 + yaw_deg),
                                       doorgeom::deg2rad(pitch_deg), doorgeom::deg2rad(roll_deg));
   return sh;
@@ -64,14 +64,14 @@ TEST(synth_render, depth_equals_analytic_plane_distance) {
         }
         ASSERT_NEAR(f.depth(u, v), expected, 1e-6 * expected + 1e-7) << "pixel " << u << "," << v;
       }
-    EXPECT_GT(wall_px, 1000u);
-    EXPECT_GT(floor_px, 100u);
+    EXPECT_GT(wall_px, 400u);
+    EXPECT_GT(floor_px, 40u);
   }
 }
 
 TEST(synth_render, corridor_floor_depth_equals_floor_plane) {
   ds::shot sh = ds::presets::corridor_lines(3, 0);
-  sh.camera = doorgeom::pinhole_camerad::from_hfov(160, 120, doorgeom::deg2rad(60.0));
+  sh.camera = doorgeom::pinhole_camerad::from_hfov(120, 90, doorgeom::deg2rad(60.0));
   ds::render_options opt;
   opt.images = false;
   const ds::frame f = ds::render(sh, opt);
@@ -83,12 +83,12 @@ TEST(synth_render, corridor_floor_depth_equals_floor_plane) {
         ASSERT_NEAR(f.depth(u, v), z, 1e-6 * z);
         ++n;
       }
-  EXPECT_GT(n, 500u);
+  EXPECT_GT(n, 200u);
 }
 
 TEST(synth_render, organized_cloud_reprojects_onto_its_pixels) {
   for (const std::string name : {"door_leaf_3d", "hallway_sweep", "corridor_lines"}) {
-    const ds::frame f = ds::render(ds::scaled(ds::presets::make(name, 5, 2), 0.5));
+    const ds::frame f = ds::render(ds::scaled(ds::presets::make(name, 5, 2), 0.125));
     const auto& cam = f.depth_camera;
     ASSERT_EQ(f.cloud.width, static_cast<std::size_t>(cam.width)) << name;
     ASSERT_EQ(f.cloud.height, static_cast<std::size_t>(cam.height)) << name;
@@ -123,13 +123,13 @@ TEST(synth_render, ideal_cloud_points_lie_on_the_scene_planes) {
     ASSERT_NEAR(pw.y(), 3.0, 2e-5);
     ++n;
   }
-  EXPECT_GT(n, 1000u);
+  EXPECT_GT(n, 400u);
 }
 
 TEST(synth_render, same_shot_gives_identical_bytes) {
   for (const std::string& name : ds::presets::names()) {
-    const ds::frame a = ds::render(ds::scaled(ds::presets::make(name, 11, 3), 0.5));
-    const ds::frame b = ds::render(ds::scaled(ds::presets::make(name, 11, 3), 0.5));
+    const ds::frame a = ds::render(ds::scaled(ds::presets::make(name, 11, 3), 0.125));
+    const ds::frame b = ds::render(ds::scaled(ds::presets::make(name, 11, 3), 0.125));
     ASSERT_EQ(a.rgb.pixels().size(), b.rgb.pixels().size());
     EXPECT_EQ(0, std::memcmp(a.rgb.data(), b.rgb.data(), 3 * a.rgb.pixels().size())) << name;
     EXPECT_EQ(a.gray.pixels(), b.gray.pixels()) << name;
@@ -146,11 +146,11 @@ TEST(synth_render, same_shot_gives_identical_bytes) {
 }
 
 TEST(synth_render, different_seeds_give_different_frames) {
-  const ds::frame a = ds::render(ds::scaled(ds::presets::corridor_lines(1, 0), 0.25));
-  const ds::frame b = ds::render(ds::scaled(ds::presets::corridor_lines(2, 0), 0.25));
+  const ds::frame a = ds::render(ds::scaled(ds::presets::corridor_lines(1, 0), 0.125));
+  const ds::frame b = ds::render(ds::scaled(ds::presets::corridor_lines(2, 0), 0.125));
   EXPECT_NE(a.gray.pixels(), b.gray.pixels());
   // the noise seed alone changes the image but not the scene's labels
-  ds::shot s1 = ds::scaled(ds::presets::door_leaf_3d(1, 0), 0.25), s2 = s1;
+  ds::shot s1 = ds::scaled(ds::presets::door_leaf_3d(1, 0), 0.125), s2 = s1;
   s2.noise_seed += 1;
   const ds::frame c = ds::render(s1), d = ds::render(s2);
   EXPECT_NE(c.gray.pixels(), d.gray.pixels());
@@ -160,7 +160,7 @@ TEST(synth_render, different_seeds_give_different_frames) {
 TEST(synth_render, noise_free_images_have_no_noise) {
   ds::render_options opt;
   opt.noise_free = true;
-  ds::shot s1 = ds::scaled(ds::presets::door_leaf_3d(1, 4), 0.25), s2 = s1;
+  ds::shot s1 = ds::scaled(ds::presets::door_leaf_3d(1, 4), 0.125), s2 = s1;
   s2.noise_seed = 12345;
   const ds::frame a = ds::render(s1, opt), b = ds::render(s2, opt);
   EXPECT_EQ(a.gray.pixels(), b.gray.pixels());

@@ -69,12 +69,13 @@ TEST(synth_segments, ground_truth_segments_lie_on_intensity_edges) {
   opt.noise_free = true;
   std::size_t total = 0, within = 0, segments = 0, good_segments = 0;
   std::size_t shifted_total = 0, shifted_within = 0;
+  // half-size frames keep the test fast (also under sanitizers); edges are then denser
   for (const std::string name : {"corridor_lines", "door_leaf_3d", "approach"}) {
-    for (std::size_t index : {0u, 1u, 2u}) {
-      const ds::frame f = ds::render(ds::presets::make(name, 7, index), opt);
+    for (std::size_t index : {0u, 2u}) {
+      const ds::frame f = ds::render(ds::scaled(ds::presets::make(name, 7, index), 0.5), opt);
       for (std::size_t i = 0; i < f.truth.segments.size(); ++i) {
         const ds::segment_truth& s = f.truth.segments[i];
-        if (s.contrast < 15.0 || doorgeom::length(s.seg) < 25.0) continue;
+        if (s.contrast < 15.0 || doorgeom::length(s.seg) < 15.0) continue;
         const edge_check c = check_segment(f.gray, s.seg, 0.0, f.truth.segments, i);
         if (c.samples < 5) continue;
         ++segments;
@@ -112,7 +113,7 @@ TEST(synth_segments, occluded_edges_are_removed) {
   ds::build_wall(s, w, {ds::door_opening(d, cu)}, wall);
   ds::add_door(s, w, d, cu);
   s.lights.push_back(ds::light{vec3d(0, 1, 2.5), 1.0, 3.0});
-  sh.camera = doorgeom::pinhole_camerad::from_hfov(320, 240, doorgeom::deg2rad(70.0));
+  sh.camera = doorgeom::pinhole_camerad::from_hfov(200, 150, doorgeom::deg2rad(70.0));
   sh.T_world_camera = ds::camera_pose(vec3d(0, -0.5, 1.2), doorgeom::deg2rad(90.0), 0.0);
   const ds::frame open_view = ds::render(sh);
   std::size_t frame_edges = 0;
@@ -137,7 +138,7 @@ TEST(synth_segments, occluded_edges_are_removed) {
       bool deep_inside = true;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-          const int uu = std::clamp(u + dx, 0, 319), vv = std::clamp(v + dy, 0, 239);
+          const int uu = std::clamp(u + dx, 0, 199), vv = std::clamp(v + dy, 0, 149);
           deep_inside = deep_inside && hidden.label(uu, vv) == static_cast<std::uint8_t>(ds::surface_class::distractor);
         }
       EXPECT_FALSE(deep_inside) << "segment through the occluder at " << p.transpose();
@@ -159,7 +160,7 @@ TEST(synth_segments, segments_are_finite_and_inside_the_image) {
   for (const std::string& name : ds::presets::names()) {
     ds::render_options opt;
     opt.images = true;
-    const ds::frame f = ds::render(ds::scaled(ds::presets::make(name, 2, 1), 0.5), opt);
+    const ds::frame f = ds::render(ds::scaled(ds::presets::make(name, 2, 1), 0.25), opt);
     for (const auto& s : f.truth.segments) {
       ASSERT_TRUE(doorgeom::all_finite(s.seg.a) && doorgeom::all_finite(s.seg.b)) << name;
       for (const vec2d& p : {s.seg.a, s.seg.b}) {

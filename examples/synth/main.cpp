@@ -139,7 +139,7 @@ int contact_sheet(const std::string& path, std::uint64_t seed) {
   const std::size_t picks[6][2] = {{0, 1}, {0, 1}, {1, 3 * 7 + 2}, {0, 6}, {4 * 16 + 15, 2 * 16 + 15}, {8, 19}};
   tool::canvas sheet(3 * (cell_w + pad) + pad, static_cast<int>(names.size()) * (cell_h + pad) + pad, {32, 32, 32});
   ds::render_options opt;
-  opt.noise_free = false;
+  opt.noise_free = true;  // clean pictures (and a small PNG); the depth column keeps holes and range limits
   for (std::size_t r = 0; r < names.size(); ++r) {
     for (int k = 0; k < 2; ++k) {
       const ds::shot sh = ds::presets::make(names[r], seed, picks[r][k]);
@@ -169,6 +169,17 @@ void usage() {
                "                      [--pcd binary|ascii|none] [--overlay] [--noise-free]\n"
                "       doorgeom-synth --contact-sheet FILE.png [--seed S]\n"
                "       doorgeom-synth --list\n");
+}
+
+/// mkdir -p
+bool make_dirs(const std::string& path) {
+  for (std::size_t i = 1; i <= path.size(); ++i) {
+    if (i < path.size() && path[i] != '/') continue;
+    const std::string part = path.substr(0, i);
+    if (mkdir(part.c_str(), 0755) != 0 && errno != EEXIST) return false;
+  }
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
 bool parse_u64(const char* s, std::uint64_t& v) {
@@ -234,7 +245,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "doorgeom-synth: --pcd must be binary, ascii or none\n");
     return 2;
   }
-  if (mkdir(out_dir.c_str(), 0755) != 0 && errno != EEXIST) {
+  if (!make_dirs(out_dir)) {
     std::fprintf(stderr, "doorgeom-synth: cannot create %s\n", out_dir.c_str());
     return 1;
   }

@@ -17,8 +17,9 @@
 /// frame (not the range along the ray), so depth_to_cloud(frame.depth, frame.depth_camera)
 /// reproduces the hit points.
 ///
-/// Shading (linear radiance, then 8 bits): albedo with procedural texture x (ambient + sum over
-/// point lights of max(0, n.l) / (1 + (d / falloff)^2)), a Blinn-Phong highlight on glossy and
+/// Shading (linear radiance, then 8 bits): albedo with procedural texture x (ambient + a floor
+/// bounce term on downward-facing surfaces + sum over point lights of max(0, n.l) /
+/// (1 + (d / falloff)^2)), a Blinn-Phong highlight on glossy and
 /// metal surfaces, glass blended with what lies behind it, an optional mirror reflection of the
 /// floor, then vignetting, Gaussian blur and Gaussian noise (image_effects). No cast shadows.
 
@@ -201,6 +202,17 @@ struct cast_box {
   vec3d half;
   int index = 0;            ///< index into scene::boxes
   bool mirrored = false;    ///< mirror image below the floor (reflections)
+  // the same as plain arrays for the inner loop (fast also in unoptimised builds)
+  double r[9] = {};         ///< R_box_camera, row-major
+  double o[3] = {};         ///< origin_box
+  double h[3] = {};         ///< half
+  void pack() {
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) r[3 * i + j] = R_box_camera(i, j);
+      o[i] = origin_box[i];
+      h[i] = half[i];
+    }
+  }
 };
 
 struct hit {
@@ -211,13 +223,14 @@ struct hit {
 };
 
 /// Slab test of the ray t * d (camera frame, d.z() = 1) against a box for t in (t_min, best.t).
-inline bool intersect(const cast_box& b, const vec3d& d, double t_min, double t_max, double& t_hit, int& axis,
+inline bool intersect(const cast_box& b, const double* d, double t_min, double t_max, double& t_hit, int& axis,
                       int& sign) noexcept {
-  const vec3d db = b.R_box_camera * d;
+  const double db[3] = {b.r[0] * d[0] + b.r[1] * d[1] + b.r[2] * d[2], b.r[3] * d[0] + b.r[4] * d[1] + b.r[5] * d[2],
+                        b.r[6] * d[0] + b.r[7] * d[1] + b.r[8] * d[2]};
   double t0 = t_min, t1 = t_max;
   int ax = -1, sg = 0;
   for (int i = 0; i < 3; ++i) {
-    const double o = b.origin_box[i], h = b.half[i], di = db[i];
+    const double o = b.o[i], h = b.h[i], di = db[i];
     if (std::abs(di) < 1e-14) {
       if (o < -h || o > h) return false;
       continue;
@@ -271,6 +284,7 @@ struct view {
       cb.half = b.half;
       cb.index = static_cast<int>(i);
       cb.mirrored = mirrored;
+      cb.pack();
       items.push_back(cb);
     }
   }
@@ -369,13 +383,16 @@ struct view {
     const int tx = std::clamp(static_cast<int>(std::floor((u + 0.5) / tile)), 0, tiles_x - 1);
     const int ty = std::clamp(static_cast<int>(std::floor((v + 0.5) / tile)), 0, tiles_y - 1);
     const std::size_t t = static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx);
+    const double dd[3] = {d.x(), d.y(), d.z()};
+    const std::uint32_t* bin = bins.data();
+    const cast_box* it = items.data();
     for (std::uint32_t k = offsets[t]; k < offsets[t + 1]; ++k) {
-      const std::uint32_t i = bins[k];
-      const cast_box& b = items[i];
+      const std::uint32_t i = bin[k];
+      const cast_box& b = it[i];
       if (b.mirrored != mirrored || static_cast<int>(i) == skip) continue;
       double th;
       int ax, sg;
-      if (intersect(b, d, t_min, h.t, th, ax, sg)) {
+      if (intersect(b, dd, t_min, h.t, th, ax, sg)) {
         h.t = th;
         h.item = static_cast<int>(i);
         h.axis = ax;
@@ -451,7 +468,7 @@ inline colour shade_point(const scene& s, const surface_point& sp, const vec3d& 
   const vec3d view_dir = (eye - sp.p).normalized();
   vec3d n = sp.n;
   if (n.dot(view_dir) < 0) n = -n;
-  double diffuse = s.ambient, spec = 0;
+  double diffuse = s.ambient + s.bounce * std::max(0.0, -n.z()), spec = 0;
   const double ks = m.kind == finish::metal ? 0.9 : (m.kind == finish::glossy ? 0.12 : 0.0);
   for (const light& l : s.lights) {
     vec3d L = l.position - sp.p;

@@ -307,6 +307,7 @@ struct scene {
   std::vector<distractor_model> distractors;
   std::vector<part_model> parts;
   double ambient = 0.25;            ///< ambient light level
+  double bounce = 0.3;              ///< light reflected up from the floor onto downward-facing surfaces (ceilings)
   double floor_reflectivity = 0.0;  ///< mirror reflection of a polished floor (lsd-door-detection §1), 0 ... 1
   int next_instance = 1;
 
