@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <doorgeom/synth/synth.hpp>
 
@@ -88,7 +89,12 @@ TEST(synth_presets, corridor_lines_paper_conditions) {
 TEST(synth_presets, door_leaf_3d_positions_and_types) {
   static const double distances[7] = {0.9, 0.9, 0.9, 1.4, 1.4, 1.4, 2.2};
   static const double angles[7] = {-20, 0, 20, -20, 0, 20, 0};
-  for (const std::size_t c : {0u, 8u, 16u, 24u, 34u, 40u, 48u, 55u, 62u, 69u, 76u, 83u}) {
+#ifdef NDEBUG
+  const std::vector<std::size_t> cases{0, 8, 16, 24, 34, 40, 48, 55, 62, 69, 76, 83};  // every type, every position
+#else
+  const std::vector<std::size_t> cases{8, 34, 62, 76};  // unoptimised (sanitizer) builds: fewer
+#endif
+  for (const std::size_t c : cases) {
     ds::shot sh = ds::presets::door_leaf_3d(4, c);
     EXPECT_EQ(sh.camera.width, 640);
     EXPECT_EQ(sh.camera.height, 480);
@@ -202,7 +208,12 @@ TEST(synth_presets, hallway_sweep_translates_parallel_to_the_wall) {
 }
 
 TEST(synth_presets, demonstration_opens_one_part_monotonically) {
-  for (std::size_t seq : {1u, 2u, 4u}) {
+#ifdef NDEBUG
+  const std::vector<std::size_t> sequences{1, 2, 4};
+#else
+  const std::vector<std::size_t> sequences{2};
+#endif
+  for (std::size_t seq : sequences) {
     const auto shots = ds::sequences::demonstration(3, seq);
     double prev = -1;
     for (std::size_t k = 0; k < shots.size(); k += 7) {

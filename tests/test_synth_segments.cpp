@@ -69,9 +69,16 @@ TEST(synth_segments, ground_truth_segments_lie_on_intensity_edges) {
   opt.noise_free = true;
   std::size_t total = 0, within = 0, segments = 0, good_segments = 0;
   std::size_t shifted_total = 0, shifted_within = 0;
-  // half-size frames keep the test fast (also under sanitizers); edges are then denser
-  for (const std::string name : {"corridor_lines", "door_leaf_3d", "approach"}) {
-    for (std::size_t index : {0u, 2u}) {
+  // half-size frames keep the test fast; unoptimised (sanitizer) builds check fewer frames
+#ifdef NDEBUG
+  const std::vector<std::string> names{"corridor_lines", "door_leaf_3d", "approach"};
+  const std::vector<std::size_t> indices{0, 2};
+#else
+  const std::vector<std::string> names{"corridor_lines", "door_leaf_3d"};
+  const std::vector<std::size_t> indices{0};
+#endif
+  for (const std::string& name : names) {
+    for (std::size_t index : indices) {
       const ds::frame f = ds::render(ds::scaled(ds::presets::make(name, 7, index), 0.5), opt);
       for (std::size_t i = 0; i < f.truth.segments.size(); ++i) {
         const ds::segment_truth& s = f.truth.segments[i];
@@ -88,7 +95,7 @@ TEST(synth_segments, ground_truth_segments_lie_on_intensity_edges) {
       }
     }
   }
-  ASSERT_GT(segments, 30u);
+  ASSERT_GT(segments, 10u);
   const double rate = double(within) / double(total);
   const double seg_rate = double(good_segments) / double(segments);
   EXPECT_GT(rate, 0.95) << within << " of " << total << " samples";
@@ -160,7 +167,11 @@ TEST(synth_segments, segments_are_finite_and_inside_the_image) {
   for (const std::string& name : ds::presets::names()) {
     ds::render_options opt;
     opt.images = true;
+#ifdef NDEBUG
     const ds::frame f = ds::render(ds::scaled(ds::presets::make(name, 2, 1), 0.25), opt);
+#else
+    const ds::frame f = ds::render(ds::scaled(ds::presets::make(name, 2, 1), 0.125), opt);
+#endif
     for (const auto& s : f.truth.segments) {
       ASSERT_TRUE(doorgeom::all_finite(s.seg.a) && doorgeom::all_finite(s.seg.b)) << name;
       for (const vec2d& p : {s.seg.a, s.seg.b}) {
