@@ -604,7 +604,7 @@ inline shot demonstration(std::uint64_t seed, std::size_t index) {
   return sh;
 }
 
-/// A robot driving towards a door: 20 frames from about 4.5 m to 0.8 m in front of it, lens at
+/// A robot driving towards a door: 20 frames from 3-4 m (diagonally) to 0.8 m in front of it, lens at
 /// 0.74 m, heading at the door with a small wobble; structured-light depth. index = run * 20 + frame.
 inline shot approach(std::uint64_t seed, std::size_t index) {
   const std::size_t run = index / approach_frames, k = index % approach_frames;
