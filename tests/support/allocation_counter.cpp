@@ -5,17 +5,6 @@
 #include <cstdlib>
 #include <new>
 
-namespace doorgeom::test {
-std::size_t& thread_allocation_counter() noexcept {
-  thread_local std::size_t n = 0;
-  return n;
-}
-bool& thread_allocation_counting() noexcept {
-  thread_local bool on = false;
-  return on;
-}
-}  // namespace doorgeom::test
-
 namespace {
 void* counted_alloc(std::size_t size, std::size_t align) {
   if (doorgeom::test::thread_allocation_counting()) ++doorgeom::test::thread_allocation_counter();

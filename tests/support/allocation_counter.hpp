@@ -2,7 +2,8 @@
 #pragma once
 // Counts heap allocations made by this thread while a `count_allocations` scope is alive. The
 // global operator new/delete replacements live in allocation_counter.cpp, linked into every test
-// binary; outside a scope they only forward to malloc/free.
+// binary except sanitizer builds (where the counter never counts); outside a scope they only
+// forward to malloc/free.
 //
 //   doorgeom::test::count_allocations scope;
 //   detector.detect(frame, ws);                 // warm-up happened before the scope
@@ -12,8 +13,14 @@
 
 namespace doorgeom::test {
 
-std::size_t& thread_allocation_counter() noexcept;
-bool& thread_allocation_counting() noexcept;
+inline std::size_t& thread_allocation_counter() noexcept {
+  thread_local std::size_t n = 0;
+  return n;
+}
+inline bool& thread_allocation_counting() noexcept {
+  thread_local bool on = false;
+  return on;
+}
 
 class count_allocations {
  public:
