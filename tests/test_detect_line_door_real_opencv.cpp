@@ -7,7 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cstdlib>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -28,13 +28,23 @@ std::vector<dg::quad<double>> door_boxes(const fs::path& json) {
   std::vector<dg::quad<double>> out;
   const auto door = text.find("\"door\"");
   if (door == std::string::npos) return out;
-  const std::regex box(R"(\"box\"\s*:\s*\[\s*([-0-9.eE]+)\s*,\s*([-0-9.eE]+)\s*,\s*([-0-9.eE]+)\s*,\s*([-0-9.eE]+)\s*\])");
-  const auto end = text.find(']', text.find("]", door) + 1);
-  const std::string part = text.substr(door, end == std::string::npos ? std::string::npos : end - door + 1);
-  for (auto it = std::sregex_iterator(part.begin(), part.end(), box); it != std::sregex_iterator(); ++it) {
-    const double x0 = std::stod((*it)[1]), y0 = std::stod((*it)[2]), x1 = std::stod((*it)[3]),
-                 y1 = std::stod((*it)[4]);
-    out.push_back({{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
+  // Hand-parsed (std::regex trips GCC 12's -Wmaybe-uninitialized under sanitizers at -O1).
+  auto end = text.find('[', door);  // the door array runs to its matching ']'
+  for (int depth = 0; end < text.size(); ++end) {
+    depth += text[end] == '[' ? 1 : text[end] == ']' ? -1 : 0;
+    if (depth == 0) break;
+  }
+  for (auto at = text.find("\"box\"", door); at != std::string::npos && at < end;
+       at = text.find("\"box\"", at + 5)) {
+    const char* c = text.c_str() + text.find('[', at) + 1;
+    double v[4];
+    for (double& x : v) {
+      char* next = nullptr;
+      x = std::strtod(c, &next);
+      c = next;
+      while (*c == ',' || *c == ' ') ++c;
+    }
+    out.push_back({{{v[0], v[1]}, {v[2], v[1]}, {v[2], v[3]}, {v[0], v[3]}}});
   }
   return out;
 }
