@@ -148,6 +148,32 @@ TEST(cluster_dbscan, grid_equals_brute_force_2d_3d_float_double) {
   }
 }
 
+// Points on an integer lattice with eps = 1: every neighbour sits exactly at distance eps, on a
+// cell boundary of the grid (the worst case for the cell runs and the <= comparison), plus a
+// 3-D far outlier whose cell coordinates are clamped.
+TEST(cluster_dbscan, lattice_at_exactly_eps_equals_brute_force) {
+  std::vector<v2> p2;
+  std::vector<v3> p3;
+  doorgeom::random_engine rng(17);
+  for (int x = 0; x < 12; ++x)
+    for (int y = 0; y < 9; ++y) {
+      if (rng.uniform01() < 0.3) continue;  // holes, so that some points are border or noise
+      p2.emplace_back(x, y);
+      for (int z = 0; z < 5; ++z)
+        if (rng.uniform01() < 0.6) p3.emplace_back(x, y, z);
+    }
+  p3.emplace_back(-3e12, 4e12, 1e13);
+  for (std::size_t min_pts : {2, 3, 4, 5, 7}) {
+    const auto g2 = doorgeom::dbscan_points(p2, {1.0, min_pts});
+    EXPECT_EQ(g2.labels, doorgeom::dbscan_points_brute_force(p2, {1.0, min_pts}).labels);
+    EXPECT_EQ(g2.is_core, doorgeom::dbscan_points_brute_force(p2, {1.0, min_pts}).is_core);
+    const auto g3 = doorgeom::dbscan_points(p3, {1.0, min_pts});
+    EXPECT_EQ(g3.labels, doorgeom::dbscan_points_brute_force(p3, {1.0, min_pts}).labels);
+    EXPECT_EQ(g3.is_core, doorgeom::dbscan_points_brute_force(p3, {1.0, min_pts}).is_core);
+    EXPECT_GT(g3.cluster_count, 0u);
+  }
+}
+
 TEST(cluster_dbscan, workspace_reuse_and_far_outliers) {
   auto pts = blobs<double, 2>(200, 9);
   pts.push_back(v2(1e15, -1e15));  // absurd extent: clamped cells, still exact

@@ -83,12 +83,19 @@ struct has_label_tracking<
                    decltype(std::declval<const Q&>().on_labelled(std::size_t{})),
                    decltype(bool(std::declval<const Q&>().may_reach_unlabelled(std::size_t{})))>>
     : std::true_type {};
+template <class Q, class = void>
+struct has_core_pass : std::false_type {};
+template <class Q>
+struct has_core_pass<Q, std::void_t<decltype(std::declval<const Q&>().mark_core(
+                            std::size_t{}, std::declval<std::vector<std::uint8_t>&>()))>>
+    : std::true_type {};
 }  // namespace detail
 
 /// DBSCAN over any neighbour query (see the file comment for the concept), writing into `out` so
 /// that repeated calls reuse its memory. Two passes: core flags (each query stops at min_pts
 /// neighbours), then expansion from every unlabelled core item in index order.
-/// Optional query hooks (used by point_grid_query): `reset_labels()`, `on_labelled(j)` and
+/// Optional query hooks (used by point_grid_query): `mark_core(min_pts, is_core)` computes the
+/// core flags itself (in whatever order is fastest; same flags), `reset_labels()`, `on_labelled(j)` and
 /// `may_reach_unlabelled(p)` (false only when every neighbour of p is already labelled) let the
 /// expansion skip queries that cannot label anything; the labels are the same.
 /// Throws if min_pts < 1.
@@ -100,10 +107,14 @@ void dbscan_into(const Query& query, std::size_t min_pts, dbscan_result& out,
   out.labels.assign(n, dbscan_noise);
   out.is_core.assign(n, 0);
   out.cluster_count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t count = 0;
-    query.for_each_neighbour(i, [&](std::size_t) { return ++count < min_pts; });
-    out.is_core[i] = count >= min_pts ? 1 : 0;
+  if constexpr (detail::has_core_pass<Query>::value) {
+    query.mark_core(min_pts, out.is_core);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      std::size_t count = 0;
+      query.for_each_neighbour(i, [&](std::size_t) { return ++count < min_pts; });
+      out.is_core[i] = count >= min_pts ? 1 : 0;
+    }
   }
   constexpr bool tracking = detail::has_label_tracking<Query>::value;
   if constexpr (tracking) query.reset_labels();
@@ -175,12 +186,17 @@ brute_force_query<Distance, Valid> make_brute_force_query(std::size_t n, double 
 /// Uniform-grid neighbour query for points in D = 2 or 3 dimensions: cells of side eps, so the
 /// neighbours of a point lie in the 3^D cells around its own; only occupied cells are stored
 /// (sorted keys, no hash), so memory is O(n) whatever the extent. Points with a non-finite
-/// coordinate are left out (always noise). Build is O(n log n) and lists each occupied cell's
-/// occupied neighbour cells once; a query scans those. Squared distances are compared with eps^2.
-/// It also tracks unlabelled points per cell so that dbscan_into skips expanding core points
-/// whose whole neighbourhood is already labelled (same labels, far fewer distance tests in
-/// dense clusters).
-/// The query keeps its own copy of the (valid) points, sorted by cell for locality.
+/// coordinate are left out (always noise). Squared distances are compared with eps^2.
+///
+/// Layout: the valid points are copied and sorted by cell key (a stable LSD radix sort on the
+/// key bytes that vary, so equal keys keep index order); the key packs the cell coordinates with
+/// the last dimension lowest, so the cells of one "row" (fixed leading coordinates) that a query
+/// needs, last coordinate c-1..c+1, are consecutive in key order and their points consecutive in
+/// memory. Each occupied cell stores at most 3^(D-1) such runs (3 in 2-D, 9 in 3-D), found in
+/// O(cells) by one monotone cursor per row offset; a query scans those runs as flat arrays.
+/// The query also tracks unlabelled points per cell so that dbscan_into skips expanding core
+/// points whose whole neighbourhood is already labelled (same labels, far fewer distance tests in
+/// dense clusters). Build is O(n) after the bounding box; memory is reused across builds.
 template <class Scalar, int D>
 class point_grid_query {
   static_assert(D == 2 || D == 3, "doorgeom: point_grid_query supports 2-D and 3-D points");
@@ -212,7 +228,9 @@ class point_grid_query {
     // key (last dimension lowest): clamping is monotone and keeps points within eps in cells at
     // most one apart, so it only costs speed on absurd extents, never exactness.
     const double inv = 1.0 / eps, cap = double(max_coord);
-    entries_.clear();
+    keys_.clear();
+    order_.clear();
+    key any_bits = 0, first = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (!all_finite(points[i])) continue;
       key k = 0;
@@ -220,56 +238,60 @@ class point_grid_query {
         const double c = std::floor((static_cast<double>(points[i][d]) - lo[d]) * inv);
         k = (k << bits) | static_cast<key>(std::clamp(c, 0.0, cap));
       }
-      entries_.push_back({k, i});
+      if (keys_.empty()) first = k;
+      any_bits |= k ^ first;
+      keys_.push_back(k);
+      order_.push_back(i);
     }
-    std::sort(entries_.begin(), entries_.end(),
-              [](const entry& x, const entry& y) { return x.k < y.k || (x.k == y.k && x.i < y.i); });
+    radix_sort(any_bits);
+    const std::size_t m = keys_.size();
     cell_keys_.clear();
     cell_start_.clear();
-    sorted_points_.resize(entries_.size());
-    sorted_index_.resize(entries_.size());
-    for (std::size_t e = 0; e < entries_.size(); ++e) {
-      if (e == 0 || entries_[e].k != entries_[e - 1].k) {
-        cell_keys_.push_back(entries_[e].k);
+    sorted_points_.resize(m);
+    sorted_index_.resize(m);
+    for (std::size_t e = 0; e < m; ++e) {
+      const std::size_t i = order_[e];
+      if (e == 0 || keys_[e] != keys_[e - 1]) {
+        cell_keys_.push_back(keys_[e]);
         cell_start_.push_back(e);
       }
-      sorted_points_[e] = points[entries_[e].i];
-      sorted_index_[e] = entries_[e].i;
-      cell_of_[entries_[e].i] = cell_keys_.size() - 1;
-      pos_of_[entries_[e].i] = e;
+      sorted_points_[e] = points[i];
+      sorted_index_[e] = i;
+      cell_of_[i] = cell_keys_.size() - 1;
+      pos_of_[i] = e;
     }
-    cell_start_.push_back(entries_.size());
-    // The occupied cells around each cell (3^D block), found once by binary search per run of
-    // consecutive keys (the last dimension).
+    cell_start_.push_back(m);
+    // Per cell and row offset, the run [first, last) of occupied cells with the row's leading
+    // coordinates and last coordinate within +-1. For a fixed offset, both run ends are
+    // non-decreasing in the cell's key, so one pair of cursors per offset walks cell_keys_ once.
     const std::size_t cells = cell_keys_.size();
-    nbr_start_.assign(1, 0);
-    nbr_cells_.clear();
-    constexpr int rows = D == 2 ? 3 : 9;
+    runs_.clear();
+    run_start_.assign(1, 0);
+    std::array<std::size_t, rows> a{}, b{};
     const key mask = max_coord;
     for (std::size_t c = 0; c < cells; ++c) {
       const key k = cell_keys_[c];
       const key last = k & mask;
       for (int r = 0; r < rows; ++r) {
-        // Offsets of the leading dimensions; skip rows outside [0, max_coord].
-        const std::int64_t o0 = r % 3 - 1, o1 = r / 3 - 1;
-        const std::int64_t c0 = std::int64_t((k >> (bits * (D - 1))) & mask) + o0;
+        const std::int64_t c0 = std::int64_t((k >> (bits * (D - 1))) & mask) + (r % 3 - 1);
         if (c0 < 0 || c0 > std::int64_t(max_coord)) continue;
         key prefix = key(c0);
-        if (D == 3) {
-          const std::int64_t c1 = std::int64_t((k >> bits) & mask) + o1;
+        if constexpr (D == 3) {
+          const std::int64_t c1 = std::int64_t((k >> bits) & mask) + (r / 3 - 1);
           if (c1 < 0 || c1 > std::int64_t(max_coord)) continue;
           prefix = (prefix << bits) | key(c1);
         }
         const key lo_key = (prefix << bits) | (last > 0 ? last - 1 : 0);
         const key hi_key = (prefix << bits) | (last < max_coord ? last + 1 : max_coord);
-        auto it = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), lo_key);
-        for (; it != cell_keys_.end() && *it <= hi_key; ++it)
-          nbr_cells_.push_back(static_cast<std::size_t>(it - cell_keys_.begin()));
+        while (a[r] < cells && cell_keys_[a[r]] < lo_key) ++a[r];
+        if (b[r] < a[r]) b[r] = a[r];
+        while (b[r] < cells && cell_keys_[b[r]] <= hi_key) ++b[r];
+        if (b[r] > a[r]) runs_.push_back({a[r], b[r]});
       }
-      // Own cell first: the core test (which stops at min_pts) usually ends there.
-      for (std::size_t q = nbr_start_.back(); q < nbr_cells_.size(); ++q)
-        if (nbr_cells_[q] == c) std::swap(nbr_cells_[q], nbr_cells_[nbr_start_.back()]);
-      nbr_start_.push_back(nbr_cells_.size());
+      // Own row first: the core test (which stops at min_pts) usually ends there.
+      for (std::size_t q = run_start_.back(); q < runs_.size(); ++q)
+        if (runs_[q].first <= c && c < runs_[q].last) std::swap(runs_[q], runs_[run_start_.back()]);
+      run_start_.push_back(runs_.size());
     }
   }
 
@@ -286,12 +308,31 @@ class point_grid_query {
   bool may_reach_unlabelled(std::size_t i) const {
     const std::size_t c = cell_of_[i];
     if (c == invalid_cell) return false;
-    for (std::size_t k = nbr_start_[c]; k < nbr_start_[c + 1]; ++k)
-      if (unlabelled_[nbr_cells_[k]] != 0) return true;
+    for (std::size_t q = run_start_[c]; q < run_start_[c + 1]; ++q)
+      for (std::size_t k = runs_[q].first; k < runs_[q].last; ++k)
+        if (unlabelled_[k] != 0) return true;
     return false;
   }
 
   std::size_t size() const noexcept { return n_; }
+
+  /// Core flags for dbscan_into: |N_eps(p)| >= min_pts, p counted, computed in the sorted
+  /// (cell) order for locality. `is_core` has size() entries, all 0 on entry.
+  void mark_core(std::size_t min_pts, std::vector<std::uint8_t>& is_core) const {
+    const std::size_t cells = cell_keys_.size();
+    for (std::size_t c = 0; c < cells; ++c) {
+      for (std::size_t e0 = cell_start_[c]; e0 < cell_start_[c + 1]; ++e0) {
+        const point p = sorted_points_[e0];
+        std::size_t count = 0;
+        for (std::size_t q = run_start_[c]; q < run_start_[c + 1] && count < min_pts; ++q) {
+          const std::size_t end = cell_start_[runs_[q].last];
+          for (std::size_t e = cell_start_[runs_[q].first]; e < end; ++e)
+            if (within(sorted_points_[e], p, eps2_) && ++count >= min_pts) break;
+        }
+        is_core[sorted_index_[e0]] = count >= min_pts ? 1 : 0;
+      }
+    }
+  }
 
   template <class Visit>
   void for_each_neighbour(std::size_t i, Visit&& visit) const {
@@ -299,10 +340,10 @@ class point_grid_query {
     if (c == invalid_cell) return;
     // The query point is read from the sorted copy (bitwise the input value).
     const point p = sorted_points_[pos_of_[i]];
-    for (std::size_t k = nbr_start_[c]; k < nbr_start_[c + 1]; ++k) {
-      const std::size_t cell = nbr_cells_[k];
-      for (std::size_t e = cell_start_[cell]; e < cell_start_[cell + 1]; ++e) {
-        if ((sorted_points_[e] - p).squaredNorm() <= eps2_) {
+    for (std::size_t q = run_start_[c]; q < run_start_[c + 1]; ++q) {
+      const std::size_t end = cell_start_[runs_[q].last];
+      for (std::size_t e = cell_start_[runs_[q].first]; e < end; ++e) {
+        if (within(sorted_points_[e], p, eps2_)) {
           if (!visit(sorted_index_[e])) return;
         }
       }
@@ -315,22 +356,57 @@ class point_grid_query {
  private:
   static constexpr std::size_t invalid_cell = std::numeric_limits<std::size_t>::max();
   static constexpr int bits = D == 2 ? 32 : 21;
+  static constexpr int rows = D == 2 ? 3 : 9;
   static constexpr key max_coord = (key(1) << bits) - 1;
-  struct entry {
-    key k;
-    std::size_t i;
+  struct run {
+    std::size_t first, last;  // cell indices [first, last)
   };
+
+  // |a - b|^2 <= eps2, written out (the same sum, in the same order, as squaredNorm(), and
+  // compared in double like the brute-force reference).
+  static bool within(const point& a, const point& b, double eps2) noexcept {
+    const Scalar dx = a[0] - b[0], dy = a[1] - b[1];
+    if constexpr (D == 3) {
+      const Scalar dz = a[2] - b[2];
+      return static_cast<double>(dx * dx + dy * dy + dz * dz) <= eps2;
+    } else {
+      return static_cast<double>(dx * dx + dy * dy) <= eps2;
+    }
+  }
+
+  // Stable LSD radix sort of (keys_, order_) by key, 8 bits per pass, skipping the bytes in
+  // which no key differs from the first (`any_bits`); equal keys keep their index order.
+  void radix_sort(key any_bits) {
+    const std::size_t m = keys_.size();
+    keys_tmp_.resize(m);
+    order_tmp_.resize(m);
+    for (int shift = 0; shift < 64; shift += 8) {
+      if (((any_bits >> shift) & 0xff) == 0) continue;
+      std::array<std::size_t, 257> count{};
+      for (std::size_t e = 0; e < m; ++e) ++count[((keys_[e] >> shift) & 0xff) + 1];
+      for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
+      for (std::size_t e = 0; e < m; ++e) {
+        const std::size_t to = count[(keys_[e] >> shift) & 0xff]++;
+        keys_tmp_[to] = keys_[e];
+        order_tmp_[to] = order_[e];
+      }
+      keys_.swap(keys_tmp_);
+      order_.swap(order_tmp_);
+    }
+  }
 
   std::size_t n_ = 0;
   double eps2_ = 0;
-  std::vector<entry> entries_;
+  std::vector<key> keys_, keys_tmp_;
+  std::vector<std::size_t> order_, order_tmp_;
   std::vector<key> cell_keys_;
   std::vector<std::size_t> cell_start_;
   std::vector<point> sorted_points_;
   std::vector<std::size_t> sorted_index_;
   std::vector<std::size_t> cell_of_;
   std::vector<std::size_t> pos_of_;
-  std::vector<std::size_t> nbr_start_, nbr_cells_;
+  std::vector<run> runs_;
+  std::vector<std::size_t> run_start_;
   mutable std::vector<std::size_t> unlabelled_;
 };
 
