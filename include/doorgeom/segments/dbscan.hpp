@@ -191,10 +191,13 @@ struct prepared_modified_segment_distance {
   template <class Scalar>
   Scalar operator()(const segment<Scalar>& s, const segment<Scalar>& t) const noexcept {
     if (is_degenerate(s) || is_degenerate(t)) return constants<Scalar>::infinity();
+    if (!all_angles) {  // the gate first: it rejects most candidate pairs, before any sqrt
+      const vec2<Scalar> ds = s.b - s.a, dt = t.b - t.a;
+      const double c = std::abs(static_cast<double>(cross2(ds, dt)));
+      const double d = std::abs(static_cast<double>(ds.dot(dt)));
+      if (!(c <= tan_max_angle * d)) return constants<Scalar>::infinity();
+    }
     const detail::segment_frame<Scalar> fs(s), ft(t);
-    const double c = std::abs(static_cast<double>(cross2(fs.d, ft.d)));
-    const double d = std::abs(static_cast<double>(fs.d.dot(ft.d)));
-    if (!all_angles && !(c <= tan_max_angle * d)) return constants<Scalar>::infinity();
     return std::min(detail::perpendicular_distance(s, fs, t, ft),
                     detail::manhattan_distance(s, fs, t, ft));
   }
