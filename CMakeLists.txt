@@ -41,6 +41,13 @@ if(DOORGEOM_SANITIZE)
   target_compile_options(doorgeom_project_options INTERFACE
     -fsanitize=${DOORGEOM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(doorgeom_project_options INTERFACE -fsanitize=${DOORGEOM_SANITIZE})
+  # Under AddressSanitizer Eigen stops trusting malloc's 16-byte alignment and switches to its own
+  # offset-pointer allocator, so a PCL cloud allocated inside the (unsanitized) PCL libraries
+  # would be freed the wrong way by sanitized code. ASan's malloc is 16-byte aligned on 64-bit
+  # glibc, so restore the library's setting; sanitized and unsanitized code then agree.
+  if(DOORGEOM_SANITIZE MATCHES "address" AND CMAKE_SIZEOF_VOID_P EQUAL 8)
+    target_compile_definitions(doorgeom_project_options INTERFACE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
 endif()
 
 if(DOORGEOM_INSTALL)
