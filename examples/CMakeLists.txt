@@ -33,3 +33,42 @@ if(DOORGEOM_SYNTH_SOURCES)
     install(TARGETS doorgeom_synth RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()
 endif()
+
+# CTests of the tools: `doorgeom eval lines` on a small dataset that doorgeom-synth writes first
+# (a fixture), and its failure exits.
+if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
+  set(eval_ds ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_dataset)
+  add_test(NAME cli_eval_lines_dataset
+           COMMAND doorgeom_synth --preset corridor_door_views --count 4 --seed 1 --pcd none --out ${eval_ds})
+  set_tests_properties(cli_eval_lines_dataset PROPERTIES FIXTURES_SETUP eval_lines_ds)
+  # 4 frames with 3 in-scope doors (the truth, independent of the detector); then the table row.
+  set(row "all +4 +3 +[0-9]+ +[0-9]+ +[0-9]+ +[0-9]+ +[0-9]+ +[01]\\.[0-9][0-9][0-9] +[01]\\.[0-9][0-9][0-9]")
+  add_test(NAME cli_eval_lines_improved COMMAND doorgeom_cli eval lines ${eval_ds})
+  set_tests_properties(cli_eval_lines_improved PROPERTIES FIXTURES_REQUIRED eval_lines_ds
+                       PASS_REGULAR_EXPRESSION "preset improved.*640x320 +2 .*640x480 +2 .*${row}")
+  add_test(NAME cli_eval_lines_paper COMMAND doorgeom_cli eval lines ${eval_ds} --preset paper
+           --json ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_paper.json)
+  set_tests_properties(cli_eval_lines_paper PROPERTIES FIXTURES_REQUIRED eval_lines_ds
+                       PASS_REGULAR_EXPRESSION "preset paper.*${row}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_params.json "{\"preset\": \"paper\", \"fill_ratio_min\": 0.7}\n")
+  add_test(NAME cli_eval_lines_params COMMAND doorgeom_cli eval lines ${eval_ds}
+           --params ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_params.json)
+  set_tests_properties(cli_eval_lines_params PROPERTIES FIXTURES_REQUIRED eval_lines_ds
+                       PASS_REGULAR_EXPRESSION "preset paper.*${row}")
+  set(expect ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect_exit.cmake)
+  add_test(NAME cli_eval_lines_bad_dir
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines;${CMAKE_CURRENT_BINARY_DIR}/no_such_dataset"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=not a doorgeom-synth dataset" -P ${expect})
+  add_test(NAME cli_eval_lines_bad_preset
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines;${eval_ds};--preset;fast"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=--preset must be paper or improved" -P ${expect})
+  set_tests_properties(cli_eval_lines_bad_preset PROPERTIES FIXTURES_REQUIRED eval_lines_ds)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_bad_params.json "{\"fill_ratio_min\": 2}\n")
+  add_test(NAME cli_eval_lines_bad_params
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines;${eval_ds};--params;${CMAKE_CURRENT_BINARY_DIR}/eval_lines_bad_params.json"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=fill_ratio_min" -P ${expect})
+  set_tests_properties(cli_eval_lines_bad_params PROPERTIES FIXTURES_REQUIRED eval_lines_ds)
+  add_test(NAME cli_eval_lines_no_dir
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=usage: doorgeom eval lines" -P ${expect})
+endif()

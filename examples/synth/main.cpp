@@ -25,6 +25,7 @@
 #include <sys/stat.h>
 
 #include <doorgeom/io/pcd_write.hpp>
+#include <doorgeom/synth/corridor_views.hpp>
 #include <doorgeom/synth/synth.hpp>
 
 #include "dataset.hpp"
@@ -35,6 +36,21 @@ namespace {
 
 using namespace doorgeom;
 namespace ds = doorgeom::synth;
+
+// The presets plus the corridor_door_views variant of corridor_lines (synth/corridor_views.hpp,
+// the line-door detector's evaluation set).
+const std::vector<std::string>& preset_names() {
+  static const std::vector<std::string> n = [] {
+    auto v = ds::presets::names();
+    v.push_back("corridor_door_views");
+    return v;
+  }();
+  return n;
+}
+ds::shot make_shot(const std::string& name, std::uint64_t seed, std::size_t index) {
+  if (name == "corridor_door_views") return ds::presets::corridor_door_views(seed, index);
+  return ds::presets::make(name, seed, index);
+}
 
 bool write_file(const std::string& path, const std::string& data) {
   std::ofstream f(path, std::ios::binary);
@@ -213,7 +229,7 @@ int main(int argc, char** argv) {
     else if (a == "--overlay") overlay_files = true;
     else if (a == "--noise-free") noise_free = true;
     else if (a == "--list") {
-      for (const auto& n : ds::presets::names()) std::printf("%s\n", n.c_str());
+      for (const auto& n : preset_names()) std::printf("%s\n", n.c_str());
       return 0;
     } else if (a == "--count" || a == "--seed" || a == "--start") {
       std::uint64_t v;
@@ -236,7 +252,7 @@ int main(int argc, char** argv) {
     usage();
     return 2;
   }
-  const auto& names = ds::presets::names();
+  const auto& names = preset_names();
   if (std::find(names.begin(), names.end(), preset) == names.end()) {
     std::fprintf(stderr, "doorgeom-synth: unknown preset %s (see --list)\n", preset.c_str());
     return 2;
@@ -258,7 +274,7 @@ int main(int argc, char** argv) {
   index.key("noise_free").value(noise_free).key("pcd").value(pcd);
   index.key("frames").begin_array();
   for (std::uint64_t k = start; k < start + count; ++k) {
-    const ds::frame f = ds::render(ds::presets::make(preset, seed, static_cast<std::size_t>(k)), opt);
+    const ds::frame f = ds::render(make_shot(preset, seed, static_cast<std::size_t>(k)), opt);
     char stem[32];
     std::snprintf(stem, sizeof(stem), "%06llu", static_cast<unsigned long long>(k));
     const std::string base = out_dir + "/" + stem;
