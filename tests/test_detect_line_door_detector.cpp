@@ -165,6 +165,96 @@ TEST(detect_line_door, doors_touching_the_border_are_handled) {
   EXPECT_NEAR(r.doors[0].corners[0].x(), 0, 1e-9);
 }
 
+TEST(detect_line_door, paper_preset_keeps_the_papers_rules_only) {
+  const auto p = dg::line_door_params::paper();
+  EXPECT_DOUBLE_EQ(p.min_width_ratio, 0.05);
+  EXPECT_DOUBLE_EQ(p.max_width_ratio, 0.8);
+  EXPECT_DOUBLE_EQ(p.fill_ratio_min, 0.6);
+  EXPECT_DOUBLE_EQ(p.height_ratio, 0.6);
+  EXPECT_DOUBLE_EQ(p.min_confidence, 0.0);
+  EXPECT_FALSE(p.skirting_pair_search);
+  EXPECT_DOUBLE_EQ(p.converging_thres_deg, 0.0);
+  EXPECT_FALSE(p.bottom_evidence);
+  EXPECT_FALSE(p.bottom_from_skirting);
+  const auto q = dg::line_door_params::improved();
+  EXPECT_TRUE(q.skirting_pair_search);
+  EXPECT_GT(q.converging_thres_deg, q.parallel_thres_deg);
+  EXPECT_GE(q.min_confidence, 0.75);
+}
+
+TEST(detect_line_door, skirting_pair_search_prefers_the_collinear_pair) {
+  // A casing foot (a short slanted piece) lies nearer to LV's bottom than the skirting does: the
+  // paper's nearest-each rule takes it and finds SL, SR not collinear; the joint search does not.
+  frame f;
+  f.door(250, 350, 60, 420);
+  f.segments[3] = seg(100, 420, 240, 420);  // left skirting ends 10 px before LV
+  f.add(seg(236, 432, 249, 421));           // casing foot, its right end 1.4 px from LV's bottom
+  const auto paper = f.detect(dg::line_door_params::paper());
+  ASSERT_EQ(paper.doors.size(), 1u);
+  EXPECT_DOUBLE_EQ(paper.doors[0].extra, 0.0);
+  auto p = dg::line_door_params::paper();
+  p.skirting_pair_search = true;
+  const auto joint = f.detect(p);
+  ASSERT_EQ(joint.doors.size(), 1u);
+  EXPECT_DOUBLE_EQ(joint.doors[0].extra, 1.0);
+  ASSERT_TRUE(joint.doors[0].skirting_left);
+  EXPECT_NEAR(joint.doors[0].skirting_left->b.x(), 240, 1e-9);
+  // With no collinear pair at all the joint search falls back to the nearest-each choice.
+  frame g;
+  g.door(250, 350, 60, 420, false);
+  g.add(seg(236, 432, 249, 421));
+  g.add(seg(352, 400, 450, 380));
+  const auto r = g.detect(p);
+  ASSERT_EQ(r.doors.size(), 1u);
+  EXPECT_TRUE(r.doors[0].skirting_left && r.doors[0].skirting_right);
+  EXPECT_DOUBLE_EQ(r.doors[0].extra, 0.0);
+}
+
+TEST(detect_line_door, converging_verticals_pass_when_they_meet_at_a_vertical_vanishing_point) {
+  // A camera pitched down: the door's edges converge far above the image centre (theta 6.4 deg).
+  frame f;
+  f.add(seg(200, 60, 180, 420));
+  f.add(seg(400, 60, 420, 420));
+  f.add(seg(200, 60, 400, 60));
+  EXPECT_TRUE(f.detect(dg::line_door_params::paper()).doors.empty());  // theta > ParallelThres
+  auto p = dg::line_door_params::paper();
+  p.converging_thres_deg = 10;
+  const auto r = f.detect(p);
+  ASSERT_EQ(r.doors.size(), 1u);
+  EXPECT_NEAR(r.doors[0].lambda, std::cos(2 * std::atan(20.0 / 360.0)), 1e-9);
+  // A V whose lines meet just below the image (theta 9 deg) is no pair of door edges.
+  frame v;
+  v.add(seg(300, 60, 300, 420));
+  v.add(seg(360, 60, 303, 420));
+  v.add(seg(300, 60, 360, 60));
+  EXPECT_TRUE(v.detect(p).doors.empty());
+  p.vanishing_min_dist = 0;
+  EXPECT_EQ(v.detect(p).doors.size(), 1u);  // the vanishing-point test is what rejected it
+}
+
+TEST(detect_line_door, bottom_evidence_accepts_a_door_cut_by_the_bottom_border) {
+  frame cut, floating;
+  cut.door(250, 350, 60, 479, false);       // no skirting in view, bottom at the border
+  floating.door(250, 350, 60, 420, false);  // no skirting, bottom in the image
+  auto p = dg::line_door_params::improved();
+  EXPECT_TRUE(cut.detect(p).doors.empty());  // confidence 0.5 < 0.75
+  p.bottom_evidence = true;
+  const auto r = cut.detect(p);
+  ASSERT_EQ(r.doors.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.doors[0].extra, 1.0);
+  EXPECT_TRUE(floating.detect(p).doors.empty());
+  // A foot line under the floating door counts only when foot lines are allowed.
+  floating.add(seg(245, 421, 355, 419));
+  EXPECT_TRUE(floating.detect(p).doors.empty());
+  p.foot_line_evidence = true;
+  EXPECT_EQ(floating.detect(p).doors.size(), 1u);
+  // Too squat for a door (height / width < bottom_min_aspect): a cabinet-like box is not taken.
+  frame squat;
+  squat.door(150, 450, 200, 479, false);
+  p.length_thres_ratio = 0.1;
+  EXPECT_TRUE(squat.detect(p).doors.empty());
+}
+
 TEST(detect_line_door, invalid_parameters_throw_naming_them) {
   frame f;
   f.door(250, 350, 60, 420);
@@ -181,6 +271,12 @@ TEST(detect_line_door, invalid_parameters_throw_naming_them) {
   EXPECT_THROW((void)f.detect(p), dg::invalid_argument);
   p = {};
   p.basic_score = 0;
+  EXPECT_THROW((void)f.detect(p), dg::invalid_argument);
+  p = {};
+  p.converging_thres_deg = 50;
+  EXPECT_THROW((void)f.detect(p), dg::invalid_argument);
+  p = {};
+  p.foot_coverage = 1.5;
   EXPECT_THROW((void)f.detect(p), dg::invalid_argument);
 }
 
@@ -221,6 +317,14 @@ TEST(detect_line_door, same_sized_frame_allocates_nothing_after_the_first) {
     EXPECT_EQ(scope.count(), 0u);
   }
   EXPECT_EQ(r.doors.size(), 2u);
+  auto q = dg::line_door_params::improved();  // every doorgeom rule on
+  q.bottom_evidence = q.foot_line_evidence = true;
+  dg::detect_line_doors(f.segments, e, W, H, q, ws, r);
+  {
+    doorgeom::test::count_allocations scope;
+    dg::detect_line_doors(f.segments, e, W, H, q, ws, r);
+    EXPECT_EQ(scope.count(), 0u);
+  }
   {  // the counter itself works
     doorgeom::test::count_allocations scope;
     std::vector<int> v(10);

@@ -1,9 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Quality floor of the line-door detector on synthetic corridors with exact ground truth
-// (corridor_door_views, held-out seed 1; scoring rules in synth/score_doors.hpp). The full-set
-// figures (300 frames) are in the README; this reduced set guards against regressions with floors
-// a little under what it measures. Both the paper's preset and doorgeom's improved defaults run.
+// Quality floors of the line-door detector on synthetic corridors with exact ground truth (scoring
+// rules in synth/score_doors.hpp), on held-out seed 1 (doorgeom's improved defaults were chosen on
+// seed 7). Two sets: corridor_door_views (the camera aimed at a closed door; 40 frames, 22
+// in-scope doors) and the corridor_lines itself (60 frames, 7 in-scope doors: most of its
+// doors are open, cut by the border or too small). The full-set figures (300 frames each) are in
+// the README (`doorgeom eval lines`); these reduced sets guard against regressions with floors a
+// little under what they measure. Both the paper's preset and doorgeom's improved defaults run;
+// each frame is rendered once.
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
 
 #include <doorgeom/detect/line_door_detector.hpp>
 #include <doorgeom/synth/corridor_views.hpp>
@@ -12,45 +20,77 @@
 namespace dg = doorgeom;
 
 namespace {
-dg::synth::door_score run(const dg::line_door_params& p, std::size_t frames) {
-  dg::synth::door_score total;
-  dg::line_door_detector_workspace ws;
-  dg::line_door_result<float> r;
+struct cached_frame {
+  dg::image<std::uint8_t> gray;
+  dg::synth::frame_truth truth;
+};
+
+const std::vector<cached_frame>& frames(const std::string& preset, std::size_t n) {
+  static std::map<std::string, std::vector<cached_frame>> cache;
+  auto& v = cache[preset];
+  if (v.size() == n) return v;
+  v.clear();
   dg::synth::render_options opt;
   opt.depth = false;
   opt.labels = false;
   opt.segments = false;
-  for (std::size_t i = 0; i < frames; ++i) {
-    const auto f = dg::synth::render(dg::synth::presets::corridor_door_views(1, i), opt);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto sh = preset == "corridor_lines" ? dg::synth::presets::corridor_lines(1, i)
+                                               : dg::synth::presets::corridor_door_views(1, i);
+    auto f = dg::synth::render(sh, opt);
+    v.push_back({std::move(f.gray), std::move(f.truth)});
+  }
+  return v;
+}
+
+dg::synth::door_score run(const std::string& preset, std::size_t n, const dg::line_door_params& p,
+                          const char* name) {
+  dg::synth::door_score total;
+  dg::line_door_detector_workspace ws;
+  dg::line_door_result<float> r;
+  for (const auto& f : frames(preset, n)) {
     dg::detect_line_doors(dg::image_view<const std::uint8_t>(f.gray.view()), p, {}, ws, r);
     std::vector<dg::quad<float>> q;
     for (const auto& d : r.doors) q.push_back(d.corners);
     total += dg::synth::score_doors(q, f.truth, f.gray.width(), f.gray.height());
   }
+  const auto prf = total.counts.scores();
+  std::printf("%s %s: P %.3f R %.3f (TP %zu FP %zu FN %zu, distractor FP %zu of %zu detections)\n",
+              preset.c_str(), name, prf.precision, prf.recall, total.counts.true_positives,
+              total.counts.false_positives, total.counts.false_negatives, total.distractor_fp,
+              total.detections);
   return total;
 }
-constexpr std::size_t kFrames = 40;
+constexpr std::size_t kViews = 40, kCorridor = 60;
 }  // namespace
 
 TEST(detect_line_door_quality, improved_defaults_keep_precision_and_recall) {
-  const auto s = run(dg::line_door_params::improved(), kFrames);
+  const auto s = run("corridor_door_views", kViews, dg::line_door_params::improved(), "improved");
   const auto prf = s.counts.scores();
   RecordProperty("precision", std::to_string(prf.precision));
   RecordProperty("recall", std::to_string(prf.recall));
-  std::printf("improved: P %.3f R %.3f (TP %zu FP %zu FN %zu, distractor FP %zu)\n", prf.precision,
-              prf.recall, s.counts.true_positives, s.counts.false_positives,
-              s.counts.false_negatives, s.distractor_fp);
-  EXPECT_GE(prf.precision, 0.90);
-  EXPECT_GE(prf.recall, 0.75);
-  EXPECT_LE(double(s.distractor_fp), 0.05 * double(s.detections));
+  EXPECT_EQ(s.counts.true_positives + s.counts.false_negatives, 22u);  // the truth did not change
+  EXPECT_GE(prf.precision, 0.93);  // measured 1.000 (17 of 17)
+  EXPECT_GE(prf.recall, 0.72);     // measured 0.773 (17 of 22)
+  EXPECT_LE(double(s.distractor_fp), 0.035 * double(s.detections));  // measured 0 of 31
 }
 
 TEST(detect_line_door_quality, paper_preset_finds_the_doors_but_keeps_look_alikes) {
-  const auto s = run(dg::line_door_params::paper(), kFrames);
+  const auto s = run("corridor_door_views", kViews, dg::line_door_params::paper(), "paper");
   const auto prf = s.counts.scores();
-  std::printf("paper: P %.3f R %.3f (TP %zu FP %zu FN %zu, distractor FP %zu)\n", prf.precision,
-              prf.recall, s.counts.true_positives, s.counts.false_positives,
-              s.counts.false_negatives, s.distractor_fp);
-  EXPECT_GE(prf.recall, 0.85);
-  EXPECT_GE(prf.precision, 0.45);
+  EXPECT_GE(prf.recall, 0.80);     // measured 0.864
+  EXPECT_GE(prf.precision, 0.40);  // measured 0.463
+  EXPECT_LE(prf.precision, 0.70);  // the look-alikes are the paper model's known weakness
+}
+
+TEST(detect_line_door_quality, corridor_lines_improved_beats_paper_precision) {
+  const auto imp = run("corridor_lines", kCorridor, dg::line_door_params::improved(), "improved");
+  const auto pap = run("corridor_lines", kCorridor, dg::line_door_params::paper(), "paper");
+  EXPECT_EQ(imp.counts.true_positives + imp.counts.false_negatives, 7u);
+  const auto a = imp.counts.scores(), b = pap.counts.scores();
+  EXPECT_GE(a.recall, 0.70);     // measured 0.857 (6 of 7)
+  EXPECT_GE(a.precision, 0.85);  // measured 1.000 (6 of 6)
+  EXPECT_GE(b.recall, 0.70);     // measured 0.857
+  EXPECT_LE(double(imp.distractor_fp), 0.07 * double(imp.detections));  // measured 0 of 15
+  EXPECT_GT(a.precision, b.precision + 0.3);  // measured 1.000 against 0.231
 }

@@ -87,6 +87,8 @@ dg::detection_counts run(const fs::path& dir, const dg::line_door_params& p, std
 TEST(detect_line_door_real, mcindoor_doors) {
   const fs::path dir = fs::path(DOORGEOM_SHARED_DATA_DIR) / "mcindoor-doors-dev";
   if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " not found: real-photograph check skipped";
+  dg::prf scores[2];
+  int k = 0;
   for (const auto& [name, p] : {std::make_pair("paper", dg::line_door_params::paper()),
                                 std::make_pair("improved", dg::line_door_params::improved())}) {
     std::size_t images = 0;
@@ -95,5 +97,11 @@ TEST(detect_line_door_real, mcindoor_doors) {
     std::printf("mcindoor %s: %zu images, P %.3f R %.3f (TP %zu FP %zu FN %zu)\n", name, images,
                 s.precision, s.recall, c.true_positives, c.false_positives, c.false_negatives);
     EXPECT_GT(images, 0u);
+    scores[k++] = s;
   }
+  // Measured (27 photos, 28 doors): paper P 0.500 R 0.250; improved P 0.882 R 0.536. The issue's
+  // bar (P >= 0.90, R >= 0.80) is not met yet; these floors guard what the improved preset reaches.
+  EXPECT_GE(scores[1].precision, 0.80);
+  EXPECT_GE(scores[1].recall, 0.50);
+  EXPECT_GT(scores[1].recall, scores[0].recall);
 }

@@ -67,6 +67,16 @@ inline line_door_options load_line_door_options(const std::string& path) {
       {"overlap_iou", &d.overlap_iou},
       {"height_ratio", &d.height_ratio},
       {"min_confidence", &d.min_confidence},
+      {"min_delta", &d.min_delta},
+      {"converging_thres_deg", &d.converging_thres_deg},
+      {"vanishing_min_dist", &d.vanishing_min_dist},
+      {"vanishing_max_dx", &d.vanishing_max_dx},
+      {"foot_margin_y", &d.foot_margin_y},
+      {"foot_coverage", &d.foot_coverage},
+      {"border_margin", &d.border_margin},
+      {"bottom_min_fill", &d.bottom_min_fill},
+      {"bottom_min_delta", &d.bottom_min_delta},
+      {"bottom_min_aspect", &d.bottom_min_aspect},
       {"blur.sigma", &fe.blur.sigma},
       {"lsd.scale", &fe.lsd.scale},
       {"lsd.sigma_scale", &fe.lsd.sigma_scale},
@@ -85,7 +95,12 @@ inline line_door_options load_line_door_options(const std::string& path) {
     int* int_target = key == "fill.vertical_reach" ? &d.fill.vertical_reach
                       : key == "blur.ksize"        ? &fe.blur.ksize
                                                    : nullptr;
-    bool* bool_target = key == "merge_verticals" ? &d.merge_verticals : nullptr;
+    bool* bool_target = key == "merge_verticals"        ? &d.merge_verticals
+                        : key == "bottom_from_skirting" ? &d.bottom_from_skirting
+                        : key == "skirting_pair_search" ? &d.skirting_pair_search
+                        : key == "bottom_evidence"      ? &d.bottom_evidence
+                        : key == "foot_line_evidence"   ? &d.foot_line_evidence
+                                                        : nullptr;
     if (bool_target) {
       if (value.type != json::kind::boolean) throw usage_error{path + ": " + key + " must be true or false"};
       *bool_target = value.b;

@@ -93,21 +93,50 @@ struct line_door_params {
                                      ///< filter (doorgeom; paper: 0, no such rule)
   bool bottom_from_skirting = false; ///< bottom corners on the skirting line when SL, SR are
                                      ///< collinear (doorgeom; paper: the verticals' bottom ends)
+  // doorgeom's extensions (all off in the paper preset; see the file comment)
+  bool skirting_pair_search = false;  ///< choose SL, SR jointly: the nearest collinear pair in the
+                                      ///< two rectangles (paper: each nearest on its own, §3.5)
+  double converging_thres_deg = 0.0;  ///< theta_lr up to this passes when LV and RV converge to a
+                                      ///< vertical vanishing point (camera pitch); 0 = off, degrees
+  double vanishing_min_dist = 1.5;    ///< ... their intersection at least this * H from the
+                                      ///< image's middle row
+  double vanishing_max_dx = 0.6;      ///< ... and within this * W of the middle column (loose:
+                                      ///< photographs are often cropped off-centre)
+  bool bottom_evidence = false;       ///< without collinear SL, SR: s_e is also earned by a foot
+                                      ///< line or by both verticals reaching the bottom border,
+                                      ///< when the stricter checks below hold
+  bool foot_line_evidence = false;    ///< ... a foot line counts (else only the border does)
+  double foot_margin_y = 0.06;        ///< foot line: within this * mean vertical length of both
+                                      ///< bottom endpoints (at their x)
+  double foot_coverage = 0.6;         ///< ... covering at least this share of the door's width
+  double border_margin = 0.02;        ///< bottoms within this * H of the bottom border count as
+                                      ///< "cut by the border"
+  double bottom_min_fill = 0.8;       ///< the head line's FR must reach this for bottom evidence
+  double bottom_min_delta = 0.6;      ///< ... and Delta this
+  double bottom_min_aspect = 1.6;     ///< ... and height / width this (doors are taller than
+                                      ///< wide: DIN 18101 leaves 1.79-3.4; posters, cabinets less)
 
   /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
   static line_door_params paper() { return line_door_params{}; }
   /// doorgeom's improved defaults (see the README for the measurements behind them).
-  /// Measured on corridor_door_views (seed 7, 100 frames; reported on held-out seed 1, README):
-  /// the paper's model finds nearly every in-scope door but keeps many wall panels and half-door
-  /// pairings; demanding the skirting evidence (confidence >= 0.75 means s_e was earned), with
-  /// wider skirting rectangles for frames and casings, and putting the bottom corners on the
-  /// skirting line roughly doubles the precision for a smaller loss of recall.
+  /// Chosen on seed 7 (corridor_door_views 150 frames, corridor_lines 300 frames), reported on
+  /// held-out seed 1 (README): the paper's model finds most in-scope doors but keeps many wall
+  /// panels and half-door pairings; demanding the skirting evidence (confidence >= 0.75 means
+  /// s_e was earned), with wider skirting rectangles for frames and casings, and putting the
+  /// bottom corners on the skirting line roughly doubles the precision for a loss of recall. Two
+  /// further rules win much of that recall back: SL and SR are searched as a collinear pair (the
+  /// nearest-each rule of §3.5 often picks a short casing foot instead of the skirting), and
+  /// verticals that converge to a vertical vanishing point (a pitched camera, theta_lr up to 10
+  /// degrees) pass the parallel test; doors shorter than 0.7 (not 0.6) of the best door go.
   static line_door_params improved() {
     line_door_params p;
     p.min_confidence = 0.75;
     p.bottom_from_skirting = true;
     p.skirting_margin_x = 0.4;
     p.skirting_margin_y = 0.1;
+    p.skirting_pair_search = true;
+    p.converging_thres_deg = 10.0;
+    p.height_ratio = 0.7;
     return p;
   }
 
@@ -139,6 +168,16 @@ struct line_door_params {
     DOORGEOM_CHECK(min_confidence >= 0 && min_confidence <= 1,
                    "line_door_params: min_confidence must be in [0, 1]");
     DOORGEOM_CHECK(min_delta >= 0 && min_delta <= 1, "line_door_params: min_delta must be in [0, 1]");
+    DOORGEOM_CHECK(converging_thres_deg >= 0 && converging_thres_deg <= 45,
+                   "line_door_params: converging_thres_deg must be in [0, 45]");
+    DOORGEOM_CHECK(vanishing_min_dist >= 0 && vanishing_max_dx >= 0,
+                   "line_door_params: vanishing_min_dist and vanishing_max_dx must be >= 0");
+    DOORGEOM_CHECK(foot_margin_y >= 0 && foot_coverage >= 0 && foot_coverage <= 1,
+                   "line_door_params: foot_margin_y must be >= 0, foot_coverage in [0, 1]");
+    DOORGEOM_CHECK(border_margin >= 0 && border_margin <= 1, "line_door_params: border_margin must be in [0, 1]");
+    DOORGEOM_CHECK(bottom_min_fill >= 0 && bottom_min_fill <= 1 && bottom_min_delta >= 0 &&
+                       bottom_min_delta <= 1 && bottom_min_aspect >= 0,
+                   "line_door_params: bottom_min_fill, bottom_min_delta must be in [0, 1], bottom_min_aspect >= 0");
   }
 };
 
@@ -212,6 +251,57 @@ inline std::optional<segment<Scalar>> find_skirting(const std::vector<segment<Sc
     if (d < best_d) best_d = d, best = s;
   }
   return best;
+}
+
+/// doorgeom's joint skirting search: of the segments whose right end lies in LV's rectangle and
+/// those whose left end lies in RV's, the collinear pair with the smallest summed endpoint
+/// distance; false when there is none (the caller then keeps the paper's nearest-each choice).
+template <class Scalar>
+inline bool find_skirting_pair(const std::vector<segment<Scalar>>& others, const vec2<Scalar>& lb,
+                               const vec2<Scalar>& rb, double mx, double my, Scalar max_angle,
+                               Scalar max_dist, std::optional<segment<Scalar>>& sl,
+                               std::optional<segment<Scalar>>& sr) {
+  const double lx = static_cast<double>(lb.x()), ly = static_cast<double>(lb.y());
+  const double rx = static_cast<double>(rb.x()), ry = static_cast<double>(rb.y());
+  double best = std::numeric_limits<double>::infinity();
+  const segment<Scalar>* bl = nullptr;
+  const segment<Scalar>* br = nullptr;
+  for (const auto& s : others) {
+    const vec2<Scalar>& e = s.a.x() > s.b.x() ? s.a : s.b;  // right end
+    if (!in_rect(e, lx - mx, lx + 0.2 * mx, ly - my, ly + my)) continue;
+    const double ds = static_cast<double>((e - lb).norm());
+    if (ds >= best) continue;
+    for (const auto& t : others) {
+      const vec2<Scalar>& f = t.a.x() > t.b.x() ? t.b : t.a;  // left end
+      if (&t == &s || !in_rect(f, rx - 0.2 * mx, rx + mx, ry - my, ry + my)) continue;
+      const double d = ds + static_cast<double>((f - rb).norm());
+      if (d < best && collinear(s, t, max_angle, max_dist)) best = d, bl = &s, br = &t;
+    }
+  }
+  if (!bl) return false;
+  sl = *bl;
+  sr = *br;
+  return true;
+}
+
+/// doorgeom's foot line: the non-vertical segment that runs through both bottom endpoints (within
+/// `my` at their x) and covers at least `coverage` of the x range between them.
+template <class Scalar>
+inline bool has_foot_line(const std::vector<segment<Scalar>>& others, const vec2<Scalar>& lb,
+                          const vec2<Scalar>& rb, double my, double coverage) {
+  const double lx = static_cast<double>(lb.x()), rx = static_cast<double>(rb.x());
+  if (!(rx > lx)) return false;
+  for (const auto& s : others) {
+    const double x0 = static_cast<double>(std::min(s.a.x(), s.b.x()));
+    const double x1 = static_cast<double>(std::max(s.a.x(), s.b.x()));
+    if (x1 <= x0 || std::min(x1, rx) - std::max(x0, lx) < coverage * (rx - lx)) continue;
+    const double ax = static_cast<double>(s.a.x()), ay = static_cast<double>(s.a.y());
+    const double slope = static_cast<double>(s.b.y() - s.a.y()) / static_cast<double>(s.b.x() - s.a.x());
+    const double yl = ay + slope * (lx - ax), yr = ay + slope * (rx - ax);
+    if (std::abs(yl - static_cast<double>(lb.y())) <= my && std::abs(yr - static_cast<double>(rb.y())) <= my)
+      return true;
+  }
+  return false;
 }
 
 }  // namespace detail
@@ -302,7 +392,15 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       if (D > dmax) break;
       if (D < dmin) continue;
       const double theta = static_cast<double>(angle_between(lv, rv));
-      if (!(theta < p.parallel_thres_deg * deg)) continue;
+      if (!(theta < p.parallel_thres_deg * deg)) {
+        // doorgeom: a pitched camera makes the verticals converge to a vanishing point far above
+        // or below the middle of the image; such a pair passes up to converging_thres_deg.
+        if (!(theta < p.converging_thres_deg * deg)) continue;
+        const auto vp = intersect(line<Scalar>::through(lv), line<Scalar>::through(rv));
+        if (!vp || !(std::abs(static_cast<double>(vp->y()) - H / 2) >= p.vanishing_min_dist * H) ||
+            !(std::abs(static_cast<double>(vp->x()) - W / 2) <= p.vanishing_max_dx * W))
+          continue;
+      }
       const double ll = static_cast<double>(length(lv)), lr = static_cast<double>(length(rv));
       if (std::min(ll, lr) < p.length_similarity * std::max(ll, lr)) continue;
       ++out.vertical_pairs;
@@ -356,13 +454,30 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       if (d.delta < p.min_delta) continue;
 
       const double smx = p.skirting_margin_x * D, smy = p.skirting_margin_y * mean_len;
-      d.skirting_left = detail::find_skirting(O, lv.b, true, smx, smy);
-      d.skirting_right = detail::find_skirting(O, rv.b, false, smx, smy);
+      const auto sk_angle = static_cast<Scalar>(p.skirting_collinear_deg * deg);
+      const auto sk_dist = static_cast<Scalar>(p.skirting_collinear_dist * H);
+      if (!p.skirting_pair_search ||
+          !detail::find_skirting_pair(O, lv.b, rv.b, smx, smy, sk_angle, sk_dist, d.skirting_left,
+                                      d.skirting_right)) {
+        d.skirting_left = detail::find_skirting(O, lv.b, true, smx, smy);
+        d.skirting_right = detail::find_skirting(O, rv.b, false, smx, smy);
+      }
       const bool skirting = d.skirting_left && d.skirting_right &&
-                            collinear(*d.skirting_left, *d.skirting_right,
-                                      static_cast<Scalar>(p.skirting_collinear_deg * deg),
-                                      static_cast<Scalar>(p.skirting_collinear_dist * H));
+                            collinear(*d.skirting_left, *d.skirting_right, sk_angle, sk_dist);
       d.extra = skirting ? p.extra_score : 0.0;
+      if (!skirting && p.bottom_evidence && d.fill_ratio >= p.bottom_min_fill &&
+          d.delta >= p.bottom_min_delta) {
+        // doorgeom: no skirting in view (frame casings, a door bottom at the image border); the
+        // image border or a foot line stands in for it when the rest of the door is convincing.
+        const double width = static_cast<double>((tr - tl).norm());
+        const double height = static_cast<double>(d.height());
+        const double border = H - 1 - p.border_margin * H;
+        const bool at_border = static_cast<double>(lv.b.y()) >= border &&
+                               static_cast<double>(rv.b.y()) >= border;
+        if (width > 0 && height >= p.bottom_min_aspect * width &&
+            (at_border || (p.foot_line_evidence && detail::has_foot_line(O, lv.b, rv.b, p.foot_margin_y * mean_len, p.foot_coverage))))
+          d.extra = p.extra_score;
+      }
       if (skirting && p.bottom_from_skirting) {
         // The skirting lines run along the wall-floor line: where LV and RV meet it is where the
         // door meets the floor, even when LSD cut a vertical short above it.
