@@ -469,12 +469,12 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
           d.delta >= p.bottom_min_delta) {
         // doorgeom: no skirting in view (frame casings, a door bottom at the image border); the
         // image border or a foot line stands in for it when the rest of the door is convincing.
-        const double width = static_cast<double>((tr - tl).norm());
-        const double height = static_cast<double>(d.height());
+        const double door_w = static_cast<double>((tr - tl).norm());
+        const double door_h = static_cast<double>(d.height());
         const double border = H - 1 - p.border_margin * H;
         const bool at_border = static_cast<double>(lv.b.y()) >= border &&
                                static_cast<double>(rv.b.y()) >= border;
-        if (width > 0 && height >= p.bottom_min_aspect * width &&
+        if (door_w > 0 && door_h >= p.bottom_min_aspect * door_w &&
             (at_border || (p.foot_line_evidence && detail::has_foot_line(O, lv.b, rv.b, p.foot_margin_y * mean_len, p.foot_coverage))))
           d.extra = p.extra_score;
       }
