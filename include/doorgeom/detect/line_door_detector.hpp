@@ -37,6 +37,22 @@
 ///   default); the height of a door is the mean length of its left and right edges.
 /// - The paper keeps every candidate that survives the filters; `min_confidence` (0 in the paper
 ///   preset) lets a user demand more, e.g. the skirting-line evidence.
+///
+/// doorgeom's extensions (all off in `paper()`; `improved()` turns on the first two):
+/// - skirting pair search: §3.5 picks SL and SR each nearest to its bottom endpoint, which often
+///   takes a short casing foot or floor-reflection piece and then finds SL, SR not collinear;
+///   `skirting_pair_search` picks the collinear pair (one segment from each rectangle) with the
+///   smallest summed endpoint distance, falling back to the paper's choice when there is none.
+/// - converging verticals: assumption 5 (parallel verticals) fails when the camera is pitched;
+///   with `converging_thres_deg` > ParallelThres a pair up to that angle passes when its lines
+///   meet at least `vanishing_min_dist` * H from the middle row and within `vanishing_max_dx` * W
+///   of the middle column (a vertical vanishing point), which a V of two unrelated lines rarely
+///   does. lambda = cos(theta_lr) still scores the pair.
+/// - bottom evidence (`bottom_evidence`, `foot_line_evidence`): without collinear skirting lines,
+///   s_e is earned when both verticals reach the bottom border (or a foot line runs through both
+///   bottom endpoints), provided FR >= bottom_min_fill, Delta >= bottom_min_delta and the door is
+///   at least bottom_min_aspect times as tall as wide. Off in both presets: on the synthetic sets
+///   it added more false positives (foot lines of cabinets, §3.1's own warning) than doors.
 
 #include <algorithm>
 #include <array>
