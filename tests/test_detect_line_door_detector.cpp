@@ -138,23 +138,27 @@ TEST(detect_line_door, broken_verticals_are_merged_first) {
 }
 
 TEST(detect_line_door, degenerate_inputs_give_empty_results) {
-  frame empty;
-  EXPECT_TRUE(empty.detect().doors.empty());
-  frame one;
-  one.add(seg(100, 10, 100, 400));
-  EXPECT_TRUE(one.detect().doors.empty());
-  frame all_vertical;
-  for (int x = 0; x < W; x += 7) all_vertical.add(seg(x, 10, x, 470));
-  EXPECT_TRUE(all_vertical.detect().doors.empty());  // no head lines at all
-  frame bad;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  bad.segments = {seg(nan, 0, 1, 1), seg(5, 5, 5, 5), seg(0, 0, 0, 1e300)};
-  EXPECT_TRUE(bad.detect().doors.empty());
-  // A 1-pixel-wide and a 0x0 frame.
-  const dg::image<std::uint8_t> thin(1, 480, 255), none;
-  const std::vector<seg> s{seg(0, 10, 0, 400), seg(0, 10, 0, 10)};
-  EXPECT_TRUE(dg::detect_line_doors(s, dg::image_view<const std::uint8_t>(thin.view())).doors.empty());
-  EXPECT_TRUE(dg::detect_line_doors(s, dg::image_view<const std::uint8_t>(none.view())).doors.empty());
+  auto all_rules = dg::line_door_params::improved();
+  all_rules.bottom_evidence = all_rules.foot_line_evidence = true;
+  for (const auto& p : {dg::line_door_params::paper(), dg::line_door_params::improved(), all_rules}) {
+    frame empty;
+    EXPECT_TRUE(empty.detect(p).doors.empty());
+    frame one;
+    one.add(seg(100, 10, 100, 400));
+    EXPECT_TRUE(one.detect(p).doors.empty());
+    frame all_vertical;
+    for (int x = 0; x < W; x += 7) all_vertical.add(seg(x, 10, x, 470));
+    EXPECT_TRUE(all_vertical.detect(p).doors.empty());  // no head lines at all
+    frame bad;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    bad.segments = {seg(nan, 0, 1, 1), seg(5, 5, 5, 5), seg(0, 0, 0, 1e300)};
+    EXPECT_TRUE(bad.detect(p).doors.empty());
+    // A 1-pixel-wide and a 0x0 frame.
+    const dg::image<std::uint8_t> thin(1, 480, 255), none;
+    const std::vector<seg> s{seg(0, 10, 0, 400), seg(0, 10, 0, 10)};
+    EXPECT_TRUE(dg::detect_line_doors(s, dg::image_view<const std::uint8_t>(thin.view()), p).doors.empty());
+    EXPECT_TRUE(dg::detect_line_doors(s, dg::image_view<const std::uint8_t>(none.view()), p).doors.empty());
+  }
 }
 
 TEST(detect_line_door, doors_touching_the_border_are_handled) {
@@ -163,6 +167,13 @@ TEST(detect_line_door, doors_touching_the_border_are_handled) {
   const auto r = f.detect();
   ASSERT_EQ(r.doors.size(), 1u);
   EXPECT_NEAR(r.doors[0].corners[0].x(), 0, 1e-9);
+  auto all_rules = dg::line_door_params::improved();
+  all_rules.bottom_evidence = all_rules.foot_line_evidence = true;
+  for (const auto& p : {dg::line_door_params::improved(), all_rules}) {
+    const auto q = f.detect(p);
+    ASSERT_EQ(q.doors.size(), 1u);
+    for (const auto& c : q.doors[0].corners) EXPECT_TRUE(std::isfinite(c.x()) && std::isfinite(c.y()));
+  }
 }
 
 TEST(detect_line_door, paper_preset_keeps_the_papers_rules_only) {
