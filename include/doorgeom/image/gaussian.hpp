@@ -169,6 +169,76 @@ inline void gaussian_u8(image_view<const std::uint8_t> src, image_view<std::uint
   }
 }
 
+// uint8, exact small-integer path: taps t_k = kernel_q[k] / 2^(8 - b) are integers summing to
+// S = 2^b with S <= 16 (the fixed 3- and 5-tap kernels: [1 2 1]/4, [1 4 6 4 1]/16). Both passes are
+// exact in uint16 (vertical: <= 255 S; horizontal: <= 255 S^2 + S^2 / 2 < 2^16), and the result is
+// the exactly rounded (half up) value sum_ij t_i t_j p_ij / S^2, which is what cv::GaussianBlur's
+// bit-exact fixed-point path computes for these kernels. Symmetric taps, contiguous rows, no
+// branches in the inner loops: GCC -O3 vectorises both passes on plain SSE2.
+template <int R>
+inline void gaussian_u8_small(image_view<const std::uint8_t> src, image_view<std::uint8_t> dst,
+                              gaussian_workspace& ws, const std::uint16_t* taps, int shift) {
+  constexpr int K = 2 * R + 1;
+  const int w = src.width(), h = src.height();
+  std::uint16_t t[K];
+  for (int k = 0; k < K; ++k) t[k] = taps[k];
+  const std::uint16_t half = static_cast<std::uint16_t>(1u << (shift - 1));
+  ws.row_q.resize(static_cast<std::size_t>(w + 2 * R));
+  std::uint16_t* __restrict pad = ws.row_q.data();
+  std::uint16_t* __restrict v = pad + R;
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* rows[K];
+    for (int k = 0; k < K; ++k) rows[k] = src.row(reflect101(y - R + k, h));
+    {
+      const std::uint8_t* __restrict c = rows[R];
+      const std::uint16_t tc = t[R];
+      for (int x = 0; x < w; ++x) v[x] = static_cast<std::uint16_t>(tc * c[x]);
+    }
+    for (int k = 0; k < R; ++k) {
+      const std::uint8_t* __restrict a = rows[k];
+      const std::uint8_t* __restrict b = rows[K - 1 - k];
+      const std::uint16_t tk = t[k];
+      for (int x = 0; x < w; ++x)
+        v[x] = static_cast<std::uint16_t>(v[x] + tk * static_cast<std::uint16_t>(a[x] + b[x]));
+    }
+    for (int i = 1; i <= R; ++i) {
+      pad[R - i] = v[reflect101(-i, w)];
+      pad[R + w - 1 + i] = v[reflect101(w - 1 + i, w)];
+    }
+    std::uint8_t* __restrict d = dst.row(y);
+    if constexpr (R == 1) {
+      const std::uint16_t t0 = t[0], t1 = t[1];
+      for (int x = 0; x < w; ++x)
+        d[x] = static_cast<std::uint8_t>(
+            static_cast<std::uint16_t>(t1 * v[x] + t0 * (pad[x] + pad[x + 2]) + half) >> shift);
+    } else {
+      const std::uint16_t t0 = t[0], t1 = t[1], t2 = t[2];
+      for (int x = 0; x < w; ++x)
+        d[x] = static_cast<std::uint8_t>(
+            static_cast<std::uint16_t>(t2 * v[x] + t1 * (pad[x + 1] + pad[x + 3]) +
+                                       t0 * (pad[x] + pad[x + 4]) + half) >> shift);
+    }
+  }
+}
+
+/// The exact small-integer form of the Q8 kernel when it exists (file comment of
+/// gaussian_u8_small): taps out, returns the final shift 2b, or 0 when not applicable.
+inline int small_integer_kernel(const gaussian_workspace& ws, std::uint16_t* taps) noexcept {
+  const int K = static_cast<int>(ws.kernel_q.size());
+  if (K != 3 && K != 5) return 0;
+  for (int b = 1; b <= 4; ++b) {
+    const std::uint32_t unit = 1u << (8 - b);
+    bool ok = true;
+    for (int k = 0; k < K && ok; ++k) ok = ws.kernel_q[static_cast<std::size_t>(k)] % unit == 0 &&
+                                          ws.kernel_q[static_cast<std::size_t>(k)] ==
+                                              ws.kernel_q[static_cast<std::size_t>(K - 1 - k)];
+    if (!ok) continue;
+    for (int k = 0; k < K; ++k) taps[k] = static_cast<std::uint16_t>(ws.kernel_q[static_cast<std::size_t>(k)] / unit);
+    return 2 * b;
+  }
+  return 0;
+}
+
 template <class T>
 inline T store_pixel(float v) noexcept {
   if constexpr (std::is_same<T, float>::value) {
@@ -291,7 +361,14 @@ inline void gaussian_blur(image_view<const T> src, image_view<T> dst, const gaus
   detail::prepare_gaussian_kernel(params, ws);
   if (src.empty()) return;
   if constexpr (std::is_same<T, std::uint8_t>::value) {
-    detail::gaussian_u8(src, dst, ws);
+    std::uint16_t taps[5];
+    const int shift = detail::small_integer_kernel(ws, taps);
+    if (shift > 0 && params.ksize == 3)
+      detail::gaussian_u8_small<1>(src, dst, ws, taps, shift);
+    else if (shift > 0)
+      detail::gaussian_u8_small<2>(src, dst, ws, taps, shift);
+    else
+      detail::gaussian_u8(src, dst, ws);
   } else if constexpr (std::is_same<T, float>::value) {
     bool has_nan = false;
     for (int y = 0; y < src.height() && !has_nan; ++y) {

@@ -115,6 +115,7 @@ struct lsd_workspace {
   };
   // Sub-sampling.
   std::vector<float> kernel_x, kernel_y;
+  std::vector<float> kernel_x4;  ///< kernel_x regrouped per 4 outputs: [group][tap][lane]
   std::vector<std::int32_t> tap_x, tap_y;      ///< mirrored source index of every tap
   std::vector<std::int32_t> start_x, start_y;  ///< unmirrored index of the first tap
   std::vector<float> vertical, sub;
@@ -210,8 +211,18 @@ class lsd_engine {
       const int half = static_cast<int>(std::ceil(sigma * std::sqrt(2.0 * std::log(1000.0))));
       ws_.kernel_taps = 2 * half + 1;
       build_kernel(w, ws_.sub_w, sigma, half, ws_.kernel_x, ws_.tap_x, ws_.start_x);
+      {
+        const int K = ws_.kernel_taps, groups = ws_.sub_w / 4;
+        ws_.kernel_x4.resize(static_cast<std::size_t>(groups) * static_cast<std::size_t>(K) * 4);
+        for (int g = 0; g < groups; ++g)
+          for (int t = 0; t < K; ++t)
+            for (int l = 0; l < 4; ++l)
+              ws_.kernel_x4[(static_cast<std::size_t>(g) * K + t) * 4 + l] =
+                  ws_.kernel_x[static_cast<std::size_t>(4 * g + l) * K + t];
+      }
       build_kernel(h, ws_.sub_h, sigma, half, ws_.kernel_y, ws_.tap_y, ws_.start_y);
-      ws_.vertical.resize(static_cast<std::size_t>(ws_.sub_h) * static_cast<std::size_t>(w + 2 * half + 2));
+      // + 8: the 4-output horizontal pass loads 8 samples per output (7 used).
+      ws_.vertical.resize(static_cast<std::size_t>(ws_.sub_h) * static_cast<std::size_t>(w + 2 * half + 2) + 8);
     } else {
       ws_.sub_w = w;
       ws_.sub_h = h;
@@ -282,15 +293,38 @@ class lsd_engine {
       float* __restrict v = ws_.vertical.data() + static_cast<std::size_t>(j) * pw + half + 1;
       const float* ky = ws_.kernel_y.data() + static_cast<std::size_t>(j) * K;
       const std::int32_t* iy = ws_.tap_y.data() + static_cast<std::size_t>(j) * K;
-      {
-        const T* __restrict s = img.row(iy[0]);
-        const float k0 = ky[0];
-        for (int x = 0; x < w; ++x) v[x] = k0 * static_cast<float>(s[x]);
-      }
-      for (int t = 1; t < K; ++t) {
-        const T* __restrict s = img.row(iy[t]);
-        const float kt = ky[t];
-        for (int x = 0; x < w; ++x) v[x] += kt * static_cast<float>(s[x]);
+      if (K == 7) {
+        // The published parameters (sigma = 0.75): all taps in registers, one pass over x,
+        // the same operations in the same order as the general loop below.
+        const T* __restrict s0 = img.row(iy[0]);
+        const T* __restrict s1 = img.row(iy[1]);
+        const T* __restrict s2 = img.row(iy[2]);
+        const T* __restrict s3 = img.row(iy[3]);
+        const T* __restrict s4 = img.row(iy[4]);
+        const T* __restrict s5 = img.row(iy[5]);
+        const T* __restrict s6 = img.row(iy[6]);
+        const float k0 = ky[0], k1 = ky[1], k2 = ky[2], k3 = ky[3], k4 = ky[4], k5 = ky[5], k6 = ky[6];
+        for (int x = 0; x < w; ++x) {
+          float a = k0 * static_cast<float>(s0[x]);
+          a += k1 * static_cast<float>(s1[x]);
+          a += k2 * static_cast<float>(s2[x]);
+          a += k3 * static_cast<float>(s3[x]);
+          a += k4 * static_cast<float>(s4[x]);
+          a += k5 * static_cast<float>(s5[x]);
+          a += k6 * static_cast<float>(s6[x]);
+          v[x] = a;
+        }
+      } else {
+        {
+          const T* __restrict s = img.row(iy[0]);
+          const float k0 = ky[0];
+          for (int x = 0; x < w; ++x) v[x] = k0 * static_cast<float>(s[x]);
+        }
+        for (int t = 1; t < K; ++t) {
+          const T* __restrict s = img.row(iy[t]);
+          const float kt = ky[t];
+          for (int x = 0; x < w; ++x) v[x] += kt * static_cast<float>(s[x]);
+        }
       }
       for (int i = 1; i <= half + 1; ++i) {  // half-sample symmetric, as the kernel indices
         v[-i] = v[mirror(-i, w)];
@@ -320,7 +354,60 @@ class lsd_engine {
       float* __restrict d = ws_.sub.data() + static_cast<std::size_t>(j) * Ws;
       const float* __restrict kx = ws_.kernel_x.data();
       const std::int32_t* start = ws_.start_x.data();
-      for (int i = 0; i < Ws; ++i, kx += K) {
+      int i = 0;
+#if defined(__SSE2__)
+      if constexpr (KC == 7) {
+        // Four outputs per step, one per lane: load each output's 8 consecutive samples, transpose
+        // to tap-major order, then accumulate tap by tap. Each lane performs the operations of the
+        // one-output loop below in the same order (0 + k0 s0 + k1 s1 + ...): the same result.
+        const float* __restrict k4 = ws_.kernel_x4.data();
+        for (; i + 4 <= Ws; i += 4, kx += 4 * K, k4 += 4 * K) {
+          const float* q0 = v + start[i];
+          const float* q1 = v + start[i + 1];
+          const float* q2 = v + start[i + 2];
+          const float* q3 = v + start[i + 3];
+          __m128 r0 = _mm_loadu_ps(q0), r1 = _mm_loadu_ps(q1), r2 = _mm_loadu_ps(q2), r3 = _mm_loadu_ps(q3);
+          _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+          __m128 h0 = _mm_loadu_ps(q0 + 4), h1 = _mm_loadu_ps(q1 + 4), h2 = _mm_loadu_ps(q2 + 4),
+                 h3 = _mm_loadu_ps(q3 + 4);
+          _MM_TRANSPOSE4_PS(h0, h1, h2, h3);
+          __m128 a = _mm_setzero_ps();
+          a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4), r0));
+          a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 4), r1));
+          a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 8), r2));
+          a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 12), r3));
+          a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 16), h0));
+          a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 20), h1));
+          a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 24), h2));
+          (void)h3;
+          _mm_storeu_ps(d + i, a);
+        }
+      }
+#endif
+      // Four outputs at a time: four independent accumulation chains (each in the order of the
+      // one-output loop below, so the result is the same).
+      for (; i + 4 <= Ws; i += 4, kx += 4 * K) {
+        const float* __restrict q0 = v + start[i];
+        const float* __restrict q1 = v + start[i + 1];
+        const float* __restrict q2 = v + start[i + 2];
+        const float* __restrict q3 = v + start[i + 3];
+        const float* __restrict k0 = kx;
+        const float* __restrict k1 = kx + K;
+        const float* __restrict k2 = kx + 2 * K;
+        const float* __restrict k3 = kx + 3 * K;
+        float a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+        for (int t = 0; t < K; ++t) {
+          a0 += k0[t] * q0[t];
+          a1 += k1[t] * q1[t];
+          a2 += k2[t] * q2[t];
+          a3 += k3[t] * q3[t];
+        }
+        d[i] = a0;
+        d[i + 1] = a1;
+        d[i + 2] = a2;
+        d[i + 3] = a3;
+      }
+      for (; i < Ws; ++i, kx += K) {
         const float* src = v + start[i];
         float acc = 0;
         for (int t = 0; t < K; ++t) acc += kx[t] * src[t];
@@ -436,6 +523,31 @@ class lsd_engine {
     return d >= 0 || d * d <= c2 * s2;
   }
 
+  // Bit k set when the 8-neighbour at offset off[k] of pixel i is unused (bits in the order of
+  // off: the row above left to right, left, right, the row below left to right).
+  static unsigned unused_neighbours(const std::uint8_t* st, std::int32_t i, int F,
+                                    const std::int32_t* off) noexcept {
+#if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    // Three 4-byte loads (the 4th byte is never used; it stays inside the framed row). Status
+    // bytes are 0, 1 or 2, so adding 0x7f to a byte sets its bit 7 exactly when it is non-zero,
+    // without carries into the next byte.
+    (void)off;
+    auto row3 = [&](std::int32_t j) {
+      std::uint32_t w;
+      std::memcpy(&w, st + j, 4);
+      const std::uint32_t z = (~(w + 0x7f7f7f7fu) & 0x80808080u) >> 7;  // bit 8 b: byte b == 0
+      return (z | (z >> 7) | (z >> 14)) & 7u;
+    };
+    const unsigned top = row3(i - F - 1), mid = row3(i - 1), bot = row3(i + F - 1);
+    return top | ((mid & 1u) << 3) | ((mid & 4u) << 2) | (bot << 5);
+#else
+    (void)F;
+    unsigned mask = 0;
+    for (int k = 0; k < 8; ++k) mask |= static_cast<unsigned>(st[i + off[k]] == unused) << k;
+    return mask;
+#endif
+  }
+
   // §4.4 region growing from `seed` with tolerance t, given as c = cos t.
   void grow(std::int32_t seed, int sx, int sy, float c) {
     const int F = ws_.sub_w + 2;
@@ -453,8 +565,7 @@ class lsd_engine {
     for (std::size_t r = 0; r < n; ++r) {
       const lsd_workspace::region_point pt = reg[r];
       // Branch-free gather of the unused neighbours, then the (few) alignment tests.
-      unsigned mask = 0;
-      for (int k = 0; k < 8; ++k) mask |= static_cast<unsigned>(st[pt.index + off[k]] == unused) << k;
+      unsigned mask = unused_neighbours(st, pt.index, F, off);
       while (mask != 0) {
         const int k = lowest_bit(mask);
         mask &= mask - 1;
