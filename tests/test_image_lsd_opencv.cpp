@@ -188,9 +188,11 @@ TEST(image_lsd_opencv, corridor_lines_precision_and_recall_against_opencv_lsd) {
   std::printf("corridor_lines pooled  : doorgeom P %.4f R %.4f vs OpenCV LSD P %.4f R %.4f\n",
               all_dg.precision(), all_dg.recall(), all_cv.precision(), all_cv.recall());
   EXPECT_GE(all_dg.precision(), all_cv.precision());
-  // Recall: the goal (>= OpenCV's) is NOT met here; measured 0.8-2 points below in every
-  // variant (OpenCV's default LSD_REFINE_STD skips the NFA validation and smooths more). This
-  // bound guards against regressions until that gap is closed.
+  // Recall: the goal (>= OpenCV's) is NOT met here; measured 0.7-2.2 points below in
+  // every variant (OpenCV's default LSD_REFINE_STD skips the NFA validation). Most of the lost
+  // length is on truth segments that doorgeom covers only partly: pieces that OpenCV keeps and
+  // that fail doorgeom's validation or the 2 px end tolerance (see bench/README.md). This bound
+  // guards against regressions until that gap is closed.
   for (int v = 0; v < 3; ++v) EXPECT_GE(m_dg[v].recall(), m_cv[v].recall() - 0.03) << names[v];
 }
 
@@ -238,7 +240,12 @@ TEST(image_lsd_opencv, gaussian_agrees_with_cv_gaussian_blur) {
     for (int y = 0; y < sc.img.height(); ++y)
       for (int x = 0; x < sc.img.width(); ++x)
         worst = std::max(worst, std::abs(int(ours(x, y)) - int(theirs.at<std::uint8_t>(y, x))));
-    EXPECT_LE(worst, 1) << "ksize " << k;
+    // 3 and 5 taps: doorgeom's exact small-integer path, bit-identical. 7 taps: the general Q8
+    // path, which truncates each horizontal tap product (+-1 grey level).
+    if (k <= 5)
+      EXPECT_EQ(worst, 0) << "ksize " << k;
+    else
+      EXPECT_LE(worst, 1) << "ksize " << k;
   }
   image<float> f(sc.img.width(), sc.img.height());
   for (int y = 0; y < f.height(); ++y)

@@ -12,9 +12,13 @@
 ///   other sizes use sigma = 0.3 ((ksize - 1) / 2 - 1) + 0.8.
 /// - Borders are mirrored without repeating the edge pixel (... c b | a b c d ...), OpenCV's
 ///   default border.
-/// - `uint8_t` is filtered in 16-bit fixed point (kernel quantised to 8 fractional bits, exact
-///   for the fixed 3/5/7 kernels; vertical pass first), which agrees with `cv::GaussianBlur` to
-///   +-1 grey level; `uint16_t` and `float` are filtered in `float` and rounded / stored.
+/// - `uint8_t` is filtered in 16-bit integer arithmetic. The fixed 3- and 5-tap kernels (the
+///   paper's 5x5) take an exact path: integer taps [1 2 1] / [1 4 6 4 1], both passes exact in
+///   uint16, one rounding (half up) at the end, which is bit-identical to `cv::GaussianBlur`
+///   (tested) and vectorises on plain SSE2. Other kernels are quantised to 8 fractional bits
+///   (exact for the fixed 7-tap kernel; vertical pass first, horizontal tap products truncated),
+///   which agrees with `cv::GaussianBlur` to +-1 grey level. `uint16_t` and `float` are filtered
+///   in `float` and rounded / stored.
 /// - Kernels of more than 64 taps are rejected for `uint8_t` (ksize <= 63).
 /// - `float` NaN means "no data": a NaN pixel stays NaN, a valid pixel becomes the Gaussian
 ///   average of its *valid* neighbours (normalised convolution; exact, since numerator and

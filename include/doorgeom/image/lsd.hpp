@@ -658,6 +658,32 @@ class lsd_engine {
                  : std::numeric_limits<double>::infinity();
   }
 
+  // Number of x in [x0, x1] with u(x) . (idx, idy) >= icp (Q14 x Q14 integers; exact).
+  static int count_aligned(const std::int16_t* u, int x0, int x1, std::int32_t idx, std::int32_t idy,
+                           std::int32_t icp) noexcept {
+    int kk = 0;
+    int x = x0;
+#if defined(__SSE2__)
+    // u . d for four pixels with one multiply-add of the interleaved Q14 pairs.
+    {
+      const __m128i dd = _mm_set1_epi32(static_cast<int>(
+          (static_cast<std::uint32_t>(static_cast<std::uint16_t>(idy)) << 16) |
+          static_cast<std::uint16_t>(idx)));
+      const __m128i thr = _mm_set1_epi32(icp - 1);
+      __m128i cnt = _mm_setzero_si128();
+      for (; x + 3 <= x1; x += 4) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(u + 2 * x));
+        cnt = _mm_sub_epi32(cnt, _mm_cmpgt_epi32(_mm_madd_epi16(v, dd), thr));
+      }
+      alignas(16) std::int32_t lanes[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(lanes), cnt);
+      kk += lanes[0] + lanes[1] + lanes[2] + lanes[3];
+    }
+#endif
+    for (; x <= x1; ++x) kk += (u[2 * x] * idx + u[2 * x + 1] * idy >= icp) ? 1 : 0;
+    return kk;
+  }
+
   // -log10 NFA of rectangle r: count the pixels with centres inside and those aligned.
   double rect_log_nfa(const lsd_rect& r) const {
     const int Ws = ws_.sub_w, Hs = ws_.sub_h, F = Ws + 2;
@@ -709,25 +735,7 @@ class lsd_engine {
       const std::int16_t* u = ws_.dir.data() + 2 * base;
       int kk = 0;
       if (!need_status) {
-        int x = x0;
-#if defined(__SSE2__)
-        // u . d for four pixels with one multiply-add of the interleaved Q14 pairs.
-        {
-          const __m128i dd = _mm_set1_epi32(static_cast<int>(
-              (static_cast<std::uint32_t>(static_cast<std::uint16_t>(idy)) << 16) |
-              static_cast<std::uint16_t>(idx)));
-          const __m128i thr = _mm_set1_epi32(icp - 1);
-          __m128i cnt = _mm_setzero_si128();
-          for (; x + 3 <= x1; x += 4) {
-            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(u + 2 * x));
-            cnt = _mm_sub_epi32(cnt, _mm_cmpgt_epi32(_mm_madd_epi16(v, dd), thr));
-          }
-          alignas(16) std::int32_t lanes[4];
-          _mm_store_si128(reinterpret_cast<__m128i*>(lanes), cnt);
-          kk += lanes[0] + lanes[1] + lanes[2] + lanes[3];
-        }
-#endif
-        for (; x <= x1; ++x) kk += (u[2 * x] * idx + u[2 * x + 1] * idy >= icp) ? 1 : 0;
+        kk = count_aligned(u, x0, x1, idx, idy, icp);
       } else {
         const std::uint8_t* st = ws_.status.data() + base;
         for (int x = x0; x <= x1; ++x)
