@@ -30,6 +30,8 @@ struct door_scene {
   float handle_width = 0.12f, handle_height = 0.06f;  // the NaN shadow box
   float handle_floor = 1.05f;   // its centre above the floor
   float handle_inset = 0.06f;   // from the leaf's right edge to the box
+  float casing_width = 0.0f;    // frame face around the opening on the wall, m (0 = none)
+  float casing_depth = 0.012f;  // how far the casing stands proud of the wall, m
   float noise_scale = 1.0f;     // 0 = noise-free
   std::uint64_t seed = 1;
 
@@ -58,6 +60,17 @@ struct door_scene {
             on_leaf = true;
           } else if (in_open) {
             p = Eigen::Vector3f(nan, nan, nan);  // jamb, not modelled
+          }
+          if (!on_leaf && casing_width > 0.0f) {
+            const float tc = distance - casing_depth;
+            const Eigen::Vector3f k = d * tc;
+            const bool in_casing = k.x() >= door_x - casing_width && k.x() <= door_x + door_width + casing_width &&
+                                   k.y() >= y_top - casing_width;
+            const bool in_opening = k.x() > door_x && k.x() < door_x + door_width && k.y() > y_top;
+            if (in_casing && !in_opening) {
+              p = k;
+              t = tc;
+            }
           }
         }
         if (d.y() > 0.0f) {  // floor

@@ -63,6 +63,31 @@ TEST(detect_door_leaf, full_leaf_with_floor_improved_preset) {
   EXPECT_NEAR(d.handle_floor, s.handle_floor, 0.03);  // floor from the floor region
 }
 
+// A leaf flush with its wall (no recess), framed by a casing 12 mm proud of the wall: the
+// refill's hull margin takes the casing and the wall beyond it into the leaf's plane; the frame's
+// depth step (leaf_edge_step) ends the leaf at the casing.
+TEST(detect_door_leaf, flush_leaf_ends_at_the_casing_step) {
+  doorgeom_test::door_scene s = near_scene();
+  s.distance = 0.9f;
+  s.recess = 0.0f;
+  s.casing_width = 0.06f;
+  s.door_x = -0.45f;
+  s.door_width = 0.985f;
+  const auto cloud = s.render();
+  auto p = door_leaf_params::improved();
+  const auto with = doorgeom::detect_door_leaves(cloud.view(), p);
+  p.leaf_edge_step = 0.0f;
+  const auto without = doorgeom::detect_door_leaves(cloud.view(), p);
+  ASSERT_FALSE(with.candidates.empty());
+  ASSERT_FALSE(without.candidates.empty());
+  const auto& d = with.candidates[0];
+  EXPECT_NEAR(d.width, s.door_width, 0.03);
+  EXPECT_NEAR(d.corners[0].x(), s.door_x, 0.03f);
+  EXPECT_NEAR(d.corners[1].x(), s.door_x + s.door_width, 0.03f);
+  EXPECT_FALSE(with.doors.empty());
+  EXPECT_GT(without.candidates[0].width, s.door_width + 0.05) << "the casing is taken into the leaf";
+}
+
 TEST(detect_door_leaf, no_handle_no_door_and_plain_wall) {
   auto s = near_scene();
   s.handle = false;
@@ -139,24 +164,37 @@ TEST(detect_door_leaf, workspace_reuse_gives_identical_results_without_growth) {
   EXPECT_EQ(ws.refill.capacity(), cap);
 }
 
+// Two detectors with their own workspaces on one shared cloud, concurrently (std::thread), give
+// exactly the sequential results (run under TSan: see bench/README.md).
 TEST(detect_door_leaf, two_detectors_run_concurrently_on_one_cloud) {
   const auto cloud = near_scene().render();
   const auto view = cloud.view();
-  const auto ref = doorgeom::detect_door_leaves(view, door_leaf_params::paper());
-  doorgeom::door_leaf_result out[2];
-  std::thread t0([&] {
+  const door_leaf_params prm[2] = {door_leaf_params::paper(), door_leaf_params::improved()};
+  doorgeom::door_leaf_result ref[2];
+  for (int k = 0; k < 2; ++k) ref[k] = doorgeom::detect_door_leaves(view, prm[k]);
+  doorgeom::door_leaf_result out[2][2];  // [thread][preset]
+  const auto run = [&](int t) {
     doorgeom::door_leaf_workspace ws;
-    for (int k = 0; k < 2; ++k) out[0] = doorgeom::detect_door_leaves(view, door_leaf_params::paper(), ws);
-  });
-  std::thread t1([&] {
-    doorgeom::door_leaf_workspace ws;
-    for (int k = 0; k < 2; ++k) out[1] = doorgeom::detect_door_leaves(view, door_leaf_params::paper(), ws);
-  });
+    for (int rep = 0; rep < 2; ++rep)
+      for (int k = 0; k < 2; ++k) out[t][k] = doorgeom::detect_door_leaves(view, prm[k], ws);
+  };
+  std::thread t0(run, 0), t1(run, 1);
   t0.join();
   t1.join();
-  for (const auto& o : out) {
-    ASSERT_EQ(o.candidates.size(), ref.candidates.size());
-    for (std::size_t k = 0; k < o.candidates.size(); ++k) EXPECT_EQ(o.candidates[k].confidence, ref.candidates[k].confidence);
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_FALSE(ref[k].doors.empty());
+    for (int t = 0; t < 2; ++t) {
+      const auto& o = out[t][k];
+      ASSERT_EQ(o.candidates.size(), ref[k].candidates.size());
+      ASSERT_EQ(o.doors.size(), ref[k].doors.size());
+      for (std::size_t c = 0; c < o.candidates.size(); ++c) {
+        EXPECT_EQ(o.candidates[c].confidence, ref[k].candidates[c].confidence);
+        EXPECT_EQ(o.candidates[c].width, ref[k].candidates[c].width);
+        EXPECT_EQ(o.candidates[c].height, ref[k].candidates[c].height);
+        for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(o.candidates[c].corners[j], ref[k].candidates[c].corners[j]);
+        EXPECT_EQ(o.candidates[c].ratings, ref[k].candidates[c].ratings);
+      }
+    }
   }
 }
 
@@ -184,7 +222,7 @@ TEST(detect_door_leaf, office1_real_cloud) {
   EXPECT_NEAR(c.z(), 5.12f, 0.1f);
   EXPECT_GE(d.confidence, 0.8);
   EXPECT_GE(d.width, 0.8);
-  EXPECT_LE(d.width, 1.05);  // measured 1.03 m: the cloud's leaf is wider than the 1.0 m bound
+  EXPECT_LE(d.width, 1.0);  // the frame's depth step ends the leaf (leaf_edge_step); 1.047 m without
   EXPECT_GE(d.height, 1.9);
-  EXPECT_LE(d.height, 2.2);
+  EXPECT_LE(d.height, 2.15);
 }

@@ -90,6 +90,18 @@ struct door_leaf_params {
   /// leaf points) the mean point spacing, so that far leaves (1 cm pixel spacing at 5 m) do not
   /// turn into sieves of false holes.
   float spacing_factor = 2.0f;
+  /// Leaf edges from the frame's depth step (doorgeom; 0 = off, the paper): the refilled points
+  /// are binned in vertical columns (and, for the top and bottom, rows) one raster cell wide;
+  /// walking outwards from the middle of the grown region, the leaf ends before the first column whose mean offset towards the sensor
+  /// exceeds leaf_edge_step x the slab half-width (refill_depth_margin + c z^2) above the leaf's
+  /// level (a least-squares line through the central half of the region's columns), or that holds fewer than edge_min_fill x the region's median column
+  /// count. A closed leaf lies behind its frame: the casing, the jamb lining and the stop stand
+  /// in front of it, so the first raised column is the frame, and an empty one the shadow gap
+  /// between leaf and frame. Without it the refill's hull margin takes the frame (and, for a leaf
+  /// flush with its wall, the wall beyond the casing) into the leaf and the frame lines are
+  /// fitted outside the leaf.
+  float leaf_edge_step = 0.0f;
+  float edge_min_fill = 0.2f;  ///< see leaf_edge_step, fraction
   vertical_lines_params lines{};             ///< §III-C frame lines
   /// Each side's height is the longest run (gaps <= lines.max_gap) of leaf points within
   /// edge_band inside its frame line, metres: robust to the sparse, broken border of a far leaf
@@ -126,8 +138,10 @@ struct door_leaf_params {
     p.measures.handle_height.deviation = 0.10;
     // The frame gap depends on the handle's backset (5-7 cm typical).
     p.measures.handle_frame = gaussian_measure<double>::make({0.04}, 0.05);
-    // §II-C's DIN 18101 leaf heights 1.985 and 2.11 m instead of Table I's single 1.9 m.
+    // §II-C's DIN 18101 leaf heights 1.985 and 2.11 m instead of Table I's single 1.9 m, and
+    // all five DIN 18101 leaf widths (§II-C: 0.61 ... 1.11 m) instead of Table I's middle three.
     p.measures.door_height = gaussian_measure<double>::make({1.985, 2.11}, 0.10);
+    p.measures.door_width = gaussian_measure<double>::make({0.61, 0.735, 0.86, 0.985, 1.11}, 0.06);
     // Far-range structured light: one depth step, 2.85e-3 z^2 (see depth_noise_coefficient).
     // Limitation: a leaf recessed less than 1.5 cm + 2.9e-3 z^2 behind its wall (4.9 cm at
     // 3.4 m) is refilled together with the wall strip next to it.
@@ -138,6 +152,8 @@ struct door_leaf_params {
     p.voxel.leaf_size = 0.025f;
     p.normals.radius = 0.06f;
     p.growing.radius = 0.04f;
+    // The frame's depth step ends the leaf (office1: the jamb strip made the leaf 1.05 m wide).
+    p.leaf_edge_step = 0.5f;
     return p;
   }
 };
@@ -189,12 +205,87 @@ struct door_leaf_workspace {
   vertical_lines_workspace lines;
   std::vector<Eigen::Vector3f> inner_pts, region_pts;
   std::vector<float> edge_t;
+  std::vector<double> col_sum;
+  std::vector<std::uint32_t> col_cnt, col_tmp;
   std::vector<double> floor_heights;
   euclidean_cluster_workspace clusters;
   door_leaf_result result;
 };
 
 namespace detail {
+
+/// The leaf's edges along `axis` (frame.u: left and right; frame.v: bottom and top) from the
+/// frame's depth step (see door_leaf_params::leaf_edge_step). `region` holds the grown region's
+/// points; `cell` is the column width, `step` the raised-offset threshold in metres. An edge
+/// stays infinite when no column ends the leaf on that side.
+inline void leaf_edges_from_frame_step(const cloud_view& cloud, const std::vector<std::uint32_t>& refill,
+                                       const plane_frame& frame, const Eigen::Vector3f& axis,
+                                       const std::vector<Eigen::Vector3f>& region,
+                                       float cell, float step, float min_fill, door_leaf_workspace& ws,
+                                       float& edge_lo, float& edge_hi) {
+  if (region.empty() || refill.empty() || !(cell > 0.0f)) return;
+  // Offsets are measured towards the sensor (at the origin of the sensor frame).
+  const float sign = frame.height(Eigen::Vector3f::Zero()) >= 0.0f ? 1.0f : -1.0f;
+  float s0 = std::numeric_limits<float>::max(), s1 = -s0;
+  for (const auto i : refill) {
+    const float s = axis.dot(cloud[i] - frame.origin);
+    s0 = std::min(s0, s);
+    s1 = std::max(s1, s);
+  }
+  const double ncol = std::floor(double(s1 - s0) / cell) + 1.0;
+  if (!(ncol >= 1.0 && ncol < 1e6)) return;
+  const auto n = static_cast<std::size_t>(ncol);
+  ws.col_sum.assign(n, 0.0);
+  ws.col_cnt.assign(n, 0u);
+  const auto col_of = [&](float s) {
+    return std::min(n - 1, static_cast<std::size_t>(std::max(0.0f, (s - s0) / cell)));
+  };
+  for (const auto i : refill) {
+    const Eigen::Vector3f x = cloud[i];
+    const std::size_t c = col_of(axis.dot(x - frame.origin));
+    ws.col_sum[c] += double(sign * frame.height(x));
+    ++ws.col_cnt[c];
+  }
+  float r0 = std::numeric_limits<float>::max(), r1 = -r0;
+  for (const auto& p : region) {
+    const float s = axis.dot(p - frame.origin);
+    r0 = std::min(r0, s);
+    r1 = std::max(r1, s);
+  }
+  const std::size_t c0 = col_of(r0), c1 = col_of(r1);
+  // The leaf's level: a least-squares line offset(s) through the central half of the region's
+  // columns (the RANSAC plane may be tilted within its slab), weighted by the column counts.
+  const std::size_t q = (c1 - c0) / 4, m0 = c0 + q, m1 = c1 - q;
+  double w = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  ws.col_tmp.clear();
+  for (std::size_t c = m0; c <= m1; ++c) {
+    if (ws.col_cnt[c] == 0) continue;
+    const double x = double(c), y = ws.col_sum[c] / double(ws.col_cnt[c]), wc = double(ws.col_cnt[c]);
+    w += wc; sx += wc * x; sy += wc * y; sxx += wc * x * x; sxy += wc * x * y;
+    ws.col_tmp.push_back(ws.col_cnt[c]);
+  }
+  if (ws.col_tmp.empty()) return;
+  const double den = w * sxx - sx * sx;
+  const double slope = std::abs(den) > 1e-9 ? (w * sxy - sx * sy) / den : 0.0;
+  const double icpt = (sy - slope * sx) / w;
+  std::nth_element(ws.col_tmp.begin(), ws.col_tmp.begin() + static_cast<std::ptrdiff_t>(ws.col_tmp.size() / 2), ws.col_tmp.end());
+  const double min_cnt = double(min_fill) * double(ws.col_tmp[ws.col_tmp.size() / 2]);
+  const auto ends_leaf = [&](std::size_t c) {
+    return double(ws.col_cnt[c]) < min_cnt ||
+           ws.col_sum[c] / double(ws.col_cnt[c]) - (icpt + slope * double(c)) > double(step);
+  };
+  const std::size_t mid = (m0 + m1) / 2;
+  for (std::size_t c = mid; c-- > 0;)
+    if (ends_leaf(c)) {
+      edge_lo = s0 + float(c + 1) * cell;
+      break;
+    }
+  for (std::size_t c = mid + 1; c < n; ++c)
+    if (ends_leaf(c)) {
+      edge_hi = s0 + float(c) * cell;
+      break;
+    }
+}
 
 inline void rate_leaf(door_leaf& d, const door_leaf_measures<double>& m) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -298,14 +389,24 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     d.frame = plane_frame::make(rr.model, up, fit->centroid);
     d.region_points = rg.region_size(r);
     d.leaf_points = rr.inliers.size();
-    ws.leaf_2d.clear();
-    for (const auto i : rr.inliers) ws.leaf_2d.push_back(d.frame.to_2d(cloud[i]));
-
     // 7: borders and the two vertical frame lines.
     boundary_params bp = prm.boundary;
     const double hull_area = std::abs(detail::signed_area_raw(hull.data(), hull.size()));
-    const double spacing = std::sqrt(hull_area / static_cast<double>(std::max<std::size_t>(1, ws.leaf_2d.size())));
+    const double spacing = std::sqrt(hull_area / static_cast<double>(std::max<std::size_t>(1, rr.inliers.size())));
     bp.cell_size = std::max(bp.cell_size, static_cast<float>(prm.spacing_factor * spacing));
+    const float inf = std::numeric_limits<float>::infinity();
+    Eigen::Vector2f edge_lo(-inf, -inf), edge_hi(inf, inf);
+    if (prm.leaf_edge_step > 0.0f)
+      for (int axis = 0; axis < 2; ++axis)
+        detail::leaf_edges_from_frame_step(cloud, ws.refill, d.frame, axis == 0 ? d.frame.u : d.frame.v,
+                                           ws.region_pts, bp.cell_size,
+                                           prm.leaf_edge_step * (prm.refill_depth_margin + depth_tol),
+                                           prm.edge_min_fill, ws, edge_lo[axis], edge_hi[axis]);
+    ws.leaf_2d.clear();
+    for (const auto i : rr.inliers) {
+      const Eigen::Vector2f st = d.frame.to_2d(cloud[i]);
+      if ((st.array() >= edge_lo.array()).all() && (st.array() <= edge_hi.array()).all()) ws.leaf_2d.push_back(st);
+    }
     const boundary_result& br = find_borders(ws.leaf_2d, bp, ws.boundary);
     vertical_lines_params lp = prm.lines;
     lp.seed = prm.seed ^ (0xBF58476D1CE4E5B9ull * (r + 1));

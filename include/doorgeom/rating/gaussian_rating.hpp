@@ -27,17 +27,17 @@
 
 namespace doorgeom {
 
-/// One rated measure: up to four ideal values and a deviation (§III-E, Table I).
+/// One rated measure: up to six ideal values and a deviation (§III-E, Table I).
 template <class Scalar = double>
 struct gaussian_measure {
-  static constexpr std::size_t max_ideals = 4;
+  static constexpr std::size_t max_ideals = 6;
   std::array<Scalar, max_ideals> ideals{};  ///< v_ideal candidates (first `ideal_count` used)
-  std::size_t ideal_count = 1;              ///< how many of `ideals` are set (1..4)
+  std::size_t ideal_count = 1;              ///< how many of `ideals` are set (1..6)
   Scalar deviation = 1;                     ///< v_dev (Table I "Var."); 0 = ignore the measure
 
   static gaussian_measure make(std::initializer_list<Scalar> ideal_values, Scalar dev) {
     DOORGEOM_CHECK(ideal_values.size() >= 1 && ideal_values.size() <= max_ideals,
-                   "gaussian_measure: 1 to 4 ideal values");
+                   "gaussian_measure: 1 to 6 ideal values");
     gaussian_measure m;
     std::size_t k = 0;
     for (const Scalar v : ideal_values) m.ideals[k++] = v;
@@ -56,7 +56,7 @@ inline Scalar gaussian_rate(const gaussian_measure<Scalar>& m, Scalar measured,
                             Scalar extra_ideal = std::numeric_limits<Scalar>::quiet_NaN()) {
   DOORGEOM_CHECK(m.deviation >= Scalar(0), "gaussian_rate: deviation must be >= 0");
   DOORGEOM_CHECK(m.ideal_count >= 1 && m.ideal_count <= gaussian_measure<Scalar>::max_ideals,
-                 "gaussian_rate: ideal_count must be in 1..4");
+                 "gaussian_rate: ideal_count must be in 1..6");
   if (m.ignored()) return std::numeric_limits<Scalar>::quiet_NaN();
   if (std::isnan(measured)) return Scalar(0);
   Scalar dist = std::numeric_limits<Scalar>::infinity();
