@@ -30,6 +30,9 @@ struct door_scene {
   float handle_width = 0.12f, handle_height = 0.06f;  // the NaN shadow box
   float handle_floor = 1.05f;   // its centre above the floor
   float handle_inset = 0.06f;   // from the leaf's right edge to the box
+  // A glass inlay without depth (NaN), in leaf coordinates: from the leaf's left edge and above
+  // the floor, m (glass_x1 <= glass_x0: none).
+  float glass_x0 = 0.0f, glass_x1 = 0.0f, glass_y0 = 0.0f, glass_y1 = 0.0f;
   float casing_width = 0.0f;    // frame face around the opening on the wall, m (0 = none)
   float casing_depth = 0.012f;  // how far the casing stands proud of the wall, m
   float noise_scale = 1.0f;     // 0 = noise-free
@@ -80,6 +83,10 @@ struct door_scene {
             t = tf;
             on_leaf = false;
           }
+        }
+        if (on_leaf && glass_x1 > glass_x0) {
+          const float gx = p.x() - door_x, gy = floor_y - p.y();
+          if (gx >= glass_x0 && gx <= glass_x1 && gy >= glass_y0 && gy <= glass_y1) p = Eigen::Vector3f(nan, nan, nan);
         }
         if (on_leaf && handle) {
           const float hx1 = door_x + door_width - handle_inset, hx0 = hx1 - handle_width;

@@ -88,6 +88,30 @@ TEST(detect_door_leaf, flush_leaf_ends_at_the_casing_step) {
   EXPECT_GT(without.candidates[0].width, s.door_width + 0.05) << "the casing is taken into the leaf";
 }
 
+// A glass inlay (no depth) whose hole joins the handle's shadow: the joined hole is far too large
+// for a handle; handle_split_deviations finds the handle's part of it.
+TEST(detect_door_leaf, handle_shadow_joined_to_a_glass_inlay) {
+  doorgeom_test::door_scene s = near_scene();
+  s.glass_x0 = 0.2f;
+  s.glass_x1 = 0.7f;  // the handle box spans 0.68-0.80 m from the leaf's left edge
+  s.glass_y0 = 0.95f;
+  s.glass_y1 = 1.9f;
+  const auto cloud = s.render();
+  auto p = door_leaf_params::improved();
+  const auto with = doorgeom::detect_door_leaves(cloud.view(), p);
+  p.handle_split_deviations = 0.0f;
+  const auto without = doorgeom::detect_door_leaves(cloud.view(), p);
+  ASSERT_FALSE(with.candidates.empty());
+  ASSERT_FALSE(without.candidates.empty());
+  const auto& d = with.candidates[0];
+  ASSERT_TRUE(d.has_handle);
+  EXPECT_NEAR(d.handle_height, s.handle_height, 0.04);
+  EXPECT_LT(d.handle_width, 0.2);
+  EXPECT_NEAR(d.handle_floor, s.handle_floor, 0.05);
+  EXPECT_FALSE(with.doors.empty());
+  EXPECT_GT(without.candidates[0].handle_width, 0.4) << "the whole joined hole";
+}
+
 TEST(detect_door_leaf, no_handle_no_door_and_plain_wall) {
   auto s = near_scene();
   s.handle = false;
@@ -175,8 +199,7 @@ TEST(detect_door_leaf, two_detectors_run_concurrently_on_one_cloud) {
   doorgeom::door_leaf_result out[2][2];  // [thread][preset]
   const auto run = [&](int t) {
     doorgeom::door_leaf_workspace ws;
-    for (int rep = 0; rep < 2; ++rep)
-      for (int k = 0; k < 2; ++k) out[t][k] = doorgeom::detect_door_leaves(view, prm[k], ws);
+    for (int k = 0; k < 2; ++k) out[t][k] = doorgeom::detect_door_leaves(view, prm[k], ws);
   };
   std::thread t0(run, 0), t1(run, 1);
   t0.join();

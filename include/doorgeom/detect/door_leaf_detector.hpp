@@ -108,6 +108,12 @@ struct door_leaf_params {
   /// and to the rounded corners of Fig. 9(a).
   float edge_band = 0.1f;
   euclidean_cluster_params handle_cluster{0.025f, 3};  ///< §III-D clustering of inner borders
+  /// A hole cluster wider or taller than the handle ideal + handle_split_deviations deviations
+  /// (kwidth, kheight) is also searched for a handle joined to it (doorgeom; 0 = off, the paper):
+  /// its border points are binned in columns (rows) one raster cell wide, and each run of
+  /// columns (rows) whose points span at most that handle size across, short of the whole
+  /// hole, is rated as a handle candidate of its own (a lever's shadow joined to a glass inlay).
+  float handle_split_deviations = 0.0f;
   door_leaf_measures<double> measures{};     ///< Table I
   Eigen::Vector3f up = Eigen::Vector3f(0.0f, -1.0f, 0.0f);  ///< world up in the sensor frame
   float sensor_height = 0.74f;               ///< lens above the floor, m (§IV-A); NaN = unknown
@@ -154,6 +160,8 @@ struct door_leaf_params {
     p.growing.radius = 0.04f;
     // The frame's depth step ends the leaf (office1: the jamb strip made the leaf 1.05 m wide).
     p.leaf_edge_step = 0.5f;
+    // A handle's shadow joined to a glass inlay's hole.
+    p.handle_split_deviations = 2.0f;
     return p;
   }
 };
@@ -206,6 +214,7 @@ struct door_leaf_workspace {
   std::vector<Eigen::Vector3f> inner_pts, region_pts;
   std::vector<float> edge_t;
   std::vector<double> col_sum;
+  std::vector<float> split_lo, split_hi;
   std::vector<std::uint32_t> col_cnt, col_tmp;
   std::vector<double> floor_heights;
   euclidean_cluster_workspace clusters;
@@ -517,17 +526,11 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     for (const auto i : br.inner) ws.inner_pts.emplace_back(ws.leaf_2d[i].x(), ws.leaf_2d[i].y(), 0.0f);
     const euclidean_cluster_result& cl = euclidean_cluster(make_cloud_view(ws.inner_pts), prm.handle_cluster, ws.clusters);
     double best = -1;
-    for (std::size_t c = 0; c < cl.clusters(); ++c) {
-      Eigen::Vector2f blo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), bhi = -blo;
-      for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
-        const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
-        blo = blo.cwiseMin(q);
-        bhi = bhi.cwiseMax(q);
-      }
+    const auto consider = [&](const Eigen::Vector2f& blo, const Eigen::Vector2f& bhi) {
       const float tc = 0.5f * (blo.y() + bhi.y());
       // Outside the frame lines (a shadow may touch a line: tolerance 2 inlier thresholds).
       const float slack = 2.0f * prm.lines.inlier_threshold;
-      if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) continue;
+      if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) return;
       const double kw = bhi.x() - blo.x(), kh = bhi.y() - blo.y();
       const double dfl = tc - d.floor_t;
       const double dfr = std::max(0.0, double(std::min(blo.x() - L.s_at(tc), R.s_at(tc) - bhi.x())));
@@ -545,6 +548,56 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
         d.handle_frame = dfr;
         d.handle_corners = {d.frame.to_3d({blo.x(), blo.y()}), d.frame.to_3d({bhi.x(), blo.y()}),
                             d.frame.to_3d({bhi.x(), bhi.y()}), d.frame.to_3d({blo.x(), bhi.y()})};
+      }
+    };
+    const double kw_max = prm.measures.handle_width.ideals[0] + prm.handle_split_deviations * prm.measures.handle_width.deviation;
+    const double kh_max = prm.measures.handle_height.ideals[0] + prm.handle_split_deviations * prm.measures.handle_height.deviation;
+    for (std::size_t c = 0; c < cl.clusters(); ++c) {
+      Eigen::Vector2f blo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), bhi = -blo;
+      for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
+        const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
+        blo = blo.cwiseMin(q);
+        bhi = bhi.cwiseMax(q);
+      }
+      consider(blo, bhi);
+      if (!(prm.handle_split_deviations > 0.0f) || (bhi.x() - blo.x() <= kw_max && bhi.y() - blo.y() <= kh_max))
+        continue;
+      // A handle's shadow joined to a larger hole (a glass inlay next to the handle): the hole's
+      // border in columns (rows) that are handle-sized across is the handle's part.
+      for (int axis = 0; axis < 2; ++axis) {
+        const int other = 1 - axis;
+        const float cell = bp.cell_size;
+        const double nb = std::floor(double(bhi[axis] - blo[axis]) / cell) + 1.0;
+        if (!(nb >= 1.0 && nb < 1e5)) continue;
+        const auto nbins = static_cast<std::size_t>(nb);
+        const float big = std::numeric_limits<float>::max();
+        ws.split_lo.assign(nbins, big);
+        ws.split_hi.assign(nbins, -big);
+        for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
+          const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
+          const auto bin = std::min(nbins - 1, static_cast<std::size_t>((q[axis] - blo[axis]) / cell));
+          ws.split_lo[bin] = std::min(ws.split_lo[bin], q[other]);
+          ws.split_hi[bin] = std::max(ws.split_hi[bin], q[other]);
+        }
+        const double across_max = axis == 0 ? kh_max : kw_max;
+        for (std::size_t r0 = 0; r0 < nbins;) {
+          const auto small = [&](std::size_t k) {
+            return ws.split_hi[k] >= ws.split_lo[k] && double(ws.split_hi[k] - ws.split_lo[k]) <= across_max;
+          };
+          if (!small(r0)) { ++r0; continue; }
+          std::size_t r1 = r0;
+          Eigen::Vector2f slo(big, big), shi(-big, -big);
+          while (r1 < nbins && small(r1)) {
+            slo[other] = std::min(slo[other], ws.split_lo[r1]);
+            shi[other] = std::max(shi[other], ws.split_hi[r1]);
+            ++r1;
+          }
+          slo[axis] = blo[axis] + float(r0) * cell;
+          shi[axis] = std::min(bhi[axis], blo[axis] + float(r1) * cell);
+          // A run that spans the whole hole is not a part of it.
+          if (r0 > 0 || r1 < nbins) consider(slo, shi);
+          r0 = r1;
+        }
       }
     }
 
