@@ -39,6 +39,11 @@
 /// - Several regions refilled onto the same leaf are reported once (the best).
 /// - Without a handle candidate kwidth, kheight, dfloor and dframe rate 0 (NaN measures).
 /// - dframe is the gap between the handle box and the nearer frame line, in metres.
+/// - doorgeom additions, off in paper() and on in improved() (measured in bench/README.md):
+///   the leaf ends at the frame's depth step before the borders are found (leaf_edge_step: the
+///   refill's hull margin otherwise takes the casing or jamb into the leaf), all five DIN 18101
+///   widths of §II-C as dwidth ideals, and a handle joined to a larger hole (a glass inlay) is
+///   searched within that hole's border (handle_split_deviations).
 ///
 /// Thread safety: a detector call only touches its own workspace; two threads with their own
 /// workspaces may run on the same cloud.
