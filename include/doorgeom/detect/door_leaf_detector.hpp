@@ -54,6 +54,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -104,7 +105,10 @@ struct door_leaf_params {
   /// in front of it, so the first raised column is the frame, and an empty one the shadow gap
   /// between leaf and frame. Without it the refill's hull margin takes the frame (and, for a leaf
   /// flush with its wall, the wall beyond the casing) into the leaf and the frame lines are
-  /// fitted outside the leaf.
+  /// fitted outside the leaf. When the region itself was grown across a casing (a flush leaf
+  /// and its wall in one region), every run of columns between raised or empty columns that
+  /// overlaps the region and is at least min_region_width wide is rated as a leaf of its own
+  /// (duplicates of one leaf are dropped as usual).
   float leaf_edge_step = 0.0f;
   float edge_min_fill = 0.2f;  ///< see leaf_edge_step, fraction
   vertical_lines_params lines{};             ///< §III-C frame lines
@@ -163,8 +167,10 @@ struct door_leaf_params {
     p.voxel.leaf_size = 0.025f;
     p.normals.radius = 0.06f;
     p.growing.radius = 0.04f;
-    // The frame's depth step ends the leaf (office1: the jamb strip made the leaf 1.05 m wide).
-    p.leaf_edge_step = 0.5f;
+    // The frame's depth step ends the leaf (office1: the jamb strip made the leaf 1.05 m wide;
+    // a 12 mm casing measures 9-10 mm proud of the RANSAC plane at 1.5 m, where 0.4 x the slab
+    // is 8.7 mm).
+    p.leaf_edge_step = 0.4f;
     // A handle's shadow joined to a glass inlay's hole.
     p.handle_split_deviations = 2.0f;
     return p;
@@ -220,6 +226,7 @@ struct door_leaf_workspace {
   std::vector<float> edge_t;
   std::vector<double> col_sum;
   std::vector<float> split_lo, split_hi;
+  std::vector<std::pair<float, float>> segments;
   std::vector<std::uint32_t> col_cnt, col_tmp;
   std::vector<double> floor_heights;
   euclidean_cluster_workspace clusters;
@@ -236,7 +243,10 @@ inline void leaf_edges_from_frame_step(const cloud_view& cloud, const std::vecto
                                        const plane_frame& frame, const Eigen::Vector3f& axis,
                                        const std::vector<Eigen::Vector3f>& region,
                                        float cell, float step, float min_fill, door_leaf_workspace& ws,
-                                       float& edge_lo, float& edge_hi) {
+                                       float& edge_lo, float& edge_hi,
+                                       std::vector<std::pair<float, float>>* runs = nullptr,
+                                       float min_run = 0.0f) {
+  if (runs) runs->clear();
   if (region.empty() || refill.empty() || !(cell > 0.0f)) return;
   // Offsets are measured towards the sensor (at the origin of the sensor frame).
   const float sign = frame.height(Eigen::Vector3f::Zero()) >= 0.0f ? 1.0f : -1.0f;
@@ -298,6 +308,18 @@ inline void leaf_edges_from_frame_step(const cloud_view& cloud, const std::vecto
     if (ends_leaf(c)) {
       edge_hi = s0 + float(c) * cell;
       break;
+    }
+  // Every run of columns between frame steps that overlaps the region and is at least min_run
+  // wide: a region grown across a flush leaf's casing into the wall holds the leaf as one run.
+  if (runs)
+    for (std::size_t c = 0; c < n;) {
+      if (ends_leaf(c)) { ++c; continue; }
+      std::size_t e = c;
+      while (e < n && !ends_leaf(e)) ++e;
+      const float lo = c == 0 ? -std::numeric_limits<float>::infinity() : s0 + float(c) * cell;
+      const float hi = e == n ? std::numeric_limits<float>::infinity() : s0 + float(e) * cell;
+      if (e > c0 && c <= c1 && float(e - c) * cell >= min_run) runs->emplace_back(lo, hi);
+      c = e;
     }
 }
 
@@ -398,11 +420,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     rp.seed = prm.seed ^ (0x9E3779B97F4A7C15ull * (r + 1));
     const ransac_plane_result& rr = ransac_plane(cloud, ws.refill.begin(), ws.refill.end(), rp, ws.ransac);
     if (!rr.found || std::abs(rr.model.normal.dot(up)) > sin_tilt) continue;
-    door_leaf d;
-    d.plane = rr.model;
-    d.frame = plane_frame::make(rr.model, up, fit->centroid);
-    d.region_points = rg.region_size(r);
-    d.leaf_points = rr.inliers.size();
+    const plane_frame frame0 = plane_frame::make(rr.model, up, fit->centroid);
     // 7: borders and the two vertical frame lines.
     boundary_params bp = prm.boundary;
     const double hull_area = std::abs(detail::signed_area_raw(hull.data(), hull.size()));
@@ -410,12 +428,23 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     bp.cell_size = std::max(bp.cell_size, static_cast<float>(prm.spacing_factor * spacing));
     const float inf = std::numeric_limits<float>::infinity();
     Eigen::Vector2f edge_lo(-inf, -inf), edge_hi(inf, inf);
+    ws.segments.clear();
     if (prm.leaf_edge_step > 0.0f)
       for (int axis = 0; axis < 2; ++axis)
-        detail::leaf_edges_from_frame_step(cloud, ws.refill, d.frame, axis == 0 ? d.frame.u : d.frame.v,
+        detail::leaf_edges_from_frame_step(cloud, ws.refill, frame0, axis == 0 ? frame0.u : frame0.v,
                                            ws.region_pts, bp.cell_size,
                                            prm.leaf_edge_step * (prm.refill_depth_margin + depth_tol),
-                                           prm.edge_min_fill, ws, edge_lo[axis], edge_hi[axis]);
+                                           prm.edge_min_fill, ws, edge_lo[axis], edge_hi[axis],
+                                           axis == 0 ? &ws.segments : nullptr, prm.min_region_width);
+    if (ws.segments.empty()) ws.segments.emplace_back(edge_lo.x(), edge_hi.x());
+    for (std::size_t sg = 0; sg < ws.segments.size(); ++sg) {
+    door_leaf d;
+    d.plane = rr.model;
+    d.frame = frame0;
+    d.region_points = rg.region_size(r);
+    d.leaf_points = rr.inliers.size();
+    edge_lo.x() = ws.segments[sg].first;
+    edge_hi.x() = ws.segments[sg].second;
     ws.leaf_2d.clear();
     for (const auto i : rr.inliers) {
       const Eigen::Vector2f st = d.frame.to_2d(cloud[i]);
@@ -609,6 +638,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     // 9: rating.
     detail::rate_leaf(d, prm.measures);
     res.candidates.push_back(d);
+    }  // segments
   }
   std::stable_sort(res.candidates.begin(), res.candidates.end(),
                    [](const door_leaf& a, const door_leaf& b) { return a.confidence > b.confidence; });
