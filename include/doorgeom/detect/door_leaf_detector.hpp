@@ -39,6 +39,11 @@
 /// - Several regions refilled onto the same leaf are reported once (the best).
 /// - Without a handle candidate kwidth, kheight, dfloor and dframe rate 0 (NaN measures).
 /// - dframe is the gap between the handle box and the nearer frame line, in metres.
+/// - doorgeom additions, off in paper() and on in improved() (measured in bench/README.md):
+///   the leaf ends at the frame's depth step before the borders are found (leaf_edge_step: the
+///   refill's hull margin otherwise takes the casing or jamb into the leaf), all five DIN 18101
+///   widths of §II-C as dwidth ideals, and a handle joined to a larger hole (a glass inlay) is
+///   searched within that hole's border (handle_split_deviations).
 ///
 /// Thread safety: a detector call only touches its own workspace; two threads with their own
 /// workspaces may run on the same cloud.
@@ -49,6 +54,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -90,12 +96,33 @@ struct door_leaf_params {
   /// leaf points) the mean point spacing, so that far leaves (1 cm pixel spacing at 5 m) do not
   /// turn into sieves of false holes.
   float spacing_factor = 2.0f;
+  /// Leaf edges from the frame's depth step (doorgeom; 0 = off, the paper): the refilled points
+  /// are binned in vertical columns (and, for the top and bottom, rows) one raster cell wide;
+  /// walking outwards from the middle of the grown region, the leaf ends before the first column whose mean offset towards the sensor
+  /// exceeds leaf_edge_step x the slab half-width (refill_depth_margin + c z^2) above the leaf's
+  /// level (a least-squares line through the central half of the region's columns), or that holds fewer than edge_min_fill x the region's median column
+  /// count. A closed leaf lies behind its frame: the casing, the jamb lining and the stop stand
+  /// in front of it, so the first raised column is the frame, and an empty one the shadow gap
+  /// between leaf and frame. Without it the refill's hull margin takes the frame (and, for a leaf
+  /// flush with its wall, the wall beyond the casing) into the leaf and the frame lines are
+  /// fitted outside the leaf. When the region itself was grown across a casing (a flush leaf
+  /// and its wall in one region), every run of columns between raised or empty columns that
+  /// overlaps the region and is at least min_region_width wide is rated as a leaf of its own
+  /// (duplicates of one leaf are dropped as usual).
+  float leaf_edge_step = 0.0f;
+  float edge_min_fill = 0.2f;  ///< see leaf_edge_step, fraction
   vertical_lines_params lines{};             ///< §III-C frame lines
   /// Each side's height is the longest run (gaps <= lines.max_gap) of leaf points within
   /// edge_band inside its frame line, metres: robust to the sparse, broken border of a far leaf
   /// and to the rounded corners of Fig. 9(a).
   float edge_band = 0.1f;
   euclidean_cluster_params handle_cluster{0.025f, 3};  ///< §III-D clustering of inner borders
+  /// A hole cluster wider or taller than the handle ideal + handle_split_deviations deviations
+  /// (kwidth, kheight) is also searched for a handle joined to it (doorgeom; 0 = off, the paper):
+  /// its border points are binned in columns (rows) one raster cell wide, and each run of
+  /// columns (rows) whose points span at most that handle size across, short of the whole
+  /// hole, is rated as a handle candidate of its own (a lever's shadow joined to a glass inlay).
+  float handle_split_deviations = 0.0f;
   door_leaf_measures<double> measures{};     ///< Table I
   Eigen::Vector3f up = Eigen::Vector3f(0.0f, -1.0f, 0.0f);  ///< world up in the sensor frame
   float sensor_height = 0.74f;               ///< lens above the floor, m (§IV-A); NaN = unknown
@@ -126,8 +153,10 @@ struct door_leaf_params {
     p.measures.handle_height.deviation = 0.10;
     // The frame gap depends on the handle's backset (5-7 cm typical).
     p.measures.handle_frame = gaussian_measure<double>::make({0.04}, 0.05);
-    // §II-C's DIN 18101 leaf heights 1.985 and 2.11 m instead of Table I's single 1.9 m.
+    // §II-C's DIN 18101 leaf heights 1.985 and 2.11 m instead of Table I's single 1.9 m, and
+    // all five DIN 18101 leaf widths (§II-C: 0.61 ... 1.11 m) instead of Table I's middle three.
     p.measures.door_height = gaussian_measure<double>::make({1.985, 2.11}, 0.10);
+    p.measures.door_width = gaussian_measure<double>::make({0.61, 0.735, 0.86, 0.985, 1.11}, 0.06);
     // Far-range structured light: one depth step, 2.85e-3 z^2 (see depth_noise_coefficient).
     // Limitation: a leaf recessed less than 1.5 cm + 2.9e-3 z^2 behind its wall (4.9 cm at
     // 3.4 m) is refilled together with the wall strip next to it.
@@ -138,6 +167,12 @@ struct door_leaf_params {
     p.voxel.leaf_size = 0.025f;
     p.normals.radius = 0.06f;
     p.growing.radius = 0.04f;
+    // The frame's depth step ends the leaf (office1: the jamb strip made the leaf 1.05 m wide;
+    // a 12 mm casing measures 9-10 mm proud of the RANSAC plane at 1.5 m, where 0.4 x the slab
+    // is 8.7 mm).
+    p.leaf_edge_step = 0.4f;
+    // A handle's shadow joined to a glass inlay's hole.
+    p.handle_split_deviations = 2.0f;
     return p;
   }
 };
@@ -189,12 +224,104 @@ struct door_leaf_workspace {
   vertical_lines_workspace lines;
   std::vector<Eigen::Vector3f> inner_pts, region_pts;
   std::vector<float> edge_t;
+  std::vector<double> col_sum;
+  std::vector<float> split_lo, split_hi;
+  std::vector<std::pair<float, float>> segments;
+  std::vector<std::uint32_t> col_cnt, col_tmp;
   std::vector<double> floor_heights;
   euclidean_cluster_workspace clusters;
   door_leaf_result result;
 };
 
 namespace detail {
+
+/// The leaf's edges along `axis` (frame.u: left and right; frame.v: bottom and top) from the
+/// frame's depth step (see door_leaf_params::leaf_edge_step). `region` holds the grown region's
+/// points; `cell` is the column width, `step` the raised-offset threshold in metres. An edge
+/// stays infinite when no column ends the leaf on that side.
+inline void leaf_edges_from_frame_step(const cloud_view& cloud, const std::vector<std::uint32_t>& refill,
+                                       const plane_frame& frame, const Eigen::Vector3f& axis,
+                                       const std::vector<Eigen::Vector3f>& region,
+                                       float cell, float step, float min_fill, door_leaf_workspace& ws,
+                                       float& edge_lo, float& edge_hi,
+                                       std::vector<std::pair<float, float>>* runs = nullptr,
+                                       float min_run = 0.0f) {
+  if (runs) runs->clear();
+  if (region.empty() || refill.empty() || !(cell > 0.0f)) return;
+  // Offsets are measured towards the sensor (at the origin of the sensor frame).
+  const float sign = frame.height(Eigen::Vector3f::Zero()) >= 0.0f ? 1.0f : -1.0f;
+  float s0 = std::numeric_limits<float>::max(), s1 = -s0;
+  for (const auto i : refill) {
+    const float s = axis.dot(cloud[i] - frame.origin);
+    s0 = std::min(s0, s);
+    s1 = std::max(s1, s);
+  }
+  const double ncol = std::floor(double(s1 - s0) / cell) + 1.0;
+  if (!(ncol >= 1.0 && ncol < 1e6)) return;
+  const auto n = static_cast<std::size_t>(ncol);
+  ws.col_sum.assign(n, 0.0);
+  ws.col_cnt.assign(n, 0u);
+  const auto col_of = [&](float s) {
+    return std::min(n - 1, static_cast<std::size_t>(std::max(0.0f, (s - s0) / cell)));
+  };
+  for (const auto i : refill) {
+    const Eigen::Vector3f x = cloud[i];
+    const std::size_t c = col_of(axis.dot(x - frame.origin));
+    ws.col_sum[c] += double(sign * frame.height(x));
+    ++ws.col_cnt[c];
+  }
+  float r0 = std::numeric_limits<float>::max(), r1 = -r0;
+  for (const auto& p : region) {
+    const float s = axis.dot(p - frame.origin);
+    r0 = std::min(r0, s);
+    r1 = std::max(r1, s);
+  }
+  const std::size_t c0 = col_of(r0), c1 = col_of(r1);
+  // The leaf's level: a least-squares line offset(s) through the central half of the region's
+  // columns (the RANSAC plane may be tilted within its slab), weighted by the column counts.
+  const std::size_t q = (c1 - c0) / 4, m0 = c0 + q, m1 = c1 - q;
+  double w = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  ws.col_tmp.clear();
+  for (std::size_t c = m0; c <= m1; ++c) {
+    if (ws.col_cnt[c] == 0) continue;
+    const double x = double(c), y = ws.col_sum[c] / double(ws.col_cnt[c]), wc = double(ws.col_cnt[c]);
+    w += wc; sx += wc * x; sy += wc * y; sxx += wc * x * x; sxy += wc * x * y;
+    ws.col_tmp.push_back(ws.col_cnt[c]);
+  }
+  if (ws.col_tmp.empty()) return;
+  const double den = w * sxx - sx * sx;
+  const double slope = std::abs(den) > 1e-9 ? (w * sxy - sx * sy) / den : 0.0;
+  const double icpt = (sy - slope * sx) / w;
+  std::nth_element(ws.col_tmp.begin(), ws.col_tmp.begin() + static_cast<std::ptrdiff_t>(ws.col_tmp.size() / 2), ws.col_tmp.end());
+  const double min_cnt = double(min_fill) * double(ws.col_tmp[ws.col_tmp.size() / 2]);
+  const auto ends_leaf = [&](std::size_t c) {
+    return double(ws.col_cnt[c]) < min_cnt ||
+           ws.col_sum[c] / double(ws.col_cnt[c]) - (icpt + slope * double(c)) > double(step);
+  };
+  const std::size_t mid = (m0 + m1) / 2;
+  for (std::size_t c = mid; c-- > 0;)
+    if (ends_leaf(c)) {
+      edge_lo = s0 + float(c + 1) * cell;
+      break;
+    }
+  for (std::size_t c = mid + 1; c < n; ++c)
+    if (ends_leaf(c)) {
+      edge_hi = s0 + float(c) * cell;
+      break;
+    }
+  // Every run of columns between frame steps that overlaps the region and is at least min_run
+  // wide: a region grown across a flush leaf's casing into the wall holds the leaf as one run.
+  if (runs)
+    for (std::size_t c = 0; c < n;) {
+      if (ends_leaf(c)) { ++c; continue; }
+      std::size_t e = c;
+      while (e < n && !ends_leaf(e)) ++e;
+      const float lo = c == 0 ? -std::numeric_limits<float>::infinity() : s0 + float(c) * cell;
+      const float hi = e == n ? std::numeric_limits<float>::infinity() : s0 + float(e) * cell;
+      if (e > c0 && c <= c1 && float(e - c) * cell >= min_run) runs->emplace_back(lo, hi);
+      c = e;
+    }
+}
 
 inline void rate_leaf(door_leaf& d, const door_leaf_measures<double>& m) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -293,19 +420,36 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     rp.seed = prm.seed ^ (0x9E3779B97F4A7C15ull * (r + 1));
     const ransac_plane_result& rr = ransac_plane(cloud, ws.refill.begin(), ws.refill.end(), rp, ws.ransac);
     if (!rr.found || std::abs(rr.model.normal.dot(up)) > sin_tilt) continue;
-    door_leaf d;
-    d.plane = rr.model;
-    d.frame = plane_frame::make(rr.model, up, fit->centroid);
-    d.region_points = rg.region_size(r);
-    d.leaf_points = rr.inliers.size();
-    ws.leaf_2d.clear();
-    for (const auto i : rr.inliers) ws.leaf_2d.push_back(d.frame.to_2d(cloud[i]));
-
+    const plane_frame frame0 = plane_frame::make(rr.model, up, fit->centroid);
     // 7: borders and the two vertical frame lines.
     boundary_params bp = prm.boundary;
     const double hull_area = std::abs(detail::signed_area_raw(hull.data(), hull.size()));
-    const double spacing = std::sqrt(hull_area / static_cast<double>(std::max<std::size_t>(1, ws.leaf_2d.size())));
+    const double spacing = std::sqrt(hull_area / static_cast<double>(std::max<std::size_t>(1, rr.inliers.size())));
     bp.cell_size = std::max(bp.cell_size, static_cast<float>(prm.spacing_factor * spacing));
+    const float inf = std::numeric_limits<float>::infinity();
+    Eigen::Vector2f edge_lo(-inf, -inf), edge_hi(inf, inf);
+    ws.segments.clear();
+    if (prm.leaf_edge_step > 0.0f)
+      for (int axis = 0; axis < 2; ++axis)
+        detail::leaf_edges_from_frame_step(cloud, ws.refill, frame0, axis == 0 ? frame0.u : frame0.v,
+                                           ws.region_pts, bp.cell_size,
+                                           prm.leaf_edge_step * (prm.refill_depth_margin + depth_tol),
+                                           prm.edge_min_fill, ws, edge_lo[axis], edge_hi[axis],
+                                           axis == 0 ? &ws.segments : nullptr, prm.min_region_width);
+    if (ws.segments.empty()) ws.segments.emplace_back(edge_lo.x(), edge_hi.x());
+    for (std::size_t sg = 0; sg < ws.segments.size(); ++sg) {
+    door_leaf d;
+    d.plane = rr.model;
+    d.frame = frame0;
+    d.region_points = rg.region_size(r);
+    d.leaf_points = rr.inliers.size();
+    edge_lo.x() = ws.segments[sg].first;
+    edge_hi.x() = ws.segments[sg].second;
+    ws.leaf_2d.clear();
+    for (const auto i : rr.inliers) {
+      const Eigen::Vector2f st = d.frame.to_2d(cloud[i]);
+      if ((st.array() >= edge_lo.array()).all() && (st.array() <= edge_hi.array()).all()) ws.leaf_2d.push_back(st);
+    }
     const boundary_result& br = find_borders(ws.leaf_2d, bp, ws.boundary);
     vertical_lines_params lp = prm.lines;
     lp.seed = prm.seed ^ (0xBF58476D1CE4E5B9ull * (r + 1));
@@ -416,17 +560,11 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     for (const auto i : br.inner) ws.inner_pts.emplace_back(ws.leaf_2d[i].x(), ws.leaf_2d[i].y(), 0.0f);
     const euclidean_cluster_result& cl = euclidean_cluster(make_cloud_view(ws.inner_pts), prm.handle_cluster, ws.clusters);
     double best = -1;
-    for (std::size_t c = 0; c < cl.clusters(); ++c) {
-      Eigen::Vector2f blo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), bhi = -blo;
-      for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
-        const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
-        blo = blo.cwiseMin(q);
-        bhi = bhi.cwiseMax(q);
-      }
+    const auto consider = [&](const Eigen::Vector2f& blo, const Eigen::Vector2f& bhi) {
       const float tc = 0.5f * (blo.y() + bhi.y());
       // Outside the frame lines (a shadow may touch a line: tolerance 2 inlier thresholds).
       const float slack = 2.0f * prm.lines.inlier_threshold;
-      if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) continue;
+      if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) return;
       const double kw = bhi.x() - blo.x(), kh = bhi.y() - blo.y();
       const double dfl = tc - d.floor_t;
       const double dfr = std::max(0.0, double(std::min(blo.x() - L.s_at(tc), R.s_at(tc) - bhi.x())));
@@ -445,11 +583,62 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
         d.handle_corners = {d.frame.to_3d({blo.x(), blo.y()}), d.frame.to_3d({bhi.x(), blo.y()}),
                             d.frame.to_3d({bhi.x(), bhi.y()}), d.frame.to_3d({blo.x(), bhi.y()})};
       }
+    };
+    const double kw_max = prm.measures.handle_width.ideals[0] + prm.handle_split_deviations * prm.measures.handle_width.deviation;
+    const double kh_max = prm.measures.handle_height.ideals[0] + prm.handle_split_deviations * prm.measures.handle_height.deviation;
+    for (std::size_t c = 0; c < cl.clusters(); ++c) {
+      Eigen::Vector2f blo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), bhi = -blo;
+      for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
+        const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
+        blo = blo.cwiseMin(q);
+        bhi = bhi.cwiseMax(q);
+      }
+      consider(blo, bhi);
+      if (!(prm.handle_split_deviations > 0.0f) || (bhi.x() - blo.x() <= kw_max && bhi.y() - blo.y() <= kh_max))
+        continue;
+      // A handle's shadow joined to a larger hole (a glass inlay next to the handle): the hole's
+      // border in columns (rows) that are handle-sized across is the handle's part.
+      for (int axis = 0; axis < 2; ++axis) {
+        const int other = 1 - axis;
+        const float cell = bp.cell_size;
+        const double nb = std::floor(double(bhi[axis] - blo[axis]) / cell) + 1.0;
+        if (!(nb >= 1.0 && nb < 1e5)) continue;
+        const auto nbins = static_cast<std::size_t>(nb);
+        const float big = std::numeric_limits<float>::max();
+        ws.split_lo.assign(nbins, big);
+        ws.split_hi.assign(nbins, -big);
+        for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
+          const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
+          const auto bin = std::min(nbins - 1, static_cast<std::size_t>((q[axis] - blo[axis]) / cell));
+          ws.split_lo[bin] = std::min(ws.split_lo[bin], q[other]);
+          ws.split_hi[bin] = std::max(ws.split_hi[bin], q[other]);
+        }
+        const double across_max = axis == 0 ? kh_max : kw_max;
+        for (std::size_t r0 = 0; r0 < nbins;) {
+          const auto small = [&](std::size_t k) {
+            return ws.split_hi[k] >= ws.split_lo[k] && double(ws.split_hi[k] - ws.split_lo[k]) <= across_max;
+          };
+          if (!small(r0)) { ++r0; continue; }
+          std::size_t r1 = r0;
+          Eigen::Vector2f slo(big, big), shi(-big, -big);
+          while (r1 < nbins && small(r1)) {
+            slo[other] = std::min(slo[other], ws.split_lo[r1]);
+            shi[other] = std::max(shi[other], ws.split_hi[r1]);
+            ++r1;
+          }
+          slo[axis] = blo[axis] + float(r0) * cell;
+          shi[axis] = std::min(bhi[axis], blo[axis] + float(r1) * cell);
+          // A run that spans the whole hole is not a part of it.
+          if (r0 > 0 || r1 < nbins) consider(slo, shi);
+          r0 = r1;
+        }
+      }
     }
 
     // 9: rating.
     detail::rate_leaf(d, prm.measures);
     res.candidates.push_back(d);
+    }  // segments
   }
   std::stable_sort(res.candidates.begin(), res.candidates.end(),
                    [](const door_leaf& a, const door_leaf& b) { return a.confidence > b.confidence; });
