@@ -32,7 +32,16 @@ std::string num(double v) {
 }
 
 std::string vec(const Eigen::Vector3f& p) {
-  return "[" + num(p.x()) + ", " + num(p.y()) + ", " + num(p.z()) + "]";
+  // Appended piece by piece: GCC 12 in C++20 mode warns falsely (-Wrestrict) on
+  // "literal" + std::string&&.
+  std::string s = "[";
+  s += num(p.x());
+  s += ", ";
+  s += num(p.y());
+  s += ", ";
+  s += num(p.z());
+  s += "]";
+  return s;
 }
 
 std::string door_json(const doorgeom::door_leaf& d, const std::string& indent) {
