@@ -218,3 +218,32 @@ TEST(cluster_dbscan, generic_query_with_a_custom_metric) {
   EXPECT_EQ(r.labels, (std::vector<int>{0, 0, 0, 0, 0, 1, 1, 1, dbscan_noise}));
 }
 }  // namespace
+
+// The precomputed neighbour graph gives the labels of the query it was built from, including an
+// item that is not its own neighbour (a brute-force query reports no invalid item, not even to
+// itself) and a repeated self report; rebuilding reuses it.
+TEST(cluster_dbscan, precomputed_neighbours_equal_their_query) {
+  auto pts = blobs<double, 2>(300, 21);
+  pts[7] = v2(std::nan(""), 0);  // invalid: never its own neighbour
+  auto q = doorgeom::make_brute_force_query(
+      pts.size(), 0.6, [&](std::size_t i, std::size_t j) { return (pts[i] - pts[j]).norm(); },
+      [&](std::size_t i) { return doorgeom::all_finite(pts[i]); });
+  doorgeom::precomputed_neighbours g;
+  for (int round = 0; round < 2; ++round) {
+    g.build(pts.size(), [&](std::size_t i, auto&& visit) {
+      q.for_each_neighbour(i, [&](std::size_t j) {
+        if (j >= i) visit(j);
+        if (j == i) visit(j);  // reported twice: counted once
+        return true;
+      });
+    });
+    for (std::size_t min_pts : {1, 3, 6}) {
+      const auto direct = doorgeom::dbscan(q, min_pts);
+      const auto graph = doorgeom::dbscan(g, min_pts);
+      EXPECT_EQ(direct.labels, graph.labels);
+      EXPECT_EQ(direct.is_core, graph.is_core);
+      EXPECT_EQ(graph.labels[7], dbscan_noise);
+    }
+  }
+  EXPECT_EQ(g.size(), pts.size());
+}

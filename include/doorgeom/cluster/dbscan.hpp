@@ -154,6 +154,65 @@ template <class Query>
   return out;
 }
 
+/// Precomputed neighbour lists (compressed sparse rows), a query for dbscan_into when the
+/// neighbour relation is expensive to evaluate: each pair is evaluated once instead of once per
+/// direction and pass. `build(n, scan)` calls `scan(i, visit)` for every i; scan must call
+/// `visit(j)` (returning bool; the result is ignored) for i itself when i is its own neighbour
+/// and for every neighbour j > i, each once. The relation is stored symmetrically. Memory is
+/// reused across builds.
+class precomputed_neighbours {
+ public:
+  template <class Scan>
+  void build(std::size_t n, Scan&& scan) {
+    n_ = n;
+    start_.assign(n + 1, 0);
+    self_.assign(n, 0);
+    edges_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      scan(i, [&](std::size_t j) {
+        if (j == i) {
+          if (!self_[i]) ++start_[i + 1];
+          self_[i] = 1;
+        } else if (j > i && j < n) {
+          ++start_[i + 1];
+          ++start_[j + 1];
+          edges_.push_back({i, j});
+        }
+        return true;
+      });
+    }
+    for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
+    adj_.resize(start_[n]);
+    fill_.assign(start_.begin(), start_.end() - 1);
+    // Self first (the core test stops early), then the pairs in both directions.
+    for (std::size_t i = 0; i < n; ++i)
+      if (self_[i]) adj_[fill_[i]++] = i;
+    for (const auto& [i, j] : edges_) {
+      adj_[fill_[i]++] = j;
+      adj_[fill_[j]++] = i;
+    }
+  }
+
+  std::size_t size() const noexcept { return n_; }
+
+  template <class Visit>
+  void for_each_neighbour(std::size_t i, Visit&& visit) const {
+    for (std::size_t k = start_[i]; k < start_[i + 1]; ++k)
+      if (!visit(adj_[k])) return;
+  }
+
+  /// Core flags for dbscan_into: the degree (self included) against min_pts.
+  void mark_core(std::size_t min_pts, std::vector<std::uint8_t>& is_core) const {
+    for (std::size_t i = 0; i < n_; ++i) is_core[i] = start_[i + 1] - start_[i] >= min_pts ? 1 : 0;
+  }
+
+ private:
+  std::size_t n_ = 0;
+  std::vector<std::size_t> start_, adj_, fill_;
+  std::vector<std::pair<std::size_t, std::size_t>> edges_;
+  std::vector<std::uint8_t> self_;
+};
+
 /// The O(n) per item reference query: every valid j with distance(i, j) <= eps. `distance(i, j)`
 /// takes two indices; it is always called with i <= j so that a distance that is symmetric only
 /// up to rounding still gives a symmetric neighbour relation. `valid(i)` excludes items.

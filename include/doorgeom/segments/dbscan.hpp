@@ -369,12 +369,20 @@ class segment_index_query {
 
   template <class Visit>
   void for_each_neighbour(std::size_t i, Visit&& visit) const {
+    for_each_neighbour_from(i, 0, visit);
+  }
+
+  /// As for_each_neighbour, but only neighbours j >= first; candidates below `first` are
+  /// skipped before their distance is evaluated (precomputed_neighbours::build uses first = i, so that
+  /// each pair's distance is computed once).
+  template <class Visit>
+  void for_each_neighbour_from(std::size_t i, std::size_t first, Visit&& visit) const {
     if (!valid_[i]) return;
     const box& bi = box_[i];
     const cell_range& ri = range_[i];
     if (is_large(ri)) {
       // A large query scans everything (there are few of these).
-      for (std::size_t j = 0; j < n_; ++j)
+      for (std::size_t j = first; j < n_; ++j)
         if (valid_[j] && boxes_near(bi, box_[j]) && near(i, j) && !visit(j)) return;
       return;
     }
@@ -383,6 +391,7 @@ class segment_index_query {
     const std::uint32_t qx0 = cell_x(bi.x0), qx1 = cell_x(bi.x1);
     const std::uint32_t qy0 = cell_y(bi.y0), qy1 = cell_y(bi.y1);
     auto consider = [&](std::uint32_t x, std::uint32_t y, std::size_t j) {
+      if (j < first) return true;
       const cell_range& rj = range_[j];
       if (x != std::max(qx0, rj.x0) || y != std::max(qy0, rj.y0)) return true;
       return !(boxes_near(bi, box_[j]) && near(i, j)) || visit(j);
@@ -406,7 +415,7 @@ class segment_index_query {
       }
     }
     for (const std::size_t j : large_)
-      if (boxes_near(bi, box_[j]) && near(i, j) && !visit(j)) return;
+      if (j >= first && boxes_near(bi, box_[j]) && near(i, j) && !visit(j)) return;
   }
 
   /// Index statistics (for tests and benchmarks).
@@ -471,10 +480,11 @@ class segment_index_query {
   bool dense_ = true;
 };
 
-/// Workspace for segment DBSCAN: the index and the expansion stack.
+/// Workspace for segment DBSCAN: the index, the neighbour graph and the expansion stack.
 template <class Scalar, class Distance = modified_segment_distance>
 struct segment_dbscan_workspace {
   segment_index_query<Scalar, Distance> index;
+  precomputed_neighbours graph;
   dbscan_workspace dbscan;
 };
 
@@ -489,7 +499,12 @@ void segment_dbscan_into(const std::vector<segment<Scalar>>& segments,
   DOORGEOM_CHECK(params.eps > 0, "eps must be > 0");
   DOORGEOM_CHECK(params.min_pts >= 1, "min_pts must be >= 1");
   ws.index.build(segments.data(), segments.size(), params.eps, distance);
-  dbscan_into(ws.index, params.min_pts, out, ws.dbscan);
+  // Each pair's distance once: the index reports i itself and its neighbours j > i, the graph
+  // stores both directions.
+  ws.graph.build(segments.size(), [&](std::size_t i, auto&& visit) {
+    ws.index.for_each_neighbour_from(i, i, visit);
+  });
+  dbscan_into(ws.graph, params.min_pts, out, ws.dbscan);
 }
 
 /// DBSCAN on segments; see segment_dbscan_into.
