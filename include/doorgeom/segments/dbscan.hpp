@@ -77,6 +77,9 @@
 /// every query scans. The cell side is max(eps, mean expanded box side). The cells are a dense
 /// array of per-cell lists (built by counting sort) unless that array would be much larger than
 /// the entries (sparse scenes, far outliers); then sorted (cell, segment) keys are searched.
+/// `segment_dbscan_into` asks the index once per segment for its neighbours j >= i only and runs
+/// DBSCAN on the resulting `precomputed_neighbours` lists, so every pair's distance is evaluated
+/// once (DBSCAN itself would query each neighbourhood in both passes and from both ends).
 ///
 /// The segment distance concept (`Distance`):
 /// \code
