@@ -10,6 +10,7 @@
 
 #include <doorgeom/segments/dbscan.hpp>
 
+#include "support/allocation_counter.hpp"
 #include "support/fragmented_lines.hpp"
 
 namespace {
@@ -226,3 +227,30 @@ TEST(segments_dbscan, workspace_reuse) {
   EXPECT_GT(a.cluster_count, 10u);
 }
 }  // namespace
+
+// A reused workspace (index, neighbour lists, stack) and result: the second call on the same
+// segments allocates nothing, for both distances, and gives the same labels.
+TEST(segments_dbscan, workspace_reuse_allocates_nothing) {
+#ifdef DOORGEOM_NO_ALLOCATION_COUNTER
+  GTEST_SKIP() << "allocation counter disabled in sanitizer builds";
+#else
+  const auto segs = doorgeom_test::tiled_fragment_scenes(1000, 3);
+  doorgeom::segment_dbscan_workspace<double, doorgeom::modified_segment_distance> wm;
+  doorgeom::segment_dbscan_workspace<double, doorgeom::standard_segment_distance> wst;
+  doorgeom::dbscan_result rm, rs;
+  doorgeom::segment_dbscan_into(segs, {}, doorgeom::modified_segment_distance{}, rm, wm);
+  doorgeom::segment_dbscan_into(segs, {}, doorgeom::standard_segment_distance{}, rs, wst);
+  const auto labels_m = rm.labels, labels_s = rs.labels;
+  std::size_t allocations = 0;
+  {
+    doorgeom::test::count_allocations scope;
+    doorgeom::segment_dbscan_into(segs, {}, doorgeom::modified_segment_distance{}, rm, wm);
+    doorgeom::segment_dbscan_into(segs, {}, doorgeom::standard_segment_distance{}, rs, wst);
+    allocations = scope.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(rm.labels, labels_m);
+  EXPECT_EQ(rs.labels, labels_s);
+  EXPECT_GT(rm.cluster_count, 0u);
+#endif
+}
