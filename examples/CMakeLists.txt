@@ -55,7 +55,14 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
            --params ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_params.json)
   set_tests_properties(cli_eval_lines_params PROPERTIES FIXTURES_REQUIRED eval_lines_ds
                        PASS_REGULAR_EXPRESSION "preset paper.*${row}")
+  add_test(NAME cli_eval_lines_truth_segments COMMAND doorgeom_cli eval lines ${eval_ds} --segments truth)
+  set_tests_properties(cli_eval_lines_truth_segments PROPERTIES FIXTURES_REQUIRED eval_lines_ds
+                       PASS_REGULAR_EXPRESSION "segments from the ground truth.*${row}")
   set(expect ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect_exit.cmake)
+  add_test(NAME cli_eval_lines_bad_segments
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines;${eval_ds};--segments;hough"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=--segments must be lsd or truth" -P ${expect})
+  set_tests_properties(cli_eval_lines_bad_segments PROPERTIES FIXTURES_REQUIRED eval_lines_ds)
   add_test(NAME cli_eval_lines_bad_dir
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines;${CMAKE_CURRENT_BINARY_DIR}/no_such_dataset"
                    -DEXPECT_STATUS=2 "-DEXPECT_STDERR=not a doorgeom-synth dataset" -P ${expect})

@@ -137,6 +137,28 @@ TEST(detect_line_door, broken_verticals_are_merged_first) {
   EXPECT_TRUE(f.detect(p).doors.empty());
 }
 
+
+TEST(detect_line_door, merge_others_joins_a_broken_head_line) {
+  // The head line comes in two pieces with a 6 px gap: the best piece alone reaches only one
+  // corner (Delta = 1 - 53/100), the merged line reaches both (Delta = 1).
+  frame f;
+  f.add(seg(250, 60, 250, 420));
+  f.add(seg(350, 60, 350, 420));
+  f.add(seg(250, 60, 350, 60));  // the edge image shows the whole head line
+  f.segments.back() = seg(250, 60, 297, 60);
+  f.segments.push_back(seg(303, 60, 350, 60));
+  dg::line_door_params p;
+  p.min_confidence = 0;
+  const auto apart = f.detect(p);
+  ASSERT_EQ(apart.doors.size(), 1u);
+  EXPECT_NEAR(apart.doors[0].delta, 1.0 - 53.0 / 100.0, 1e-9);
+  p.merge_others = true;
+  const auto merged = f.detect(p);
+  ASSERT_EQ(merged.doors.size(), 1u);
+  EXPECT_NEAR(merged.doors[0].delta, 1.0, 1e-9);
+  EXPECT_TRUE(dg::line_door_params::improved().merge_others);
+  EXPECT_FALSE(dg::line_door_params::paper().merge_others);
+}
 TEST(detect_line_door, degenerate_inputs_give_empty_results) {
   auto all_rules = dg::line_door_params::improved();
   all_rules.bottom_evidence = all_rules.foot_line_evidence = true;

@@ -2,8 +2,8 @@
 // Quality floors of the line-door detector on synthetic corridors with exact ground truth (scoring
 // rules in synth/score_doors.hpp), on held-out seed 1 (doorgeom's improved defaults were chosen on
 // seed 7). Two sets: corridor_door_views (the camera aimed at a closed door; 40 frames, 22
-// in-scope doors) and the corridor_lines itself (40 frames, 5 in-scope doors: most of its
-// doors are open, cut by the border or too small). The full-set figures (300 frames each) are in
+// in-scope doors) and the corridor_lines itself (120 frames, 15 in-scope doors: most of
+// its doors are open, cut by the border or narrower than 0.05 W). The full-set figures (300 frames each) are in
 // the README (`doorgeom eval lines`); these reduced sets guard against regressions with floors a
 // little under what they measure. Both the paper's preset and doorgeom's improved defaults run;
 // each frame is rendered once.
@@ -61,7 +61,7 @@ dg::synth::door_score run(const std::string& preset, std::size_t n, const dg::li
               total.detections);
   return total;
 }
-constexpr std::size_t kViews = 40, kCorridor = 40;
+constexpr std::size_t kViews = 40, kCorridor = 120;
 }  // namespace
 
 TEST(detect_line_door_quality, improved_defaults_keep_precision_and_recall) {
@@ -86,11 +86,11 @@ TEST(detect_line_door_quality, paper_preset_finds_the_doors_but_keeps_look_alike
 TEST(detect_line_door_quality, corridor_lines_improved_beats_paper_precision) {
   const auto imp = run("corridor_lines", kCorridor, dg::line_door_params::improved(), "improved");
   const auto pap = run("corridor_lines", kCorridor, dg::line_door_params::paper(), "paper");
-  EXPECT_EQ(imp.counts.true_positives + imp.counts.false_negatives, 5u);
+  EXPECT_EQ(imp.counts.true_positives + imp.counts.false_negatives, 15u);
   const auto a = imp.counts.scores(), b = pap.counts.scores();
-  EXPECT_GE(a.recall, 0.79);     // measured 1.000 (5 of 5)
-  EXPECT_GE(a.precision, 0.80);  // measured 1.000 (5 of 5)
-  EXPECT_GE(b.recall, 0.79);     // measured 1.000
-  EXPECT_LE(double(imp.distractor_fp), 0.1 * double(imp.detections));  // measured 0 of 11
-  EXPECT_GT(a.precision, b.precision + 0.3);  // measured 1.000 against 0.263
+  EXPECT_GE(a.recall, 0.6);      // measured 0.667 (10 of 15)
+  EXPECT_GE(a.precision, 0.90);  // measured 1.000 (10 of 10)
+  EXPECT_GE(b.recall, 0.73);     // measured 0.800 (12 of 15)
+  EXPECT_LE(double(imp.distractor_fp), 0.05 * double(imp.detections));  // measured 0 of 27
+  EXPECT_GT(a.precision, b.precision + 0.5);  // measured 1.000 against 0.218
 }

@@ -136,8 +136,8 @@ void write_row(json_writer& j, const std::string& name, const row& r) {
 int run_eval_lines(const std::vector<std::string>& args) {
   static const char* usage =
       "usage: doorgeom eval lines DATASET_DIR [--preset paper|improved] [--params FILE.json] "
-      "[--iou T] [--json OUT]";
-  std::string dir, params_path, preset, json_path;
+      "[--iou T] [--segments lsd|truth] [--json OUT]";
+  std::string dir, params_path, preset, json_path, segments_from = "lsd";
   double iou_threshold = 0.5;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -148,7 +148,11 @@ int run_eval_lines(const std::vector<std::string>& args) {
     if (a == "--params") params_path = value("--params");
     else if (a == "--preset") preset = value("--preset");
     else if (a == "--json") json_path = value("--json");
-    else if (a == "--iou") {
+    else if (a == "--segments") {
+      segments_from = value("--segments");
+      if (segments_from != "lsd" && segments_from != "truth")
+        throw usage_error{"--segments must be lsd or truth"};
+    } else if (a == "--iou") {
       const std::string v = value("--iou");
       char* end = nullptr;
       iou_threshold = std::strtod(v.c_str(), &end);
@@ -198,7 +202,22 @@ int run_eval_lines(const std::vector<std::string>& args) {
       throw usage_error{error};
     const auto gray = to_gray8(img);
     const auto truth = parse_truth(read_json(base + "_truth.json"), base + "_truth.json");
-    detect_line_doors(image_view<const std::uint8_t>(gray.view()), opt.doors, opt.frontend, ws, result);
+    if (segments_from == "truth") {
+      // The door search alone: the frame's ground-truth segments instead of the detector's (the
+      // edge image for the fill ratio still comes from the front end). Separates what the
+      // segment detector loses from what the door search loses.
+      line_door_frontend(image_view<const std::uint8_t>(gray.view()), opt.frontend, ws);
+      ws.segments.clear();
+      const json doc = read_json(base + "_truth.json");
+      if (const json* segs = doc.find("segments"); segs && segs->is_array())
+        for (const auto& g : segs->a)
+          ws.segments.push_back({{float(g.number_or("x1", 0)), float(g.number_or("y1", 0))},
+                                 {float(g.number_or("x2", 0)), float(g.number_or("y2", 0))}});
+      detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
+                        gray.height(), opt.doors, ws.doors, result);
+    } else {
+      detect_line_doors(image_view<const std::uint8_t>(gray.view()), opt.doors, opt.frontend, ws, result);
+    }
     quads.clear();
     for (const auto& d : result.doors) quads.push_back(d.corners);
     const auto s = synth::score_doors(quads, truth, gray.width(), gray.height(), scoring);
@@ -212,9 +231,10 @@ int run_eval_lines(const std::vector<std::string>& args) {
     }
   }
 
-  std::printf("doorgeom eval lines: %s (%s, %zu frames), preset %s, IoU >= %.2f\n", dir.c_str(),
-              dataset_preset.c_str(), total.frames, opt.preset == "paper" ? "paper" : "improved",
-              iou_threshold);
+  std::printf("doorgeom eval lines: %s (%s, %zu frames), preset %s, IoU >= %.2f, segments from %s\n",
+              dir.c_str(), dataset_preset.c_str(), total.frames,
+              opt.preset == "paper" ? "paper" : "improved", iou_threshold,
+              segments_from == "truth" ? "the ground truth" : "doorgeom's LSD");
   std::printf("%-10s %6s %8s %6s %5s %5s %5s %7s %9s %7s %7s %s\n", "size", "frames", "in-scope",
               "detect", "TP", "FP", "FN", "ignored", "precision", "recall", "F1", "distractor FP");
   for (const auto& [name, r] : by_size) print_row(name, r);
@@ -254,7 +274,8 @@ int run_eval_lines(const std::vector<std::string>& args) {
 
 const register_command reg_eval_lines{
     {"eval lines",
-     "DATASET_DIR [--preset paper|improved] [--params FILE.json] [--iou T] [--json OUT]",
+     "DATASET_DIR [--preset paper|improved] [--params FILE.json] [--iou T] [--segments lsd|truth] "
+     "[--json OUT]",
      "score the line-segment door detector on a doorgeom-synth dataset (precision, recall, F1, "
      "false positives on distractors)",
      run_eval_lines}};

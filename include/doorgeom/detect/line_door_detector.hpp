@@ -38,7 +38,12 @@
 /// - The paper keeps every candidate that survives the filters; `min_confidence` (0 in the paper
 ///   preset) lets a user demand more, e.g. the skirting-line evidence.
 ///
-/// doorgeom's extensions (all off in `paper()`; `improved()` turns on the first two):
+/// doorgeom's extensions (all off in `paper()`; `improved()` turns on the first three):
+/// - merging the non-verticals too (`merge_others`): §3.3 merges only the verticals, "for
+///   speed"; LSD also cuts head lines and skirting lines into pieces, and a head line piece that
+///   stops short of a corner lowers Delta, a skirting piece that stops short of the door misses
+///   its rectangle. Merging them with the same rule costs little (the head and skirting searches
+///   then see fewer segments).
 /// - skirting pair search: §3.5 picks SL and SR each nearest to its bottom endpoint, which often
 ///   takes a short casing foot or floor-reflection piece and then finds SL, SR not collinear;
 ///   `skirting_pair_search` picks the collinear pair (one segment from each rectangle) with the
@@ -82,6 +87,8 @@ struct line_door_params {
   // §3.3 — vertical / non-vertical split and merging
   double vertical_tolerance_deg = 10.0;  ///< max angle to the image's vertical axis (assumption 1)
   bool merge_verticals = true;           ///< merge collinear verticals (paper: yes, verticals only)
+  bool merge_others = false;             ///< also merge the collinear non-verticals (doorgeom;
+                                         ///< paper: no, "for speed", §3.3)
   merge_params merge{};                  ///< merging thresholds
   // §3.4.1 — pairs of verticals
   double min_width_ratio = 0.05;     ///< D_ij >= 0.05 W_im (paper)
@@ -144,6 +151,8 @@ struct line_door_params {
   /// nearest-each rule of §3.5 often picks a short casing foot instead of the skirting), and
   /// verticals that converge to a vertical vanishing point (a pitched camera, theta_lr up to 10
   /// degrees) pass the parallel test; doors shorter than 0.7 (not 0.6) of the best door go.
+  /// Merging the collinear non-verticals as well as the verticals (head and skirting lines in
+  /// one piece) then raises precision and recall a little more (README).
   static line_door_params improved() {
     line_door_params p;
     p.min_confidence = 0.75;
@@ -153,6 +162,7 @@ struct line_door_params {
     p.skirting_pair_search = true;
     p.converging_thres_deg = 10.0;
     p.height_ratio = 0.7;
+    p.merge_others = true;
     return p;
   }
 
@@ -234,7 +244,7 @@ struct line_door_result {
 /// Reusable buffers: after the first frame, a frame with no more segments allocates nothing.
 template <class Scalar>
 struct line_door_workspace {
-  std::vector<segment<Scalar>> verticals_raw, verticals, others;
+  std::vector<segment<Scalar>> verticals_raw, verticals, others_raw, others;
   std::vector<std::size_t> others_by_x;
   merge_workspace merge;
   std::vector<line_door<Scalar>> candidates;
@@ -360,15 +370,19 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
 
   // 1. split (verticals oriented top -> bottom) and merge.
   ws.verticals_raw.clear();
-  ws.others.clear();
+  ws.others_raw.clear();
   const is_near_vertical vertical{p.vertical_tolerance_deg};
   for (const auto& s : segments) {
     if (is_degenerate(s) || !all_finite(s.a) || !all_finite(s.b)) continue;
     if (vertical(s))
       ws.verticals_raw.push_back(s.a.y() <= s.b.y() ? s : segment<Scalar>(s.b, s.a));
     else
-      ws.others.push_back(s);
+      ws.others_raw.push_back(s);
   }
+  if (p.merge_others)
+    merge_collinear(ws.others_raw, p.merge, ws.merge, ws.others);
+  else
+    ws.others = ws.others_raw;
   if (p.merge_verticals) {
     merge_collinear(ws.verticals_raw, p.merge, ws.merge, ws.verticals);
     for (auto& s : ws.verticals)

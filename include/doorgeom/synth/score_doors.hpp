@@ -6,8 +6,12 @@
 ///
 /// In-scope doors are the ones the paper's model is meant to find (its assumptions in §3.1 and
 /// the door-pair range of §3.4.1): closed doors whose outer frame lies entirely inside the image
-/// and whose leaf is at least `min_width_ratio` of the image wide. Every other door (open, cut by
-/// the border, too small) is "don't care": a detection overlapping one (IoU >= dont_care_iou) is
+/// and whose leaf is at least `min_width_ratio` of the image wide. The leaf's width is its
+/// horizontal chord at mid-height (the distance between its two vertical edges there), the
+/// quantity §3.4.1 bounds by D_ij >= 0.05 W; not the x extent of its outline, which a door seen
+/// at a steep angle inflates by the lean of its edges (a leaf 20 px wide whose edges lean 20 px
+/// spans 40 px in x). Every other door (open, cut by the border, too small) is "don't
+/// care": a detection overlapping one (IoU >= dont_care_iou) is
 /// neither a true nor a false positive. A detection matches an in-scope door when its IoU with
 /// the door's leaf or with its outer frame (whichever is larger: the detector may pick either
 /// pair of verticals) is >= iou_threshold, one to one (eval/detection_metrics.hpp). Unmatched,
@@ -16,6 +20,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "doorgeom/core/polygon.hpp"
@@ -51,6 +56,22 @@ inline bool polygon_inside(const polygon<double>& p, int w, int h) {
     if (!(v.x() >= 0 && v.y() >= 0 && v.x() <= w - 1 && v.y() <= h - 1)) return false;
   return true;
 }
+/// Length of the horizontal chord of a convex polygon at the middle of its y extent.
+inline double mid_height_chord(const polygon<double>& p) {
+  if (p.size() < 3) return 0;
+  double lo = p[0].y(), hi = lo;
+  for (const auto& v : p) lo = std::min(lo, v.y()), hi = std::max(hi, v.y());
+  const double y = (lo + hi) / 2;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto& a = p[i];
+    const auto& b = p[(i + 1) % p.size()];
+    if ((a.y() - y) * (b.y() - y) > 0 || a.y() == b.y()) continue;  // edge does not cross y
+    const double x = a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y());
+    x0 = std::min(x0, x), x1 = std::max(x1, x);
+  }
+  return x1 > x0 ? x1 - x0 : 0;
+}
 }  // namespace detail
 
 /// True when `d` is an in-scope door of a width x height frame (file comment).
@@ -58,9 +79,7 @@ inline bool in_scope(const door_truth& d, int width, int height, const door_scor
   if (d.open || !d.has_leaf) return false;
   const polygon<double>& outline = d.frame_px.size() >= 3 ? d.frame_px : d.leaf_px;
   if (!detail::polygon_inside(outline, width, height) || d.leaf_px.size() < 3) return false;
-  double lo = d.leaf_px[0].x(), hi = lo;
-  for (const auto& v : d.leaf_px) lo = std::min(lo, v.x()), hi = std::max(hi, v.x());
-  return hi - lo >= s.min_width_ratio * width;
+  return detail::mid_height_chord(convex_hull(d.leaf_px)) >= s.min_width_ratio * width;
 }
 
 /// Score detected door quadrilaterals (any corner order) against one frame's truth.
