@@ -378,19 +378,12 @@ class point_grid_query {
   /// Core flags for dbscan_into: |N_eps(p)| >= min_pts, p counted, computed in the sorted
   /// (cell) order for locality. `is_core` has size() entries, all 0 on entry.
   void mark_core(std::size_t min_pts, std::vector<std::uint8_t>& is_core) const {
-    const std::size_t cells = cell_keys_.size();
-    for (std::size_t c = 0; c < cells; ++c) {
+    for (std::size_t c = 0; c < cell_keys_.size(); ++c)
       for (std::size_t e0 = cell_start_[c]; e0 < cell_start_[c + 1]; ++e0) {
-        const point p = sorted_points_[e0];
         std::size_t count = 0;
-        for (std::size_t q = run_start_[c]; q < run_start_[c + 1] && count < min_pts; ++q) {
-          const std::size_t end = cell_start_[runs_[q].last];
-          for (std::size_t e = cell_start_[runs_[q].first]; e < end; ++e)
-            if (within(sorted_points_[e], p, eps2_) && ++count >= min_pts) break;
-        }
+        scan(c, sorted_points_[e0], [&](std::size_t) { return ++count < min_pts; });
         is_core[sorted_index_[e0]] = count >= min_pts ? 1 : 0;
       }
-    }
   }
 
   template <class Visit>
@@ -398,15 +391,7 @@ class point_grid_query {
     const std::size_t c = cell_of_[i];
     if (c == invalid_cell) return;
     // The query point is read from the sorted copy (bitwise the input value).
-    const point p = sorted_points_[pos_of_[i]];
-    for (std::size_t q = run_start_[c]; q < run_start_[c + 1]; ++q) {
-      const std::size_t end = cell_start_[runs_[q].last];
-      for (std::size_t e = cell_start_[runs_[q].first]; e < end; ++e) {
-        if (within(sorted_points_[e], p, eps2_)) {
-          if (!visit(sorted_index_[e])) return;
-        }
-      }
-    }
+    scan(c, sorted_points_[pos_of_[i]], [&](std::size_t e) { return visit(sorted_index_[e]); });
   }
 
   /// Number of occupied cells (for tests and benchmarks).
@@ -420,6 +405,17 @@ class point_grid_query {
   struct run {
     std::size_t first, last;  // cell indices [first, last)
   };
+
+  // Visits the sorted positions e of the points within eps of p, p in cell c, in storage order,
+  // until visit(e) returns false.
+  template <class Visit>
+  void scan(std::size_t c, const point& p, Visit&& visit) const {
+    for (std::size_t q = run_start_[c]; q < run_start_[c + 1]; ++q) {
+      const std::size_t end = cell_start_[runs_[q].last];
+      for (std::size_t e = cell_start_[runs_[q].first]; e < end; ++e)
+        if (within(sorted_points_[e], p, eps2_) && !visit(e)) return;
+    }
+  }
 
   // |a - b|^2 <= eps2, written out (the same sum, in the same order, as squaredNorm(), and
   // compared in double like the brute-force reference).
