@@ -124,15 +124,17 @@ void bm_segment_pair_measures(benchmark::State& state) {
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(kBatch));
 }
 
-template <class S>
-void bm_line_intersection(benchmark::State& state) {
+// Intersects s[i] with t[i] through `meet` (returns an optional point) over one batch per
+// iteration; counts the hit rate.
+template <class S, class Meet>
+void run_intersections(benchmark::State& state, Meet meet) {
   const auto s = random_segments<S>(kBatch, 5);
   const auto t = random_segments<S>(kBatch, 6);
   std::size_t found = 0;
   for (auto _ : state) {
     S acc = 0;
     for (std::size_t i = 0; i < kBatch; ++i)
-      if (auto p = doorgeom::intersect(doorgeom::line<S>::through(s[i]), doorgeom::line<S>::through(t[i]))) {
+      if (auto p = meet(s[i], t[i])) {
         acc += p->x();
         ++found;
       }
@@ -143,21 +145,17 @@ void bm_line_intersection(benchmark::State& state) {
 }
 
 template <class S>
+void bm_line_intersection(benchmark::State& state) {
+  run_intersections<S>(state, [](const doorgeom::segment<S>& a, const doorgeom::segment<S>& b) {
+    return doorgeom::intersect(doorgeom::line<S>::through(a), doorgeom::line<S>::through(b));
+  });
+}
+
+template <class S>
 void bm_segment_intersection(benchmark::State& state) {
-  const auto s = random_segments<S>(kBatch, 5);
-  const auto t = random_segments<S>(kBatch, 6);
-  std::size_t found = 0;
-  for (auto _ : state) {
-    S acc = 0;
-    for (std::size_t i = 0; i < kBatch; ++i)
-      if (auto p = doorgeom::intersect(s[i], t[i])) {
-        acc += p->x();
-        ++found;
-      }
-    keep(acc);
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(kBatch));
-  state.counters["hit_rate"] = double(found) / double(state.iterations() * kBatch);
+  run_intersections<S>(state, [](const doorgeom::segment<S>& a, const doorgeom::segment<S>& b) {
+    return doorgeom::intersect(a, b);
+  });
 }
 
 template <class S>

@@ -17,25 +17,11 @@ namespace {
 using doorgeom::segment2d;
 using doorgeom::vec2;
 
-std::vector<segment2d> cluster_at(double deg, std::uint64_t seed) {
-  doorgeom::random_engine rng(seed);
-  const double r = deg * 3.14159265358979323846 / 180;
-  const vec2<double> o(100, 200), d(std::cos(r), std::sin(r)), n(-d.y(), d.x());
-  std::vector<segment2d> out;
-  for (int k = 0; k < 12; ++k) {
-    const double t0 = 25.0 * k + rng.uniform(0.0, 3.0), t1 = 25.0 * k + 22 + rng.uniform(0.0, 3.0);
-    out.emplace_back(o + t0 * d + rng.normal(0.0, 0.4) * n, o + t1 * d + rng.normal(0.0, 0.4) * n);
-  }
-  for (int k = 0; k < 3; ++k) {
-    const vec2<double> p = o + rng.uniform(0.0, 300.0) * d + rng.uniform(5.0, 15.0) * n;
-    out.emplace_back(p, p + 10.0 * vec2<double>(std::cos(r + 0.3), std::sin(r + 0.3)));
-  }
-  return out;
-}
+using doorgeom_test::ransac_cluster_at;
 
 void bm_ransac_prototype_cluster(benchmark::State& state) {
   const double deg = double(state.range(0));
-  const auto segs = cluster_at(deg, 1);
+  const auto segs = ransac_cluster_at(deg, 1);
   std::vector<std::size_t> members(segs.size());
   for (std::size_t i = 0; i < members.size(); ++i) members[i] = i;
   doorgeom::line_prototype_params params;

@@ -14,6 +14,8 @@
 #include <doorgeom/core/random.hpp>
 #include <doorgeom/segments/ransac_line.hpp>
 
+#include "support/fragmented_lines.hpp"
+
 namespace {
 using doorgeom::segment2d;
 using doorgeom::vec2;
@@ -157,23 +159,7 @@ TEST(segments_ransac_line, bad_parameters_throw_naming_them) {
   EXPECT_THROW((void)doorgeom::line_prototypes(segs, {0, 0}), std::invalid_argument);
 }
 
-// A cluster: a line from (100, 200) of length 300 at `deg`, broken into 12 noisy fragments, plus
-// 3 stray fragments that DBSCAN let in.
-std::vector<segment2d> cluster_at(double deg, std::uint64_t seed) {
-  doorgeom::random_engine rng(seed);
-  const double r = deg * 3.14159265358979323846 / 180;
-  const vec2<double> o(100, 200), d(std::cos(r), std::sin(r)), n(-d.y(), d.x());
-  std::vector<segment2d> out;
-  for (int k = 0; k < 12; ++k) {
-    const double t0 = 25.0 * k + rng.uniform(0.0, 3.0), t1 = 25.0 * k + 22 + rng.uniform(0.0, 3.0);
-    out.emplace_back(o + t0 * d + rng.normal(0.0, 0.4) * n, o + t1 * d + rng.normal(0.0, 0.4) * n);
-  }
-  for (int k = 0; k < 3; ++k) {
-    const vec2<double> p = o + rng.uniform(0.0, 300.0) * d + rng.uniform(5.0, 15.0) * n;
-    out.emplace_back(p, p + 10.0 * vec2<double>(std::cos(r + 0.3), std::sin(r + 0.3)));
-  }
-  return out;
-}
+using doorgeom_test::ransac_cluster_at;
 
 double angle_error_deg(const doorgeom::line2d& l, double deg) {
   const double r = deg * 3.14159265358979323846 / 180;
@@ -187,7 +173,7 @@ TEST(segments_ransac_line, vertical_cluster_fits_as_well_as_horizontal) {
     double err[2], len[2];
     const double angles[2] = {0.0, 90.0};
     for (int k = 0; k < 2; ++k) {
-      const auto segs = cluster_at(angles[k], seed);
+      const auto segs = ransac_cluster_at(angles[k], seed);
       const std::vector<int> labels(segs.size(), 0);
       doorgeom::line_prototype_params p;
       p.ransac.seed = seed;
@@ -213,7 +199,7 @@ TEST(segments_ransac_line, vertical_cluster_fits_as_well_as_horizontal) {
 }
 
 TEST(segments_ransac_line, refit_is_total_least_squares_of_the_inliers) {
-  const auto segs = cluster_at(37, 4);
+  const auto segs = ransac_cluster_at(37, 4);
   std::vector<vec2<double>> pts;
   for (const auto& s : segs) doorgeom::interpolate_segment(s, 1.0, pts);
   const doorgeom::line_model<double> model{pts.data(), pts.size()};
@@ -242,7 +228,7 @@ TEST(segments_ransac_line, refit_is_total_least_squares_of_the_inliers) {
 }
 
 TEST(segments_ransac_line, seeded_and_deterministic) {
-  const auto segs = cluster_at(12, 2);
+  const auto segs = ransac_cluster_at(12, 2);
   const std::vector<int> labels(segs.size(), 0);
   doorgeom::line_prototype_params p;
   p.ransac.seed = 77;
@@ -276,8 +262,8 @@ TEST(segments_ransac_line, interpolation_is_proportional_to_length) {
 TEST(segments_ransac_line, several_clusters_noise_short_and_degenerate) {
   std::vector<segment2d> segs;
   std::vector<int> labels;
-  for (const auto& s : cluster_at(0, 1)) segs.push_back(s), labels.push_back(2);   // long
-  for (const auto& s : cluster_at(90, 2)) segs.push_back(s), labels.push_back(0);  // long
+  for (const auto& s : ransac_cluster_at(0, 1)) segs.push_back(s), labels.push_back(2);   // long
+  for (const auto& s : ransac_cluster_at(90, 2)) segs.push_back(s), labels.push_back(0);  // long
   segs.emplace_back(5, 5, 15, 5), labels.push_back(1);    // 10 px: below min_length 20
   segs.emplace_back(7, 7, 7, 7), labels.push_back(3);     // one point: no line
   segs.emplace_back(0, 0, 500, 0), labels.push_back(-1);  // noise: ignored
@@ -301,7 +287,7 @@ TEST(segments_ransac_line, several_clusters_noise_short_and_degenerate) {
 
 TEST(segments_ransac_line, float_instantiation) {
   std::vector<doorgeom::segment2f> segs;
-  for (const auto& s : cluster_at(90, 3)) segs.push_back(s.cast<float>());
+  for (const auto& s : ransac_cluster_at(90, 3)) segs.push_back(s.cast<float>());
   const auto p = doorgeom::line_prototypes(segs, std::vector<int>(segs.size(), 0));
   ASSERT_EQ(p.size(), 1u);
   EXPECT_NEAR(std::abs(p[0].fitted.direction.y()), 1.0f, 1e-4f);

@@ -3,7 +3,8 @@
 // Synthetic test data for the thesis' Table 4.1 experiment (monocular-depth thesis §4.2.4,
 // Appendix A, Figures A.1-A.5): ground-truth lines in a 600 x 400 image, each broken into noisy
 // fragments the way LSD breaks an edge, the fragment's line index as its ground-truth label.
-// Shared by tests/test_segments_table41.cpp, the benchmarks and tests/peers/peer_dump.cpp.
+// Shared by tests/test_segments_table41.cpp, the benchmarks and tests/peers/peer_dump.cpp;
+// also the RANSAC prototype cluster of tests/test_segments_ransac_line.cpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -161,6 +162,26 @@ std::vector<Eigen::Matrix<double, D, 1>> blob_points(std::size_t n, std::uint64_
     pts.push_back(p);
   }
   return pts;
+}
+
+// One segment-DBSCAN cluster for the RANSAC line prototypes (thesis §4.2.5): a line from
+// (100, 200) of length 300 px at `deg`, broken into 12 noisy fragments, plus 3 stray fragments
+// that DBSCAN let in. Shared by tests/test_segments_ransac_line.cpp and its benchmark.
+inline std::vector<doorgeom::segment2d> ransac_cluster_at(double deg, std::uint64_t seed) {
+  using doorgeom::vec2;
+  doorgeom::random_engine rng(seed);
+  const double r = deg * 3.14159265358979323846 / 180;
+  const vec2<double> o(100, 200), d(std::cos(r), std::sin(r)), n(-d.y(), d.x());
+  std::vector<doorgeom::segment2d> out;
+  for (int k = 0; k < 12; ++k) {
+    const double t0 = 25.0 * k + rng.uniform(0.0, 3.0), t1 = 25.0 * k + 22 + rng.uniform(0.0, 3.0);
+    out.emplace_back(o + t0 * d + rng.normal(0.0, 0.4) * n, o + t1 * d + rng.normal(0.0, 0.4) * n);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const vec2<double> p = o + rng.uniform(0.0, 300.0) * d + rng.uniform(5.0, 15.0) * n;
+    out.emplace_back(p, p + 10.0 * vec2<double>(std::cos(r + 0.3), std::sin(r + 0.3)));
+  }
+  return out;
 }
 
 }  // namespace doorgeom_test
