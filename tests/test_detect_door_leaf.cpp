@@ -112,6 +112,53 @@ TEST(detect_door_leaf, handle_shadow_joined_to_a_glass_inlay) {
   EXPECT_GT(without.candidates[0].handle_width, 0.4) << "the whole joined hole";
 }
 
+// Fig. 9(b): a glass pane (no depth) through the leaf's whole visible height at 0.9 m splits the
+// leaf into two strips, each narrower than min_region_width; strip_merge_angle rates the pair as
+// one leaf, whose edges are the outer edges of the strips.
+TEST(detect_door_leaf, glass_pane_splitting_the_leaf_into_strips) {
+  doorgeom_test::door_scene s = near_scene();
+  s.distance = 0.9f;  // view from 0.33 to 1.15 m above the floor: all of it beside the pane
+  s.glass_x0 = 0.3f * s.door_width;
+  s.glass_x1 = 0.7f * s.door_width;
+  s.glass_y0 = 0.3f;
+  s.glass_y1 = 1.8f;
+  const auto cloud = s.render();
+  auto p = door_leaf_params::improved();
+  doorgeom::door_leaf_workspace ws;
+  const auto with = doorgeom::detect_door_leaves(cloud.view(), p, ws);
+  EXPECT_EQ(ws.strip_pairs.size(), 1u) << "the two strips of the leaf, and no wall pair";
+  ASSERT_FALSE(with.doors.empty());
+  const auto& d = with.doors[0];
+  EXPECT_NEAR(d.width, s.door_width, 0.04);
+  EXPECT_NEAR(d.corners[0].x(), s.door_x, 0.03f);
+  EXPECT_NEAR(d.corners[1].x(), s.door_x + s.door_width, 0.03f);
+  EXPECT_NEAR(d.plane.d, s.distance + s.recess, 0.02);
+  ASSERT_TRUE(d.has_handle);
+  EXPECT_NEAR(d.handle_floor, s.handle_floor, 0.05);
+  EXPECT_LT(d.handle_width, 0.2) << "the pane is a hole of the leaf, not its handle";
+  p.strip_merge_angle = 0.0f;  // the paper: each strip is pruned as too narrow
+  EXPECT_TRUE(doorgeom::detect_door_leaves(cloud.view(), p, ws).candidates.empty());
+  EXPECT_TRUE(ws.strip_pairs.empty());
+  EXPECT_TRUE(doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::paper()).doors.empty());
+}
+
+// The wall beside a recessed panel (a bricked-up doorway's niche, 3 cm behind the wall) is two
+// coplanar strips too, but the gap between them is a surface, not a hole: not merged.
+TEST(detect_door_leaf, strips_beside_a_niche_are_not_merged) {
+  doorgeom_test::door_scene s = near_scene();
+  s.distance = 0.9f;
+  s.recess = 0.03f;
+  s.handle = false;
+  const auto cloud = s.render();
+  auto p = door_leaf_params::improved();
+  doorgeom::door_leaf_workspace ws;
+  (void)doorgeom::detect_door_leaves(cloud.view(), p, ws);
+  EXPECT_TRUE(ws.strip_pairs.empty());
+  p.strip_gap_band = 0.0f;  // without the gap test the two wall strips would be merged
+  (void)doorgeom::detect_door_leaves(cloud.view(), p, ws);
+  EXPECT_EQ(ws.strip_pairs.size(), 1u);
+}
+
 TEST(detect_door_leaf, no_handle_no_door_and_plain_wall) {
   auto s = near_scene();
   s.handle = false;

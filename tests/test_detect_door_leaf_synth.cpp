@@ -39,10 +39,11 @@ TEST(detect_door_leaf_synth, reduced_table_two_floors) {
     }
   EXPECT_EQ(t[0].doors, 24);
   EXPECT_EQ(t[0].negatives, 6);
-  // Improved preset: measured 21 of 24 when this floor was set (18 before the frame-step edges,
-  // DIN widths and joined-handle split); no false positive at 0.8.
+  // Improved preset: measured 22 of 24 when this floor was set (21 before the coplanar-strip
+  // merge found the glass-split type 8 at 0.9 m, 18 before the frame-step edges, DIN widths and
+  // joined-handle split; the two misses are type 4, Fig. 9a); no false positive at 0.8.
   EXPECT_EQ(t[0].false_positives, 0);
-  EXPECT_GE(t[0].hits, 20) << t[0].hits << " of " << t[0].doors << " doors detected (improved)";
+  EXPECT_GE(t[0].hits, 22) << t[0].hits << " of " << t[0].doors << " doors detected (improved)";
   // Paper preset: measured 7 of 24 (Table I's 1 cm handle-height deviation rejects most handles).
   EXPECT_EQ(t[1].false_positives, 0);
   EXPECT_GE(t[1].hits, 6) << t[1].hits << " of " << t[1].doors << " doors detected (paper)";

@@ -111,6 +111,26 @@ struct door_leaf_params {
   /// (duplicates of one leaf are dropped as usual).
   float leaf_edge_step = 0.0f;
   float edge_min_fill = 0.2f;  ///< see leaf_edge_step, fraction
+  /// Coplanar strips (doorgeom; 0 = off, the paper), rad: a glass pane that runs through the
+  /// visible height of a leaf (Fig. 9b; from close up the view holds only the part of the leaf
+  /// beside the pane) gives no returns, so the leaf is grown as two vertical strips, each
+  /// narrower than min_region_width, and pruned. Two regions are also rated as one leaf candidate
+  /// (their union, from step 5 on) when both are vertical, at least min_region_height tall and
+  /// at most max_region_width wide, at least one of them is narrower than min_region_width, their
+  /// plane-fit normals differ by at most this angle, their centroids lie in one plane (the offset
+  /// between them along the mean normal is within the refill slab, refill_depth_margin + c z^2),
+  /// they lie side by side with a gap between them, their heights overlap by at least half the
+  /// shorter one, and the union is min_region_width to max_region_width wide. With
+  /// leaf_edge_step, the leaf's left edge is found from the left strip and its right edge from
+  /// the right strip, so the empty columns of the glass do not end the leaf; the pane is then a
+  /// hole of the leaf (no handle: a hole that spans the leaf's visible height is not split).
+  /// The gap between the strips (over their common height) must be a hole in the depth image:
+  /// glass returns nothing, or the room behind it; a pair whose gap holds, within
+  /// strip_gap_band of the strips' plane, more than half the voxel centroids of a surface
+  /// filling it (one per voxel.leaf_size^2) is not merged (the wall beside a bricked-up
+  /// doorway's niche, 3 cm behind it, is two coplanar strips too).
+  float strip_merge_angle = 0.0f;
+  float strip_gap_band = 0.2f;  ///< see strip_merge_angle, metres
   vertical_lines_params lines{};             ///< §III-C frame lines
   /// Each side's height is the longest run (gaps <= lines.max_gap) of leaf points within
   /// edge_band inside its frame line, metres: robust to the sparse, broken border of a far leaf
@@ -173,6 +193,8 @@ struct door_leaf_params {
     p.leaf_edge_step = 0.4f;
     // A handle's shadow joined to a glass inlay's hole.
     p.handle_split_deviations = 2.0f;
+    // A leaf split by a glass pane into two strips (Fig. 9b) is rated as one leaf.
+    p.strip_merge_angle = 0.1745f;
     return p;
   }
 };
@@ -229,6 +251,14 @@ struct door_leaf_workspace {
   std::vector<std::pair<float, float>> segments;
   std::vector<std::uint32_t> col_cnt, col_tmp;
   std::vector<double> floor_heights;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> strip_pairs;  ///< merged region pairs
+  std::vector<std::uint32_t> unit_idx;                               ///< a region or pair's points
+  std::vector<Eigen::Vector3f> part_pts;
+  struct strip_info {
+    Eigen::Vector3f normal = Eigen::Vector3f::Zero(), centroid = Eigen::Vector3f::Zero();
+    bool usable = false, narrow = false;
+  };
+  std::vector<strip_info> strips;
   euclidean_cluster_workspace clusters;
   door_leaf_result result;
 };
@@ -323,6 +353,84 @@ inline void leaf_edges_from_frame_step(const cloud_view& cloud, const std::vecto
     }
 }
 
+/// The region pairs to be rated as one leaf split by a glass pane (see
+/// door_leaf_params::strip_merge_angle), in `ws.strip_pairs`.
+inline void find_strip_pairs(const std::vector<Eigen::Vector3f>& points, const region_growing_result& rg,
+                             const door_leaf_params& prm, const Eigen::Vector3f& up, door_leaf_workspace& ws) {
+  ws.strip_pairs.clear();
+  const float sin_tilt = std::sin(prm.max_leaf_tilt), cos_merge = std::cos(prm.strip_merge_angle);
+  ws.strips.assign(rg.regions(), door_leaf_workspace::strip_info{});
+  bool any_narrow = false;
+  for (std::size_t r = 0; r < rg.regions(); ++r) {
+    ws.part_pts.clear();
+    for (const std::uint32_t* it = rg.region_begin(r); it != rg.region_end(r); ++it) ws.part_pts.push_back(points[*it]);
+    const auto fit = fit_plane<float>(ws.part_pts.begin(), ws.part_pts.end());
+    if (!fit || std::abs(fit->model.normal.dot(up)) > sin_tilt) continue;
+    const plane_frame f = plane_frame::make(fit->model, up, fit->centroid);
+    Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), hi = -lo;
+    for (const auto& p : ws.part_pts) {
+      const Eigen::Vector2f st = f.to_2d(p);
+      lo = lo.cwiseMin(st);
+      hi = hi.cwiseMax(st);
+    }
+    const Eigen::Vector2f ext = hi - lo;
+    auto& si = ws.strips[r];
+    si.normal = fit->model.normal;
+    si.centroid = fit->centroid;
+    si.usable = ext.y() >= prm.min_region_height && ext.x() <= prm.max_region_width;
+    si.narrow = ext.x() < prm.min_region_width;
+    any_narrow = any_narrow || (si.usable && si.narrow);
+  }
+  if (!any_narrow) return;
+  const float big = std::numeric_limits<float>::max();
+  for (std::size_t a = 0; a < rg.regions(); ++a) {
+    const auto& sa = ws.strips[a];
+    if (!sa.usable) continue;
+    for (std::size_t b = a + 1; b < rg.regions(); ++b) {
+      const auto& sb = ws.strips[b];
+      if (!sb.usable || !(sa.narrow || sb.narrow) || sa.normal.dot(sb.normal) < cos_merge) continue;
+      const Eigen::Vector3f n = (sa.normal + sb.normal).normalized();
+      const float range = 0.5f * (sa.centroid.norm() + sb.centroid.norm());
+      const float slab = prm.refill_depth_margin + prm.depth_noise_coefficient * range * range;
+      if (!(std::abs(n.dot(sb.centroid - sa.centroid)) <= slab)) continue;
+      const Eigen::Vector3f mid = 0.5f * (sa.centroid + sb.centroid);
+      const plane_frame f = plane_frame::make(plane3f(n, -n.dot(mid)), up, mid);
+      Eigen::Vector2f lo[2], hi[2];
+      for (int k = 0; k < 2; ++k) {
+        lo[k] = Eigen::Vector2f(big, big);
+        hi[k] = -lo[k];
+        const std::size_t r = k == 0 ? a : b;
+        for (const std::uint32_t* it = rg.region_begin(r); it != rg.region_end(r); ++it) {
+          const Eigen::Vector2f st = f.to_2d(points[*it]);
+          lo[k] = lo[k].cwiseMin(st);
+          hi[k] = hi[k].cwiseMax(st);
+        }
+      }
+      const int left = lo[0].x() <= lo[1].x() ? 0 : 1, right = 1 - left;
+      const float gap = lo[right].x() - hi[left].x();
+      const float width = std::max(hi[0].x(), hi[1].x()) - lo[left].x();
+      const float overlap = std::min(hi[0].y(), hi[1].y()) - std::max(lo[0].y(), lo[1].y());
+      const float shorter = std::min(hi[0].y() - lo[0].y(), hi[1].y() - lo[1].y());
+      if (!(gap > 0.0f) || width < prm.min_region_width || width > prm.max_region_width ||
+          !(overlap >= 0.5f * shorter))
+        continue;
+      // The gap must be a hole in the depth image (glass returns nothing, or the room behind
+      // it): at most half as densely covered, within strip_gap_band of the plane, as the strips.
+      const float g0 = hi[left].x(), g1 = lo[right].x();
+      const float t0 = std::max(lo[0].y(), lo[1].y()), t1 = std::min(hi[0].y(), hi[1].y());
+      std::size_t in_gap = 0;
+      for (const auto& p : points) {
+        if (!(std::abs(f.height(p)) <= prm.strip_gap_band)) continue;
+        const Eigen::Vector2f st = f.to_2d(p);
+        in_gap += st.x() > g0 && st.x() < g1 && st.y() > t0 && st.y() < t1 ? 1u : 0u;
+      }
+      const double leaf = double(prm.voxel.leaf_size);
+      if (double(in_gap) > 0.5 * double(g1 - g0) * double(t1 - t0) / (leaf * leaf)) continue;
+      ws.strip_pairs.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
+    }
+  }
+}
+
 inline void rate_leaf(door_leaf& d, const door_leaf_measures<double>& m) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   d.measured = {d.width, d.height, d.has_handle ? d.handle_width : nan,
@@ -387,11 +495,26 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
   }
 
   const float sin_tilt = std::sin(prm.max_leaf_tilt);
-  for (std::size_t r = 0; r < rg.regions(); ++r) {
-    // 4: early pruning: vertical plane, door-like extent.
+  // 4a (doorgeom, see strip_merge_angle): pairs of coplanar strips, one leaf split by its glass.
+  ws.strip_pairs.clear();
+  if (prm.strip_merge_angle > 0.0f)
+    detail::find_strip_pairs(vg.points, rg, prm, up, ws);
+  const std::size_t units = rg.regions() + ws.strip_pairs.size();
+  for (std::size_t r = 0; r < units; ++r) {
+    // 4: early pruning: vertical plane, door-like extent. Units past the regions are merged
+    // strip pairs: their first `split` points are one strip, the rest the other.
+    ws.unit_idx.clear();
+    std::size_t split = 0;
+    if (r < rg.regions()) {
+      ws.unit_idx.assign(rg.region_begin(r), rg.region_end(r));
+    } else {
+      const auto pr = ws.strip_pairs[r - rg.regions()];
+      ws.unit_idx.assign(rg.region_begin(pr.first), rg.region_end(pr.first));
+      split = ws.unit_idx.size();
+      ws.unit_idx.insert(ws.unit_idx.end(), rg.region_begin(pr.second), rg.region_end(pr.second));
+    }
     ws.region_pts.clear();
-    for (const std::uint32_t* it = rg.region_begin(r); it != rg.region_end(r); ++it)
-      ws.region_pts.push_back(vg.points[*it]);
+    for (const std::uint32_t i : ws.unit_idx) ws.region_pts.push_back(vg.points[i]);
     const auto fit = fit_plane<float>(ws.region_pts.begin(), ws.region_pts.end());
     if (!fit) continue;
     if (std::abs(fit->model.normal.dot(up)) > sin_tilt) continue;
@@ -409,7 +532,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     // 5: hull and refill from the input cloud.
     const float range = fit->centroid.norm();
     const float depth_tol = prm.depth_noise_coefficient * range * range;
-    const auto& hull = region_hull(vcloud, rg.region_begin(r), rg.region_end(r), f0, ws.hull);
+    const auto& hull = region_hull(vcloud, ws.unit_idx.begin(), ws.unit_idx.end(), f0, ws.hull);
     refill_from_hull(cloud, f0, hull, prm.refill_depth_margin + depth_tol, prm.refill_hull_margin,
                      ws.refill);
     if (ws.refill.size() < 3) continue;
@@ -429,19 +552,40 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     const float inf = std::numeric_limits<float>::infinity();
     Eigen::Vector2f edge_lo(-inf, -inf), edge_hi(inf, inf);
     ws.segments.clear();
-    if (prm.leaf_edge_step > 0.0f)
-      for (int axis = 0; axis < 2; ++axis)
-        detail::leaf_edges_from_frame_step(cloud, ws.refill, frame0, axis == 0 ? frame0.u : frame0.v,
-                                           ws.region_pts, bp.cell_size,
-                                           prm.leaf_edge_step * (prm.refill_depth_margin + depth_tol),
-                                           prm.edge_min_fill, ws, edge_lo[axis], edge_hi[axis],
-                                           axis == 0 ? &ws.segments : nullptr, prm.min_region_width);
+    if (prm.leaf_edge_step > 0.0f) {
+      const float step = prm.leaf_edge_step * (prm.refill_depth_margin + depth_tol);
+      for (int axis = 0; axis < 2; ++axis) {
+        if (axis == 1 || split == 0) {
+          detail::leaf_edges_from_frame_step(cloud, ws.refill, frame0, axis == 0 ? frame0.u : frame0.v,
+                                             ws.region_pts, bp.cell_size, step, prm.edge_min_fill, ws,
+                                             edge_lo[axis], edge_hi[axis],
+                                             axis == 0 && split == 0 ? &ws.segments : nullptr,
+                                             prm.min_region_width);
+          continue;
+        }
+        // A strip pair: the left edge from the left strip, the right edge from the right one.
+        double mean[2] = {0, 0};
+        for (std::size_t k = 0; k < ws.region_pts.size(); ++k)
+          mean[k < split ? 0 : 1] += double(frame0.to_2d(ws.region_pts[k]).x());
+        mean[0] /= double(split);
+        mean[1] /= double(ws.region_pts.size() - split);
+        for (int side = 0; side < 2; ++side) {
+          const bool first = (side == 0) == (mean[0] <= mean[1]);
+          ws.part_pts.assign(first ? ws.region_pts.begin() : ws.region_pts.begin() + static_cast<std::ptrdiff_t>(split),
+                             first ? ws.region_pts.begin() + static_cast<std::ptrdiff_t>(split) : ws.region_pts.end());
+          float part_lo = -inf, part_hi = inf;
+          detail::leaf_edges_from_frame_step(cloud, ws.refill, frame0, frame0.u, ws.part_pts, bp.cell_size,
+                                             step, prm.edge_min_fill, ws, part_lo, part_hi);
+          (side == 0 ? edge_lo.x() : edge_hi.x()) = side == 0 ? part_lo : part_hi;
+        }
+      }
+    }
     if (ws.segments.empty()) ws.segments.emplace_back(edge_lo.x(), edge_hi.x());
     for (std::size_t sg = 0; sg < ws.segments.size(); ++sg) {
     door_leaf d;
     d.plane = rr.model;
     d.frame = frame0;
-    d.region_points = rg.region_size(r);
+    d.region_points = ws.region_pts.size();
     d.leaf_points = rr.inliers.size();
     edge_lo.x() = ws.segments[sg].first;
     edge_hi.x() = ws.segments[sg].second;
