@@ -8,7 +8,8 @@
 ///  1. voxel grid to centroids (§III-B)                      cloud/voxel_grid.hpp
 ///  2. normals and curvature by local plane fit (§III-B)     cloud/normals.hpp
 ///  3. normal-based region growing, lowest curvature first (§III-C)   cloud/region_growing.hpp
-///  4. early pruning (§V-A): too few points, not vertical, far from door-sized
+///  4. early pruning (§V-A): too few points, not vertical, far from door-sized; optionally
+///     (doorgeom) pairs of coplanar strips split by a glass pane join as one candidate
 ///  5. 2-D convex hull of the region, refill from the *input* cloud within a slab of
 ///     +-refill_depth_margin and hull_margin (§III-C)          cloud/convex_hull.hpp
 ///  6. RANSAC plane of the refilled points, projection onto it (§III-C)  cloud/ransac_plane.hpp
@@ -42,8 +43,11 @@
 /// - doorgeom additions, off in paper() and on in improved() (measured in bench/README.md):
 ///   the leaf ends at the frame's depth step before the borders are found (leaf_edge_step: the
 ///   refill's hull margin otherwise takes the casing or jamb into the leaf), all five DIN 18101
-///   widths of §II-C as dwidth ideals, and a handle joined to a larger hole (a glass inlay) is
-///   searched within that hole's border (handle_split_deviations).
+///   widths of §II-C as dwidth ideals, a handle joined to a larger hole (a glass inlay) is
+///   searched within that hole's border (handle_split_deviations), and two coplanar strips with
+///   a depth hole between them are also rated as one leaf (strip_merge_angle: a glass pane
+///   through the leaf's visible height, Fig. 9b, leaves only the stiles beside it, each too
+///   narrow for a leaf).
 ///
 /// Thread safety: a detector call only touches its own workspace; two threads with their own
 /// workspaces may run on the same cloud.
