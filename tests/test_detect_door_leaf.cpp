@@ -159,6 +159,23 @@ TEST(detect_door_leaf, strips_beside_a_niche_are_not_merged) {
   EXPECT_EQ(ws.strip_pairs.size(), 1u);
 }
 
+// min_handle_cells: a hole box narrower or shorter than that many raster cells is no handle. The
+// scene's 12 x 6 cm hole passes the improved preset's 1.5 cells (1 cm cells at 1.4 m) and is
+// dropped when the minimum exceeds its height.
+TEST(detect_door_leaf, handle_holes_below_the_raster_resolution_are_dropouts) {
+  const auto cloud = near_scene().render();
+  auto p = door_leaf_params::improved();
+  const auto kept = doorgeom::detect_door_leaves(cloud.view(), p);
+  ASSERT_FALSE(kept.doors.empty());
+  ASSERT_TRUE(kept.doors[0].has_handle);
+  EXPECT_GE(kept.doors[0].handle_height, 1.5 * 0.01);
+  p.min_handle_cells = 10.0f;  // 10 cm: more than the hole's height
+  const auto dropped = doorgeom::detect_door_leaves(cloud.view(), p);
+  ASSERT_FALSE(dropped.candidates.empty());
+  EXPECT_FALSE(dropped.candidates[0].has_handle);
+  EXPECT_TRUE(dropped.doors.empty());
+}
+
 TEST(detect_door_leaf, no_handle_no_door_and_plain_wall) {
   auto s = near_scene();
   s.handle = false;

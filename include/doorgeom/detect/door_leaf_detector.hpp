@@ -147,6 +147,11 @@ struct door_leaf_params {
   /// columns (rows) whose points span at most that handle size across, short of the whole
   /// hole, is rated as a handle candidate of its own (a lever's shadow joined to a glass inlay).
   float handle_split_deviations = 0.0f;
+  /// A handle candidate narrower or shorter than this many border-raster cells (the raster cell
+  /// of step 7, see spacing_factor) is a sensor dropout slit at the raster's resolution, not a
+  /// handle's shadow or reflection, whose size Table I puts at 11 x 8 cm (doorgeom; 0 = off, the
+  /// paper).
+  float min_handle_cells = 0.0f;
   door_leaf_measures<double> measures{};     ///< Table I
   Eigen::Vector3f up = Eigen::Vector3f(0.0f, -1.0f, 0.0f);  ///< world up in the sensor frame
   float sensor_height = 0.74f;               ///< lens above the floor, m (§IV-A); NaN = unknown
@@ -197,6 +202,8 @@ struct door_leaf_params {
     p.leaf_edge_step = 0.4f;
     // A handle's shadow joined to a glass inlay's hole.
     p.handle_split_deviations = 2.0f;
+    // A one-cell slit is a dropout (a 1 x 2.7 cm one on a box face rated 0.81 on seed 2).
+    p.min_handle_cells = 1.5f;
     // A leaf split by a glass pane into two strips (Fig. 9b) is rated as one leaf.
     p.strip_merge_angle = 0.1745f;
     return p;
@@ -714,6 +721,8 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
       const float slack = 2.0f * prm.lines.inlier_threshold;
       if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) return;
       const double kw = bhi.x() - blo.x(), kh = bhi.y() - blo.y();
+      const double min_extent = double(prm.min_handle_cells) * double(bp.cell_size);
+      if (kw < min_extent || kh < min_extent) return;
       const double dfl = tc - d.floor_t;
       const double dfr = std::max(0.0, double(std::min(blo.x() - L.s_at(tc), R.s_at(tc) - bhi.x())));
       const double r4[4] = {gaussian_rate(prm.measures.handle_width, kw),
