@@ -47,7 +47,8 @@
 ///   searched within that hole's border (handle_split_deviations), and two coplanar strips with
 ///   a depth hole between them are also rated as one leaf (strip_merge_angle: a glass pane
 ///   through the leaf's visible height, Fig. 9b, leaves only the stiles beside it, each too
-///   narrow for a leaf).
+///   narrow for a leaf), and a hole box below 1.5 border-raster cells is no handle
+///   (min_handle_cells: a dropout slit).
 ///
 /// Thread safety: a detector call only touches its own workspace; two threads with their own
 /// workspaces may run on the same cloud.
