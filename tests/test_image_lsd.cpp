@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
 #include <doorgeom/eval/segment_metrics.hpp>
+#include <doorgeom/image/gaussian.hpp>
 #include <doorgeom/image/lsd.hpp>
 
 #include "image_scenes.hpp"
@@ -211,6 +213,8 @@ TEST(image_lsd, large_8000x8000_image) {
 }
 
 TEST(image_lsd, paper_preset_ends_segments_at_pixel_centres) {
+  // An edge across the whole image: its extreme pixels are still at full strength, so the
+  // default's half-maximum rule ends it at their outer edges, the paper at their centres.
   const auto img = test_scenes::step_edge(100, 80, 50);
   const auto ours = detect_line_segments<std::uint8_t>(img.view());
   const auto paper = detect_line_segments<std::uint8_t>(img.view(), lsd_params::paper());
@@ -219,4 +223,34 @@ TEST(image_lsd, paper_preset_ends_segments_at_pixel_centres) {
   // 0.5 sub-sampled pixel = 0.625 input pixel at each end.
   EXPECT_NEAR(length(ours[0].segment) - length(paper[0].segment), 2 * 0.5f / 0.8f, 1e-3f);
   EXPECT_EQ(ours[0].log_nfa, paper[0].log_nfa);
+  // The preset switches off both doorgeom choices.
+  EXPECT_FALSE(lsd_params::paper().half_maximum_ends);
+  EXPECT_FALSE(lsd_params::paper().squared_magnitude_moments);
+  EXPECT_TRUE(lsd_params{}.half_maximum_ends);
+  EXPECT_TRUE(lsd_params{}.squared_magnitude_moments);
+}
+
+TEST(image_lsd, half_maximum_end_of_a_blurred_high_contrast_edge) {
+  // A horizontal step of 150 levels along y = 59.5 that ends at x = 99.5, where the dark side
+  // turns bright (a T: the edge stops, a vertical edge continues below). Gaussian blur sigma 2:
+  // the gradient's tail past the end still exceeds ρ, so the region runs past the true end.
+  image<std::uint8_t> img(200, 120, 200);
+  for (int y = 60; y < 120; ++y)
+    for (int x = 0; x < 100; ++x) img(x, y) = 50;
+  const image<std::uint8_t> out = gaussian_blur<std::uint8_t>(img.view(), {9, 2.0});
+  auto end_x = [&](const lsd_params& p) {
+    float best = std::numeric_limits<float>::quiet_NaN();
+    for (const auto& s : detect_line_segments<std::uint8_t>(out.view(), p))
+      if (std::abs(s.segment.a.y() - 59.5f) < 1.5f && std::abs(s.segment.b.y() - 59.5f) < 1.5f)
+        best = std::max(s.segment.a.x(), s.segment.b.x());
+    return best;
+  };
+  lsd_params fixed_extension = lsd_params{};
+  fixed_extension.half_maximum_ends = false;
+  fixed_extension.endpoint_extension = 0.5;  // the former rule: the extreme pixel's outer edge
+  const float hm = end_x(lsd_params{}), fx = end_x(fixed_extension);
+  ASSERT_FALSE(std::isnan(hm));
+  ASSERT_FALSE(std::isnan(fx));
+  EXPECT_LT(std::abs(hm - 99.5f), 0.4f) << hm;
+  EXPECT_LT(std::abs(hm - 99.5f), std::abs(fx - 99.5f)) << hm << " vs " << fx;
 }

@@ -188,12 +188,12 @@ TEST(image_lsd_opencv, corridor_lines_precision_and_recall_against_opencv_lsd) {
   std::printf("corridor_lines pooled  : doorgeom P %.4f R %.4f vs OpenCV LSD P %.4f R %.4f\n",
               all_dg.precision(), all_dg.recall(), all_cv.precision(), all_cv.recall());
   EXPECT_GE(all_dg.precision(), all_cv.precision());
-  // Recall: the goal (>= OpenCV's) is NOT met here; measured 0.7-2.2 points below in
-  // every variant (OpenCV's default LSD_REFINE_STD skips the NFA validation). Most of the lost
-  // length is on truth segments that doorgeom covers only partly: pieces that OpenCV keeps and
-  // that fail doorgeom's validation or the 2 px end tolerance (see bench/README.md). This bound
-  // guards against regressions until that gap is closed.
-  for (int v = 0; v < 3; ++v) EXPECT_GE(m_dg[v].recall(), m_cv[v].recall() - 0.03) << names[v];
+  // Recall at least OpenCV LSD's in every variant (the bar). Measured with the default
+  // preset: +2.2 / +0.8 / +1.2 points; the paper preset (|g| moments, ends at the extreme pixels'
+  // centres) and the former default (extension 0.5) do not reach it on the noisy variant (see
+  // bench/README.md).
+  for (int v = 0; v < 3; ++v) EXPECT_GE(m_dg[v].recall(), m_cv[v].recall()) << names[v];
+  EXPECT_GE(all_dg.recall(), all_cv.recall());
 }
 
 TEST(image_lsd_opencv, canny_agrees_with_cv_canny) {

@@ -44,6 +44,20 @@
 /// - Coordinates: integer coordinates are pixel centres of the *input* image (x right, y down);
 ///   a sub-sampled pixel i sits at i / S in the input. A pixel counts in a rectangle when its
 ///   centre lies inside (1e-4 px slack).
+/// - Two departures from the paper, on by default, off in `lsd_params::paper()` (measured in
+///   bench/README.md, section "Image front end"):
+///   * Rectangle moments (§4.5) weighted by |g|^2 instead of |g|: the weight of the gradient
+///     structure tensor, proportional to the inverse variance of a pixel's gradient direction under
+///     additive noise. The low-gradient flank pixels of an edge, whose membership in the region
+///     noise decides (threshold ρ, tolerance τ), then move the centre line and its direction less.
+///   * Half-maximum ends: the paper ends a segment at the extreme pixels' centres, which places
+///     the end by the threshold ρ, i.e. by the contrast (a strong blurred edge's gradient tail
+///     passes ρ beyond the true end, a weak one stops short). doorgeom sums the gradient component
+///     normal to the rectangle across its band, per pixel step along its axis, and ends the
+///     segment where that profile falls to half its median over the rectangle (linear
+///     interpolation between steps), the end of a blurred step edge whatever its contrast; at the
+///     extreme pixel's outer edge when that step is still above half; never past the middle.
+///     NFA, width and validation are those of the rectangle; only the output endpoints move.
 /// - Input types `uint8_t`, `uint16_t`, `float`. Intensities are used as they are (q is in
 ///   input units). `float` NaN is no data: it spreads over the sub-sampling kernel and makes
 ///   those gradients NOTDEF.
@@ -85,15 +99,28 @@ struct lsd_params {
   double density_threshold = 0.7;  ///< D: minimal density of aligned points in the rectangle (§4.7)
   int n_bins = 1024;               ///< number of bins of the gradient pseudo-ordering (§4.3)
   bool refine = true;              ///< density check and region refinement of §4.7
-  /// Added to both ends of each output segment, in sub-sampled pixels. The paper ends segments
-  /// at the centres of the extreme pixels (0); doorgeom's default 0.5 ends them at the pixels'
-  /// outer edges, which the measurements in bench/README.md justify (endpoint recall +1%).
-  double endpoint_extension = 0.5;
+  /// Mass of a pixel in the rectangle's centroid and second moments (§4.5): false = |g|, the
+  /// paper's; true (doorgeom) = |g|^2, the weight of the gradient structure tensor, so that the
+  /// low-gradient flank pixels of an edge, whose membership in the region noise decides (ρ, τ),
+  /// move the centre line and its direction less. See the file comment and bench/README.md.
+  bool squared_magnitude_moments = true;
+  /// Segment ends. false (the paper): the centres of the extreme pixels along the rectangle's
+  /// axis. true (doorgeom): at each end, where the along-axis profile of the gradient component
+  /// normal to the axis, summed across the rectangle, falls to half its median over the
+  /// rectangle (the end of a blurred step edge lies at the half height of that profile whatever
+  /// its contrast); at the extreme pixel's outer edge (0.5 px beyond its centre) when that pixel
+  /// is still above half; never beyond the rectangle's middle.
+  bool half_maximum_ends = true;
+  /// Added to both ends of each output segment after the rule above, in sub-sampled pixels
+  /// (0 = none, the paper's).
+  double endpoint_extension = 0.0;
 
-  /// Exactly the published parameters (IPOL 2012, TPAMI 2010), including endpoints at pixel
-  /// centres.
+  /// Exactly the published parameters (IPOL 2012, TPAMI 2010): |g| moments, endpoints at the
+  /// extreme pixels' centres.
   static lsd_params paper() noexcept {
     lsd_params p;
+    p.squared_magnitude_moments = false;
+    p.half_maximum_ends = false;
     p.endpoint_extension = 0.0;
     return p;
   }
@@ -129,6 +156,7 @@ struct lsd_workspace {
   std::vector<region_point> region;
   std::vector<lsd_segment> segments;
   std::vector<double> log_factorial;  ///< ln(i!) table of the NFA, grown on demand
+  std::vector<double> profile, profile_sorted;  ///< along-axis profile of the half-maximum ends
   // Cached geometry.
   int in_w = -1, in_h = -1, sub_w = 0, sub_h = 0, kernel_taps = 0;
   double cached_scale = -1, cached_sigma_scale = -1;
@@ -244,6 +272,9 @@ class lsd_engine {
     ws_.region.resize(ns);
     ws_.segments.reserve(ns / 2 + 1);
     ws_.log_factorial.reserve(std::min<std::size_t>(4 * ns + 1024, std::size_t(1) << 20));
+    // A rectangle is at most the sub-sampled image's diagonal long: one bin per pixel of it.
+    ws_.profile.resize(static_cast<std::size_t>(ws_.sub_w) + static_cast<std::size_t>(ws_.sub_h) + 4);
+    ws_.profile_sorted.resize(ws_.profile.size());
   }
 
   // Sub-sampling kernel of output sample i: a Gaussian centred on x_in = i / S.
@@ -609,8 +640,9 @@ class lsd_engine {
     const region_span reg = region();
     const float* mg = ws_.mag.data();
     double sw = 0, sx = 0, sy = 0, Ux = 0, Uy = 0;
+    const bool sq = p_.squared_magnitude_moments;
     for (const auto& pt : reg) {
-      const double m = mg[pt.index];
+      const double m = sq ? static_cast<double>(mg[pt.index]) * mg[pt.index] : mg[pt.index];
       sw += m;
       sx += m * pt.x;
       sy += m * pt.y;
@@ -622,7 +654,8 @@ class lsd_engine {
     r.cy = sy / sw;
     double sxx = 0, syy = 0, sxy = 0;
     for (const auto& pt : reg) {
-      const double m = mg[pt.index], ex = pt.x - r.cx, ey = pt.y - r.cy;
+      const double m = sq ? static_cast<double>(mg[pt.index]) * mg[pt.index] : mg[pt.index];
+      const double ex = pt.x - r.cx, ey = pt.y - r.cy;
       sxx += m * ex * ex;
       syy += m * ey * ey;
       sxy += m * ex * ey;
@@ -934,6 +967,87 @@ class lsd_engine {
     return true;
   }
 
+  // Segment ends at the half maximum of the along-axis profile (lsd_params::half_maximum_ends).
+  // Bin j of the profile holds the pixels of r's band whose axis coordinate l has
+  // round(l - lmin) = j, j = 0..J-1, and sums |g| cos(angle to the normal) = mag (u . d) over them
+  // (u . d <= 0 counts 0). Reference height: half the median bin.
+  void half_maximum_ends(const lsd_rect& r, double& lo, double& hi) const {
+    const int Ws = ws_.sub_w, Hs = ws_.sub_h, F = Ws + 2;
+    const int J = static_cast<int>(std::floor(r.length() + 0.5)) + 1;
+    if (J < 3 || static_cast<std::size_t>(J) > ws_.profile.size()) return;
+    double* S = ws_.profile.data();
+    std::fill(S, S + J, 0.0);
+    constexpr double eps = 1e-4;
+    const double l0 = r.lmin - 0.5, l1 = r.lmin + J - 0.5;  // the bins' extent along the axis
+    double ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
+    for (double l : {l0, l1})
+      for (double w : {r.wmin, r.wmax}) {
+        const double y = r.cy + l * r.dy + w * r.dx;
+        ylo = std::min(ylo, y);
+        yhi = std::max(yhi, y);
+      }
+    const int y0 = std::max(0, static_cast<int>(std::ceil(ylo - eps)));
+    const int y1 = std::min(Hs - 1, static_cast<int>(std::floor(yhi + eps)));
+    const std::int32_t idx = static_cast<std::int32_t>(std::lround(r.dx * unit_q));
+    const std::int32_t idy = static_cast<std::int32_t>(std::lround(r.dy * unit_q));
+    for (int y = y0; y <= y1; ++y) {
+      const double ry = y - r.cy;
+      double xlo = -std::numeric_limits<double>::infinity(), xhi = -xlo;
+      if (std::abs(r.dx) > 1e-12) {
+        double a = r.cx + (l0 - ry * r.dy) / r.dx, b = r.cx + (l1 - ry * r.dy) / r.dx;
+        if (a > b) std::swap(a, b);
+        xlo = std::max(xlo, a);
+        xhi = std::min(xhi, b);
+      }
+      if (std::abs(r.dy) > 1e-12) {
+        double a = r.cx - (r.wmin - ry * r.dx) / r.dy, b = r.cx - (r.wmax - ry * r.dx) / r.dy;
+        if (a > b) std::swap(a, b);
+        xlo = std::max(xlo, a);
+        xhi = std::min(xhi, b);
+      } else {
+        const double t = ry * r.dx;
+        if (t < r.wmin - eps || t > r.wmax + eps) continue;
+      }
+      const int x0 = std::max(0, static_cast<int>(std::ceil(xlo - eps)));
+      const int x1 = std::min(Ws - 1, static_cast<int>(std::floor(xhi + eps)));
+      if (x1 < x0) continue;
+      const std::size_t base = static_cast<std::size_t>(y + 1) * F + 1;
+      const std::int16_t* u = ws_.dir.data() + 2 * base;
+      const float* mg = ws_.mag.data() + base;
+      // l - l0 at x; the x range keeps it in [-eps, J + eps], so truncation and a clamp give
+      // the bin (no-angle pixels have u = 0 and add nothing).
+      const double lrow = (x0 - r.cx) * r.dx + ry * r.dy - l0;
+      for (int x = x0; x <= x1; ++x) {
+        const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+        const int j = std::min(J - 1, std::max(0, static_cast<int>(lrow + (x - x0) * r.dx)));
+        S[j] += static_cast<double>(mg[x]) * static_cast<double>(std::max(dot, std::int32_t(0)));
+      }
+    }
+    double* sorted = ws_.profile_sorted.data();
+    std::copy(S, S + J, sorted);
+    std::nth_element(sorted, sorted + J / 2, sorted + J);
+    const double h = 0.5 * sorted[J / 2];
+    if (!(h > 0)) return;
+    const double mid = 0.5 * (r.lmin + r.lmax);
+    // Start end: the first crossing of h from below, walking in from bin 0.
+    if (S[0] >= h) {
+      lo = r.lmin - 0.5;
+    } else {
+      int j = 1;
+      while (j < J && S[j] < h) ++j;
+      lo = j < J ? r.lmin + (j - 1) + (h - S[j - 1]) / (S[j] - S[j - 1]) : r.lmin;
+      lo = std::min(lo, mid);
+    }
+    if (S[J - 1] >= h) {
+      hi = r.lmax + 0.5;
+    } else {
+      int j = J - 2;
+      while (j >= 0 && S[j] < h) --j;
+      hi = j >= 0 ? r.lmin + (j + 1) - (h - S[j + 1]) / (S[j] - S[j + 1]) : r.lmax;
+      hi = std::max(hi, mid);
+    }
+  }
+
   void search() {
     const double tau = p_.angle_tolerance * constants<double>::deg_to_rad();
     const double prob = p_.angle_tolerance / 180.0;
@@ -965,7 +1079,10 @@ class lsd_engine {
       const double lnfa = improve(rec);
       if (!(lnfa > p_.log_eps)) continue;
       const double nx = -rec.dy, ny = rec.dx, e = p_.endpoint_extension;
-      const double lo = rec.lmin - e, hi = rec.lmax + e;
+      double lo = rec.lmin, hi = rec.lmax;
+      if (p_.half_maximum_ends) half_maximum_ends(rec, lo, hi);
+      lo -= e;
+      hi += e;
       // +0.5: the 2x2 gradient of pixel (x, y) sits at (x + 0.5, y + 0.5).
       const double ax = rec.cx + lo * rec.dx + rec.offset * nx + 0.5;
       const double ay = rec.cy + lo * rec.dy + rec.offset * ny + 0.5;
