@@ -623,6 +623,32 @@ class lsd_engine {
   };
   region_span region() const noexcept { return {ws_.region.data(), reg_n_}; }
 
+  // static_cast<int>(std::ceil(v)) and (floor) for the pixel-range bounds, without the libm
+  // sequence of baseline x86-64: exact for |v| <= 1e9, and v is clamped there first (the callers
+  // clamp the result to the image anyway).
+  static int ceil_index(double v) noexcept {
+    v = std::min(std::max(v, -1e9), 1e9);
+    const int t = static_cast<int>(v);
+    return t + (static_cast<double>(t) < v ? 1 : 0);
+  }
+  static int floor_index(double v) noexcept {
+    v = std::min(std::max(v, -1e9), 1e9);
+    const int t = static_cast<int>(v);
+    return t - (static_cast<double>(t) > v ? 1 : 0);
+  }
+
+  // ceil(cos(p pi) unit_q^2): the Q28 alignment threshold of precision p. The precisions in use
+  // are p0 2^-k (halved exactly), tabulated once per detection; others are computed.
+  std::int32_t align_threshold(double p) const {
+    for (int i = 0; i < n_thresholds; ++i)
+      if (threshold_p_[i] == p) return threshold_icp_[i];
+    return compute_threshold(p);
+  }
+  static std::int32_t compute_threshold(double p) {
+    const double cp = std::cos(p * constants<double>::pi());
+    return static_cast<std::int32_t>(std::ceil(cp * unit_q * unit_q));
+  }
+
   static int lowest_bit(unsigned m) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
     return __builtin_ctz(m);
@@ -728,14 +754,13 @@ class lsd_engine {
         ylo = std::min(ylo, y);
         yhi = std::max(yhi, y);
       }
-    const int y0 = std::max(0, static_cast<int>(std::ceil(ylo - eps)));
-    const int y1 = std::min(Hs - 1, static_cast<int>(std::floor(yhi + eps)));
+    const int y0 = std::max(0, ceil_index(ylo - eps));
+    const int y1 = std::min(Hs - 1, floor_index(yhi + eps));
     // Aligned: u . d >= cos(p pi), in Q14 x Q14 = Q28 integers.
     const std::int32_t idx = static_cast<std::int32_t>(std::lround(r.dx * unit_q));
     const std::int32_t idy = static_cast<std::int32_t>(std::lround(r.dy * unit_q));
-    const double cp = std::cos(r.p * constants<double>::pi());
-    const std::int32_t icp = static_cast<std::int32_t>(std::ceil(cp * unit_q * unit_q));
-    const bool need_status = !(cp > 0);
+    const std::int32_t icp = align_threshold(r.p);
+    const bool need_status = !(icp > 0);
     std::int64_t n = 0, k = 0;
     for (int y = y0; y <= y1; ++y) {
       const double ry = y - r.cy;
@@ -760,8 +785,8 @@ class lsd_engine {
         const double t = ry * r.dx;
         if (t < r.wmin - eps || t > r.wmax + eps) continue;
       }
-      const int x0 = std::max(0, static_cast<int>(std::ceil(xlo - eps)));
-      const int x1 = std::min(Ws - 1, static_cast<int>(std::floor(xhi + eps)));
+      const int x0 = std::max(0, ceil_index(xlo - eps));
+      const int x1 = std::min(Ws - 1, floor_index(xhi + eps));
       if (x1 < x0) continue;
       n += x1 - x0 + 1;
       const std::size_t base = static_cast<std::size_t>(y + 1) * F + 1;
@@ -805,20 +830,22 @@ class lsd_engine {
         ylo = std::min(ylo, y);
         yhi = std::max(yhi, y);
       }
-    const int y0 = std::max(0, static_cast<int>(std::ceil(ylo - row_eps)));
-    const int y1 = std::min(Hs - 1, static_cast<int>(std::floor(yhi + row_eps)));
+    const int y0 = std::max(0, ceil_index(ylo - row_eps));
+    const int y1 = std::min(Hs - 1, floor_index(yhi + row_eps));
     const std::int32_t idx = static_cast<std::int32_t>(std::lround(base.dx * unit_q));
     const std::int32_t idy = static_cast<std::int32_t>(std::lround(base.dy * unit_q));
     std::int32_t icp[8];
     double wlo[8], whi[8];
     std::int64_t n[8] = {0}, k[8] = {0};
     bool need_status = false;
+    bool same_band = true, same_p = true;
     for (int j = 0; j < m; ++j) {
-      const double cp = std::cos(cand[j].p * constants<double>::pi());
-      icp[j] = static_cast<std::int32_t>(std::ceil(cp * unit_q * unit_q));
-      need_status |= !(cp > 0);
+      icp[j] = align_threshold(cand[j].p);
+      need_status |= !(icp[j] > 0);
       wlo[j] = cand[j].wmin - eps;
       whi[j] = cand[j].wmax + eps;
+      same_band = same_band && wlo[j] == wlo[0] && whi[j] == whi[0];
+      same_p = same_p && icp[j] == icp[0];
     }
     for (int y = y0; y <= y1; ++y) {
       const double ry = y - base.cy;
@@ -840,24 +867,50 @@ class lsd_engine {
         xlo = std::max(xlo, a - row_eps);
         xhi = std::min(xhi, b + row_eps);
       }
-      const int x0 = std::max(0, static_cast<int>(std::ceil(xlo - eps)));
-      const int x1 = std::min(Ws - 1, static_cast<int>(std::floor(xhi + eps)));
+      const int x0 = std::max(0, ceil_index(xlo - eps));
+      const int x1 = std::min(Ws - 1, floor_index(xhi + eps));
       if (x1 < x0) continue;
       const std::size_t rb = static_cast<std::size_t>(y + 1) * F + 1;
       const std::int16_t* u = ws_.dir.data() + 2 * rb;
       const std::uint8_t* st = ws_.status.data() + rb;
       const double w0 = -(x0 - base.cx) * base.dy + ry * base.dx;
-      for (int x = x0; x <= x1; ++x) {
-        const double w = w0 - (x - x0) * base.dy;
-        const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
-        const bool def = !need_status || st[x] != notdef;
-        for (int j = 0; j < m; ++j) {
-          const bool in = w >= wlo[j] && w <= whi[j];
-          n[j] += in ? 1 : 0;
-          k[j] += (in && def && dot >= icp[j]) ? 1 : 0;
+      if (same_band) {
+        // The finer-precision stage: one band, m thresholds.
+        for (int x = x0; x <= x1; ++x) {
+          const double w = w0 - (x - x0) * base.dy;
+          if (!(w >= wlo[0] && w <= whi[0])) continue;
+          ++n[0];
+          if (need_status && st[x] == notdef) continue;
+          const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+          for (int j = 0; j < m; ++j) k[j] += dot >= icp[j] ? 1 : 0;
+        }
+      } else if (same_p) {
+        // The width stages: one threshold, m bands.
+        for (int x = x0; x <= x1; ++x) {
+          const double w = w0 - (x - x0) * base.dy;
+          const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+          const bool ok = (!need_status || st[x] != notdef) && dot >= icp[0];
+          for (int j = 0; j < m; ++j) {
+            const bool in = w >= wlo[j] && w <= whi[j];
+            n[j] += in ? 1 : 0;
+            k[j] += (in && ok) ? 1 : 0;
+          }
+        }
+      } else {
+        for (int x = x0; x <= x1; ++x) {
+          const double w = w0 - (x - x0) * base.dy;
+          const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+          const bool def = !need_status || st[x] != notdef;
+          for (int j = 0; j < m; ++j) {
+            const bool in = w >= wlo[j] && w <= whi[j];
+            n[j] += in ? 1 : 0;
+            k[j] += (in && def && dot >= icp[j]) ? 1 : 0;
+          }
         }
       }
     }
+    if (same_band)
+      for (int j = 1; j < m; ++j) n[j] = n[0];
     for (int j = 0; j < m; ++j)
       out[j] = n[j] == 0 ? -log_nt_
                          : -(log_nt_ + log10_binomial_tail(n[j], k[j], cand[j].p, log_factorials(n[j])));
@@ -986,21 +1039,23 @@ class lsd_engine {
         ylo = std::min(ylo, y);
         yhi = std::max(yhi, y);
       }
-    const int y0 = std::max(0, static_cast<int>(std::ceil(ylo - eps)));
-    const int y1 = std::min(Hs - 1, static_cast<int>(std::floor(yhi + eps)));
+    const int y0 = std::max(0, ceil_index(ylo - eps));
+    const int y1 = std::min(Hs - 1, floor_index(yhi + eps));
     const std::int32_t idx = static_cast<std::int32_t>(std::lround(r.dx * unit_q));
     const std::int32_t idy = static_cast<std::int32_t>(std::lround(r.dy * unit_q));
+    const bool has_dx = std::abs(r.dx) > 1e-12, has_dy = std::abs(r.dy) > 1e-12;
+    const double inv_dx = has_dx ? 1.0 / r.dx : 0.0, inv_dy = has_dy ? 1.0 / r.dy : 0.0;
     for (int y = y0; y <= y1; ++y) {
       const double ry = y - r.cy;
       double xlo = -std::numeric_limits<double>::infinity(), xhi = -xlo;
-      if (std::abs(r.dx) > 1e-12) {
-        double a = r.cx + (l0 - ry * r.dy) / r.dx, b = r.cx + (l1 - ry * r.dy) / r.dx;
+      if (has_dx) {
+        double a = r.cx + (l0 - ry * r.dy) * inv_dx, b = r.cx + (l1 - ry * r.dy) * inv_dx;
         if (a > b) std::swap(a, b);
         xlo = std::max(xlo, a);
         xhi = std::min(xhi, b);
       }
-      if (std::abs(r.dy) > 1e-12) {
-        double a = r.cx - (r.wmin - ry * r.dx) / r.dy, b = r.cx - (r.wmax - ry * r.dx) / r.dy;
+      if (has_dy) {
+        double a = r.cx - (r.wmin - ry * r.dx) * inv_dy, b = r.cx - (r.wmax - ry * r.dx) * inv_dy;
         if (a > b) std::swap(a, b);
         xlo = std::max(xlo, a);
         xhi = std::min(xhi, b);
@@ -1008,8 +1063,8 @@ class lsd_engine {
         const double t = ry * r.dx;
         if (t < r.wmin - eps || t > r.wmax + eps) continue;
       }
-      const int x0 = std::max(0, static_cast<int>(std::ceil(xlo - eps)));
-      const int x1 = std::min(Ws - 1, static_cast<int>(std::floor(xhi + eps)));
+      const int x0 = std::max(0, ceil_index(xlo - eps));
+      const int x1 = std::min(Ws - 1, floor_index(xhi + eps));
       if (x1 < x0) continue;
       const std::size_t base = static_cast<std::size_t>(y + 1) * F + 1;
       const std::int16_t* u = ws_.dir.data() + 2 * base;
@@ -1057,6 +1112,13 @@ class lsd_engine {
     const std::size_t min_size = static_cast<std::size_t>(-log_nt_ / std::log10(prob));
     const double inv = p_.scale < 1.0 ? 1.0 / p_.scale : 1.0;
     const float cos_tau = static_cast<float>(std::cos(tau));
+    {
+      double pk = prob;
+      for (int i = 0; i < n_thresholds; ++i, pk *= 0.5) {
+        threshold_p_[i] = pk;
+        threshold_icp_[i] = compute_threshold(pk);
+      }
+    }
     for (std::size_t o = 0; o < n_defined_; ++o) {
       const std::int32_t seed = ws_.order[o];
 #if defined(__GNUC__) || defined(__clang__)
@@ -1104,6 +1166,9 @@ class lsd_engine {
   std::size_t n_defined_ = 0;
   std::size_t reg_n_ = 0;  // size of the current region in ws_.region
   double log_nt_ = 0;
+  static constexpr int n_thresholds = 12;  // p0 .. p0 / 2^11 (§4.8 halves p at most 10 times)
+  double threshold_p_[n_thresholds] = {};
+  std::int32_t threshold_icp_[n_thresholds] = {};
 };
 
 }  // namespace detail
