@@ -876,13 +876,16 @@ class lsd_engine {
       const double w0 = -(x0 - base.cx) * base.dy + ry * base.dx;
       if (same_band) {
         // The finer-precision stage: one band, m thresholds.
+        // Branch-free: pixels outside the band (or without angle) get a dot below every
+        // threshold.
         for (int x = x0; x <= x1; ++x) {
           const double w = w0 - (x - x0) * base.dy;
-          if (!(w >= wlo[0] && w <= whi[0])) continue;
-          ++n[0];
-          if (need_status && st[x] == notdef) continue;
+          const bool in = (w >= wlo[0]) & (w <= whi[0]);
+          const bool def = !need_status || st[x] != notdef;
+          n[0] += in ? 1 : 0;
           const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
-          for (int j = 0; j < m; ++j) k[j] += dot >= icp[j] ? 1 : 0;
+          const std::int32_t d = (in & def) ? dot : std::numeric_limits<std::int32_t>::min();
+          for (int j = 0; j < m; ++j) k[j] += d >= icp[j] ? 1 : 0;
         }
       } else if (same_p) {
         // The width stages: one threshold, m bands.
@@ -1071,12 +1074,21 @@ class lsd_engine {
       const float* mg = ws_.mag.data() + base;
       // l - l0 at x; the x range keeps it in [-eps, J + eps], so truncation and a clamp give
       // the bin (no-angle pixels have u = 0 and add nothing).
+      // Runs of pixels in the same bin are summed in a register first.
       const double lrow = (x0 - r.cx) * r.dx + ry * r.dy - l0;
+      int jrun = std::min(J - 1, std::max(0, static_cast<int>(lrow)));
+      float run = 0;
       for (int x = x0; x <= x1; ++x) {
         const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
         const int j = std::min(J - 1, std::max(0, static_cast<int>(lrow + (x - x0) * r.dx)));
-        S[j] += static_cast<double>(mg[x]) * static_cast<double>(std::max(dot, std::int32_t(0)));
+        if (j != jrun) {
+          S[jrun] += run;
+          run = 0;
+          jrun = j;
+        }
+        run += mg[x] * static_cast<float>(std::max(dot, std::int32_t(0)));
       }
+      S[jrun] += run;
     }
     double* sorted = ws_.profile_sorted.data();
     std::copy(S, S + J, sorted);
