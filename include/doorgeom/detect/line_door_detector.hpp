@@ -327,7 +327,16 @@ inline bool has_foot_line(const std::vector<segment<Scalar>>& others, const vec2
 /// OpenCV's customary 50 / 150 on the smoothed image are used).
 struct line_door_frontend_params {
   gaussian_params blur{5, 0.0};  ///< §3.2: 5x5 Gaussian (sigma from the kernel size)
-  lsd_params lsd{};              ///< §3.3: LSD with its published defaults
+  /// §3.3: LSD. The published algorithm with segment ends at the extreme pixels' outer edges
+  /// (`endpoint_extension` 0.5): the LSD default this detector's thresholds and figures were
+  /// measured with (the LSD default since changed to |g|^2 moments and half-maximum ends, which
+  /// here measured P 0.900 R 0.679 and 2.5 % distractors on corridor_lines seed 1, against
+  /// 0.921 / 0.660 / 1.3 %; see bench/README.md "Image front end").
+  lsd_params lsd = [] {
+    lsd_params p = lsd_params::paper();
+    p.endpoint_extension = 0.5;
+    return p;
+  }();
   canny_params canny{};          ///< edge image img_e for Algorithm 2
 };
 
