@@ -49,7 +49,10 @@ dg::synth::door_score run(const std::string& preset, std::size_t n, const dg::li
   dg::line_door_detector_workspace ws;
   dg::line_door_result<float> r;
   for (const auto& f : frames(preset, n)) {
-    dg::detect_line_doors(dg::image_view<const std::uint8_t>(f.gray.view()), p, {}, ws, r);
+    // The paper's preset runs with the paper's front end (the published LSD).
+    const auto fp = std::string(name) == "paper" ? dg::line_door_frontend_params::paper()
+                                                 : dg::line_door_frontend_params{};
+    dg::detect_line_doors(dg::image_view<const std::uint8_t>(f.gray.view()), p, fp, ws, r);
     std::vector<dg::quad<float>> q;
     for (const auto& d : r.doors) q.push_back(d.corners);
     total += dg::synth::score_doors(q, f.truth, f.gray.width(), f.gray.height());

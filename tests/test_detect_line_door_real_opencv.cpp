@@ -57,7 +57,8 @@ dg::quad<double> bounding_box(const dg::quad<float>& q) {
   return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
 }
 
-dg::detection_counts run(const fs::path& dir, const dg::line_door_params& p, std::size_t& images) {
+dg::detection_counts run(const fs::path& dir, const dg::line_door_params& p,
+                         const dg::line_door_frontend_params& fp, std::size_t& images) {
   dg::detection_counts total;
   dg::line_door_detector_workspace ws;
   dg::line_door_result<float> r;
@@ -74,7 +75,7 @@ dg::detection_counts run(const fs::path& dir, const dg::line_door_params& p, std
     const auto truth = door_boxes(json);
     const dg::image_view<const std::uint8_t> v(gray.ptr<std::uint8_t>(), gray.cols, gray.rows,
                                                static_cast<std::ptrdiff_t>(gray.step[0]));
-    dg::detect_line_doors(v, p, {}, ws, r);
+    dg::detect_line_doors(v, p, fp, ws, r);
     std::vector<dg::quad<double>> det;
     for (const auto& d : r.doors) det.push_back(bounding_box(d.corners));
     total += dg::match_detections(det, truth, 0.5).counts;
@@ -89,10 +90,12 @@ TEST(detect_line_door_real, mcindoor_doors) {
   if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " not found: real-photograph check skipped";
   dg::prf scores[2];
   int k = 0;
-  for (const auto& [name, p] : {std::make_pair("paper", dg::line_door_params::paper()),
-                                std::make_pair("improved", dg::line_door_params::improved())}) {
+  for (const bool paper : {true, false}) {
+    const char* name = paper ? "paper" : "improved";
+    const auto p = paper ? dg::line_door_params::paper() : dg::line_door_params::improved();
+    const auto fp = paper ? dg::line_door_frontend_params::paper() : dg::line_door_frontend_params{};
     std::size_t images = 0;
-    const auto c = run(dir, p, images);
+    const auto c = run(dir, p, fp, images);
     const auto s = c.scores();
     std::printf("mcindoor %s: %zu images, P %.3f R %.3f (TP %zu FP %zu FN %zu)\n", name, images,
                 s.precision, s.recall, c.true_positives, c.false_positives, c.false_negatives);

@@ -167,8 +167,12 @@ int run_eval_lines(const std::vector<std::string>& args) {
   if (!params_path.empty()) opt = load_line_door_options(params_path);
   if (!preset.empty()) {
     if (!params_path.empty()) throw usage_error{"give either --preset or --params (its \"preset\" key)"};
-    if (preset == "paper") opt.doors = line_door_params::paper();
-    else if (preset == "improved" || preset == "doorgeom") opt.doors = line_door_params::improved();
+    if (preset == "paper") {
+      opt.doors = line_door_params::paper();
+      opt.frontend = line_door_frontend_params::paper();
+    } else if (preset == "improved" || preset == "doorgeom") {
+      opt.doors = line_door_params::improved();
+    }
     else throw usage_error{"--preset must be paper or improved"};
     opt.preset = preset == "paper" ? "paper" : "doorgeom";
   }

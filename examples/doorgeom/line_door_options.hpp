@@ -42,6 +42,7 @@ inline line_door_options load_line_door_options(const std::string& path) {
       throw usage_error{path + ": preset must be \"paper\" or \"doorgeom\""};
     o.preset = p->s;
     o.doors = p->s == "paper" ? line_door_params::paper() : line_door_params::improved();
+    if (p->s == "paper") o.frontend = line_door_frontend_params::paper();
   }
   auto& d = o.doors;
   auto& fe = o.frontend;

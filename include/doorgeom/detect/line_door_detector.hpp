@@ -337,17 +337,20 @@ inline bool has_foot_line(const std::vector<segment<Scalar>>& others, const vec2
 /// OpenCV's customary 50 / 150 on the smoothed image are used).
 struct line_door_frontend_params {
   gaussian_params blur{5, 0.0};  ///< §3.2: 5x5 Gaussian (sigma from the kernel size)
-  /// §3.3: LSD. The published algorithm with segment ends at the extreme pixels' outer edges
-  /// (`endpoint_extension` 0.5): the LSD default this detector's thresholds and figures were
-  /// measured with (the LSD default since changed to |g|^2 moments and half-maximum ends, which
-  /// here measured P 0.900 R 0.679 and 2.5 % distractors on corridor_lines seed 1, against
-  /// 0.921 / 0.660 / 1.3 %; see bench/README.md "Image front end").
-  lsd_params lsd = [] {
-    lsd_params p = lsd_params::paper();
-    p.endpoint_extension = 0.5;
-    return p;
-  }();
+  /// §3.3: LSD, doorgeom's default (|g|^2 rectangle moments, half-maximum segment ends; see
+  /// image/lsd.hpp). With the improved door preset it measured, against the published LSD with
+  /// 0.5 px end extension, P 0.871 R 0.779 (was 0.892 / 0.735) on corridor_lines seed 1, 1 000
+  /// frames; P 0.979 R 0.833 (0.986 / 0.815) on corridor_door_views; P 0.833 R 0.536 (0.824 /
+  /// 0.500) on the real photographs (README, "Line-segment door detector").
+  lsd_params lsd{};
   canny_params canny{};          ///< edge image img_e for Algorithm 2
+
+  /// The paper's front end: the published LSD (`lsd_params::paper()`), 5x5 Gaussian, Canny.
+  static line_door_frontend_params paper() {
+    line_door_frontend_params p;
+    p.lsd = lsd_params::paper();
+    return p;
+  }
 };
 
 /// Everything a frame needs, reused from frame to frame: after the first frame, a frame of the
