@@ -94,10 +94,9 @@ void bm_doorgeom_region_growing(benchmark::State& state) {
   const auto& f = fx();
   doorgeom::region_growing_workspace ws;
   doorgeom::neighbour_graph g;
-  std::vector<std::uint32_t> scratch;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  doorgeom::radius_graph_workspace gws;
   for (auto _ : state) {
-    doorgeom::build_radius_graph(f.index, f.voxels.points.size(), 0.03f, g, scratch, pairs);  // neighbours included
+    doorgeom::build_radius_graph(f.index, f.voxels.points.size(), 0.03f, g, gws);  // neighbours included
     benchmark::DoNotOptimize(doorgeom::region_growing(f.normals, g, {}, ws).regions());
   }
   state.counters["regions"] = static_cast<double>(ws.result.regions());

@@ -30,6 +30,7 @@
 
 #include <Eigen/Core>
 
+#include "doorgeom/cloud/convex_hull.hpp"
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/polygon.hpp"
 #include "doorgeom/core/random.hpp"
@@ -62,7 +63,8 @@ struct boundary_workspace {
   std::vector<std::int32_t> cell_of_point;
   std::vector<std::int32_t> grid;   // -2 occupied, -1 unknown empty, 0 outside, k > 0 hole id
   std::vector<std::uint32_t> stack, hole_size;
-  std::vector<Eigen::Vector2f> hull_pts, hull;
+  std::vector<Eigen::Vector2f> hull_pts, hull, hull_edges;
+  std::vector<float> hull_thr;
   boundary_result result;
 };
 
@@ -129,11 +131,21 @@ inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& p
     ws.hull_pts.clear();
     for (const auto& p : pts)
       if (std::isfinite(p.x() + p.y())) ws.hull_pts.push_back(p);
+    detail::drop_hull_interior(ws.hull_pts);  // cannot be hull vertices; speeds up the sort
     ws.hull.resize(ws.hull_pts.size() + 1);
     ws.hull.resize(detail::convex_hull_raw(ws.hull_pts.data(), ws.hull_pts.size(), ws.hull.data()));
     const std::size_t h = ws.hull.size();
     if (h >= 3) {
       const float inset = params.cell_size;
+      // Edge vectors and thresholds once per hull (the same arithmetic as per cell).
+      ws.hull_edges.clear();
+      ws.hull_thr.clear();
+      for (std::size_t e = 0; e < h; ++e) {
+        const Eigen::Vector2f ab = ws.hull[(e + 1) % h] - ws.hull[e];
+        const float len = ab.norm();
+        ws.hull_edges.push_back(ab);
+        ws.hull_thr.push_back(len > 0.0f ? inset * len : -std::numeric_limits<float>::infinity());
+      }
       for (std::int64_t y = 0; y < H; ++y)
         for (std::int64_t x = 0; x < W; ++x) {
           const auto k = static_cast<std::size_t>(y * W + x);
@@ -141,11 +153,9 @@ inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& p
           const Eigen::Vector2f c(lo.x() + (static_cast<float>(x - 1) + 0.5f) * params.cell_size,
                                   lo.y() + (static_cast<float>(y - 1) + 0.5f) * params.cell_size);
           bool inside = true;
-          for (std::size_t e = 0; e < h && inside; ++e) {
-            const Eigen::Vector2f ab = ws.hull[(e + 1) % h] - ws.hull[e];
-            const float len = ab.norm();
-            inside = !(len > 0.0f) || cross2<float>(ab, c - ws.hull[e]) >= inset * len;
-          }
+          for (std::size_t e = 0; e < h && inside; ++e)
+            inside = !(ws.hull_thr[e] > -std::numeric_limits<float>::infinity()) ||
+                     cross2<float>(ws.hull_edges[e], c - ws.hull[e]) >= ws.hull_thr[e];
           if (inside) ws.grid[k] = -3;  // inside: not reachable from the outside
         }
     }

@@ -63,6 +63,67 @@ struct plane_frame {
   float height(const Eigen::Vector3f& x) const noexcept { return (x - origin).dot(n); }
 };
 
+namespace detail {
+
+/// Drop the points that lie well inside the octagon of the extreme points in the eight
+/// directions of 45 degree steps (Akl-Toussaint): they cannot be vertices of the convex hull, so
+/// the hull of the remaining points is the hull of all of them, and the sort of Andrew's monotone
+/// chain only sees the points near the boundary. "Well inside" means more than 1e-5 of the
+/// extent (plus 1e-6 of the coordinates' magnitude) from every edge, far beyond the rounding
+/// of the orientation tests. Non-finite points are dropped too. Keeps the order of the others.
+inline void drop_hull_interior(std::vector<Eigen::Vector2f>& pts) {
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (std::isfinite(pts[i].x() + pts[i].y())) pts[m++] = pts[i];
+  pts.resize(m);
+  if (m < 16) return;
+  // Support points in directions 0, 45, ..., 315 degrees: CCW order along the hull.
+  const float dirs[8][2] = {{0, -1}, {1, -1}, {1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}};
+  Eigen::Vector2f ext[8];
+  float best[8];
+  for (int d = 0; d < 8; ++d) {
+    ext[d] = pts[0];
+    best[d] = dirs[d][0] * pts[0].x() + dirs[d][1] * pts[0].y();
+  }
+  float mag = 0.0f;
+  for (const auto& p : pts) {
+    mag = std::max({mag, std::abs(p.x()), std::abs(p.y())});
+    for (int d = 0; d < 8; ++d) {
+      const float v = dirs[d][0] * p.x() + dirs[d][1] * p.y();
+      if (v > best[d]) {
+        best[d] = v;
+        ext[d] = p;
+      }
+    }
+  }
+  const float extent = std::max(ext[2].x() - ext[6].x(), ext[4].y() - ext[0].y());
+  if (!(extent > 0.0f)) return;
+  const float tol = 1e-5f * extent + 1e-6f * mag;
+  Eigen::Vector2f a[8], ab[8];
+  float thr[8];
+  int ne = 0;
+  for (int d = 0; d < 8; ++d) {
+    const Eigen::Vector2f e = ext[(d + 1) % 8] - ext[d];
+    const float len = e.norm();
+    if (!(len > tol)) continue;
+    a[ne] = ext[d];
+    ab[ne] = e;
+    thr[ne] = tol * len;
+    ++ne;
+  }
+  if (ne < 3) return;
+  m = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector2f p = pts[i];
+    bool inner = true;
+    for (int e = 0; e < ne && inner; ++e) inner = cross2<float>(ab[e], p - a[e]) > thr[e];
+    if (!inner) pts[m++] = p;
+  }
+  pts.resize(m);
+}
+
+}  // namespace detail
+
 /// Scratch for region_hull.
 struct hull_workspace {
   std::vector<Eigen::Vector2f> pts, hull;
@@ -79,6 +140,7 @@ inline const std::vector<Eigen::Vector2f>& region_hull(const cloud_view& cloud, 
     const std::size_t i = static_cast<std::size_t>(*it);
     if (i < cloud.size() && cloud.is_valid(i)) ws.pts.push_back(frame.to_2d(cloud[i]));
   }
+  detail::drop_hull_interior(ws.pts);
   ws.hull.resize(ws.pts.size() + 1);
   ws.hull.resize(detail::convex_hull_raw(ws.pts.data(), ws.pts.size(), ws.hull.data()));
   return ws.hull;
@@ -118,6 +180,23 @@ inline std::size_t refill_from_hull(const cloud_view& cloud, const plane_frame& 
   }
   lo.array() -= hull_margin;
   hi.array() += hull_margin;
+  // The edges of inside_grown_hull with their lengths computed once (the same arithmetic, so
+  // the same decisions); at most 256 edges on the stack, longer hulls use inside_grown_hull.
+  constexpr std::size_t max_edges = 256;
+  Eigen::Vector2f ea[max_edges], eab[max_edges];
+  float ethr[max_edges];
+  std::size_t ne = 0;
+  const std::size_t h = hull.size();
+  if (h <= max_edges)
+    for (std::size_t e = 0; e < h; ++e) {
+      const Eigen::Vector2f ab = hull[(e + 1) % h] - hull[e];
+      const float len = ab.norm();
+      if (!(len > 0.0f)) continue;
+      ea[ne] = hull[e];
+      eab[ne] = ab;
+      ethr[ne] = -hull_margin * len;
+      ++ne;
+    }
   const std::size_t n = cloud.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f x = cloud[i];
@@ -125,7 +204,13 @@ inline std::size_t refill_from_hull(const cloud_view& cloud, const plane_frame& 
     if (!(std::abs(hgt) <= depth_margin)) continue;  // also rejects NaN
     const Eigen::Vector2f st = frame.to_2d(x);
     if (st.x() < lo.x() || st.y() < lo.y() || st.x() > hi.x() || st.y() > hi.y()) continue;
-    if (inside_grown_hull(hull, st, hull_margin)) out.push_back(static_cast<std::uint32_t>(i));
+    bool inside = true;
+    if (h <= max_edges) {
+      for (std::size_t e = 0; e < ne && inside; ++e) inside = !(cross2<float>(eab[e], st - ea[e]) < ethr[e]);
+    } else {
+      inside = inside_grown_hull(hull, st, hull_margin);
+    }
+    if (inside) out.push_back(static_cast<std::uint32_t>(i));
   }
   return out.size();
 }

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -30,6 +31,57 @@
 #include "doorgeom/core/cloud_view.hpp"
 
 namespace doorgeom {
+
+namespace detail {
+
+/// Lanes of the fixed-width inner loops over structure-of-arrays candidates (one AVX register
+/// of floats, or two SSE / NEON registers); the compiler vectorizes loops of this width.
+#if defined(__AVX__)
+inline constexpr std::size_t cloud_lanes = 8;
+#else
+inline constexpr std::size_t cloud_lanes = 4;
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+/// GCC / Clang vector extensions for the lane loops (any target: SSE, AVX, NEON, or scalar
+/// code); other compilers run the same arithmetic lane by lane, in the same order.
+#define DOORGEOM_CLOUD_VECTOR_EXTENSIONS 1
+typedef float cloud_vf __attribute__((vector_size(cloud_lanes * sizeof(float))));
+typedef std::int32_t cloud_vi __attribute__((vector_size(cloud_lanes * sizeof(float))));
+inline cloud_vf cloud_load(const float* p) noexcept {
+  cloud_vf v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+/// Lanes of v where mask is set, 0 elsewhere (bitwise, so NaN lanes outside the mask vanish).
+inline cloud_vf cloud_select(cloud_vf v, cloud_vi mask) noexcept { return (cloud_vf)((cloud_vi)v & mask); }
+#endif
+
+/// |d|^2 with one fixed evaluation order, shared by every radius test of this header so that
+/// all of them (scalar or vectorized, d or -d) agree on which points are within a radius.
+inline float squared_distance(float dx, float dy, float dz) noexcept {
+  return (dx * dx + dy * dy) + dz * dz;
+}
+
+}  // namespace detail
+
+/// Candidates of one cell block in structure-of-arrays form (see grid_index::for_each_cell_block):
+/// x[k], y[k], z[k] and the cloud index index[k] for k < size; from size to padded (a multiple
+/// of detail::cloud_lanes) NaN coordinates and index UINT32_MAX.
+struct cell_block {
+  std::vector<float> x, y, z;
+  std::vector<std::uint32_t> index;
+  std::size_t size = 0, padded = 0;
+  /// Make room for `count` entries (keeping the first `size`); grows geometrically.
+  void reserve_for(std::size_t count) {
+    if (count <= x.size()) return;
+    const std::size_t c = std::max<std::size_t>(count, 2 * x.size());
+    x.resize(c);
+    y.resize(c);
+    z.resize(c);
+    index.resize(c);
+  }
+};
 
 /// A uniform grid over the finite points of an unorganized (or organized) cloud. Rebuilding on a
 /// cloud of the same size reuses memory. The index copies the points (sorted by cell), so it does
@@ -51,6 +103,9 @@ class grid_index {
     keys_.clear();
     pts_.clear();
     idx_.clear();
+    xs_.clear();
+    ys_.clear();
+    zs_.clear();
     cells_ = 0;
     const std::size_t n = cloud.size();
     float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
@@ -73,19 +128,35 @@ class grid_index {
       const auto top = static_cast<std::int64_t>(std::floor(hi[k] * inv_));
       dim_[k] = top - base_[k] + 1;
     }
-    // Cell keys use 21 bits per axis (wrapping beyond 2^21 cells per axis only merges far
-    // cells in a lookup bucket; distances are always checked exactly).
+    // Cell keys pack the cell coordinates relative to the grid's corner with just the bits the
+    // extent needs (so the radix sort has few passes); beyond 63 bits in all they use 21 bits
+    // per axis, and wrapping then only merges far cells in a lookup bucket (distances are always
+    // checked exactly).
+    const int bx = detail::bits_for(static_cast<std::uint64_t>(dim_[0]));
+    const int by = detail::bits_for(static_cast<std::uint64_t>(dim_[1]));
+    const int bz = detail::bits_for(static_cast<std::uint64_t>(dim_[2]));
+    packed_ = bx + by + bz <= 63;
+    shift_y_ = packed_ ? bx : 21;
+    shift_z_ = packed_ ? bx + by : 42;
+    const int key_bits = packed_ ? std::max(1, bx + by + bz) : 63;
     for (std::size_t i = 0; i < n; ++i) {
       if (!cloud.is_valid(i)) continue;
       keys_.emplace_back(key_of(cloud[i]), static_cast<std::uint32_t>(i));
     }
-    detail::radix_sort_pairs(keys_, tmp_, 63);
+    detail::radix_sort_pairs(keys_, tmp_, key_bits);
     const std::size_t m = keys_.size();
     pts_.resize(m);
     idx_.resize(m);
+    xs_.resize(m);
+    ys_.resize(m);
+    zs_.resize(m);
     for (std::size_t j = 0; j < m; ++j) {
-      pts_[j] = cloud[keys_[j].second];
+      const Eigen::Vector3f p = cloud[keys_[j].second];
+      pts_[j] = p;
       idx_[j] = keys_[j].second;
+      xs_[j] = p.x();
+      ys_[j] = p.y();
+      zs_[j] = p.z();
     }
     // Open-addressing table: cell key -> [begin, end) in pts_.
     std::size_t occupied = 0;
@@ -127,7 +198,7 @@ class grid_index {
           const slot* s = find(cell_key(x, y, z));
           if (!s) continue;
           for (std::uint32_t j = s->begin; j < s->end; ++j) {
-            const float d2 = (pts_[j] - q).squaredNorm();
+            const float d2 = detail::squared_distance(xs_[j] - q.x(), ys_[j] - q.y(), zs_[j] - q.z());
             if (d2 <= r2) f(idx_[j], d2, pts_[j]);
           }
         }
@@ -158,6 +229,49 @@ class grid_index {
             for (std::uint32_t k = s->begin; k < s->end; ++k) cand.push_back(k);
           }
       f(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e), cand);
+      j = e;
+    }
+  }
+  /// Structure-of-arrays form of for_each_cell_block: for every occupied cell, `blk` receives
+  /// the coordinates and cloud indices of all points in the cells that a query of `radius` from
+  /// inside the cell can reach (contiguous arrays, padded with NaN coordinates to a multiple of
+  /// detail::cloud_lanes, so that a fixed-width loop over them vectorizes and the padding never
+  /// passes a distance test), then f(begin, end, blk) is called with the cell's own sorted
+  /// positions [begin, end). `blk` keeps its memory between calls.
+  template <class F>
+  void for_each_cell_block(float radius, cell_block& blk, F&& f) const {
+    const std::size_t m = pts_.size();
+    const auto reach = static_cast<std::int64_t>(std::ceil(radius * inv_));
+    constexpr std::size_t lanes = detail::cloud_lanes;
+    for (std::size_t j = 0; j < m;) {
+      std::size_t e = j;
+      const std::uint64_t key = keys_[j].first;
+      while (e < m && keys_[e].first == key) ++e;
+      const std::int64_t cx = static_cast<std::int64_t>(std::floor(pts_[j].x() * inv_));
+      const std::int64_t cy = static_cast<std::int64_t>(std::floor(pts_[j].y() * inv_));
+      const std::int64_t cz = static_cast<std::int64_t>(std::floor(pts_[j].z() * inv_));
+      blk.size = 0;
+      for (std::int64_t z = std::max(cz - reach, base_[2]); z <= std::min(cz + reach, base_[2] + dim_[2] - 1); ++z)
+        for (std::int64_t y = std::max(cy - reach, base_[1]); y <= std::min(cy + reach, base_[1] + dim_[1] - 1); ++y)
+          for (std::int64_t x = std::max(cx - reach, base_[0]); x <= std::min(cx + reach, base_[0] + dim_[0] - 1); ++x) {
+            const slot* s = find(cell_key(x, y, z));
+            if (!s) continue;
+            const std::size_t len = s->end - s->begin;
+            blk.reserve_for(blk.size + len + lanes);
+            std::copy(xs_.begin() + s->begin, xs_.begin() + s->end, blk.x.begin() + static_cast<std::ptrdiff_t>(blk.size));
+            std::copy(ys_.begin() + s->begin, ys_.begin() + s->end, blk.y.begin() + static_cast<std::ptrdiff_t>(blk.size));
+            std::copy(zs_.begin() + s->begin, zs_.begin() + s->end, blk.z.begin() + static_cast<std::ptrdiff_t>(blk.size));
+            std::copy(idx_.begin() + s->begin, idx_.begin() + s->end, blk.index.begin() + static_cast<std::ptrdiff_t>(blk.size));
+            blk.size += len;
+          }
+      blk.reserve_for(blk.size + lanes);
+      blk.padded = (blk.size + lanes - 1) / lanes * lanes;
+      const float nan = std::numeric_limits<float>::quiet_NaN();
+      for (std::size_t k = blk.size; k < blk.padded; ++k) {
+        blk.x[k] = blk.y[k] = blk.z[k] = nan;
+        blk.index[k] = std::numeric_limits<std::uint32_t>::max();
+      }
+      f(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e), static_cast<const cell_block&>(blk));
       j = e;
     }
   }
@@ -202,7 +316,8 @@ class grid_index {
             const slot* s = find(cell_key(x, y, z));
             if (!s) continue;
             for (std::uint32_t j = s->begin; j < s->end; ++j) {
-              const std::pair<float, std::uint32_t> c((pts_[j] - q).squaredNorm(), idx_[j]);
+              const std::pair<float, std::uint32_t> c(
+                  detail::squared_distance(xs_[j] - q.x(), ys_[j] - q.y(), zs_[j] - q.z()), idx_[j]);
               if (heap_.size() < k) {
                 heap_.push_back(c);
                 std::push_heap(heap_.begin(), heap_.end(), worse);
@@ -244,10 +359,13 @@ class grid_index {
     k *= 0x9E3779B97F4A7C15ull;
     return k ^ (k >> 29);
   }
-  static std::uint64_t cell_key(std::int64_t x, std::int64_t y, std::int64_t z) noexcept {
+  std::uint64_t cell_key(std::int64_t x, std::int64_t y, std::int64_t z) const noexcept {
+    const auto rx = static_cast<std::uint64_t>(x - base_[0]);
+    const auto ry = static_cast<std::uint64_t>(y - base_[1]);
+    const auto rz = static_cast<std::uint64_t>(z - base_[2]);
+    if (packed_) return rx | (ry << shift_y_) | (rz << shift_z_);
     constexpr std::uint64_t m = (std::uint64_t(1) << 21) - 1;
-    return (static_cast<std::uint64_t>(x) & m) | ((static_cast<std::uint64_t>(y) & m) << 21) |
-           ((static_cast<std::uint64_t>(z) & m) << 42);
+    return (rx & m) | ((ry & m) << 21) | ((rz & m) << 42);
   }
   std::uint64_t key_of(const Eigen::Vector3f& p) const noexcept {
     return cell_key(static_cast<std::int64_t>(std::floor(p.x() * inv_)),
@@ -266,8 +384,11 @@ class grid_index {
   float cell_ = 1.0f, inv_ = 1.0f;
   std::int64_t base_[3] = {0, 0, 0};
   std::int64_t dim_[3] = {0, 0, 0};
+  bool packed_ = true;
+  int shift_y_ = 21, shift_z_ = 42;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keys_, tmp_;
   std::vector<Eigen::Vector3f> pts_;
+  std::vector<float> xs_, ys_, zs_;  // the same points, structure of arrays
   std::vector<std::uint32_t> idx_;
   std::vector<slot> table_ = std::vector<slot>(1, empty_slot());
   std::size_t mask_ = 0;
@@ -285,30 +406,114 @@ struct neighbour_graph {
   const std::uint32_t* end(std::size_t i) const noexcept { return indices.data() + offsets[i + 1]; }
 };
 
+/// Caller-owned scratch of the radius-graph builders (build_radius_graph, estimate_normals with
+/// a graph): repeated calls on same-sized input do not allocate.
+struct radius_graph_workspace {
+  cell_block block;                   ///< candidates of the current cell block
+  std::vector<float> d2;              ///< their squared distances from the current point
+  std::vector<std::uint32_t> rows;    ///< rows by sorted position, concatenated (self included)
+  std::vector<std::uint32_t> row_end; ///< end of each sorted position's row in `rows`
+  std::size_t used = 0;               ///< entries of `rows` in use
+};
+
+namespace detail {
+
+/// Squared distances of the block's candidates from (px, py, pz) into d2[0 .. blk.padded).
+inline void block_distances(const cell_block& blk, float px, float py, float pz, float* d2) noexcept {
+  constexpr std::size_t lanes = cloud_lanes;
+  const float* X = blk.x.data();
+  const float* Y = blk.y.data();
+  const float* Z = blk.z.data();
+  for (std::size_t k = 0; k < blk.padded; k += lanes) {
+#ifdef DOORGEOM_CLOUD_VECTOR_EXTENSIONS
+    const cloud_vf dx = cloud_load(X + k) - px, dy = cloud_load(Y + k) - py, dz = cloud_load(Z + k) - pz;
+    const cloud_vf q = (dx * dx + dy * dy) + dz * dz;
+    std::memcpy(d2 + k, &q, sizeof q);
+#else
+    for (std::size_t l = 0; l < lanes; ++l)
+      d2[k + l] = squared_distance(X[k + l] - px, Y[k + l] - py, Z[k + l] - pz);
+#endif
+  }
+}
+
+/// Append the row of sorted position j: the cloud indices of the candidates with d2 <= r2
+/// (branch-free compaction; the point itself is included and removed by finish_graph).
+inline void emit_row(const cell_block& blk, const float* d2, float r2, std::uint32_t j,
+                     radius_graph_workspace& ws) {
+  if (ws.rows.size() < ws.used + blk.size) ws.rows.resize(std::max(ws.used + blk.size, 2 * ws.rows.size()));
+  std::uint32_t* out = ws.rows.data() + ws.used;
+  const std::uint32_t* idx = blk.index.data();
+  std::size_t c = 0;
+  for (std::size_t k = 0; k < blk.size; ++k) {
+    out[c] = idx[k];
+    c += d2[k] <= r2 ? 1u : 0u;
+  }
+  ws.used += c;
+  ws.row_end[j] = static_cast<std::uint32_t>(ws.used);
+}
+
+/// The CSR graph over cloud indices from the rows emitted for every sorted position of `index`:
+/// each point's own index removed, each row sorted by index.
+inline void finish_graph(const grid_index& index, std::size_t n, const radius_graph_workspace& ws,
+                         neighbour_graph& g) {
+  const std::size_t m = index.size();
+  g.offsets.assign(n + 1, 0);
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::uint32_t i = index.sorted_index(static_cast<std::uint32_t>(j));
+    std::uint32_t c = 0;
+    for (std::uint32_t k = j == 0 ? 0u : ws.row_end[j - 1]; k < ws.row_end[j]; ++k) c += ws.rows[k] != i ? 1u : 0u;
+    g.offsets[i + 1] = c;
+  }
+  for (std::size_t i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
+  g.indices.resize(g.offsets[n]);
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::uint32_t i = index.sorted_index(static_cast<std::uint32_t>(j));
+    std::uint32_t* const first = g.indices.data() + g.offsets[i];
+    std::uint32_t* dst = first;
+    for (std::uint32_t k = j == 0 ? 0u : ws.row_end[j - 1]; k < ws.row_end[j]; ++k) {
+      const std::uint32_t v = ws.rows[k];
+      if (v == i) continue;
+      // Insertion sort while copying (rows are short and nearly sorted).
+      std::uint32_t* q = dst++;
+      while (q != first && *(q - 1) > v) {
+        *q = *(q - 1);
+        --q;
+      }
+      *q = v;
+    }
+  }
+}
+
+}  // namespace detail
+
 /// Build the radius graph of the `n` points indexed by `index` (n = the indexed cloud's size;
-/// invalid points get no neighbours). `scratch` is reused memory.
+/// invalid points get no neighbours): neighbours within `radius`, the point itself excluded,
+/// each row sorted by index. Reuses the memory of `ws`.
 inline void build_radius_graph(const grid_index& index, std::size_t n, float radius,
-                               neighbour_graph& g, std::vector<std::uint32_t>& scratch,
-                               std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
+                               neighbour_graph& g, radius_graph_workspace& ws) {
   DOORGEOM_CHECK(std::isfinite(radius) && radius >= 0.0f, "build_radius_graph: radius must be >= 0");
-  pairs.clear();
+  DOORGEOM_CHECK(index.size() <= n, "build_radius_graph: n must be the indexed cloud's size");
   const float r2 = radius * radius;
-  index.for_each_cell_block(radius, scratch, [&](std::uint32_t b, std::uint32_t e,
-                                                 const std::vector<std::uint32_t>& cand) {
+  ws.used = 0;
+  ws.row_end.resize(index.size());
+  index.for_each_cell_block(radius, ws.block, [&](std::uint32_t b, std::uint32_t e, const cell_block& blk) {
+    if (ws.d2.size() < blk.padded) ws.d2.resize(std::max(blk.padded, 2 * ws.d2.size()));
     for (std::uint32_t j = b; j < e; ++j) {
       const Eigen::Vector3f& p = index.sorted_point(j);
-      const std::uint32_t ij = index.sorted_index(j);
-      for (const std::uint32_t k : cand)
-        if (k != j && (index.sorted_point(k) - p).squaredNorm() <= r2) pairs.emplace_back(ij, index.sorted_index(k));
+      detail::block_distances(blk, p.x(), p.y(), p.z(), ws.d2.data());
+      detail::emit_row(blk, ws.d2.data(), r2, j, ws);
     }
   });
-  g.offsets.assign(n + 1, 0);
-  for (const auto& pr : pairs) ++g.offsets[pr.first + 1];
-  for (std::size_t i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
-  g.indices.resize(pairs.size());
-  scratch.assign(g.offsets.begin(), g.offsets.end() - 1);
-  for (const auto& pr : pairs) g.indices[scratch[pr.first]++] = pr.second;
-  for (std::size_t i = 0; i < n; ++i) std::sort(g.indices.begin() + g.offsets[i], g.indices.begin() + g.offsets[i + 1]);
+  detail::finish_graph(index, n, ws, g);
+}
+
+/// Convenience overload of build_radius_graph with its own scratch (allocates on every call;
+/// `scratch` and `pairs` are not used and kept for source compatibility).
+inline void build_radius_graph(const grid_index& index, std::size_t n, float radius,
+                               neighbour_graph& g, std::vector<std::uint32_t>& /*scratch*/,
+                               std::vector<std::pair<std::uint32_t, std::uint32_t>>& /*pairs*/) {
+  radius_graph_workspace ws;
+  build_radius_graph(index, n, radius, g, ws);
 }
 
 /// Image-neighbourhood search on an organized cloud: the valid points in the

@@ -113,16 +113,90 @@ inline void normal_from_moments(const Eigen::Vector3d& s1, const Eigen::Matrix3d
 
 }  // namespace detail
 
-/// Scratch of the cell-batched normal pass.
+/// Scratch of the cell-batched normal pass (and of the radius graph built in the same pass).
 struct normals_scratch {
-  std::vector<std::uint32_t> cand;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  radius_graph_workspace graph;
 };
+
+namespace detail {
+
+/// Moments of the candidates of `blk` within r2 of p, relative to p: count, s1 = sum d,
+/// s2 = sum d d^T (upper triangle xx xy xz yy yz zz), with d = q - p; also the squared distances
+/// of all candidates into d2 (for the graph). Fixed-width lanes over structure-of-arrays
+/// candidates (vectorized by the compiler), each lane summed in float (the coordinates are
+/// within the radius of p), the lanes added in a fixed order. The padding's NaN coordinates fail
+/// the distance test and are masked by selection, never by multiplication.
+inline void block_moments(const cell_block& blk, const Eigen::Vector3f& p, float r2, float* d2,
+                          float& count, float s[9]) noexcept {
+  constexpr std::size_t lanes = cloud_lanes;
+  const float px = p.x(), py = p.y(), pz = p.z();
+  const float* X = blk.x.data();
+  const float* Y = blk.y.data();
+  const float* Z = blk.z.data();
+  float a[10][lanes];
+#ifdef DOORGEOM_CLOUD_VECTOR_EXTENSIONS
+  const cloud_vi one = (cloud_vi)(cloud_vf{} + 1.0f);
+  cloud_vf v[10] = {};
+  for (std::size_t k = 0; k < blk.padded; k += lanes) {
+    const cloud_vf dx = cloud_load(X + k) - px, dy = cloud_load(Y + k) - py, dz = cloud_load(Z + k) - pz;
+    const cloud_vf q = (dx * dx + dy * dy) + dz * dz;
+    std::memcpy(d2 + k, &q, sizeof q);
+    const cloud_vi in = q <= r2;
+    const cloud_vf wx = cloud_select(dx, in), wy = cloud_select(dy, in), wz = cloud_select(dz, in);
+    v[0] += (cloud_vf)(one & in);
+    v[1] += wx;
+    v[2] += wy;
+    v[3] += wz;
+    v[4] += wx * wx;
+    v[5] += wx * wy;
+    v[6] += wx * wz;
+    v[7] += wy * wy;
+    v[8] += wy * wz;
+    v[9] += wz * wz;
+  }
+  for (int c = 0; c < 10; ++c)
+    for (std::size_t l = 0; l < lanes; ++l) a[c][l] = v[c][l];
+#else
+  for (auto& row : a)
+    for (float& x : row) x = 0.0f;
+  for (std::size_t k = 0; k < blk.padded; k += lanes)
+    for (std::size_t l = 0; l < lanes; ++l) {
+      const float dx = X[k + l] - px, dy = Y[k + l] - py, dz = Z[k + l] - pz;
+      const float q = squared_distance(dx, dy, dz);
+      d2[k + l] = q;
+      const bool in = q <= r2;
+      const float wx = in ? dx : 0.0f, wy = in ? dy : 0.0f, wz = in ? dz : 0.0f;
+      a[0][l] += in ? 1.0f : 0.0f;
+      a[1][l] += wx;
+      a[2][l] += wy;
+      a[3][l] += wz;
+      a[4][l] += wx * wx;
+      a[5][l] += wx * wy;
+      a[6][l] += wx * wz;
+      a[7][l] += wy * wy;
+      a[8][l] += wy * wz;
+      a[9][l] += wz * wz;
+    }
+#endif
+  count = 0.0f;
+  for (int c = 0; c < 9; ++c) s[c] = 0.0f;
+  for (std::size_t l = 0; l < lanes; ++l) {
+    count += a[0][l];
+    for (int c = 0; c < 9; ++c) s[c] += a[c + 1][l];
+  }
+}
+
+}  // namespace detail
 
 /// Normals and curvature of every point of `cloud` (§III-B) using the neighbour index `index`
 /// built over the same cloud, and, when `graph` is not null, the radius graph of `graph_radius`
-/// (<= params.radius) in the same pass (the region growing's neighbourhoods). Writes into `out`
-/// (reusing its memory) and returns it.
+/// (<= params.radius; neighbours sorted by index, the point itself excluded) in the same pass
+/// (the region growing's neighbourhoods). Writes into `out` (reusing its memory) and returns it.
+///
+/// The neighbourhood N(p) is exactly the points within params.radius (the grid's candidates are
+/// tested one by one); the moments are summed in float relative to p, in a fixed order that
+/// depends only on the index (vectorized lanes), so the result is deterministic; the 3x3
+/// eigenproblem is solved in double.
 inline const normals_result& estimate_normals(const cloud_view& cloud, const grid_index& index,
                                               const normal_params& params, normals_result& out,
                                               neighbour_graph* graph, float graph_radius,
@@ -136,53 +210,31 @@ inline const normals_result& estimate_normals(const cloud_view& cloud, const gri
   out.normals.assign(n, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
   out.curvature.assign(n, std::numeric_limits<float>::infinity());
   out.valid = 0;
-  scratch.pairs.clear();
-  const std::size_t min_n = std::max<std::size_t>(3, params.min_neighbours);
+  const float min_n = static_cast<float>(std::max<std::size_t>(3, params.min_neighbours));
   const float r2 = params.radius * params.radius;
   const float g2 = graph_radius * graph_radius;
-  index.for_each_cell_block(params.radius, scratch.cand, [&](std::uint32_t b, std::uint32_t e,
-                                                              const std::vector<std::uint32_t>& cand) {
+  radius_graph_workspace& gw = scratch.graph;
+  gw.used = 0;
+  if (graph) gw.row_end.resize(index.size());
+  index.for_each_cell_block(params.radius, gw.block, [&](std::uint32_t b, std::uint32_t e, const cell_block& blk) {
+    if (gw.d2.size() < blk.padded) gw.d2.resize(std::max(blk.padded, 2 * gw.d2.size()));
     for (std::uint32_t j = b; j < e; ++j) {
       const Eigen::Vector3f p = index.sorted_point(j);
       const std::uint32_t i = index.sorted_index(j);
-      // Moments relative to p in float (coordinates are within the radius), eigen in double.
-      float s[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-      std::size_t cnt = 0;
-      float fc = 0;
-      for (const std::uint32_t k : cand) {  // branch-free accumulation
-        const Eigen::Vector3f d = index.sorted_point(k) - p;
-        const float d2 = d.squaredNorm();
-        const float w = d2 <= r2 ? 1.0f : 0.0f;
-        const float wx = w * d.x(), wy = w * d.y(), wz = w * d.z();
-        s[0] += wx; s[1] += wy; s[2] += wz;
-        s[3] += wx * d.x(); s[4] += wx * d.y(); s[5] += wx * d.z();
-        s[6] += wy * d.y(); s[7] += wy * d.z(); s[8] += wz * d.z();
-        fc += w;
-      }
-      cnt = static_cast<std::size_t>(fc);
-      if (graph)
-        for (const std::uint32_t k : cand)
-          if (k != j && (index.sorted_point(k) - p).squaredNorm() <= g2)
-            scratch.pairs.emplace_back(i, index.sorted_index(k));
-      if (cnt < min_n) continue;
+      float cnt = 0;
+      float s[9];
+      detail::block_moments(blk, p, r2, gw.d2.data(), cnt, s);
+      if (graph) detail::emit_row(blk, gw.d2.data(), g2, j, gw);
+      if (!(cnt >= min_n)) continue;
       const Eigen::Vector3d s1(s[0], s[1], s[2]);
       Eigen::Matrix3d s2;
       s2 << s[3], s[4], s[5], s[4], s[6], s[7], s[5], s[7], s[8];
-      detail::normal_from_moments(s1, s2, cnt, p, params.viewpoint, out.normals[i], out.curvature[i]);
+      detail::normal_from_moments(s1, s2, static_cast<std::size_t>(cnt), p, params.viewpoint, out.normals[i],
+                                  out.curvature[i]);
       if (std::isfinite(out.curvature[i])) ++out.valid;
     }
   });
-  if (graph) {
-    auto& g = *graph;
-    g.offsets.assign(n + 1, 0);
-    for (const auto& pr : scratch.pairs) ++g.offsets[pr.first + 1];
-    for (std::size_t i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
-    g.indices.resize(scratch.pairs.size());
-    scratch.cand.assign(g.offsets.begin(), g.offsets.end() - 1);
-    for (const auto& pr : scratch.pairs) g.indices[scratch.cand[pr.first]++] = pr.second;
-    for (std::size_t i = 0; i < n; ++i)
-      std::sort(g.indices.begin() + g.offsets[i], g.indices.begin() + g.offsets[i + 1]);
-  }
+  if (graph) detail::finish_graph(index, n, gw, *graph);
   return out;
 }
 

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -29,6 +30,7 @@
 
 #include "doorgeom/cloud/neighbours.hpp"
 #include "doorgeom/cloud/normals.hpp"
+#include "doorgeom/cloud/voxel_grid.hpp"
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/cloud_view.hpp"
 #include "doorgeom/core/constants.hpp"
@@ -58,7 +60,7 @@ struct region_growing_result {
 
 /// Caller-owned scratch for region_growing.
 struct region_growing_workspace {
-  std::vector<std::pair<float, std::uint32_t>> order;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order, order_tmp;  ///< seeds: curvature key, point
   std::vector<std::uint32_t> queue, members, raw_offsets, sizes_order;
   std::vector<std::int32_t> raw_labels;
   region_growing_result result;
@@ -80,10 +82,19 @@ inline const region_growing_result& region_growing(const normals_result& normals
   const std::size_t n = normals.normals.size();
   const float cos_th = std::cos(params.angle_threshold);
   auto& res = ws.result;
+  // Seeds by increasing curvature, ties by index: a stable LSD radix sort (from index order) of
+  // the curvature's bits mapped to an order-preserving unsigned key (-0 taken as +0).
   ws.order.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (std::isfinite(normals.curvature[i])) ws.order.emplace_back(normals.curvature[i], static_cast<std::uint32_t>(i));
-  std::sort(ws.order.begin(), ws.order.end());
+  for (std::size_t i = 0; i < n; ++i) {
+    const float c = normals.curvature[i];
+    if (!std::isfinite(c)) continue;
+    std::uint32_t b;
+    const float c0 = c + 0.0f;  // -0 -> +0
+    std::memcpy(&b, &c0, sizeof b);
+    b = (b & 0x80000000u) ? ~b : (b | 0x80000000u);
+    ws.order.emplace_back(b, static_cast<std::uint32_t>(i));
+  }
+  detail::radix_sort_pairs(ws.order, ws.order_tmp, 32);
   ws.raw_labels.assign(n, -1);
   ws.members.clear();
   ws.raw_offsets.assign(1, 0);

@@ -10,8 +10,11 @@
 /// Its key is i + j n_x + k n_x n_y in 64 bits: PCL's 32-bit keys overflow beyond 2^31 voxels (a
 /// 22 m cube at 1 cm) and PCL then returns the input unfiltered; here a 1 km extent at 1 cm
 /// leaves (10^15 voxels) is fine. Only when n_x n_y n_z exceeds 2^64 does the call throw.
-/// Keys are sorted by an LSD radix sort on the bits actually used, so the output is ordered by
-/// key (as PCL's is) and the result is deterministic. Centroids are accumulated in double.
+/// Points are accumulated per voxel through an open-addressing hash table (consecutive points of
+/// an organized cloud mostly fall into the voxel of their predecessor, which is checked first),
+/// then the occupied voxels are sorted by key with an LSD radix sort on the bits actually used,
+/// so the output is ordered by key (as PCL's is) and the result is deterministic. Centroids are
+/// accumulated in double, each voxel's points in input order.
 /// Non-finite points are skipped; an empty or all-NaN cloud gives an empty result.
 
 #include <algorithm>
@@ -77,6 +80,13 @@ inline void radix_sort_pairs(std::vector<std::pair<std::uint64_t, std::uint32_t>
   }
 }
 
+/// floor(v) as an integer for |v| < 2^62 (the same value as std::floor, without the library
+/// call that a baseline x86-64 build makes for it).
+inline std::int64_t floor_to_int(float v) noexcept {
+  const auto t = static_cast<std::int64_t>(v);
+  return t - (static_cast<float>(t) > v ? 1 : 0);
+}
+
 /// Number of bits needed to hold values < n (n >= 1).
 inline int bits_for(std::uint64_t n) noexcept {
   int b = 0;
@@ -88,7 +98,11 @@ inline int bits_for(std::uint64_t n) noexcept {
 
 /// Caller-owned scratch for voxel_grid: repeated calls on same-sized clouds do not allocate.
 struct voxel_grid_workspace {
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys, tmp;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys, tmp;  ///< occupied voxels: key, slot
+  std::vector<std::uint32_t> table;   ///< hash table: slot of a key, or UINT32_MAX
+  std::vector<std::uint64_t> slot_key;
+  std::vector<double> slot_sum;       ///< x, y, z sums per slot
+  std::vector<std::uint32_t> slot_count;
   voxel_grid_result result;
 };
 
@@ -129,36 +143,82 @@ inline const voxel_grid_result& voxel_grid(const cloud_view& cloud, const voxel_
                  "voxel_grid: leaf_size too small for the cloud's extent (more than 2^64 voxels)");
   const std::uint64_t mul1 = dim[0], mul2 = dim[0] * dim[1];
   const int bits = detail::bits_for(mul2 * dim[2]);
-  ws.keys.reserve(valid);
+  constexpr std::uint32_t empty = std::numeric_limits<std::uint32_t>::max();
+  const auto hash = [](std::uint64_t k) noexcept {
+    k ^= k >> 31;
+    k *= 0x9E3779B97F4A7C15ull;
+    return k ^ (k >> 29);
+  };
+  if (ws.table.size() < 1024) ws.table.resize(1024);
+  std::fill(ws.table.begin(), ws.table.end(), empty);
+  std::size_t mask = ws.table.size() - 1;
+  std::uint32_t slots = 0;
+  const auto grow = [&]() {  // double the table and reinsert the slots
+    ws.table.assign(2 * ws.table.size(), empty);
+    mask = ws.table.size() - 1;
+    for (std::uint32_t q = 0; q < slots; ++q) {
+      std::size_t h = hash(ws.slot_key[q]) & mask;
+      while (ws.table[h] != empty) h = (h + 1) & mask;
+      ws.table[h] = q;
+    }
+  };
+  std::uint64_t last_key = 0, prev_key = 0;
+  std::uint32_t last = empty, prev = empty;
   for (std::size_t i = 0; i < n; ++i) {
     const float x = cloud.coord(i, 0), y = cloud.coord(i, 1), z = cloud.coord(i, 2);
     if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) continue;
-    const auto ix = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(x * inv)) - base[0]);
-    const auto iy = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(y * inv)) - base[1]);
-    const auto iz = static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(z * inv)) - base[2]);
-    ws.keys.emplace_back(ix + iy * mul1 + iz * mul2, static_cast<std::uint32_t>(i));
+    const auto ix = static_cast<std::uint64_t>(detail::floor_to_int(x * inv) - base[0]);
+    const auto iy = static_cast<std::uint64_t>(detail::floor_to_int(y * inv) - base[1]);
+    const auto iz = static_cast<std::uint64_t>(detail::floor_to_int(z * inv) - base[2]);
+    const std::uint64_t key = ix + iy * mul1 + iz * mul2;
+    std::uint32_t q = last;
+    if (prev != empty && key == prev_key) {  // the voxel before the last one (depth noise flips)
+      std::swap(last, prev);
+      std::swap(last_key, prev_key);
+      q = last;
+    } else if (q == empty || key != last_key) {
+      std::size_t h = hash(key) & mask;
+      while (ws.table[h] != empty && ws.slot_key[ws.table[h]] != key) h = (h + 1) & mask;
+      if (ws.table[h] == empty) {  // a new voxel
+        if (ws.slot_key.size() <= slots) {
+          const std::size_t c = std::max<std::size_t>(1024, 2 * ws.slot_key.size());
+          ws.slot_key.resize(c);
+          ws.slot_sum.resize(3 * c);
+          ws.slot_count.resize(c);
+        }
+        q = slots++;
+        ws.slot_key[q] = key;
+        ws.slot_sum[3 * q] = ws.slot_sum[3 * q + 1] = ws.slot_sum[3 * q + 2] = 0.0;
+        ws.slot_count[q] = 0;
+        ws.table[h] = q;
+        if (2 * static_cast<std::size_t>(slots) > ws.table.size()) grow();
+      } else {
+        q = ws.table[h];
+      }
+      prev = last;
+      prev_key = last_key;
+      last = q;
+      last_key = key;
+    }
+    ws.slot_sum[3 * q] += x;
+    ws.slot_sum[3 * q + 1] += y;
+    ws.slot_sum[3 * q + 2] += z;
+    ++ws.slot_count[q];
   }
+  ws.keys.resize(slots);
+  for (std::uint32_t q = 0; q < slots; ++q) ws.keys[q] = {ws.slot_key[q], q};
   detail::radix_sort_pairs(ws.keys, ws.tmp, bits);
-  const std::size_t m = ws.keys.size();
   const std::size_t min_pts = std::max<std::size_t>(1, params.min_points_per_voxel);
-  for (std::size_t a = 0; a < m;) {
-    std::size_t b = a;
-    double sx = 0, sy = 0, sz = 0;
-    while (b < m && ws.keys[b].first == ws.keys[a].first) {
-      const std::uint32_t i = ws.keys[b].second;
-      sx += cloud.coord(i, 0);
-      sy += cloud.coord(i, 1);
-      sz += cloud.coord(i, 2);
-      ++b;
-    }
-    const std::size_t c = b - a;
-    if (c >= min_pts) {
-      const double w = 1.0 / static_cast<double>(c);
-      res.points.emplace_back(static_cast<float>(sx * w), static_cast<float>(sy * w),
-                              static_cast<float>(sz * w));
-      res.counts.push_back(static_cast<std::uint32_t>(c));
-    }
-    a = b;
+  res.points.reserve(slots);
+  res.counts.reserve(slots);
+  for (const auto& kq : ws.keys) {
+    const std::uint32_t q = kq.second;
+    const std::size_t c = ws.slot_count[q];
+    if (c < min_pts) continue;
+    const double w = 1.0 / static_cast<double>(c);
+    res.points.emplace_back(static_cast<float>(ws.slot_sum[3 * q] * w), static_cast<float>(ws.slot_sum[3 * q + 1] * w),
+                            static_cast<float>(ws.slot_sum[3 * q + 2] * w));
+    res.counts.push_back(static_cast<std::uint32_t>(c));
   }
   return res;
 }
