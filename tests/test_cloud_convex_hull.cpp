@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <doorgeom/cloud/convex_hull.hpp>
+#include <doorgeom/core/random.hpp>
 
 namespace {
 using V = Eigen::Vector3f;
@@ -58,4 +59,34 @@ TEST(cloud_convex_hull, hull_of_region_and_refill) {
   EXPECT_EQ(doorgeom::refill_from_hull(view, f, ws.hull, 0.01f, 0.0f, out), 0u);
   std::vector<std::uint32_t> col = {0, 1, 2, 3};  // i = 0, j = 0..3: one vertical line
   EXPECT_LT(doorgeom::region_hull(view, col.begin(), col.end(), f, ws).size(), 3u);
+}
+
+// Dropping the points inside the octagon of extreme points before the monotone chain changes
+// nothing: the hull equals the hull of all points, vertex for vertex, on random clouds, a dense
+// raster (many collinear points on the boundary), duplicates and a few points.
+TEST(cloud_convex_hull, interior_prefilter_keeps_the_hull_exactly) {
+  doorgeom::random_engine rng(17);
+  for (int t = 0; t < 60; ++t) {
+    std::vector<Eigen::Vector2f> pts;
+    const int n = t < 5 ? 3 + t * 4 : 200 + 97 * t;
+    for (int i = 0; i < n; ++i) {
+      if (t % 3 == 0) {  // raster with duplicates
+        pts.emplace_back(0.01f * static_cast<float>(rng.uniform_int(0, 80)), 0.01f * static_cast<float>(rng.uniform_int(0, 200)));
+      } else if (t % 3 == 1) {  // disc around an offset centre
+        const float a = rng.uniform<float>(0, 6.2831853f), r = std::sqrt(rng.uniform<float>(0, 1));
+        pts.emplace_back(3.0f + r * std::cos(a), -2.0f + 0.5f * r * std::sin(a));
+      } else {
+        pts.emplace_back(rng.uniform<float>(-1, 1), rng.uniform<float>(-0.2f, 0.2f));
+      }
+    }
+    if (t == 7) pts.emplace_back(std::numeric_limits<float>::quiet_NaN(), 0.0f);
+    std::vector<Eigen::Vector2f> all = pts, kept = pts, h1(pts.size() + 1), h2(pts.size() + 1);
+    h1.resize(doorgeom::detail::convex_hull_raw(all.data(), all.size(), h1.data()));
+    doorgeom::detail::drop_hull_interior(kept);
+    if (n >= 1000) {
+      EXPECT_LT(kept.size(), pts.size() / 2) << t;  // the filter does drop points
+    }
+    h2.resize(doorgeom::detail::convex_hull_raw(kept.data(), kept.size(), h2.data()));
+    EXPECT_EQ(h1, h2) << t;
+  }
 }

@@ -114,3 +114,36 @@ TEST(cloud_neighbours, degenerate_inputs) {
   EXPECT_THROW(doorgeom::grid_index(doorgeom::make_cloud_view(dup), 0.0f), doorgeom::invalid_argument);
   EXPECT_EQ(idx.radius_search(V(nan, 0, 0), 1.0f, out), 0u);
 }
+
+// Radius graph and radius search when the cell is smaller than the radius (several cells of
+// reach) and when the extent needs more than 63 key bits (the wrapped 21-bit keys): both equal
+// brute force.
+TEST(cloud_neighbours, graph_and_search_with_small_cells_and_wrapped_keys) {
+  auto pts = random_cloud(1200, 14);
+  pts.emplace_back(1000.0f, 1000.0f, 1000.0f);  // far corner: 1e-4 m cells need 3 x 24 bits
+  pts.emplace_back(1000.0f, 1000.0f, 1000.0005f);
+  for (float cell : {0.03f, 0.0001f}) {
+    doorgeom::grid_index idx(doorgeom::make_cloud_view(pts), cell);
+    doorgeom::neighbour_graph g;
+    doorgeom::radius_graph_workspace ws;
+    const float r = cell == 0.03f ? 0.1f : 0.0006f;
+    doorgeom::build_radius_graph(idx, pts.size(), r, g, ws);
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < pts.size(); i += 7) {
+      std::vector<std::uint32_t> ref;
+      for (std::size_t j = 0; j < pts.size(); ++j) {
+        if (!std::isfinite(pts[j].sum()) || !std::isfinite(pts[i].sum())) continue;
+        const V d = pts[j] - pts[i];
+        if (j != i && doorgeom::detail::squared_distance(d.x(), d.y(), d.z()) <= r * r) ref.push_back(static_cast<std::uint32_t>(j));
+      }
+      EXPECT_EQ(std::vector<std::uint32_t>(g.begin(i), g.end(i)), ref) << "cell " << cell << " point " << i;
+      if (!std::isfinite(pts[i].sum())) continue;
+      idx.radius_search(pts[i], r, out);
+      out.erase(std::remove(out.begin(), out.end(), static_cast<std::uint32_t>(i)), out.end());
+      std::sort(out.begin(), out.end());
+      EXPECT_EQ(out, ref) << "cell " << cell << " point " << i;
+    }
+    const std::size_t last = pts.size() - 1;
+    EXPECT_EQ(std::vector<std::uint32_t>(g.begin(last), g.end(last)), std::vector<std::uint32_t>{static_cast<std::uint32_t>(last - 1)});
+  }
+}

@@ -10,6 +10,7 @@
 #include <doorgeom/cloud/voxel_grid.hpp>
 
 #include "cloud_test_scene.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace {
 using doorgeom::voxel_grid;
@@ -105,4 +106,37 @@ TEST(cloud_voxel_grid, min_points_and_workspace_reuse) {
   const auto& c = voxel_grid(cloud.view(), voxel_grid_params{0.05f, 20}, ws);
   EXPECT_LT(c.points.size(), na);
   for (auto n : c.counts) EXPECT_GE(n, 20u);
+}
+
+// The organized, noisy door scene (consecutive pixels share voxels, depth noise flips between
+// two): the hashed accumulation equals the reference exactly (the same points summed in input
+// order in double), in key order; a reused workspace allocates nothing.
+TEST(cloud_voxel_grid, organized_noisy_scene_equals_reference_exactly_and_reuse_allocates_nothing) {
+  doorgeom_test::door_scene s;
+  s.distance = 2.6f;
+  s.noise_scale = 0.5f;
+  const auto cloud = s.render();
+  doorgeom::voxel_grid_workspace ws;
+  const auto& res = voxel_grid(cloud.view(), voxel_grid_params{0.02f}, ws);
+  const auto ref = reference(cloud.points, 0.02f);
+  ASSERT_EQ(res.points.size(), ref.size());
+  std::size_t k = 0, mismatches = 0;
+  for (const auto& kv : ref) {
+    const Eigen::Vector3d c = kv.second.first * (1.0 / kv.second.second);
+    const V cf(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()));
+    mismatches += res.points[k] != cf || res.counts[k] != static_cast<std::uint32_t>(kv.second.second);
+    ++k;
+  }
+  EXPECT_EQ(mismatches, 0u);
+#ifndef DOORGEOM_NO_ALLOCATION_COUNTER
+  const auto first = res.points;
+  std::size_t allocations = 0;
+  {
+    doorgeom::test::count_allocations scope;
+    voxel_grid(cloud.view(), voxel_grid_params{0.02f}, ws);
+    allocations = scope.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(ws.result.points, first);
+#endif
 }

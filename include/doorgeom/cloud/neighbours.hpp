@@ -413,6 +413,7 @@ struct radius_graph_workspace {
   std::vector<float> d2;              ///< their squared distances from the current point
   std::vector<std::uint32_t> rows;    ///< rows by sorted position, concatenated (self included)
   std::vector<std::uint32_t> row_end; ///< end of each sorted position's row in `rows`
+  std::vector<std::uint32_t> pos_of, cursor;  ///< sorted position of each point; write cursors
   std::size_t used = 0;               ///< entries of `rows` in use
 };
 
@@ -452,34 +453,31 @@ inline void emit_row(const cell_block& blk, const float* d2, float r2, std::uint
   ws.row_end[j] = static_cast<std::uint32_t>(ws.used);
 }
 
-/// The CSR graph over cloud indices from the rows emitted for every sorted position of `index`:
-/// each point's own index removed, each row sorted by index.
-inline void finish_graph(const grid_index& index, std::size_t n, const radius_graph_workspace& ws,
+/// The CSR graph over cloud indices from the rows emitted for every sorted position of `index`,
+/// each point's own index removed. Built as the transpose of the emitted rows (row v receives
+/// every point i whose row holds v, visited in increasing i), which equals the graph because
+/// the distance test is symmetric, and leaves every row sorted by index without a sort.
+inline void finish_graph(const grid_index& index, std::size_t n, radius_graph_workspace& ws,
                          neighbour_graph& g) {
   const std::size_t m = index.size();
+  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  ws.pos_of.assign(n, none);
+  for (std::size_t j = 0; j < m; ++j) ws.pos_of[index.sorted_index(static_cast<std::uint32_t>(j))] = static_cast<std::uint32_t>(j);
   g.offsets.assign(n + 1, 0);
   for (std::size_t j = 0; j < m; ++j) {
     const std::uint32_t i = index.sorted_index(static_cast<std::uint32_t>(j));
-    std::uint32_t c = 0;
-    for (std::uint32_t k = j == 0 ? 0u : ws.row_end[j - 1]; k < ws.row_end[j]; ++k) c += ws.rows[k] != i ? 1u : 0u;
-    g.offsets[i + 1] = c;
+    for (std::uint32_t k = j == 0 ? 0u : ws.row_end[j - 1]; k < ws.row_end[j]; ++k)
+      if (ws.rows[k] != i) ++g.offsets[ws.rows[k] + 1];
   }
   for (std::size_t i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
   g.indices.resize(g.offsets[n]);
-  for (std::size_t j = 0; j < m; ++j) {
-    const std::uint32_t i = index.sorted_index(static_cast<std::uint32_t>(j));
-    std::uint32_t* const first = g.indices.data() + g.offsets[i];
-    std::uint32_t* dst = first;
+  ws.cursor.assign(g.offsets.begin(), g.offsets.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t j = ws.pos_of[i];
+    if (j == none) continue;
     for (std::uint32_t k = j == 0 ? 0u : ws.row_end[j - 1]; k < ws.row_end[j]; ++k) {
       const std::uint32_t v = ws.rows[k];
-      if (v == i) continue;
-      // Insertion sort while copying (rows are short and nearly sorted).
-      std::uint32_t* q = dst++;
-      while (q != first && *(q - 1) > v) {
-        *q = *(q - 1);
-        --q;
-      }
-      *q = v;
+      if (v != i) g.indices[ws.cursor[v]++] = static_cast<std::uint32_t>(i);
     }
   }
 }

@@ -23,6 +23,8 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross
+#include <Eigen/LU>        // determinant
 
 #include "doorgeom/cloud/neighbours.hpp"
 #include "doorgeom/core/check.hpp"
@@ -92,6 +94,55 @@ inline bool sym3_smallest(const Eigen::Matrix3d& A, Eigen::Vector3d& eval, Eigen
   return true;
 }
 
+/// The same for a symmetric positive semi-definite matrix (a covariance), faster: the smallest
+/// eigenvalue by Newton's method on the characteristic cubic f(x) = x^3 - c2 x^2 + c1 x - c0
+/// from x = 0, where f is increasing and concave below the smallest root, so the iterates rise
+/// monotonically to it (quadratically for a simple root: a few steps for the flat neighbourhoods
+/// of planes); the other two from the remaining quadratic; the eigenvector as in sym3_smallest.
+/// Falls back to sym3_smallest when the matrix is not positive definite enough for that
+/// (c1 <= 0, c0 < 0) or Newton has not settled after 24 steps (nearly equal eigenvalues).
+inline bool sym3_psd_smallest(const Eigen::Matrix3d& A, Eigen::Vector3d& eval, Eigen::Vector3d& evec0) noexcept {
+  const double scale = A.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0) || !std::isfinite(scale)) return false;
+  const Eigen::Matrix3d M = A * (1.0 / scale);
+  const double a = M(0, 0), b = M(1, 1), c = M(2, 2), d = M(0, 1), e = M(1, 2), f = M(0, 2);
+  const double c2 = a + b + c;
+  const double c1 = (a * b - d * d) + (a * c - f * f) + (b * c - e * e);
+  const double c0 = a * (b * c - e * e) - d * (d * c - e * f) + f * (d * e - b * f);
+  if (!(c1 > 0.0) || !(c0 >= 0.0)) return sym3_smallest(A, eval, evec0);
+  double x = 0.0;
+  bool settled = false;
+  for (int it = 0; it < 24; ++it) {
+    const double fx = ((x - c2) * x + c1) * x - c0;
+    const double dfx = (3.0 * x - 2.0 * c2) * x + c1;
+    if (!(dfx > 0.0)) break;
+    const double nx = x - fx / dfx;
+    if (!(nx > x)) {  // no more progress in double: at the root
+      settled = true;
+      break;
+    }
+    x = nx;
+  }
+  if (!settled) return sym3_smallest(A, eval, evec0);
+  const double sum12 = c2 - x, prod12 = std::max(0.0, c1 - x * sum12);
+  const double l2 = 0.5 * (sum12 + std::sqrt(std::max(0.0, sum12 * sum12 - 4.0 * prod12)));
+  const double l1 = l2 > 0.0 ? prod12 / l2 : 0.0;
+  eval << x, l1, l2;
+  const Eigen::Matrix3d D = M - x * Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d c01 = D.row(0).cross(D.row(1)).transpose();
+  const Eigen::Vector3d c02 = D.row(0).cross(D.row(2)).transpose();
+  const Eigen::Vector3d c12 = D.row(1).cross(D.row(2)).transpose();
+  const double n01 = c01.squaredNorm(), n02 = c02.squaredNorm(), n12 = c12.squaredNorm();
+  Eigen::Vector3d v = c01;
+  double best = n01;
+  if (n02 > best) { v = c02; best = n02; }
+  if (n12 > best) { v = c12; best = n12; }
+  eval *= scale;
+  if (!(best > 1e-24)) return false;
+  evec0 = v / std::sqrt(best);
+  return true;
+}
+
 /// Normal and curvature from the accumulated moments of a neighbourhood, relative to `ref`.
 inline void normal_from_moments(const Eigen::Vector3d& s1, const Eigen::Matrix3d& s2, std::size_t n,
                                 const Eigen::Vector3f& p, const Eigen::Vector3f& viewpoint,
@@ -102,7 +153,7 @@ inline void normal_from_moments(const Eigen::Vector3d& s1, const Eigen::Matrix3d
   Eigen::Vector3d ev, v;
   normal = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
   curvature = std::numeric_limits<float>::infinity();
-  if (!sym3_smallest(C, ev, v)) return;
+  if (!sym3_psd_smallest(C, ev, v)) return;
   const double total = ev.sum();
   if (!(total > 0.0) || !(ev[1] > constants<double>::tolerance() * total)) return;  // line
   Eigen::Vector3f nf = v.cast<float>();
