@@ -107,6 +107,7 @@ class grid_index {
     ys_.clear();
     zs_.clear();
     cells_ = 0;
+    dense_ = false;
     const std::size_t n = cloud.size();
     float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
                    std::numeric_limits<float>::max()};
@@ -175,6 +176,22 @@ class grid_index {
       j = e;
     }
     cells_ = occupied;
+    // A dense directory of the cells (first sorted position of each cell in z-y-x order) when
+    // the grid's box is not much larger than the cloud: a row of cells is then one contiguous
+    // range found with two reads instead of a hash lookup per cell.
+    const std::uint64_t box = static_cast<std::uint64_t>(dim_[0]) * static_cast<std::uint64_t>(dim_[1]) *
+                              static_cast<std::uint64_t>(dim_[2]);
+    dense_ = packed_ && dim_[0] <= (std::int64_t(1) << 21) && dim_[1] <= (std::int64_t(1) << 21) &&
+             dim_[2] <= (std::int64_t(1) << 21) && box <= std::max<std::uint64_t>(std::uint64_t(1) << 16, 16 * std::uint64_t(m));
+    if (dense_) {
+      dense_start_.resize(static_cast<std::size_t>(box) + 1);
+      std::size_t c = 0;
+      for (std::size_t j = 0; j < m; ++j) {
+        const std::size_t lin = linear_cell(pts_[j]);
+        while (c <= lin) dense_start_[c++] = static_cast<std::uint32_t>(j);
+      }
+      while (c <= box) dense_start_[c++] = static_cast<std::uint32_t>(m);
+    }
   }
 
   std::size_t size() const noexcept { return pts_.size(); }
@@ -194,14 +211,12 @@ class grid_index {
     }
     for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
       for (std::int64_t y = c0[1]; y <= c1[1]; ++y)
-        for (std::int64_t x = c0[0]; x <= c1[0]; ++x) {
-          const slot* s = find(cell_key(x, y, z));
-          if (!s) continue;
-          for (std::uint32_t j = s->begin; j < s->end; ++j) {
+        for_each_row_run(y, z, c0[0], c1[0], [&](std::uint32_t rb, std::uint32_t re) {
+          for (std::uint32_t j = rb; j < re; ++j) {
             const float d2 = detail::squared_distance(xs_[j] - q.x(), ys_[j] - q.y(), zs_[j] - q.z());
             if (d2 <= r2) f(idx_[j], d2, pts_[j]);
           }
-        }
+        });
   }
 
   /// Cell-batched traversal for all-points queries (normals, neighbour graphs): for every
@@ -221,13 +236,12 @@ class grid_index {
       const std::int64_t cy = static_cast<std::int64_t>(std::floor(pts_[j].y() * inv_));
       const std::int64_t cz = static_cast<std::int64_t>(std::floor(pts_[j].z() * inv_));
       cand.clear();
+      const std::int64_t x0 = std::max(cx - reach, base_[0]), x1 = std::min(cx + reach, base_[0] + dim_[0] - 1);
       for (std::int64_t z = std::max(cz - reach, base_[2]); z <= std::min(cz + reach, base_[2] + dim_[2] - 1); ++z)
         for (std::int64_t y = std::max(cy - reach, base_[1]); y <= std::min(cy + reach, base_[1] + dim_[1] - 1); ++y)
-          for (std::int64_t x = std::max(cx - reach, base_[0]); x <= std::min(cx + reach, base_[0] + dim_[0] - 1); ++x) {
-            const slot* s = find(cell_key(x, y, z));
-            if (!s) continue;
-            for (std::uint32_t k = s->begin; k < s->end; ++k) cand.push_back(k);
-          }
+          for_each_row_run(y, z, x0, x1, [&](std::uint32_t rb, std::uint32_t re) {
+            for (std::uint32_t k = rb; k < re; ++k) cand.push_back(k);
+          });
       f(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e), cand);
       j = e;
     }
@@ -251,19 +265,19 @@ class grid_index {
       const std::int64_t cy = static_cast<std::int64_t>(std::floor(pts_[j].y() * inv_));
       const std::int64_t cz = static_cast<std::int64_t>(std::floor(pts_[j].z() * inv_));
       blk.size = 0;
+      const std::int64_t x0 = std::max(cx - reach, base_[0]), x1 = std::min(cx + reach, base_[0] + dim_[0] - 1);
       for (std::int64_t z = std::max(cz - reach, base_[2]); z <= std::min(cz + reach, base_[2] + dim_[2] - 1); ++z)
         for (std::int64_t y = std::max(cy - reach, base_[1]); y <= std::min(cy + reach, base_[1] + dim_[1] - 1); ++y)
-          for (std::int64_t x = std::max(cx - reach, base_[0]); x <= std::min(cx + reach, base_[0] + dim_[0] - 1); ++x) {
-            const slot* s = find(cell_key(x, y, z));
-            if (!s) continue;
-            const std::size_t len = s->end - s->begin;
+          for_each_row_run(y, z, x0, x1, [&](std::uint32_t rb, std::uint32_t re) {
+            const std::size_t len = re - rb;
             blk.reserve_for(blk.size + len + lanes);
-            std::copy(xs_.begin() + s->begin, xs_.begin() + s->end, blk.x.begin() + static_cast<std::ptrdiff_t>(blk.size));
-            std::copy(ys_.begin() + s->begin, ys_.begin() + s->end, blk.y.begin() + static_cast<std::ptrdiff_t>(blk.size));
-            std::copy(zs_.begin() + s->begin, zs_.begin() + s->end, blk.z.begin() + static_cast<std::ptrdiff_t>(blk.size));
-            std::copy(idx_.begin() + s->begin, idx_.begin() + s->end, blk.index.begin() + static_cast<std::ptrdiff_t>(blk.size));
+            const auto at = static_cast<std::ptrdiff_t>(blk.size);
+            std::copy(xs_.begin() + rb, xs_.begin() + re, blk.x.begin() + at);
+            std::copy(ys_.begin() + rb, ys_.begin() + re, blk.y.begin() + at);
+            std::copy(zs_.begin() + rb, zs_.begin() + re, blk.z.begin() + at);
+            std::copy(idx_.begin() + rb, idx_.begin() + re, blk.index.begin() + at);
             blk.size += len;
-          }
+          });
       blk.reserve_for(blk.size + lanes);
       blk.padded = (blk.size + lanes - 1) / lanes * lanes;
       const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -372,6 +386,29 @@ class grid_index {
                     static_cast<std::int64_t>(std::floor(p.y() * inv_)),
                     static_cast<std::int64_t>(std::floor(p.z() * inv_)));
   }
+  std::size_t linear_cell(const Eigen::Vector3f& p) const noexcept {
+    const auto rx = static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.x() * inv_)) - base_[0]);
+    const auto ry = static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.y() * inv_)) - base_[1]);
+    const auto rz = static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.z() * inv_)) - base_[2]);
+    return rx + static_cast<std::size_t>(dim_[0]) * (ry + static_cast<std::size_t>(dim_[1]) * rz);
+  }
+  /// g(begin, end) for the sorted ranges of the cells x0..x1 (within the grid) of row (y, z):
+  /// one range with the dense directory, else one per occupied cell.
+  template <class G>
+  void for_each_row_run(std::int64_t y, std::int64_t z, std::int64_t x0, std::int64_t x1, G&& g) const {
+    if (dense_) {
+      const auto row = static_cast<std::size_t>(dim_[0]) *
+                       (static_cast<std::size_t>(y - base_[1]) + static_cast<std::size_t>(dim_[1]) * static_cast<std::size_t>(z - base_[2]));
+      const std::uint32_t b = dense_start_[row + static_cast<std::size_t>(x0 - base_[0])];
+      const std::uint32_t e = dense_start_[row + static_cast<std::size_t>(x1 - base_[0]) + 1];
+      if (b < e) g(b, e);
+      return;
+    }
+    for (std::int64_t x = x0; x <= x1; ++x) {
+      const slot* s = find(cell_key(x, y, z));
+      if (s) g(s->begin, s->end);
+    }
+  }
   const slot* find(std::uint64_t key) const noexcept {
     std::size_t h = hash(key) & mask_;
     while (table_[h].begin != empty) {
@@ -384,8 +421,9 @@ class grid_index {
   float cell_ = 1.0f, inv_ = 1.0f;
   std::int64_t base_[3] = {0, 0, 0};
   std::int64_t dim_[3] = {0, 0, 0};
-  bool packed_ = true;
+  bool packed_ = true, dense_ = false;
   int shift_y_ = 21, shift_z_ = 42;
+  std::vector<std::uint32_t> dense_start_;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keys_, tmp_;
   std::vector<Eigen::Vector3f> pts_;
   std::vector<float> xs_, ys_, zs_;  // the same points, structure of arrays
