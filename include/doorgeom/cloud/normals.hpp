@@ -121,7 +121,14 @@ inline bool sym3_psd_smallest(const Eigen::Matrix3d& A, Eigen::Vector3d& eval, E
       settled = true;
       break;
     }
+    // A step below 1e-9 of the value: the quadratic convergence leaves an error of the order
+    // of its square, below double precision; take it and stop.
+    const bool last = nx - x <= 1e-9 * nx;
     x = nx;
+    if (last) {
+      settled = true;
+      break;
+    }
   }
   if (!settled) return sym3_smallest(A, eval, evec0);
   const double sum12 = c2 - x, prod12 = std::max(0.0, c1 - x * sum12);
