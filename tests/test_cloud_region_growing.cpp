@@ -5,8 +5,10 @@
 #include <vector>
 
 #include <doorgeom/cloud/region_growing.hpp>
+#include <doorgeom/cloud/voxel_grid.hpp>
 
 #include "cloud_test_scene.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace {
 using V = Eigen::Vector3f;
@@ -98,4 +100,52 @@ TEST(cloud_region_growing, degenerate_inputs) {
   // Determinism: the same cloud twice gives the same labels.
   const auto pts = doorgeom_test::plane_patch(30, 30, 0.02f, 1.0f, 2, 0.004f);
   EXPECT_EQ(grow(pts, {}).labels, grow(pts, {}).labels);
+}
+
+// Voxel grid, grid, normals with the graph and region growing on the noisy door scene with
+// reused workspaces: the second pass allocates nothing and gives the same regions; seeds tie by
+// index (the radix sort of the curvature keys is stable), regions tie by seed order.
+TEST(cloud_region_growing, reused_workspaces_allocate_nothing) {
+  doorgeom_test::door_scene s;
+  s.distance = 2.6f;
+  s.noise_scale = 0.5f;
+  const auto cloud = s.render();
+  doorgeom::voxel_grid_workspace vws;
+  doorgeom::grid_index idx;
+  doorgeom::normals_result normals;
+  doorgeom::neighbour_graph g;
+  doorgeom::normals_scratch sc;
+  doorgeom::region_growing_workspace rws;
+  std::vector<std::int32_t> labels;
+  std::size_t allocations = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    doorgeom::test::count_allocations scope;
+    const auto& vg = doorgeom::voxel_grid(cloud.view(), doorgeom::voxel_grid_params{0.02f}, vws);
+    idx.build(vg.view(), 0.05f);
+    doorgeom::estimate_normals(vg.view(), idx, doorgeom::normal_params{0.05f}, normals, &g, 0.03f, sc);
+    const auto& rg = doorgeom::region_growing(normals, g, doorgeom::region_growing_params{}, rws);
+    allocations = scope.count();
+    if (pass == 0) {
+      labels = rg.labels;
+      EXPECT_GE(rg.regions(), 2u);
+    } else {
+      EXPECT_EQ(rg.labels, labels);
+    }
+  }
+#ifndef DOORGEOM_NO_ALLOCATION_COUNTER
+  EXPECT_EQ(allocations, 0u);
+#endif
+  // Equal curvatures: seeds in index order, equal sizes: regions in seed order.
+  doorgeom::normals_result flat;
+  flat.normals = {V(0, 0, -1), V(1, 0, 0), V(0, 0, -1), V(1, 0, 0)};
+  flat.curvature = {0.0f, -0.0f, 0.0f, 0.0f};
+  doorgeom::neighbour_graph pairs;
+  pairs.offsets = {0, 1, 2, 3, 4};
+  pairs.indices = {2, 3, 0, 1};
+  doorgeom::region_growing_params p;
+  p.min_region_size = 1;
+  const auto& r = doorgeom::region_growing(flat, pairs, p, rws);
+  ASSERT_EQ(r.regions(), 2u);
+  EXPECT_EQ(std::vector<std::uint32_t>(r.region_begin(0), r.region_end(0)), (std::vector<std::uint32_t>{0, 2}));
+  EXPECT_EQ(std::vector<std::uint32_t>(r.region_begin(1), r.region_end(1)), (std::vector<std::uint32_t>{1, 3}));
 }

@@ -127,8 +127,11 @@ inline const region_growing_result& region_growing(const normals_result& normals
     if (s >= params.min_region_size && s <= params.max_region_size)
       ws.sizes_order.push_back(static_cast<std::uint32_t>(k));
   }
-  std::stable_sort(ws.sizes_order.begin(), ws.sizes_order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return ws.raw_offsets[a + 1] - ws.raw_offsets[a] > ws.raw_offsets[b + 1] - ws.raw_offsets[b];
+  // (std::sort with the seed order as the tie-break: the stable order without stable_sort's
+  // temporary buffer, so a reused workspace allocates nothing.)
+  std::sort(ws.sizes_order.begin(), ws.sizes_order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t sa = ws.raw_offsets[a + 1] - ws.raw_offsets[a], sb = ws.raw_offsets[b + 1] - ws.raw_offsets[b];
+    return sa != sb ? sa > sb : a < b;
   });
   res.labels.assign(n, -1);
   res.indices.clear();

@@ -57,9 +57,13 @@ inline void radix_sort_pairs(std::vector<std::pair<std::uint64_t, std::uint32_t>
                              int bits) {
   const std::size_t n = a.size();
   if (n < 2 || bits <= 0) return;
-  if (n < 256) {
-    std::stable_sort(a.begin(), a.end(),
-                     [](const auto& x, const auto& y) { return x.first < y.first; });
+  if (n < 256) {  // insertion sort: stable, in place (no temporary buffer)
+    for (std::size_t i = 1; i < n; ++i) {
+      const auto v = a[i];
+      std::size_t j = i;
+      for (; j > 0 && v.first < a[j - 1].first; --j) a[j] = a[j - 1];
+      a[j] = v;
+    }
     return;
   }
   tmp.resize(n);
