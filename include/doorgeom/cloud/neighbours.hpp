@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -30,6 +31,57 @@
 #include "doorgeom/core/cloud_view.hpp"
 
 namespace doorgeom {
+
+namespace detail {
+
+/// Lanes of the fixed-width inner loops over structure-of-arrays candidates (one AVX register
+/// of floats, or two SSE / NEON registers); the compiler vectorizes loops of this width.
+#if defined(__AVX__)
+inline constexpr std::size_t cloud_lanes = 8;
+#else
+inline constexpr std::size_t cloud_lanes = 4;
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+/// GCC / Clang vector extensions for the lane loops (any target: SSE, AVX, NEON, or scalar
+/// code); other compilers run the same arithmetic lane by lane, in the same order.
+#define DOORGEOM_CLOUD_VECTOR_EXTENSIONS 1
+typedef float cloud_vf __attribute__((vector_size(cloud_lanes * sizeof(float))));
+typedef std::int32_t cloud_vi __attribute__((vector_size(cloud_lanes * sizeof(float))));
+inline cloud_vf cloud_load(const float* p) noexcept {
+  cloud_vf v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+/// Lanes of v where mask is set, 0 elsewhere (bitwise, so NaN lanes outside the mask vanish).
+inline cloud_vf cloud_select(cloud_vf v, cloud_vi mask) noexcept { return (cloud_vf)((cloud_vi)v & mask); }
+#endif
+
+/// |d|^2 with one fixed evaluation order, shared by every radius test of this header so that
+/// all of them (scalar or vectorized, d or -d) agree on which points are within a radius.
+inline float squared_distance(float dx, float dy, float dz) noexcept {
+  return (dx * dx + dy * dy) + dz * dz;
+}
+
+}  // namespace detail
+
+/// Candidates of one cell block in structure-of-arrays form (see grid_index::for_each_cell_block):
+/// x[k], y[k], z[k] and the cloud index index[k] for k < size; from size to padded (a multiple
+/// of detail::cloud_lanes) NaN coordinates and index UINT32_MAX.
+struct cell_block {
+  std::vector<float> x, y, z;
+  std::vector<std::uint32_t> index;
+  std::size_t size = 0, padded = 0;
+  /// Make room for `count` entries (keeping the first `size`); grows geometrically.
+  void reserve_for(std::size_t count) {
+    if (count <= x.size()) return;
+    const std::size_t c = std::max<std::size_t>(count, 2 * x.size());
+    x.resize(c);
+    y.resize(c);
+    z.resize(c);
+    index.resize(c);
+  }
+};
 
 /// A uniform grid over the finite points of an unorganized (or organized) cloud. Rebuilding on a
 /// cloud of the same size reuses memory. The index copies the points (sorted by cell), so it does
@@ -51,7 +103,11 @@ class grid_index {
     keys_.clear();
     pts_.clear();
     idx_.clear();
+    xs_.clear();
+    ys_.clear();
+    zs_.clear();
     cells_ = 0;
+    dense_ = false;
     const std::size_t n = cloud.size();
     float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
                    std::numeric_limits<float>::max()};
@@ -73,19 +129,35 @@ class grid_index {
       const auto top = static_cast<std::int64_t>(std::floor(hi[k] * inv_));
       dim_[k] = top - base_[k] + 1;
     }
-    // Cell keys use 21 bits per axis (wrapping beyond 2^21 cells per axis only merges far
-    // cells in a lookup bucket; distances are always checked exactly).
+    // Cell keys pack the cell coordinates relative to the grid's corner with just the bits the
+    // extent needs (so the radix sort has few passes); beyond 63 bits in all they use 21 bits
+    // per axis, and wrapping then only merges far cells in a lookup bucket (distances are always
+    // checked exactly).
+    const int bx = detail::bits_for(static_cast<std::uint64_t>(dim_[0]));
+    const int by = detail::bits_for(static_cast<std::uint64_t>(dim_[1]));
+    const int bz = detail::bits_for(static_cast<std::uint64_t>(dim_[2]));
+    packed_ = bx + by + bz <= 63;
+    shift_y_ = packed_ ? bx : 21;
+    shift_z_ = packed_ ? bx + by : 42;
+    const int key_bits = packed_ ? std::max(1, bx + by + bz) : 63;
     for (std::size_t i = 0; i < n; ++i) {
       if (!cloud.is_valid(i)) continue;
       keys_.emplace_back(key_of(cloud[i]), static_cast<std::uint32_t>(i));
     }
-    detail::radix_sort_pairs(keys_, tmp_, 63);
+    detail::radix_sort_pairs(keys_, tmp_, key_bits);
     const std::size_t m = keys_.size();
     pts_.resize(m);
     idx_.resize(m);
+    xs_.resize(m);
+    ys_.resize(m);
+    zs_.resize(m);
     for (std::size_t j = 0; j < m; ++j) {
-      pts_[j] = cloud[keys_[j].second];
+      const Eigen::Vector3f p = cloud[keys_[j].second];
+      pts_[j] = p;
       idx_[j] = keys_[j].second;
+      xs_[j] = p.x();
+      ys_[j] = p.y();
+      zs_[j] = p.z();
     }
     // Open-addressing table: cell key -> [begin, end) in pts_.
     std::size_t occupied = 0;
@@ -104,6 +176,22 @@ class grid_index {
       j = e;
     }
     cells_ = occupied;
+    // A dense directory of the cells (first sorted position of each cell in z-y-x order) when
+    // the grid's box is not much larger than the cloud: a row of cells is then one contiguous
+    // range found with two reads instead of a hash lookup per cell.
+    const std::uint64_t box = static_cast<std::uint64_t>(dim_[0]) * static_cast<std::uint64_t>(dim_[1]) *
+                              static_cast<std::uint64_t>(dim_[2]);
+    dense_ = packed_ && dim_[0] <= (std::int64_t(1) << 21) && dim_[1] <= (std::int64_t(1) << 21) &&
+             dim_[2] <= (std::int64_t(1) << 21) && box <= std::max<std::uint64_t>(std::uint64_t(1) << 16, 16 * std::uint64_t(m));
+    if (dense_) {
+      dense_start_.resize(static_cast<std::size_t>(box) + 1);
+      std::size_t c = 0;
+      for (std::size_t j = 0; j < m; ++j) {
+        const std::size_t lin = linear_cell(pts_[j]);
+        while (c <= lin) dense_start_[c++] = static_cast<std::uint32_t>(j);
+      }
+      while (c <= box) dense_start_[c++] = static_cast<std::uint32_t>(m);
+    }
   }
 
   std::size_t size() const noexcept { return pts_.size(); }
@@ -123,14 +211,12 @@ class grid_index {
     }
     for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
       for (std::int64_t y = c0[1]; y <= c1[1]; ++y)
-        for (std::int64_t x = c0[0]; x <= c1[0]; ++x) {
-          const slot* s = find(cell_key(x, y, z));
-          if (!s) continue;
-          for (std::uint32_t j = s->begin; j < s->end; ++j) {
-            const float d2 = (pts_[j] - q).squaredNorm();
+        for_each_row_run(y, z, c0[0], c1[0], [&](std::uint32_t rb, std::uint32_t re) {
+          for (std::uint32_t j = rb; j < re; ++j) {
+            const float d2 = detail::squared_distance(xs_[j] - q.x(), ys_[j] - q.y(), zs_[j] - q.z());
             if (d2 <= r2) f(idx_[j], d2, pts_[j]);
           }
-        }
+        });
   }
 
   /// Cell-batched traversal for all-points queries (normals, neighbour graphs): for every
@@ -150,14 +236,56 @@ class grid_index {
       const std::int64_t cy = static_cast<std::int64_t>(std::floor(pts_[j].y() * inv_));
       const std::int64_t cz = static_cast<std::int64_t>(std::floor(pts_[j].z() * inv_));
       cand.clear();
+      const std::int64_t x0 = std::max(cx - reach, base_[0]), x1 = std::min(cx + reach, base_[0] + dim_[0] - 1);
       for (std::int64_t z = std::max(cz - reach, base_[2]); z <= std::min(cz + reach, base_[2] + dim_[2] - 1); ++z)
         for (std::int64_t y = std::max(cy - reach, base_[1]); y <= std::min(cy + reach, base_[1] + dim_[1] - 1); ++y)
-          for (std::int64_t x = std::max(cx - reach, base_[0]); x <= std::min(cx + reach, base_[0] + dim_[0] - 1); ++x) {
-            const slot* s = find(cell_key(x, y, z));
-            if (!s) continue;
-            for (std::uint32_t k = s->begin; k < s->end; ++k) cand.push_back(k);
-          }
+          for_each_row_run(y, z, x0, x1, [&](std::uint32_t rb, std::uint32_t re) {
+            for (std::uint32_t k = rb; k < re; ++k) cand.push_back(k);
+          });
       f(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e), cand);
+      j = e;
+    }
+  }
+  /// Structure-of-arrays form of for_each_cell_block: for every occupied cell, `blk` receives
+  /// the coordinates and cloud indices of all points in the cells that a query of `radius` from
+  /// inside the cell can reach (contiguous arrays, padded with NaN coordinates to a multiple of
+  /// detail::cloud_lanes, so that a fixed-width loop over them vectorizes and the padding never
+  /// passes a distance test), then f(begin, end, blk) is called with the cell's own sorted
+  /// positions [begin, end). `blk` keeps its memory between calls.
+  template <class F>
+  void for_each_cell_block(float radius, cell_block& blk, F&& f) const {
+    const std::size_t m = pts_.size();
+    const auto reach = static_cast<std::int64_t>(std::ceil(radius * inv_));
+    constexpr std::size_t lanes = detail::cloud_lanes;
+    for (std::size_t j = 0; j < m;) {
+      std::size_t e = j;
+      const std::uint64_t key = keys_[j].first;
+      while (e < m && keys_[e].first == key) ++e;
+      const std::int64_t cx = static_cast<std::int64_t>(std::floor(pts_[j].x() * inv_));
+      const std::int64_t cy = static_cast<std::int64_t>(std::floor(pts_[j].y() * inv_));
+      const std::int64_t cz = static_cast<std::int64_t>(std::floor(pts_[j].z() * inv_));
+      blk.size = 0;
+      const std::int64_t x0 = std::max(cx - reach, base_[0]), x1 = std::min(cx + reach, base_[0] + dim_[0] - 1);
+      for (std::int64_t z = std::max(cz - reach, base_[2]); z <= std::min(cz + reach, base_[2] + dim_[2] - 1); ++z)
+        for (std::int64_t y = std::max(cy - reach, base_[1]); y <= std::min(cy + reach, base_[1] + dim_[1] - 1); ++y)
+          for_each_row_run(y, z, x0, x1, [&](std::uint32_t rb, std::uint32_t re) {
+            const std::size_t len = re - rb;
+            blk.reserve_for(blk.size + len + lanes);
+            const auto at = static_cast<std::ptrdiff_t>(blk.size);
+            std::copy(xs_.begin() + rb, xs_.begin() + re, blk.x.begin() + at);
+            std::copy(ys_.begin() + rb, ys_.begin() + re, blk.y.begin() + at);
+            std::copy(zs_.begin() + rb, zs_.begin() + re, blk.z.begin() + at);
+            std::copy(idx_.begin() + rb, idx_.begin() + re, blk.index.begin() + at);
+            blk.size += len;
+          });
+      blk.reserve_for(blk.size + lanes);
+      blk.padded = (blk.size + lanes - 1) / lanes * lanes;
+      const float nan = std::numeric_limits<float>::quiet_NaN();
+      for (std::size_t k = blk.size; k < blk.padded; ++k) {
+        blk.x[k] = blk.y[k] = blk.z[k] = nan;
+        blk.index[k] = std::numeric_limits<std::uint32_t>::max();
+      }
+      f(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e), static_cast<const cell_block&>(blk));
       j = e;
     }
   }
@@ -202,7 +330,8 @@ class grid_index {
             const slot* s = find(cell_key(x, y, z));
             if (!s) continue;
             for (std::uint32_t j = s->begin; j < s->end; ++j) {
-              const std::pair<float, std::uint32_t> c((pts_[j] - q).squaredNorm(), idx_[j]);
+              const std::pair<float, std::uint32_t> c(
+                  detail::squared_distance(xs_[j] - q.x(), ys_[j] - q.y(), zs_[j] - q.z()), idx_[j]);
               if (heap_.size() < k) {
                 heap_.push_back(c);
                 std::push_heap(heap_.begin(), heap_.end(), worse);
@@ -244,15 +373,41 @@ class grid_index {
     k *= 0x9E3779B97F4A7C15ull;
     return k ^ (k >> 29);
   }
-  static std::uint64_t cell_key(std::int64_t x, std::int64_t y, std::int64_t z) noexcept {
+  std::uint64_t cell_key(std::int64_t x, std::int64_t y, std::int64_t z) const noexcept {
+    const auto rx = static_cast<std::uint64_t>(x - base_[0]);
+    const auto ry = static_cast<std::uint64_t>(y - base_[1]);
+    const auto rz = static_cast<std::uint64_t>(z - base_[2]);
+    if (packed_) return rx | (ry << shift_y_) | (rz << shift_z_);
     constexpr std::uint64_t m = (std::uint64_t(1) << 21) - 1;
-    return (static_cast<std::uint64_t>(x) & m) | ((static_cast<std::uint64_t>(y) & m) << 21) |
-           ((static_cast<std::uint64_t>(z) & m) << 42);
+    return (rx & m) | ((ry & m) << 21) | ((rz & m) << 42);
   }
   std::uint64_t key_of(const Eigen::Vector3f& p) const noexcept {
     return cell_key(static_cast<std::int64_t>(std::floor(p.x() * inv_)),
                     static_cast<std::int64_t>(std::floor(p.y() * inv_)),
                     static_cast<std::int64_t>(std::floor(p.z() * inv_)));
+  }
+  std::size_t linear_cell(const Eigen::Vector3f& p) const noexcept {
+    const auto rx = static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.x() * inv_)) - base_[0]);
+    const auto ry = static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.y() * inv_)) - base_[1]);
+    const auto rz = static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.z() * inv_)) - base_[2]);
+    return rx + static_cast<std::size_t>(dim_[0]) * (ry + static_cast<std::size_t>(dim_[1]) * rz);
+  }
+  /// g(begin, end) for the sorted ranges of the cells x0..x1 (within the grid) of row (y, z):
+  /// one range with the dense directory, else one per occupied cell.
+  template <class G>
+  void for_each_row_run(std::int64_t y, std::int64_t z, std::int64_t x0, std::int64_t x1, G&& g) const {
+    if (dense_) {
+      const auto row = static_cast<std::size_t>(dim_[0]) *
+                       (static_cast<std::size_t>(y - base_[1]) + static_cast<std::size_t>(dim_[1]) * static_cast<std::size_t>(z - base_[2]));
+      const std::uint32_t b = dense_start_[row + static_cast<std::size_t>(x0 - base_[0])];
+      const std::uint32_t e = dense_start_[row + static_cast<std::size_t>(x1 - base_[0]) + 1];
+      if (b < e) g(b, e);
+      return;
+    }
+    for (std::int64_t x = x0; x <= x1; ++x) {
+      const slot* s = find(cell_key(x, y, z));
+      if (s) g(s->begin, s->end);
+    }
   }
   const slot* find(std::uint64_t key) const noexcept {
     std::size_t h = hash(key) & mask_;
@@ -266,8 +421,12 @@ class grid_index {
   float cell_ = 1.0f, inv_ = 1.0f;
   std::int64_t base_[3] = {0, 0, 0};
   std::int64_t dim_[3] = {0, 0, 0};
+  bool packed_ = true, dense_ = false;
+  int shift_y_ = 21, shift_z_ = 42;
+  std::vector<std::uint32_t> dense_start_;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keys_, tmp_;
   std::vector<Eigen::Vector3f> pts_;
+  std::vector<float> xs_, ys_, zs_;  // the same points, structure of arrays
   std::vector<std::uint32_t> idx_;
   std::vector<slot> table_ = std::vector<slot>(1, empty_slot());
   std::size_t mask_ = 0;
@@ -285,30 +444,112 @@ struct neighbour_graph {
   const std::uint32_t* end(std::size_t i) const noexcept { return indices.data() + offsets[i + 1]; }
 };
 
+/// Caller-owned scratch of the radius-graph builders (build_radius_graph, estimate_normals with
+/// a graph): repeated calls on same-sized input do not allocate.
+struct radius_graph_workspace {
+  cell_block block;                   ///< candidates of the current cell block
+  std::vector<float> d2;              ///< their squared distances from the current point
+  std::vector<std::uint32_t> rows;    ///< rows by sorted position, concatenated (self included)
+  std::vector<std::uint32_t> row_end; ///< end of each sorted position's row in `rows`
+  std::vector<std::uint32_t> pos_of, cursor;  ///< sorted position of each point; write cursors
+  std::size_t used = 0;               ///< entries of `rows` in use
+};
+
+namespace detail {
+
+/// Squared distances of the block's candidates from (px, py, pz) into d2[0 .. blk.padded).
+inline void block_distances(const cell_block& blk, float px, float py, float pz, float* d2) noexcept {
+  constexpr std::size_t lanes = cloud_lanes;
+  const float* X = blk.x.data();
+  const float* Y = blk.y.data();
+  const float* Z = blk.z.data();
+  for (std::size_t k = 0; k < blk.padded; k += lanes) {
+#ifdef DOORGEOM_CLOUD_VECTOR_EXTENSIONS
+    const cloud_vf dx = cloud_load(X + k) - px, dy = cloud_load(Y + k) - py, dz = cloud_load(Z + k) - pz;
+    const cloud_vf q = (dx * dx + dy * dy) + dz * dz;
+    std::memcpy(d2 + k, &q, sizeof q);
+#else
+    for (std::size_t l = 0; l < lanes; ++l)
+      d2[k + l] = squared_distance(X[k + l] - px, Y[k + l] - py, Z[k + l] - pz);
+#endif
+  }
+}
+
+/// Append the row of sorted position j: the cloud indices of the candidates with d2 <= r2
+/// (branch-free compaction; the point itself is included and removed by finish_graph).
+inline void emit_row(const cell_block& blk, const float* d2, float r2, std::uint32_t j,
+                     radius_graph_workspace& ws) {
+  if (ws.rows.size() < ws.used + blk.size) ws.rows.resize(std::max(ws.used + blk.size, 2 * ws.rows.size()));
+  std::uint32_t* out = ws.rows.data() + ws.used;
+  const std::uint32_t* idx = blk.index.data();
+  std::size_t c = 0;
+  for (std::size_t k = 0; k < blk.size; ++k) {
+    out[c] = idx[k];
+    c += d2[k] <= r2 ? 1u : 0u;
+  }
+  ws.used += c;
+  ws.row_end[j] = static_cast<std::uint32_t>(ws.used);
+}
+
+/// The CSR graph over cloud indices from the rows emitted for every sorted position of `index`,
+/// each point's own index removed. Built as the transpose of the emitted rows (row v receives
+/// every point i whose row holds v, visited in increasing i), which equals the graph because
+/// the distance test is symmetric, and leaves every row sorted by index without a sort.
+inline void finish_graph(const grid_index& index, std::size_t n, radius_graph_workspace& ws,
+                         neighbour_graph& g) {
+  const std::size_t m = index.size();
+  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  ws.pos_of.assign(n, none);
+  for (std::size_t j = 0; j < m; ++j) ws.pos_of[index.sorted_index(static_cast<std::uint32_t>(j))] = static_cast<std::uint32_t>(j);
+  g.offsets.assign(n + 1, 0);
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::uint32_t i = index.sorted_index(static_cast<std::uint32_t>(j));
+    for (std::uint32_t k = j == 0 ? 0u : ws.row_end[j - 1]; k < ws.row_end[j]; ++k)
+      if (ws.rows[k] != i) ++g.offsets[ws.rows[k] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
+  g.indices.resize(g.offsets[n]);
+  ws.cursor.assign(g.offsets.begin(), g.offsets.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t j = ws.pos_of[i];
+    if (j == none) continue;
+    for (std::uint32_t k = j == 0 ? 0u : ws.row_end[j - 1]; k < ws.row_end[j]; ++k) {
+      const std::uint32_t v = ws.rows[k];
+      if (v != i) g.indices[ws.cursor[v]++] = static_cast<std::uint32_t>(i);
+    }
+  }
+}
+
+}  // namespace detail
+
 /// Build the radius graph of the `n` points indexed by `index` (n = the indexed cloud's size;
-/// invalid points get no neighbours). `scratch` is reused memory.
+/// invalid points get no neighbours): neighbours within `radius`, the point itself excluded,
+/// each row sorted by index. Reuses the memory of `ws`.
 inline void build_radius_graph(const grid_index& index, std::size_t n, float radius,
-                               neighbour_graph& g, std::vector<std::uint32_t>& scratch,
-                               std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
+                               neighbour_graph& g, radius_graph_workspace& ws) {
   DOORGEOM_CHECK(std::isfinite(radius) && radius >= 0.0f, "build_radius_graph: radius must be >= 0");
-  pairs.clear();
+  DOORGEOM_CHECK(index.size() <= n, "build_radius_graph: n must be the indexed cloud's size");
   const float r2 = radius * radius;
-  index.for_each_cell_block(radius, scratch, [&](std::uint32_t b, std::uint32_t e,
-                                                 const std::vector<std::uint32_t>& cand) {
+  ws.used = 0;
+  ws.row_end.resize(index.size());
+  index.for_each_cell_block(radius, ws.block, [&](std::uint32_t b, std::uint32_t e, const cell_block& blk) {
+    if (ws.d2.size() < blk.padded) ws.d2.resize(std::max(blk.padded, 2 * ws.d2.size()));
     for (std::uint32_t j = b; j < e; ++j) {
       const Eigen::Vector3f& p = index.sorted_point(j);
-      const std::uint32_t ij = index.sorted_index(j);
-      for (const std::uint32_t k : cand)
-        if (k != j && (index.sorted_point(k) - p).squaredNorm() <= r2) pairs.emplace_back(ij, index.sorted_index(k));
+      detail::block_distances(blk, p.x(), p.y(), p.z(), ws.d2.data());
+      detail::emit_row(blk, ws.d2.data(), r2, j, ws);
     }
   });
-  g.offsets.assign(n + 1, 0);
-  for (const auto& pr : pairs) ++g.offsets[pr.first + 1];
-  for (std::size_t i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
-  g.indices.resize(pairs.size());
-  scratch.assign(g.offsets.begin(), g.offsets.end() - 1);
-  for (const auto& pr : pairs) g.indices[scratch[pr.first]++] = pr.second;
-  for (std::size_t i = 0; i < n; ++i) std::sort(g.indices.begin() + g.offsets[i], g.indices.begin() + g.offsets[i + 1]);
+  detail::finish_graph(index, n, ws, g);
+}
+
+/// Convenience overload of build_radius_graph with its own scratch (allocates on every call;
+/// `scratch` and `pairs` are not used and kept for source compatibility).
+inline void build_radius_graph(const grid_index& index, std::size_t n, float radius,
+                               neighbour_graph& g, std::vector<std::uint32_t>& /*scratch*/,
+                               std::vector<std::pair<std::uint32_t, std::uint32_t>>& /*pairs*/) {
+  radius_graph_workspace ws;
+  build_radius_graph(index, n, radius, g, ws);
 }
 
 /// Image-neighbourhood search on an organized cloud: the valid points in the
