@@ -11,6 +11,7 @@
 #include <doorgeom/io/pcd_read.hpp>
 
 #include "cloud_test_scene.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace {
 using V = Eigen::Vector3f;
@@ -250,6 +251,18 @@ TEST(detect_door_leaf, workspace_reuse_gives_identical_results_without_growth) {
   }
   EXPECT_EQ(ws.voxel.result.points.data(), vox);
   EXPECT_EQ(ws.refill.capacity(), cap);
+  // A third call on the warmed workspace allocates nothing, with either preset.
+  for (const auto& q : {p, door_leaf_params::improved()}) {
+    (void)doorgeom::detect_door_leaves(cloud.view(), q, ws);
+    doorgeom::test::count_allocations scope;
+    (void)doorgeom::detect_door_leaves(cloud.view(), q, ws);
+    const std::size_t n = scope.count();
+#ifndef DOORGEOM_NO_ALLOCATION_COUNTER
+    EXPECT_EQ(n, 0u);
+#else
+    (void)n;
+#endif
+  }
 }
 
 // Two detectors with their own workspaces on one shared cloud, concurrently (std::thread), give

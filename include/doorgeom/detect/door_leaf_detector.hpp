@@ -271,6 +271,8 @@ struct door_leaf_workspace {
     bool usable = false, narrow = false;
   };
   std::vector<strip_info> strips;
+  std::vector<std::size_t> cand_order;  ///< candidate ranking
+  std::vector<door_leaf> cand_sorted;   ///< candidates in ranked order (swapped with the result)
   euclidean_cluster_workspace clusters;
   door_leaf_result result;
 };
@@ -798,8 +800,18 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     res.candidates.push_back(d);
     }  // segments
   }
-  std::stable_sort(res.candidates.begin(), res.candidates.end(),
-                   [](const door_leaf& a, const door_leaf& b) { return a.confidence > b.confidence; });
+  // By confidence, highest first, ties in candidate order (stable, without stable_sort's buffer).
+  ws.cand_order.resize(res.candidates.size());
+  for (std::size_t k = 0; k < ws.cand_order.size(); ++k) ws.cand_order[k] = k;
+  std::sort(ws.cand_order.begin(), ws.cand_order.end(), [&](std::size_t a, std::size_t b) {
+    const double lo = -std::numeric_limits<double>::infinity();  // NaN ranks last
+    const double ca = std::isnan(res.candidates[a].confidence) ? lo : res.candidates[a].confidence;
+    const double cb = std::isnan(res.candidates[b].confidence) ? lo : res.candidates[b].confidence;
+    return ca > cb || (!(cb > ca) && a < b);
+  });
+  ws.cand_sorted.clear();
+  for (const std::size_t k : ws.cand_order) ws.cand_sorted.push_back(res.candidates[k]);
+  res.candidates.swap(ws.cand_sorted);
   // One leaf can be grown as several regions whose refills cover the same leaf: a candidate whose
   // centre lies on a better candidate's leaf (within 0.1 m of its plane, inside its frame lines)
   // is the same leaf and is dropped.
