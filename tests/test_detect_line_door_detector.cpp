@@ -138,6 +138,32 @@ TEST(detect_line_door, broken_verticals_are_merged_first) {
 }
 
 
+TEST(detect_line_door, head_by_delta_prefers_the_head_line_that_reaches_the_corners) {
+  // Two head candidates: the leaf's head (FR 0.9, reaches both corners) and a casing top 5 px
+  // above (FR 1.0, its segment starts 40 px short of the left corner: Delta 0.6).
+  frame f;
+  f.add(seg(250, 60, 250, 420));
+  f.add(seg(350, 60, 350, 420));
+  f.add(seg(250, 60, 340, 60));  // edge drawn over 90 % of the head ...
+  f.segments.back() = seg(250, 60, 350, 60);  // ... the segment spans it all
+  f.add(seg(250, 55, 350, 55));  // the casing's edge fully drawn ...
+  f.segments.back() = seg(290, 55, 350, 55);  // ... its segment only from x = 290
+  dg::line_door_params p;
+  p.merge_verticals = false;
+  const auto by_fr = f.detect(p);
+  ASSERT_EQ(by_fr.doors.size(), 1u);
+  EXPECT_NEAR(by_fr.doors[0].head.a.y(), 55, 1e-9);  // the paper's rule: highest FR
+  EXPECT_NEAR(by_fr.doors[0].delta, 0.6, 0.01);
+  p.head_by_delta = true;
+  const auto by_q = f.detect(p);
+  ASSERT_EQ(by_q.doors.size(), 1u);
+  EXPECT_NEAR(by_q.doors[0].head.a.y(), 60, 1e-9);
+  EXPECT_NEAR(by_q.doors[0].delta, 1.0, 1e-9);
+  EXPECT_GT(by_q.doors[0].basic, by_fr.doors[0].basic);
+  EXPECT_TRUE(dg::line_door_params::improved().head_by_delta);
+  EXPECT_FALSE(dg::line_door_params::paper().head_by_delta);
+}
+
 TEST(detect_line_door, merge_others_joins_a_broken_head_line) {
   // The head line comes in two pieces with a 6 px gap: the best piece alone reaches only one
   // corner (Delta = 1 - 53/100), the merged line reaches both (Delta = 1).

@@ -98,6 +98,7 @@ inline line_door_options load_line_door_options(const std::string& path) {
                                                    : nullptr;
     bool* bool_target = key == "merge_verticals"        ? &d.merge_verticals
                         : key == "merge_others"         ? &d.merge_others
+                        : key == "head_by_delta"        ? &d.head_by_delta
                         : key == "bottom_from_skirting" ? &d.bottom_from_skirting
                         : key == "skirting_pair_search" ? &d.skirting_pair_search
                         : key == "bottom_evidence"      ? &d.bottom_evidence

@@ -38,7 +38,11 @@
 /// - The paper keeps every candidate that survives the filters; `min_confidence` (0 in the paper
 ///   preset) lets a user demand more, e.g. the skirting-line evidence.
 ///
-/// doorgeom's extensions (all off in `paper()`; `improved()` turns on the first three):
+/// doorgeom's extensions (all off in `paper()`; `improved()` turns on the first four):
+/// - head line by FR * Delta (`head_by_delta`): §3.4.2 takes the segment of highest fill ratio;
+///   the top of a casing or frame fills its extension as well as the leaf's head does but sits
+///   off the leaf's corners, so among the segments with FR >= the threshold doorgeom takes the
+///   one with the highest FR * Delta.
 /// - merging the non-verticals too (`merge_others`): §3.3 merges only the verticals, "for
 ///   speed"; LSD also cuts head lines and skirting lines into pieces, and a head line piece that
 ///   stops short of a corner lowers Delta, a skirting piece that stops short of the door misses
@@ -100,6 +104,8 @@ struct line_door_params {
   double head_margin_x = 0.15;       ///< search rectangle extends this * D_ij beyond the tops in x
   double head_margin_y = 0.15;       ///< ... and this * mean vertical length above/below the tops
   double fill_ratio_min = 0.6;       ///< FR threshold (paper)
+  bool head_by_delta = false;        ///< choose the head line by FR * Delta among those with FR >=
+                                     ///< the threshold (doorgeom; paper: the highest FR, §3.4.2)
   fill_ratio_params fill{};          ///< vertical reach of the FR walk (paper: the pixels above/below)
   // §3.5 — skirting lines
   double skirting_margin_x = 0.25;   ///< rectangle half-width at a bottom endpoint, * door width
@@ -152,7 +158,9 @@ struct line_door_params {
   /// verticals that converge to a vertical vanishing point (a pitched camera, theta_lr up to 10
   /// degrees) pass the parallel test; doors shorter than 0.7 (not 0.6) of the best door go.
   /// Merging the collinear non-verticals as well as the verticals (head and skirting lines in
-  /// one piece) then raises precision and recall a little more (README).
+  /// one piece) then raises precision and recall a little more, and choosing the head line by
+  /// FR * Delta (a casing's top edge can fill its extension as well as the leaf's, but reaches
+  /// the leaf's corners worse) a few doors more (README).
   static line_door_params improved() {
     line_door_params p;
     p.min_confidence = 0.75;
@@ -163,6 +171,7 @@ struct line_door_params {
     p.converging_thres_deg = 10.0;
     p.height_ratio = 0.7;
     p.merge_others = true;
+    p.head_by_delta = true;
     return p;
   }
 
@@ -259,6 +268,18 @@ inline bool in_rect(const vec2<Scalar>& p, double x0, double x1, double y0, doub
   return x >= x0 && x <= x1 && y >= y0 && y <= y1;
 }
 
+/// Delta = 1 - max(d_l, d_r) / w of head segment `h` on its extension `e` (file comment).
+template <class Scalar>
+inline double head_delta(const segment<Scalar>& h, const segment<Scalar>& e) {
+  vec2<Scalar> tl = e.a, tr = e.b;
+  if (tl.x() > tr.x()) std::swap(tl, tr);
+  const double w = static_cast<double>((tr - tl).norm());
+  const vec2<Scalar>& hl = h.a.x() <= h.b.x() ? h.a : h.b;
+  const vec2<Scalar>& hr = h.a.x() <= h.b.x() ? h.b : h.a;
+  const double dl = static_cast<double>((hl - tl).norm()), dr = static_cast<double>((hr - tr).norm());
+  return w > 0 ? std::clamp(1.0 - std::max(dl, dr) / w, 0.0, 1.0) : 0.0;
+}
+
 /// The nearest non-vertical segment whose `right_end` (or left end) lies in the rectangle.
 template <class Scalar>
 inline std::optional<segment<Scalar>> find_skirting(const std::vector<segment<Scalar>>& others,
@@ -338,10 +359,11 @@ inline bool has_foot_line(const std::vector<segment<Scalar>>& others, const vec2
 struct line_door_frontend_params {
   gaussian_params blur{5, 0.0};  ///< §3.2: 5x5 Gaussian (sigma from the kernel size)
   /// §3.3: LSD, doorgeom's default (|g|^2 rectangle moments, half-maximum segment ends; see
-  /// image/lsd.hpp). With the improved door preset it measured, against the published LSD with
-  /// 0.5 px end extension, P 0.871 R 0.779 (was 0.892 / 0.735) on corridor_lines seed 1, 1 000
-  /// frames; P 0.979 R 0.833 (0.986 / 0.815) on corridor_door_views; P 0.833 R 0.536 (0.824 /
-  /// 0.500) on the real photographs (README, "Line-segment door detector").
+  /// image/lsd.hpp). With the improved door preset (before head_by_delta) it measured, against
+  /// the published LSD with 0.5 px end extension, P 0.871 R 0.779 (was 0.892 / 0.735) on
+  /// corridor_lines seed 1, 1 000 frames; P 0.979 R 0.833 (0.986 / 0.815) on corridor_door_views;
+  /// P 0.833 R 0.536 (0.824 / 0.500) on the real photographs (README, "Line-segment door
+  /// detector").
   lsd_params lsd{};
   canny_params canny{};          ///< edge image img_e for Algorithm 2
 
@@ -454,6 +476,7 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       const double y1 = static_cast<double>(std::max(lv.a.y(), rv.a.y())) + p.head_margin_y * mean_len;
       const segment<Scalar>* best_head = nullptr;
       fill_ratio_result<Scalar> best_fr;
+      double best_q = 0;
       // Both endpoints must lie in the rectangle, so only segments whose smaller x is >= x0 qualify.
       auto first = std::lower_bound(O.begin(), O.end(), x0, [](const segment<Scalar>& s, double x) {
         return static_cast<double>(std::min(s.a.x(), s.b.x())) < x;
@@ -463,11 +486,24 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
         if (static_cast<double>(std::min(s.a.x(), s.b.x())) > x1) break;
         if (!detail::in_rect(s.a, x0, x1, y0, y1) || !detail::in_rect(s.b, x0, x1, y0, y1)) continue;
         // Stop the walk once it cannot beat the threshold or the best head line so far.
-        const double bar = std::max(p.fill_ratio_min, best_head ? best_fr.ratio : 0.0);
-        const auto fr = fill_ratio(s, lv, rv, edges, p.fill, bar);
-        if (fr.valid && fr.ratio >= p.fill_ratio_min && (!best_head || fr.ratio > best_fr.ratio)) {
+        if (!p.head_by_delta) {
+          const double bar = std::max(p.fill_ratio_min, best_head ? best_fr.ratio : 0.0);
+          const auto fr = fill_ratio(s, lv, rv, edges, p.fill, bar);
+          if (fr.valid && fr.ratio >= p.fill_ratio_min && (!best_head || fr.ratio > best_fr.ratio)) {
+            best_head = &s;
+            best_fr = fr;
+          }
+          continue;
+        }
+        // doorgeom: of the head lines with FR >= the threshold, the one with the highest
+        // FR * Delta (the segment that fills the extended line *and* reaches its corners).
+        const auto fr = fill_ratio(s, lv, rv, edges, p.fill, p.fill_ratio_min);
+        if (!fr.valid || !(fr.ratio >= p.fill_ratio_min)) continue;
+        const double q = fr.ratio * detail::head_delta(s, fr.extended);
+        if (!best_head || q > best_q) {
           best_head = &s;
           best_fr = fr;
+          best_q = q;
         }
       }
       if (!best_head) continue;
