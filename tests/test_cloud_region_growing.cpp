@@ -134,6 +134,8 @@ TEST(cloud_region_growing, reused_workspaces_allocate_nothing) {
   }
 #ifndef DOORGEOM_NO_ALLOCATION_COUNTER
   EXPECT_EQ(allocations, 0u);
+#else
+  (void)allocations;  // the counter never counts in sanitizer builds
 #endif
   // Equal curvatures: seeds in index order, equal sizes: regions in seed order.
   doorgeom::normals_result flat;
