@@ -50,6 +50,26 @@ struct normals_result {
 
 namespace detail {
 
+/// Shared tail of the 3x3 solvers: with the eigenvalues of the scaled matrix M in `eval`
+/// (smallest first), the unit eigenvector of eval[0] as the largest cross product of two rows of
+/// M - eval[0] I, and `eval` scaled back by `scale`; false when lambda_0 is not separated.
+inline bool sym3_eigvec(const Eigen::Matrix3d& M, double scale, Eigen::Vector3d& eval,
+                        Eigen::Vector3d& evec0) noexcept {
+  const Eigen::Matrix3d D = M - eval[0] * Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d c01 = D.row(0).cross(D.row(1)).transpose();
+  const Eigen::Vector3d c02 = D.row(0).cross(D.row(2)).transpose();
+  const Eigen::Vector3d c12 = D.row(1).cross(D.row(2)).transpose();
+  const double n01 = c01.squaredNorm(), n02 = c02.squaredNorm(), n12 = c12.squaredNorm();
+  Eigen::Vector3d v = c01;
+  double best = n01;
+  if (n02 > best) { v = c02; best = n02; }
+  if (n12 > best) { v = c12; best = n12; }
+  eval *= scale;
+  if (!(best > 1e-24)) return false;
+  evec0 = v / std::sqrt(best);
+  return true;
+}
+
 /// Eigen-decomposition of a symmetric 3x3 matrix in closed form: eigenvalues ascending in
 /// `eval`, the unit eigenvector of the smallest in `evec0`. Returns false when the matrix is zero
 /// or not finite, or when lambda_0 is not separated (then `evec0` is undefined).
@@ -79,19 +99,7 @@ inline bool sym3_smallest(const Eigen::Matrix3d& A, Eigen::Vector3d& eval, Eigen
   const double l0 = q + 2.0 * p * std::cos(phi + 2.0943951023931954923);  // + 2 pi / 3
   const double l1 = 3.0 * q - l0 - l2;
   eval << l0, l1, l2;
-  const Eigen::Matrix3d D = M - l0 * Eigen::Matrix3d::Identity();
-  const Eigen::Vector3d c01 = D.row(0).cross(D.row(1)).transpose();
-  const Eigen::Vector3d c02 = D.row(0).cross(D.row(2)).transpose();
-  const Eigen::Vector3d c12 = D.row(1).cross(D.row(2)).transpose();
-  const double n01 = c01.squaredNorm(), n02 = c02.squaredNorm(), n12 = c12.squaredNorm();
-  Eigen::Vector3d v = c01;
-  double best = n01;
-  if (n02 > best) { v = c02; best = n02; }
-  if (n12 > best) { v = c12; best = n12; }
-  eval *= scale;
-  if (!(best > 1e-24)) return false;
-  evec0 = v / std::sqrt(best);
-  return true;
+  return sym3_eigvec(M, scale, eval, evec0);
 }
 
 /// The same for a symmetric positive semi-definite matrix (a covariance), faster: the smallest
@@ -135,19 +143,7 @@ inline bool sym3_psd_smallest(const Eigen::Matrix3d& A, Eigen::Vector3d& eval, E
   const double l2 = 0.5 * (sum12 + std::sqrt(std::max(0.0, sum12 * sum12 - 4.0 * prod12)));
   const double l1 = l2 > 0.0 ? prod12 / l2 : 0.0;
   eval << x, l1, l2;
-  const Eigen::Matrix3d D = M - x * Eigen::Matrix3d::Identity();
-  const Eigen::Vector3d c01 = D.row(0).cross(D.row(1)).transpose();
-  const Eigen::Vector3d c02 = D.row(0).cross(D.row(2)).transpose();
-  const Eigen::Vector3d c12 = D.row(1).cross(D.row(2)).transpose();
-  const double n01 = c01.squaredNorm(), n02 = c02.squaredNorm(), n12 = c12.squaredNorm();
-  Eigen::Vector3d v = c01;
-  double best = n01;
-  if (n02 > best) { v = c02; best = n02; }
-  if (n12 > best) { v = c12; best = n12; }
-  eval *= scale;
-  if (!(best > 1e-24)) return false;
-  evec0 = v / std::sqrt(best);
-  return true;
+  return sym3_eigvec(M, scale, eval, evec0);
 }
 
 /// Normal and curvature from the accumulated moments of a neighbourhood, relative to `ref`.

@@ -521,12 +521,7 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       if (tl.x() > tr.x()) std::swap(tl, tr);
       d.corners = {tl, tr, *br, *bl};
       // Delta = 1 - max(d_l, d_r) / w (see the file comment for the correction).
-      const double w = static_cast<double>((tr - tl).norm());
-      const vec2<Scalar>& hl_left = d.head.a.x() <= d.head.b.x() ? d.head.a : d.head.b;
-      const vec2<Scalar>& hl_right = d.head.a.x() <= d.head.b.x() ? d.head.b : d.head.a;
-      const double dl = static_cast<double>((hl_left - tl).norm());
-      const double dr = static_cast<double>((hl_right - tr).norm());
-      d.delta = w > 0 ? std::clamp(1.0 - std::max(dl, dr) / w, 0.0, 1.0) : 0.0;
+      d.delta = detail::head_delta(d.head, best_fr.extended);
       d.lambda = std::cos(theta);
       d.basic = p.basic_score * d.delta * d.lambda;
       if (d.delta < p.min_delta) continue;
