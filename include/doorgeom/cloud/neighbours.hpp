@@ -220,38 +220,13 @@ class grid_index {
   }
 
   /// Cell-batched traversal for all-points queries (normals, neighbour graphs): for every
-  /// occupied cell, `cand` receives the sorted positions of all points in the cells that a query
-  /// of `radius` from inside the cell can reach, then f(begin, end, cand) is called with the
-  /// cell's own sorted positions [begin, end). Use sorted_point(j) / sorted_index(j) on them.
-  /// One table lookup per neighbouring cell and cell instead of per point.
-  template <class F>
-  void for_each_cell_block(float radius, std::vector<std::uint32_t>& cand, F&& f) const {
-    const std::size_t m = pts_.size();
-    const auto reach = static_cast<std::int64_t>(std::ceil(radius * inv_));
-    for (std::size_t j = 0; j < m;) {
-      std::size_t e = j;
-      const std::uint64_t key = keys_[j].first;
-      while (e < m && keys_[e].first == key) ++e;
-      const std::int64_t cx = static_cast<std::int64_t>(std::floor(pts_[j].x() * inv_));
-      const std::int64_t cy = static_cast<std::int64_t>(std::floor(pts_[j].y() * inv_));
-      const std::int64_t cz = static_cast<std::int64_t>(std::floor(pts_[j].z() * inv_));
-      cand.clear();
-      const std::int64_t x0 = std::max(cx - reach, base_[0]), x1 = std::min(cx + reach, base_[0] + dim_[0] - 1);
-      for (std::int64_t z = std::max(cz - reach, base_[2]); z <= std::min(cz + reach, base_[2] + dim_[2] - 1); ++z)
-        for (std::int64_t y = std::max(cy - reach, base_[1]); y <= std::min(cy + reach, base_[1] + dim_[1] - 1); ++y)
-          for_each_row_run(y, z, x0, x1, [&](std::uint32_t rb, std::uint32_t re) {
-            for (std::uint32_t k = rb; k < re; ++k) cand.push_back(k);
-          });
-      f(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e), cand);
-      j = e;
-    }
-  }
-  /// Structure-of-arrays form of for_each_cell_block: for every occupied cell, `blk` receives
-  /// the coordinates and cloud indices of all points in the cells that a query of `radius` from
-  /// inside the cell can reach (contiguous arrays, padded with NaN coordinates to a multiple of
-  /// detail::cloud_lanes, so that a fixed-width loop over them vectorizes and the padding never
-  /// passes a distance test), then f(begin, end, blk) is called with the cell's own sorted
-  /// positions [begin, end). `blk` keeps its memory between calls.
+  /// occupied cell, `blk` receives the coordinates and cloud indices of all points in the cells
+  /// that a query of `radius` from inside the cell can reach (contiguous arrays, padded with NaN
+  /// coordinates to a multiple of detail::cloud_lanes, so that a fixed-width loop over them
+  /// vectorizes and the padding never passes a distance test), then f(begin, end, blk) is called
+  /// with the cell's own sorted positions [begin, end); use sorted_point(j) / sorted_index(j) on
+  /// them. One table lookup per neighbouring cell and cell instead of per point; `blk` keeps its
+  /// memory between calls.
   template <class F>
   void for_each_cell_block(float radius, cell_block& blk, F&& f) const {
     const std::size_t m = pts_.size();
