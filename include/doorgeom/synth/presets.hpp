@@ -66,6 +66,20 @@ inline std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t
   return x ^ splitmix64(s);
 }
 
+/// What every preset's shot starts with: its name, seed and index, the sequence and frame
+/// numbers (-1 for single frames) and the seed of its image and sensor noise (salted per preset).
+inline shot new_shot(const char* preset, std::uint64_t seed, std::size_t index, std::uint64_t noise_salt,
+                     int sequence = -1, int frame_in_sequence = -1) {
+  shot sh;
+  sh.preset = preset;
+  sh.seed = seed;
+  sh.index = index;
+  sh.sequence = sequence;
+  sh.frame_in_sequence = frame_in_sequence;
+  sh.noise_seed = mix_seed(seed, index, noise_salt);
+  return sh;
+}
+
 inline colour jitter(random_engine& rng, colour c, double amount) {
   return {std::clamp(c.r + rng.uniform(-amount, amount), 0.0, 1.0),
           std::clamp(c.g + rng.uniform(-amount, amount), 0.0, 1.0),
@@ -248,11 +262,7 @@ namespace presets {
 /// reflections; ideal depth.
 inline shot corridor_lines(std::uint64_t seed, std::size_t index) {
   random_engine rng(detail::mix_seed(seed, index, 1));
-  shot sh;
-  sh.preset = "corridor_lines";
-  sh.seed = seed;
-  sh.index = index;
-  sh.noise_seed = detail::mix_seed(seed, index, 101);
+  shot sh = detail::new_shot("corridor_lines", seed, index, 101);
   scene& s = sh.world;
   const double L = rng.uniform(16.0, 24.0), W = rng.uniform(1.8, 2.6), H = rng.uniform(2.6, 3.0);
   const double t = rng.uniform(0.12, 0.2);
@@ -306,11 +316,7 @@ inline shot corridor_lines(std::uint64_t seed, std::size_t index) {
 /// estimator model (ZoeDepth stand-in).
 inline shot open_doors_rgbd(std::uint64_t seed, std::size_t index) {
   random_engine rng(detail::mix_seed(seed, index, 2));
-  shot sh;
-  sh.preset = "open_doors_rgbd";
-  sh.seed = seed;
-  sh.index = index;
-  sh.noise_seed = detail::mix_seed(seed, index, 102);
+  shot sh = detail::new_shot("open_doors_rgbd", seed, index, 102);
   scene& s = sh.world;
   const double L = rng.uniform(6.0, 9.0), H = rng.uniform(2.6, 3.0), D = rng.uniform(4.0, 6.0);
   const detail::dressing dr = detail::dress(s, rng);
@@ -416,12 +422,7 @@ inline shot door_leaf_3d(std::uint64_t seed, std::size_t index) {
   const std::size_t c = index % 105, recording = index / 105;
   random_engine rng(detail::mix_seed(seed, c, 3));           // the scene: same for all recordings
   random_engine jit(detail::mix_seed(seed, index, 33));      // per-recording pose jitter
-  shot sh;
-  sh.preset = "door_leaf_3d";
-  sh.seed = seed;
-  sh.index = index;
-  sh.sequence = static_cast<int>(recording);
-  sh.noise_seed = detail::mix_seed(seed, index, 103);
+  shot sh = detail::new_shot("door_leaf_3d", seed, index, 103, static_cast<int>(recording));
   scene& s = sh.world;
   const bool positive = c < 84;
   const int pos = static_cast<int>(positive ? c % 7 : (c - 84) % 7);
@@ -486,13 +487,7 @@ inline constexpr std::size_t approach_frames = 20;       ///< frames per approac
 inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
   const std::size_t sweep = index / hallway_sweep_frames, k = index % hallway_sweep_frames;
   random_engine rng(detail::mix_seed(seed, sweep, 4));
-  shot sh;
-  sh.preset = "hallway_sweep";
-  sh.seed = seed;
-  sh.index = index;
-  sh.sequence = static_cast<int>(sweep);
-  sh.frame_in_sequence = static_cast<int>(k);
-  sh.noise_seed = detail::mix_seed(seed, index, 104);
+  shot sh = detail::new_shot("hallway_sweep", seed, index, 104, static_cast<int>(sweep), static_cast<int>(k));
   scene& s = sh.world;
   const double L = 8.0, H = 2.7, W = rng.uniform(1.6, 2.2);
   const detail::dressing dr = detail::dress(s, rng);
@@ -548,13 +543,7 @@ inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
 inline shot demonstration(std::uint64_t seed, std::size_t index) {
   const std::size_t seq = index / demonstration_frames, k = index % demonstration_frames;
   random_engine rng(detail::mix_seed(seed, seq, 5));
-  shot sh;
-  sh.preset = "demonstration";
-  sh.seed = seed;
-  sh.index = index;
-  sh.sequence = static_cast<int>(seq);
-  sh.frame_in_sequence = static_cast<int>(k);
-  sh.noise_seed = detail::mix_seed(seed, index, 105);
+  shot sh = detail::new_shot("demonstration", seed, index, 105, static_cast<int>(seq), static_cast<int>(k));
   scene& s = sh.world;
   const double H = 2.6, L = 5.0;
   const detail::dressing dr = detail::dress(s, rng);
@@ -610,13 +599,7 @@ inline shot approach(std::uint64_t seed, std::size_t index) {
   const std::size_t run = index / approach_frames, k = index % approach_frames;
   random_engine rng(detail::mix_seed(seed, run, 6));
   random_engine wob(detail::mix_seed(seed, index, 66));
-  shot sh;
-  sh.preset = "approach";
-  sh.seed = seed;
-  sh.index = index;
-  sh.sequence = static_cast<int>(run);
-  sh.frame_in_sequence = static_cast<int>(k);
-  sh.noise_seed = detail::mix_seed(seed, index, 106);
+  shot sh = detail::new_shot("approach", seed, index, 106, static_cast<int>(run), static_cast<int>(k));
   scene& s = sh.world;
   const double L = 10.0, H = rng.uniform(2.6, 2.9), W = rng.uniform(1.8, 2.4);
   const detail::dressing dr = detail::dress(s, rng);
