@@ -42,27 +42,27 @@ endfunction()
 
 doorgeom_test_binary(doorgeom_tests ${DOORGEOM_CORE_TESTS})
 
-if(OpenCV_FOUND AND DOORGEOM_OPENCV_TESTS)
-  doorgeom_test_binary(doorgeom_tests_opencv ${DOORGEOM_OPENCV_TESTS})
-  target_link_libraries(doorgeom_tests_opencv PRIVATE ${OpenCV_LIBS})
-  target_include_directories(doorgeom_tests_opencv SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-  target_compile_definitions(doorgeom_tests_opencv PRIVATE DOORGEOM_HAVE_OPENCV=1)
-else()
-  add_test(NAME opencv_tests_skipped
-           COMMAND ${CMAKE_COMMAND} -E echo "OpenCV not found: OpenCV peer tests skipped")
-  set_tests_properties(opencv_tests_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
-endif()
+# A test binary linked to an optional peer library (OpenCV, PCL), or one skipped placeholder
+# test saying that the peer was not found.
+function(doorgeom_peer_test_binary name peer)
+  cmake_parse_arguments(ARG "" "DEFINE" "SOURCES;LIBS;INCLUDES" ${ARGN})
+  string(TOLOWER "${peer}" lower)
+  if(${peer}_FOUND AND ARG_SOURCES)
+    doorgeom_test_binary(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+    target_include_directories(${name} SYSTEM PRIVATE ${ARG_INCLUDES})
+    target_compile_definitions(${name} PRIVATE ${ARG_DEFINE}=1)
+  else()
+    add_test(NAME ${lower}_tests_skipped
+             COMMAND ${CMAKE_COMMAND} -E echo "${peer} not found: ${peer} peer tests skipped")
+    set_tests_properties(${lower}_tests_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  endif()
+endfunction()
 
-if(PCL_FOUND AND DOORGEOM_PCL_TESTS)
-  doorgeom_test_binary(doorgeom_tests_pcl ${DOORGEOM_PCL_TESTS})
-  target_link_libraries(doorgeom_tests_pcl PRIVATE ${PCL_LIBRARIES})
-  target_include_directories(doorgeom_tests_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-  target_compile_definitions(doorgeom_tests_pcl PRIVATE DOORGEOM_HAVE_PCL=1)
-else()
-  add_test(NAME pcl_tests_skipped
-           COMMAND ${CMAKE_COMMAND} -E echo "PCL not found: PCL peer tests skipped")
-  set_tests_properties(pcl_tests_skipped PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
-endif()
+doorgeom_peer_test_binary(doorgeom_tests_opencv OpenCV DEFINE DOORGEOM_HAVE_OPENCV
+                          SOURCES ${DOORGEOM_OPENCV_TESTS} LIBS ${OpenCV_LIBS} INCLUDES ${OpenCV_INCLUDE_DIRS})
+doorgeom_peer_test_binary(doorgeom_tests_pcl PCL DEFINE DOORGEOM_HAVE_PCL
+                          SOURCES ${DOORGEOM_PCL_TESTS} LIBS ${PCL_LIBRARIES} INCLUDES ${PCL_INCLUDE_DIRS})
 
 # --- Every public header compiles on its own. ----------------------------------------------------
 file(GLOB_RECURSE DOORGEOM_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
