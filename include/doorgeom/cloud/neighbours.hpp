@@ -35,7 +35,9 @@ namespace doorgeom {
 namespace detail {
 
 /// Lanes of the fixed-width inner loops over structure-of-arrays candidates (one AVX register
-/// of floats, or two SSE / NEON registers); the compiler vectorizes loops of this width.
+/// of floats, or two SSE / NEON registers); the compiler vectorizes loops of this width. As with
+/// Eigen, build every translation unit of one program with the same target flags (-mavx or not):
+/// the lane count, and with it the padding of a cell_block, follows them.
 #if defined(__AVX__)
 inline constexpr std::size_t cloud_lanes = 8;
 #else
