@@ -296,6 +296,7 @@ TEST(detect_line_door, bottom_evidence_accepts_a_door_cut_by_the_bottom_border) 
   cut.door(250, 350, 60, 479, false);       // no skirting in view, bottom at the border
   floating.door(250, 350, 60, 420, false);  // no skirting, bottom in the image
   auto p = dg::line_door_params::improved();
+  p.max_aspect = 0;  // this door (100 x 419 px, aspect 4.2) is narrower than any DIN 18101 leaf
   EXPECT_TRUE(cut.detect(p).doors.empty());  // confidence 0.5 < 0.75
   p.bottom_evidence = true;
   const auto r = cut.detect(p);
@@ -389,4 +390,149 @@ TEST(detect_line_door, same_sized_frame_allocates_nothing_after_the_first) {
     std::vector<int> v(10);
     EXPECT_GE(scope.count(), 1u);
   }
+}
+
+// ---- doorgeom's shape and frame rules (min_aspect, max_aspect, frameless-glazed) ----
+
+namespace {
+// Pinhole projection with the detector's assumed camera (60 degrees horizontal field of view,
+// principal point at the image centre) of a world point (x right, y down, z forward).
+dg::vec2<double> project60(double x, double y, double z) {
+  const double f = 0.5 * W / std::tan(30.0 * dg::constants<double>::deg_to_rad());
+  return {f * x / z + 0.5 * (W - 1), f * y / z + 0.5 * (H - 1)};
+}
+}  // namespace
+
+TEST(detect_line_door, corrected_aspect_recovers_a_rectangle_seen_at_an_angle) {
+  // A 0.9 m x 2.0 m leaf (aspect 2.22) on a wall turned 60 degrees from the image plane.
+  const double c = std::cos(60.0 * dg::constants<double>::deg_to_rad()), s = std::sin(60.0 * dg::constants<double>::deg_to_rad());
+  const double x0 = -0.6, z0 = 3.0, y_top = -1.2, y_bot = 0.8;
+  const dg::quad<double> q{{project60(x0, y_top, z0), project60(x0 + 0.9 * c, y_top, z0 + 0.9 * s),
+                            project60(x0 + 0.9 * c, y_bot, z0 + 0.9 * s), project60(x0, y_bot, z0)}};
+  const double hfov = 60.0 * dg::constants<double>::deg_to_rad();
+  EXPECT_NEAR(dg::detail::corrected_aspect(q, W, H, hfov), 2.0 / 0.9, 1e-6);
+  // The image quadrilateral itself is far narrower: the correction matters.
+  const double img = ((q[3] - q[0]).norm() + (q[2] - q[1]).norm()) / ((q[1] - q[0]).norm() + (q[2] - q[3]).norm());
+  EXPECT_GT(img, 3.3);
+  // Fronto-parallel: the image's own ratio.
+  const dg::quad<double> r{{{100, 50}, {200, 50}, {200, 300}, {100, 300}}};
+  EXPECT_NEAR(dg::detail::corrected_aspect(r, W, H, hfov), 2.5, 1e-9);
+  // Degenerate corners fall back to the image ratio and never give NaN.
+  const dg::quad<double> z{{{10, 10}, {10, 10}, {10, 10}, {10, 10}}};
+  EXPECT_EQ(dg::detail::corrected_aspect(z, W, H, hfov), 0.0);
+}
+
+TEST(detect_line_door, aspect_bounds_drop_sidelights_and_wall_panels) {
+  auto p = dg::line_door_params::improved();
+  p.min_aspect = p.max_aspect = 0;
+  frame narrow;  // 40 x 400 px: a sidelight, aspect 10
+  narrow.door(300, 340, 40, 440);
+  frame wide;  // 400 x 200 px: a wall panel, aspect 0.5
+  wide.door(100, 500, 200, 400);
+  EXPECT_EQ(narrow.detect(p).doors.size(), 1u);
+  EXPECT_EQ(wide.detect(p).doors.size(), 1u);
+  const auto q = dg::line_door_params::improved();
+  EXPECT_DOUBLE_EQ(q.max_aspect, 4.0);
+  EXPECT_DOUBLE_EQ(q.min_aspect, 0.75);
+  for (const frame* f : {&narrow, &wide}) {
+    const auto r = f->detect(q);
+    EXPECT_TRUE(r.doors.empty());
+    ASSERT_FALSE(r.rejected_by.empty());
+    EXPECT_EQ(r.rejected_by.back(), dg::rejection::aspect);
+  }
+  frame door;  // 100 x 360 px: aspect 3.6, kept
+  door.door(250, 350, 60, 420);
+  const auto r = door.detect(q);
+  ASSERT_EQ(r.doors.size(), 1u);
+  EXPECT_NEAR(r.doors[0].aspect, 3.6, 1e-6);
+}
+
+namespace {
+// A door-sized box at x 250..350, y 60..420 on a wall (grey 200): a dark front (60), optionally
+// a window inside (grey 150; insets 12 % of the width, from 10 % to 55 % of the height below
+// the top, as a glazed fire cabinet's) and optionally a casing band (grey 120, 8 px) around it.
+struct box_scene {
+  frame f;
+  dg::image<std::uint8_t> gray{W, H, 200};
+  box_scene(bool window, bool casing) {
+    auto fill = [&](int x0, int y0, int x1, int y1, std::uint8_t v) {
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) gray(x, y) = v;
+    };
+    if (casing) fill(242, 52, 358, 420, 120);
+    fill(250, 60, 350, 420, 60);
+    f.door(250, 350, 60, 420);
+    if (window) {
+      fill(262, 96, 338, 258, 150);
+      f.add(seg(262, 96, 262, 258));
+      f.add(seg(338, 96, 338, 258));
+      f.add(seg(262, 96, 338, 96));
+      f.add(seg(262, 258, 338, 258));
+    }
+    if (casing) {
+      f.add(seg(242, 52, 242, 420));
+      f.add(seg(358, 52, 358, 420));
+      f.add(seg(242, 52, 358, 52));
+    }
+  }
+  dg::line_door_result<double> detect(const dg::line_door_params& p) const {
+    dg::line_door_workspace<double> ws;
+    dg::line_door_result<double> out;
+    dg::detect_line_doors(f.segments, dg::image_view<const std::uint8_t>(f.edges.view()), W, H, p, ws, out,
+                          dg::image_view<const std::uint8_t>(gray.view()));
+    return out;
+  }
+};
+}  // namespace
+
+TEST(detect_line_door, frameless_glazed_box_is_dropped_framed_or_plain_ones_kept) {
+  const auto q = dg::line_door_params::improved();
+  ASSERT_GT(q.frameless_max_step, 0.0);
+  auto off = q;
+  off.frameless_max_step = 0;
+  const box_scene cabinet(true, false);
+  EXPECT_EQ(cabinet.detect(off).doors.size(), 1u);  // the four-corner model takes it for a door
+  const auto r = cabinet.detect(q);
+  EXPECT_TRUE(r.doors.empty());
+  ASSERT_FALSE(r.rejected_by.empty());
+  EXPECT_EQ(r.rejected_by.back(), dg::rejection::frameless);
+  EXPECT_LT(r.rejected.back().casing_step, q.frameless_max_step);
+  EXPECT_NEAR(r.rejected.back().glazing, (258.0 - 96.0) / (0.8 * 360.0), 0.02);
+  // A glazed leaf in a frame: the casing band gives the head a second edge.
+  const box_scene glazed_door(true, true);
+  const auto g = glazed_door.detect(q);
+  ASSERT_GE(g.doors.size(), 1u);
+  EXPECT_GE(g.doors[0].casing_step, q.frameless_max_step);
+  // A leaf without a visible frame but also without a window stays too.
+  const box_scene plain(false, false);
+  ASSERT_EQ(plain.detect(q).doors.size(), 1u);
+  EXPECT_LT(plain.detect(q).doors[0].glazing, q.glazing_min_cover);
+  // Without the intensity image the rule cannot look and keeps the door.
+  EXPECT_EQ(cabinet.f.detect(q).doors.size(), 1u);
+}
+
+TEST(detect_line_door, shape_rules_are_off_in_the_paper_preset_and_validated) {
+  const auto p = dg::line_door_params::paper();
+  EXPECT_DOUBLE_EQ(p.min_aspect, 0.0);
+  EXPECT_DOUBLE_EQ(p.max_aspect, 0.0);
+  EXPECT_DOUBLE_EQ(p.frameless_max_step, 0.0);
+  frame f;
+  f.door(250, 350, 60, 420);
+  auto bad = dg::line_door_params::improved();
+  bad.min_aspect = 5;  // above max_aspect 4
+  try {
+    (void)f.detect(bad);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("max_aspect"), std::string::npos);
+  }
+  bad = dg::line_door_params::improved();
+  bad.glazing_min_cover = 1.5;
+  EXPECT_THROW((void)f.detect(bad), dg::invalid_argument);
+  bad = dg::line_door_params::improved();
+  bad.casing_min_px = 0;
+  EXPECT_THROW((void)f.detect(bad), dg::invalid_argument);
+  bad = dg::line_door_params::improved();
+  bad.aspect_hfov_deg = 180;
+  EXPECT_THROW((void)f.detect(bad), dg::invalid_argument);
 }

@@ -99,6 +99,103 @@ struct row {
   synth::door_score score;
 };
 
+void write_seg(json_writer& j, const segment2f& s) {
+  j.raw("[");
+  j.number(s.a.x());
+  j.raw(", ");
+  j.number(s.a.y());
+  j.raw(", ");
+  j.number(s.b.x());
+  j.raw(", ");
+  j.number(s.b.y());
+  j.raw("]");
+}
+
+/// One frame's entry of the --json "frames" list: its counts and every detection with its label
+/// ("tp", "fp", "distractor": a false positive on a distractor, then "kind" names it, or
+/// "ignored": on an out-of-scope door), so that the false positives can be looked at one by one.
+void write_frame(json_writer& j, const std::string& name, const synth::door_score& s,
+                 const line_door_result<float>& r, const synth::frame_truth& truth,
+                 const std::vector<std::string>& kinds, int width, int height,
+                 const synth::door_scoring& scoring) {
+  j.raw("{");
+  j.key("frame");
+  j.string(name);
+  const std::pair<const char*, double> counts[] = {
+      {"tp", double(s.counts.true_positives)}, {"fp", double(s.counts.false_positives)},
+      {"fn", double(s.counts.false_negatives)}, {"distractor_fp", double(s.distractor_fp)}};
+  for (const auto& c : counts) {
+    j.raw(", ");
+    j.key(c.first);
+    j.number(c.second);
+  }
+  j.raw(", ");
+  j.key("detections");
+  j.raw("[");
+  for (std::size_t k = 0; k < r.doors.size(); ++k) {
+    const auto& d = r.doors[k];
+    // The label of a detection on its own (scoring is one to one; the overlap filter leaves
+    // no two detections on one door, so alone and together agree).
+    const auto one = synth::score_doors(std::vector<quad<float>>{d.corners}, truth, width, height, scoring);
+    const char* label = one.counts.true_positives ? "tp" : one.ignored ? "ignored"
+                        : one.distractor_fp       ? "distractor"
+                                                  : "fp";
+    std::string kind;
+    if (one.distractor_fp) {
+      polygon<double> det;
+      for (const auto& c : d.corners) det.push_back(c.cast<double>());
+      det = convex_hull(det);
+      double best = 0;
+      for (std::size_t i = 0; i < truth.distractors.size() && i < kinds.size(); ++i) {
+        const double v = iou(det, convex_hull(truth.distractors[i].outline_px));
+        if (v > best) best = v, kind = kinds[i];
+      }
+    }
+    j.raw(k ? ",\n   {" : "\n   {");
+    j.key("label");
+    j.string(label);
+    if (!kind.empty()) {
+      j.raw(", ");
+      j.key("kind");
+      j.string(kind);
+    }
+    j.raw(", ");
+    j.key("polygon");
+    j.raw("[");
+    for (std::size_t c = 0; c < 4; ++c) {
+      j.raw(c ? ", [" : "[");
+      j.number(d.corners[c].x());
+      j.raw(", ");
+      j.number(d.corners[c].y());
+      j.raw("]");
+    }
+    j.raw("]");
+    const std::pair<const char*, double> fields[] = {
+        {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio}, {"delta", d.delta}, {"lambda", d.lambda},
+        {"aspect", d.aspect}, {"casing_step", d.casing_step}, {"glazing", d.glazing}};
+    for (const auto& f : fields) {
+      j.raw(", ");
+      j.key(f.first);
+      j.number(f.second);
+    }
+    const std::pair<const char*, const segment2f*> segs[] = {{"left", &d.left}, {"right", &d.right}, {"head", &d.head}};
+    for (const auto& g : segs) {
+      j.raw(", ");
+      j.key(g.first);
+      write_seg(j, *g.second);
+    }
+    for (const auto& [key, sk] : {std::make_pair("skirting_left", &d.skirting_left),
+                                  std::make_pair("skirting_right", &d.skirting_right)}) {
+      j.raw(", ");
+      j.key(key);
+      if (*sk) write_seg(j, **sk);
+      else j.raw("null");
+    }
+    j.raw("}");
+  }
+  j.raw("]}");
+}
+
 void print_row(const std::string& name, const row& r) {
   const auto prf = r.score.counts.scores();
   const double share = r.score.detections ? double(r.score.distractor_fp) / double(r.score.detections) : 0.0;
@@ -197,6 +294,7 @@ int run_eval_lines(const std::vector<std::string>& args) {
   line_door_detector_workspace ws;
   line_door_result<float> result;
   std::vector<quad<float>> quads;
+  json_writer frames_json;  // the --json "frames" list
   for (const auto& f : frames->a) {
     if (f.type != json::kind::string) throw usage_error{index_path + ": frames must be strings"};
     const std::string base = dir + "/" + f.s;
@@ -205,20 +303,20 @@ int run_eval_lines(const std::vector<std::string>& args) {
     if (!read_image(base + "_gray.png", img, error) && !read_image(base + "_rgb.png", img, error))
       throw usage_error{error};
     const auto gray = to_gray8(img);
-    const auto truth = parse_truth(read_json(base + "_truth.json"), base + "_truth.json");
+    const json truth_doc = read_json(base + "_truth.json");
+    const auto truth = parse_truth(truth_doc, base + "_truth.json");
     if (segments_from == "truth") {
       // The door search alone: the frame's ground-truth segments instead of the detector's (the
       // edge image for the fill ratio still comes from the front end). Separates what the
       // segment detector loses from what the door search loses.
       line_door_frontend(image_view<const std::uint8_t>(gray.view()), opt.frontend, ws);
       ws.segments.clear();
-      const json doc = read_json(base + "_truth.json");
-      if (const json* segs = doc.find("segments"); segs && segs->is_array())
+      if (const json* segs = truth_doc.find("segments"); segs && segs->is_array())
         for (const auto& g : segs->a)
           ws.segments.push_back({{float(g.number_or("x1", 0)), float(g.number_or("y1", 0))},
                                  {float(g.number_or("x2", 0)), float(g.number_or("y2", 0))}});
       detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
-                        gray.height(), opt.doors, ws.doors, result);
+                        gray.height(), opt.doors, ws.doors, result, image_view<const std::uint8_t>(ws.smoothed.view()));
     } else {
       detect_line_doors(image_view<const std::uint8_t>(gray.view()), opt.doors, opt.frontend, ws, result);
     }
@@ -227,6 +325,16 @@ int run_eval_lines(const std::vector<std::string>& args) {
     const auto s = synth::score_doors(quads, truth, gray.width(), gray.height(), scoring);
     std::size_t in_scope = 0;
     for (const auto& d : truth.doors) in_scope += synth::in_scope(d, gray.width(), gray.height(), scoring);
+    if (!json_path.empty()) {
+      std::vector<std::string> kinds;
+      if (const json* ds = truth_doc.find("distractors"); ds && ds->is_array())
+        for (const auto& d : ds->a) {
+          const json* k = d.find("kind");
+          kinds.push_back(k && k->type == json::kind::string ? k->s : "?");
+        }
+      frames_json.raw(frames_json.out.empty() ? "\n  " : ",\n  ");
+      write_frame(frames_json, f.s, s, result, truth, kinds, gray.width(), gray.height(), scoring);
+    }
     row& r = by_size[std::to_string(gray.width()) + "x" + std::to_string(gray.height())];
     for (row* x : {&r, &total}) {
       ++x->frames;
@@ -269,6 +377,10 @@ int run_eval_lines(const std::vector<std::string>& args) {
     }
     j.raw(first ? "\n  " : ",\n  ");
     write_row(j, "all", total);
+    j.raw("],\n ");
+    j.key("frames");
+    j.raw("[");
+    j.raw(frames_json.out);
     j.raw("]}\n");
     std::ofstream out(json_path);
     if (!out || !(out << j.out)) throw usage_error{"cannot write " + json_path};

@@ -52,7 +52,8 @@ void write_door(json_writer& j, const line_door<float>& d, const char* indent) {
   const std::pair<const char*, double> fields[] = {
       {"score", d.score}, {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio},
       {"delta", d.delta}, {"lambda", d.lambda},         {"basic_score", d.basic},
-      {"extra_score", d.extra}};
+      {"extra_score", d.extra}, {"aspect", d.aspect}, {"casing_step", d.casing_step},
+      {"glazing", d.glazing}};
   for (const auto& f : fields) {
     j.key(f.first);
     j.number(f.second);
@@ -83,6 +84,8 @@ const char* rejection_name(rejection r) {
     case rejection::overlap: return "overlap";
     case rejection::height: return "height";
     case rejection::confidence: return "confidence";
+    case rejection::aspect: return "aspect";
+    case rejection::frameless: return "frameless";
     default: return "none";
   }
 }
@@ -176,7 +179,7 @@ int run_detect_lines(const std::vector<std::string>& args) {
   const double t_canny = ms_since(t0);
   t0 = clock_type::now();
   detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
-                    gray.height(), opt.doors, ws.doors, result);
+                    gray.height(), opt.doors, ws.doors, result, image_view<const std::uint8_t>(ws.smoothed.view()));
   const double t_doors = ms_since(t0);
 
   json_writer j;

@@ -62,6 +62,30 @@
 ///   bottom endpoints), provided FR >= bottom_min_fill, Delta >= bottom_min_delta and the door is
 ///   at least bottom_min_aspect times as tall as wide. Off in both presets: on the synthetic sets
 ///   it added more false positives (foot lines of cabinets, §3.1's own warning) than doors.
+///
+/// doorgeom's shape and frame rules (off in `paper()`, on in `improved()`), applied to the doors
+/// the overlap filter kept and before the height filter, against the distractors the skirting
+/// cue of §3.1 does not remove (a floor-standing fire cabinet interrupts the skirting exactly
+/// like a door: the four-corner model's failure the paper names, §2):
+/// - aspect (`min_aspect`, `max_aspect`): the corners are taken as the image of a planar
+///   rectangle seen by a pinhole camera with horizontal field of view `aspect_hfov_deg` and the
+///   principal point at the image centre (detail::corrected_aspect); its height / width must lie
+///   in [min_aspect, max_aspect]. DIN 18101 leaves span 1.79 (1.11 x 1.985 m) to 3.46 (0.61 x
+///   2.11 m); the bounds are looser because the correction is only as good as the assumed field
+///   of view and the corners (a door seen at a steep angle measured 0.93). It removes wide wall
+///   panels and the narrow glazed sidelights that stand beside many real doors.
+/// - frameless-glazed (`frameless_max_step`, `glazing_min_cover`): a door hangs in a frame, whose
+///   casing or lining gives a second edge parallel to the head a few centimetres from it; a fire
+///   cabinet (or a sidelight, a display case) is a box without one, and has a window. The head's
+///   casing evidence is the strongest local maximum of the grey-value profile's central
+///   difference across the head at offsets of casing_offset_min..casing_offset_max of the door
+///   height (detail::casing_step, on the smoothed image: LSD and Canny often miss a thin casing
+///   there); the window's is the smaller share of LV and RV covered by vertical segments running
+///   parallel to them inside the door (detail::parallel_cover). A door with no casing step of
+///   `frameless_max_step` grey levels AND a window of `glazing_min_cover` goes; either alone is
+///   common on real doors (frames painted like the wall; glazed leaves), both together rarely.
+///   It needs the intensity image: the segment-level `detect_line_doors` takes it as an optional
+///   last argument and skips the rule without it.
 
 #include <algorithm>
 #include <array>
@@ -144,6 +168,29 @@ struct line_door_params {
   double bottom_min_delta = 0.6;      ///< ... and Delta this
   double bottom_min_aspect = 1.6;     ///< ... and height / width this (doors are taller than
                                       ///< wide: DIN 18101 leaves 1.79-3.4; posters, cabinets less)
+  // doorgeom's shape and frame rules against door-like distractors (file comment, "shape and
+  // frame rules"); applied to the doors the overlap filter kept, before the height filter.
+  // All off (0) in the paper preset.
+  double min_aspect = 0;              ///< drop a door whose perspective-corrected height / width is
+                                      ///< below this (0 = off; DIN 18101 leaves: 1.79 and more)
+  double max_aspect = 0;              ///< ... or above this (0 = off; DIN 18101 leaves: up to 3.46)
+  double aspect_hfov_deg = 60;        ///< horizontal field of view assumed for that correction,
+                                      ///< degrees (principal point at the image centre)
+  double frameless_max_step = 0;      ///< frameless-glazed rule: a door whose head shows no second
+                                      ///< edge (casing) stronger than this, grey levels per 2 px
+                                      ///< on the smoothed image, ... (0 = off; needs the image)
+  double glazing_min_cover = 0.5;     ///< ... and whose two inner verticals (a window's sides)
+                                      ///< each cover at least this share of LV / RV is dropped
+  double casing_offset_min = 0.012;   ///< the second edge is looked for at offsets from the head
+                                      ///< of at least this * door height ...
+  double casing_offset_max = 0.06;    ///< ... up to this * door height (casings 4.5-8 cm, frames
+                                      ///< to 10 cm on a 2 m door: 2-5 %)
+  double casing_min_px = 3;           ///< ... and at least this many pixels (the door's own edge
+                                      ///< spreads over +-2 px after smoothing)
+  double glazing_offset_min = 0.06;   ///< inner verticals: offset inwards from LV / RV at least
+                                      ///< this * door width ...
+  double glazing_offset_max = 0.3;    ///< ... and at most this * door width
+  double glazing_max_angle_deg = 4;   ///< ... parallel to LV / RV within this angle, degrees
 
   /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
   static line_door_params paper() { return line_door_params{}; }
@@ -161,6 +208,11 @@ struct line_door_params {
   /// one piece) then raises precision and recall a little more, and choosing the head line by
   /// FR * Delta (a casing's top edge can fill its extension as well as the leaf's, but reaches
   /// the leaf's corners worse) a few doors more (README).
+  /// Against door-like distractors (README, "distractors"): a door's perspective-corrected
+  /// aspect must lie in [0.75, 4] (wide wall panels, sidelights beside a door), and a door with
+  /// no casing edge beside its head but a window inside (both inner verticals covering half of
+  /// LV, RV) goes: on corridor_lines nearly every remaining false positive was such a frameless
+  /// glazed fire cabinet. Thresholds chosen on seed 7 (corridor_lines 1 000 frames).
   static line_door_params improved() {
     line_door_params p;
     p.min_confidence = 0.75;
@@ -172,6 +224,10 @@ struct line_door_params {
     p.height_ratio = 0.7;
     p.merge_others = true;
     p.head_by_delta = true;
+    p.min_aspect = 0.75;
+    p.max_aspect = 4.0;
+    p.frameless_max_step = 6.5;
+    p.glazing_min_cover = 0.5;
     return p;
   }
 
@@ -213,6 +269,18 @@ struct line_door_params {
     DOORGEOM_CHECK(bottom_min_fill >= 0 && bottom_min_fill <= 1 && bottom_min_delta >= 0 &&
                        bottom_min_delta <= 1 && bottom_min_aspect >= 0,
                    "line_door_params: bottom_min_fill, bottom_min_delta must be in [0, 1], bottom_min_aspect >= 0");
+    DOORGEOM_CHECK(min_aspect >= 0 && max_aspect >= 0 && (max_aspect == 0 || max_aspect >= min_aspect),
+                   "line_door_params: min_aspect and max_aspect must be >= 0, max_aspect >= min_aspect");
+    DOORGEOM_CHECK(aspect_hfov_deg > 0 && aspect_hfov_deg < 180,
+                   "line_door_params: aspect_hfov_deg must be in (0, 180)");
+    DOORGEOM_CHECK(frameless_max_step >= 0 && glazing_min_cover >= 0 && glazing_min_cover <= 1,
+                   "line_door_params: frameless_max_step must be >= 0, glazing_min_cover in [0, 1]");
+    DOORGEOM_CHECK(casing_offset_min >= 0 && casing_offset_max >= casing_offset_min && casing_min_px >= 1 &&
+                       casing_min_px <= 100,
+                   "line_door_params: need 0 <= casing_offset_min <= casing_offset_max, casing_min_px in [1, 100]");
+    DOORGEOM_CHECK(glazing_offset_min >= 0 && glazing_offset_max >= glazing_offset_min &&
+                       glazing_max_angle_deg >= 0 && glazing_max_angle_deg < 90,
+                   "line_door_params: need 0 <= glazing_offset_min <= glazing_offset_max, glazing_max_angle_deg in [0, 90)");
   }
 };
 
@@ -231,6 +299,10 @@ struct line_door {
   double extra = 0;        ///< s_e
   double score = 0;        ///< s_b + s_e
   double confidence = 0;   ///< score / (S_b + S_e), in [0, 1]
+  // doorgeom's shape and frame measurements (0 unless the rule that needs them is on)
+  double aspect = 0;       ///< perspective-corrected height / width (min_aspect, max_aspect)
+  double casing_step = 0;  ///< strongest second edge beside the head, grey levels per 2 px
+  double glazing = 0;      ///< smaller share of LV / RV covered by inner parallel verticals
   /// Mean length of the left and right edges of the door quadrilateral.
   Scalar height() const {
     return ((corners[3] - corners[0]).norm() + (corners[2] - corners[1]).norm()) / Scalar(2);
@@ -238,7 +310,7 @@ struct line_door {
 };
 
 /// Why a candidate was dropped, for overlays and debugging.
-enum class rejection { none, overlap, height, confidence };
+enum class rejection { none, overlap, height, confidence, aspect, frameless };
 
 template <class Scalar>
 struct line_door_result {
@@ -351,6 +423,124 @@ inline bool has_foot_line(const std::vector<segment<Scalar>>& others, const vec2
   return false;
 }
 
+/// doorgeom: the height / width of the planar rectangle whose image is the quadrilateral `q`
+/// (TL, TR, BR, BL), for a pinhole camera with horizontal field of view `hfov_rad` and the
+/// principal point at the image centre. The corners' rays r_i are scaled so that the 3-D points
+/// P_i = s_i r_i form a parallelogram (P_TL + P_BR = P_TR + P_BL, s_TL = 1: three linear
+/// equations); height / width are then the mean lengths of its sides. Falls back to the image
+/// quadrilateral's own ratio when the system is singular or a scale comes out non-positive.
+template <class Scalar>
+inline double corrected_aspect(const quad<Scalar>& q, int width, int height, double hfov_rad) {
+  auto dist = [](double ax, double ay, double bx, double by) { return std::hypot(ax - bx, ay - by); };
+  const double img_w = (dist(double(q[0].x()), double(q[0].y()), double(q[1].x()), double(q[1].y())) +
+                        dist(double(q[3].x()), double(q[3].y()), double(q[2].x()), double(q[2].y()))) / 2;
+  const double img_h = (dist(double(q[0].x()), double(q[0].y()), double(q[3].x()), double(q[3].y())) +
+                        dist(double(q[1].x()), double(q[1].y()), double(q[2].x()), double(q[2].y()))) / 2;
+  const double fallback = img_w > 0 ? img_h / img_w : 0.0;
+  const double f = 0.5 * double(width) / std::tan(0.5 * hfov_rad);
+  const double cx = 0.5 * (double(width) - 1), cy = 0.5 * (double(height) - 1);
+  if (!(f > 0)) return fallback;
+  double r[4][3];
+  for (int i = 0; i < 4; ++i) {
+    r[i][0] = (double(q[static_cast<std::size_t>(i)].x()) - cx) / f;
+    r[i][1] = (double(q[static_cast<std::size_t>(i)].y()) - cy) / f;
+    r[i][2] = 1.0;
+  }
+  // s_TR r_TR + s_BL r_BL - s_BR r_BR = r_TL, by Cramer's rule.
+  const double* c0 = r[1];
+  const double* c1 = r[3];
+  const double c2[3] = {-r[2][0], -r[2][1], -r[2][2]};
+  auto det3 = [](const double* a, const double* b, const double* c) {
+    return a[0] * (b[1] * c[2] - b[2] * c[1]) - b[0] * (a[1] * c[2] - a[2] * c[1]) +
+           c[0] * (a[1] * b[2] - a[2] * b[1]);
+  };
+  const double D = det3(c0, c1, c2);
+  if (!(std::abs(D) > 1e-12) || !std::isfinite(D)) return fallback;
+  const double s_tr = det3(r[0], c1, c2) / D, s_bl = det3(c0, r[0], c2) / D, s_br = det3(c0, c1, r[0]) / D;
+  if (!(s_tr > 0 && s_bl > 0 && s_br > 0)) return fallback;
+  auto d3 = [](const double* a, double sa, const double* b, double sb) {
+    return std::sqrt((sa * a[0] - sb * b[0]) * (sa * a[0] - sb * b[0]) + (sa * a[1] - sb * b[1]) * (sa * a[1] - sb * b[1]) +
+                     (sa * a[2] - sb * b[2]) * (sa * a[2] - sb * b[2]));
+  };
+  const double w3 = (d3(r[0], 1.0, r[1], s_tr) + d3(r[3], s_bl, r[2], s_br)) / 2;
+  const double h3 = (d3(r[0], 1.0, r[3], s_bl) + d3(r[1], s_tr, r[2], s_br)) / 2;
+  return w3 > 0 && std::isfinite(h3) ? h3 / w3 : fallback;
+}
+
+/// doorgeom's glazing measure: the share of the middle 80 % of the side a -> b covered by
+/// segments of `segs` that run parallel to it (within `max_angle_rad`) at an offset from `lo` to
+/// `hi` pixels, wholly on one side of it: the side of the normal (-dy, dx) of a -> b for
+/// `side` > 0, the other for `side` < 0, the larger of the two for 0. Pieces are summed (capped
+/// at 1).
+template <class Scalar>
+inline double parallel_cover(const vec2<Scalar>& a, const vec2<Scalar>& b, double lo, double hi,
+                           const std::vector<segment<Scalar>>& segs, double max_angle_rad,
+                           int side = 0) {
+  const double ax = static_cast<double>(a.x()), ay = static_cast<double>(a.y());
+  const double dx = static_cast<double>(b.x()) - ax, dy = static_cast<double>(b.y()) - ay;
+  const double L = std::hypot(dx, dy);
+  if (!(L > 0) || !std::isfinite(L)) return 0.0;
+  const double ux = dx / L, uy = dy / L, nx = -uy, ny = ux;
+  const double sin_max = std::sin(max_angle_rad), t0 = 0.1 * L, t1 = 0.9 * L;
+  double cover[2] = {0, 0};
+  for (const auto& s : segs) {
+    const double sx = static_cast<double>(s.a.x()) - ax, sy = static_cast<double>(s.a.y()) - ay;
+    const double ex = static_cast<double>(s.b.x()) - ax, ey = static_cast<double>(s.b.y()) - ay;
+    const double sl = std::hypot(ex - sx, ey - sy);
+    if (!(sl > 0) || std::abs(ux * (ey - sy) - uy * (ex - sx)) > sin_max * sl) continue;
+    const double oa = sx * nx + sy * ny, ob = ex * nx + ey * ny;
+    if ((oa > 0) != (ob > 0)) continue;
+    if (std::min(std::abs(oa), std::abs(ob)) < lo || std::max(std::abs(oa), std::abs(ob)) > hi) continue;
+    const double ta = sx * ux + sy * uy, tb = ex * ux + ey * uy;
+    const double c = std::min(t1, std::max(ta, tb)) - std::max(t0, std::min(ta, tb));
+    if (c > 0) cover[oa > 0 ? 1 : 0] += c;
+  }
+  const double c = side > 0 ? cover[1] : side < 0 ? cover[0] : std::max(cover[0], cover[1]);
+  return std::min(1.0, c / (t1 - t0));
+}
+
+/// doorgeom's casing measure on the intensity image: the mean grey value m(o) along the lines
+/// parallel to the side a -> b (its middle 70 %) at offsets o = -hi .. hi pixels, its central
+/// difference g(o) = m(o + 1) - m(o - 1), and the largest |g(o)| at lo <= |o| <= hi that is a
+/// local maximum of |g|: the strength of a second edge beside the door's own (at o = 0), in grey
+/// levels per 2 px. 0 when the image is empty or the side degenerate.
+template <class Scalar>
+inline double casing_step(const vec2<Scalar>& a, const vec2<Scalar>& b, int lo, int hi,
+                          image_view<const std::uint8_t> gray) {
+  if (gray.empty() || hi < lo || lo < 1 || hi > 128) return 0.0;
+  const double ax = static_cast<double>(a.x()), ay = static_cast<double>(a.y());
+  const double dx = static_cast<double>(b.x()) - ax, dy = static_cast<double>(b.y()) - ay;
+  const double L = std::hypot(dx, dy);
+  if (!(L > 1) || !std::isfinite(L)) return 0.0;
+  const double nx = -dy / L, ny = dx / L;
+  const int n = static_cast<int>(0.7 * L) + 1;
+  const double sx = 0.7 * dx / double(n), sy = 0.7 * dy / double(n);
+  const double p0x = ax + 0.15 * dx, p0y = ay + 0.15 * dy;
+  double m[2 * 128 + 5];
+  const int K = hi + 1;
+  for (int o = -K; o <= K; ++o) {
+    double sum = 0;
+    int cnt = 0;
+    for (int k = 0; k < n; ++k) {
+      const long x = round_half_up(p0x + k * sx + o * nx), y = round_half_up(p0y + k * sy + o * ny);
+      if (x < 0 || y < 0 || x >= gray.width() || y >= gray.height()) continue;
+      sum += gray(static_cast<int>(x), static_cast<int>(y));
+      ++cnt;
+    }
+    if (cnt < n / 2) return 0.0;  // mostly outside the image
+    m[o + K] = sum / cnt;
+  }
+  auto g = [&](int o) { return std::abs(m[o + 1 + K] - m[o - 1 + K]); };
+  double best = 0;
+  for (int o = lo; o <= hi; ++o)
+    for (const int sg : {-1, 1}) {
+      const int q = sg * o;
+      const double v = g(q);
+      if (v >= g(q - 1 < -hi ? q : q - 1) && v >= g(q + 1 > hi ? q : q + 1) && v > best) best = v;
+    }
+  return best;
+}
+
 }  // namespace detail
 
 /// The image front end of §3.2-3.3: a 5x5 Gaussian low-pass, LSD on the smoothed image, and a
@@ -392,7 +582,8 @@ template <class Scalar, class E>
 inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
                               image_view<const E> edges, int width, int height,
                               const line_door_params& p, line_door_workspace<Scalar>& ws,
-                              line_door_result<Scalar>& out) {
+                              line_door_result<Scalar>& out,
+                              image_view<const std::uint8_t> gray = {}) {
   p.validate();
   DOORGEOM_CHECK(width >= 0 && height >= 0, "detect_line_doors: width and height must be >= 0");
   out.doors.clear();
@@ -596,6 +787,39 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
     else
       out.doors.push_back(C[k]);
   }
+  // doorgeom's shape and frame rules on the doors the overlap filter kept (file comment).
+  const bool frameless_rule = p.frameless_max_step > 0 && !gray.empty();
+  if (p.min_aspect > 0 || p.max_aspect > 0 || frameless_rule) {
+    std::size_t keep = 0;
+    for (std::size_t k = 0; k < out.doors.size(); ++k) {
+      auto& d = out.doors[k];
+      rejection why = rejection::none;
+      if (p.min_aspect > 0 || p.max_aspect > 0) {
+        d.aspect = detail::corrected_aspect(d.corners, width, height, p.aspect_hfov_deg * deg);
+        if (d.aspect < p.min_aspect || (p.max_aspect > 0 && d.aspect > p.max_aspect)) why = rejection::aspect;
+      }
+      if (why == rejection::none && frameless_rule) {
+        const double h = static_cast<double>(d.height());
+        const double w = static_cast<double>(((d.corners[1] - d.corners[0]).norm() + (d.corners[2] - d.corners[3]).norm()) / Scalar(2));
+        const double lo = std::max(p.casing_min_px, p.casing_offset_min * h);
+        const double hi = std::max(lo + 1, p.casing_offset_max * h);
+        d.casing_step = detail::casing_step(d.corners[0], d.corners[1], static_cast<int>(std::lround(lo)),
+                                            static_cast<int>(std::lround(std::min(hi, 128.0))), gray);
+        const double ang = p.glazing_max_angle_deg * deg;
+        const double glo = p.glazing_offset_min * w, ghi = p.glazing_offset_max * w;
+        // The normal (-dy, dx) of a side run top to bottom points to -x: the inside of the door
+        // is side -1 of TL -> BL and side +1 of TR -> BR.
+        d.glazing = std::min(detail::parallel_cover(d.corners[0], d.corners[3], glo, ghi, ws.verticals_raw, ang, -1),
+                             detail::parallel_cover(d.corners[1], d.corners[2], glo, ghi, ws.verticals_raw, ang, 1));
+        if (d.casing_step < p.frameless_max_step && d.glazing >= p.glazing_min_cover) why = rejection::frameless;
+      }
+      if (why != rejection::none)
+        reject(d, why);
+      else
+        out.doors[keep++] = d;
+    }
+    out.doors.resize(keep);
+  }
   if (!out.doors.empty()) {
     const double h_best = static_cast<double>(out.doors.front().height());
     std::size_t keep = 0;
@@ -648,7 +872,7 @@ inline void detect_line_doors(image_view<const std::uint8_t> gray, const line_do
   p.validate();
   line_door_frontend(gray, fp, ws);
   detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
-                    gray.height(), p, ws.doors, out);
+                    gray.height(), p, ws.doors, out, image_view<const std::uint8_t>(ws.smoothed.view()));
 }
 
 /// Convenience overload (allocates its workspace).
