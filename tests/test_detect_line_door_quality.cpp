@@ -97,3 +97,33 @@ TEST(detect_line_door_quality, corridor_lines_improved_beats_paper_precision) {
   EXPECT_LE(double(imp.distractor_fp), 0.05 * double(imp.detections));  // measured 0 of 29
   EXPECT_GT(a.precision, b.precision + 0.5);  // measured 1.000 against 0.235
 }
+
+TEST(detect_line_door_quality, floor_standing_fire_cabinets_are_not_taken_for_doors) {
+  // The corridor_lines frames of seed 1 in which the improved preset without its frameless-glazed
+  // rule takes a fire cabinet for a door (8 of the 12 such frames in 1 000; frames 288, 462 and
+  // 770 also hold an in-scope door it finds). The rule must drop the cabinets and keep the doors.
+  dg::synth::render_options opt;
+  opt.depth = false;
+  opt.labels = false;
+  opt.segments = false;
+  auto without = dg::line_door_params::improved();
+  without.frameless_max_step = 0;
+  dg::synth::door_score on, off;
+  dg::line_door_detector_workspace ws;
+  dg::line_door_result<float> r;
+  for (const std::size_t i : {263u, 288u, 352u, 462u, 586u, 596u, 634u, 770u}) {
+    const auto f = dg::synth::render(dg::synth::presets::corridor_lines(1, i), opt);
+    const dg::image_view<const std::uint8_t> g(f.gray.view());
+    for (auto* s : {&on, &off}) {
+      dg::detect_line_doors(g, s == &on ? dg::line_door_params::improved() : without, {}, ws, r);
+      std::vector<dg::quad<float>> q;
+      for (const auto& d : r.doors) q.push_back(d.corners);
+      *s += dg::synth::score_doors(q, f.truth, f.gray.width(), f.gray.height());
+    }
+  }
+  std::printf("fire-cabinet frames: distractor FP %zu without the rule, %zu with it; TP %zu / %zu\n",
+              off.distractor_fp, on.distractor_fp, off.counts.true_positives, on.counts.true_positives);
+  EXPECT_GE(off.distractor_fp, 7u);  // measured 8
+  EXPECT_LE(on.distractor_fp, 1u);   // measured 1 (frame 288: LSD misses one side of its window)
+  EXPECT_EQ(on.counts.true_positives, off.counts.true_positives);  // measured 3 and 3
+}

@@ -102,10 +102,11 @@ TEST(detect_line_door_real, mcindoor_doors) {
     EXPECT_GT(images, 0u);
     scores[k++] = s;
   }
-  // Measured (27 photos, 28 doors): paper (published LSD) P 0.462 R 0.214; improved P 0.833
-  // R 0.536 (README). The bar (P >= 0.90, R >= 0.80) is not met yet; these floors guard
-  // what the improved preset reaches.
-  EXPECT_GE(scores[1].precision, 0.78);
+  // Measured (27 photos, 28 doors): paper (published LSD) P 0.462 R 0.214; improved P 0.938
+  // R 0.536 (README; P was 0.833 before the aspect and frameless-glazed rules dropped the two
+  // sidelights). The precision bar (P >= 0.90) is met, its recall bar (R >= 0.80) not
+  // yet; these floors guard what the improved preset reaches.
+  EXPECT_GE(scores[1].precision, 0.90);
   EXPECT_GE(scores[1].recall, 0.46);
   EXPECT_GT(scores[1].recall, scores[0].recall);
 }
