@@ -6,7 +6,9 @@
 // fully in view and at least 0.05 W wide; a detection matches one at IoU >= 0.5 (one to one);
 // detections on other doors are ignored; unmatched detections overlapping a distractor (fire
 // cabinet, poster, painting, window, ...) are counted apart. Prints a table per image size and in
-// total: precision, recall, F1, and the false positives on distractors.
+// total: precision, recall, F1, and the false positives on distractors. --json OUT writes the
+// rows and a "frames" list: per frame its counts and every detection with its label ("tp", "fp",
+// "distractor" plus the distractor's "kind", "ignored"), corners, scores and segments.
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>

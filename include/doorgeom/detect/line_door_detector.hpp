@@ -503,7 +503,9 @@ inline double parallel_cover(const vec2<Scalar>& a, const vec2<Scalar>& b, doubl
 /// parallel to the side a -> b (its middle 70 %) at offsets o = -hi .. hi pixels, its central
 /// difference g(o) = m(o + 1) - m(o - 1), and the largest |g(o)| at lo <= |o| <= hi that is a
 /// local maximum of |g|: the strength of a second edge beside the door's own (at o = 0), in grey
-/// levels per 2 px. 0 when the image is empty or the side degenerate.
+/// levels per 2 px. Pixels outside `gray` are skipped (an offset line mostly outside it gives 0).
+/// 0 when the image is empty, the side degenerate or longer than 1e5 px, or not
+/// 1 <= lo <= hi <= 128.
 template <class Scalar>
 inline double casing_step(const vec2<Scalar>& a, const vec2<Scalar>& b, int lo, int hi,
                           image_view<const std::uint8_t> gray) {
@@ -511,7 +513,7 @@ inline double casing_step(const vec2<Scalar>& a, const vec2<Scalar>& b, int lo, 
   const double ax = static_cast<double>(a.x()), ay = static_cast<double>(a.y());
   const double dx = static_cast<double>(b.x()) - ax, dy = static_cast<double>(b.y()) - ay;
   const double L = std::hypot(dx, dy);
-  if (!(L > 1) || !std::isfinite(L)) return 0.0;
+  if (!(L > 1) || !(L < 1e5)) return 0.0;  // degenerate, or corners far outside any image
   const double nx = -dy / L, ny = dx / L;
   const int n = static_cast<int>(0.7 * L) + 1;
   const double sx = 0.7 * dx / double(n), sy = 0.7 * dy / double(n);
@@ -578,6 +580,9 @@ struct line_door_detector_workspace {
 
 /// Detect doors from line segments and an edge image (non-zero = edge) of a width x height frame:
 /// the part of the pipeline after the front end, for users who bring their own segment detector.
+/// `gray` (optional) is the frame's intensity image, best smoothed like the front end's (the
+/// whole pipeline passes its 5x5 Gaussian output): the frameless-glazed rule reads the casing
+/// step on it and is skipped when it is empty.
 template <class Scalar, class E>
 inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
                               image_view<const E> edges, int width, int height,
@@ -801,10 +806,12 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       if (why == rejection::none && frameless_rule) {
         const double h = static_cast<double>(d.height());
         const double w = static_cast<double>(((d.corners[1] - d.corners[0]).norm() + (d.corners[2] - d.corners[3]).norm()) / Scalar(2));
-        const double lo = std::max(p.casing_min_px, p.casing_offset_min * h);
-        const double hi = std::max(lo + 1, p.casing_offset_max * h);
+        // Offsets in whole pixels, at most 128 (casing_step's profile; a larger door is far
+        // bigger than any image here).
+        const double lo = std::min(128.0, std::max(p.casing_min_px, p.casing_offset_min * h));
+        const double hi = std::min(128.0, std::max(lo + 1, p.casing_offset_max * h));
         d.casing_step = detail::casing_step(d.corners[0], d.corners[1], static_cast<int>(std::lround(lo)),
-                                            static_cast<int>(std::lround(std::min(hi, 128.0))), gray);
+                                            static_cast<int>(std::lround(hi)), gray);
         const double ang = p.glazing_max_angle_deg * deg;
         const double glo = p.glazing_offset_min * w, ghi = p.glazing_offset_max * w;
         // The normal (-dy, dx) of a side run top to bottom points to -x: the inside of the door
