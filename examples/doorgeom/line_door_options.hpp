@@ -78,6 +78,10 @@ inline line_door_options load_line_door_options(const std::string& path) {
       {"bottom_min_fill", &d.bottom_min_fill},
       {"bottom_min_delta", &d.bottom_min_delta},
       {"bottom_min_aspect", &d.bottom_min_aspect},
+      {"chain_max_gap", &d.chain_max_gap},
+      {"chain_max_offset", &d.chain_max_offset},
+      {"chain_max_angle_deg", &d.chain_max_angle_deg},
+      {"chain_min_length", &d.chain_min_length},
       {"blur.sigma", &fe.blur.sigma},
       {"lsd.scale", &fe.lsd.scale},
       {"lsd.sigma_scale", &fe.lsd.sigma_scale},
@@ -103,6 +107,7 @@ inline line_door_options load_line_door_options(const std::string& path) {
                         : key == "skirting_pair_search" ? &d.skirting_pair_search
                         : key == "bottom_evidence"      ? &d.bottom_evidence
                         : key == "foot_line_evidence"   ? &d.foot_line_evidence
+                        : key == "chain_verticals"      ? &d.chain_verticals
                                                         : nullptr;
     if (bool_target) {
       if (value.type != json::kind::boolean) throw usage_error{path + ": " + key + " must be true or false"};

@@ -144,6 +144,15 @@ struct line_door_params {
   double bottom_min_delta = 0.6;      ///< ... and Delta this
   double bottom_min_aspect = 1.6;     ///< ... and height / width this (doors are taller than
                                       ///< wide: DIN 18101 leaves 1.79-3.4; posters, cabinets less)
+  // doorgeom's recall extensions (off in the paper preset; see the file comment)
+  bool chain_verticals = false;       ///< also offer chains of collinear vertical fragments (a
+                                      ///< door edge cut by a hinge or bent by the lens) to the
+                                      ///< pair search, beside the pieces (segments/merge.hpp,
+                                      ///< chain_collinear; paper: merged verticals only, §3.3)
+  double chain_max_gap = 0.05;        ///< ... gap between facing ends, * image height
+  double chain_max_offset = 3.0;      ///< ... lateral offset at the junction, px
+  double chain_max_angle_deg = 3.0;   ///< ... angle between consecutive fragments, degrees
+  double chain_min_length = 0.03;     ///< ... fragments shorter than this * H do not take part
 
   /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
   static line_door_params paper() { return line_door_params{}; }
@@ -213,6 +222,10 @@ struct line_door_params {
     DOORGEOM_CHECK(bottom_min_fill >= 0 && bottom_min_fill <= 1 && bottom_min_delta >= 0 &&
                        bottom_min_delta <= 1 && bottom_min_aspect >= 0,
                    "line_door_params: bottom_min_fill, bottom_min_delta must be in [0, 1], bottom_min_aspect >= 0");
+    DOORGEOM_CHECK(chain_max_gap >= 0 && chain_max_offset >= 0 && chain_max_angle_deg >= 0 &&
+                       chain_max_angle_deg <= 90 && chain_min_length >= 0,
+                   "line_door_params: chain_max_gap, chain_max_offset, chain_min_length must be >= 0, "
+                   "chain_max_angle_deg in [0, 90]");
   }
 };
 
@@ -258,6 +271,8 @@ struct line_door_workspace {
   merge_workspace merge;
   std::vector<line_door<Scalar>> candidates;
   std::vector<std::size_t> order;
+  chain_workspace chain;
+  std::vector<segment<Scalar>> chains;
 };
 
 namespace detail {
@@ -423,6 +438,19 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       if (s.a.y() > s.b.y()) std::swap(s.a, s.b);
   } else {
     ws.verticals = ws.verticals_raw;
+  }
+  if (p.chain_verticals) {
+    // doorgeom: a door edge in several collinear pieces is offered as one vertical as well.
+    chain_params cp;
+    cp.max_gap = p.chain_max_gap * H;
+    cp.max_offset = p.chain_max_offset;
+    cp.max_angle_deg = p.chain_max_angle_deg;
+    cp.min_length = p.chain_min_length * H;
+    chain_collinear(ws.verticals, cp, ws.chain, ws.chains);
+    for (auto s : ws.chains) {
+      if (s.a.y() > s.b.y()) std::swap(s.a, s.b);
+      ws.verticals.push_back(s);
+    }
   }
   out.vertical_segments = ws.verticals.size();
 

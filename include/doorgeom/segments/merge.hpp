@@ -266,4 +266,86 @@ template <class Scalar, class Select = select_all>
   return out;
 }
 
+/// doorgeom's chaining of collinear fragments (an extension of §3.3 for the door search): a
+/// door edge broken by a hinge, a lock or a shadow, or bent by lens distortion, comes out of LSD as
+/// several pieces whose *facing* endpoints are close and offset little, though the far ends may
+/// lie several pixels off the other piece's line (so `mergeable`, which tests both endpoints of
+/// the shorter piece against the longer's line, refuses them). A fragment t *continues* u when,
+/// with d the unit direction of u and t oriented along d,
+///   1. angle_between(u, t) <= max_angle,
+///   2. the gap g = (t.a - u.b) . d lies in [-max_overlap, max_gap] and t ends beyond u
+///      ((t.b - u.b) . d > 0),
+///   3. the junction is tight: t.a lies within max_offset of u's line and u.b within max_offset
+///      of t's line.
+/// Each fragment takes as its successor the continuing fragment whose start is nearest to its end
+/// (ties: the lower index). Every maximal chain of two or more fragments, from a fragment that is
+/// no other's successor, is emitted as one segment: the length-weighted total least squares line of
+/// its members spanning their projections (`fuse_segments`). The input pieces are not consumed:
+/// the caller keeps them and adds the chains. Fragments shorter than min_length or degenerate do
+/// not take part. O(n^2) in the number of taking part fragments.
+struct chain_params {
+  double max_angle_deg = 3.0;  ///< angle between consecutive fragments, degrees
+  double max_gap = 40.0;       ///< gap between facing endpoints along the line, px
+  double max_overlap = 4.0;    ///< facing endpoints may overlap by this much, px
+  double max_offset = 3.0;     ///< lateral offset at the junction, px
+  double min_length = 0.0;     ///< fragments shorter than this do not take part, px
+
+  void validate() const {
+    DOORGEOM_CHECK(max_angle_deg >= 0 && max_angle_deg <= 90,
+                   "chain_params: max_angle_deg must be in [0, 90]");
+    DOORGEOM_CHECK(max_gap >= 0 && max_overlap >= 0 && max_offset >= 0 && min_length >= 0,
+                   "chain_params: max_gap, max_overlap, max_offset and min_length must be >= 0");
+  }
+};
+
+/// Reusable buffers of chain_collinear.
+struct chain_workspace {
+  std::vector<std::size_t> next, members;
+  std::vector<unsigned char> has_pred;
+};
+
+/// The chains of collinear fragments of `segs` (see chain_params) into `out` (cleared first), in
+/// the order of their first fragment's index.
+template <class Scalar>
+inline void chain_collinear(const std::vector<segment<Scalar>>& segs, const chain_params& p,
+                            chain_workspace& ws, std::vector<segment<Scalar>>& out) {
+  p.validate();
+  out.clear();
+  const std::size_t n = segs.size();
+  ws.next.assign(n, n);
+  ws.has_pred.assign(n, 0);
+  const double max_angle = p.max_angle_deg * constants<double>::deg_to_rad();
+  auto usable = [&](const segment<Scalar>& s) {
+    return !is_degenerate(s) && static_cast<double>(length(s)) >= p.min_length;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& u = segs[i];
+    if (!usable(u)) continue;
+    const vec2<Scalar> d = direction(u);
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || !usable(segs[j])) continue;
+      segment<Scalar> t = segs[j];
+      if (d.dot(t.b - t.a) < 0) std::swap(t.a, t.b);
+      if (!(static_cast<double>(angle_between(u, t)) <= max_angle)) continue;
+      const double g = static_cast<double>(d.dot(t.a - u.b));
+      if (g < -p.max_overlap || g > p.max_gap || !(static_cast<double>(d.dot(t.b - u.b)) > 0)) continue;
+      if (!(static_cast<double>(distance_to_line(t.a, u)) <= p.max_offset) ||
+          !(static_cast<double>(distance_to_line(u.b, t)) <= p.max_offset))
+        continue;
+      const double e = static_cast<double>((t.a - u.b).norm());
+      if (e < best) best = e, ws.next[i] = j;
+    }
+    if (ws.next[i] != n) ws.has_pred[ws.next[i]] = 1;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ws.has_pred[i] || ws.next[i] == n) continue;
+    ws.members.clear();
+    // The successor relation strictly advances the far end along each step's direction; the
+    // count guard makes termination unconditional.
+    for (std::size_t k = i; k != n && ws.members.size() <= n; k = ws.next[k]) ws.members.push_back(k);
+    out.push_back(fuse_segments(segs, ws.members.data(), ws.members.size()));
+  }
+}
+
 }  // namespace doorgeom
