@@ -78,6 +78,8 @@ inline line_door_options load_line_door_options(const std::string& path) {
       {"bottom_min_fill", &d.bottom_min_fill},
       {"bottom_min_delta", &d.bottom_min_delta},
       {"bottom_min_aspect", &d.bottom_min_aspect},
+      {"bottom_max_aspect", &d.bottom_max_aspect},
+      {"bottom_max_head_deg", &d.bottom_max_head_deg},
       {"chain_max_gap", &d.chain_max_gap},
       {"chain_max_offset", &d.chain_max_offset},
       {"chain_max_angle_deg", &d.chain_max_angle_deg},

@@ -145,6 +145,15 @@ struct line_door_params {
   double bottom_min_aspect = 1.6;     ///< ... and height / width this (doors are taller than
                                       ///< wide: DIN 18101 leaves 1.79-3.4; posters, cabinets less)
   // doorgeom's recall extensions (off in the paper preset; see the file comment)
+  double bottom_max_aspect = 1e9;     ///< bottom evidence: height / width at most this (off by
+                                      ///< default; a door cut by the border shows less than its
+                                      ///< full height, so its visible aspect stays under the
+                                      ///< narrowest DIN 18101 leaf's 3.4; foreshortened boxes
+                                      ///< seen at a steep angle look narrower)
+  double bottom_max_head_deg = 90.0;  ///< bottom evidence: head line at most this many degrees
+                                      ///< off horizontal (90 = off): a door close enough to be cut
+                                      ///< by the border is accepted without skirting only when seen
+                                      ///< nearly frontally
   bool chain_verticals = false;       ///< also offer chains of collinear vertical fragments (a
                                       ///< door edge cut by a hinge or bent by the lens) to the
                                       ///< pair search, beside the pieces (segments/merge.hpp,
@@ -222,6 +231,8 @@ struct line_door_params {
     DOORGEOM_CHECK(bottom_min_fill >= 0 && bottom_min_fill <= 1 && bottom_min_delta >= 0 &&
                        bottom_min_delta <= 1 && bottom_min_aspect >= 0,
                    "line_door_params: bottom_min_fill, bottom_min_delta must be in [0, 1], bottom_min_aspect >= 0");
+    DOORGEOM_CHECK(bottom_max_aspect >= 0 && bottom_max_head_deg >= 0 && bottom_max_head_deg <= 90,
+                   "line_door_params: bottom_max_aspect must be >= 0, bottom_max_head_deg in [0, 90]");
     DOORGEOM_CHECK(chain_max_gap >= 0 && chain_max_offset >= 0 && chain_max_angle_deg >= 0 &&
                        chain_max_angle_deg <= 90 && chain_min_length >= 0,
                    "line_door_params: chain_max_gap, chain_max_offset, chain_min_length must be >= 0, "
@@ -575,7 +586,10 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
         const double border = H - 1 - p.border_margin * H;
         const bool at_border = static_cast<double>(lv.b.y()) >= border &&
                                static_cast<double>(rv.b.y()) >= border;
+        const double head_deg = std::atan2(std::abs(static_cast<double>(tr.y() - tl.y())),
+                                           std::abs(static_cast<double>(tr.x() - tl.x()))) / deg;
         if (door_w > 0 && door_h >= p.bottom_min_aspect * door_w &&
+            door_h <= p.bottom_max_aspect * door_w && head_deg <= p.bottom_max_head_deg &&
             (at_border || (p.foot_line_evidence && detail::has_foot_line(O, lv.b, rv.b, p.foot_margin_y * mean_len, p.foot_coverage))))
           d.extra = p.extra_score;
       }
