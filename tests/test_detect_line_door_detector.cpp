@@ -296,6 +296,8 @@ TEST(detect_line_door, bottom_evidence_accepts_a_door_cut_by_the_bottom_border) 
   cut.door(250, 350, 60, 479, false);       // no skirting in view, bottom at the border
   floating.door(250, 350, 60, 420, false);  // no skirting, bottom in the image
   auto p = dg::line_door_params::improved();
+  p.bottom_evidence = false;  // the rule alone (improved() turns it on for frontal views only,
+  p.bottom_max_aspect = 1e9;  // border_evidence_needs_a_nearly_frontal_view)
   EXPECT_TRUE(cut.detect(p).doors.empty());  // confidence 0.5 < 0.75
   p.bottom_evidence = true;
   const auto r = cut.detect(p);
@@ -389,4 +391,67 @@ TEST(detect_line_door, same_sized_frame_allocates_nothing_after_the_first) {
     std::vector<int> v(10);
     EXPECT_GE(scope.count(), 1u);
   }
+}
+
+TEST(detect_line_door, chain_verticals_joins_a_door_edge_cut_by_a_hinge) {
+  // The right edge comes in two pieces with a 20 px gap (a hinge): neither piece passes §3.4.1
+  // alone (the upper ends above the middle row, the lower starts below it) and the merge gap
+  // (12 px) does not bridge them; the chain does.
+  frame f;
+  f.add(seg(250, 60, 250, 420));
+  f.add(seg(350, 60, 350, 230));
+  f.add(seg(350, 250, 350, 420));
+  f.add(seg(250, 60, 350, 60));
+  f.add(seg(100, 420, 248, 420));
+  f.add(seg(352, 420, 500, 420));
+  auto p = dg::line_door_params::improved();
+  p.chain_verticals = false;
+  EXPECT_TRUE(f.detect(p).doors.empty());
+  p.chain_verticals = true;
+  const auto r = f.detect(p);
+  ASSERT_EQ(r.doors.size(), 1u);
+  EXPECT_NEAR(r.doors[0].corners[1].x(), 350, 1e-6);
+  EXPECT_NEAR(r.doors[0].corners[2].y(), 420, 1e-6);
+  EXPECT_DOUBLE_EQ(r.doors[0].confidence, 1.0);
+  EXPECT_TRUE(dg::line_door_params::improved().chain_verticals);
+  EXPECT_FALSE(dg::line_door_params::paper().chain_verticals);
+}
+
+TEST(detect_line_door, border_evidence_needs_a_nearly_frontal_view) {
+  // Doors whose verticals run into the bottom border (no skirting in view).
+  auto p = dg::line_door_params::improved();
+  {  // frontal, aspect 2.8: the border stands in for the skirting
+    frame f;
+    f.door(250, 400, 60, H - 1, false);
+    const auto r = f.detect(p);
+    ASSERT_EQ(r.doors.size(), 1u);
+    EXPECT_DOUBLE_EQ(r.doors[0].extra, 1.0);
+    auto q = p;
+    q.bottom_evidence = false;
+    EXPECT_TRUE(f.detect(q).doors.empty());
+  }
+  {  // head line 21.8 degrees off horizontal (a box seen at a steep angle): refused
+    frame f;
+    f.add(seg(250, 60, 250, H - 1));
+    f.add(seg(400, 120, 400, H - 1));
+    f.add(seg(250, 60, 400, 120));
+    EXPECT_TRUE(f.detect(p).doors.empty());
+    auto q = p;
+    q.bottom_max_head_deg = 90;
+    ASSERT_EQ(f.detect(q).doors.size(), 1u);
+  }
+  {  // aspect 3.5 (narrower than a door cut by the border looks): refused
+    frame f;
+    f.door(250, 370, 60, H - 1, false);
+    EXPECT_TRUE(f.detect(p).doors.empty());
+    auto q = p;
+    q.bottom_max_aspect = 1e9;
+    ASSERT_EQ(f.detect(q).doors.size(), 1u);
+  }
+  auto bad = p;
+  bad.bottom_max_head_deg = 91;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  bad = p;
+  bad.chain_max_gap = -0.1;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
 }

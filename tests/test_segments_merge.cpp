@@ -109,3 +109,72 @@ TEST(segments_merge, workspace_reuse_gives_identical_results) {
   ASSERT_EQ(out1.size(), out2.size());
   EXPECT_EQ(out1[0].b, out2[0].b);
 }
+
+// chain_collinear (doorgeom): the junction is tested, not the far ends.
+TEST(segments_chain, bent_edge_that_merge_refuses_is_chained) {
+  // B leans 2.3 degrees off A and its far end lies 5 px off A's line: not mergeable, but the two
+  // facing ends meet within 1 px (a lens-bent door edge).
+  const std::vector<seg> in{seg(100, 0, 100, 100), seg(101, 102, 105, 202)};
+  EXPECT_FALSE(dg::mergeable(in[0], in[1], dg::merge_params{}));
+  EXPECT_EQ(dg::merge_collinear(in).size(), 2u);
+  dg::chain_workspace ws;
+  std::vector<seg> out;
+  dg::chain_collinear(in, dg::chain_params{}, ws, out);
+  ASSERT_EQ(out.size(), 1u);
+  const auto& c = out[0];
+  EXPECT_NEAR(std::min(c.a.y(), c.b.y()), 0, 1.0);
+  EXPECT_NEAR(std::max(c.a.y(), c.b.y()), 202, 1.0);
+  // Orientation of the input pieces does not matter.
+  const std::vector<seg> flipped{seg(100, 100, 100, 0), seg(105, 202, 101, 102)};
+  std::vector<seg> out2;
+  dg::chain_collinear(flipped, dg::chain_params{}, ws, out2);
+  ASSERT_EQ(out2.size(), 1u);
+  EXPECT_NEAR(std::max(out2[0].a.y(), out2[0].b.y()), 202, 1.0);
+}
+
+TEST(segments_chain, a_hinge_gap_is_bridged_up_to_max_gap_only) {
+  const std::vector<seg> in{seg(200, 0, 200, 150), seg(200, 185, 200, 400)};  // 35 px gap
+  dg::chain_workspace ws;
+  std::vector<seg> out;
+  dg::chain_params p;
+  p.max_gap = 40;
+  dg::chain_collinear(in, p, ws, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].b.y() - out[0].a.y(), 400, 1e-6);
+  p.max_gap = 30;
+  dg::chain_collinear(in, p, ws, out);
+  EXPECT_TRUE(out.empty());
+}
+
+TEST(segments_chain, parallel_neighbour_short_pieces_and_degenerate_input_are_not_chained) {
+  dg::chain_workspace ws;
+  std::vector<seg> out;
+  // 6 px beside: a second edge (door leaf and frame), not a continuation.
+  dg::chain_collinear(std::vector<seg>{seg(100, 0, 100, 100), seg(106, 105, 106, 200)}, dg::chain_params{}, ws, out);
+  EXPECT_TRUE(out.empty());
+  // Angle above the limit.
+  dg::chain_collinear(std::vector<seg>{seg(100, 0, 100, 100), seg(100, 102, 110, 200)}, dg::chain_params{}, ws, out);
+  EXPECT_TRUE(out.empty());
+  // min_length keeps short pieces out.
+  dg::chain_params p;
+  p.min_length = 50;
+  dg::chain_collinear(std::vector<seg>{seg(100, 0, 100, 100), seg(100, 105, 100, 130)}, p, ws, out);
+  EXPECT_TRUE(out.empty());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  dg::chain_collinear(std::vector<seg>{seg(1, 1, 1, 1), seg(nan, 0, 0, 5)}, dg::chain_params{}, ws, out);
+  EXPECT_TRUE(out.empty());
+  dg::chain_collinear(std::vector<seg>{}, dg::chain_params{}, ws, out);
+  EXPECT_TRUE(out.empty());
+  p.max_gap = -1;
+  EXPECT_THROW(dg::chain_collinear(std::vector<seg>{}, p, ws, out), std::invalid_argument);
+}
+
+TEST(segments_chain, three_pieces_make_one_chain) {
+  const std::vector<seg> in{seg(50, 200, 50, 300), seg(50, 0, 50, 90), seg(50, 95, 50, 190)};
+  dg::chain_workspace ws;
+  std::vector<seg> out;
+  dg::chain_collinear(in, dg::chain_params{}, ws, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(std::min(out[0].a.y(), out[0].b.y()), 0, 1e-6);
+  EXPECT_NEAR(std::max(out[0].a.y(), out[0].b.y()), 300, 1e-6);
+}

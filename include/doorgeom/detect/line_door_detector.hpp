@@ -178,7 +178,12 @@ struct line_door_params {
   /// Merging the collinear non-verticals as well as the verticals (head and skirting lines in
   /// one piece) then raises precision and recall a little more, and choosing the head line by
   /// FR * Delta (a casing's top edge can fill its extension as well as the leaf's, but reaches
-  /// the leaf's corners worse) a few doors more (README).
+  /// the leaf's corners worse) a few doors more (README). For recall (chosen on corridor_lines
+  /// seed 7, checked on seed 1, corridor_door_views and the photographs): door edges in several
+  /// collinear pieces are offered as one vertical (`chain_verticals`), and a door whose two
+  /// verticals run into the bottom border earns s_e without skirting when it is seen nearly
+  /// frontally (`bottom_evidence` with `bottom_max_head_deg` 20 and `bottom_max_aspect` 3; without
+  /// those two limits the border evidence kept fire cabinets seen at a steep angle).
   static line_door_params improved() {
     line_door_params p;
     p.min_confidence = 0.75;
@@ -190,6 +195,10 @@ struct line_door_params {
     p.height_ratio = 0.7;
     p.merge_others = true;
     p.head_by_delta = true;
+    p.chain_verticals = true;
+    p.bottom_evidence = true;
+    p.bottom_max_aspect = 3.0;
+    p.bottom_max_head_deg = 20.0;
     return p;
   }
 
