@@ -399,7 +399,18 @@ struct line_door_frontend_params {
   /// corridor_lines seed 1, 1 000 frames; P 0.979 R 0.833 (0.986 / 0.815) on corridor_door_views;
   /// P 0.833 R 0.536 (0.824 / 0.500) on the real photographs (README, "Line-segment door
   /// detector").
-  lsd_params lsd{};
+  /// doorgeom, this pipeline only: no LSD sub-sampling (scale S = 1; the image LSD default is
+  /// 0.8). §3.2's 5x5 Gaussian already low-passes the frame, and sub-sampling it again loses
+  /// faint and foreshortened door edges: with chain_verticals and the border evidence on, S = 1
+  /// measured F1 0.839 -> 0.860 on corridor_lines seed 1 (1 000 frames), 0.901 -> 0.906 on
+  /// corridor_door_views seed 1, 0.776 -> 0.840 on the real photographs (precision 0.905 ->
+  /// 0.955); on the tuning seed 7 0.822 -> 0.816 (corridor_lines) and 0.903 -> 0.924
+  /// (corridor_door_views, 150 frames). README, "Line-segment door detector".
+  lsd_params lsd = [] {
+    lsd_params l;
+    l.scale = 1.0;
+    return l;
+  }();
   canny_params canny{};          ///< edge image img_e for Algorithm 2
 
   /// The paper's front end: the published LSD (`lsd_params::paper()`), 5x5 Gaussian, Canny.
