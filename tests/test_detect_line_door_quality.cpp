@@ -73,9 +73,9 @@ TEST(detect_line_door_quality, improved_defaults_keep_precision_and_recall) {
   RecordProperty("precision", std::to_string(prf.precision));
   RecordProperty("recall", std::to_string(prf.recall));
   EXPECT_EQ(s.counts.true_positives + s.counts.false_negatives, 22u);  // the truth did not change
-  EXPECT_GE(prf.precision, 0.93);  // measured 1.000 (19 of 19)
+  EXPECT_GE(prf.precision, 0.93);  // measured 0.950 (19 of 20; was 1.000 before the border evidence)
   EXPECT_GE(prf.recall, 0.77);     // measured 0.864 (19 of 22)
-  EXPECT_LE(double(s.distractor_fp), 0.035 * double(s.detections));  // measured 0 of 33
+  EXPECT_LE(double(s.distractor_fp), 0.035 * double(s.detections));  // measured 1 of 33
 }
 
 TEST(detect_line_door_quality, paper_preset_finds_the_doors_but_keeps_look_alikes) {
@@ -94,6 +94,6 @@ TEST(detect_line_door_quality, corridor_lines_improved_beats_paper_precision) {
   EXPECT_GE(a.recall, 0.6);      // measured 0.733 (11 of 15)
   EXPECT_GE(a.precision, 0.90);  // measured 1.000 (11 of 11)
   EXPECT_GE(b.recall, 0.73);     // measured 0.800 (12 of 15)
-  EXPECT_LE(double(imp.distractor_fp), 0.05 * double(imp.detections));  // measured 0 of 29
+  EXPECT_LE(double(imp.distractor_fp), 0.05 * double(imp.detections));  // measured 0 of 32
   EXPECT_GT(a.precision, b.precision + 0.5);  // measured 1.000 against 0.235
 }

@@ -102,10 +102,11 @@ TEST(detect_line_door_real, mcindoor_doors) {
     EXPECT_GT(images, 0u);
     scores[k++] = s;
   }
-  // Measured (27 photos, 28 doors): paper (published LSD) P 0.462 R 0.214; improved P 0.833
-  // R 0.536 (README). The bar (P >= 0.90, R >= 0.80) is not met yet; these floors guard
-  // what the improved preset reaches.
-  EXPECT_GE(scores[1].precision, 0.78);
-  EXPECT_GE(scores[1].recall, 0.46);
+  // Measured (27 photos, 28 doors): paper (published LSD) P 0.462 R 0.214; improved P 0.913
+  // R 0.750 (README; P 0.833 R 0.536 before chained verticals, the frontal border evidence and
+  // LSD without sub-sampling). The recall bar (R >= 0.80) is not met yet; these floors
+  // guard what the improved preset reaches.
+  EXPECT_GE(scores[1].precision, 0.86);
+  EXPECT_GE(scores[1].recall, 0.67);
   EXPECT_GT(scores[1].recall, scores[0].recall);
 }

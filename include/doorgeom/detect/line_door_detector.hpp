@@ -38,7 +38,7 @@
 /// - The paper keeps every candidate that survives the filters; `min_confidence` (0 in the paper
 ///   preset) lets a user demand more, e.g. the skirting-line evidence.
 ///
-/// doorgeom's extensions (all off in `paper()`; `improved()` turns on the first four):
+/// doorgeom's extensions (all off in `paper()`; `improved()` turns on all but the foot line):
 /// - head line by FR * Delta (`head_by_delta`): §3.4.2 takes the segment of highest fill ratio;
 ///   the top of a casing or frame fills its extension as well as the leaf's head does but sits
 ///   off the leaf's corners, so among the segments with FR >= the threshold doorgeom takes the
@@ -62,6 +62,22 @@
 ///   bottom endpoints), provided FR >= bottom_min_fill, Delta >= bottom_min_delta and the door is
 ///   at least bottom_min_aspect times as tall as wide. Off in both presets: on the synthetic sets
 ///   it added more false positives (foot lines of cabinets, §3.1's own warning) than doors.
+///   `improved()` turns the border part on (the foot line stays off) with two more limits that
+///   keep it to doors seen nearly frontally: the head line at most `bottom_max_head_deg` (20)
+///   degrees off horizontal and the door at most `bottom_max_aspect` (3) times as tall as wide
+///   (a door cut by the border shows less than its full height). Without them the border rule
+///   took fire cabinets seen at a steep angle (head lines 20-36 degrees, aspect 3.1-5.1 on
+///   corridor_lines seed 7); with them it finds real doors photographed from close by, whose
+///   foot is out of view (README).
+/// - chained verticals (`chain_verticals`, on in `improved()`): a door edge cut by a hinge, a
+///   lock or a shadow, or bent by lens distortion, comes out of LSD in collinear pieces that the
+///   merge of §3.3 does not join (the gap is over merge.max_gap, or the far ends lie more than
+///   merge.max_line_distance off the other piece's line). `chain_collinear`
+///   (segments/merge.hpp) joins pieces whose facing ends meet (gap <= chain_max_gap * H, lateral
+///   offset <= chain_max_offset px, angle <= chain_max_angle_deg); each chain is offered to the
+///   pair search *beside* its pieces, so a door found from one piece is not lost. Loosening the
+///   merge itself instead (max_line_distance 4 px, max_gap 40 px) fused door edges with their
+///   frames and head lines with casings and lost doors everywhere.
 
 #include <algorithm>
 #include <array>
