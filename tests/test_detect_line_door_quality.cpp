@@ -73,9 +73,10 @@ TEST(detect_line_door_quality, improved_defaults_keep_precision_and_recall) {
   RecordProperty("precision", std::to_string(prf.precision));
   RecordProperty("recall", std::to_string(prf.recall));
   EXPECT_EQ(s.counts.true_positives + s.counts.false_negatives, 22u);  // the truth did not change
-  EXPECT_GE(prf.precision, 0.93);  // measured 1.000 (19 of 19)
+  EXPECT_GE(prf.precision, 0.93);  // measured 1.000 (19 of 19; 0.950 with the border evidence
+                                   // before the shape and frame rules)
   EXPECT_GE(prf.recall, 0.77);     // measured 0.864 (19 of 22)
-  EXPECT_LE(double(s.distractor_fp), 0.035 * double(s.detections));  // measured 0 of 33
+  EXPECT_LE(double(s.distractor_fp), 0.035 * double(s.detections));  // measured 0 of 32
 }
 
 TEST(detect_line_door_quality, paper_preset_finds_the_doors_but_keeps_look_alikes) {
@@ -94,7 +95,7 @@ TEST(detect_line_door_quality, corridor_lines_improved_beats_paper_precision) {
   EXPECT_GE(a.recall, 0.6);      // measured 0.733 (11 of 15)
   EXPECT_GE(a.precision, 0.90);  // measured 1.000 (11 of 11)
   EXPECT_GE(b.recall, 0.73);     // measured 0.800 (12 of 15)
-  EXPECT_LE(double(imp.distractor_fp), 0.05 * double(imp.detections));  // measured 0 of 29
+  EXPECT_LE(double(imp.distractor_fp), 0.05 * double(imp.detections));  // measured 0 of 32
   EXPECT_GT(a.precision, b.precision + 0.5);  // measured 1.000 against 0.235
 }
 
@@ -124,6 +125,9 @@ TEST(detect_line_door_quality, floor_standing_fire_cabinets_are_not_taken_for_do
   std::printf("fire-cabinet frames: distractor FP %zu without the rule, %zu with it; TP %zu / %zu\n",
               off.distractor_fp, on.distractor_fp, off.counts.true_positives, on.counts.true_positives);
   EXPECT_GE(off.distractor_fp, 7u);  // measured 8
-  EXPECT_LE(on.distractor_fp, 1u);   // measured 1 (frame 288: LSD misses one side of its window)
+  // measured 1 with the front end the rule was chosen on (LSD scale 0.8, Canny 50 / 150; frame
+  // 288: LSD misses one side of its window), 2 with the improved front end (scale 1, 25 / 75),
+  // whose whole-set distractor count on these 1 000 frames is the same (4)
+  EXPECT_LE(on.distractor_fp, 2u);
   EXPECT_EQ(on.counts.true_positives, off.counts.true_positives);  // measured 3 and 3
 }

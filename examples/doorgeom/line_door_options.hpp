@@ -89,6 +89,12 @@ inline line_door_options load_line_door_options(const std::string& path) {
       {"glazing_offset_min", &d.glazing_offset_min},
       {"glazing_offset_max", &d.glazing_offset_max},
       {"glazing_max_angle_deg", &d.glazing_max_angle_deg},
+      {"bottom_max_aspect", &d.bottom_max_aspect},
+      {"bottom_max_head_deg", &d.bottom_max_head_deg},
+      {"chain_max_gap", &d.chain_max_gap},
+      {"chain_max_offset", &d.chain_max_offset},
+      {"chain_max_angle_deg", &d.chain_max_angle_deg},
+      {"chain_min_length", &d.chain_min_length},
       {"blur.sigma", &fe.blur.sigma},
       {"lsd.scale", &fe.lsd.scale},
       {"lsd.sigma_scale", &fe.lsd.sigma_scale},
@@ -114,6 +120,7 @@ inline line_door_options load_line_door_options(const std::string& path) {
                         : key == "skirting_pair_search" ? &d.skirting_pair_search
                         : key == "bottom_evidence"      ? &d.bottom_evidence
                         : key == "foot_line_evidence"   ? &d.foot_line_evidence
+                        : key == "chain_verticals"      ? &d.chain_verticals
                                                         : nullptr;
     if (bool_target) {
       if (value.type != json::kind::boolean) throw usage_error{path + ": " + key + " must be true or false"};

@@ -38,7 +38,7 @@
 /// - The paper keeps every candidate that survives the filters; `min_confidence` (0 in the paper
 ///   preset) lets a user demand more, e.g. the skirting-line evidence.
 ///
-/// doorgeom's extensions (all off in `paper()`; `improved()` turns on the first four):
+/// doorgeom's extensions (all off in `paper()`; `improved()` turns on all but the foot line):
 /// - head line by FR * Delta (`head_by_delta`): §3.4.2 takes the segment of highest fill ratio;
 ///   the top of a casing or frame fills its extension as well as the leaf's head does but sits
 ///   off the leaf's corners, so among the segments with FR >= the threshold doorgeom takes the
@@ -60,8 +60,24 @@
 /// - bottom evidence (`bottom_evidence`, `foot_line_evidence`): without collinear skirting lines,
 ///   s_e is earned when both verticals reach the bottom border (or a foot line runs through both
 ///   bottom endpoints), provided FR >= bottom_min_fill, Delta >= bottom_min_delta and the door is
-///   at least bottom_min_aspect times as tall as wide. Off in both presets: on the synthetic sets
-///   it added more false positives (foot lines of cabinets, §3.1's own warning) than doors.
+///   at least bottom_min_aspect times as tall as wide. Alone, on the synthetic sets it added
+///   more false positives (foot lines of cabinets, §3.1's own warning) than doors, so
+///   `improved()` turns only the border part on (the foot line stays off) with two more limits that
+///   keep it to doors seen nearly frontally: the head line at most `bottom_max_head_deg` (20)
+///   degrees off horizontal and the door at most `bottom_max_aspect` (3) times as tall as wide
+///   (a door cut by the border shows less than its full height). Without them the border rule
+///   took fire cabinets seen at a steep angle (head lines 20-36 degrees, aspect 3.1-5.1 on
+///   corridor_lines seed 7); with them it finds real doors photographed from close by, whose
+///   foot is out of view (README).
+/// - chained verticals (`chain_verticals`, on in `improved()`): a door edge cut by a hinge, a
+///   lock or a shadow, or bent by lens distortion, comes out of LSD in collinear pieces that the
+///   merge of §3.3 does not join (the gap is over merge.max_gap, or the far ends lie more than
+///   merge.max_line_distance off the other piece's line). `chain_collinear`
+///   (segments/merge.hpp) joins pieces whose facing ends meet (gap <= chain_max_gap * H, lateral
+///   offset <= chain_max_offset px, angle <= chain_max_angle_deg); each chain is offered to the
+///   pair search *beside* its pieces, so a door found from one piece is not lost. Loosening the
+///   merge itself instead (max_line_distance 4 px, max_gap 40 px) fused door edges with their
+///   frames and head lines with casings and lost doors everywhere.
 ///
 /// doorgeom's shape and frame rules (off in `paper()`, on in `improved()`), applied to the doors
 /// the overlap filter kept and before the height filter, against the distractors the skirting
@@ -191,6 +207,24 @@ struct line_door_params {
                                       ///< this * door width ...
   double glazing_offset_max = 0.3;    ///< ... and at most this * door width
   double glazing_max_angle_deg = 4;   ///< ... parallel to LV / RV within this angle, degrees
+  // doorgeom's recall extensions (off in the paper preset; see the file comment)
+  double bottom_max_aspect = 1e9;     ///< bottom evidence: height / width at most this (off by
+                                      ///< default; a door cut by the border shows less than its
+                                      ///< full height, so its visible aspect stays under the
+                                      ///< narrowest DIN 18101 leaf's 3.4; foreshortened boxes
+                                      ///< seen at a steep angle look narrower)
+  double bottom_max_head_deg = 90.0;  ///< bottom evidence: head line at most this many degrees
+                                      ///< off horizontal (90 = off): a door close enough to be cut
+                                      ///< by the border is accepted without skirting only when seen
+                                      ///< nearly frontally
+  bool chain_verticals = false;       ///< also offer chains of collinear vertical fragments (a
+                                      ///< door edge cut by a hinge or bent by the lens) to the
+                                      ///< pair search, beside the pieces (segments/merge.hpp,
+                                      ///< chain_collinear; paper: merged verticals only, §3.3)
+  double chain_max_gap = 0.05;        ///< ... gap between facing ends, * image height
+  double chain_max_offset = 3.0;      ///< ... lateral offset at the junction, px
+  double chain_max_angle_deg = 3.0;   ///< ... angle between consecutive fragments, degrees
+  double chain_min_length = 0.03;     ///< ... fragments shorter than this * H do not take part
 
   /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
   static line_door_params paper() { return line_door_params{}; }
@@ -213,6 +247,12 @@ struct line_door_params {
   /// no casing edge beside its head but a window inside (both inner verticals covering half of
   /// LV, RV) goes: on corridor_lines nearly every remaining false positive was such a frameless
   /// glazed fire cabinet. Thresholds chosen on seed 7 (corridor_lines 1 000 frames).
+  /// For recall (chosen on corridor_lines
+  /// seed 7, checked on seed 1, corridor_door_views and the photographs): door edges in several
+  /// collinear pieces are offered as one vertical (`chain_verticals`), and a door whose two
+  /// verticals run into the bottom border earns s_e without skirting when it is seen nearly
+  /// frontally (`bottom_evidence` with `bottom_max_head_deg` 20 and `bottom_max_aspect` 3; without
+  /// those two limits the border evidence kept fire cabinets seen at a steep angle).
   static line_door_params improved() {
     line_door_params p;
     p.min_confidence = 0.75;
@@ -228,6 +268,10 @@ struct line_door_params {
     p.max_aspect = 4.0;
     p.frameless_max_step = 6.5;
     p.glazing_min_cover = 0.5;
+    p.chain_verticals = true;
+    p.bottom_evidence = true;
+    p.bottom_max_aspect = 3.0;
+    p.bottom_max_head_deg = 20.0;
     return p;
   }
 
@@ -281,6 +325,12 @@ struct line_door_params {
     DOORGEOM_CHECK(glazing_offset_min >= 0 && glazing_offset_max >= glazing_offset_min &&
                        glazing_max_angle_deg >= 0 && glazing_max_angle_deg < 90,
                    "line_door_params: need 0 <= glazing_offset_min <= glazing_offset_max, glazing_max_angle_deg in [0, 90)");
+    DOORGEOM_CHECK(bottom_max_aspect >= 0 && bottom_max_head_deg >= 0 && bottom_max_head_deg <= 90,
+                   "line_door_params: bottom_max_aspect must be >= 0, bottom_max_head_deg in [0, 90]");
+    DOORGEOM_CHECK(chain_max_gap >= 0 && chain_max_offset >= 0 && chain_max_angle_deg >= 0 &&
+                       chain_max_angle_deg <= 90 && chain_min_length >= 0,
+                   "line_door_params: chain_max_gap, chain_max_offset, chain_min_length must be >= 0, "
+                   "chain_max_angle_deg in [0, 90]");
   }
 };
 
@@ -330,6 +380,8 @@ struct line_door_workspace {
   merge_workspace merge;
   std::vector<line_door<Scalar>> candidates;
   std::vector<std::size_t> order;
+  chain_workspace chain;
+  std::vector<segment<Scalar>> chains;
 };
 
 namespace detail {
@@ -546,8 +598,8 @@ inline double casing_step(const vec2<Scalar>& a, const vec2<Scalar>& b, int lo, 
 }  // namespace detail
 
 /// The image front end of §3.2-3.3: a 5x5 Gaussian low-pass, LSD on the smoothed image, and a
-/// Canny edge map of it for the fill ratio (the paper's edge image; thresholds are not given,
-/// OpenCV's customary 50 / 150 on the smoothed image are used).
+/// Canny edge map of it for the fill ratio (the paper's edge image; its thresholds are not
+/// given: `paper()` uses OpenCV's customary 50 / 150, doorgeom's default 25 / 75, see below).
 struct line_door_frontend_params {
   gaussian_params blur{5, 0.0};  ///< §3.2: 5x5 Gaussian (sigma from the kernel size)
   /// §3.3: LSD, doorgeom's default (|g|^2 rectangle moments, half-maximum segment ends; see
@@ -556,13 +608,38 @@ struct line_door_frontend_params {
   /// corridor_lines seed 1, 1 000 frames; P 0.979 R 0.833 (0.986 / 0.815) on corridor_door_views;
   /// P 0.833 R 0.536 (0.824 / 0.500) on the real photographs (README, "Line-segment door
   /// detector").
-  lsd_params lsd{};
-  canny_params canny{};          ///< edge image img_e for Algorithm 2
+  /// doorgeom, this pipeline only: no LSD sub-sampling (scale S = 1; the image LSD default is
+  /// 0.8). §3.2's 5x5 Gaussian already low-passes the frame, and sub-sampling it again loses
+  /// faint and foreshortened door edges: with chain_verticals and the border evidence on, S = 1
+  /// measured F1 0.839 -> 0.860 on corridor_lines seed 1 (1 000 frames), 0.901 -> 0.906 on
+  /// corridor_door_views seed 1, 0.776 -> 0.840 on the real photographs (precision 0.905 ->
+  /// 0.955); on the tuning seed 7 0.822 -> 0.816 (corridor_lines) and 0.903 -> 0.924
+  /// (corridor_door_views, 150 frames). README, "Line-segment door detector".
+  lsd_params lsd = [] {
+    lsd_params l;
+    l.scale = 1.0;
+    return l;
+  }();
+  /// Edge image img_e for Algorithm 2. doorgeom, this pipeline: hysteresis thresholds 25 / 75
+  /// (`paper()`: OpenCV's customary 50 / 150; the paper gives none). A head line of low contrast
+  /// (a pale leaf under a pale casing) loses the pixels that Algorithm 2 counts at 50 / 150 and
+  /// fails FR >= 0.6; with every other improved rule on, 25 / 75 measured F1 0.903 -> 0.903 on
+  /// corridor_lines seed 7 (1 000 frames, tuning) and 0.948 -> 0.962 on corridor_door_views
+  /// seed 7 (150), 0.896 -> 0.897 on corridor_lines seed 1 (1 000) and 0.920 -> 0.927 on
+  /// corridor_door_views seed 1 (300), 0.857 -> 0.880 on the real photographs (README).
+  canny_params canny = [] {
+    canny_params c;
+    c.low_threshold = 25.0;
+    c.high_threshold = 75.0;
+    return c;
+  }();
 
-  /// The paper's front end: the published LSD (`lsd_params::paper()`), 5x5 Gaussian, Canny.
+  /// The paper's front end: the published LSD (`lsd_params::paper()`), 5x5 Gaussian, Canny
+  /// with OpenCV's customary thresholds 50 / 150.
   static line_door_frontend_params paper() {
     line_door_frontend_params p;
     p.lsd = lsd_params::paper();
+    p.canny = canny_params{};
     return p;
   }
 };
@@ -619,6 +696,19 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       if (s.a.y() > s.b.y()) std::swap(s.a, s.b);
   } else {
     ws.verticals = ws.verticals_raw;
+  }
+  if (p.chain_verticals) {
+    // doorgeom: a door edge in several collinear pieces is offered as one vertical as well.
+    chain_params cp;
+    cp.max_gap = p.chain_max_gap * H;
+    cp.max_offset = p.chain_max_offset;
+    cp.max_angle_deg = p.chain_max_angle_deg;
+    cp.min_length = p.chain_min_length * H;
+    chain_collinear(ws.verticals, cp, ws.chain, ws.chains);
+    for (auto s : ws.chains) {
+      if (s.a.y() > s.b.y()) std::swap(s.a, s.b);
+      ws.verticals.push_back(s);
+    }
   }
   out.vertical_segments = ws.verticals.size();
 
@@ -743,7 +833,10 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
         const double border = H - 1 - p.border_margin * H;
         const bool at_border = static_cast<double>(lv.b.y()) >= border &&
                                static_cast<double>(rv.b.y()) >= border;
+        const double head_deg = std::atan2(std::abs(static_cast<double>(tr.y() - tl.y())),
+                                           std::abs(static_cast<double>(tr.x() - tl.x()))) / deg;
         if (door_w > 0 && door_h >= p.bottom_min_aspect * door_w &&
+            door_h <= p.bottom_max_aspect * door_w && head_deg <= p.bottom_max_head_deg &&
             (at_border || (p.foot_line_evidence && detail::has_foot_line(O, lv.b, rv.b, p.foot_margin_y * mean_len, p.foot_coverage))))
           d.extra = p.extra_score;
       }
