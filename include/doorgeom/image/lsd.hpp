@@ -267,7 +267,7 @@ class lsd_engine {
     std::fill(ws_.dir.begin(), ws_.dir.end(), std::int16_t(0));
     std::fill(ws_.mag.begin(), ws_.mag.end(), 0.0f);
     // Worst cases for this size, so that later calls never grow a buffer.
-    ws_.candidates.resize(ns + 1);
+    ws_.candidates.resize(ns + 4);  // + 3: gradient()'s 4-wide compaction stores
     ws_.order.resize(ns);
     ws_.region.resize(ns);
     ws_.segments.reserve(ns / 2 + 1);
@@ -496,12 +496,13 @@ class lsd_engine {
           const __m128i d8 = _mm_packs_epi16(d16, d16);
           const int word = _mm_cvtsi128_si32(_mm_andnot_si128(d8, two));
           std::memcpy(st + x, &word, 4);
-          int bits = _mm_movemask_ps(def);
-          while (bits != 0) {
-            const int k = lowest_bit(static_cast<unsigned>(bits));
-            bits &= bits - 1;
-            cand[nc++] = static_cast<std::int32_t>(base + static_cast<std::size_t>(x + k));
-          }
+          // Branch-free compaction: the defined lanes' indices in lane order, then nc moves on
+          // by their number (the buffer has 3 spare entries for the unused tail of a store).
+          const int bits = _mm_movemask_ps(def);
+          const __m128i lanes = _mm_load_si128(reinterpret_cast<const __m128i*>(compact_lanes[bits]));
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(cand + nc),
+                           _mm_add_epi32(lanes, _mm_set1_epi32(static_cast<int>(base) + x)));
+          nc += static_cast<std::size_t>(compact_lanes[bits][4]);
         }
         float lanes[4];
         _mm_storeu_ps(lanes, vmax);
@@ -528,6 +529,16 @@ class lsd_engine {
     max_mag_ = maxm;
     n_defined_ = nc;
   }
+
+#if defined(__SSE2__)
+  // compact_lanes[b]: the set bits of the 4-bit mask b in increasing order (then zeros), and in
+  // entry 4 their number.
+  alignas(16) static constexpr std::int32_t compact_lanes[16][8] = {
+      {0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}, {1, 0, 0, 0, 1}, {0, 1, 0, 0, 2},
+      {2, 0, 0, 0, 1}, {0, 2, 0, 0, 2}, {1, 2, 0, 0, 2}, {0, 1, 2, 0, 3},
+      {3, 0, 0, 0, 1}, {0, 3, 0, 0, 2}, {1, 3, 0, 0, 2}, {0, 1, 3, 0, 3},
+      {2, 3, 0, 0, 2}, {0, 2, 3, 0, 3}, {1, 2, 3, 0, 3}, {0, 1, 2, 3, 4}};
+#endif
 
   void pseudo_order() {
     const int nb = p_.n_bins;
@@ -816,6 +827,71 @@ class lsd_engine {
     return t.data();
   }
 
+  // Calls f(std::integral_constant<int, m>) for m = 1..5 (the candidates of one §4.8 stage), so
+  // that the per-row counters of rect_log_nfa_batch stay in registers and the band tests are
+  // branch-free.
+  template <class Fn>
+  static void batch_dispatch(int m, Fn&& f) {
+    switch (m) {
+      case 1: f(std::integral_constant<int, 1>{}); break;
+      case 2: f(std::integral_constant<int, 2>{}); break;
+      case 3: f(std::integral_constant<int, 3>{}); break;
+      case 4: f(std::integral_constant<int, 4>{}); break;
+      default: f(std::integral_constant<int, 5>{}); break;
+    }
+  }
+
+  // One row of rect_log_nfa_batch's finer-precision stage: one band [wlo, whi], M thresholds.
+  // Pixels outside the band (or without angle) get a dot below every threshold.
+  template <int M>
+  static void batch_row_thresholds(const std::int16_t* u, const std::uint8_t* st, int x0, int x1,
+                                   double w0, double dy, std::int32_t idx, std::int32_t idy,
+                                   const std::int32_t* icp, bool need_status, double wlo, double whi,
+                                   std::int64_t* n, std::int64_t* k) noexcept {
+    int nn = 0, kk[M] = {};
+    std::int32_t t[M];
+    for (int j = 0; j < M; ++j) t[j] = icp[j];
+    for (int x = x0; x <= x1; ++x) {
+      const double w = w0 - (x - x0) * dy;
+      const bool in = (w >= wlo) & (w <= whi);
+      const bool def = !need_status | (st[x] != notdef);
+      nn += in ? 1 : 0;
+      const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+      const std::int32_t d = (in & def) ? dot : std::numeric_limits<std::int32_t>::min();
+      for (int j = 0; j < M; ++j) kk[j] += d >= t[j] ? 1 : 0;
+    }
+    n[0] += nn;
+    for (int j = 0; j < M; ++j) k[j] += kk[j];
+  }
+
+  // One row of rect_log_nfa_batch's width stages: one threshold, M bands.
+  template <int M>
+  static void batch_row_bands(const std::int16_t* u, const std::uint8_t* st, int x0, int x1,
+                              double w0, double dy, std::int32_t idx, std::int32_t idy,
+                              std::int32_t icp, bool need_status, const double* wlo,
+                              const double* whi, std::int64_t* n, std::int64_t* k) noexcept {
+    int nn[M] = {}, kk[M] = {};
+    double lo[M], hi[M];
+    for (int j = 0; j < M; ++j) {
+      lo[j] = wlo[j];
+      hi[j] = whi[j];
+    }
+    for (int x = x0; x <= x1; ++x) {
+      const double w = w0 - (x - x0) * dy;
+      const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+      const int ok = static_cast<int>((!need_status | (st[x] != notdef)) & (dot >= icp));
+      for (int j = 0; j < M; ++j) {
+        const int in = static_cast<int>((w >= lo[j]) & (w <= hi[j]));
+        nn[j] += in;
+        kk[j] += in & ok;
+      }
+    }
+    for (int j = 0; j < M; ++j) {
+      n[j] += nn[j];
+      k[j] += kk[j];
+    }
+  }
+
   // §4.8: try to lower the NFA (raise -log10 NFA) by finer precision and thinner rectangles.
   // -log10 NFA of each of m candidate rectangles sharing `base`'s centre, direction and length,
   // with bands inside base's band and their own precisions (§4.8's variations), in one scan of
@@ -878,36 +954,25 @@ class lsd_engine {
         // The finer-precision stage: one band, m thresholds.
         // Branch-free: pixels outside the band (or without angle) get a dot below every
         // threshold.
-        for (int x = x0; x <= x1; ++x) {
-          const double w = w0 - (x - x0) * base.dy;
-          const bool in = (w >= wlo[0]) & (w <= whi[0]);
-          const bool def = !need_status || st[x] != notdef;
-          n[0] += in ? 1 : 0;
-          const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
-          const std::int32_t d = (in & def) ? dot : std::numeric_limits<std::int32_t>::min();
-          for (int j = 0; j < m; ++j) k[j] += d >= icp[j] ? 1 : 0;
-        }
+        batch_dispatch(m, [&](auto mc) {
+          batch_row_thresholds<decltype(mc)::value>(u, st, x0, x1, w0, base.dy, idx, idy, icp,
+                                                    need_status, wlo[0], whi[0], n, k);
+        });
       } else if (same_p) {
         // The width stages: one threshold, m bands.
-        for (int x = x0; x <= x1; ++x) {
-          const double w = w0 - (x - x0) * base.dy;
-          const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
-          const bool ok = (!need_status || st[x] != notdef) && dot >= icp[0];
-          for (int j = 0; j < m; ++j) {
-            const bool in = w >= wlo[j] && w <= whi[j];
-            n[j] += in ? 1 : 0;
-            k[j] += (in && ok) ? 1 : 0;
-          }
-        }
+        batch_dispatch(m, [&](auto mc) {
+          batch_row_bands<decltype(mc)::value>(u, st, x0, x1, w0, base.dy, idx, idy, icp[0],
+                                               need_status, wlo, whi, n, k);
+        });
       } else {
         for (int x = x0; x <= x1; ++x) {
           const double w = w0 - (x - x0) * base.dy;
           const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
           const bool def = !need_status || st[x] != notdef;
           for (int j = 0; j < m; ++j) {
-            const bool in = w >= wlo[j] && w <= whi[j];
+            const bool in = (w >= wlo[j]) & (w <= whi[j]);
             n[j] += in ? 1 : 0;
-            k[j] += (in && def && dot >= icp[j]) ? 1 : 0;
+            k[j] += (in & def & (dot >= icp[j])) ? 1 : 0;
           }
         }
       }
