@@ -146,12 +146,14 @@ struct lsd_workspace {
   std::vector<std::int32_t> tap_x, tap_y;      ///< mirrored source index of every tap
   std::vector<std::int32_t> start_x, start_y;  ///< unmirrored index of the first tap
   std::vector<float> vertical, sub;
+  std::vector<float> row_cache;  ///< 8 input rows converted to float (7-tap vertical pass)
   // Framed per-pixel arrays, stride (Ws + 2), (Hs + 2) rows.
   std::vector<std::uint8_t> status;  ///< 0 unused, 1 used, 2 no angle
   std::vector<std::int16_t> dir;     ///< unit level-line vectors, interleaved (x, y), Q14
   std::vector<float> mag;
   // Ordering.
   std::vector<std::int32_t> candidates, order, histogram;
+  std::vector<std::int32_t> candidate_bins;  ///< reversed bin of each candidate (pseudo-ordering)
   // Regions and output.
   std::vector<region_point> region;
   std::vector<lsd_segment> segments;
@@ -176,16 +178,19 @@ struct lsd_rect {
 };
 
 // log10 of the binomial tail sum_{i=k}^{n} C(n,i) p^i (1-p)^{n-i}, 0 < p < 1, 0 <= k <= n.
-// `log_fact`, when given, holds ln(i!) for i = 0..n.
+// `log_fact`, when given, holds ln(i!) for i = 0..n; `log_p`, when given, holds ln p and
+// ln(1 - p) (as std::log(p) and std::log1p(-p)).
 inline double log10_binomial_tail(std::int64_t n, std::int64_t k, double p,
-                                  const double* log_fact = nullptr) noexcept {
+                                  const double* log_fact = nullptr,
+                                  const double* log_p = nullptr) noexcept {
   if (k <= 0) return 0.0;
   if (k > n) return -std::numeric_limits<double>::infinity();
   const double dn = static_cast<double>(n), dk = static_cast<double>(k);
   const double log_choose =
       log_fact ? log_fact[n] - log_fact[k] - log_fact[n - k]
                : std::lgamma(dn + 1) - std::lgamma(dk + 1) - std::lgamma(dn - dk + 1);
-  const double log_first = log_choose + dk * std::log(p) + (dn - dk) * std::log1p(-p);
+  const double lp = log_p ? log_p[0] : std::log(p), lq = log_p ? log_p[1] : std::log1p(-p);
+  const double log_first = log_choose + dk * lp + (dn - dk) * lq;
   const double q = p / (1.0 - p);
   double term = 1.0, sum = 1.0;
   for (std::int64_t i = k; i < n; ++i) {
@@ -251,6 +256,7 @@ class lsd_engine {
       build_kernel(h, ws_.sub_h, sigma, half, ws_.kernel_y, ws_.tap_y, ws_.start_y);
       // + 8: the 4-output horizontal pass loads 8 samples per output (7 used).
       ws_.vertical.resize(static_cast<std::size_t>(ws_.sub_h) * static_cast<std::size_t>(w + 2 * half + 2) + 8);
+      ws_.row_cache.resize(8 * static_cast<std::size_t>(w));
     } else {
       ws_.sub_w = w;
       ws_.sub_h = h;
@@ -269,6 +275,7 @@ class lsd_engine {
     // Worst cases for this size, so that later calls never grow a buffer.
     ws_.candidates.resize(ns + 4);  // + 3: gradient()'s 4-wide compaction stores
     ws_.order.resize(ns);
+    ws_.candidate_bins.resize(ns);
     ws_.region.resize(ns);
     ws_.segments.reserve(ns / 2 + 1);
     ws_.log_factorial.reserve(std::min<std::size_t>(4 * ns + 1024, std::size_t(1) << 20));
@@ -320,11 +327,44 @@ class lsd_engine {
     // Vertical pass over full input rows (vectorises across x) into a row padded by `half`
     // mirrored samples on each side, then the horizontal pass with contiguous taps.
     const int pw = w + 2 * half + 2;  // one spare sample per side: x_c can reach w
+    // Integer input, 7 taps: each input row is converted to float once, into slot (row mod 8) of
+    // a row cache (the 7 taps of an output row are 7 consecutive rows mirrored, i.e. distinct
+    // rows within a range of 7, so their slots differ). float(s[x]) is the same value either way.
+    int tag[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
+    constexpr bool cache_rows = !std::is_same<T, float>::value;
+    auto float_row = [&](int r) -> const float* {
+      float* slot = ws_.row_cache.data() + static_cast<std::size_t>(r & 7) * static_cast<std::size_t>(w);
+      if (tag[r & 7] != r) {
+        tag[r & 7] = r;
+        const T* __restrict s = img.row(r);
+        for (int x = 0; x < w; ++x) slot[x] = static_cast<float>(s[x]);
+      }
+      return slot;
+    };
     for (int j = 0; j < Hs; ++j) {
       float* __restrict v = ws_.vertical.data() + static_cast<std::size_t>(j) * pw + half + 1;
       const float* ky = ws_.kernel_y.data() + static_cast<std::size_t>(j) * K;
       const std::int32_t* iy = ws_.tap_y.data() + static_cast<std::size_t>(j) * K;
-      if (K == 7) {
+      if (K == 7 && cache_rows) {
+        const float* __restrict s0 = float_row(iy[0]);
+        const float* __restrict s1 = float_row(iy[1]);
+        const float* __restrict s2 = float_row(iy[2]);
+        const float* __restrict s3 = float_row(iy[3]);
+        const float* __restrict s4 = float_row(iy[4]);
+        const float* __restrict s5 = float_row(iy[5]);
+        const float* __restrict s6 = float_row(iy[6]);
+        const float k0 = ky[0], k1 = ky[1], k2 = ky[2], k3 = ky[3], k4 = ky[4], k5 = ky[5], k6 = ky[6];
+        for (int x = 0; x < w; ++x) {
+          float a = k0 * s0[x];
+          a += k1 * s1[x];
+          a += k2 * s2[x];
+          a += k3 * s3[x];
+          a += k4 * s4[x];
+          a += k5 * s5[x];
+          a += k6 * s6[x];
+          v[x] = a;
+        }
+      } else if (K == 7) {
         // The published parameters (sigma = 0.75): all taps in registers, one pass over x,
         // the same operations in the same order as the general loop below.
         const T* __restrict s0 = img.row(iy[0]);
@@ -549,13 +589,15 @@ class lsd_engine {
       return b >= nb ? nb - 1 : b;
     };
     const std::int32_t* cand = ws_.candidates.data();
-    for (std::size_t c = 0; c < n_defined_; ++c) ++ws_.histogram[static_cast<std::size_t>(nb - 1 - bin(cand[c])) + 1];
-    for (int b = 0; b < nb; ++b)
-      ws_.histogram[static_cast<std::size_t>(b) + 1] += ws_.histogram[static_cast<std::size_t>(b)];
+    std::int32_t* rb = ws_.candidate_bins.data();  // bins computed once, read back sequentially
+    std::int32_t* hist = ws_.histogram.data();
     for (std::size_t c = 0; c < n_defined_; ++c) {
-      const std::int32_t i = cand[c];
-      ws_.order[static_cast<std::size_t>(ws_.histogram[static_cast<std::size_t>(nb - 1 - bin(i))]++)] = i;
+      rb[c] = nb - 1 - bin(cand[c]);
+      ++hist[rb[c] + 1];
     }
+    for (int b = 0; b < nb; ++b) hist[b + 1] += hist[b];
+    std::int32_t* order = ws_.order.data();
+    for (std::size_t c = 0; c < n_defined_; ++c) order[hist[rb[c]]++] = cand[c];
   }
 
   // Alignment of a Q14 vector u with the running sum s: angle <= t, c = cos t,
@@ -604,6 +646,54 @@ class lsd_engine {
     reg[n++] = {seed, sx, sy};
     st[seed] = used;
     float Sx = u[2 * seed], Sy = u[2 * seed + 1];
+#if defined(__SSE2__)
+    if (c >= 0) {
+      // The eight neighbours' alignment tests at once with the current sum s (four lanes per
+      // vector: the row above and the left neighbour, then the right neighbour and the row
+      // below, in the order of unused_neighbours' bits). The lowest unused neighbour that
+      // passes joins, s moves, and the neighbours after it are tested again with the new s:
+      // the tests and joins of the one-at-a-time loop below, in the same order, with the same
+      // float operations (d = q_x s_x + q_y s_y; d > 0 and d^2 >= c2 |s|^2).
+      const __m128 zero = _mm_setzero_ps();
+      for (std::size_t r = 0; r < n; ++r) {
+        const lsd_workspace::region_point pt = reg[r];
+        unsigned mask = unused_neighbours(st, pt.index, F, off);
+        if (mask == 0) continue;
+        const std::int16_t* p = u + 2 * static_cast<std::ptrdiff_t>(pt.index);
+        const __m128 top = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p - 2 * (F + 1))));
+        const __m128 mid = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p - 2)));
+        const __m128 bot = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 2 * (F - 2))));
+        // a = (top 0, top 1, top 2, mid 0), b = (mid 2, bot 1, bot 2, bot 3) as (x, y) int16 pairs.
+        const __m128 t2m0 = _mm_shuffle_ps(top, mid, _MM_SHUFFLE(0, 0, 2, 2));
+        const __m128i a = _mm_castps_si128(_mm_shuffle_ps(top, t2m0, _MM_SHUFFLE(2, 0, 1, 0)));
+        const __m128i b = _mm_castps_si128(_mm_move_ss(bot, _mm_shuffle_ps(mid, mid, _MM_SHUFFLE(2, 2, 2, 2))));
+        const __m128 ax = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_slli_epi32(a, 16), 16));
+        const __m128 ay = _mm_cvtepi32_ps(_mm_srai_epi32(a, 16));
+        const __m128 bx = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_slli_epi32(b, 16), 16));
+        const __m128 by = _mm_cvtepi32_ps(_mm_srai_epi32(b, 16));
+        for (;;) {
+          const __m128 vsx = _mm_set1_ps(Sx), vsy = _mm_set1_ps(Sy);
+          const __m128 thr = _mm_set1_ps(c2 * (Sx * Sx + Sy * Sy));
+          const __m128 da = _mm_add_ps(_mm_mul_ps(ax, vsx), _mm_mul_ps(ay, vsy));
+          const __m128 db = _mm_add_ps(_mm_mul_ps(bx, vsx), _mm_mul_ps(by, vsy));
+          const __m128 oka = _mm_and_ps(_mm_cmpgt_ps(da, zero), _mm_cmpge_ps(_mm_mul_ps(da, da), thr));
+          const __m128 okb = _mm_and_ps(_mm_cmpgt_ps(db, zero), _mm_cmpge_ps(_mm_mul_ps(db, db), thr));
+          const unsigned pass =
+              mask & (static_cast<unsigned>(_mm_movemask_ps(oka)) | (static_cast<unsigned>(_mm_movemask_ps(okb)) << 4));
+          if (pass == 0) break;
+          const int k = lowest_bit(pass);
+          const std::int32_t q = pt.index + off[k];
+          st[q] = used;
+          reg[n++] = {q, pt.x + ox[k], pt.y + oy[k]};
+          Sx += static_cast<float>(u[2 * q]);
+          Sy += static_cast<float>(u[2 * q + 1]);
+          mask &= ~((2u << k) - 1u);  // the neighbours after k
+        }
+      }
+      reg_n_ = n;
+      return;
+    }
+#endif
     for (std::size_t r = 0; r < n; ++r) {
       const lsd_workspace::region_point pt = reg[r];
       // Branch-free gather of the unused neighbours, then the (few) alignment tests.
@@ -654,6 +744,12 @@ class lsd_engine {
     for (int i = 0; i < n_thresholds; ++i)
       if (threshold_p_[i] == p) return threshold_icp_[i];
     return compute_threshold(p);
+  }
+  // ln p and ln(1 - p) of a tabulated precision, or nullptr.
+  const double* precision_logs(double p) const noexcept {
+    for (int i = 0; i < n_thresholds; ++i)
+      if (threshold_p_[i] == p) return threshold_logs_[i];
+    return nullptr;
   }
   static std::int32_t compute_threshold(double p) {
     const double cp = std::cos(p * constants<double>::pi());
@@ -813,7 +909,7 @@ class lsd_engine {
       k += kk;
     }
     if (n == 0) return -log_nt_;
-    return -(log_nt_ + log10_binomial_tail(n, k, r.p, log_factorials(n)));
+    return -(log_nt_ + log10_binomial_tail(n, k, r.p, log_factorials(n), precision_logs(r.p)));
   }
 
   // ln(i!) for i = 0..n from the workspace's table (extended on demand within its reserved
@@ -981,7 +1077,8 @@ class lsd_engine {
       for (int j = 1; j < m; ++j) n[j] = n[0];
     for (int j = 0; j < m; ++j)
       out[j] = n[j] == 0 ? -log_nt_
-                         : -(log_nt_ + log10_binomial_tail(n[j], k[j], cand[j].p, log_factorials(n[j])));
+                         : -(log_nt_ + log10_binomial_tail(n[j], k[j], cand[j].p, log_factorials(n[j]),
+                                                           precision_logs(cand[j].p)));
   }
 
   // §4.8: when the rectangle is not yet meaningful, try finer precisions, a thinner rectangle and
@@ -1194,6 +1291,8 @@ class lsd_engine {
       for (int i = 0; i < n_thresholds; ++i, pk *= 0.5) {
         threshold_p_[i] = pk;
         threshold_icp_[i] = compute_threshold(pk);
+        threshold_logs_[i][0] = std::log(pk);
+        threshold_logs_[i][1] = std::log1p(-pk);
       }
     }
     for (std::size_t o = 0; o < n_defined_; ++o) {
@@ -1246,6 +1345,7 @@ class lsd_engine {
   static constexpr int n_thresholds = 12;  // p0 .. p0 / 2^11 (§4.8 halves p at most 10 times)
   double threshold_p_[n_thresholds] = {};
   std::int32_t threshold_icp_[n_thresholds] = {};
+  double threshold_logs_[n_thresholds][2] = {};  // ln p, ln(1 - p)
 };
 
 }  // namespace detail
