@@ -161,6 +161,7 @@ struct lsd_workspace {
   std::vector<double> profile, profile_sorted;  ///< along-axis profile of the half-maximum ends
   // Cached geometry.
   int in_w = -1, in_h = -1, sub_w = 0, sub_h = 0, kernel_taps = 0;
+  bool x_phase_0134 = false;  ///< every group of 4 outputs starts at offsets 0, 1, 3, 4 (S = 0.8)
   double cached_scale = -1, cached_sigma_scale = -1;
 };
 
@@ -252,6 +253,14 @@ class lsd_engine {
             for (int l = 0; l < 4; ++l)
               ws_.kernel_x4[(static_cast<std::size_t>(g) * K + t) * 4 + l] =
                   ws_.kernel_x[static_cast<std::size_t>(4 * g + l) * K + t];
+      }
+      {
+        bool ok = true;
+        for (int g = 0; 4 * g + 3 < ws_.sub_w; ++g) {
+          const std::int32_t* st = ws_.start_x.data() + 4 * g;
+          ok = ok && st[1] - st[0] == 1 && st[2] - st[0] == 3 && st[3] - st[0] == 4;
+        }
+        ws_.x_phase_0134 = ok;
       }
       build_kernel(h, ws_.sub_h, sigma, half, ws_.kernel_y, ws_.tap_y, ws_.start_y);
       // + 8: the 4-output horizontal pass loads 8 samples per output (7 used).
@@ -428,6 +437,29 @@ class lsd_engine {
       int i = 0;
 #if defined(__SSE2__)
       if constexpr (KC == 7) {
+        if (ws_.x_phase_0134) {
+          // Scale 0.8: the four outputs of a group start at b, b + 1, b + 3, b + 4, so tap t's
+          // samples are lanes 0, 1 of the load at b + t and lanes 0, 1 of the load at b + t + 3
+          // (one shuffle instead of a transpose). Same operations in the same order per lane.
+          const float* __restrict k4 = ws_.kernel_x4.data();
+          for (; i + 4 <= Ws; i += 4, kx += 4 * K, k4 += 4 * K) {
+            const float* b = v + start[i];
+            const __m128 l0 = _mm_loadu_ps(b), l1 = _mm_loadu_ps(b + 1), l2 = _mm_loadu_ps(b + 2);
+            const __m128 l3 = _mm_loadu_ps(b + 3), l4 = _mm_loadu_ps(b + 4), l5 = _mm_loadu_ps(b + 5);
+            const __m128 l6 = _mm_loadu_ps(b + 6), l7 = _mm_loadu_ps(b + 7), l8 = _mm_loadu_ps(b + 8);
+            const __m128 l9 = _mm_loadu_ps(b + 9);
+            constexpr int lo2 = _MM_SHUFFLE(1, 0, 1, 0);
+            __m128 a = _mm_setzero_ps();
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4), _mm_shuffle_ps(l0, l3, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 4), _mm_shuffle_ps(l1, l4, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 8), _mm_shuffle_ps(l2, l5, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 12), _mm_shuffle_ps(l3, l6, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 16), _mm_shuffle_ps(l4, l7, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 20), _mm_shuffle_ps(l5, l8, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 24), _mm_shuffle_ps(l6, l9, lo2)));
+            _mm_storeu_ps(d + i, a);
+          }
+        }
         // Four outputs per step, one per lane: load each output's 8 consecutive samples, transpose
         // to tap-major order, then accumulate tap by tap. Each lane performs the operations of the
         // one-output loop below in the same order (0 + k0 s0 + k1 s1 + ...): the same result.
@@ -611,7 +643,20 @@ class lsd_engine {
   // off: the row above left to right, left, right, the row below left to right).
   static unsigned unused_neighbours(const std::uint8_t* st, std::int32_t i, int F,
                                     const std::int32_t* off) noexcept {
-#if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#if defined(__SSE2__)
+    // The three rows' first 4 bytes in one register (bytes 0-3 above, 4-7 the pixel's row,
+    // 8-11 below; the 4th byte of each is never used and stays inside the framed row), one byte
+    // compare with 0, then the 8 neighbours' bits picked from the byte mask.
+    (void)off;
+    auto load4 = [&](std::int32_t j) {
+      int w;
+      std::memcpy(&w, st + j, 4);
+      return _mm_cvtsi32_si128(w);
+    };
+    const __m128i rows = _mm_unpacklo_epi64(_mm_unpacklo_epi32(load4(i - F - 1), load4(i - 1)), load4(i + F - 1));
+    const unsigned z = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(rows, _mm_setzero_si128())));
+    return (z & 7u) | ((z >> 1) & 8u) | ((z >> 2) & 16u) | ((z >> 3) & 0xe0u);
+#elif defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
     // Three 4-byte loads (the 4th byte is never used; it stays inside the framed row). Status
     // bytes are 0, 1 or 2, so adding 0x7f to a byte sets its bit 7 exactly when it is non-zero,
     // without carries into the next byte.
@@ -772,27 +817,64 @@ class lsd_engine {
   lsd_rect region_to_rect(double p) const {
     const region_span reg = region();
     const float* mg = ws_.mag.data();
-    double sw = 0, sx = 0, sy = 0, Ux = 0, Uy = 0;
     const bool sq = p_.squared_magnitude_moments;
+    auto mass = [&](std::int32_t i) {
+      return sq ? static_cast<double>(mg[i]) * mg[i] : static_cast<double>(mg[i]);
+    };
+    lsd_rect r;
+#if defined(__SSE2__)
+    // The loops below in (x, y) lane pairs: every lane is its own sum in the same order, with
+    // the same operations (so the same values), and min / max with std::min / std::max's
+    // operand order.
+    auto xy = [](const lsd_workspace::region_point& pt) {
+      return _mm_cvtepi32_pd(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&pt.x)));
+    };
+    double sw = 0, Ux = 0, Uy = 0;
+    __m128d s1 = _mm_setzero_pd();
     for (const auto& pt : reg) {
-      const double m = sq ? static_cast<double>(mg[pt.index]) * mg[pt.index] : mg[pt.index];
+      const double m = mass(pt.index);
+      sw += m;
+      s1 = _mm_add_pd(s1, _mm_mul_pd(_mm_set1_pd(m), xy(pt)));
+      Ux += ws_.dir[2 * static_cast<std::size_t>(pt.index)];
+      Uy += ws_.dir[2 * static_cast<std::size_t>(pt.index) + 1];
+    }
+    double sxy_[2];
+    _mm_storeu_pd(sxy_, s1);
+    r.cx = sxy_[0] / sw;
+    r.cy = sxy_[1] / sw;
+    const __m128d c = _mm_set_pd(r.cy, r.cx);
+    __m128d s2 = _mm_setzero_pd(), s3 = _mm_setzero_pd();
+    for (const auto& pt : reg) {
+      const __m128d e = _mm_sub_pd(xy(pt), c);                // (ex, ey)
+      const __m128d t = _mm_mul_pd(_mm_set1_pd(mass(pt.index)), e);  // (m ex, m ey)
+      s2 = _mm_add_pd(s2, _mm_mul_pd(t, e));                  // (sxx, syy)
+      s3 = _mm_add_pd(s3, _mm_mul_pd(t, _mm_shuffle_pd(e, e, 1)));  // lane 0: sxy
+    }
+    double m2[2], m3[2];
+    _mm_storeu_pd(m2, s2);
+    _mm_storeu_pd(m3, s3);
+    const double sxx = m2[0], syy = m2[1], sxy = m3[0];
+#else
+    double sw = 0, sx = 0, sy = 0, Ux = 0, Uy = 0;
+    for (const auto& pt : reg) {
+      const double m = mass(pt.index);
       sw += m;
       sx += m * pt.x;
       sy += m * pt.y;
       Ux += ws_.dir[2 * static_cast<std::size_t>(pt.index)];
       Uy += ws_.dir[2 * static_cast<std::size_t>(pt.index) + 1];
     }
-    lsd_rect r;
     r.cx = sx / sw;
     r.cy = sy / sw;
     double sxx = 0, syy = 0, sxy = 0;
     for (const auto& pt : reg) {
-      const double m = sq ? static_cast<double>(mg[pt.index]) * mg[pt.index] : mg[pt.index];
+      const double m = mass(pt.index);
       const double ex = pt.x - r.cx, ey = pt.y - r.cy;
       sxx += m * ex * ex;
       syy += m * ey * ey;
       sxy += m * ex * ey;
     }
+#endif
     const double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
     r.dx = std::cos(theta);
     r.dy = std::sin(theta);
@@ -801,6 +883,29 @@ class lsd_engine {
       r.dy = -r.dy;
     }
     r.lmin = r.lmax = r.wmin = r.wmax = 0;
+#if defined(__SSE2__)
+    {
+      const __m128d dxy = _mm_set_pd(r.dy, r.dx), dyx = _mm_set_pd(r.dx, r.dy);
+      __m128d lo = _mm_setzero_pd(), hi = _mm_setzero_pd();  // (l, w) extremes
+      for (const auto& pt : reg) {
+        const __m128d e = _mm_sub_pd(xy(pt), c);
+        const __m128d a = _mm_mul_pd(e, dxy);  // (ex dx, ey dy)
+        const __m128d b = _mm_mul_pd(e, dyx);  // (ex dy, ey dx)
+        const __m128d pa = _mm_unpacklo_pd(a, b), pb = _mm_unpackhi_pd(a, b);
+        // l = ex dx + ey dy, w = -ex dy + ey dx (= ey dx - ex dy exactly).
+        const __m128d lw = _mm_move_sd(_mm_sub_pd(pb, pa), _mm_add_pd(pa, pb));
+        lo = _mm_min_pd(lw, lo);  // lw < lo ? lw : lo, as std::min(lo, lw)
+        hi = _mm_max_pd(lw, hi);  // lw > hi ? lw : hi, as std::max(hi, lw)
+      }
+      double l2[2], h2[2];
+      _mm_storeu_pd(l2, lo);
+      _mm_storeu_pd(h2, hi);
+      r.lmin = l2[0];
+      r.wmin = l2[1];
+      r.lmax = h2[0];
+      r.wmax = h2[1];
+    }
+#else
     for (const auto& pt : reg) {
       const double ex = pt.x - r.cx, ey = pt.y - r.cy;
       const double l = ex * r.dx + ey * r.dy, w = -ex * r.dy + ey * r.dx;
@@ -809,6 +914,7 @@ class lsd_engine {
       r.wmin = std::min(r.wmin, w);
       r.wmax = std::max(r.wmax, w);
     }
+#endif
     if (r.width() < 1.0) {
       const double mid = 0.5 * (r.wmin + r.wmax);
       r.wmin = mid - 0.5;
@@ -1302,6 +1408,7 @@ class lsd_engine {
       if (o + 8 < n_defined_) {
         const std::int32_t ahead = ws_.order[o + 8];
         __builtin_prefetch(ws_.status.data() + ahead - F);
+        __builtin_prefetch(ws_.status.data() + ahead);
         __builtin_prefetch(ws_.status.data() + ahead + F);
         __builtin_prefetch(ws_.dir.data() + 2 * (ahead - F));
         __builtin_prefetch(ws_.dir.data() + 2 * ahead);
