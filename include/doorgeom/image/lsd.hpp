@@ -35,6 +35,12 @@
 /// - Angles are never computed per pixel: each pixel keeps its unit level-line vector u, and
 ///   "angle within t of θ" is tested as u · v >= cos t (v the unit direction, or the region's
 ///   running sum s via (u · s)^2 >= cos^2 t |s|^2), which is the same test without atan2.
+/// - SSE2 paths (x86-64; any other target uses the scalar loops next to them) for the
+///   sub-sampling, the gradient, the neighbour tests of region growing (all eight neighbours
+///   against the current sum, the lowest passing one joins, the later ones are tested again),
+///   the rectangle moments and the NFA counts: each computes the same operations in the same
+///   order as its scalar loop, so the output does not depend on the path
+///   (tests/test_image_lsd_golden.cpp pins it).
 /// - Float arithmetic for pixels, double for the rectangle and NFA; the binomial tail is summed
 ///   in log space from the first term (log-gamma) until the remaining terms are below 1e-6 of
 ///   the sum.
@@ -1072,6 +1078,47 @@ class lsd_engine {
                               double w0, double dy, std::int32_t idx, std::int32_t idy,
                               std::int32_t icp, bool need_status, const double* wlo,
                               const double* whi, std::int64_t* n, std::int64_t* k) noexcept {
+#if defined(__SSE2__)
+    // Two bands per register (three registers; unused bands never match), 64-bit lane counts.
+    {
+      constexpr double inf = std::numeric_limits<double>::infinity();
+      double lo[6], hi[6];
+      for (int j = 0; j < 6; ++j) {
+        lo[j] = j < M ? wlo[j] : inf;
+        hi[j] = j < M ? whi[j] : -inf;
+      }
+      const __m128d lo0 = _mm_loadu_pd(lo), lo1 = _mm_loadu_pd(lo + 2), lo2 = _mm_loadu_pd(lo + 4);
+      const __m128d hi0 = _mm_loadu_pd(hi), hi1 = _mm_loadu_pd(hi + 2), hi2 = _mm_loadu_pd(hi + 4);
+      __m128i n0 = _mm_setzero_si128(), n1 = n0, n2 = n0, k0 = n0, k1 = n0, k2 = n0;
+      for (int x = x0; x <= x1; ++x) {
+        const __m128d w = _mm_set1_pd(w0 - (x - x0) * dy);
+        const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+        const bool ok = (!need_status | (st[x] != notdef)) & (dot >= icp);
+        const __m128i okm = _mm_set1_epi32(-static_cast<int>(ok));
+        const __m128i i0 = _mm_castpd_si128(_mm_and_pd(_mm_cmpge_pd(w, lo0), _mm_cmple_pd(w, hi0)));
+        const __m128i i1 = _mm_castpd_si128(_mm_and_pd(_mm_cmpge_pd(w, lo1), _mm_cmple_pd(w, hi1)));
+        const __m128i i2 = _mm_castpd_si128(_mm_and_pd(_mm_cmpge_pd(w, lo2), _mm_cmple_pd(w, hi2)));
+        n0 = _mm_sub_epi64(n0, i0);
+        n1 = _mm_sub_epi64(n1, i1);
+        n2 = _mm_sub_epi64(n2, i2);
+        k0 = _mm_sub_epi64(k0, _mm_and_si128(i0, okm));
+        k1 = _mm_sub_epi64(k1, _mm_and_si128(i1, okm));
+        k2 = _mm_sub_epi64(k2, _mm_and_si128(i2, okm));
+      }
+      std::int64_t nv[6], kv[6];
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(nv), n0);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(nv + 2), n1);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(nv + 4), n2);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(kv), k0);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(kv + 2), k1);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(kv + 4), k2);
+      for (int j = 0; j < M; ++j) {
+        n[j] += nv[j];
+        k[j] += kv[j];
+      }
+      return;
+    }
+#endif
     int nn[M] = {}, kk[M] = {};
     double lo[M], hi[M];
     for (int j = 0; j < M; ++j) {
