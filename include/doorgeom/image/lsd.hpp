@@ -35,6 +35,12 @@
 /// - Angles are never computed per pixel: each pixel keeps its unit level-line vector u, and
 ///   "angle within t of θ" is tested as u · v >= cos t (v the unit direction, or the region's
 ///   running sum s via (u · s)^2 >= cos^2 t |s|^2), which is the same test without atan2.
+/// - SSE2 paths (x86-64; any other target uses the scalar loops next to them) for the
+///   sub-sampling, the gradient, the neighbour tests of region growing (all eight neighbours
+///   against the current sum, the lowest passing one joins, the later ones are tested again),
+///   the rectangle moments and the NFA counts: each computes the same operations in the same
+///   order as its scalar loop, so the output does not depend on the path
+///   (tests/test_image_lsd_golden.cpp pins it).
 /// - Float arithmetic for pixels, double for the rectangle and NFA; the binomial tail is summed
 ///   in log space from the first term (log-gamma) until the remaining terms are below 1e-6 of
 ///   the sum.
@@ -146,12 +152,14 @@ struct lsd_workspace {
   std::vector<std::int32_t> tap_x, tap_y;      ///< mirrored source index of every tap
   std::vector<std::int32_t> start_x, start_y;  ///< unmirrored index of the first tap
   std::vector<float> vertical, sub;
+  std::vector<float> row_cache;  ///< 8 input rows converted to float (7-tap vertical pass)
   // Framed per-pixel arrays, stride (Ws + 2), (Hs + 2) rows.
   std::vector<std::uint8_t> status;  ///< 0 unused, 1 used, 2 no angle
   std::vector<std::int16_t> dir;     ///< unit level-line vectors, interleaved (x, y), Q14
   std::vector<float> mag;
   // Ordering.
   std::vector<std::int32_t> candidates, order, histogram;
+  std::vector<std::int32_t> candidate_bins;  ///< reversed bin of each candidate (pseudo-ordering)
   // Regions and output.
   std::vector<region_point> region;
   std::vector<lsd_segment> segments;
@@ -159,6 +167,7 @@ struct lsd_workspace {
   std::vector<double> profile, profile_sorted;  ///< along-axis profile of the half-maximum ends
   // Cached geometry.
   int in_w = -1, in_h = -1, sub_w = 0, sub_h = 0, kernel_taps = 0;
+  bool x_phase_0134 = false;  ///< every group of 4 outputs starts at offsets 0, 1, 3, 4 (S = 0.8)
   double cached_scale = -1, cached_sigma_scale = -1;
 };
 
@@ -176,16 +185,19 @@ struct lsd_rect {
 };
 
 // log10 of the binomial tail sum_{i=k}^{n} C(n,i) p^i (1-p)^{n-i}, 0 < p < 1, 0 <= k <= n.
-// `log_fact`, when given, holds ln(i!) for i = 0..n.
+// `log_fact`, when given, holds ln(i!) for i = 0..n; `log_p`, when given, holds ln p and
+// ln(1 - p) (as std::log(p) and std::log1p(-p)).
 inline double log10_binomial_tail(std::int64_t n, std::int64_t k, double p,
-                                  const double* log_fact = nullptr) noexcept {
+                                  const double* log_fact = nullptr,
+                                  const double* log_p = nullptr) noexcept {
   if (k <= 0) return 0.0;
   if (k > n) return -std::numeric_limits<double>::infinity();
   const double dn = static_cast<double>(n), dk = static_cast<double>(k);
   const double log_choose =
       log_fact ? log_fact[n] - log_fact[k] - log_fact[n - k]
                : std::lgamma(dn + 1) - std::lgamma(dk + 1) - std::lgamma(dn - dk + 1);
-  const double log_first = log_choose + dk * std::log(p) + (dn - dk) * std::log1p(-p);
+  const double lp = log_p ? log_p[0] : std::log(p), lq = log_p ? log_p[1] : std::log1p(-p);
+  const double log_first = log_choose + dk * lp + (dn - dk) * lq;
   const double q = p / (1.0 - p);
   double term = 1.0, sum = 1.0;
   for (std::int64_t i = k; i < n; ++i) {
@@ -248,9 +260,18 @@ class lsd_engine {
               ws_.kernel_x4[(static_cast<std::size_t>(g) * K + t) * 4 + l] =
                   ws_.kernel_x[static_cast<std::size_t>(4 * g + l) * K + t];
       }
+      {
+        bool ok = true;
+        for (int g = 0; 4 * g + 3 < ws_.sub_w; ++g) {
+          const std::int32_t* st = ws_.start_x.data() + 4 * g;
+          ok = ok && st[1] - st[0] == 1 && st[2] - st[0] == 3 && st[3] - st[0] == 4;
+        }
+        ws_.x_phase_0134 = ok;
+      }
       build_kernel(h, ws_.sub_h, sigma, half, ws_.kernel_y, ws_.tap_y, ws_.start_y);
       // + 8: the 4-output horizontal pass loads 8 samples per output (7 used).
       ws_.vertical.resize(static_cast<std::size_t>(ws_.sub_h) * static_cast<std::size_t>(w + 2 * half + 2) + 8);
+      ws_.row_cache.resize(8 * static_cast<std::size_t>(w));
     } else {
       ws_.sub_w = w;
       ws_.sub_h = h;
@@ -267,8 +288,9 @@ class lsd_engine {
     std::fill(ws_.dir.begin(), ws_.dir.end(), std::int16_t(0));
     std::fill(ws_.mag.begin(), ws_.mag.end(), 0.0f);
     // Worst cases for this size, so that later calls never grow a buffer.
-    ws_.candidates.resize(ns + 1);
+    ws_.candidates.resize(ns + 4);  // + 3: gradient()'s 4-wide compaction stores
     ws_.order.resize(ns);
+    ws_.candidate_bins.resize(ns);
     ws_.region.resize(ns);
     ws_.segments.reserve(ns / 2 + 1);
     ws_.log_factorial.reserve(std::min<std::size_t>(4 * ns + 1024, std::size_t(1) << 20));
@@ -320,11 +342,44 @@ class lsd_engine {
     // Vertical pass over full input rows (vectorises across x) into a row padded by `half`
     // mirrored samples on each side, then the horizontal pass with contiguous taps.
     const int pw = w + 2 * half + 2;  // one spare sample per side: x_c can reach w
+    // Integer input, 7 taps: each input row is converted to float once, into slot (row mod 8) of
+    // a row cache (the 7 taps of an output row are 7 consecutive rows mirrored, i.e. distinct
+    // rows within a range of 7, so their slots differ). float(s[x]) is the same value either way.
+    int tag[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
+    constexpr bool cache_rows = !std::is_same<T, float>::value;
+    auto float_row = [&](int r) -> const float* {
+      float* slot = ws_.row_cache.data() + static_cast<std::size_t>(r & 7) * static_cast<std::size_t>(w);
+      if (tag[r & 7] != r) {
+        tag[r & 7] = r;
+        const T* __restrict s = img.row(r);
+        for (int x = 0; x < w; ++x) slot[x] = static_cast<float>(s[x]);
+      }
+      return slot;
+    };
     for (int j = 0; j < Hs; ++j) {
       float* __restrict v = ws_.vertical.data() + static_cast<std::size_t>(j) * pw + half + 1;
       const float* ky = ws_.kernel_y.data() + static_cast<std::size_t>(j) * K;
       const std::int32_t* iy = ws_.tap_y.data() + static_cast<std::size_t>(j) * K;
-      if (K == 7) {
+      if (K == 7 && cache_rows) {
+        const float* __restrict s0 = float_row(iy[0]);
+        const float* __restrict s1 = float_row(iy[1]);
+        const float* __restrict s2 = float_row(iy[2]);
+        const float* __restrict s3 = float_row(iy[3]);
+        const float* __restrict s4 = float_row(iy[4]);
+        const float* __restrict s5 = float_row(iy[5]);
+        const float* __restrict s6 = float_row(iy[6]);
+        const float k0 = ky[0], k1 = ky[1], k2 = ky[2], k3 = ky[3], k4 = ky[4], k5 = ky[5], k6 = ky[6];
+        for (int x = 0; x < w; ++x) {
+          float a = k0 * s0[x];
+          a += k1 * s1[x];
+          a += k2 * s2[x];
+          a += k3 * s3[x];
+          a += k4 * s4[x];
+          a += k5 * s5[x];
+          a += k6 * s6[x];
+          v[x] = a;
+        }
+      } else if (K == 7) {
         // The published parameters (sigma = 0.75): all taps in registers, one pass over x,
         // the same operations in the same order as the general loop below.
         const T* __restrict s0 = img.row(iy[0]);
@@ -388,6 +443,29 @@ class lsd_engine {
       int i = 0;
 #if defined(__SSE2__)
       if constexpr (KC == 7) {
+        if (ws_.x_phase_0134) {
+          // Scale 0.8: the four outputs of a group start at b, b + 1, b + 3, b + 4, so tap t's
+          // samples are lanes 0, 1 of the load at b + t and lanes 0, 1 of the load at b + t + 3
+          // (one shuffle instead of a transpose). Same operations in the same order per lane.
+          const float* __restrict k4 = ws_.kernel_x4.data();
+          for (; i + 4 <= Ws; i += 4, kx += 4 * K, k4 += 4 * K) {
+            const float* b = v + start[i];
+            const __m128 l0 = _mm_loadu_ps(b), l1 = _mm_loadu_ps(b + 1), l2 = _mm_loadu_ps(b + 2);
+            const __m128 l3 = _mm_loadu_ps(b + 3), l4 = _mm_loadu_ps(b + 4), l5 = _mm_loadu_ps(b + 5);
+            const __m128 l6 = _mm_loadu_ps(b + 6), l7 = _mm_loadu_ps(b + 7), l8 = _mm_loadu_ps(b + 8);
+            const __m128 l9 = _mm_loadu_ps(b + 9);
+            constexpr int lo2 = _MM_SHUFFLE(1, 0, 1, 0);
+            __m128 a = _mm_setzero_ps();
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4), _mm_shuffle_ps(l0, l3, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 4), _mm_shuffle_ps(l1, l4, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 8), _mm_shuffle_ps(l2, l5, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 12), _mm_shuffle_ps(l3, l6, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 16), _mm_shuffle_ps(l4, l7, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 20), _mm_shuffle_ps(l5, l8, lo2)));
+            a = _mm_add_ps(a, _mm_mul_ps(_mm_loadu_ps(k4 + 24), _mm_shuffle_ps(l6, l9, lo2)));
+            _mm_storeu_ps(d + i, a);
+          }
+        }
         // Four outputs per step, one per lane: load each output's 8 consecutive samples, transpose
         // to tap-major order, then accumulate tap by tap. Each lane performs the operations of the
         // one-output loop below in the same order (0 + k0 s0 + k1 s1 + ...): the same result.
@@ -496,12 +574,13 @@ class lsd_engine {
           const __m128i d8 = _mm_packs_epi16(d16, d16);
           const int word = _mm_cvtsi128_si32(_mm_andnot_si128(d8, two));
           std::memcpy(st + x, &word, 4);
-          int bits = _mm_movemask_ps(def);
-          while (bits != 0) {
-            const int k = lowest_bit(static_cast<unsigned>(bits));
-            bits &= bits - 1;
-            cand[nc++] = static_cast<std::int32_t>(base + static_cast<std::size_t>(x + k));
-          }
+          // Branch-free compaction: the defined lanes' indices in lane order, then nc moves on
+          // by their number (the buffer has 3 spare entries for the unused tail of a store).
+          const int bits = _mm_movemask_ps(def);
+          const __m128i lanes = _mm_load_si128(reinterpret_cast<const __m128i*>(compact_lanes[bits]));
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(cand + nc),
+                           _mm_add_epi32(lanes, _mm_set1_epi32(static_cast<int>(base) + x)));
+          nc += static_cast<std::size_t>(compact_lanes[bits][4]);
         }
         float lanes[4];
         _mm_storeu_ps(lanes, vmax);
@@ -529,6 +608,16 @@ class lsd_engine {
     n_defined_ = nc;
   }
 
+#if defined(__SSE2__)
+  // compact_lanes[b]: the set bits of the 4-bit mask b in increasing order (then zeros), and in
+  // entry 4 their number.
+  alignas(16) static constexpr std::int32_t compact_lanes[16][8] = {
+      {0, 0, 0, 0, 0}, {0, 0, 0, 0, 1}, {1, 0, 0, 0, 1}, {0, 1, 0, 0, 2},
+      {2, 0, 0, 0, 1}, {0, 2, 0, 0, 2}, {1, 2, 0, 0, 2}, {0, 1, 2, 0, 3},
+      {3, 0, 0, 0, 1}, {0, 3, 0, 0, 2}, {1, 3, 0, 0, 2}, {0, 1, 3, 0, 3},
+      {2, 3, 0, 0, 2}, {0, 2, 3, 0, 3}, {1, 2, 3, 0, 3}, {0, 1, 2, 3, 4}};
+#endif
+
   void pseudo_order() {
     const int nb = p_.n_bins;
     ws_.histogram.assign(static_cast<std::size_t>(nb) + 1, 0);
@@ -538,13 +627,15 @@ class lsd_engine {
       return b >= nb ? nb - 1 : b;
     };
     const std::int32_t* cand = ws_.candidates.data();
-    for (std::size_t c = 0; c < n_defined_; ++c) ++ws_.histogram[static_cast<std::size_t>(nb - 1 - bin(cand[c])) + 1];
-    for (int b = 0; b < nb; ++b)
-      ws_.histogram[static_cast<std::size_t>(b) + 1] += ws_.histogram[static_cast<std::size_t>(b)];
+    std::int32_t* rb = ws_.candidate_bins.data();  // bins computed once, read back sequentially
+    std::int32_t* hist = ws_.histogram.data();
     for (std::size_t c = 0; c < n_defined_; ++c) {
-      const std::int32_t i = cand[c];
-      ws_.order[static_cast<std::size_t>(ws_.histogram[static_cast<std::size_t>(nb - 1 - bin(i))]++)] = i;
+      rb[c] = nb - 1 - bin(cand[c]);
+      ++hist[rb[c] + 1];
     }
+    for (int b = 0; b < nb; ++b) hist[b + 1] += hist[b];
+    std::int32_t* order = ws_.order.data();
+    for (std::size_t c = 0; c < n_defined_; ++c) order[hist[rb[c]]++] = cand[c];
   }
 
   // Alignment of a Q14 vector u with the running sum s: angle <= t, c = cos t,
@@ -558,7 +649,20 @@ class lsd_engine {
   // off: the row above left to right, left, right, the row below left to right).
   static unsigned unused_neighbours(const std::uint8_t* st, std::int32_t i, int F,
                                     const std::int32_t* off) noexcept {
-#if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#if defined(__SSE2__)
+    // The three rows' first 4 bytes in one register (bytes 0-3 above, 4-7 the pixel's row,
+    // 8-11 below; the 4th byte of each is never used and stays inside the framed row), one byte
+    // compare with 0, then the 8 neighbours' bits picked from the byte mask.
+    (void)off;
+    auto load4 = [&](std::int32_t j) {
+      int w;
+      std::memcpy(&w, st + j, 4);
+      return _mm_cvtsi32_si128(w);
+    };
+    const __m128i rows = _mm_unpacklo_epi64(_mm_unpacklo_epi32(load4(i - F - 1), load4(i - 1)), load4(i + F - 1));
+    const unsigned z = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(rows, _mm_setzero_si128())));
+    return (z & 7u) | ((z >> 1) & 8u) | ((z >> 2) & 16u) | ((z >> 3) & 0xe0u);
+#elif defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
     // Three 4-byte loads (the 4th byte is never used; it stays inside the framed row). Status
     // bytes are 0, 1 or 2, so adding 0x7f to a byte sets its bit 7 exactly when it is non-zero,
     // without carries into the next byte.
@@ -593,6 +697,54 @@ class lsd_engine {
     reg[n++] = {seed, sx, sy};
     st[seed] = used;
     float Sx = u[2 * seed], Sy = u[2 * seed + 1];
+#if defined(__SSE2__)
+    if (c >= 0) {
+      // The eight neighbours' alignment tests at once with the current sum s (four lanes per
+      // vector: the row above and the left neighbour, then the right neighbour and the row
+      // below, in the order of unused_neighbours' bits). The lowest unused neighbour that
+      // passes joins, s moves, and the neighbours after it are tested again with the new s:
+      // the tests and joins of the one-at-a-time loop below, in the same order, with the same
+      // float operations (d = q_x s_x + q_y s_y; d > 0 and d^2 >= c2 |s|^2).
+      const __m128 zero = _mm_setzero_ps();
+      for (std::size_t r = 0; r < n; ++r) {
+        const lsd_workspace::region_point pt = reg[r];
+        unsigned mask = unused_neighbours(st, pt.index, F, off);
+        if (mask == 0) continue;
+        const std::int16_t* p = u + 2 * static_cast<std::ptrdiff_t>(pt.index);
+        const __m128 top = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p - 2 * (F + 1))));
+        const __m128 mid = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p - 2)));
+        const __m128 bot = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 2 * (F - 2))));
+        // a = (top 0, top 1, top 2, mid 0), b = (mid 2, bot 1, bot 2, bot 3) as (x, y) int16 pairs.
+        const __m128 t2m0 = _mm_shuffle_ps(top, mid, _MM_SHUFFLE(0, 0, 2, 2));
+        const __m128i a = _mm_castps_si128(_mm_shuffle_ps(top, t2m0, _MM_SHUFFLE(2, 0, 1, 0)));
+        const __m128i b = _mm_castps_si128(_mm_move_ss(bot, _mm_shuffle_ps(mid, mid, _MM_SHUFFLE(2, 2, 2, 2))));
+        const __m128 ax = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_slli_epi32(a, 16), 16));
+        const __m128 ay = _mm_cvtepi32_ps(_mm_srai_epi32(a, 16));
+        const __m128 bx = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_slli_epi32(b, 16), 16));
+        const __m128 by = _mm_cvtepi32_ps(_mm_srai_epi32(b, 16));
+        for (;;) {
+          const __m128 vsx = _mm_set1_ps(Sx), vsy = _mm_set1_ps(Sy);
+          const __m128 thr = _mm_set1_ps(c2 * (Sx * Sx + Sy * Sy));
+          const __m128 da = _mm_add_ps(_mm_mul_ps(ax, vsx), _mm_mul_ps(ay, vsy));
+          const __m128 db = _mm_add_ps(_mm_mul_ps(bx, vsx), _mm_mul_ps(by, vsy));
+          const __m128 oka = _mm_and_ps(_mm_cmpgt_ps(da, zero), _mm_cmpge_ps(_mm_mul_ps(da, da), thr));
+          const __m128 okb = _mm_and_ps(_mm_cmpgt_ps(db, zero), _mm_cmpge_ps(_mm_mul_ps(db, db), thr));
+          const unsigned pass =
+              mask & (static_cast<unsigned>(_mm_movemask_ps(oka)) | (static_cast<unsigned>(_mm_movemask_ps(okb)) << 4));
+          if (pass == 0) break;
+          const int k = lowest_bit(pass);
+          const std::int32_t q = pt.index + off[k];
+          st[q] = used;
+          reg[n++] = {q, pt.x + ox[k], pt.y + oy[k]};
+          Sx += static_cast<float>(u[2 * q]);
+          Sy += static_cast<float>(u[2 * q + 1]);
+          mask &= ~((2u << k) - 1u);  // the neighbours after k
+        }
+      }
+      reg_n_ = n;
+      return;
+    }
+#endif
     for (std::size_t r = 0; r < n; ++r) {
       const lsd_workspace::region_point pt = reg[r];
       // Branch-free gather of the unused neighbours, then the (few) alignment tests.
@@ -644,6 +796,12 @@ class lsd_engine {
       if (threshold_p_[i] == p) return threshold_icp_[i];
     return compute_threshold(p);
   }
+  // ln p and ln(1 - p) of a tabulated precision, or nullptr.
+  const double* precision_logs(double p) const noexcept {
+    for (int i = 0; i < n_thresholds; ++i)
+      if (threshold_p_[i] == p) return threshold_logs_[i];
+    return nullptr;
+  }
   static std::int32_t compute_threshold(double p) {
     const double cp = std::cos(p * constants<double>::pi());
     return static_cast<std::int32_t>(std::ceil(cp * unit_q * unit_q));
@@ -665,27 +823,64 @@ class lsd_engine {
   lsd_rect region_to_rect(double p) const {
     const region_span reg = region();
     const float* mg = ws_.mag.data();
-    double sw = 0, sx = 0, sy = 0, Ux = 0, Uy = 0;
     const bool sq = p_.squared_magnitude_moments;
+    auto mass = [&](std::int32_t i) {
+      return sq ? static_cast<double>(mg[i]) * mg[i] : static_cast<double>(mg[i]);
+    };
+    lsd_rect r;
+#if defined(__SSE2__)
+    // The loops below in (x, y) lane pairs: every lane is its own sum in the same order, with
+    // the same operations (so the same values), and min / max with std::min / std::max's
+    // operand order.
+    auto xy = [](const lsd_workspace::region_point& pt) {
+      return _mm_cvtepi32_pd(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&pt.x)));
+    };
+    double sw = 0, Ux = 0, Uy = 0;
+    __m128d s1 = _mm_setzero_pd();
     for (const auto& pt : reg) {
-      const double m = sq ? static_cast<double>(mg[pt.index]) * mg[pt.index] : mg[pt.index];
+      const double m = mass(pt.index);
+      sw += m;
+      s1 = _mm_add_pd(s1, _mm_mul_pd(_mm_set1_pd(m), xy(pt)));
+      Ux += ws_.dir[2 * static_cast<std::size_t>(pt.index)];
+      Uy += ws_.dir[2 * static_cast<std::size_t>(pt.index) + 1];
+    }
+    double sxy_[2];
+    _mm_storeu_pd(sxy_, s1);
+    r.cx = sxy_[0] / sw;
+    r.cy = sxy_[1] / sw;
+    const __m128d c = _mm_set_pd(r.cy, r.cx);
+    __m128d s2 = _mm_setzero_pd(), s3 = _mm_setzero_pd();
+    for (const auto& pt : reg) {
+      const __m128d e = _mm_sub_pd(xy(pt), c);                // (ex, ey)
+      const __m128d t = _mm_mul_pd(_mm_set1_pd(mass(pt.index)), e);  // (m ex, m ey)
+      s2 = _mm_add_pd(s2, _mm_mul_pd(t, e));                  // (sxx, syy)
+      s3 = _mm_add_pd(s3, _mm_mul_pd(t, _mm_shuffle_pd(e, e, 1)));  // lane 0: sxy
+    }
+    double m2[2], m3[2];
+    _mm_storeu_pd(m2, s2);
+    _mm_storeu_pd(m3, s3);
+    const double sxx = m2[0], syy = m2[1], sxy = m3[0];
+#else
+    double sw = 0, sx = 0, sy = 0, Ux = 0, Uy = 0;
+    for (const auto& pt : reg) {
+      const double m = mass(pt.index);
       sw += m;
       sx += m * pt.x;
       sy += m * pt.y;
       Ux += ws_.dir[2 * static_cast<std::size_t>(pt.index)];
       Uy += ws_.dir[2 * static_cast<std::size_t>(pt.index) + 1];
     }
-    lsd_rect r;
     r.cx = sx / sw;
     r.cy = sy / sw;
     double sxx = 0, syy = 0, sxy = 0;
     for (const auto& pt : reg) {
-      const double m = sq ? static_cast<double>(mg[pt.index]) * mg[pt.index] : mg[pt.index];
+      const double m = mass(pt.index);
       const double ex = pt.x - r.cx, ey = pt.y - r.cy;
       sxx += m * ex * ex;
       syy += m * ey * ey;
       sxy += m * ex * ey;
     }
+#endif
     const double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
     r.dx = std::cos(theta);
     r.dy = std::sin(theta);
@@ -694,6 +889,29 @@ class lsd_engine {
       r.dy = -r.dy;
     }
     r.lmin = r.lmax = r.wmin = r.wmax = 0;
+#if defined(__SSE2__)
+    {
+      const __m128d dxy = _mm_set_pd(r.dy, r.dx), dyx = _mm_set_pd(r.dx, r.dy);
+      __m128d lo = _mm_setzero_pd(), hi = _mm_setzero_pd();  // (l, w) extremes
+      for (const auto& pt : reg) {
+        const __m128d e = _mm_sub_pd(xy(pt), c);
+        const __m128d a = _mm_mul_pd(e, dxy);  // (ex dx, ey dy)
+        const __m128d b = _mm_mul_pd(e, dyx);  // (ex dy, ey dx)
+        const __m128d pa = _mm_unpacklo_pd(a, b), pb = _mm_unpackhi_pd(a, b);
+        // l = ex dx + ey dy, w = -ex dy + ey dx (= ey dx - ex dy exactly).
+        const __m128d lw = _mm_move_sd(_mm_sub_pd(pb, pa), _mm_add_pd(pa, pb));
+        lo = _mm_min_pd(lw, lo);  // lw < lo ? lw : lo, as std::min(lo, lw)
+        hi = _mm_max_pd(lw, hi);  // lw > hi ? lw : hi, as std::max(hi, lw)
+      }
+      double l2[2], h2[2];
+      _mm_storeu_pd(l2, lo);
+      _mm_storeu_pd(h2, hi);
+      r.lmin = l2[0];
+      r.wmin = l2[1];
+      r.lmax = h2[0];
+      r.wmax = h2[1];
+    }
+#else
     for (const auto& pt : reg) {
       const double ex = pt.x - r.cx, ey = pt.y - r.cy;
       const double l = ex * r.dx + ey * r.dy, w = -ex * r.dy + ey * r.dx;
@@ -702,6 +920,7 @@ class lsd_engine {
       r.wmin = std::min(r.wmin, w);
       r.wmax = std::max(r.wmax, w);
     }
+#endif
     if (r.width() < 1.0) {
       const double mid = 0.5 * (r.wmin + r.wmax);
       r.wmin = mid - 0.5;
@@ -802,7 +1021,7 @@ class lsd_engine {
       k += kk;
     }
     if (n == 0) return -log_nt_;
-    return -(log_nt_ + log10_binomial_tail(n, k, r.p, log_factorials(n)));
+    return -(log_nt_ + log10_binomial_tail(n, k, r.p, log_factorials(n), precision_logs(r.p)));
   }
 
   // ln(i!) for i = 0..n from the workspace's table (extended on demand within its reserved
@@ -814,6 +1033,112 @@ class lsd_engine {
     while (static_cast<std::int64_t>(t.size()) <= n)
       t.push_back(t.back() + std::log(static_cast<double>(t.size())));
     return t.data();
+  }
+
+  // Calls f(std::integral_constant<int, m>) for m = 1..5 (the candidates of one §4.8 stage), so
+  // that the per-row counters of rect_log_nfa_batch stay in registers and the band tests are
+  // branch-free.
+  template <class Fn>
+  static void batch_dispatch(int m, Fn&& f) {
+    switch (m) {
+      case 1: f(std::integral_constant<int, 1>{}); break;
+      case 2: f(std::integral_constant<int, 2>{}); break;
+      case 3: f(std::integral_constant<int, 3>{}); break;
+      case 4: f(std::integral_constant<int, 4>{}); break;
+      default: f(std::integral_constant<int, 5>{}); break;
+    }
+  }
+
+  // One row of rect_log_nfa_batch's finer-precision stage: one band [wlo, whi], M thresholds.
+  // Pixels outside the band (or without angle) get a dot below every threshold.
+  template <int M>
+  static void batch_row_thresholds(const std::int16_t* u, const std::uint8_t* st, int x0, int x1,
+                                   double w0, double dy, std::int32_t idx, std::int32_t idy,
+                                   const std::int32_t* icp, bool need_status, double wlo, double whi,
+                                   std::int64_t* n, std::int64_t* k) noexcept {
+    int nn = 0, kk[M] = {};
+    std::int32_t t[M];
+    for (int j = 0; j < M; ++j) t[j] = icp[j];
+    for (int x = x0; x <= x1; ++x) {
+      const double w = w0 - (x - x0) * dy;
+      const bool in = (w >= wlo) & (w <= whi);
+      const bool def = !need_status | (st[x] != notdef);
+      nn += in ? 1 : 0;
+      const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+      const std::int32_t d = (in & def) ? dot : std::numeric_limits<std::int32_t>::min();
+      for (int j = 0; j < M; ++j) kk[j] += d >= t[j] ? 1 : 0;
+    }
+    n[0] += nn;
+    for (int j = 0; j < M; ++j) k[j] += kk[j];
+  }
+
+  // One row of rect_log_nfa_batch's width stages: one threshold, M bands.
+  template <int M>
+  static void batch_row_bands(const std::int16_t* u, const std::uint8_t* st, int x0, int x1,
+                              double w0, double dy, std::int32_t idx, std::int32_t idy,
+                              std::int32_t icp, bool need_status, const double* wlo,
+                              const double* whi, std::int64_t* n, std::int64_t* k) noexcept {
+#if defined(__SSE2__)
+    // Two bands per register (three registers; unused bands never match), 64-bit lane counts.
+    {
+      constexpr double inf = std::numeric_limits<double>::infinity();
+      double lo[6], hi[6];
+      for (int j = 0; j < 6; ++j) {
+        lo[j] = j < M ? wlo[j] : inf;
+        hi[j] = j < M ? whi[j] : -inf;
+      }
+      const __m128d lo0 = _mm_loadu_pd(lo), lo1 = _mm_loadu_pd(lo + 2), lo2 = _mm_loadu_pd(lo + 4);
+      const __m128d hi0 = _mm_loadu_pd(hi), hi1 = _mm_loadu_pd(hi + 2), hi2 = _mm_loadu_pd(hi + 4);
+      __m128i n0 = _mm_setzero_si128(), n1 = n0, n2 = n0, k0 = n0, k1 = n0, k2 = n0;
+      for (int x = x0; x <= x1; ++x) {
+        const __m128d w = _mm_set1_pd(w0 - (x - x0) * dy);
+        const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+        const bool ok = (!need_status | (st[x] != notdef)) & (dot >= icp);
+        const __m128i okm = _mm_set1_epi32(-static_cast<int>(ok));
+        const __m128i i0 = _mm_castpd_si128(_mm_and_pd(_mm_cmpge_pd(w, lo0), _mm_cmple_pd(w, hi0)));
+        const __m128i i1 = _mm_castpd_si128(_mm_and_pd(_mm_cmpge_pd(w, lo1), _mm_cmple_pd(w, hi1)));
+        const __m128i i2 = _mm_castpd_si128(_mm_and_pd(_mm_cmpge_pd(w, lo2), _mm_cmple_pd(w, hi2)));
+        n0 = _mm_sub_epi64(n0, i0);
+        n1 = _mm_sub_epi64(n1, i1);
+        n2 = _mm_sub_epi64(n2, i2);
+        k0 = _mm_sub_epi64(k0, _mm_and_si128(i0, okm));
+        k1 = _mm_sub_epi64(k1, _mm_and_si128(i1, okm));
+        k2 = _mm_sub_epi64(k2, _mm_and_si128(i2, okm));
+      }
+      std::int64_t nv[6], kv[6];
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(nv), n0);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(nv + 2), n1);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(nv + 4), n2);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(kv), k0);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(kv + 2), k1);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(kv + 4), k2);
+      for (int j = 0; j < M; ++j) {
+        n[j] += nv[j];
+        k[j] += kv[j];
+      }
+      return;
+    }
+#endif
+    int nn[M] = {}, kk[M] = {};
+    double lo[M], hi[M];
+    for (int j = 0; j < M; ++j) {
+      lo[j] = wlo[j];
+      hi[j] = whi[j];
+    }
+    for (int x = x0; x <= x1; ++x) {
+      const double w = w0 - (x - x0) * dy;
+      const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
+      const int ok = static_cast<int>((!need_status | (st[x] != notdef)) & (dot >= icp));
+      for (int j = 0; j < M; ++j) {
+        const int in = static_cast<int>((w >= lo[j]) & (w <= hi[j]));
+        nn[j] += in;
+        kk[j] += in & ok;
+      }
+    }
+    for (int j = 0; j < M; ++j) {
+      n[j] += nn[j];
+      k[j] += kk[j];
+    }
   }
 
   // §4.8: try to lower the NFA (raise -log10 NFA) by finer precision and thinner rectangles.
@@ -878,36 +1203,25 @@ class lsd_engine {
         // The finer-precision stage: one band, m thresholds.
         // Branch-free: pixels outside the band (or without angle) get a dot below every
         // threshold.
-        for (int x = x0; x <= x1; ++x) {
-          const double w = w0 - (x - x0) * base.dy;
-          const bool in = (w >= wlo[0]) & (w <= whi[0]);
-          const bool def = !need_status || st[x] != notdef;
-          n[0] += in ? 1 : 0;
-          const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
-          const std::int32_t d = (in & def) ? dot : std::numeric_limits<std::int32_t>::min();
-          for (int j = 0; j < m; ++j) k[j] += d >= icp[j] ? 1 : 0;
-        }
+        batch_dispatch(m, [&](auto mc) {
+          batch_row_thresholds<decltype(mc)::value>(u, st, x0, x1, w0, base.dy, idx, idy, icp,
+                                                    need_status, wlo[0], whi[0], n, k);
+        });
       } else if (same_p) {
         // The width stages: one threshold, m bands.
-        for (int x = x0; x <= x1; ++x) {
-          const double w = w0 - (x - x0) * base.dy;
-          const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
-          const bool ok = (!need_status || st[x] != notdef) && dot >= icp[0];
-          for (int j = 0; j < m; ++j) {
-            const bool in = w >= wlo[j] && w <= whi[j];
-            n[j] += in ? 1 : 0;
-            k[j] += (in && ok) ? 1 : 0;
-          }
-        }
+        batch_dispatch(m, [&](auto mc) {
+          batch_row_bands<decltype(mc)::value>(u, st, x0, x1, w0, base.dy, idx, idy, icp[0],
+                                               need_status, wlo, whi, n, k);
+        });
       } else {
         for (int x = x0; x <= x1; ++x) {
           const double w = w0 - (x - x0) * base.dy;
           const std::int32_t dot = u[2 * x] * idx + u[2 * x + 1] * idy;
           const bool def = !need_status || st[x] != notdef;
           for (int j = 0; j < m; ++j) {
-            const bool in = w >= wlo[j] && w <= whi[j];
+            const bool in = (w >= wlo[j]) & (w <= whi[j]);
             n[j] += in ? 1 : 0;
-            k[j] += (in && def && dot >= icp[j]) ? 1 : 0;
+            k[j] += (in & def & (dot >= icp[j])) ? 1 : 0;
           }
         }
       }
@@ -916,7 +1230,8 @@ class lsd_engine {
       for (int j = 1; j < m; ++j) n[j] = n[0];
     for (int j = 0; j < m; ++j)
       out[j] = n[j] == 0 ? -log_nt_
-                         : -(log_nt_ + log10_binomial_tail(n[j], k[j], cand[j].p, log_factorials(n[j])));
+                         : -(log_nt_ + log10_binomial_tail(n[j], k[j], cand[j].p, log_factorials(n[j]),
+                                                           precision_logs(cand[j].p)));
   }
 
   // §4.8: when the rectangle is not yet meaningful, try finer precisions, a thinner rectangle and
@@ -1129,6 +1444,8 @@ class lsd_engine {
       for (int i = 0; i < n_thresholds; ++i, pk *= 0.5) {
         threshold_p_[i] = pk;
         threshold_icp_[i] = compute_threshold(pk);
+        threshold_logs_[i][0] = std::log(pk);
+        threshold_logs_[i][1] = std::log1p(-pk);
       }
     }
     for (std::size_t o = 0; o < n_defined_; ++o) {
@@ -1138,6 +1455,7 @@ class lsd_engine {
       if (o + 8 < n_defined_) {
         const std::int32_t ahead = ws_.order[o + 8];
         __builtin_prefetch(ws_.status.data() + ahead - F);
+        __builtin_prefetch(ws_.status.data() + ahead);
         __builtin_prefetch(ws_.status.data() + ahead + F);
         __builtin_prefetch(ws_.dir.data() + 2 * (ahead - F));
         __builtin_prefetch(ws_.dir.data() + 2 * ahead);
@@ -1181,6 +1499,7 @@ class lsd_engine {
   static constexpr int n_thresholds = 12;  // p0 .. p0 / 2^11 (§4.8 halves p at most 10 times)
   double threshold_p_[n_thresholds] = {};
   std::int32_t threshold_icp_[n_thresholds] = {};
+  double threshold_logs_[n_thresholds][2] = {};  // ln p, ln(1 - p)
 };
 
 }  // namespace detail
