@@ -130,6 +130,14 @@ TEST(segments_chain, bent_edge_that_merge_refuses_is_chained) {
   dg::chain_collinear(flipped, dg::chain_params{}, ws, out2);
   ASSERT_EQ(out2.size(), 1u);
   EXPECT_NEAR(std::max(out2[0].a.y(), out2[0].b.y()), 202, 1.0);
+  // Nor a mix: the pieces pointing at each other (vertical) or away from each other (horizontal).
+  for (const auto& mixed : {std::vector<seg>{seg(100, 0, 100, 100), seg(105, 202, 101, 102)},
+                            std::vector<seg>{seg(100, 0, 0, 0), seg(102, 1, 202, 3)}}) {
+    std::vector<seg> out3;
+    dg::chain_collinear(mixed, dg::chain_params{}, ws, out3);
+    ASSERT_EQ(out3.size(), 1u);
+    EXPECT_NEAR(dg::length(out3[0]), 202.0, 2.0);  // both pieces and the gap
+  }
 }
 
 TEST(segments_chain, a_hinge_gap_is_bridged_up_to_max_gap_only) {

@@ -283,6 +283,10 @@ template <class Scalar, class Select = select_all>
 /// its members spanning their projections (`fuse_segments`). The input pieces are not consumed:
 /// the caller keeps them and adds the chains. Fragments shorter than min_length or degenerate do
 /// not take part. O(n^2) in the number of taking part fragments.
+/// The input's orientation does not matter: each fragment is first oriented along its dominant
+/// axis (downwards when |dy| >= |dx|, else rightwards), so that the pieces of one line agree; only
+/// pieces of a line within max_angle of 45 degrees can fall on both sides of that rule, and two
+/// pieces that then point at each other form no chain (no loop, no error).
 struct chain_params {
   double max_angle_deg = 3.0;  ///< angle between consecutive fragments, degrees
   double max_gap = 40.0;       ///< gap between facing endpoints along the line, px
@@ -318,9 +322,16 @@ inline void chain_collinear(const std::vector<segment<Scalar>>& segs, const chai
   auto usable = [&](const segment<Scalar>& s) {
     return !is_degenerate(s) && static_cast<double>(length(s)) >= p.min_length;
   };
+  // Along the dominant axis: downwards when |dy| >= |dx|, else rightwards (see above).
+  auto oriented = [&](std::size_t k) {
+    segment<Scalar> s = segs[k];
+    const vec2<Scalar> v = s.b - s.a;
+    if (std::abs(v.y()) >= std::abs(v.x()) ? v.y() < 0 : v.x() < 0) std::swap(s.a, s.b);
+    return s;
+  };
   for (std::size_t i = 0; i < n; ++i) {
-    const auto& u = segs[i];
-    if (!usable(u)) continue;
+    if (!usable(segs[i])) continue;
+    const segment<Scalar> u = oriented(i);
     const vec2<Scalar> d = direction(u);
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < n; ++j) {
