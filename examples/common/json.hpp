@@ -194,6 +194,32 @@ struct json_writer {
     string(k);
     out += ": ";
   }
+  /// [x1, y1, x2, y2] of a segment (members a, b with x(), y()).
+  template <class Segment>
+  void segment(const Segment& s) {
+    raw("[");
+    number(s.a.x());
+    raw(", ");
+    number(s.a.y());
+    raw(", ");
+    number(s.b.x());
+    raw(", ");
+    number(s.b.y());
+    raw("]");
+  }
+  /// [[x, y], ...] of the points in [first, last) (each with x(), y()).
+  template <class It>
+  void points(It first, It last) {
+    raw("[");
+    for (It it = first; it != last; ++it) {
+      raw(it == first ? "[" : ", [");
+      number(it->x());
+      raw(", ");
+      number(it->y());
+      raw("]");
+    }
+    raw("]");
+  }
 };
 
 }  // namespace doorgeom::tool

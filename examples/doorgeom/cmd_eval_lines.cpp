@@ -101,18 +101,6 @@ struct row {
   synth::door_score score;
 };
 
-void write_seg(json_writer& j, const segment2f& s) {
-  j.raw("[");
-  j.number(s.a.x());
-  j.raw(", ");
-  j.number(s.a.y());
-  j.raw(", ");
-  j.number(s.b.x());
-  j.raw(", ");
-  j.number(s.b.y());
-  j.raw("]");
-}
-
 /// One frame's entry of the --json "frames" list: its counts and every detection with its label
 /// ("tp", "fp", "distractor": a false positive on a distractor, then "kind" names it, or
 /// "ignored": on an out-of-scope door), so that the false positives can be looked at one by one.
@@ -163,15 +151,7 @@ void write_frame(json_writer& j, const std::string& name, const synth::door_scor
     }
     j.raw(", ");
     j.key("polygon");
-    j.raw("[");
-    for (std::size_t c = 0; c < 4; ++c) {
-      j.raw(c ? ", [" : "[");
-      j.number(d.corners[c].x());
-      j.raw(", ");
-      j.number(d.corners[c].y());
-      j.raw("]");
-    }
-    j.raw("]");
+    j.points(d.corners.begin(), d.corners.end());
     const std::pair<const char*, double> fields[] = {
         {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio}, {"delta", d.delta}, {"lambda", d.lambda},
         {"aspect", d.aspect}, {"casing_step", d.casing_step}, {"glazing", d.glazing}};
@@ -184,13 +164,13 @@ void write_frame(json_writer& j, const std::string& name, const synth::door_scor
     for (const auto& g : segs) {
       j.raw(", ");
       j.key(g.first);
-      write_seg(j, *g.second);
+      j.segment(*g.second);
     }
     for (const auto& [key, sk] : {std::make_pair("skirting_left", &d.skirting_left),
                                   std::make_pair("skirting_right", &d.skirting_right)}) {
       j.raw(", ");
       j.key(key);
-      if (*sk) write_seg(j, **sk);
+      if (*sk) j.segment(**sk);
       else j.raw("null");
     }
     j.raw("}");

@@ -24,31 +24,12 @@ double ms_since(clock_type::time_point t0) {
   return std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
 }
 
-void write_segment(json_writer& j, const segment2f& s) {
-  j.raw("[");
-  j.number(s.a.x());
-  j.raw(", ");
-  j.number(s.a.y());
-  j.raw(", ");
-  j.number(s.b.x());
-  j.raw(", ");
-  j.number(s.b.y());
-  j.raw("]");
-}
-
 void write_door(json_writer& j, const line_door<float>& d, const char* indent) {
   j.raw(indent);
   j.raw("{");
   j.key("polygon");
-  j.raw("[");
-  for (std::size_t k = 0; k < 4; ++k) {
-    j.raw(k ? ", [" : "[");
-    j.number(d.corners[k].x());
-    j.raw(", ");
-    j.number(d.corners[k].y());
-    j.raw("]");
-  }
-  j.raw("], ");
+  j.points(d.corners.begin(), d.corners.end());
+  j.raw(", ");
   const std::pair<const char*, double> fields[] = {
       {"score", d.score}, {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio},
       {"delta", d.delta}, {"lambda", d.lambda},         {"basic_score", d.basic},
@@ -60,19 +41,19 @@ void write_door(json_writer& j, const line_door<float>& d, const char* indent) {
     j.raw(", ");
   }
   j.key("left");
-  write_segment(j, d.left);
+  j.segment(d.left);
   j.raw(", ");
   j.key("right");
-  write_segment(j, d.right);
+  j.segment(d.right);
   j.raw(", ");
   j.key("head");
-  write_segment(j, d.head);
+  j.segment(d.head);
   for (const auto& [name, sk] : {std::make_pair("skirting_left", &d.skirting_left),
                                  std::make_pair("skirting_right", &d.skirting_right)}) {
     j.raw(", ");
     j.key(name);
     if (*sk)
-      write_segment(j, **sk);
+      j.segment(**sk);
     else
       j.raw("null");
   }
@@ -208,15 +189,8 @@ int run_detect_lines(const std::vector<std::string>& args) {
     j.string(rejection_name(result.rejected_by[k]));
     j.raw(", ");
     j.key("polygon");
-    j.raw("[");
-    for (std::size_t c = 0; c < 4; ++c) {
-      j.raw(c ? ", [" : "[");
-      j.number(result.rejected[k].corners[c].x());
-      j.raw(", ");
-      j.number(result.rejected[k].corners[c].y());
-      j.raw("]");
-    }
-    j.raw("], ");
+    j.points(result.rejected[k].corners.begin(), result.rejected[k].corners.end());
+    j.raw(", ");
     j.key("score");
     j.number(result.rejected[k].score);
     j.raw("}");
