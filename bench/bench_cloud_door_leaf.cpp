@@ -36,8 +36,8 @@ using V3 = Eigen::Vector3f;
 constexpr float leaf = 0.02f, normal_radius = 0.05f;
 
 struct fixture {
-  doorgeom::point_cloud cloud;          // 640 x 480, the door 2.6 m ahead
-  doorgeom::voxel_grid_result voxels;   // its voxel grid
+  doorgeom::point_cloud cloud;         // 640 x 480, the door 2.6 m ahead
+  doorgeom::voxel_grid_result voxels;  // its voxel grid
   doorgeom::normals_result normals;
   doorgeom::grid_index index;
   doorgeom::neighbour_graph graph;
@@ -50,7 +50,8 @@ struct fixture {
     voxels = doorgeom::voxel_grid(cloud.view(), doorgeom::voxel_grid_params{leaf});
     index.build(voxels.view(), normal_radius);
     doorgeom::normals_scratch sc;
-    doorgeom::estimate_normals(voxels.view(), index, doorgeom::normal_params{normal_radius}, normals, &graph, 0.03f, sc);
+    doorgeom::estimate_normals(voxels.view(), index, doorgeom::normal_params{normal_radius},
+                               normals, &graph, 0.03f, sc);
     doorgeom::region_growing_workspace ws;
     const auto& rg = doorgeom::region_growing(normals, graph, {}, ws);
     for (std::size_t r = 0; r < rg.regions(); ++r) {
@@ -71,11 +72,13 @@ void count(benchmark::State& state, std::size_t n) {
   state.counters["points"] = static_cast<double>(n);
 }
 
-// --- doorgeom -------------------------------------------------------------------------------------
+// --- doorgeom
+// -------------------------------------------------------------------------------------
 void bm_doorgeom_voxel_grid(benchmark::State& state) {
   const auto& f = fx();
   doorgeom::voxel_grid_workspace ws;
-  for (auto _ : state) benchmark::DoNotOptimize(doorgeom::voxel_grid(f.cloud.view(), {leaf}, ws).points.data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(doorgeom::voxel_grid(f.cloud.view(), {leaf}, ws).points.data());
   state.counters["out"] = static_cast<double>(ws.result.points.size());
   count(state, f.cloud.points.size());
 }
@@ -85,8 +88,10 @@ void bm_doorgeom_normals(benchmark::State& state) {
   doorgeom::normals_result out;
   doorgeom::normals_scratch sc;
   for (auto _ : state) {
-    idx.build(f.voxels.view(), normal_radius);  // the index is part of the stage (PCL: its k-d tree)
-    doorgeom::estimate_normals(f.voxels.view(), idx, doorgeom::normal_params{normal_radius}, out, nullptr, 0.0f, sc);
+    idx.build(f.voxels.view(),
+              normal_radius);  // the index is part of the stage (PCL: its k-d tree)
+    doorgeom::estimate_normals(f.voxels.view(), idx, doorgeom::normal_params{normal_radius}, out,
+                               nullptr, 0.0f, sc);
   }
   count(state, f.voxels.points.size());
 }
@@ -96,7 +101,8 @@ void bm_doorgeom_region_growing(benchmark::State& state) {
   doorgeom::neighbour_graph g;
   doorgeom::radius_graph_workspace gws;
   for (auto _ : state) {
-    doorgeom::build_radius_graph(f.index, f.voxels.points.size(), 0.03f, g, gws);  // neighbours included
+    doorgeom::build_radius_graph(f.index, f.voxels.points.size(), 0.03f, g,
+                                 gws);  // neighbours included
     benchmark::DoNotOptimize(doorgeom::region_growing(f.normals, g, {}, ws).regions());
   }
   state.counters["regions"] = static_cast<double>(ws.result.regions());
@@ -108,7 +114,9 @@ void bm_doorgeom_convex_hull(benchmark::State& state) {
   const auto frame = doorgeom::plane_frame::make(pl, V3(0, -1, 0), V3(0, 0, 2.64f));
   doorgeom::hull_workspace ws;
   for (auto _ : state)
-    benchmark::DoNotOptimize(doorgeom::region_hull(f.voxels.view(), f.leaf_region.begin(), f.leaf_region.end(), frame, ws).size());
+    benchmark::DoNotOptimize(doorgeom::region_hull(f.voxels.view(), f.leaf_region.begin(),
+                                                   f.leaf_region.end(), frame, ws)
+                                 .size());
   count(state, f.leaf_region.size());
 }
 void bm_doorgeom_ransac_plane(benchmark::State& state) {
@@ -116,7 +124,9 @@ void bm_doorgeom_ransac_plane(benchmark::State& state) {
   doorgeom::ransac_plane_workspace ws;
   doorgeom::ransac_plane_params p;
   for (auto _ : state)
-    benchmark::DoNotOptimize(doorgeom::ransac_plane(f.voxels.view(), f.leaf_region.begin(), f.leaf_region.end(), p, ws).found);
+    benchmark::DoNotOptimize(
+        doorgeom::ransac_plane(f.voxels.view(), f.leaf_region.begin(), f.leaf_region.end(), p, ws)
+            .found);
   state.counters["iterations"] = static_cast<double>(ws.result.iterations);
   count(state, f.leaf_region.size());
 }
@@ -124,7 +134,8 @@ void bm_doorgeom_pipeline(benchmark::State& state) {
   const auto& f = fx();
   doorgeom::door_leaf_workspace ws;
   const auto p = doorgeom::door_leaf_params::paper();
-  for (auto _ : state) benchmark::DoNotOptimize(doorgeom::detect_door_leaves(f.cloud.view(), p, ws).doors.size());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(doorgeom::detect_door_leaves(f.cloud.view(), p, ws).doors.size());
   state.counters["doors"] = static_cast<double>(ws.result.doors.size());
   state.counters["confidence"] = ws.result.doors.empty() ? 0.0 : ws.result.doors[0].confidence;
   count(state, f.cloud.points.size());
@@ -137,7 +148,8 @@ BENCHMARK(bm_doorgeom_ransac_plane)->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_doorgeom_pipeline)->Unit(benchmark::kMillisecond);
 
 #ifdef DOORGEOM_HAVE_PCL
-// --- PCL 1.13 ---------------------------------------------------------------------------------------
+// --- PCL 1.13
+// ---------------------------------------------------------------------------------------
 using PC = pcl::PointCloud<pcl::PointXYZ>;
 struct pcl_fixture {
   PC::Ptr cloud, voxels, region;
@@ -151,7 +163,8 @@ struct pcl_fixture {
     normals.reset(new pcl::PointCloud<pcl::Normal>);
     pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
     ne.setInputCloud(voxels);
-    ne.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+    ne.setSearchMethod(
+        pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
     ne.setRadiusSearch(normal_radius);
     ne.compute(*normals);
   }
@@ -178,7 +191,8 @@ void bm_pcl_normal_estimation(benchmark::State& state) {
   for (auto _ : state) {
     pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;  // builds its k-d tree
     ne.setInputCloud(f.voxels);
-    ne.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+    ne.setSearchMethod(
+        pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
     ne.setRadiusSearch(normal_radius);
     ne.compute(out);
   }
@@ -191,7 +205,8 @@ void bm_pcl_region_growing(benchmark::State& state) {
     pcl::RegionGrowing<pcl::PointXYZ, pcl::Normal> rg;
     rg.setInputCloud(f.voxels);
     rg.setInputNormals(f.normals);
-    rg.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+    rg.setSearchMethod(
+        pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
     rg.setNumberOfNeighbours(8);  // about the 3 cm neighbourhood of a 2 cm voxel grid
     rg.setMinClusterSize(50);
     rg.setSmoothnessThreshold(0.0873f);

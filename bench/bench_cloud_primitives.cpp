@@ -45,7 +45,8 @@ void bm_grid_radius_search(benchmark::State& state) {
     found += idx.radius_search(voxels().points[q], 0.05f, out);
     q = (q + 7919) % voxels().points.size();
   }
-  state.counters["mean_found"] = static_cast<double>(found) / static_cast<double>(state.iterations());
+  state.counters["mean_found"] =
+      static_cast<double>(found) / static_cast<double>(state.iterations());
 }
 void bm_grid_knn_search(benchmark::State& state) {
   const doorgeom::grid_index idx(voxels().view(), 0.05f);
@@ -53,7 +54,8 @@ void bm_grid_knn_search(benchmark::State& state) {
   std::vector<float> d2;
   std::size_t q = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(idx.knn_search(voxels().points[q], static_cast<std::size_t>(state.range(0)), out, d2));
+    benchmark::DoNotOptimize(
+        idx.knn_search(voxels().points[q], static_cast<std::size_t>(state.range(0)), out, d2));
     q = (q + 7919) % voxels().points.size();
   }
 }
@@ -80,12 +82,15 @@ void bm_fit_vertical_lines(benchmark::State& state) {
   doorgeom::boundary_workspace bws;
   const auto outer = doorgeom::find_borders(pts, {}, bws).outer;
   doorgeom::vertical_lines_workspace ws;
-  for (auto _ : state) benchmark::DoNotOptimize(doorgeom::fit_vertical_lines(pts, outer, {}, ws).found);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(doorgeom::fit_vertical_lines(pts, outer, {}, ws).found);
   state.counters["border_points"] = static_cast<double>(outer.size());
 }
 void bm_euclidean_cluster(benchmark::State& state) {
   doorgeom::euclidean_cluster_workspace ws;
-  for (auto _ : state) benchmark::DoNotOptimize(doorgeom::euclidean_cluster(voxels().view(), {0.03f, 1}, ws).clusters());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        doorgeom::euclidean_cluster(voxels().view(), {0.03f, 1}, ws).clusters());
   state.counters["clusters"] = static_cast<double>(ws.result.clusters());
 }
 void bm_read_pcd_office1(benchmark::State& state) {
@@ -95,8 +100,10 @@ void bm_read_pcd_office1(benchmark::State& state) {
     state.SkipWithError("office1.pcd absent");
     return;
   }
-  const std::vector<char> buf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (auto _ : state) benchmark::DoNotOptimize(doorgeom::parse_pcd(buf.data(), buf.size()).points.data());
+  const std::vector<char> buf((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(doorgeom::parse_pcd(buf.data(), buf.size()).points.data());
   state.counters["bytes"] = static_cast<double>(buf.size());
 }
 BENCHMARK(bm_grid_index_build)->Unit(benchmark::kMillisecond);

@@ -32,8 +32,12 @@ void bm_point_dbscan(benchmark::State& state) {
   state.counters["clusters"] = double(r.cluster_count);
   state.SetComplexityN(state.range(0));
 }
-void bm_point_dbscan_2d(benchmark::State& s) { bm_point_dbscan<2>(s); }
-void bm_point_dbscan_3d(benchmark::State& s) { bm_point_dbscan<3>(s); }
+void bm_point_dbscan_2d(benchmark::State& s) {
+  bm_point_dbscan<2>(s);
+}
+void bm_point_dbscan_3d(benchmark::State& s) {
+  bm_point_dbscan<3>(s);
+}
 }  // namespace
 
 BENCHMARK(bm_point_dbscan_2d)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);

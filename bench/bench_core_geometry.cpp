@@ -39,8 +39,8 @@ std::vector<doorgeom::segment<S>> random_segments(std::size_t n, std::uint64_t s
   doorgeom::random_engine rng(seed);
   std::vector<doorgeom::segment<S>> out;
   for (std::size_t i = 0; i < n; ++i)
-    out.emplace_back(rng.uniform(S(0), S(640)), rng.uniform(S(0), S(480)), rng.uniform(S(0), S(640)),
-                     rng.uniform(S(0), S(480)));
+    out.emplace_back(rng.uniform(S(0), S(640)), rng.uniform(S(0), S(480)),
+                     rng.uniform(S(0), S(640)), rng.uniform(S(0), S(480)));
   return out;
 }
 
@@ -102,7 +102,8 @@ void bm_segment_point_distances(benchmark::State& state) {
   for (auto _ : state) {
     S acc = 0;
     for (std::size_t i = 0; i < kBatch; ++i)
-      acc += doorgeom::distance_to_segment(pts[i].a, segs[i]) + doorgeom::distance_to_line(pts[i].b, segs[i]);
+      acc += doorgeom::distance_to_segment(pts[i].a, segs[i]) +
+             doorgeom::distance_to_line(pts[i].b, segs[i]);
     keep(acc);
   }
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(kBatch));
@@ -211,7 +212,8 @@ void bm_convex_hull(benchmark::State& state) {
   const auto n = std::size_t(state.range(0));
   doorgeom::random_engine rng(10);
   doorgeom::polygon<S> pts;
-  for (std::size_t i = 0; i < n; ++i) pts.emplace_back(rng.normal(S(0), S(1)), rng.normal(S(0), S(1)));
+  for (std::size_t i = 0; i < n; ++i)
+    pts.emplace_back(rng.normal(S(0), S(1)), rng.normal(S(0), S(1)));
   std::size_t hull = 0;
   for (auto _ : state) {
     const auto h = doorgeom::convex_hull(pts);
@@ -249,7 +251,8 @@ void bm_fit_plane(benchmark::State& state) {
   doorgeom::random_engine rng(12);
   std::vector<doorgeom::vec3<S>> pts;
   for (std::size_t i = 0; i < n; ++i)
-    pts.emplace_back(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)), S(2) + rng.normal(S(0), S(0.01)));
+    pts.emplace_back(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)),
+                     S(2) + rng.normal(S(0), S(0.01)));
   double rms = 0;
   for (auto _ : state) {
     const auto f = doorgeom::fit_plane<S>(pts.begin(), pts.end());

@@ -23,7 +23,8 @@ struct corridor_frame {
     dg::random_engine rng(seed);
     const double sx = w / 640.0, sy = h / 480.0;
     for (int k = 0; k < 4; ++k) {  // four doors, verticals broken in two
-      const double x0 = (40 + 150 * k) * sx, x1 = x0 + 90 * sx, yt = (60 + 10 * k) * sy, yb = 420 * sy;
+      const double x0 = (40 + 150 * k) * sx, x1 = x0 + 90 * sx, yt = (60 + 10 * k) * sy,
+                   yb = 420 * sy;
       add(seg(x0, yt, x0, 0.5 * (yt + yb) - 3));
       add(seg(x0 + 0.4, 0.5 * (yt + yb) + 3, x0 + 0.4, yb));
       add(seg(x1, yt, x1, yb));
@@ -105,7 +106,8 @@ const dg::image<std::uint8_t>& corridor_gray(int height) {
   if (g.empty()) {
     dg::synth::render_options opt;
     opt.depth = opt.labels = opt.segments = false;
-    g = dg::synth::render(dg::synth::presets::corridor_door_views(2026, height == 480 ? 8 : 7), opt).gray;
+    g = dg::synth::render(dg::synth::presets::corridor_door_views(2026, height == 480 ? 8 : 7), opt)
+            .gray;
   }
   return g;
 }
@@ -123,14 +125,22 @@ void bm_line_door_pipeline(benchmark::State& state) {
   const dg::image_view<const std::uint8_t> smoothed(ws.smoothed.view());
   for (auto _ : state) {
     switch (which) {
-      case smooth: dg::gaussian_blur(v, ws.smoothed.view(), fp.blur, ws.blur); break;
-      case lsd: benchmark::DoNotOptimize(dg::detect_line_segments(smoothed, fp.lsd, ws.lsd).data()); break;
-      case canny: dg::canny(smoothed, ws.edges.view(), fp.canny, ws.canny); break;
-      case doors:
-        dg::detect_line_doors(ws.segments, dg::image_view<const std::uint8_t>(ws.edges.view()), g.width(),
-                              g.height(), params, ws.doors, r);
+      case smooth:
+        dg::gaussian_blur(v, ws.smoothed.view(), fp.blur, ws.blur);
         break;
-      case total: dg::detect_line_doors(v, params, fp, ws, r); break;
+      case lsd:
+        benchmark::DoNotOptimize(dg::detect_line_segments(smoothed, fp.lsd, ws.lsd).data());
+        break;
+      case canny:
+        dg::canny(smoothed, ws.edges.view(), fp.canny, ws.canny);
+        break;
+      case doors:
+        dg::detect_line_doors(ws.segments, dg::image_view<const std::uint8_t>(ws.edges.view()),
+                              g.width(), g.height(), params, ws.doors, r);
+        break;
+      case total:
+        dg::detect_line_doors(v, params, fp, ws, r);
+        break;
     }
     benchmark::ClobberMemory();
   }

@@ -41,7 +41,8 @@ test_scenes::scene bench_scene(const benchmark::State& state) {
   return test_scenes::quads(p);
 }
 
-void report(benchmark::State& state, const test_scenes::scene& sc, const std::vector<segment2f>& found) {
+void report(benchmark::State& state, const test_scenes::scene& sc,
+            const std::vector<segment2f>& found) {
   const auto m = match_segments(sc.truth, found);
   state.counters["segments"] = static_cast<double>(found.size());
   state.counters["precision"] = m.precision();

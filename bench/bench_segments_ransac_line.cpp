@@ -27,7 +27,8 @@ void bm_ransac_prototype_cluster(benchmark::State& state) {
   doorgeom::line_prototype_params params;
   doorgeom::line_prototype_workspace<double> ws;
   auto p = doorgeom::fit_line_prototype(segs, members, params, ws);
-  if (std::FILE* f = doorgeom_bench::open_peer_file("ransac_points_" + std::to_string(state.range(0)) + ".txt")) {
+  if (std::FILE* f = doorgeom_bench::open_peer_file("ransac_points_" +
+                                                    std::to_string(state.range(0)) + ".txt")) {
     for (const auto& q : ws.points) std::fprintf(f, "%.17g %.17g\n", q.x(), q.y());
     std::fclose(f);
   }
@@ -40,8 +41,9 @@ void bm_ransac_prototype_cluster(benchmark::State& state) {
     state.counters["inliers"] = double(p->inlier_count);
     state.counters["iterations"] = double(p->iterations);
     state.counters["angle_err_deg"] =
-        std::acos(std::min(1.0, std::abs(p->fitted.direction.dot(
-                                    vec2<double>(std::cos(deg * doorgeom::constants<double>::deg_to_rad()), std::sin(deg * doorgeom::constants<double>::deg_to_rad())))))) *
+        std::acos(std::min(1.0, std::abs(p->fitted.direction.dot(vec2<double>(
+                                    std::cos(deg * doorgeom::constants<double>::deg_to_rad()),
+                                    std::sin(deg * doorgeom::constants<double>::deg_to_rad())))))) *
         doorgeom::constants<double>::rad_to_deg();
   }
 }

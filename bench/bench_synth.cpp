@@ -14,8 +14,9 @@ namespace {
 
 // 0-5: the presets at their first native size (even indices); 6, 7: the second native size of
 // corridor_lines (640x320) and open_doors_rgbd (400x600) (odd indices)
-const char* const preset_names[] = {"corridor_lines", "open_doors_rgbd", "door_leaf_3d", "hallway_sweep",
-                                    "demonstration",  "approach",        "corridor_lines", "open_doors_rgbd"};
+const char* const preset_names[] = {"corridor_lines", "open_doors_rgbd", "door_leaf_3d",
+                                    "hallway_sweep",  "demonstration",   "approach",
+                                    "corridor_lines", "open_doors_rgbd"};
 
 void bm_synth_frame(benchmark::State& state, const ds::render_options& opt) {
   const std::string name = preset_names[state.range(0)];
@@ -31,13 +32,18 @@ void bm_synth_frame(benchmark::State& state, const ds::render_options& opt) {
     boxes += sh.world.boxes.size();
     benchmark::DoNotOptimize(f.gray.data());
   }
-  state.SetLabel(name + " " + std::to_string(shots[0].camera.width) + "x" + std::to_string(shots[0].camera.height));
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(name + " " + std::to_string(shots[0].camera.width) + "x" +
+                 std::to_string(shots[0].camera.height));
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["boxes"] = static_cast<double>(boxes) / static_cast<double>(state.iterations());
-  state.counters["segments"] = static_cast<double>(segments) / static_cast<double>(state.iterations());
+  state.counters["segments"] =
+      static_cast<double>(segments) / static_cast<double>(state.iterations());
 }
 
-void bm_synth_full(benchmark::State& state) { bm_synth_frame(state, {}); }
+void bm_synth_full(benchmark::State& state) {
+  bm_synth_frame(state, {});
+}
 
 void bm_synth_depth_only(benchmark::State& state) {
   ds::render_options opt;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// core_demo: the doorgeom core in one page. A raw 8-bit buffer (as a camera driver hands it over) is
-// viewed without a copy, a door outline is compared with its ground truth (IoU, and the
+// core_demo: the doorgeom core in one page. A raw 8-bit buffer (as a camera driver hands it over)
+// is viewed without a copy, a door outline is compared with its ground truth (IoU, and the
 // monocular-depth thesis' area scores), and both are drawn into a PNG.
 //
 // usage: core_demo [OUT.png]     (default: core_demo.png)
@@ -35,13 +35,15 @@ int main(int argc, char** argv) {
   doorgeom::order_quad(detected, ordered);
   const double iou = doorgeom::iou(detected, truth);
   const auto area = doorgeom::area_metrics(std::vector<q>{detected}, std::vector<q>{truth});
-  const auto match = doorgeom::match_detections(std::vector<q>{detected}, std::vector<q>{truth}, 0.5);
+  const auto match =
+      doorgeom::match_detections(std::vector<q>{detected}, std::vector<q>{truth}, 0.5);
 
   std::printf("image %dx%d viewed in place (stride %td), door pixel value %d\n", view.width(),
               view.height(), view.stride(), int(view(150, 130)));
   std::printf("IoU(detected, truth)         = %.4f\n", iou);
-  std::printf("thesis area scores (§5.2)    : accuracy %.3f  precision %.3f  recall %.3f  F1 %.3f\n",
-              area.accuracy, area.precision, area.recall, area.f1);
+  std::printf(
+      "thesis area scores (§5.2)    : accuracy %.3f  precision %.3f  recall %.3f  F1 %.3f\n",
+      area.accuracy, area.precision, area.recall, area.f1);
   std::printf("one-to-one match at IoU 0.5  : TP %zu  FP %zu  FN %zu\n",
               match.counts.true_positives, match.counts.false_positives,
               match.counts.false_negatives);

@@ -19,17 +19,17 @@ namespace doorgeom_test {
 struct door_scene {
   int width = 640, height = 480;
   float f = 525.0f;
-  float camera_height = 1.0f;   // lens above the floor, m
-  float distance = 3.4f;        // to the wall, m
-  float door_x = -0.2f;         // left edge of the leaf, camera x, m
+  float camera_height = 1.0f;  // lens above the floor, m
+  float distance = 3.4f;       // to the wall, m
+  float door_x = -0.2f;        // left edge of the leaf, camera x, m
   float door_width = 0.86f;
   float door_height = 1.985f;
-  float recess = 0.04f;         // leaf behind the wall surface, m
-  bool door = true;             // false: a plain wall (negative)
+  float recess = 0.04f;  // leaf behind the wall surface, m
+  bool door = true;      // false: a plain wall (negative)
   bool handle = true;
   float handle_width = 0.12f, handle_height = 0.06f;  // the NaN shadow box
-  float handle_floor = 1.05f;   // its centre above the floor
-  float handle_inset = 0.06f;   // from the leaf's right edge to the box
+  float handle_floor = 1.05f;                         // its centre above the floor
+  float handle_inset = 0.06f;                         // from the leaf's right edge to the box
   // A glass inlay without depth (NaN), in leaf coordinates: from the leaf's left edge and above
   // the floor, m (glass_x1 <= glass_x0: none).
   float glass_x0 = 0.0f, glass_x1 = 0.0f, glass_y0 = 0.0f, glass_y1 = 0.0f;
@@ -67,7 +67,8 @@ struct door_scene {
           if (!on_leaf && casing_width > 0.0f) {
             const float tc = distance - casing_depth;
             const Eigen::Vector3f k = d * tc;
-            const bool in_casing = k.x() >= door_x - casing_width && k.x() <= door_x + door_width + casing_width &&
+            const bool in_casing = k.x() >= door_x - casing_width &&
+                                   k.x() <= door_x + door_width + casing_width &&
                                    k.y() >= y_top - casing_width;
             const bool in_opening = k.x() > door_x && k.x() < door_x + door_width && k.y() > y_top;
             if (in_casing && !in_opening) {
@@ -86,7 +87,8 @@ struct door_scene {
         }
         if (on_leaf && glass_x1 > glass_x0) {
           const float gx = p.x() - door_x, gy = floor_y - p.y();
-          if (gx >= glass_x0 && gx <= glass_x1 && gy >= glass_y0 && gy <= glass_y1) p = Eigen::Vector3f(nan, nan, nan);
+          if (gx >= glass_x0 && gx <= glass_x1 && gy >= glass_y0 && gy <= glass_y1)
+            p = Eigen::Vector3f(nan, nan, nan);
         }
         if (on_leaf && handle) {
           const float hx1 = door_x + door_width - handle_inset, hx0 = hx1 - handle_width;
@@ -105,13 +107,14 @@ struct door_scene {
 };
 
 /// n points on the plane z = z0 on a jittered grid of spacing s (unorganized).
-inline std::vector<Eigen::Vector3f> plane_patch(int nx, int ny, float s, float z0, std::uint64_t seed = 3,
-                                                float noise = 0.0f) {
+inline std::vector<Eigen::Vector3f> plane_patch(int nx, int ny, float s, float z0,
+                                                std::uint64_t seed = 3, float noise = 0.0f) {
   doorgeom::random_engine rng(seed);
   std::vector<Eigen::Vector3f> pts;
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
-      pts.emplace_back(i * s + rng.uniform<float>(-0.1f, 0.1f) * s, j * s + rng.uniform<float>(-0.1f, 0.1f) * s,
+      pts.emplace_back(i * s + rng.uniform<float>(-0.1f, 0.1f) * s,
+                       j * s + rng.uniform<float>(-0.1f, 0.1f) * s,
                        z0 + (noise > 0 ? rng.normal<float>(0.0f, noise) : 0.0f));
   return pts;
 }

@@ -24,10 +24,10 @@ struct scene {
 struct scene_params {
   int width = 640;
   int height = 480;
-  int cols = 4;                ///< quads on a cols x rows grid, one per cell (no overlap)
+  int cols = 4;  ///< quads on a cols x rows grid, one per cell (no overlap)
   int rows = 3;
-  double noise_sigma = 0.0;    ///< additive Gaussian noise, grey levels
-  double texture = 0.0;        ///< amplitude of a smooth random texture, grey levels
+  double noise_sigma = 0.0;  ///< additive Gaussian noise, grey levels
+  double texture = 0.0;      ///< amplitude of a smooth random texture, grey levels
   std::uint64_t seed = 1;
 };
 
@@ -80,7 +80,8 @@ inline scene quads(const scene_params& p) {
       std::array<vec2<double>, 4> q;
       const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
       for (int k = 0; k < 4; ++k) {
-        const double lx = sx[k] * hw * rng.uniform(0.85, 1.0), ly = sy[k] * hh * rng.uniform(0.85, 1.0);
+        const double lx = sx[k] * hw * rng.uniform(0.85, 1.0),
+                     ly = sy[k] * hh * rng.uniform(0.85, 1.0);
         q[static_cast<std::size_t>(k)] = {cx + ca * lx - sa * ly, cy + sa * lx + ca * ly};
       }
       double level = rng.uniform(20.0, 235.0);
@@ -119,9 +120,9 @@ inline scene quads(const scene_params& p) {
           if (dd < -1.0) continue;
           int n_in = dd > 1.0 ? 16 : 0;
           if (dd <= 1.0)
-          for (int sy4 = 0; sy4 < 4; ++sy4)
-            for (int sx4 = 0; sx4 < 4; ++sx4)
-              n_in += inside(x - 0.375 + 0.25 * sx4, y - 0.375 + 0.25 * sy4) ? 1 : 0;
+            for (int sy4 = 0; sy4 < 4; ++sy4)
+              for (int sx4 = 0; sx4 < 4; ++sx4)
+                n_in += inside(x - 0.375 + 0.25 * sx4, y - 0.375 + 0.25 * sy4) ? 1 : 0;
           if (n_in == 0) continue;
           float& v = acc[static_cast<std::size_t>(y) * w + x];
           const double fg = level + amp * tex_fg(x, y);

@@ -10,7 +10,8 @@ namespace dg = doorgeom;
 TEST(adapters_opencv, gray8_view_is_zero_copy) {
   cv::Mat m(7, 5, CV_8UC1);
   for (int y = 0; y < m.rows; ++y)
-    for (int x = 0; x < m.cols; ++x) m.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(10 * y + x);
+    for (int x = 0; x < m.cols; ++x)
+      m.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(10 * y + x);
   const auto v = dg::view_of<std::uint8_t>(m);
   EXPECT_EQ(v.width(), 5);
   EXPECT_EQ(v.height(), 7);

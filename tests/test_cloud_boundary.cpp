@@ -39,7 +39,9 @@ TEST(cloud_boundary, outer_and_inner_borders) {
   }
   // No hole: no inner border. Tiny holes (dropouts) are ignored.
   EXPECT_TRUE(doorgeom::find_borders(leaf_with_hole(2, 2, 2, 2), {}, ws).inner.empty());
-  EXPECT_TRUE(doorgeom::find_borders(leaf_with_hole(0.4f, 0.412f, 1.0f, 1.012f), doorgeom::boundary_params{0.01f, 3}, ws).inner.empty());
+  EXPECT_TRUE(doorgeom::find_borders(leaf_with_hole(0.4f, 0.412f, 1.0f, 1.012f),
+                                     doorgeom::boundary_params{0.01f, 3}, ws)
+                  .inner.empty());
 }
 
 TEST(cloud_boundary, notch_at_the_edge_is_a_hole_only_within_the_hull) {
@@ -63,9 +65,11 @@ TEST(cloud_boundary, degenerate_inputs) {
   EXPECT_TRUE(doorgeom::find_borders({P(nan, nan)}, {}, ws).outer.empty());
   EXPECT_EQ(doorgeom::find_borders({P(1, 1)}, {}, ws).outer.size(), 1u);
   EXPECT_EQ(doorgeom::find_borders(std::vector<P>(10, P(1, 1)), {}, ws).outer.size(), 10u);
-  EXPECT_THROW(doorgeom::find_borders({P(1, 1)}, doorgeom::boundary_params{0.0f}, ws), doorgeom::invalid_argument);
-  EXPECT_THROW(doorgeom::find_borders({P(0, 0), P(1e6f, 1e6f)}, doorgeom::boundary_params{0.001f}, ws),
+  EXPECT_THROW(doorgeom::find_borders({P(1, 1)}, doorgeom::boundary_params{0.0f}, ws),
                doorgeom::invalid_argument);
+  EXPECT_THROW(
+      doorgeom::find_borders({P(0, 0), P(1e6f, 1e6f)}, doorgeom::boundary_params{0.001f}, ws),
+      doorgeom::invalid_argument);
 }
 
 TEST(cloud_boundary, two_vertical_lines_give_width_and_height) {

@@ -14,7 +14,7 @@ using V = Eigen::Vector3f;
 TEST(cloud_convex_hull, plane_frame_axes) {
   const auto pl = doorgeom::plane3f::from_point_normal(V(0, 0, 3), V(0, 0, -1));
   const auto f = doorgeom::plane_frame::make(pl, V(0, -1, 0), V(0.5f, 0.2f, 3));
-  EXPECT_NEAR(f.u.x(), 1.0f, 1e-6f);  // right in the image
+  EXPECT_NEAR(f.u.x(), 1.0f, 1e-6f);   // right in the image
   EXPECT_NEAR(f.v.y(), -1.0f, 1e-6f);  // up = -y
   const V p(0.3f, -0.4f, 3.0f);
   EXPECT_NEAR((f.to_3d(f.to_2d(p)) - p).norm(), 0.0f, 1e-6f);
@@ -35,9 +35,9 @@ TEST(cloud_convex_hull, hull_of_region_and_refill) {
       if (inner) region.push_back(static_cast<std::uint32_t>(cloud.size()));
       cloud.push_back(V(0.05f * i, -0.05f * j, 2.0f));
     }
-  cloud.push_back(V(0.5f, -1.0f, 2.1f));   // off the plane by 10 cm
-  cloud.push_back(V(0.5f, -1.0f, 2.004f)); // within the slab
-  cloud.push_back(V(5.0f, -1.0f, 2.0f));   // far outside the hull
+  cloud.push_back(V(0.5f, -1.0f, 2.1f));    // off the plane by 10 cm
+  cloud.push_back(V(0.5f, -1.0f, 2.004f));  // within the slab
+  cloud.push_back(V(5.0f, -1.0f, 2.0f));    // far outside the hull
   const float nan = std::numeric_limits<float>::quiet_NaN();
   cloud.push_back(V(nan, nan, nan));
   const auto view = doorgeom::make_cloud_view(cloud);
@@ -46,13 +46,15 @@ TEST(cloud_convex_hull, hull_of_region_and_refill) {
   doorgeom::hull_workspace ws;
   const auto& hull = doorgeom::region_hull(view, region.begin(), region.end(), f, ws);
   ASSERT_EQ(hull.size(), 4u);  // a rectangle, collinear points removed
-  EXPECT_NEAR(std::abs(doorgeom::detail::signed_area_raw(hull.data(), hull.size())), 0.8f * 1.8f, 1e-4f);
+  EXPECT_NEAR(std::abs(doorgeom::detail::signed_area_raw(hull.data(), hull.size())), 0.8f * 1.8f,
+              1e-4f);
   std::vector<std::uint32_t> out;
   doorgeom::refill_from_hull(view, f, hull, 0.005f, 0.0f, out);
   EXPECT_EQ(out.size(), region.size() + 1);  // + the point within the slab
   doorgeom::refill_from_hull(view, f, hull, 0.005f, 0.11f, out);
   EXPECT_EQ(out.size(), 21u * 41u + 1);  // the hull grown by 11 cm takes back the whole leaf
-  EXPECT_THROW(doorgeom::refill_from_hull(view, f, hull, -1.0f, 0.0f, out), doorgeom::invalid_argument);
+  EXPECT_THROW(doorgeom::refill_from_hull(view, f, hull, -1.0f, 0.0f, out),
+               doorgeom::invalid_argument);
   // Degenerate regions: fewer than three points, collinear points.
   std::vector<std::uint32_t> two = {0, 1};
   EXPECT_LT(doorgeom::region_hull(view, two.begin(), two.end(), f, ws).size(), 3u);
@@ -71,7 +73,8 @@ TEST(cloud_convex_hull, interior_prefilter_keeps_the_hull_exactly) {
     const int n = t < 5 ? 3 + t * 4 : 200 + 97 * t;
     for (int i = 0; i < n; ++i) {
       if (t % 3 == 0) {  // raster with duplicates
-        pts.emplace_back(0.01f * static_cast<float>(rng.uniform_int(0, 80)), 0.01f * static_cast<float>(rng.uniform_int(0, 200)));
+        pts.emplace_back(0.01f * static_cast<float>(rng.uniform_int(0, 80)),
+                         0.01f * static_cast<float>(rng.uniform_int(0, 200)));
       } else if (t % 3 == 1) {  // disc around an offset centre
         const float a = rng.uniform<float>(0, 6.2831853f), r = std::sqrt(rng.uniform<float>(0, 1));
         pts.emplace_back(3.0f + r * std::cos(a), -2.0f + 0.5f * r * std::sin(a));

@@ -12,9 +12,9 @@ using V = Eigen::Vector3f;
 
 TEST(cloud_euclidean_cluster, separates_blobs_and_filters_sizes) {
   std::vector<V> pts;
-  for (int i = 0; i < 30; ++i) pts.push_back(V(0.01f * i, 0, 0));          // a line of 30, 1 cm apart
-  for (int i = 0; i < 10; ++i) pts.push_back(V(1.0f + 0.01f * i, 0, 0));   // 10 more, 70 cm away
-  pts.push_back(V(5, 5, 5));                                               // a singleton
+  for (int i = 0; i < 30; ++i) pts.push_back(V(0.01f * i, 0, 0));  // a line of 30, 1 cm apart
+  for (int i = 0; i < 10; ++i) pts.push_back(V(1.0f + 0.01f * i, 0, 0));  // 10 more, 70 cm away
+  pts.push_back(V(5, 5, 5));                                              // a singleton
   const auto r = doorgeom::euclidean_cluster(doorgeom::make_cloud_view(pts), {0.015f, 1});
   ASSERT_EQ(r.clusters(), 3u);
   EXPECT_EQ(r.cluster_size(0), 30u);
@@ -24,7 +24,8 @@ TEST(cloud_euclidean_cluster, separates_blobs_and_filters_sizes) {
   ASSERT_EQ(f.clusters(), 1u);
   EXPECT_EQ(f.cluster_size(0), 10u);
   // A tolerance below the spacing splits everything.
-  EXPECT_EQ(doorgeom::euclidean_cluster(doorgeom::make_cloud_view(pts), {0.005f}).clusters(), pts.size());
+  EXPECT_EQ(doorgeom::euclidean_cluster(doorgeom::make_cloud_view(pts), {0.005f}).clusters(),
+            pts.size());
 }
 
 TEST(cloud_euclidean_cluster, degenerate_inputs) {
@@ -35,5 +36,6 @@ TEST(cloud_euclidean_cluster, degenerate_inputs) {
   const auto d = doorgeom::euclidean_cluster(doorgeom::make_cloud_view(dup));
   ASSERT_EQ(d.clusters(), 1u);
   EXPECT_EQ(d.cluster_size(0), 7u);
-  EXPECT_THROW((void)doorgeom::euclidean_cluster(doorgeom::make_cloud_view(dup), {0.0f}), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::euclidean_cluster(doorgeom::make_cloud_view(dup), {0.0f}),
+               doorgeom::invalid_argument);
 }

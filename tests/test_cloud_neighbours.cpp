@@ -14,7 +14,9 @@ using V = Eigen::Vector3f;
 std::vector<V> random_cloud(int n, std::uint64_t seed) {
   doorgeom::random_engine rng(seed);
   std::vector<V> pts;
-  for (int i = 0; i < n; ++i) pts.emplace_back(rng.uniform<float>(-1, 1), rng.uniform<float>(-1, 1), rng.uniform<float>(0, 0.5f));
+  for (int i = 0; i < n; ++i)
+    pts.emplace_back(rng.uniform<float>(-1, 1), rng.uniform<float>(-1, 1),
+                     rng.uniform<float>(0, 0.5f));
   pts[5] = V(std::numeric_limits<float>::quiet_NaN(), 0, 0);
   return pts;
 }
@@ -31,7 +33,8 @@ TEST(cloud_neighbours, radius_equals_brute_force) {
       std::sort(out.begin(), out.end());
       std::vector<std::uint32_t> ref;
       for (std::size_t i = 0; i < pts.size(); ++i)
-        if (std::isfinite(pts[i].sum()) && (pts[i] - c).squaredNorm() <= 0.01f) ref.push_back(static_cast<std::uint32_t>(i));
+        if (std::isfinite(pts[i].sum()) && (pts[i] - c).squaredNorm() <= 0.01f)
+          ref.push_back(static_cast<std::uint32_t>(i));
       EXPECT_EQ(out, ref) << "cell " << cell << " query " << q;
     }
   }
@@ -48,10 +51,12 @@ TEST(cloud_neighbours, knn_equals_brute_force) {
       idx.knn_search(c, k, out, d2);
       std::vector<std::pair<float, std::uint32_t>> ref;
       for (std::size_t i = 0; i < pts.size(); ++i)
-        if (std::isfinite(pts[i].sum())) ref.emplace_back((pts[i] - c).squaredNorm(), static_cast<std::uint32_t>(i));
+        if (std::isfinite(pts[i].sum()))
+          ref.emplace_back((pts[i] - c).squaredNorm(), static_cast<std::uint32_t>(i));
       std::sort(ref.begin(), ref.end());
       ASSERT_EQ(out.size(), k);
-      for (std::size_t j = 0; j < k; ++j) EXPECT_EQ(out[j], ref[j].second) << "q " << q << " k " << k;
+      for (std::size_t j = 0; j < k; ++j)
+        EXPECT_EQ(out[j], ref[j].second) << "q " << q << " k " << k;
     }
   }
   // More neighbours asked than points exist.
@@ -79,7 +84,8 @@ TEST(cloud_neighbours, radius_graph_is_symmetric_and_excludes_self) {
     out.erase(std::remove(out.begin(), out.end(), static_cast<std::uint32_t>(i)), out.end());
     std::sort(out.begin(), out.end());
     EXPECT_EQ(nb, out);
-    for (auto j : nb) EXPECT_TRUE(std::binary_search(g.begin(j), g.end(j), static_cast<std::uint32_t>(i)));
+    for (auto j : nb)
+      EXPECT_TRUE(std::binary_search(g.begin(j), g.end(j), static_cast<std::uint32_t>(i)));
   }
 }
 
@@ -91,7 +97,7 @@ TEST(cloud_neighbours, organized_window_search) {
   ASSERT_TRUE(v.is_valid(centre));
   EXPECT_EQ(doorgeom::organized_neighbours(v, centre, 2, 1.0f, out), 25u);
   for (auto j : out) EXPECT_LE((v[j] - v[centre]).norm(), 1.0f);
-  EXPECT_EQ(doorgeom::organized_neighbours(v, centre, 2, 0.0f, out), 1u);  // only itself
+  EXPECT_EQ(doorgeom::organized_neighbours(v, centre, 2, 0.0f, out), 1u);     // only itself
   EXPECT_EQ(doorgeom::organized_neighbours(v, 0, 1, 1.0f, out) <= 4u, true);  // corner clipped
   std::vector<V> flat = {V(0, 0, 1), V(1, 0, 1)};
   EXPECT_THROW(doorgeom::organized_neighbours(doorgeom::make_cloud_view(flat), 0, 1, 1.0f, out),
@@ -111,7 +117,8 @@ TEST(cloud_neighbours, degenerate_inputs) {
   EXPECT_EQ(di.radius_search(V(1, 1, 1), 0.0f, out), 50u);
   EXPECT_EQ(di.knn_search(V(1, 1, 1), 5, out, d2), 5u);
   EXPECT_EQ(out[0], 0u);  // ties broken by index
-  EXPECT_THROW(doorgeom::grid_index(doorgeom::make_cloud_view(dup), 0.0f), doorgeom::invalid_argument);
+  EXPECT_THROW(doorgeom::grid_index(doorgeom::make_cloud_view(dup), 0.0f),
+               doorgeom::invalid_argument);
   EXPECT_EQ(idx.radius_search(V(nan, 0, 0), 1.0f, out), 0u);
 }
 
@@ -134,9 +141,11 @@ TEST(cloud_neighbours, graph_and_search_with_small_cells_and_wrapped_keys) {
       for (std::size_t j = 0; j < pts.size(); ++j) {
         if (!std::isfinite(pts[j].sum()) || !std::isfinite(pts[i].sum())) continue;
         const V d = pts[j] - pts[i];
-        if (j != i && doorgeom::detail::squared_distance(d.x(), d.y(), d.z()) <= r * r) ref.push_back(static_cast<std::uint32_t>(j));
+        if (j != i && doorgeom::detail::squared_distance(d.x(), d.y(), d.z()) <= r * r)
+          ref.push_back(static_cast<std::uint32_t>(j));
       }
-      EXPECT_EQ(std::vector<std::uint32_t>(g.begin(i), g.end(i)), ref) << "cell " << cell << " point " << i;
+      EXPECT_EQ(std::vector<std::uint32_t>(g.begin(i), g.end(i)), ref)
+          << "cell " << cell << " point " << i;
       if (!std::isfinite(pts[i].sum())) continue;
       idx.radius_search(pts[i], r, out);
       out.erase(std::remove(out.begin(), out.end(), static_cast<std::uint32_t>(i)), out.end());
@@ -144,6 +153,7 @@ TEST(cloud_neighbours, graph_and_search_with_small_cells_and_wrapped_keys) {
       EXPECT_EQ(out, ref) << "cell " << cell << " point " << i;
     }
     const std::size_t last = pts.size() - 1;
-    EXPECT_EQ(std::vector<std::uint32_t>(g.begin(last), g.end(last)), std::vector<std::uint32_t>{static_cast<std::uint32_t>(last - 1)});
+    EXPECT_EQ(std::vector<std::uint32_t>(g.begin(last), g.end(last)),
+              std::vector<std::uint32_t>{static_cast<std::uint32_t>(last - 1)});
   }
 }

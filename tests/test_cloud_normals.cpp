@@ -50,9 +50,10 @@ TEST(cloud_normals, plane_normals_face_the_sensor_with_low_curvature) {
   for (int j = 0; j < 40; ++j)
     for (int i = 0; i < 40; ++i) {
       const float s = -0.4f + 0.02f * i, t = -0.4f + 0.02f * j;
-      pts.push_back(V(s, t * std::cos(a), 2.0f - t * std::sin(a) ));
+      pts.push_back(V(s, t * std::cos(a), 2.0f - t * std::sin(a)));
     }
-  const auto res = doorgeom::estimate_normals(doorgeom::make_cloud_view(pts), doorgeom::normal_params{0.05f, 5, V::Zero()});
+  const auto res = doorgeom::estimate_normals(doorgeom::make_cloud_view(pts),
+                                              doorgeom::normal_params{0.05f, 5, V::Zero()});
   ASSERT_EQ(res.valid, pts.size());
   for (std::size_t i = 0; i < pts.size(); ++i) {
     EXPECT_NEAR(res.normals[i].dot(n), 1.0f, 1e-4f);
@@ -65,7 +66,8 @@ TEST(cloud_normals, plane_normals_face_the_sensor_with_low_curvature) {
       corner.push_back(V(0.01f * i, 0.01f * j, 1.0f));
       corner.push_back(V(0.0f, 0.01f * j, 1.0f - 0.01f * (i + 1)));
     }
-  const auto rc = doorgeom::estimate_normals(doorgeom::make_cloud_view(corner), doorgeom::normal_params{0.04f});
+  const auto rc =
+      doorgeom::estimate_normals(doorgeom::make_cloud_view(corner), doorgeom::normal_params{0.04f});
   EXPECT_GT(rc.curvature[0], 0.05f);
 }
 
@@ -97,7 +99,8 @@ TEST(cloud_normals, degenerate_inputs_give_nan_normals) {
       EXPECT_TRUE(std::isinf(r.curvature[i]));
     }
   }
-  EXPECT_THROW((void)doorgeom::estimate_normals(doorgeom::make_cloud_view(line), doorgeom::normal_params{0.0f}),
+  EXPECT_THROW((void)doorgeom::estimate_normals(doorgeom::make_cloud_view(line),
+                                                doorgeom::normal_params{0.0f}),
                doorgeom::invalid_argument);
 }
 
@@ -140,13 +143,15 @@ TEST(cloud_normals, cell_block_pass_matches_brute_force_reference) {
   const float radius = 0.05f, graph_radius = 0.03f;
   std::vector<std::uint32_t> by_x(n);
   for (std::size_t i = 0; i < n; ++i) by_x[i] = static_cast<std::uint32_t>(i);
-  std::sort(by_x.begin(), by_x.end(), [&](std::uint32_t a, std::uint32_t b) { return vg.points[a].x() < vg.points[b].x(); });
+  std::sort(by_x.begin(), by_x.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return vg.points[a].x() < vg.points[b].x(); });
   for (float cell : {0.05f, 0.025f}) {  // one and two cells of reach
     doorgeom::grid_index idx(view, cell);
     doorgeom::normals_result res;
     doorgeom::neighbour_graph g;
     doorgeom::normals_scratch sc;
-    doorgeom::estimate_normals(view, idx, doorgeom::normal_params{radius}, res, &g, graph_radius, sc);
+    doorgeom::estimate_normals(view, idx, doorgeom::normal_params{radius}, res, &g, graph_radius,
+                               sc);
     ASSERT_EQ(g.size(), n);
     std::size_t checked = 0, graph_mismatch = 0;
     for (std::size_t i = 0; i < n; i += 3) {
@@ -156,15 +161,18 @@ TEST(cloud_normals, cell_block_pass_matches_brute_force_reference) {
       std::size_t cnt = 0;
       std::vector<std::uint32_t> nb;
       // Every point whose x is within the radius (a sorted slab, so the test stays fast).
-      const auto lo = std::lower_bound(by_x.begin(), by_x.end(), p.x() - 1.01f * radius,
-                                       [&](std::uint32_t a, float x) { return vg.points[a].x() < x; });
-      const auto hi = std::upper_bound(lo, by_x.end(), p.x() + 1.01f * radius,
-                                       [&](float x, std::uint32_t a) { return x < vg.points[a].x(); });
+      const auto lo =
+          std::lower_bound(by_x.begin(), by_x.end(), p.x() - 1.01f * radius,
+                           [&](std::uint32_t a, float x) { return vg.points[a].x() < x; });
+      const auto hi =
+          std::upper_bound(lo, by_x.end(), p.x() + 1.01f * radius,
+                           [&](float x, std::uint32_t a) { return x < vg.points[a].x(); });
       for (auto it = lo; it != hi; ++it) {
         const std::uint32_t j = *it;
         const V d = vg.points[j] - p;
         const float d2 = doorgeom::detail::squared_distance(d.x(), d.y(), d.z());
-        if (d2 <= graph_radius * graph_radius && j != i) nb.push_back(static_cast<std::uint32_t>(j));
+        if (d2 <= graph_radius * graph_radius && j != i)
+          nb.push_back(static_cast<std::uint32_t>(j));
         if (d2 > radius * radius) continue;
         const Eigen::Vector3d dd = d.cast<double>();
         s1 += dd;
@@ -199,7 +207,8 @@ TEST(cloud_normals, cell_block_pass_matches_brute_force_reference) {
     std::size_t allocations = 0;
     {
       doorgeom::test::count_allocations scope;
-      doorgeom::estimate_normals(view, idx, doorgeom::normal_params{radius}, res, &g, graph_radius, sc);
+      doorgeom::estimate_normals(view, idx, doorgeom::normal_params{radius}, res, &g, graph_radius,
+                                 sc);
       allocations = scope.count();
     }
     EXPECT_EQ(allocations, 0u);
@@ -220,10 +229,19 @@ TEST(cloud_normals, psd_newton_eigen_matches_iterative_solver) {
       for (int j = 0; j < 3; ++j) R(i, j) = rng.uniform<double>(-1, 1);
     Eigen::Vector3d l;
     switch (t % 4) {
-      case 0: l << 1e-5 * rng.uniform<double>(0, 1), rng.uniform<double>(0.2, 1), rng.uniform<double>(0.2, 1); break;  // flat
-      case 1: l << 1e-7, 1e-6, 1.0; break;                                                                          // a line
-      case 2: l << 1.0, 1.0 + 1e-3, 1.0 + 2e-3; break;                                                              // nearly isotropic
-      default: l << rng.uniform<double>(0, 1), rng.uniform<double>(0, 1), rng.uniform<double>(0, 1); break;
+      case 0:
+        l << 1e-5 * rng.uniform<double>(0, 1), rng.uniform<double>(0.2, 1),
+            rng.uniform<double>(0.2, 1);
+        break;  // flat
+      case 1:
+        l << 1e-7, 1e-6, 1.0;
+        break;  // a line
+      case 2:
+        l << 1.0, 1.0 + 1e-3, 1.0 + 2e-3;
+        break;  // nearly isotropic
+      default:
+        l << rng.uniform<double>(0, 1), rng.uniform<double>(0, 1), rng.uniform<double>(0, 1);
+        break;
     }
     const Eigen::Matrix3d Q = Eigen::HouseholderQR<Eigen::Matrix3d>(R).householderQ();
     const double scale = std::pow(10.0, rng.uniform<double>(-6, 2));
@@ -233,7 +251,8 @@ TEST(cloud_normals, psd_newton_eigen_matches_iterative_solver) {
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(A);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(ev[k], es.eigenvalues()[k], 1e-9 * scale) << t;
     if (t % 4 == 0) {
-      EXPECT_NEAR(ev[0], es.eigenvalues()[0], 1e-6 * std::abs(es.eigenvalues()[0]) + 1e-14 * scale) << t;
+      EXPECT_NEAR(ev[0], es.eigenvalues()[0], 1e-6 * std::abs(es.eigenvalues()[0]) + 1e-14 * scale)
+          << t;
     }
     if (es.eigenvalues()[1] - es.eigenvalues()[0] > 1e-3 * scale) {
       EXPECT_NEAR(std::abs(v.dot(es.eigenvectors().col(0))), 1.0, 1e-6) << t;
@@ -243,5 +262,6 @@ TEST(cloud_normals, psd_newton_eigen_matches_iterative_solver) {
   EXPECT_GT(newton_cases, 300);
   Eigen::Vector3d ev, v;
   EXPECT_FALSE(doorgeom::detail::sym3_psd_smallest(Eigen::Matrix3d::Zero(), ev, v));
-  EXPECT_FALSE(doorgeom::detail::sym3_psd_smallest(Eigen::Matrix3d::Identity(), ev, v));  // no smallest
+  EXPECT_FALSE(
+      doorgeom::detail::sym3_psd_smallest(Eigen::Matrix3d::Identity(), ev, v));  // no smallest
 }

@@ -15,7 +15,8 @@ using V = Eigen::Vector3f;
 TEST(cloud_ransac_plane, finds_the_plane_among_outliers_deterministically) {
   auto pts = doorgeom_test::plane_patch(30, 30, 0.03f, 2.5f, 4, 0.002f);
   doorgeom::random_engine rng(9);
-  for (int i = 0; i < 400; ++i) pts.emplace_back(rng.uniform<float>(0, 1), rng.uniform<float>(0, 1), rng.uniform<float>(1, 4));
+  for (int i = 0; i < 400; ++i)
+    pts.emplace_back(rng.uniform<float>(0, 1), rng.uniform<float>(0, 1), rng.uniform<float>(1, 4));
   doorgeom::ransac_plane_params p;
   p.threshold = 0.01f;
   p.seed = 42;
@@ -39,7 +40,9 @@ TEST(cloud_ransac_plane, adaptive_iterations_follow_the_inlier_ratio) {
   EXPECT_EQ(clean.iterations, 1u);  // w = 1 after the first good sample
   auto noisy = pts;
   doorgeom::random_engine rng(3);
-  for (int i = 0; i < 400; ++i) noisy.emplace_back(rng.uniform<float>(0, 1), rng.uniform<float>(0, 1), rng.uniform<float>(2, 4));
+  for (int i = 0; i < 400; ++i)
+    noisy.emplace_back(rng.uniform<float>(0, 1), rng.uniform<float>(0, 1),
+                       rng.uniform<float>(2, 4));
   const auto r = doorgeom::ransac_plane(doorgeom::make_cloud_view(noisy), p);
   EXPECT_GT(r.iterations, 10u);  // w = 0.5: N = log(0.01) / log(1 - 0.125) = 35
   EXPECT_LE(r.iterations, 60u);
@@ -47,7 +50,8 @@ TEST(cloud_ransac_plane, adaptive_iterations_follow_the_inlier_ratio) {
 
 TEST(cloud_ransac_plane, degenerate_inputs) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  std::vector<V> line, dup(20, V(1, 2, 3)), all_nan(10, V(nan, nan, nan)), two = {V(0, 0, 1), V(1, 0, 1)};
+  std::vector<V> line, dup(20, V(1, 2, 3)), all_nan(10, V(nan, nan, nan)),
+      two = {V(0, 0, 1), V(1, 0, 1)};
   for (int i = 0; i < 20; ++i) line.push_back(V(0.1f * i, 0, 1));
   for (const auto* pts : {&line, &dup, &all_nan, &two}) {
     const auto r = doorgeom::ransac_plane(doorgeom::make_cloud_view(*pts));
@@ -56,8 +60,10 @@ TEST(cloud_ransac_plane, degenerate_inputs) {
   }
   doorgeom::ransac_plane_params bad;
   bad.threshold = 0.0f;
-  EXPECT_THROW((void)doorgeom::ransac_plane(doorgeom::make_cloud_view(line), bad), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::ransac_plane(doorgeom::make_cloud_view(line), bad),
+               doorgeom::invalid_argument);
   bad.threshold = 0.01f;
   bad.confidence = 1.0;
-  EXPECT_THROW((void)doorgeom::ransac_plane(doorgeom::make_cloud_view(line), bad), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::ransac_plane(doorgeom::make_cloud_view(line), bad),
+               doorgeom::invalid_argument);
 }

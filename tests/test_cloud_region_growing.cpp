@@ -13,7 +13,8 @@
 namespace {
 using V = Eigen::Vector3f;
 
-doorgeom::region_growing_result grow(const std::vector<V>& pts, const doorgeom::region_growing_params& p,
+doorgeom::region_growing_result grow(const std::vector<V>& pts,
+                                     const doorgeom::region_growing_params& p,
                                      float normal_radius = 0.05f) {
   const auto view = doorgeom::make_cloud_view(pts);
   doorgeom::grid_index idx(view, normal_radius);
@@ -26,8 +27,8 @@ TEST(cloud_region_growing, two_perpendicular_planes_give_two_regions) {
   std::vector<V> pts;
   for (int i = 0; i < 50; ++i)
     for (int j = 0; j < 50; ++j) {
-      pts.push_back(V(0.02f * i, 0.02f * j, 2.0f));                 // wall facing the sensor
-      pts.push_back(V(0.02f * i, 1.0f, 2.0f - 0.02f * (j + 1)));    // floor
+      pts.push_back(V(0.02f * i, 0.02f * j, 2.0f));               // wall facing the sensor
+      pts.push_back(V(0.02f * i, 1.0f, 2.0f - 0.02f * (j + 1)));  // floor
     }
   doorgeom::region_growing_params p;
   p.min_region_size = 100;
@@ -122,7 +123,8 @@ TEST(cloud_region_growing, reused_workspaces_allocate_nothing) {
     doorgeom::test::count_allocations scope;
     const auto& vg = doorgeom::voxel_grid(cloud.view(), doorgeom::voxel_grid_params{0.02f}, vws);
     idx.build(vg.view(), 0.05f);
-    doorgeom::estimate_normals(vg.view(), idx, doorgeom::normal_params{0.05f}, normals, &g, 0.03f, sc);
+    doorgeom::estimate_normals(vg.view(), idx, doorgeom::normal_params{0.05f}, normals, &g, 0.03f,
+                               sc);
     const auto& rg = doorgeom::region_growing(normals, g, doorgeom::region_growing_params{}, rws);
     allocations = scope.count();
     if (pass == 0) {
@@ -148,6 +150,8 @@ TEST(cloud_region_growing, reused_workspaces_allocate_nothing) {
   p.min_region_size = 1;
   const auto& r = doorgeom::region_growing(flat, pairs, p, rws);
   ASSERT_EQ(r.regions(), 2u);
-  EXPECT_EQ(std::vector<std::uint32_t>(r.region_begin(0), r.region_end(0)), (std::vector<std::uint32_t>{0, 2}));
-  EXPECT_EQ(std::vector<std::uint32_t>(r.region_begin(1), r.region_end(1)), (std::vector<std::uint32_t>{1, 3}));
+  EXPECT_EQ(std::vector<std::uint32_t>(r.region_begin(0), r.region_end(0)),
+            (std::vector<std::uint32_t>{0, 2}));
+  EXPECT_EQ(std::vector<std::uint32_t>(r.region_begin(1), r.region_end(1)),
+            (std::vector<std::uint32_t>{1, 3}));
 }

@@ -40,7 +40,8 @@ TEST(cloud_voxel_grid, equals_brute_force_centroids_in_key_order) {
   doorgeom::random_engine rng(7);
   std::vector<V> pts;
   for (int i = 0; i < 5000; ++i)
-    pts.emplace_back(rng.uniform<float>(-1, 2), rng.uniform<float>(-0.5f, 0.5f), rng.uniform<float>(1, 3));
+    pts.emplace_back(rng.uniform<float>(-1, 2), rng.uniform<float>(-0.5f, 0.5f),
+                     rng.uniform<float>(1, 3));
   const auto res = voxel_grid(doorgeom::make_cloud_view(pts), voxel_grid_params{0.1f});
   const auto ref = reference(pts, 0.1f);
   ASSERT_EQ(res.points.size(), ref.size());
@@ -57,8 +58,9 @@ TEST(cloud_voxel_grid, equals_brute_force_centroids_in_key_order) {
 
 TEST(cloud_voxel_grid, one_km_extent_at_1cm_needs_64_bit_keys) {
   // 10^5 voxels per axis: 10^15 voxels, far beyond PCL's 32-bit keys.
-  std::vector<V> pts = {V(0.003f, 0.004f, 0.001f), V(0.006f, 0.002f, 0.004f), V(1000.0f, 1000.0f, 1000.0f),
-                        V(999.995f, 999.998f, 999.999f), V(500.0f, 0.0f, 1000.0f)};
+  std::vector<V> pts = {V(0.003f, 0.004f, 0.001f), V(0.006f, 0.002f, 0.004f),
+                        V(1000.0f, 1000.0f, 1000.0f), V(999.995f, 999.998f, 999.999f),
+                        V(500.0f, 0.0f, 1000.0f)};
   const auto res = voxel_grid(doorgeom::make_cloud_view(pts), voxel_grid_params{0.01f});
   ASSERT_EQ(res.points.size(), 4u);  // the first two share a voxel; the rest are apart
   EXPECT_EQ(res.counts[0], 2u);
@@ -85,13 +87,17 @@ TEST(cloud_voxel_grid, nan_empty_single_duplicates) {
 
 TEST(cloud_voxel_grid, bad_leaf_size_throws) {
   std::vector<V> one = {V(1, 2, 3)};
-  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(one), voxel_grid_params{0.0f}), doorgeom::invalid_argument);
-  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(one), voxel_grid_params{-1.0f}), doorgeom::invalid_argument);
-  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(one), voxel_grid_params{std::numeric_limits<float>::quiet_NaN()}),
+  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(one), voxel_grid_params{0.0f}),
+               doorgeom::invalid_argument);
+  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(one), voxel_grid_params{-1.0f}),
+               doorgeom::invalid_argument);
+  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(one),
+                                voxel_grid_params{std::numeric_limits<float>::quiet_NaN()}),
                doorgeom::invalid_argument);
   // More than 2^64 voxels: 1e12 per axis.
   std::vector<V> far = {V(-1e9f, -1e9f, -1e9f), V(1e9f, 1e9f, 1e9f)};
-  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(far), voxel_grid_params{0.001f}), doorgeom::invalid_argument);
+  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(far), voxel_grid_params{0.001f}),
+               doorgeom::invalid_argument);
 }
 
 TEST(cloud_voxel_grid, min_points_and_workspace_reuse) {
@@ -124,7 +130,8 @@ TEST(cloud_voxel_grid, organized_noisy_scene_equals_reference_exactly_and_reuse_
   for (const auto& kv : ref) {
     const Eigen::Vector3d c = kv.second.first * (1.0 / kv.second.second);
     const V cf(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()));
-    mismatches += res.points[k] != cf || res.counts[k] != static_cast<std::uint32_t>(kv.second.second);
+    mismatches +=
+        res.points[k] != cf || res.counts[k] != static_cast<std::uint32_t>(kv.second.second);
     ++k;
   }
   EXPECT_EQ(mismatches, 0u);

@@ -44,7 +44,8 @@ TEST(cloud_pcl, voxel_grid_equals_pcl_on_small_extents) {
     vg.setInputCloud(cloud.makeShared());
     vg.setLeafSize(leaf, leaf, leaf);
     vg.filter(out);
-    const auto ours = doorgeom::voxel_grid(doorgeom::view_of(cloud), doorgeom::voxel_grid_params{leaf});
+    const auto ours =
+        doorgeom::voxel_grid(doorgeom::view_of(cloud), doorgeom::voxel_grid_params{leaf});
     ASSERT_EQ(ours.points.size(), out.size()) << leaf;
     for (std::size_t i = 0; i < out.size(); ++i) {
       const V p(out[i].x, out[i].y, out[i].z);
@@ -64,7 +65,9 @@ TEST(cloud_pcl, pcl_voxel_grid_overflows_where_ours_does_not) {
   vg.setLeafSize(0.01f, 0.01f, 0.01f);
   vg.filter(out);
   EXPECT_EQ(out.size(), c.size());  // PCL: unfiltered
-  EXPECT_EQ(doorgeom::voxel_grid(doorgeom::view_of(c), doorgeom::voxel_grid_params{0.01f}).points.size(), 2u);
+  EXPECT_EQ(
+      doorgeom::voxel_grid(doorgeom::view_of(c), doorgeom::voxel_grid_params{0.01f}).points.size(),
+      2u);
 }
 
 TEST(cloud_pcl, normals_and_curvature_match_pcl) {
@@ -74,7 +77,8 @@ TEST(cloud_pcl, normals_and_curvature_match_pcl) {
   for (const auto& p : vg.points) pc.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
   ne.setInputCloud(pc.makeShared());
-  ne.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+  ne.setSearchMethod(
+      pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
   ne.setRadiusSearch(0.08);
   ne.setViewPoint(0, 0, 0);
   pcl::PointCloud<pcl::Normal> pn;
@@ -115,13 +119,16 @@ TEST(cloud_pcl, hull_area_matches_pcl_convex_hull) {
   doorgeom::hull_workspace ws;
   const auto& hull = doorgeom::region_hull(view, all.begin(), all.end(), f, ws);
   EXPECT_EQ(hull.size(), hull_pts.size());
-  EXPECT_NEAR(std::abs(doorgeom::detail::signed_area_raw(hull.data(), hull.size())), ch.getTotalArea(), 1e-5);
+  EXPECT_NEAR(std::abs(doorgeom::detail::signed_area_raw(hull.data(), hull.size())),
+              ch.getTotalArea(), 1e-5);
 }
 
 TEST(cloud_pcl, ransac_plane_agrees_with_sac_segmentation) {
   auto pts = doorgeom_test::plane_patch(40, 40, 0.02f, 2.0f, 8, 0.003f);
   doorgeom::random_engine rng(6);
-  for (int i = 0; i < 600; ++i) pts.emplace_back(rng.uniform<float>(0, 0.8f), rng.uniform<float>(0, 0.8f), rng.uniform<float>(1, 3));
+  for (int i = 0; i < 600; ++i)
+    pts.emplace_back(rng.uniform<float>(0, 0.8f), rng.uniform<float>(0, 0.8f),
+                     rng.uniform<float>(1, 3));
   pcl::PointCloud<pcl::PointXYZ> pc;
   for (const auto& p : pts) pc.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   pcl::SACSegmentation<pcl::PointXYZ> seg;
@@ -138,5 +145,6 @@ TEST(cloud_pcl, ransac_plane_agrees_with_sac_segmentation) {
   ASSERT_TRUE(ours.found);
   V n(coef.values[0], coef.values[1], coef.values[2]);
   EXPECT_GT(std::abs(n.normalized().dot(ours.model.normal)), 0.999f);
-  EXPECT_NEAR(double(ours.inliers.size()), double(inl.indices.size()), 0.03 * double(inl.indices.size()));
+  EXPECT_NEAR(double(ours.inliers.size()), double(inl.indices.size()),
+              0.03 * double(inl.indices.size()));
 }

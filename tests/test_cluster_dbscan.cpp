@@ -49,11 +49,17 @@ std::vector<Eigen::Matrix<Scalar, D, 1>> blobs(std::size_t n, std::uint64_t seed
 
 TEST(cluster_dbscan, bad_parameters_throw_naming_them) {
   const std::vector<v2> pts{v2(0, 0)};
-  EXPECT_NE(thrown_message([&] { (void)doorgeom::dbscan_points(pts, {0.0, 2}); }).find("eps"),
+  EXPECT_NE(thrown_message([&] {
+              (void)doorgeom::dbscan_points(pts, {0.0, 2});
+            }).find("eps"),
             std::string::npos);
-  EXPECT_NE(thrown_message([&] { (void)doorgeom::dbscan_points(pts, {-1.0, 2}); }).find("eps"),
+  EXPECT_NE(thrown_message([&] {
+              (void)doorgeom::dbscan_points(pts, {-1.0, 2});
+            }).find("eps"),
             std::string::npos);
-  EXPECT_NE(thrown_message([&] { (void)doorgeom::dbscan_points(pts, {1.0, 0}); }).find("min_pts"),
+  EXPECT_NE(thrown_message([&] {
+              (void)doorgeom::dbscan_points(pts, {1.0, 0});
+            }).find("min_pts"),
             std::string::npos);
   EXPECT_THROW((void)doorgeom::dbscan_points(pts, {std::nan(""), 2}), std::invalid_argument);
 }

@@ -106,13 +106,19 @@ TYPED_TEST(core_camera, from_hfov_and_K) {
   EXPECT_NEAR(h.x() / h.z(), px->x(), S(640) * TestFixture::tol());
   EXPECT_NEAR(h.y() / h.z(), px->y(), S(480) * TestFixture::tol());
   // Errors name the parameter.
-  EXPECT_NE(thrown_message([] { (void)doorgeom::pinhole_camera<S>::from_hfov(640, 480, S(0)); }).find("hfov"),
+  EXPECT_NE(thrown_message([] {
+              (void)doorgeom::pinhole_camera<S>::from_hfov(640, 480, S(0));
+            }).find("hfov"),
             std::string::npos);
-  EXPECT_THROW((void)doorgeom::pinhole_camera<S>::from_hfov(640, 480, pi), doorgeom::invalid_argument);
-  EXPECT_THROW((void)doorgeom::pinhole_camera<S>::from_hfov(640, 480, std::numeric_limits<S>::quiet_NaN()),
+  EXPECT_THROW((void)doorgeom::pinhole_camera<S>::from_hfov(640, 480, pi),
                doorgeom::invalid_argument);
-  EXPECT_THROW((void)doorgeom::pinhole_camera<S>::from_hfov(0, 480, S(1)), doorgeom::invalid_argument);
-  EXPECT_THROW((void)doorgeom::pinhole_camera<S>::from_hfov(640, -1, S(1)), doorgeom::invalid_argument);
+  EXPECT_THROW(
+      (void)doorgeom::pinhole_camera<S>::from_hfov(640, 480, std::numeric_limits<S>::quiet_NaN()),
+      doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::pinhole_camera<S>::from_hfov(0, 480, S(1)),
+               doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::pinhole_camera<S>::from_hfov(640, -1, S(1)),
+               doorgeom::invalid_argument);
 }
 
 TYPED_TEST(core_camera, project_unproject_ray) {
@@ -181,7 +187,8 @@ TYPED_TEST(core_camera, depth_to_cloud_float_metres) {
   cam.height = h;
   std::vector<float> depth(std::size_t(w * h));
   for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) depth[std::size_t(v * w + u)] = 1.0f + 0.25f * float(u) + 0.5f * float(v);
+    for (int u = 0; u < w; ++u)
+      depth[std::size_t(v * w + u)] = 1.0f + 0.25f * float(u) + 0.5f * float(v);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   depth[0] = nan;
   depth[1] = 0.0f;
@@ -217,8 +224,8 @@ TYPED_TEST(core_camera, depth_to_cloud_uint16_millimetres_and_strides) {
   cam.fx = cam.fy = S(100);
   cam.cx = cam.cy = S(1);
   // A 3x2 window of a 5-wide buffer (stride 5), millimetres.
-  std::vector<std::uint16_t> mm{9, 9, 9, 9, 9,  //
-                                9, 1000, 2000, 0, 9,  //
+  std::vector<std::uint16_t> mm{9, 9,    9,     9,    9,  //
+                                9, 1000, 2000,  0,    9,  //
                                 9, 1500, 65535, 3000, 9};
   const doorgeom::image_view<const std::uint16_t> full(mm.data(), 5, 3);
   const auto window = full.subview(1, 1, 3, 2);
@@ -238,8 +245,9 @@ TYPED_TEST(core_camera, depth_to_cloud_uint16_millimetres_and_strides) {
   // Errors: scale and camera.
   EXPECT_THROW((void)doorgeom::depth_to_cloud(window, cam, 0.0), doorgeom::invalid_argument);
   EXPECT_THROW((void)doorgeom::depth_to_cloud(window, cam, -1.0), doorgeom::invalid_argument);
-  EXPECT_THROW((void)doorgeom::depth_to_cloud(window, cam, std::numeric_limits<double>::quiet_NaN()),
-               doorgeom::invalid_argument);
+  EXPECT_THROW(
+      (void)doorgeom::depth_to_cloud(window, cam, std::numeric_limits<double>::quiet_NaN()),
+      doorgeom::invalid_argument);
   auto bad = cam;
   bad.fx = S(0);
   EXPECT_THROW((void)doorgeom::depth_to_cloud(window, bad), doorgeom::invalid_argument);

@@ -72,8 +72,10 @@ TEST(core_cloud_view, traits_detection) {
   static_assert(!doorgeom::is_point_layout_compatible_v<user::split_point>, "");
   static_assert(doorgeom::is_point_adapted_v<user::manual_point>, "");
   static_assert(!doorgeom::is_point_layout_compatible_v<user::manual_point>, "");
-  static_assert(doorgeom::point_traits<user::lidar_point>::offset_x == offsetof(user::lidar_point, x), "");
-  static_assert(std::is_same<doorgeom::point_traits<user::double_point>::scalar, double>::value, "");
+  static_assert(
+      doorgeom::point_traits<user::lidar_point>::offset_x == offsetof(user::lidar_point, x), "");
+  static_assert(std::is_same<doorgeom::point_traits<user::double_point>::scalar, double>::value,
+                "");
   const user::named_point p{1, 2, 3};
   EXPECT_EQ(doorgeom::point_traits<user::named_point>::y(p), 2.0f);
   EXPECT_EQ(doorgeom::point_traits<user::named_point>::z(p), 3.0f);
@@ -232,8 +234,8 @@ TEST(core_cloud_view, eigen_Nx3_column_and_row_major) {
 TEST(core_cloud_view, eigen_maps_and_blocks) {
   // A map over a padded buffer (x y z pad per point) with an outer stride of 4 floats.
   std::vector<float> buf{1, 2, 3, 0, 4, 5, 6, 0, 7, 8, 9, 0};
-  Eigen::Map<const Eigen::Matrix3Xf, Eigen::Unaligned, Eigen::OuterStride<>> map(buf.data(), 3, 3,
-                                                                               Eigen::OuterStride<>(4));
+  Eigen::Map<const Eigen::Matrix3Xf, Eigen::Unaligned, Eigen::OuterStride<>> map(
+      buf.data(), 3, 3, Eigen::OuterStride<>(4));
   const auto v = doorgeom::make_cloud_view(map);
   EXPECT_EQ(v.point_stride(), 16);
   expect_point(v[2], 7, 8, 9);

@@ -48,9 +48,9 @@ TYPED_TEST(core_constants, angle_conversions) {
 TYPED_TEST(core_constants, cross2_and_all_finite) {
   using S = TypeParam;
   using v2 = doorgeom::vec2<S>;
-  EXPECT_EQ(doorgeom::cross2(v2(S(1), S(0)), v2(S(0), S(1))), S(1));   // counter-clockwise, y up
+  EXPECT_EQ(doorgeom::cross2(v2(S(1), S(0)), v2(S(0), S(1))), S(1));  // counter-clockwise, y up
   EXPECT_EQ(doorgeom::cross2(v2(S(0), S(1)), v2(S(1), S(0))), S(-1));
-  EXPECT_EQ(doorgeom::cross2(v2(S(2), S(3)), v2(S(4), S(6))), S(0));   // parallel
+  EXPECT_EQ(doorgeom::cross2(v2(S(2), S(3)), v2(S(4), S(6))), S(0));  // parallel
   EXPECT_EQ(doorgeom::cross2(v2(S(2), S(3)), v2(S(5), S(-1))), S(-17));
   EXPECT_TRUE(doorgeom::all_finite(v2(S(1), S(2))));
   EXPECT_FALSE(doorgeom::all_finite(v2(doorgeom::constants<S>::nan(), S(2))));

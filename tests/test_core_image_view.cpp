@@ -22,13 +22,21 @@ std::vector<int> iota_image(int w, int h, int stride) {
 TEST(core_image_view, is_a_trivially_copyable_view) {
   static_assert(std::is_trivially_copyable<doorgeom::image_view<float>>::value, "");
   static_assert(std::is_trivially_copyable<doorgeom::image_view<const std::uint16_t>>::value, "");
-  static_assert(std::is_trivially_copyable<doorgeom::interleaved_view<const std::uint8_t>>::value, "");
+  static_assert(std::is_trivially_copyable<doorgeom::interleaved_view<const std::uint8_t>>::value,
+                "");
   static_assert(std::is_same<doorgeom::image_view<const float>::value_type, float>::value, "");
-  static_assert(std::is_same<doorgeom::image_view<const float>::element_type, const float>::value, "");
+  static_assert(std::is_same<doorgeom::image_view<const float>::element_type, const float>::value,
+                "");
   // Only mutable -> const converts, not the other way.
-  static_assert(std::is_convertible<doorgeom::image_view<float>, doorgeom::image_view<const float>>::value, "");
-  static_assert(!std::is_convertible<doorgeom::image_view<const float>, doorgeom::image_view<float>>::value, "");
-  static_assert(!std::is_convertible<doorgeom::image_view<int>, doorgeom::image_view<const float>>::value, "");
+  static_assert(
+      std::is_convertible<doorgeom::image_view<float>, doorgeom::image_view<const float>>::value,
+      "");
+  static_assert(
+      !std::is_convertible<doorgeom::image_view<const float>, doorgeom::image_view<float>>::value,
+      "");
+  static_assert(
+      !std::is_convertible<doorgeom::image_view<int>, doorgeom::image_view<const float>>::value,
+      "");
   const doorgeom::image_view<float> empty;
   EXPECT_TRUE(empty.empty());
   EXPECT_EQ(empty.size(), 0u);
@@ -69,7 +77,8 @@ TEST(core_image_view, constructor_errors) {
   int px[4] = {};
   EXPECT_THROW(doorgeom::image_view<int>(px, -1, 2), doorgeom::invalid_argument);
   EXPECT_THROW(doorgeom::image_view<int>(px, 2, -1), doorgeom::invalid_argument);
-  EXPECT_THROW(doorgeom::image_view<int>(px, 4, 1, 3), doorgeom::invalid_argument);  // stride < width
+  EXPECT_THROW(doorgeom::image_view<int>(px, 4, 1, 3),
+               doorgeom::invalid_argument);  // stride < width
   EXPECT_THROW(doorgeom::image_view<int>(nullptr, 2, 2), doorgeom::invalid_argument);
   EXPECT_NO_THROW(doorgeom::image_view<int>(nullptr, 0, 5));  // empty: null allowed
   EXPECT_NO_THROW(doorgeom::image_view<int>(nullptr, 5, 0));
@@ -113,7 +122,8 @@ TEST(core_image_view, as_eigen_maps_the_same_pixels) {
   EXPECT_EQ(m.sum(), (0 + 1 - 7 + 3) + (100 + 101 + 102 + 103) + (200 + 201 + 202 + 203));
   const doorgeom::image_view<const int> c = v;
   const auto cm = c.as_eigen();
-  static_assert(!bool(std::remove_reference_t<decltype(cm)>::Flags & Eigen::LvalueBit), "const view maps read-only");
+  static_assert(!bool(std::remove_reference_t<decltype(cm)>::Flags & Eigen::LvalueBit),
+                "const view maps read-only");
   EXPECT_EQ(cm(1, 1), 101);
   EXPECT_EQ(doorgeom::image_view<float>().as_eigen().size(), 0);
 }
@@ -158,13 +168,16 @@ TEST(core_image_view, make_view_from_eigen_row_major_matrix_and_map) {
   // A map with an outer stride (a window into a wider buffer).
   std::vector<float> buf(20);
   for (int i = 0; i < 20; ++i) buf[std::size_t(i)] = float(i);
-  Eigen::Map<rm, Eigen::Unaligned, Eigen::OuterStride<>> map(buf.data(), 3, 4, Eigen::OuterStride<>(5));
+  Eigen::Map<rm, Eigen::Unaligned, Eigen::OuterStride<>> map(buf.data(), 3, 4,
+                                                             Eigen::OuterStride<>(5));
   const auto mv = doorgeom::make_view(map);
   EXPECT_EQ(mv.stride(), 5);
   EXPECT_EQ(mv(3, 2), 13.0f);
   Eigen::Map<const rm> cmap(buf.data(), 4, 5);
   const auto cmv = doorgeom::make_view(cmap);
-  static_assert(std::is_same<std::remove_const_t<decltype(cmv)>, doorgeom::image_view<const float>>::value, "");
+  static_assert(
+      std::is_same<std::remove_const_t<decltype(cmv)>, doorgeom::image_view<const float>>::value,
+      "");
   EXPECT_EQ(cmv(4, 3), 19.0f);
 }
 
@@ -207,7 +220,8 @@ TEST(core_image_view, interleaved_rgb_and_bgr) {
   EXPECT_EQ(v.blue(1, 0), 31);
   EXPECT_EQ(v.red(0, 1), 12);
   // The same bytes read as BGR swap red and blue.
-  const doorgeom::interleaved_view<const std::uint8_t> b(rgb.data(), 2, 2, 3, 7, doorgeom::channel_order::bgr);
+  const doorgeom::interleaved_view<const std::uint8_t> b(rgb.data(), 2, 2, 3, 7,
+                                                         doorgeom::channel_order::bgr);
   EXPECT_EQ(b.red(1, 0), 31);
   EXPECT_EQ(b.blue(1, 0), 11);
   EXPECT_EQ(b.green(1, 0), 21);

@@ -90,8 +90,9 @@ TYPED_TEST(core_line, parallel_and_coincident_lines_have_no_intersection) {
   using ln = typename TestFixture::ln_t;
   const ln a(v2(S(0), S(0)), v2(S(1), S(2)));
   EXPECT_FALSE(doorgeom::intersect(a, ln(v2(S(1), S(0)), v2(S(2), S(4)))).has_value());  // parallel
-  EXPECT_FALSE(doorgeom::intersect(a, ln(v2(S(1), S(0)), v2(S(-3), S(-6)))).has_value());  // antiparallel
-  EXPECT_FALSE(doorgeom::intersect(a, a).has_value());                                   // coincident
+  EXPECT_FALSE(
+      doorgeom::intersect(a, ln(v2(S(1), S(0)), v2(S(-3), S(-6)))).has_value());  // antiparallel
+  EXPECT_FALSE(doorgeom::intersect(a, a).has_value());                            // coincident
   EXPECT_FALSE(doorgeom::intersect(a, ln(v2(S(2), S(4)), v2(S(-1), S(-2)))).has_value());
   EXPECT_FALSE(doorgeom::intersection_parameters(a, a).has_value());
   // Nearly parallel within the relative tolerance (scale-free: also for long directions).
@@ -100,9 +101,9 @@ TYPED_TEST(core_line, parallel_and_coincident_lines_have_no_intersection) {
                                    ln(v2(S(0), S(1)), v2(S(1e6), S(1e6) * eps)))
                    .has_value());
   // Clearly not parallel at a small angle: found.
-  EXPECT_TRUE(doorgeom::intersect(ln(v2(S(0), S(0)), v2(S(1), S(0))),
-                                  ln(v2(S(0), S(1)), v2(S(1), S(1e-2))))
-                  .has_value());
+  EXPECT_TRUE(
+      doorgeom::intersect(ln(v2(S(0), S(0)), v2(S(1), S(0))), ln(v2(S(0), S(1)), v2(S(1), S(1e-2))))
+          .has_value());
   // Zero direction.
   EXPECT_FALSE(doorgeom::intersect(a, ln(v2(S(1), S(0)), v2(S(0), S(0)))).has_value());
 }
@@ -148,8 +149,10 @@ TYPED_TEST(core_line, segment_intersection) {
   ASSERT_TRUE(c.has_value());
   EXPECT_NEAR((*c - doorgeom::vec2<S>(S(1), S(0))).norm(), S(0), TestFixture::tol() * 10);
   // Parallel / overlapping collinear segments: no single point.
-  EXPECT_FALSE(doorgeom::intersect(seg(S(0), S(0), S(2), S(0)), seg(S(1), S(0), S(3), S(0))).has_value());
-  EXPECT_FALSE(doorgeom::intersect(seg(S(0), S(0), S(2), S(0)), seg(S(0), S(1), S(2), S(1))).has_value());
+  EXPECT_FALSE(
+      doorgeom::intersect(seg(S(0), S(0), S(2), S(0)), seg(S(1), S(0), S(3), S(0))).has_value());
+  EXPECT_FALSE(
+      doorgeom::intersect(seg(S(0), S(0), S(2), S(0)), seg(S(0), S(1), S(2), S(1))).has_value());
   // Zero-length segments.
   EXPECT_FALSE(doorgeom::intersect(seg(S(1), S(1), S(1), S(1)), t).has_value());
   EXPECT_FALSE(doorgeom::intersect(t, seg(S(2), S(2), S(2), S(2))).has_value());
@@ -172,7 +175,8 @@ TYPED_TEST(core_line, extend_to_moves_the_nearer_endpoint) {
   using v2 = typename TestFixture::v2_t;
   using seg = typename TestFixture::seg_t;
   using ln = typename TestFixture::ln_t;
-  // A head line that stops short of a vertical line x = 10 is extended to meet it (paper 1, Alg. 2).
+  // A head line that stops short of a vertical line x = 10 is extended to meet it (paper 1, Alg.
+  // 2).
   const seg head(S(2), S(1), S(7), S(1));
   const ln right(v2(S(10), S(0)), v2(S(0), S(1)));
   const auto e = doorgeom::extend_to(head, right);
@@ -191,13 +195,16 @@ TYPED_TEST(core_line, extend_to_moves_the_nearer_endpoint) {
   EXPECT_NEAR(g->b.x(), S(10), TestFixture::tol() * 10);
   EXPECT_EQ(g->a.x(), S(7));
   // Oblique.
-  const auto o = doorgeom::extend_to(seg(S(0), S(0), S(1), S(1)), ln(v2(S(0), S(3)), v2(S(1), S(0))));
+  const auto o =
+      doorgeom::extend_to(seg(S(0), S(0), S(1), S(1)), ln(v2(S(0), S(3)), v2(S(1), S(0))));
   ASSERT_TRUE(o.has_value());
   EXPECT_NEAR((o->b - v2(S(3), S(3))).norm(), S(0), TestFixture::tol() * 10);
   // Parallel or degenerate: empty.
   EXPECT_FALSE(doorgeom::extend_to(head, ln(v2(S(0), S(5)), v2(S(1), S(0)))).has_value());
-  EXPECT_FALSE(doorgeom::extend_to(head, ln(v2(S(2), S(1)), v2(S(1), S(0)))).has_value());  // coincident
+  EXPECT_FALSE(
+      doorgeom::extend_to(head, ln(v2(S(2), S(1)), v2(S(1), S(0)))).has_value());  // coincident
   EXPECT_FALSE(doorgeom::extend_to(seg(S(1), S(1), S(1), S(1)), right).has_value());
   EXPECT_FALSE(
-      doorgeom::extend_to(seg(S(1), S(1), std::numeric_limits<S>::quiet_NaN(), S(1)), right).has_value());
+      doorgeom::extend_to(seg(S(1), S(1), std::numeric_limits<S>::quiet_NaN(), S(1)), right)
+          .has_value());
 }

@@ -54,7 +54,8 @@ TYPED_TEST(core_plane, construction_distance_projection) {
   EXPECT_EQ(def.normal, v3<S>::UnitZ());
   EXPECT_EQ(def.d, S(0));
   // z = 2, normal +z: n.x - 2 = 0.
-  const auto p = doorgeom::plane<S>::from_point_normal(v3<S>(S(5), S(-1), S(2)), v3<S>(S(0), S(0), S(7)));
+  const auto p =
+      doorgeom::plane<S>::from_point_normal(v3<S>(S(5), S(-1), S(2)), v3<S>(S(0), S(0), S(7)));
   EXPECT_NEAR(p.normal.norm(), S(1), TestFixture::tol());
   EXPECT_NEAR(p.d, S(-2), TestFixture::tol());
   EXPECT_NEAR(p.signed_distance(v3<S>(S(3), S(3), S(5))), S(3), TestFixture::tol());
@@ -64,7 +65,8 @@ TYPED_TEST(core_plane, construction_distance_projection) {
   EXPECT_LT((q - v3<S>(S(3), S(4), S(2))).norm(), TestFixture::tol() * 10);
   EXPECT_LT((p.origin_point() - v3<S>(S(0), S(0), S(2))).norm(), TestFixture::tol());
   // Oblique: the plane x + y + z = 3 through (1, 1, 1).
-  const auto o = doorgeom::plane<S>::from_point_normal(v3<S>(S(1), S(1), S(1)), v3<S>(S(1), S(1), S(1)));
+  const auto o =
+      doorgeom::plane<S>::from_point_normal(v3<S>(S(1), S(1), S(1)), v3<S>(S(1), S(1), S(1)));
   EXPECT_NEAR(o.signed_distance(v3<S>::Zero()), -std::sqrt(S(3)), TestFixture::tol() * 4);
   const v3<S> x(S(4), S(-2), S(7));
   const v3<S> px = o.project(x);
@@ -96,13 +98,15 @@ TYPED_TEST(core_plane, through_three_points) {
   EXPECT_FALSE(doorgeom::plane<S>::through(v3<S>(S(0), S(0), S(0)), v3<S>(S(1), S(1), S(1)),
                                            v3<S>(S(3), S(3), S(3)))
                    .has_value());
-  EXPECT_FALSE(doorgeom::plane<S>::through(v3<S>::Ones(), v3<S>::Ones(), v3<S>::Ones()).has_value());
+  EXPECT_FALSE(
+      doorgeom::plane<S>::through(v3<S>::Ones(), v3<S>::Ones(), v3<S>::Ones()).has_value());
   EXPECT_FALSE(doorgeom::plane<S>::through(v3<S>::Zero(), v3<S>::UnitX(),
                                            v3<S>(TestFixture::nan(), S(1), S(0)))
                    .has_value());
   // Tiny but well-shaped triangles still define a plane (relative test).
-  EXPECT_TRUE(doorgeom::plane<S>::through(v3<S>::Zero(), v3<S>::UnitX() * S(1e-6), v3<S>::UnitY() * S(1e-6))
-                  .has_value());
+  EXPECT_TRUE(
+      doorgeom::plane<S>::through(v3<S>::Zero(), v3<S>::UnitX() * S(1e-6), v3<S>::UnitY() * S(1e-6))
+          .has_value());
 }
 
 TYPED_TEST(core_plane, transform_between_frames) {
@@ -118,7 +122,8 @@ TYPED_TEST(core_plane, transform_between_frames) {
     for (int k = 0; k < 5; ++k) {
       const v3<S> x_a(rng.uniform(S(-3), S(3)), rng.uniform(S(-3), S(3)), rng.uniform(S(-3), S(3)));
       // Signed distances are preserved by rigid motions.
-      EXPECT_NEAR(p_b.signed_distance(T_b_a * x_a), p_a.signed_distance(x_a), TestFixture::tol() * 40);
+      EXPECT_NEAR(p_b.signed_distance(T_b_a * x_a), p_a.signed_distance(x_a),
+                  TestFixture::tol() * 40);
     }
   }
 }
@@ -153,7 +158,8 @@ TYPED_TEST(core_plane, fit_noisy_points_against_svd_reference) {
     std::vector<v3<S>> pts;
     const double sigma = 0.01;
     for (int i = 0; i < 400; ++i) {
-      const v3<double> local(rng.uniform(-1.0, 1.0), rng.uniform(-0.5, 0.5), rng.normal(0.0, sigma));
+      const v3<double> local(rng.uniform(-1.0, 1.0), rng.uniform(-0.5, 0.5),
+                             rng.normal(0.0, sigma));
       pts.push_back((T * (local + v3<double>(0, 0, 3))).template cast<S>());
     }
     const auto f = doorgeom::fit_plane<S>(pts.begin(), pts.end());
@@ -163,12 +169,15 @@ TYPED_TEST(core_plane, fit_noisy_points_against_svd_reference) {
     v3<double> c = v3<double>::Zero();
     for (const auto& p : pts) c += p.template cast<double>();
     c /= double(pts.size());
-    for (std::size_t i = 0; i < pts.size(); ++i) A.row(Eigen::Index(i)) = (pts[i].template cast<double>() - c).transpose();
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      A.row(Eigen::Index(i)) = (pts[i].template cast<double>() - c).transpose();
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinV);
     const v3<double> n_ref = svd.matrixV().col(2);
     const double tol = std::is_same<S, float>::value ? 2e-3 : 1e-9;
-    EXPECT_NEAR(std::abs(f->model.normal.template cast<double>().dot(n_ref)), 1.0, tol) << "trial " << trial;
-    EXPECT_NEAR(double(f->rms), svd.singularValues()[2] / std::sqrt(double(pts.size())), tol) << "trial " << trial;
+    EXPECT_NEAR(std::abs(f->model.normal.template cast<double>().dot(n_ref)), 1.0, tol)
+        << "trial " << trial;
+    EXPECT_NEAR(double(f->rms), svd.singularValues()[2] / std::sqrt(double(pts.size())), tol)
+        << "trial " << trial;
     EXPECT_NEAR(double(f->rms), sigma, 0.2 * sigma);
     const double s2 = svd.singularValues().array().square().sum();
     EXPECT_NEAR(double(f->curvature), svd.singularValues()[2] * svd.singularValues()[2] / s2, tol);
@@ -182,7 +191,8 @@ TYPED_TEST(core_plane, fit_is_equivariant_under_rigid_motion) {
   doorgeom::random_engine rng(19);
   std::vector<v3<S>> pts;
   for (int i = 0; i < 100; ++i)
-    pts.emplace_back(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)), S(2) + rng.normal(S(0), S(0.02)));
+    pts.emplace_back(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)),
+                     S(2) + rng.normal(S(0), S(0.02)));
   const auto f = doorgeom::fit_plane<S>(pts.begin(), pts.end());
   ASSERT_TRUE(f.has_value());
   const auto T = random_pose<S>(rng);
@@ -208,7 +218,8 @@ TYPED_TEST(core_plane, fit_far_from_origin_and_mixed_types) {
   const S off = std::is_same<S, float>::value ? S(1e3) : S(1e6);
   std::vector<v3<S>> pts;
   for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j) pts.emplace_back(off + S(i) * S(0.1), S(j) * S(0.2), off + S(i) * S(0.1));
+    for (int j = 0; j < 10; ++j)
+      pts.emplace_back(off + S(i) * S(0.1), S(j) * S(0.2), off + S(i) * S(0.1));
   const auto f = doorgeom::fit_plane<S>(pts.begin(), pts.end());
   ASSERT_TRUE(f.has_value());
   const S r = std::sqrt(S(0.5));
@@ -260,10 +271,14 @@ TYPED_TEST(core_plane, ray_plane_intersection) {
   EXPECT_FALSE(doorgeom::ray_plane_parameter(o, v3<S>(S(0), S(0), S(-1)), p).has_value());
   EXPECT_FALSE(doorgeom::intersect_ray(o, v3<S>(S(0), S(0), S(-1)), p).has_value());
   EXPECT_FALSE(doorgeom::ray_plane_parameter(o, v3<S>(v3<S>::Zero()), p).has_value());
-  EXPECT_FALSE(doorgeom::ray_plane_parameter(o, v3<S>(TestFixture::nan(), S(0), S(1)), p).has_value());
-  EXPECT_FALSE(doorgeom::ray_plane_parameter(v3<S>(TestFixture::nan(), S(0), S(0)), v3<S>(v3<S>::UnitZ()), p).has_value());
+  EXPECT_FALSE(
+      doorgeom::ray_plane_parameter(o, v3<S>(TestFixture::nan(), S(0), S(1)), p).has_value());
+  EXPECT_FALSE(
+      doorgeom::ray_plane_parameter(v3<S>(TestFixture::nan(), S(0), S(0)), v3<S>(v3<S>::UnitZ()), p)
+          .has_value());
   // Origin on the plane: t = 0.
-  const auto on = doorgeom::ray_plane_parameter(v3<S>(S(5), S(5), S(2)), v3<S>(S(0), S(1), S(1)), p);
+  const auto on =
+      doorgeom::ray_plane_parameter(v3<S>(S(5), S(5), S(2)), v3<S>(S(0), S(1), S(1)), p);
   ASSERT_TRUE(on.has_value());
   EXPECT_EQ(*on, S(0));
   // From the other side, looking back.

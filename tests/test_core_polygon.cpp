@@ -39,8 +39,7 @@ quad<S> to_quad(const poly<S>& p) {
 template <class S, class In>
 poly<S> transformed(const poly<In>& p, double k, double ox, double oy) {
   poly<S> out;
-  for (const auto& v : p)
-    out.emplace_back(S(double(v.x()) * k + ox), S(double(v.y()) * k + oy));
+  for (const auto& v : p) out.emplace_back(S(double(v.x()) * k + ox), S(double(v.y()) * k + oy));
   return out;
 }
 
@@ -177,11 +176,12 @@ TYPED_TEST(core_polygon, is_convex_cases) {
   EXPECT_TRUE(doorgeom::is_convex(poly<S>{v2<S>(S(0), S(0)), v2<S>(S(1), S(0)), v2<S>(S(2), S(0)),
                                           v2<S>(S(2), S(2)), v2<S>(S(0), S(2))}));
   // Concave L.
-  EXPECT_FALSE(doorgeom::is_convex(poly<S>{v2<S>(S(0), S(0)), v2<S>(S(2), S(0)), v2<S>(S(2), S(1)),
-                                           v2<S>(S(1), S(1)), v2<S>(S(1), S(2)), v2<S>(S(0), S(2))}));
+  EXPECT_FALSE(
+      doorgeom::is_convex(poly<S>{v2<S>(S(0), S(0)), v2<S>(S(2), S(0)), v2<S>(S(2), S(1)),
+                                  v2<S>(S(1), S(1)), v2<S>(S(1), S(2)), v2<S>(S(0), S(2))}));
   // Bow-tie order.
-  EXPECT_FALSE(doorgeom::is_convex(poly<S>{v2<S>(S(0), S(0)), v2<S>(S(1), S(1)), v2<S>(S(1), S(0)),
-                                           v2<S>(S(0), S(1))}));
+  EXPECT_FALSE(doorgeom::is_convex(
+      poly<S>{v2<S>(S(0), S(0)), v2<S>(S(1), S(1)), v2<S>(S(1), S(0)), v2<S>(S(0), S(1))}));
   // Pentagram: every turn has the same sign, but the boundary winds twice.
   poly<S> star;
   for (int i = 0; i < 5; ++i) {
@@ -191,21 +191,23 @@ TYPED_TEST(core_polygon, is_convex_cases) {
   EXPECT_FALSE(doorgeom::is_convex(star));
   EXPECT_FALSE(doorgeom::is_convex(reversed(star)));
   // Spike that doubles back along an edge.
-  EXPECT_FALSE(doorgeom::is_convex(poly<S>{v2<S>(S(0), S(0)), v2<S>(S(2), S(0)), v2<S>(S(1), S(0)),
-                                           v2<S>(S(1), S(1))}));
+  EXPECT_FALSE(doorgeom::is_convex(
+      poly<S>{v2<S>(S(0), S(0)), v2<S>(S(2), S(0)), v2<S>(S(1), S(0)), v2<S>(S(1), S(1))}));
   // No area.
   EXPECT_FALSE(doorgeom::is_convex(poly<S>{}));
   EXPECT_FALSE(doorgeom::is_convex(poly<S>{v2<S>(S(0), S(0)), v2<S>(S(1), S(0))}));
-  EXPECT_FALSE(doorgeom::is_convex(poly<S>{v2<S>(S(0), S(0)), v2<S>(S(1), S(0)), v2<S>(S(3), S(0))}));
+  EXPECT_FALSE(
+      doorgeom::is_convex(poly<S>{v2<S>(S(0), S(0)), v2<S>(S(1), S(0)), v2<S>(S(3), S(0))}));
   EXPECT_FALSE(doorgeom::is_convex(poly<S>(3, v2<S>(S(1), S(1)))));
-  EXPECT_FALSE(doorgeom::is_convex(poly<S>{v2<S>(S(0), S(0)), v2<S>(S(1), S(0)),
-                                           v2<S>(TestFixture::nan(), S(1))}));
+  EXPECT_FALSE(doorgeom::is_convex(
+      poly<S>{v2<S>(S(0), S(0)), v2<S>(S(1), S(0)), v2<S>(TestFixture::nan(), S(1))}));
   // Random convex polygons are convex.
   doorgeom::random_engine rng(41);
   for (int i = 0; i < 200; ++i) {
     const auto p = random_convex<S>(rng, 3 + rng.uniform_index(4));
     S shortest = std::numeric_limits<S>::max();
-    for (std::size_t e = 0; e < p.size(); ++e) shortest = std::min(shortest, (p[(e + 1) % p.size()] - p[e]).norm());
+    for (std::size_t e = 0; e < p.size(); ++e)
+      shortest = std::min(shortest, (p[(e + 1) % p.size()] - p[e]).norm());
     if (shortest > S(1e-2)) {
       EXPECT_TRUE(doorgeom::is_convex(p)) << "polygon " << i;
     }
@@ -252,9 +254,9 @@ TYPED_TEST(core_polygon, contains_nothing_without_area) {
 TYPED_TEST(core_polygon, convex_hull_cases) {
   using S = TypeParam;
   // Square with interior, duplicate and edge-collinear points, in scrambled order.
-  const poly<S> pts{v2<S>(S(1), S(1)), v2<S>(S(0), S(0)), v2<S>(S(2), S(2)), v2<S>(S(2), S(0)),
-                    v2<S>(S(1), S(0)), v2<S>(S(0), S(2)), v2<S>(S(0), S(0)), v2<S>(S(0.5), S(1.5)),
-                    v2<S>(S(2), S(1))};
+  const poly<S> pts{v2<S>(S(1), S(1)), v2<S>(S(0), S(0)),     v2<S>(S(2), S(2)),
+                    v2<S>(S(2), S(0)), v2<S>(S(1), S(0)),     v2<S>(S(0), S(2)),
+                    v2<S>(S(0), S(0)), v2<S>(S(0.5), S(1.5)), v2<S>(S(2), S(1))};
   const poly<S> h = doorgeom::convex_hull(pts);
   ASSERT_EQ(h.size(), 4u);
   EXPECT_GT(doorgeom::signed_area(h), S(0));  // positive orientation
@@ -285,7 +287,8 @@ TYPED_TEST(core_polygon, convex_hull_of_random_points_contains_them) {
   for (int trial = 0; trial < 50; ++trial) {
     poly<S> pts;
     const std::size_t n = 3 + rng.uniform_index(60);
-    for (std::size_t i = 0; i < n; ++i) pts.emplace_back(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)));
+    for (std::size_t i = 0; i < n; ++i)
+      pts.emplace_back(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)));
     const poly<S> h = doorgeom::convex_hull(pts);
     ASSERT_GE(h.size(), 3u) << "trial " << trial;
     EXPECT_TRUE(doorgeom::is_convex(h)) << "trial " << trial;
@@ -296,7 +299,8 @@ TYPED_TEST(core_polygon, convex_hull_of_random_points_contains_them) {
       if (!inside)
         for (std::size_t e = 0; e < h.size(); ++e) {
           const v2<S> a = h[e], b = h[(e + 1) % h.size()];
-          inside = inside || std::abs(doorgeom::cross2<S>(b - a, p - a)) <= S(8) * TestFixture::tol();
+          inside =
+              inside || std::abs(doorgeom::cross2<S>(b - a, p - a)) <= S(8) * TestFixture::tol();
         }
       EXPECT_TRUE(inside) << "trial " << trial;
     }
@@ -339,16 +343,16 @@ TYPED_TEST(core_polygon, order_quad_degenerate) {
                     v2<S>(S(0), S(4))};
   EXPECT_EQ(doorgeom::order_quad(nan, out), 3u);
   // Coincident corners.
-  EXPECT_EQ(doorgeom::order_quad(quad<S>{v2<S>(S(1), S(2)), v2<S>(S(1), S(2)), v2<S>(S(1), S(2)),
-                                         v2<S>(S(1), S(2))},
-                                 out),
-            1u);
+  EXPECT_EQ(
+      doorgeom::order_quad(
+          quad<S>{v2<S>(S(1), S(2)), v2<S>(S(1), S(2)), v2<S>(S(1), S(2)), v2<S>(S(1), S(2))}, out),
+      1u);
   for (const auto& c : out) EXPECT_EQ(c, v2<S>(S(1), S(2)));
   // Collinear corners: the two extremes.
-  EXPECT_EQ(doorgeom::order_quad(quad<S>{v2<S>(S(1), S(0)), v2<S>(S(3), S(0)), v2<S>(S(0), S(0)),
-                                         v2<S>(S(2), S(0))},
-                                 out),
-            2u);
+  EXPECT_EQ(
+      doorgeom::order_quad(
+          quad<S>{v2<S>(S(1), S(0)), v2<S>(S(3), S(0)), v2<S>(S(0), S(0)), v2<S>(S(2), S(0))}, out),
+      2u);
   EXPECT_EQ(out[0], v2<S>(S(0), S(0)));
   EXPECT_EQ(out[1], v2<S>(S(3), S(0)));
   // All corners non-finite: zero hull, zero corners.
@@ -423,14 +427,16 @@ TYPED_TEST(core_polygon, intersect_convex_triangle_and_hexagon) {
 TYPED_TEST(core_polygon, iou_hand_values) {
   using S = TypeParam;
   const poly<S> a = rect<S>(0, 0, 1, 1);
-  EXPECT_NEAR(doorgeom::iou(a, a), S(1), TestFixture::tol());                         // identical
-  EXPECT_NEAR(doorgeom::iou(a, reversed(a)), S(1), TestFixture::tol());               // orientation
-  EXPECT_EQ(doorgeom::iou(a, rect<S>(3, 3, 4, 4)), S(0));                             // disjoint
-  EXPECT_EQ(doorgeom::iou(a, rect<S>(1, 0, 2, 1)), S(0));                             // adjacent
+  EXPECT_NEAR(doorgeom::iou(a, a), S(1), TestFixture::tol());            // identical
+  EXPECT_NEAR(doorgeom::iou(a, reversed(a)), S(1), TestFixture::tol());  // orientation
+  EXPECT_EQ(doorgeom::iou(a, rect<S>(3, 3, 4, 4)), S(0));                // disjoint
+  EXPECT_EQ(doorgeom::iou(a, rect<S>(1, 0, 2, 1)), S(0));                // adjacent
   EXPECT_NEAR(doorgeom::iou(a, rect<S>(0.5, 0, 1.5, 1)), S(1) / S(3), TestFixture::tol());  // half
-  EXPECT_NEAR(doorgeom::iou(a, rect<S>(0.25, 0.25, 0.75, 0.75)), S(0.25), TestFixture::tol());  // nested
+  EXPECT_NEAR(doorgeom::iou(a, rect<S>(0.25, 0.25, 0.75, 0.75)), S(0.25),
+              TestFixture::tol());  // nested
   EXPECT_NEAR(doorgeom::iou(rect<S>(0.25, 0.25, 0.75, 0.75), a), S(0.25), TestFixture::tol());
-  EXPECT_NEAR(doorgeom::iou(a, rect<S>(0, 0, 1, 2)), S(0.5), TestFixture::tol());  // nested, sharing edges
+  EXPECT_NEAR(doorgeom::iou(a, rect<S>(0, 0, 1, 2)), S(0.5),
+              TestFixture::tol());  // nested, sharing edges
   // Empty and zero-area polygons: 0 (never NaN).
   EXPECT_EQ(doorgeom::iou(a, poly<S>{}), S(0));
   EXPECT_EQ(doorgeom::iou(poly<S>{}, poly<S>{}), S(0));
@@ -464,7 +470,8 @@ TYPED_TEST(core_polygon, quad_iou_hand_values_and_corner_order) {
     EXPECT_NEAR(doorgeom::iou(p, bow), S(1) / S(3), TestFixture::tol());
   } while (std::next_permutation(perm.begin(), perm.end()));
   // Nested.
-  EXPECT_NEAR(doorgeom::iou(a, to_quad(rect<S>(0.25, 0.25, 0.75, 0.75))), S(0.25), TestFixture::tol());
+  EXPECT_NEAR(doorgeom::iou(a, to_quad(rect<S>(0.25, 0.25, 0.75, 0.75))), S(0.25),
+              TestFixture::tol());
   // Degenerate quads: all collinear, all coincident, all NaN: 0.
   const quad<S> flat{v2<S>(S(0), S(0)), v2<S>(S(1), S(0)), v2<S>(S(2), S(0)), v2<S>(S(3), S(0))};
   EXPECT_EQ(doorgeom::iou(flat, flat), S(0));
@@ -511,7 +518,8 @@ TYPED_TEST(core_polygon, iou_scale_invariance_near_1e_minus6_and_1e6) {
     const double ref = double(doorgeom::iou(p, q));
     for (const double k : {1e-6, 1e6}) {
       const poly<S> ps = transformed<S>(p, k, 0, 0), qs = transformed<S>(q, k, 0, 0);
-      EXPECT_NEAR(double(doorgeom::iou(ps, qs)), ref, TestFixture::loose()) << "pair " << i << " k " << k;
+      EXPECT_NEAR(double(doorgeom::iou(ps, qs)), ref, TestFixture::loose())
+          << "pair " << i << " k " << k;
       EXPECT_NEAR(double(doorgeom::iou(to_quad(ps), to_quad(qs))), ref, TestFixture::loose())
           << "pair " << i << " k " << k;
     }
@@ -593,10 +601,13 @@ TYPED_TEST(core_polygon, union_area_scale_invariance) {
       return transformed<S>(rect<double>(x0, y0, x1, y1), k, 0, 0);
     };
     const double u = k * k;
-    EXPECT_NEAR(double(doorgeom::union_area(P{r(0, 0, 1, 1), r(0.5, 0.5, 1.5, 1.5)})) / u, 1.75, 1e-5) << k;
+    EXPECT_NEAR(double(doorgeom::union_area(P{r(0, 0, 1, 1), r(0.5, 0.5, 1.5, 1.5)})) / u, 1.75,
+                1e-5)
+        << k;
     EXPECT_NEAR(double(doorgeom::union_area(P{r(0, 0, 1, 1), r(1, 0, 2, 1)})) / u, 2.0, 1e-5) << k;
     EXPECT_NEAR(double(doorgeom::union_area(P{r(0, 0, 1, 1), r(0, 0, 1, 1)})) / u, 1.0, 1e-5) << k;
-    EXPECT_NEAR(double(doorgeom::union_area(P{r(0, 0, 1, 1), r(0, 0, 0.5, 0.5)})) / u, 1.0, 1e-5) << k;
+    EXPECT_NEAR(double(doorgeom::union_area(P{r(0, 0, 1, 1), r(0, 0, 0.5, 0.5)})) / u, 1.0, 1e-5)
+        << k;
   }
   // Door-sized polygons far from the origin (double only has the precision for that).
   if (std::is_same<S, double>::value) {
@@ -634,7 +645,8 @@ TYPED_TEST(core_polygon, union_area_matches_a_fine_raster) {
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<poly<S>> ps;
     const std::size_t n = 2 + rng.uniform_index(4);
-    for (std::size_t i = 0; i < n; ++i) ps.push_back(random_convex<S>(rng, 3 + rng.uniform_index(4), 1.0));
+    for (std::size_t i = 0; i < n; ++i)
+      ps.push_back(random_convex<S>(rng, 3 + rng.uniform_index(4), 1.0));
     const double raster = union_by_scanlines(ps, -2.5, 2.5, 4000);
     const double exact = double(doorgeom::union_area(ps));
     EXPECT_NEAR(exact, raster, 1e-4 * std::max(1.0, exact)) << "trial " << trial;

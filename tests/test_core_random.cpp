@@ -23,8 +23,8 @@ using doorgeom::random_engine;
 
 // Pearson's chi-square statistic of observed counts against equal expected counts.
 double chi_square_uniform(const std::vector<std::uint64_t>& counts) {
-  const double total = static_cast<double>(std::accumulate(counts.begin(), counts.end(),
-                                                           std::uint64_t{0}));
+  const double total =
+      static_cast<double>(std::accumulate(counts.begin(), counts.end(), std::uint64_t{0}));
   const double expected = total / static_cast<double>(counts.size());
   double chi2 = 0;
   for (const auto c : counts) {
@@ -107,7 +107,8 @@ TEST(core_random, satisfies_uniform_random_bit_generator) {
   std::iota(v.begin(), v.end(), 0);
   random_engine r(1);
   std::shuffle(v.begin(), v.end(), r);  // usable with <algorithm>
-  EXPECT_TRUE(std::is_permutation(v.begin(), v.end(), std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}.begin()));
+  EXPECT_TRUE(std::is_permutation(v.begin(), v.end(),
+                                  std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}.begin()));
 }
 
 TEST(core_random, uniform_index_golden_values) {

@@ -171,7 +171,7 @@ TYPED_TEST(core_segment, angle_between_is_orientation_free) {
   EXPECT_NEAR(doorgeom::angle_between(h, d), pi / 4, tol);
   EXPECT_NEAR(doorgeom::angle_between(h, seg(d.b, d.a)), pi / 4, tol);
   EXPECT_NEAR(doorgeom::angle_between(h, seg(S(0), S(0), S(-1), S(1))), pi / 4, tol);  // 135 deg
-  EXPECT_NEAR(doorgeom::angle_between(h, seg(S(9), S(1), S(-3), S(1))), S(0), tol);    // antiparallel
+  EXPECT_NEAR(doorgeom::angle_between(h, seg(S(9), S(1), S(-3), S(1))), S(0), tol);  // antiparallel
   // Accurate for tiny angles (atan2 form): 1e-6 rad, not lost to acos rounding.
   const S small = S(1e-6);
   EXPECT_NEAR(doorgeom::angle_between(h, seg(S(0), S(0), std::cos(small), std::sin(small))), small,
@@ -244,9 +244,10 @@ TYPED_TEST(core_segment, projection_interval_and_overlap) {
   EXPECT_NEAR(doorgeom::overlap_along(s, t, v2(S(0), S(1))), S(-4), tol);
   // Along the diagonal.
   const S r = std::sqrt(S(0.5));
-  EXPECT_NEAR(doorgeom::overlap_along(typename TestFixture::seg_t(S(0), S(0), S(2), S(2)),
-                                      typename TestFixture::seg_t(S(1), S(1), S(3), S(3)), v2(r, r)),
-              std::sqrt(S(2)), tol);
+  EXPECT_NEAR(
+      doorgeom::overlap_along(typename TestFixture::seg_t(S(0), S(0), S(2), S(2)),
+                              typename TestFixture::seg_t(S(1), S(1), S(3), S(3)), v2(r, r)),
+      std::sqrt(S(2)), tol);
 }
 
 TYPED_TEST(core_segment, collinearity) {
@@ -255,7 +256,8 @@ TYPED_TEST(core_segment, collinearity) {
   const seg s(S(0), S(0), S(10), S(0));
   const S deg = doorgeom::constants<S>::deg_to_rad();
   EXPECT_TRUE(doorgeom::collinear(s, seg(S(12), S(0.1), S(20), S(0.2)), S(2) * deg, S(0.5)));
-  EXPECT_TRUE(doorgeom::collinear(s, seg(S(20), S(0), S(12), S(0)), S(0), S(0)));  // exact, reversed
+  EXPECT_TRUE(
+      doorgeom::collinear(s, seg(S(20), S(0), S(12), S(0)), S(0), S(0)));  // exact, reversed
   EXPECT_TRUE(doorgeom::collinear(s, s, S(0), S(0)));
   // Parallel but offset: distance fails.
   EXPECT_FALSE(doorgeom::collinear(s, seg(S(0), S(3), S(10), S(3)), S(2) * deg, S(0.5)));

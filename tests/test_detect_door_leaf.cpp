@@ -52,7 +52,7 @@ TEST(detect_door_leaf, finds_a_framed_leaf_with_its_handle_paper_preset) {
 
 TEST(detect_door_leaf, full_leaf_with_floor_improved_preset) {
   doorgeom_test::door_scene s;  // camera 1.0 m high: the whole leaf and the floor in view
-  s.distance = 2.6f;             // the 4 cm recess exceeds the improved slab (1.5 cm + 2.9e-3 z^2)
+  s.distance = 2.6f;            // the 4 cm recess exceeds the improved slab (1.5 cm + 2.9e-3 z^2)
   s.noise_scale = 0.5f;
   const auto cloud = s.render();
   const auto res = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::improved());
@@ -86,7 +86,8 @@ TEST(detect_door_leaf, flush_leaf_ends_at_the_casing_step) {
   EXPECT_NEAR(d.corners[0].x(), s.door_x, 0.03f);
   EXPECT_NEAR(d.corners[1].x(), s.door_x + s.door_width, 0.03f);
   EXPECT_FALSE(with.doors.empty());
-  EXPECT_GT(without.candidates[0].width, s.door_width + 0.05) << "the casing is taken into the leaf";
+  EXPECT_GT(without.candidates[0].width, s.door_width + 0.05)
+      << "the casing is taken into the leaf";
 }
 
 // A glass inlay (no depth) whose hole joins the handle's shadow: the joined hole is far too large
@@ -186,7 +187,8 @@ TEST(detect_door_leaf, no_handle_no_door_and_plain_wall) {
   EXPECT_FALSE(r1.candidates[0].has_handle);
   EXPECT_LE(r1.candidates[0].confidence, 0.5 + 1e-9);
   s.door = false;
-  EXPECT_TRUE(doorgeom::detect_door_leaves(s.render().view(), door_leaf_params::paper()).doors.empty());
+  EXPECT_TRUE(
+      doorgeom::detect_door_leaves(s.render().view(), door_leaf_params::paper()).doors.empty());
 }
 
 TEST(detect_door_leaf, threshold_and_ignored_measures) {
@@ -204,36 +206,43 @@ TEST(detect_door_leaf, threshold_and_ignored_measures) {
   ASSERT_FALSE(q.candidates.empty());
   const auto& d = q.candidates[0];
   EXPECT_TRUE(std::isnan(d.ratings[2]));
-  EXPECT_NEAR(d.confidence, (d.ratings[0] + d.ratings[1] + d.ratings[6] + d.ratings[7]) / 4.0, 1e-12);
+  EXPECT_NEAR(d.confidence, (d.ratings[0] + d.ratings[1] + d.ratings[6] + d.ratings[7]) / 4.0,
+              1e-12);
 }
 
 TEST(detect_door_leaf, bad_input_is_well_defined) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  std::vector<V> all_nan(640 * 480, V(nan, nan, nan)), single = {V(0, 0, 2)}, line, dup(5000, V(0.1f, 0.2f, 2.0f));
+  std::vector<V> all_nan(640 * 480, V(nan, nan, nan)), single = {V(0, 0, 2)}, line,
+                                                       dup(5000, V(0.1f, 0.2f, 2.0f));
   for (int i = 0; i < 5000; ++i) line.push_back(V(0.001f * i, 0, 2));
   auto no_planes = [] {  // a sphere of radius 0.5: curved everywhere
     std::vector<V> p;
     for (int i = 0; i < 100; ++i)
       for (int j = 0; j < 100; ++j) {
         const float th = 3.14159f * (i + 0.5f) / 100, ph = 6.28318f * j / 100;
-        p.push_back(V(0.5f * std::sin(th) * std::cos(ph), 0.5f * std::cos(th), 3.0f + 0.5f * std::sin(th) * std::sin(ph)));
+        p.push_back(V(0.5f * std::sin(th) * std::cos(ph), 0.5f * std::cos(th),
+                      3.0f + 0.5f * std::sin(th) * std::sin(ph)));
       }
     return p;
   }();
   for (const auto* pts : {&all_nan, &single, &line, &dup, &no_planes}) {
-    const auto r = doorgeom::detect_door_leaves(doorgeom::make_cloud_view(*pts, pts == &all_nan ? 640 : 0, pts == &all_nan ? 480 : 0));
+    const auto r = doorgeom::detect_door_leaves(
+        doorgeom::make_cloud_view(*pts, pts == &all_nan ? 640 : 0, pts == &all_nan ? 480 : 0));
     EXPECT_TRUE(r.doors.empty());
   }
   EXPECT_TRUE(doorgeom::detect_door_leaves(doorgeom::cloud_view()).doors.empty());
   auto p = door_leaf_params::paper();
   p.voxel.leaf_size = 0.0f;
-  EXPECT_THROW((void)doorgeom::detect_door_leaves(doorgeom::make_cloud_view(dup), p), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::detect_door_leaves(doorgeom::make_cloud_view(dup), p),
+               doorgeom::invalid_argument);
   p = door_leaf_params::paper();
   p.growing.radius = 1.0f;  // larger than the normals' radius
-  EXPECT_THROW((void)doorgeom::detect_door_leaves(doorgeom::make_cloud_view(dup), p), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::detect_door_leaves(doorgeom::make_cloud_view(dup), p),
+               doorgeom::invalid_argument);
   p = door_leaf_params::paper();
   p.up = V::Zero();
-  EXPECT_THROW((void)doorgeom::detect_door_leaves(doorgeom::make_cloud_view(dup), p), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::detect_door_leaves(doorgeom::make_cloud_view(dup), p),
+               doorgeom::invalid_argument);
 }
 
 TEST(detect_door_leaf, workspace_reuse_gives_identical_results_without_growth) {
@@ -291,7 +300,8 @@ TEST(detect_door_leaf, two_detectors_run_concurrently_on_one_cloud) {
         EXPECT_EQ(o.candidates[c].confidence, ref[k].candidates[c].confidence);
         EXPECT_EQ(o.candidates[c].width, ref[k].candidates[c].width);
         EXPECT_EQ(o.candidates[c].height, ref[k].candidates[c].height);
-        for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(o.candidates[c].corners[j], ref[k].candidates[c].corners[j]);
+        for (std::size_t j = 0; j < 4; ++j)
+          EXPECT_EQ(o.candidates[c].corners[j], ref[k].candidates[c].corners[j]);
         EXPECT_EQ(o.candidates[c].ratings, ref[k].candidates[c].ratings);
       }
     }
@@ -301,7 +311,8 @@ TEST(detect_door_leaf, two_detectors_run_concurrently_on_one_cloud) {
 TEST(detect_door_leaf, unorganized_view_of_the_same_points) {
   const auto cloud = near_scene().render();
   const auto org = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::paper());
-  const auto flat = doorgeom::detect_door_leaves(doorgeom::make_cloud_view(cloud.points), door_leaf_params::paper());
+  const auto flat = doorgeom::detect_door_leaves(doorgeom::make_cloud_view(cloud.points),
+                                                 door_leaf_params::paper());
   ASSERT_EQ(org.doors.size(), flat.doors.size());
   if (!org.doors.empty()) {
     EXPECT_EQ(org.doors[0].confidence, flat.doors[0].confidence);
@@ -322,7 +333,8 @@ TEST(detect_door_leaf, office1_real_cloud) {
   EXPECT_NEAR(c.z(), 5.12f, 0.1f);
   EXPECT_GE(d.confidence, 0.8);
   EXPECT_GE(d.width, 0.8);
-  EXPECT_LE(d.width, 1.0);  // the frame's depth step ends the leaf (leaf_edge_step); 1.047 m without
+  EXPECT_LE(d.width,
+            1.0);  // the frame's depth step ends the leaf (leaf_edge_step); 1.047 m without
   EXPECT_GE(d.height, 1.9);
   EXPECT_LE(d.height, 2.15);
 }

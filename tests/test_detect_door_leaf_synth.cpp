@@ -24,7 +24,8 @@ TEST(detect_door_leaf_synth, reduced_table_two_floors) {
   ro.images = false;
   for (int type = 0; type < 15; ++type)
     for (int pos : {2, 4}) {  // 0.9 m at +20 deg, 1.4 m head-on
-      const std::size_t c = static_cast<std::size_t>(type < 12 ? type * 7 + pos : 84 + (type - 12) * 7 + pos);
+      const std::size_t c =
+          static_cast<std::size_t>(type < 12 ? type * 7 + pos : 84 + (type - 12) * 7 + pos);
       const auto f = doorgeom::synth::render(doorgeom::synth::presets::door_leaf_3d(1, c), ro);
       for (int k = 0; k < 2; ++k) {
         const bool det = !doorgeom::detect_door_leaves(f.cloud.view(), params[k], ws).doors.empty();

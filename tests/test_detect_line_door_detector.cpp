@@ -78,8 +78,8 @@ TEST(detect_line_door, delta_rewards_a_head_line_that_reaches_the_corners) {
 
 TEST(detect_line_door, fire_cabinet_without_interrupted_skirting_gets_no_extra_score) {
   frame f;
-  f.door(250, 350, 150, 300, false);     // a cabinet: verticals do not reach the floor
-  f.add(seg(0, 420, W - 1, 420));        // continuous skirting under it
+  f.door(250, 350, 150, 300, false);  // a cabinet: verticals do not reach the floor
+  f.add(seg(0, 420, W - 1, 420));     // continuous skirting under it
   dg::line_door_params p;
   p.length_thres_ratio = 0.2;
   const auto r = f.detect(p);
@@ -102,8 +102,8 @@ TEST(detect_line_door, head_line_below_fill_ratio_threshold_gives_no_door) {
 TEST(detect_line_door, overlapping_candidates_keep_the_higher_score) {
   frame f;
   f.door(250, 350, 60, 420);
-  f.add(seg(290, 65, 290, 410));          // an inner vertical (a glass panel's edge, say) ...
-  f.add(seg(295, 60, 345, 60), false);    // ... and a head-line fragment above it
+  f.add(seg(290, 65, 290, 410));        // an inner vertical (a glass panel's edge, say) ...
+  f.add(seg(295, 60, 345, 60), false);  // ... and a head-line fragment above it
   // Candidate (290, 350) scores Delta = 1 - 5/60 and overlaps the door: it must go.
   const auto r = f.detect();
   ASSERT_EQ(r.doors.size(), 1u);
@@ -114,7 +114,7 @@ TEST(detect_line_door, overlapping_candidates_keep_the_higher_score) {
 
 TEST(detect_line_door, short_doors_are_filtered_relative_to_the_best) {
   frame f;
-  f.door(100, 200, 40, 440);  // height 400
+  f.door(100, 200, 40, 440);   // height 400
   f.door(400, 470, 180, 380);  // height 200 < 0.6 * 400
   dg::line_door_params p;
   p.length_thres_ratio = 0.1;
@@ -137,16 +137,15 @@ TEST(detect_line_door, broken_verticals_are_merged_first) {
   EXPECT_TRUE(f.detect(p).doors.empty());
 }
 
-
 TEST(detect_line_door, head_by_delta_prefers_the_head_line_that_reaches_the_corners) {
   // Two head candidates: the leaf's head (FR 0.9, reaches both corners) and a casing top 5 px
   // above (FR 1.0, its segment starts 40 px short of the left corner: Delta 0.6).
   frame f;
   f.add(seg(250, 60, 250, 420));
   f.add(seg(350, 60, 350, 420));
-  f.add(seg(250, 60, 340, 60));  // edge drawn over 90 % of the head ...
+  f.add(seg(250, 60, 340, 60));               // edge drawn over 90 % of the head ...
   f.segments.back() = seg(250, 60, 350, 60);  // ... the segment spans it all
-  f.add(seg(250, 55, 350, 55));  // the casing's edge fully drawn ...
+  f.add(seg(250, 55, 350, 55));               // the casing's edge fully drawn ...
   f.segments.back() = seg(290, 55, 350, 55);  // ... its segment only from x = 290
   dg::line_door_params p;
   p.merge_verticals = false;
@@ -188,7 +187,8 @@ TEST(detect_line_door, merge_others_joins_a_broken_head_line) {
 TEST(detect_line_door, degenerate_inputs_give_empty_results) {
   auto all_rules = dg::line_door_params::improved();
   all_rules.bottom_evidence = all_rules.foot_line_evidence = true;
-  for (const auto& p : {dg::line_door_params::paper(), dg::line_door_params::improved(), all_rules}) {
+  for (const auto& p :
+       {dg::line_door_params::paper(), dg::line_door_params::improved(), all_rules}) {
     frame empty;
     EXPECT_TRUE(empty.detect(p).doors.empty());
     frame one;
@@ -204,8 +204,10 @@ TEST(detect_line_door, degenerate_inputs_give_empty_results) {
     // A 1-pixel-wide and a 0x0 frame.
     const dg::image<std::uint8_t> thin(1, 480, 255), none;
     const std::vector<seg> s{seg(0, 10, 0, 400), seg(0, 10, 0, 10)};
-    EXPECT_TRUE(dg::detect_line_doors(s, dg::image_view<const std::uint8_t>(thin.view()), p).doors.empty());
-    EXPECT_TRUE(dg::detect_line_doors(s, dg::image_view<const std::uint8_t>(none.view()), p).doors.empty());
+    EXPECT_TRUE(
+        dg::detect_line_doors(s, dg::image_view<const std::uint8_t>(thin.view()), p).doors.empty());
+    EXPECT_TRUE(
+        dg::detect_line_doors(s, dg::image_view<const std::uint8_t>(none.view()), p).doors.empty());
   }
 }
 
@@ -220,7 +222,8 @@ TEST(detect_line_door, doors_touching_the_border_are_handled) {
   for (const auto& p : {dg::line_door_params::improved(), all_rules}) {
     const auto q = f.detect(p);
     ASSERT_EQ(q.doors.size(), 1u);
-    for (const auto& c : q.doors[0].corners) EXPECT_TRUE(std::isfinite(c.x()) && std::isfinite(c.y()));
+    for (const auto& c : q.doors[0].corners)
+      EXPECT_TRUE(std::isfinite(c.x()) && std::isfinite(c.y()));
   }
 }
 
@@ -407,14 +410,17 @@ dg::vec2<double> project60(double x, double y, double z) {
 
 TEST(detect_line_door, corrected_aspect_recovers_a_rectangle_seen_at_an_angle) {
   // A 0.9 m x 2.0 m leaf (aspect 2.22) on a wall turned 60 degrees from the image plane.
-  const double c = std::cos(60.0 * dg::constants<double>::deg_to_rad()), s = std::sin(60.0 * dg::constants<double>::deg_to_rad());
+  const double c = std::cos(60.0 * dg::constants<double>::deg_to_rad()),
+               s = std::sin(60.0 * dg::constants<double>::deg_to_rad());
   const double x0 = -0.6, z0 = 3.0, y_top = -1.2, y_bot = 0.8;
   const dg::quad<double> q{{project60(x0, y_top, z0), project60(x0 + 0.9 * c, y_top, z0 + 0.9 * s),
-                            project60(x0 + 0.9 * c, y_bot, z0 + 0.9 * s), project60(x0, y_bot, z0)}};
+                            project60(x0 + 0.9 * c, y_bot, z0 + 0.9 * s),
+                            project60(x0, y_bot, z0)}};
   const double hfov = 60.0 * dg::constants<double>::deg_to_rad();
   EXPECT_NEAR(dg::detail::corrected_aspect(q, W, H, hfov), 2.0 / 0.9, 1e-6);
   // The image quadrilateral itself is far narrower: the correction matters.
-  const double img = ((q[3] - q[0]).norm() + (q[2] - q[1]).norm()) / ((q[1] - q[0]).norm() + (q[2] - q[3]).norm());
+  const double img =
+      ((q[3] - q[0]).norm() + (q[2] - q[1]).norm()) / ((q[1] - q[0]).norm() + (q[2] - q[3]).norm());
   EXPECT_GT(img, 3.3);
   // Fronto-parallel: the image's own ratio.
   const dg::quad<double> r{{{100, 50}, {200, 50}, {200, 300}, {100, 300}}};
@@ -480,8 +486,8 @@ struct box_scene {
   dg::line_door_result<double> detect(const dg::line_door_params& p) const {
     dg::line_door_workspace<double> ws;
     dg::line_door_result<double> out;
-    dg::detect_line_doors(f.segments, dg::image_view<const std::uint8_t>(f.edges.view()), W, H, p, ws, out,
-                          dg::image_view<const std::uint8_t>(gray.view()));
+    dg::detect_line_doors(f.segments, dg::image_view<const std::uint8_t>(f.edges.view()), W, H, p,
+                          ws, out, dg::image_view<const std::uint8_t>(gray.view()));
     return out;
   }
 };

@@ -3,10 +3,10 @@
 // rules in synth/score_doors.hpp), on held-out seed 1 (doorgeom's improved defaults were chosen on
 // seed 7). Two sets: corridor_door_views (the camera aimed at a closed door; 40 frames, 22
 // in-scope doors) and the corridor_lines itself (120 frames, 15 in-scope doors: most of
-// its doors are open, cut by the border or narrower than 0.05 W). The full-set figures (300 frames each) are in
-// the README (`doorgeom eval lines`); these reduced sets guard against regressions with floors a
-// little under what they measure. Both the paper's preset and doorgeom's improved defaults run;
-// each frame is rendered once.
+// its doors are open, cut by the border or narrower than 0.05 W). The full-set figures (300 frames
+// each) are in the README (`doorgeom eval lines`); these reduced sets guard against regressions
+// with floors a little under what they measure. Both the paper's preset and doorgeom's improved
+// defaults run; each frame is rendered once.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -92,9 +92,9 @@ TEST(detect_line_door_quality, corridor_lines_improved_beats_paper_precision) {
   const auto pap = run("corridor_lines", kCorridor, dg::line_door_params::paper(), "paper");
   EXPECT_EQ(imp.counts.true_positives + imp.counts.false_negatives, 15u);
   const auto a = imp.counts.scores(), b = pap.counts.scores();
-  EXPECT_GE(a.recall, 0.6);      // measured 0.733 (11 of 15)
-  EXPECT_GE(a.precision, 0.90);  // measured 1.000 (11 of 11)
-  EXPECT_GE(b.recall, 0.73);     // measured 0.800 (12 of 15)
+  EXPECT_GE(a.recall, 0.6);                                             // measured 0.733 (11 of 15)
+  EXPECT_GE(a.precision, 0.90);                                         // measured 1.000 (11 of 11)
+  EXPECT_GE(b.recall, 0.73);                                            // measured 0.800 (12 of 15)
   EXPECT_LE(double(imp.distractor_fp), 0.05 * double(imp.detections));  // measured 0 of 32
   EXPECT_GT(a.precision, b.precision + 0.5);  // measured 1.000 against 0.235
 }
@@ -122,8 +122,9 @@ TEST(detect_line_door_quality, floor_standing_fire_cabinets_are_not_taken_for_do
       *s += dg::synth::score_doors(q, f.truth, f.gray.width(), f.gray.height());
     }
   }
-  std::printf("fire-cabinet frames: distractor FP %zu without the rule, %zu with it; TP %zu / %zu\n",
-              off.distractor_fp, on.distractor_fp, off.counts.true_positives, on.counts.true_positives);
+  std::printf(
+      "fire-cabinet frames: distractor FP %zu without the rule, %zu with it; TP %zu / %zu\n",
+      off.distractor_fp, on.distractor_fp, off.counts.true_positives, on.counts.true_positives);
   EXPECT_GE(off.distractor_fp, 7u);  // measured 8
   // measured 1 with the front end the rule was chosen on (LSD scale 0.8, Canny 50 / 150; frame
   // 288: LSD misses one side of its window), 2 with the improved front end (scale 1, 25 / 75),

@@ -5,9 +5,9 @@
 // is absent. The figures are printed for the README; the floors guard against regressions.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <cstdlib>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -93,7 +93,8 @@ TEST(detect_line_door_real, mcindoor_doors) {
   for (const bool paper : {true, false}) {
     const char* name = paper ? "paper" : "improved";
     const auto p = paper ? dg::line_door_params::paper() : dg::line_door_params::improved();
-    const auto fp = paper ? dg::line_door_frontend_params::paper() : dg::line_door_frontend_params{};
+    const auto fp =
+        paper ? dg::line_door_frontend_params::paper() : dg::line_door_frontend_params{};
     std::size_t images = 0;
     const auto c = run(dir, p, fp, images);
     const auto s = c.scores();

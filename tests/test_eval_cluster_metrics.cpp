@@ -31,7 +31,8 @@ TEST(eval_cluster_metrics, pairs_of) {
   EXPECT_EQ(doorgeom::detail::pairs_of(5), 10u);
   EXPECT_EQ(doorgeom::detail::pairs_of(100000), 4999950000u);
   const std::vector<int> runs{1, 1, 1, 2, 3, 3};
-  EXPECT_EQ(doorgeom::detail::sum_pairs_of_runs(runs.begin(), runs.end(), [](int v) { return v; }), 4u);
+  EXPECT_EQ(doorgeom::detail::sum_pairs_of_runs(runs.begin(), runs.end(), [](int v) { return v; }),
+            4u);
 }
 
 TEST(eval_cluster_metrics, hand_computed_case) {

@@ -23,7 +23,9 @@ doorgeom::quad<S> rect_quad(double x0, double y0, double x1, double y1) {
   return {p[0], p[1], p[2], p[3]};
 }
 // A table entry as printed in the thesis: a percentage with one decimal.
-double pct(double v) { return std::round(v * 1000.0) / 10.0; }
+double pct(double v) {
+  return std::round(v * 1000.0) / 10.0;
+}
 
 template <class Scalar>
 class eval_area_metrics : public ::testing::Test {};
@@ -212,7 +214,8 @@ TYPED_TEST(eval_area_metrics, table_5_1_rows_from_geometry) {
   {  // Row 5.1a: 89.9% / 98.2% / 91.4% / 94.7%: shifted. With TP = 1: FP = 1/0.982 - 1,
      // FN = 1/0.914 - 1.
     const double fp = 1 / 0.982 - 1, fn = 1 / 0.914 - 1;
-    const auto s = doorgeom::area_metrics(P{rect<S>(fn, 0, 1 + fn + fp, 1)}, P{rect<S>(0, 0, 1 + fn, 1)});
+    const auto s =
+        doorgeom::area_metrics(P{rect<S>(fn, 0, 1 + fn + fp, 1)}, P{rect<S>(0, 0, 1 + fn, 1)});
     EXPECT_NEAR(s.tp_area, 1.0, 1e-5);
     EXPECT_NEAR(s.fp_area, fp, 1e-5);
     EXPECT_NEAR(s.fn_area, fn, 1e-5);
@@ -258,7 +261,8 @@ TYPED_TEST(eval_area_metrics, hand_cases) {
   EXPECT_NEAR(o.fp_area, 0.0, tol);
   EXPECT_NEAR(o.accuracy, 1.0, tol);
   // One prediction spanning two doors: TP 0.5 + 0.5, FP 1, FN 1.
-  const auto s = doorgeom::area_metrics(P{rect<S>(0.5, 0, 2.5, 1)}, P{rect<S>(0, 0, 1, 1), rect<S>(2, 0, 3, 1)});
+  const auto s = doorgeom::area_metrics(P{rect<S>(0.5, 0, 2.5, 1)},
+                                        P{rect<S>(0, 0, 1, 1), rect<S>(2, 0, 3, 1)});
   EXPECT_NEAR(s.tp_area, 1.0, tol);
   EXPECT_NEAR(s.fp_area, 1.0, tol);
   EXPECT_NEAR(s.fn_area, 1.0, tol);
@@ -268,9 +272,11 @@ TYPED_TEST(eval_area_metrics, hand_cases) {
   // Clockwise input is fine.
   auto cw = rect<S>(0.5, 0, 2.5, 1);
   std::reverse(cw.begin(), cw.end());
-  EXPECT_NEAR(doorgeom::area_metrics(P{cw}, P{rect<S>(0, 0, 1, 1), rect<S>(2, 0, 3, 1)}).accuracy, 1.0 / 3.0, tol);
+  EXPECT_NEAR(doorgeom::area_metrics(P{cw}, P{rect<S>(0, 0, 1, 1), rect<S>(2, 0, 3, 1)}).accuracy,
+              1.0 / 3.0, tol);
   // Degenerate predictions add nothing.
-  const auto g = doorgeom::area_metrics(P{doorgeom::polygon<S>{}, rect<S>(0, 0, 0, 5)}, P{rect<S>(0, 0, 1, 1)});
+  const auto g = doorgeom::area_metrics(P{doorgeom::polygon<S>{}, rect<S>(0, 0, 0, 5)},
+                                        P{rect<S>(0, 0, 1, 1)});
   EXPECT_EQ(g.precision, 1.0);
   EXPECT_EQ(g.recall, 0.0);
 }
@@ -280,7 +286,8 @@ TYPED_TEST(eval_area_metrics, quads_in_any_order_and_single_pair_is_iou) {
   using Q = std::vector<doorgeom::quad<S>>;
   auto pred = rect_quad<S>(0.5, 0, 2.5, 1);
   std::swap(pred[0], pred[1]);  // bow-tie order
-  const auto s = doorgeom::area_metrics(Q{pred}, Q{rect_quad<S>(0, 0, 1, 1), rect_quad<S>(2, 0, 3, 1)});
+  const auto s =
+      doorgeom::area_metrics(Q{pred}, Q{rect_quad<S>(0, 0, 1, 1), rect_quad<S>(2, 0, 3, 1)});
   EXPECT_NEAR(s.accuracy, 1.0 / 3.0, 1e-6);
   // For one prediction and one door, accuracy (eq. 5.4) is their IoU.
   doorgeom::random_engine rng(55);

@@ -51,8 +51,8 @@ TEST(image_canny, hysteresis_keeps_weak_pixels_connected_to_strong_ones) {
   for (int y = 20; y < 35; ++y)
     for (int x = 45; x < 60; ++x) img(x, y) = static_cast<std::uint8_t>(img(x, y) + 12);
   canny_params p;
-  p.low_threshold = 30;   // L1 Sobel of a 12-level step: 48
-  p.high_threshold = 100; // of a 60-level step: 240
+  p.low_threshold = 30;    // L1 Sobel of a 12-level step: 48
+  p.high_threshold = 100;  // of a 60-level step: 240
   const auto e = canny(img.view(), p);
   for (int y = 1; y < 39; ++y) EXPECT_TRUE(e(19, y) || e(20, y)) << "row " << y;
   for (int y = 22; y < 33; ++y) EXPECT_FALSE(e(44, y) || e(45, y)) << "row " << y;

@@ -15,11 +15,13 @@ TEST(image_gaussian, kernel_is_normalised_and_symmetric) {
     const auto g = gaussian_kernel(k, 0.0);
     ASSERT_EQ(g.size(), static_cast<std::size_t>(k));
     EXPECT_NEAR(std::accumulate(g.begin(), g.end(), 0.0), 1.0, 1e-12);
-    for (int i = 0; i < k; ++i) EXPECT_DOUBLE_EQ(g[static_cast<std::size_t>(i)], g[static_cast<std::size_t>(k - 1 - i)]);
+    for (int i = 0; i < k; ++i)
+      EXPECT_DOUBLE_EQ(g[static_cast<std::size_t>(i)], g[static_cast<std::size_t>(k - 1 - i)]);
   }
   // sigma <= 0: OpenCV's fixed kernels for 3, 5, 7 (the paper's 5x5 is the binomial one), the
   // size rule beyond.
-  EXPECT_EQ(gaussian_kernel(5, 0.0), (std::vector<double>{1 / 16.0, 4 / 16.0, 6 / 16.0, 4 / 16.0, 1 / 16.0}));
+  EXPECT_EQ(gaussian_kernel(5, 0.0),
+            (std::vector<double>{1 / 16.0, 4 / 16.0, 6 / 16.0, 4 / 16.0, 1 / 16.0}));
   EXPECT_NEAR(effective_sigma(gaussian_params{9, 0.0}), 0.3 * 3 + 0.8, 1e-12);
   const auto g9 = gaussian_kernel(9, 0.0);
   EXPECT_NEAR(g9[3] / g9[4], std::exp(-1.0 / (2 * 1.7 * 1.7)), 1e-12);
@@ -63,7 +65,8 @@ TEST(image_gaussian, uint8_fixed_point_matches_float_within_one_level) {
   image<std::uint8_t> img(64, 48);
   image<float> f(64, 48);
   for (int y = 0; y < 48; ++y)
-    for (int x = 0; x < 64; ++x) f(x, y) = img(x, y) = static_cast<std::uint8_t>((x * 37 + y * 91 + x * y) % 256);
+    for (int x = 0; x < 64; ++x)
+      f(x, y) = img(x, y) = static_cast<std::uint8_t>((x * 37 + y * 91 + x * y) % 256);
   const auto a = gaussian_blur<std::uint8_t>(img.view());
   const auto b = gaussian_blur<float>(f.view());
   for (int y = 0; y < 48; ++y)
@@ -110,6 +113,7 @@ TEST(image_gaussian, degenerate_sizes_and_checks) {
   EXPECT_EQ(gaussian_blur<std::uint8_t>(row.view(), {7, 0.0})(4, 0), 9);
   image<std::uint8_t> wrong(3, 3);
   gaussian_workspace ws;
-  EXPECT_THROW(gaussian_blur<std::uint8_t>(one.view(), wrong.view(), {}, ws), doorgeom::invalid_argument);
+  EXPECT_THROW(gaussian_blur<std::uint8_t>(one.view(), wrong.view(), {}, ws),
+               doorgeom::invalid_argument);
   EXPECT_THROW((void)gaussian_blur<std::uint8_t>(one.view(), {4, 1.0}), doorgeom::invalid_argument);
 }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -167,7 +167,8 @@ TEST(image_lsd, rejects_bad_parameters) {
   auto bad = [&](auto mutate) {
     lsd_params p;
     mutate(p);
-    EXPECT_THROW((void)detect_line_segments<std::uint8_t>(img.view(), p), doorgeom::invalid_argument);
+    EXPECT_THROW((void)detect_line_segments<std::uint8_t>(img.view(), p),
+                 doorgeom::invalid_argument);
   };
   bad([](lsd_params& p) { p.scale = 0; });
   bad([](lsd_params& p) { p.scale = 1.5; });
@@ -203,9 +204,10 @@ TEST(image_lsd, large_8000x8000_image) {
   image<std::uint8_t> img(n, n, 190);
   for (int y = 2000; y < 6000; ++y)
     for (int x = 1500; x < 6500; ++x) img(x, y) = 60;
-  const std::vector<segment2f> truth = {
-      {1499.5f, 1999.5f, 6499.5f, 1999.5f}, {6499.5f, 1999.5f, 6499.5f, 5999.5f},
-      {6499.5f, 5999.5f, 1499.5f, 5999.5f}, {1499.5f, 5999.5f, 1499.5f, 1999.5f}};
+  const std::vector<segment2f> truth = {{1499.5f, 1999.5f, 6499.5f, 1999.5f},
+                                        {6499.5f, 1999.5f, 6499.5f, 5999.5f},
+                                        {6499.5f, 5999.5f, 1499.5f, 5999.5f},
+                                        {1499.5f, 5999.5f, 1499.5f, 1999.5f}};
   const auto segs = just_segments(detect_line_segments<std::uint8_t>(img.view()));
   EXPECT_GE(segs.size(), 4u);
   EXPECT_GT(segment_coverage(truth, segs).ratio(), 0.97);

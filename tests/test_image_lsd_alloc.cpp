@@ -21,7 +21,8 @@ volatile std::uintptr_t g_sink = 0;
 }  // namespace
 
 #ifdef DOORGEOM_NO_ALLOCATION_COUNTER
-#define DOORGEOM_SKIP_WITHOUT_COUNTER() GTEST_SKIP() << "allocation counter disabled in sanitizer builds"
+#define DOORGEOM_SKIP_WITHOUT_COUNTER() \
+  GTEST_SKIP() << "allocation counter disabled in sanitizer builds"
 #else
 #define DOORGEOM_SKIP_WITHOUT_COUNTER() (void)0
 #endif

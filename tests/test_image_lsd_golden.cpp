@@ -40,7 +40,7 @@ std::uint64_t segments_hash(const std::vector<lsd_segment>& segs) {
   std::uint64_t h = 1469598103934665603ull;
   for (const auto& s : segs) {
     const float f[7] = {s.segment.a.x(), s.segment.a.y(), s.segment.b.x(), s.segment.b.y(),
-                        s.width, s.log_nfa, s.precision};
+                        s.width,         s.log_nfa,       s.precision};
     unsigned char bytes[sizeof f];
     std::memcpy(bytes, f, sizeof f);
     for (unsigned char c : bytes) {
@@ -84,9 +84,9 @@ TEST(image_lsd_golden, output_is_bit_identical_to_the_pinned_hashes) {
     const auto& segs = detect_line_segments<std::uint8_t>(sc.img.view(), p, ws);
     EXPECT_EQ(segs.size(), c.n) << "640x" << c.height << (c.textured ? " textured" : " synthetic")
                                 << " preset " << c.preset;
-    EXPECT_EQ(segments_hash(segs), c.hash) << "640x" << c.height
-                                           << (c.textured ? " textured" : " synthetic")
-                                           << " preset " << c.preset << ": output changed";
+    EXPECT_EQ(segments_hash(segs), c.hash)
+        << "640x" << c.height << (c.textured ? " textured" : " synthetic") << " preset " << c.preset
+        << ": output changed";
   }
   // float input (the textured 640x480 image x 3.7, default preset)
   const auto sc = bench_scene(640, 480, true);

@@ -49,7 +49,8 @@ std::vector<segment2f> dg_lsd(const cv::Mat& gray, lsd_workspace& ws) {
   const image_view<const std::uint8_t> v(gray.ptr<std::uint8_t>(), gray.cols, gray.rows,
                                          static_cast<std::ptrdiff_t>(gray.step1()));
   std::vector<segment2f> out;
-  for (const auto& s : detect_line_segments<std::uint8_t>(v, lsd_params{}, ws)) out.push_back(s.segment);
+  for (const auto& s : detect_line_segments<std::uint8_t>(v, lsd_params{}, ws))
+    out.push_back(s.segment);
   return out;
 }
 
@@ -71,7 +72,8 @@ TEST(image_lsd_opencv, york_urban_recall_at_least_opencv_lsd) {
 #ifndef DOORGEOM_TEST_HAVE_IMGCODECS
   GTEST_SKIP() << "OpenCV imgcodecs not available: cannot read the York Urban JPEGs";
 #else
-  const std::filesystem::path dir = std::filesystem::path(DOORGEOM_SHARED_DATA_DIR) / "york-urban-train";
+  const std::filesystem::path dir =
+      std::filesystem::path(DOORGEOM_SHARED_DATA_DIR) / "york-urban-train";
   if (!std::filesystem::is_directory(dir))
     GTEST_SKIP() << "York Urban data not found at " << dir << " (optional real-data check)";
   std::vector<std::filesystem::path> images;
@@ -98,8 +100,9 @@ TEST(image_lsd_opencv, york_urban_recall_at_least_opencv_lsd) {
     n_cv += a.size();
     n_dg += b.size();
   }
-  std::printf("York Urban (%zu images): recall doorgeom %.4f (%zu segments) vs OpenCV LSD %.4f (%zu)\n",
-              images.size(), rec_dg.ratio(), n_dg, rec_cv.ratio(), n_cv);
+  std::printf(
+      "York Urban (%zu images): recall doorgeom %.4f (%zu segments) vs OpenCV LSD %.4f (%zu)\n",
+      images.size(), rec_dg.ratio(), n_dg, rec_cv.ratio(), n_cv);
   EXPECT_GE(rec_dg.ratio(), rec_cv.ratio());
   EXPECT_LE(static_cast<double>(n_dg), 1.5 * static_cast<double>(n_cv));
 #endif
@@ -131,8 +134,10 @@ TEST(image_lsd_opencv, procedural_scenes_precision_and_recall_at_least_opencv_ls
                 names[variant], m_dg.precision(), m_dg.recall(), m_dg.detections, m_cv.precision(),
                 m_cv.recall(), m_cv.detections);
     EXPECT_GE(m_dg.precision(), m_cv.precision()) << names[variant];
-    if (variant != 1) EXPECT_GE(m_dg.recall(), m_cv.recall()) << names[variant];
-    else EXPECT_GE(m_dg.recall(), m_cv.recall() - 0.05) << names[variant];
+    if (variant != 1)
+      EXPECT_GE(m_dg.recall(), m_cv.recall()) << names[variant];
+    else
+      EXPECT_GE(m_dg.recall(), m_cv.recall() - 0.05) << names[variant];
     all_cv += m_cv;
     all_dg += m_dg;
   }
@@ -159,7 +164,8 @@ TEST(image_lsd_opencv, corridor_lines_precision_and_recall_against_opencv_lsd) {
   lsd_workspace ws;
   gaussian_workspace gws;
   for (std::size_t index = 0; index < 100; ++index) {
-    const auto frame = synth::render(synth::scaled(synth::presets::corridor_lines(11, index), 0.5), opt);
+    const auto frame =
+        synth::render(synth::scaled(synth::presets::corridor_lines(11, index), 0.5), opt);
     std::vector<segment2f> truth;
     for (const auto& t : frame.truth.segments)
       if (t.contrast >= 5 && length(t.seg) >= 10) truth.push_back(t.seg.cast<float>());
@@ -169,7 +175,8 @@ TEST(image_lsd_opencv, corridor_lines_precision_and_recall_against_opencv_lsd) {
       if (v == 1)
         for (int y = 0; y < img.height(); ++y)
           for (int x = 0; x < img.width(); ++x)
-            img(x, y) = static_cast<std::uint8_t>(std::clamp(std::lround(img(x, y) + rng.normal(0.0, 6.0)), 0L, 255L));
+            img(x, y) = static_cast<std::uint8_t>(
+                std::clamp(std::lround(img(x, y) + rng.normal(0.0, 6.0)), 0L, 255L));
       if (v == 2) gaussian_blur<std::uint8_t>(frame.gray.view(), img.view(), {7, 1.5}, gws);
       const cv::Mat m = as_mat(img);
       m_cv[v] += match_segments(truth, cv_lsd(m));
@@ -178,9 +185,10 @@ TEST(image_lsd_opencv, corridor_lines_precision_and_recall_against_opencv_lsd) {
   }
   segment_match_result all_cv, all_dg;
   for (int v = 0; v < 3; ++v) {
-    std::printf("corridor_lines %-8s: doorgeom P %.4f R %.4f (%zu) vs OpenCV LSD P %.4f R %.4f (%zu)\n",
-                names[v], m_dg[v].precision(), m_dg[v].recall(), m_dg[v].detections,
-                m_cv[v].precision(), m_cv[v].recall(), m_cv[v].detections);
+    std::printf(
+        "corridor_lines %-8s: doorgeom P %.4f R %.4f (%zu) vs OpenCV LSD P %.4f R %.4f (%zu)\n",
+        names[v], m_dg[v].precision(), m_dg[v].recall(), m_dg[v].detections, m_cv[v].precision(),
+        m_cv[v].recall(), m_cv[v].detections);
     EXPECT_GE(m_dg[v].precision(), m_cv[v].precision()) << names[v];
     all_cv += m_cv[v];
     all_dg += m_dg[v];
@@ -222,9 +230,10 @@ TEST(image_lsd_opencv, canny_agrees_with_cv_canny) {
           edges_any += a || b ? 1 : 0;
         }
       const double agree = static_cast<double>(same) / static_cast<double>(sc.img.view().size());
-      const double jaccard = static_cast<double>(edges_both) / static_cast<double>(std::max<std::size_t>(1, edges_any));
-      std::printf("canny variant %d %s: pixel agreement %.5f, edge IoU %.4f\n", variant, l2 ? "L2" : "L1",
-                  agree, jaccard);
+      const double jaccard = static_cast<double>(edges_both) /
+                             static_cast<double>(std::max<std::size_t>(1, edges_any));
+      std::printf("canny variant %d %s: pixel agreement %.5f, edge IoU %.4f\n", variant,
+                  l2 ? "L2" : "L1", agree, jaccard);
       EXPECT_GE(agree, 0.99);
       EXPECT_GE(jaccard, 0.95);
     }
@@ -255,6 +264,7 @@ TEST(image_lsd_opencv, gaussian_agrees_with_cv_gaussian_blur) {
   cv::GaussianBlur(src, theirs, cv::Size(9, 9), 2.5);
   float worst = 0;
   for (int y = 0; y < f.height(); ++y)
-    for (int x = 0; x < f.width(); ++x) worst = std::max(worst, std::abs(ours(x, y) - theirs.at<float>(y, x)));
+    for (int x = 0; x < f.width(); ++x)
+      worst = std::max(worst, std::abs(ours(x, y) - theirs.at<float>(y, x)));
   EXPECT_LE(worst, 1e-3f);
 }

@@ -23,7 +23,8 @@ std::vector<unsigned char> lzf_compress(const std::vector<unsigned char>& in) {
     while (k < lit.size()) {
       const std::size_t n = std::min<std::size_t>(32, lit.size() - k);
       out.push_back(static_cast<unsigned char>(n - 1));
-      out.insert(out.end(), lit.begin() + static_cast<std::ptrdiff_t>(k), lit.begin() + static_cast<std::ptrdiff_t>(k + n));
+      out.insert(out.end(), lit.begin() + static_cast<std::ptrdiff_t>(k),
+                 lit.begin() + static_cast<std::ptrdiff_t>(k + n));
       k += n;
     }
     lit.clear();
@@ -34,7 +35,10 @@ std::vector<unsigned char> lzf_compress(const std::vector<unsigned char>& in) {
     for (std::size_t off = 1; off <= std::min<std::size_t>(i, 256); ++off) {
       std::size_t len = 0;
       while (i + len < in.size() && len < 264 && in[i + len] == in[i - off + len]) ++len;
-      if (len > best_len) { best_len = len; best_off = off; }
+      if (len > best_len) {
+        best_len = len;
+        best_off = off;
+      }
     }
     if (best_len >= 3) {
       flush();
@@ -57,14 +61,18 @@ std::vector<unsigned char> lzf_compress(const std::vector<unsigned char>& in) {
 
 std::vector<V> sample_points(std::size_t n) {
   std::vector<V> p;
-  for (std::size_t i = 0; i < n; ++i) p.emplace_back(0.01f * float(i % 7), -0.5f + 0.001f * float(i), 2.0f + 0.25f * float(i % 3));
-  p[3] = V(std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN());
+  for (std::size_t i = 0; i < n; ++i)
+    p.emplace_back(0.01f * float(i % 7), -0.5f + 0.001f * float(i), 2.0f + 0.25f * float(i % 3));
+  p[3] = V(std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN(),
+           std::numeric_limits<float>::quiet_NaN());
   return p;
 }
 
 std::string header(const std::string& data, std::size_t w, std::size_t h) {
-  return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x rgb y z normal\nSIZE 4 4 4 4 4\n"
-         "TYPE F U F F F\nCOUNT 1 1 1 1 3\nWIDTH " + std::to_string(w) + "\nHEIGHT " + std::to_string(h) +
+  return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x rgb y z normal\nSIZE 4 "
+         "4 4 4 4\n"
+         "TYPE F U F F F\nCOUNT 1 1 1 1 3\nWIDTH " +
+         std::to_string(w) + "\nHEIGHT " + std::to_string(h) +
          "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(w * h) + "\nDATA " + data + "\n";
 }
 
@@ -109,9 +117,11 @@ TEST(io_pcd_read, lzf_tokens) {
   ASSERT_EQ(doorgeom::detail::lzf_decompress(s2, sizeof s2, out, buf.size()), 13u);
   EXPECT_EQ(std::string(reinterpret_cast<char*>(out), 13), std::string(13, 'x'));
   const unsigned char bad_ref[] = {0, 'x', 0x20, 5};  // reference before the start
-  EXPECT_EQ(doorgeom::detail::lzf_decompress(bad_ref, sizeof bad_ref, out, buf.size()), std::size_t(-1));
+  EXPECT_EQ(doorgeom::detail::lzf_decompress(bad_ref, sizeof bad_ref, out, buf.size()),
+            std::size_t(-1));
   const unsigned char truncated[] = {5, 'a', 'b'};
-  EXPECT_EQ(doorgeom::detail::lzf_decompress(truncated, sizeof truncated, out, buf.size()), std::size_t(-1));
+  EXPECT_EQ(doorgeom::detail::lzf_decompress(truncated, sizeof truncated, out, buf.size()),
+            std::size_t(-1));
   EXPECT_EQ(doorgeom::detail::lzf_decompress(s2, sizeof s2, out, 5), std::size_t(-1));  // overflow
 }
 
@@ -121,7 +131,8 @@ TEST(io_pcd_read, ascii_binary_and_compressed_agree) {
   std::string a = header("ascii", 60, 1);
   for (const auto& q : p) {
     char line[160];
-    std::snprintf(line, sizeof line, "%.9g 4278190080 %.9g %.9g 0 0 1\n", double(q.x()), double(q.y()), double(q.z()));
+    std::snprintf(line, sizeof line, "%.9g 4278190080 %.9g %.9g 0 0 1\n", double(q.x()),
+                  double(q.y()), double(q.z()));
     a += std::isfinite(q.x()) ? std::string(line) : std::string("nan 0 nan nan nan nan nan\n");
   }
   const auto ca = doorgeom::parse_pcd(a.data(), a.size());
@@ -140,10 +151,12 @@ TEST(io_pcd_read, ascii_binary_and_compressed_agree) {
   const auto raw = records(p, true);
   const auto comp = lzf_compress(raw);
   std::vector<unsigned char> check(raw.size());
-  ASSERT_EQ(doorgeom::detail::lzf_decompress(comp.data(), comp.size(), check.data(), check.size()), raw.size());
+  ASSERT_EQ(doorgeom::detail::lzf_decompress(comp.data(), comp.size(), check.data(), check.size()),
+            raw.size());
   ASSERT_EQ(check, raw);
   std::string c = header("binary_compressed", 10, 6);
-  const std::uint32_t cs = static_cast<std::uint32_t>(comp.size()), us = static_cast<std::uint32_t>(raw.size());
+  const std::uint32_t cs = static_cast<std::uint32_t>(comp.size()),
+                      us = static_cast<std::uint32_t>(raw.size());
   c.append(reinterpret_cast<const char*>(&cs), 4);
   c.append(reinterpret_cast<const char*>(&us), 4);
   c.append(reinterpret_cast<const char*>(comp.data()), comp.size());
@@ -155,7 +168,9 @@ TEST(io_pcd_read, ascii_binary_and_compressed_agree) {
 
 TEST(io_pcd_read, other_types_and_malformed_headers) {
   // double x y z and a uint8 extra, version 0.6 style without COUNT.
-  std::string h = "VERSION .6\nFIELDS x y z i\nSIZE 8 8 8 1\nTYPE F F F U\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA binary\n";
+  std::string h =
+      "VERSION .6\nFIELDS x y z i\nSIZE 8 8 8 1\nTYPE F F F U\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA "
+      "binary\n";
   const double v[2][3] = {{1.5, -2.25, 3.0}, {0.125, 4.0, -1.0}};
   for (const auto& r : v) {
     h.append(reinterpret_cast<const char*>(r), 24);
@@ -164,21 +179,31 @@ TEST(io_pcd_read, other_types_and_malformed_headers) {
   const auto c = doorgeom::parse_pcd(h.data(), h.size());
   ASSERT_EQ(c.points.size(), 2u);
   EXPECT_EQ(c.points[1], V(0.125f, 4.0f, -1.0f));
-  const std::vector<std::string> bad = {
-      "",                                                                          // empty
-      "VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nCOUNT 1 1\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2\n",  // no z
-      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n",     // SIZE count
-      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA ascii\n1 2 3\n",   // short
-      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nHEIGHT 2\nPOINTS 5\nDATA ascii\n", // w*h
-      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA lzma\n",          // data kind
-      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA binary\n\x01\x02", // short binary
-      "VERSION 0.7\nFIELDS x y z\nSIZE 3 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n",  // size 3
-      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 two 3\n",// value
-      "hello world\n"};
-  for (const auto& s : bad) EXPECT_THROW((void)doorgeom::parse_pcd(s.data(), s.size()), doorgeom::invalid_argument) << s;
+  const std::vector<std::string> bad = {"",  // empty
+                                        "VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nCOUNT 1 "
+                                        "1\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2\n",  // no z
+                                        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH "
+                                        "1\nPOINTS 1\nDATA ascii\n1 2 3\n",  // SIZE count
+                                        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH "
+                                        "2\nPOINTS 2\nDATA ascii\n1 2 3\n",  // short
+                                        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH "
+                                        "3\nHEIGHT 2\nPOINTS 5\nDATA ascii\n",  // w*h
+                                        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH "
+                                        "1\nPOINTS 1\nDATA lzma\n",  // data kind
+                                        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH "
+                                        "1\nPOINTS 1\nDATA binary\n\x01\x02",  // short binary
+                                        "VERSION 0.7\nFIELDS x y z\nSIZE 3 4 4\nTYPE F F F\nWIDTH "
+                                        "1\nPOINTS 1\nDATA ascii\n1 2 3\n",  // size 3
+                                        "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH "
+                                        "1\nPOINTS 1\nDATA ascii\n1 two 3\n",  // value
+                                        "hello world\n"};
+  for (const auto& s : bad)
+    EXPECT_THROW((void)doorgeom::parse_pcd(s.data(), s.size()), doorgeom::invalid_argument) << s;
   EXPECT_THROW((void)doorgeom::read_pcd("/nonexistent/cloud.pcd"), doorgeom::invalid_argument);
   // Zero points is a valid, empty cloud.
-  const char emp[] = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0\nPOINTS 0\nDATA binary_compressed\n\0\0\0\0\0\0\0\0";
+  const char emp[] =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0\nPOINTS 0\nDATA "
+      "binary_compressed\n\0\0\0\0\0\0\0\0";
   EXPECT_TRUE(doorgeom::parse_pcd(emp, sizeof emp - 1).points.empty());
 }
 

@@ -34,12 +34,14 @@ TYPED_TEST(rating_typed, formula_nearest_ideal_and_ignore) {
   EXPECT_THROW((void)doorgeom::gaussian_rate(neg, S(1)), doorgeom::invalid_argument);
   EXPECT_THROW((void)(doorgeom::gaussian_measure<S>::make({}, S(1))), doorgeom::invalid_argument);
   // Up to six ideals (the improved preset rates against all five DIN 18101 widths, §II-C).
-  const auto din = doorgeom::gaussian_measure<S>::make({S(0.61), S(0.735), S(0.86), S(0.985), S(1.11)}, S(0.06));
+  const auto din =
+      doorgeom::gaussian_measure<S>::make({S(0.61), S(0.735), S(0.86), S(0.985), S(1.11)}, S(0.06));
   EXPECT_EQ(din.ideal_count, 5u);
   EXPECT_NEAR(doorgeom::gaussian_rate(din, S(1.11)), S(1), S(1e-6));
   EXPECT_NEAR(doorgeom::gaussian_rate(din, S(0.55)), std::exp(S(-0.5)), S(1e-4));
-  EXPECT_THROW((void)(doorgeom::gaussian_measure<S>::make({S(1), S(2), S(3), S(4), S(5), S(6), S(7)}, S(1))),
-               doorgeom::invalid_argument);
+  EXPECT_THROW(
+      (void)(doorgeom::gaussian_measure<S>::make({S(1), S(2), S(3), S(4), S(5), S(6), S(7)}, S(1))),
+      doorgeom::invalid_argument);
 }
 
 TEST(rating_gaussian, uniform_combination_skips_ignored) {

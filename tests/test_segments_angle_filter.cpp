@@ -45,8 +45,9 @@ TEST(segments_angle_filter, exactly_axis_aligned_segments_float_and_double) {
 
 TEST(segments_angle_filter, groups_in_input_order_and_degenerate_are_outliers) {
   const double nan = std::nan("");
-  const std::vector<segment2d> segs{at_angle(88), at_angle(5), at_angle(45), segment2d(1, 1, 1, 1),
-                                    segment2d(nan, 0, 1, 1), at_angle(-3), at_angle(91)};
+  const std::vector<segment2d> segs{
+      at_angle(88), at_angle(5), at_angle(45), segment2d(1, 1, 1, 1), segment2d(nan, 0, 1, 1),
+      at_angle(-3), at_angle(91)};
   const auto r = doorgeom::filter_by_angle(segs);
   EXPECT_EQ(r.vertical, (std::vector<std::size_t>{0, 6}));
   EXPECT_EQ(r.horizontal, (std::vector<std::size_t>{1, 5}));

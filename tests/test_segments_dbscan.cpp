@@ -23,7 +23,9 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 
 segment2d rotated(const segment2d& s, double deg) {
   const double r = deg * 3.14159265358979323846 / 180, c = std::cos(r), n = std::sin(r);
-  auto rot = [&](const vec2<double>& p) { return vec2<double>(c * p.x() - n * p.y(), n * p.x() + c * p.y()); };
+  auto rot = [&](const vec2<double>& p) {
+    return vec2<double>(c * p.x() - n * p.y(), n * p.x() + c * p.y());
+  };
   return {rot(s.a), rot(s.b)};
 }
 
@@ -55,8 +57,13 @@ TEST(segments_dbscan, modified_distance_by_hand) {
   // The angle gate: 10 degrees clusters, 10.5 does not; a T junction is gated out.
   const segment2d base(0, 0, 100, 0);
   const segment2d t9 = rotated(segment2d(100, 0, 130, 0), 0);
-  EXPECT_LT(d(base, segment2d(t9.a, t9.a + (t9.b - t9.a).norm() * vec2<double>(std::cos(0.1745), std::sin(0.1745)))), inf);
-  EXPECT_EQ(d(base, segment2d(vec2<double>(100, 0), vec2<double>(100, 0) + 30 * vec2<double>(std::cos(0.1833), std::sin(0.1833)))), inf);
+  EXPECT_LT(d(base, segment2d(t9.a, t9.a + (t9.b - t9.a).norm() *
+                                               vec2<double>(std::cos(0.1745), std::sin(0.1745)))),
+            inf);
+  EXPECT_EQ(d(base, segment2d(vec2<double>(100, 0),
+                              vec2<double>(100, 0) +
+                                  30 * vec2<double>(std::cos(0.1833), std::sin(0.1833)))),
+            inf);
   EXPECT_EQ(d(segment2d(0, 0, 100, 0), segment2d(50, 0, 50, 40)), inf);
   // min(D_perp, M): overlapping parallel segments keep their perpendicular offset.
   EXPECT_DOUBLE_EQ(d(segment2d(0, 0, 50, 0), segment2d(40, 1, 90, 1)), 1.0);
@@ -112,8 +119,10 @@ TEST(segments_dbscan, index_equals_brute_force_randomized) {
     const std::string what = "seed " + std::to_string(seed);
     for (const double eps : {1.5, 8.0})
       for (const std::size_t min_pts : {1u, 3u}) {
-        index_equals_brute_force<double, standard_segment_distance>(segs, eps, min_pts, what.c_str());
-        index_equals_brute_force<double, modified_segment_distance>(segs, eps, min_pts, what.c_str());
+        index_equals_brute_force<double, standard_segment_distance>(segs, eps, min_pts,
+                                                                    what.c_str());
+        index_equals_brute_force<double, modified_segment_distance>(segs, eps, min_pts,
+                                                                    what.c_str());
       }
     {  // A far-away segment makes the dense cell array too large: the sparse path.
       auto sparse = segs;
@@ -203,18 +212,31 @@ TEST(segments_dbscan, bad_parameters_throw_naming_them) {
     }
     return "";
   };
-  EXPECT_NE(message([&] { (void)doorgeom::segment_dbscan(segs, {0, 2}); }).find("eps"), std::string::npos);
-  EXPECT_NE(message([&] { (void)doorgeom::segment_dbscan(segs, {-3, 2}); }).find("eps"), std::string::npos);
-  EXPECT_NE(message([&] { (void)doorgeom::segment_dbscan(segs, {6, 0}); }).find("min_pts"), std::string::npos);
-  EXPECT_NE(message([&] { (void)doorgeom::segment_dbscan_brute_force(segs, {6, 0}); }).find("min_pts"),
-            std::string::npos);
-  EXPECT_NE(message([&] { (void)doorgeom::segment_dbscan(segs, {6, 2}, modified_segment_distance{120}); })
-                .find("max_angle_deg"),
+  EXPECT_NE(message([&] {
+              (void)doorgeom::segment_dbscan(segs, {0, 2});
+            }).find("eps"),
             std::string::npos);
   EXPECT_NE(message([&] {
-              (void)doorgeom::segment_dbscan_brute_force(segs, {6, 2}, modified_segment_distance{-5});
+              (void)doorgeom::segment_dbscan(segs, {-3, 2});
+            }).find("eps"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              (void)doorgeom::segment_dbscan(segs, {6, 0});
+            }).find("min_pts"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              (void)doorgeom::segment_dbscan_brute_force(segs, {6, 0});
+            }).find("min_pts"),
+            std::string::npos);
+  EXPECT_NE(message([&] {
+              (void)doorgeom::segment_dbscan(segs, {6, 2}, modified_segment_distance{120});
             }).find("max_angle_deg"),
             std::string::npos);
+  EXPECT_NE(
+      message([&] {
+        (void)doorgeom::segment_dbscan_brute_force(segs, {6, 2}, modified_segment_distance{-5});
+      }).find("max_angle_deg"),
+      std::string::npos);
 }
 
 TEST(segments_dbscan, workspace_reuse) {

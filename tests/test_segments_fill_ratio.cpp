@@ -18,8 +18,9 @@ dg::image<std::uint8_t> edge_row(int w, int h, int y, int x0, int x1) {
 TEST(segments_fill_ratio, full_head_line_fills_completely) {
   const auto edges = edge_row(300, 200, 40, 100, 200);
   // A short piece of the head line, extended to the verticals at x = 100 and x = 200.
-  const auto r = dg::fill_ratio(seg(140, 40, 160, 40), seg(100, 40, 100, 190), seg(200, 40, 200, 190),
-                                dg::image_view<const std::uint8_t>(edges.view()));
+  const auto r =
+      dg::fill_ratio(seg(140, 40, 160, 40), seg(100, 40, 100, 190), seg(200, 40, 200, 190),
+                     dg::image_view<const std::uint8_t>(edges.view()));
   ASSERT_TRUE(r.valid);
   EXPECT_NEAR(r.extended.a.x(), 100, 1e-9);
   EXPECT_NEAR(r.extended.b.x(), 200, 1e-9);
@@ -50,7 +51,8 @@ TEST(segments_fill_ratio, degenerate_cases_are_invalid_not_crashes) {
   const dg::image<std::uint8_t> edges(10, 10, 1);
   const dg::image_view<const std::uint8_t> v(edges.view());
   EXPECT_FALSE(dg::fill_ratio(seg(1, 1, 1, 1), seg(0, 0, 0, 9), seg(9, 0, 9, 9), v).valid);
-  EXPECT_FALSE(dg::fill_ratio(seg(0, 5, 0, 6), seg(0, 0, 0, 9), seg(9, 0, 9, 9), v).valid);  // parallel
+  EXPECT_FALSE(
+      dg::fill_ratio(seg(0, 5, 0, 6), seg(0, 0, 0, 9), seg(9, 0, 9, 9), v).valid);  // parallel
   const dg::image<std::uint8_t> empty;
   const auto r = dg::fill_ratio(seg(0, 5, 9, 5), seg(0, 0, 0, 9), seg(9, 0, 9, 9),
                                 dg::image_view<const std::uint8_t>(empty.view()));

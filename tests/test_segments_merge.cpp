@@ -21,18 +21,23 @@ TEST(segments_merge, gap_offset_and_angle_limits_hold) {
   p.max_gap = 10;
   p.max_line_distance = 2;
   p.max_angle_deg = 3;
-  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(0, 111, 0, 200)}, p).size(), 2u);
-  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(0, 109, 0, 200)}, p).size(), 1u);
-  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(3, 105, 3, 200)}, p).size(), 2u);
+  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(0, 111, 0, 200)}, p).size(),
+            2u);
+  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(0, 109, 0, 200)}, p).size(),
+            1u);
+  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(3, 105, 3, 200)}, p).size(),
+            2u);
   // 5 degrees apart: not merged even though touching.
   const double t = 5 * 3.141592653589793 / 180;
-  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100),
-                                                 seg(0, 100, 100 * std::sin(t), 100 + 100 * std::cos(t))},
+  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(0, 100, 100 * std::sin(t),
+                                                                        100 + 100 * std::cos(t))},
                                 p)
                 .size(),
             2u);
   // Overlapping collinear pieces merge.
-  EXPECT_EQ(dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(0.5, 50, 0.5, 150)}, p).size(), 1u);
+  EXPECT_EQ(
+      dg::merge_collinear(std::vector<seg>{seg(0, 0, 0, 100), seg(0.5, 50, 0.5, 150)}, p).size(),
+      1u);
 }
 
 TEST(segments_merge, selection_predicate_leaves_the_rest_untouched) {
@@ -158,10 +163,12 @@ TEST(segments_chain, parallel_neighbour_short_pieces_and_degenerate_input_are_no
   dg::chain_workspace ws;
   std::vector<seg> out;
   // 6 px beside: a second edge (door leaf and frame), not a continuation.
-  dg::chain_collinear(std::vector<seg>{seg(100, 0, 100, 100), seg(106, 105, 106, 200)}, dg::chain_params{}, ws, out);
+  dg::chain_collinear(std::vector<seg>{seg(100, 0, 100, 100), seg(106, 105, 106, 200)},
+                      dg::chain_params{}, ws, out);
   EXPECT_TRUE(out.empty());
   // Angle above the limit.
-  dg::chain_collinear(std::vector<seg>{seg(100, 0, 100, 100), seg(100, 102, 110, 200)}, dg::chain_params{}, ws, out);
+  dg::chain_collinear(std::vector<seg>{seg(100, 0, 100, 100), seg(100, 102, 110, 200)},
+                      dg::chain_params{}, ws, out);
   EXPECT_TRUE(out.empty());
   // min_length keeps short pieces out.
   dg::chain_params p;
@@ -169,7 +176,8 @@ TEST(segments_chain, parallel_neighbour_short_pieces_and_degenerate_input_are_no
   dg::chain_collinear(std::vector<seg>{seg(100, 0, 100, 100), seg(100, 105, 100, 130)}, p, ws, out);
   EXPECT_TRUE(out.empty());
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  dg::chain_collinear(std::vector<seg>{seg(1, 1, 1, 1), seg(nan, 0, 0, 5)}, dg::chain_params{}, ws, out);
+  dg::chain_collinear(std::vector<seg>{seg(1, 1, 1, 1), seg(nan, 0, 0, 5)}, dg::chain_params{}, ws,
+                      out);
   EXPECT_TRUE(out.empty());
   dg::chain_collinear(std::vector<seg>{}, dg::chain_params{}, ws, out);
   EXPECT_TRUE(out.empty());

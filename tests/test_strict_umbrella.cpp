@@ -30,8 +30,8 @@ int main() {
   const double a = exercise<double>();
   const float b = exercise<float>();
   std::vector<float> depth(4, 1.0f);
-  const auto cloud = doorgeom::depth_to_cloud(doorgeom::make_view(depth, 2, 2),
-                                              doorgeom::pinhole_camera<float>{});
+  const auto cloud =
+      doorgeom::depth_to_cloud(doorgeom::make_view(depth, 2, 2), doorgeom::pinhole_camera<float>{});
   const auto scores = doorgeom::pair_scores({0, 0, 1}, {0, 0, 1});
   std::printf("strict umbrella ok %g %g %zu %g\n", a, static_cast<double>(b), cloud.points.size(),
               scores.f1);

@@ -21,7 +21,9 @@ std::string temp_path(const std::string& name) {
   return ::testing::TempDir() + "doorgeom_synth_" + name + ".pcd";
 }
 
-bool same_float(float a, float b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+bool same_float(float a, float b) {
+  return (std::isnan(a) && std::isnan(b)) || a == b;
+}
 
 }  // namespace
 

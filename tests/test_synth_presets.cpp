@@ -39,13 +39,16 @@ void common_checks(const ds::frame& f, const std::string& what) {
   ASSERT_EQ(f.gray.height(), f.camera.height) << what;
   const auto [mn, mx] = std::minmax_element(f.gray.pixels().begin(), f.gray.pixels().end());
   EXPECT_GT(int(*mx) - int(*mn), 60) << what << ": image has contrast";
-  for (auto l : f.label.pixels()) ASSERT_LE(l, static_cast<std::uint8_t>(ds::surface_class::outside)) << what;
+  for (auto l : f.label.pixels())
+    ASSERT_LE(l, static_cast<std::uint8_t>(ds::surface_class::outside)) << what;
   EXPECT_EQ(f.cloud.points.size(), f.depth.pixels().size()) << what;
   for (const ds::door_truth& d : f.truth.doors) {
-    EXPECT_TRUE(std::find(ds::din18101_leaf_widths.begin(), ds::din18101_leaf_widths.end(), d.leaf_width) !=
-                ds::din18101_leaf_widths.end()) << what;
-    EXPECT_TRUE(std::find(ds::din18101_leaf_heights.begin(), ds::din18101_leaf_heights.end(), d.leaf_height) !=
-                ds::din18101_leaf_heights.end()) << what;
+    EXPECT_TRUE(std::find(ds::din18101_leaf_widths.begin(), ds::din18101_leaf_widths.end(),
+                          d.leaf_width) != ds::din18101_leaf_widths.end())
+        << what;
+    EXPECT_TRUE(std::find(ds::din18101_leaf_heights.begin(), ds::din18101_leaf_heights.end(),
+                          d.leaf_height) != ds::din18101_leaf_heights.end())
+        << what;
     EXPECT_GE(d.recess, 0.0);
     EXPECT_LE(d.recess, 0.15 + 1e-12);
     if (d.leaf_pixels > 500 && d.leaf_px.size() == 4 && d.has_leaf && !d.glass && !d.open) {
@@ -72,14 +75,17 @@ TEST(synth_presets, corridor_lines_paper_conditions) {
     common_checks(f, "corridor_lines");
     const double h = f.T_world_camera.translation().z();
     EXPECT_GE(h, 0.45);
-    EXPECT_LE(h, 1.0);  // robot height
+    EXPECT_LE(h, 1.0);                                          // robot height
     EXPECT_EQ(finite_count(f.depth), f.depth.pixels().size());  // ideal depth: everything
     for (const auto& s : f.truth.segments) skirting += s.kind == ds::edge_kind::skirting ? 1u : 0u;
     frames_with_doors += ds::visible_doors(f.truth).empty() ? 0u : 1u;
     for (const auto& d : f.truth.distractors)
       if (d.pixels > 100)
-        distractors += (d.kind == ds::distractor_kind::fire_cabinet || d.kind == ds::distractor_kind::poster ||
-                        d.kind == ds::distractor_kind::painting) ? 1u : 0u;
+        distractors +=
+            (d.kind == ds::distractor_kind::fire_cabinet || d.kind == ds::distractor_kind::poster ||
+             d.kind == ds::distractor_kind::painting)
+                ? 1u
+                : 0u;
   }
   EXPECT_GT(skirting, 3u);
   EXPECT_GE(frames_with_doors, 2u);
@@ -90,7 +96,8 @@ TEST(synth_presets, door_leaf_3d_positions_and_types) {
   static const double distances[7] = {0.9, 0.9, 0.9, 1.4, 1.4, 1.4, 2.2};
   static const double angles[7] = {-20, 0, 20, -20, 0, 20, 0};
 #ifdef NDEBUG
-  const std::vector<std::size_t> cases{0, 8, 16, 24, 34, 40, 48, 55, 62, 69, 76, 83};  // every type, every position
+  const std::vector<std::size_t> cases{0,  8,  16, 24, 34, 40,
+                                       48, 55, 62, 69, 76, 83};  // every type, every position
 #else
   const std::vector<std::size_t> cases{8, 34, 62, 76};  // unoptimised (sanitizer) builds: fewer
 #endif
@@ -113,7 +120,8 @@ TEST(synth_presets, door_leaf_3d_positions_and_types) {
     const std::size_t pos = c % 7;
     EXPECT_NEAR((eye - centre).norm(), distances[pos], 0.011);
     const vec3d n = sh.world.doors[0].wall.n;
-    const double az = doorgeom::rad2deg(std::atan2((eye - centre).dot(sh.world.doors[0].wall.u), (eye - centre).dot(n)));
+    const double az = doorgeom::rad2deg(
+        std::atan2((eye - centre).dot(sh.world.doors[0].wall.u), (eye - centre).dot(n)));
     EXPECT_NEAR(az, angles[pos], 0.51);
     EXPECT_NEAR(sh.T_world_camera.linear().col(2).z(), 0.0, 1e-9);  // vertical angle 0
     // the structured-light sensor loses the metal handle and the glass, and has z^2 noise
@@ -137,19 +145,22 @@ TEST(synth_presets, door_leaf_3d_positions_and_types) {
   // all twelve types are distinct doors
   for (int a = 0; a < 12; ++a)
     for (int b = a + 1; b < 12; ++b) {
-      const ds::door_spec da = ds::presets::door_leaf_3d_type(a), db = ds::presets::door_leaf_3d_type(b);
-      const bool same = da.leaf_width == db.leaf_width && da.leaf_height == db.leaf_height && da.handle == db.handle &&
-                        da.glass == db.glass && da.recess == db.recess && da.hinge == db.hinge &&
-                        da.has_frame == db.has_frame;
+      const ds::door_spec da = ds::presets::door_leaf_3d_type(a),
+                          db = ds::presets::door_leaf_3d_type(b);
+      const bool same = da.leaf_width == db.leaf_width && da.leaf_height == db.leaf_height &&
+                        da.handle == db.handle && da.glass == db.glass && da.recess == db.recess &&
+                        da.hinge == db.hinge && da.has_frame == db.has_frame;
       EXPECT_FALSE(same) << a << " " << b;
     }
 }
 
 TEST(synth_presets, door_leaf_3d_negative_scenes) {
-  const ds::distractor_kind expected[3] = {ds::distractor_kind::bricked_doorway, ds::distractor_kind::stacked_boxes,
+  const ds::distractor_kind expected[3] = {ds::distractor_kind::bricked_doorway,
+                                           ds::distractor_kind::stacked_boxes,
                                            ds::distractor_kind::standing_banner};
   for (int neg = 0; neg < 3; ++neg) {
-    const ds::frame f = ds::render(ds::scaled(ds::presets::door_leaf_3d(4, 84 + 7 * static_cast<std::size_t>(neg) + 4), 0.25));
+    const ds::frame f = ds::render(
+        ds::scaled(ds::presets::door_leaf_3d(4, 84 + 7 * static_cast<std::size_t>(neg) + 4), 0.25));
     common_checks(f, "door_leaf_3d negative");
     EXPECT_TRUE(f.truth.doors.empty());
     ASSERT_EQ(f.truth.distractors.size(), 1u);
@@ -179,7 +190,8 @@ TEST(synth_presets, open_doors_rgbd_sizes_and_open_doors) {
       err += std::abs(double(f.depth.pixels()[k]) - double(f.exact_depth.pixels()[k]));
     EXPECT_GT(err / double(f.depth.pixels().size()), 0.02);
     for (const auto& d : f.truth.doors) open += d.open ? 1u : 0u;
-    for (const auto& d : f.truth.distractors) windows += d.kind == ds::distractor_kind::window ? 1u : 0u;
+    for (const auto& d : f.truth.distractors)
+      windows += d.kind == ds::distractor_kind::window ? 1u : 0u;
   }
   EXPECT_GE(open, 2u);
   EXPECT_GE(windows, 1u);

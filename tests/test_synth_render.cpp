@@ -24,7 +24,8 @@ ds::shot wall_shot(double yaw_deg, double pitch_deg, double roll_deg) {
   const int wall = s.add_material({{0.8, 0.8, 0.8}, ds::finish::matte, 0.0, 0.05});
   const int floor = s.add_material({{0.4, 0.4, 0.4}, ds::finish::matte, 0.0, 0.05});
   ds::add_floor_and_ceiling(s, -10, 10, -10, 10, 0, floor, floor);
-  const ds::wall_frame w = ds::make_wall(vec3d(-10, 3, 0), vec3d(10, 3, 0), vec3d(0, 0, 0), 2.6, 0.2);
+  const ds::wall_frame w =
+      ds::make_wall(vec3d(-10, 3, 0), vec3d(10, 3, 0), vec3d(0, 0, 0), 2.6, 0.2);
   ds::build_wall(s, w, {}, wall);
   s.lights.push_back(ds::light{vec3d(0, 1, 2.5), 1.0, 2.0});
   sh.camera = doorgeom::pinhole_camerad::from_hfov(96, 72, doorgeom::deg2rad(70.0));
@@ -36,7 +37,8 @@ ds::shot wall_shot(double yaw_deg, double pitch_deg, double roll_deg) {
 /// z of the hit of pixel (u, v)'s ray with the world plane n.x + d = 0, camera frame.
 double analytic_z(const ds::shot& sh, const vec3d& n_world, double d_world, int u, int v) {
   const doorgeom::plane<double> pw(n_world, d_world);
-  const doorgeom::plane<double> pc = doorgeom::transform(pw, ds::isometry3d(sh.T_world_camera.inverse()));
+  const doorgeom::plane<double> pc =
+      doorgeom::transform(pw, ds::isometry3d(sh.T_world_camera.inverse()));
   const vec3d r((u - sh.camera.cx) / sh.camera.fx, (v - sh.camera.cy) / sh.camera.fy, 1.0);
   return -pc.d / pc.normal.dot(r);
 }
@@ -95,7 +97,8 @@ TEST(synth_render, organized_cloud_reprojects_onto_its_pixels) {
     std::size_t valid = 0;
     for (int v = 0; v < cam.height; ++v)
       for (int u = 0; u < cam.width; ++u) {
-        const Eigen::Vector3f p = f.cloud.points[static_cast<std::size_t>(v) * cam.width + static_cast<std::size_t>(u)];
+        const Eigen::Vector3f p =
+            f.cloud.points[static_cast<std::size_t>(v) * cam.width + static_cast<std::size_t>(u)];
         const float z = f.depth(u, v);
         if (!std::isfinite(z)) {
           EXPECT_FALSE(std::isfinite(p.z()));
@@ -136,12 +139,16 @@ TEST(synth_render, same_shot_gives_identical_bytes) {
     EXPECT_EQ(0, std::memcmp(a.depth.data(), b.depth.data(), 4 * a.depth.pixels().size())) << name;
     EXPECT_EQ(a.label.pixels(), b.label.pixels()) << name;
     EXPECT_EQ(a.instance.pixels(), b.instance.pixels()) << name;
-    EXPECT_EQ(doorgeom::synth_tool::truth_json(a.truth), doorgeom::synth_tool::truth_json(b.truth)) << name;
-    EXPECT_EQ(doorgeom::synth_tool::pfm_string(a.depth), doorgeom::synth_tool::pfm_string(b.depth)) << name;
+    EXPECT_EQ(doorgeom::synth_tool::truth_json(a.truth), doorgeom::synth_tool::truth_json(b.truth))
+        << name;
+    EXPECT_EQ(doorgeom::synth_tool::pfm_string(a.depth), doorgeom::synth_tool::pfm_string(b.depth))
+        << name;
     EXPECT_EQ(doorgeom::io::pcd_string(a.cloud.view(), doorgeom::io::pcd_format::binary),
-              doorgeom::io::pcd_string(b.cloud.view(), doorgeom::io::pcd_format::binary)) << name;
+              doorgeom::io::pcd_string(b.cloud.view(), doorgeom::io::pcd_format::binary))
+        << name;
     EXPECT_EQ(doorgeom::io::pcd_string(a.cloud.view(), doorgeom::io::pcd_format::ascii),
-              doorgeom::io::pcd_string(b.cloud.view(), doorgeom::io::pcd_format::ascii)) << name;
+              doorgeom::io::pcd_string(b.cloud.view(), doorgeom::io::pcd_format::ascii))
+        << name;
   }
 }
 
@@ -184,7 +191,8 @@ TEST(synth_render, empty_and_invalid_input) {
   bad.world.boxes[0].material = 99;
   EXPECT_THROW((void)ds::render(bad), doorgeom::invalid_argument);
   EXPECT_THROW((void)ds::presets::make("no_such_preset", 0, 0), doorgeom::invalid_argument);
-  EXPECT_THROW((void)ds::make_wall(vec3d(1, 1, 0), vec3d(1, 1, 0), vec3d(0, 0, 0), 2, 0.1), doorgeom::invalid_argument);
+  EXPECT_THROW((void)ds::make_wall(vec3d(1, 1, 0), vec3d(1, 1, 0), vec3d(0, 0, 0), 2, 0.1),
+               doorgeom::invalid_argument);
   ds::scene s;
   const ds::wall_frame w = ds::make_wall(vec3d(0, 0, 0), vec3d(4, 0, 0), vec3d(0, -1, 0), 2.5, 0.1);
   ds::door_spec d;
@@ -196,13 +204,15 @@ TEST(synth_render, empty_and_invalid_input) {
 
 TEST(synth_render, pcd_writer_layout) {
   doorgeom::point_cloud c;
-  c.points = {Eigen::Vector3f(1, 2, 3), Eigen::Vector3f(std::nanf(""), std::nanf(""), std::nanf("")),
+  c.points = {Eigen::Vector3f(1, 2, 3),
+              Eigen::Vector3f(std::nanf(""), std::nanf(""), std::nanf("")),
               Eigen::Vector3f(-0.5f, 0.25f, 1e-3f), Eigen::Vector3f(4, 5, 6)};
   c.width = 2;
   c.height = 2;
   const std::string ascii = doorgeom::io::pcd_string(c.view(), doorgeom::io::pcd_format::ascii);
   EXPECT_NE(ascii.find("WIDTH 2\nHEIGHT 2\n"), std::string::npos);
-  EXPECT_NE(ascii.find("POINTS 4\nDATA ascii\n1 2 3\nnan nan nan\n-0.5 0.25 0.001\n4 5 6\n"), std::string::npos);
+  EXPECT_NE(ascii.find("POINTS 4\nDATA ascii\n1 2 3\nnan nan nan\n-0.5 0.25 0.001\n4 5 6\n"),
+            std::string::npos);
   const std::uint8_t rgb[12] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 1, 2, 3};
   const std::string bin = doorgeom::io::pcd_string(c.view(), doorgeom::io::pcd_format::binary, rgb);
   const std::size_t header = bin.find("DATA binary\n") + 12;
@@ -220,6 +230,16 @@ TEST(synth_render, pcd_writer_layout) {
 
 TEST(synth_render, json_writer_escapes_and_formats) {
   doorgeom::synth_tool::json_writer j;
-  j.begin_object().key("a\"b").value(1.5).key("n").value(std::nan("")).key("l").begin_array().value(1).value(true).end_array().end_object();
+  j.begin_object()
+      .key("a\"b")
+      .value(1.5)
+      .key("n")
+      .value(std::nan(""))
+      .key("l")
+      .begin_array()
+      .value(1)
+      .value(true)
+      .end_array()
+      .end_object();
   EXPECT_EQ(j.str(), "{\"a\\\"b\":1.5,\"n\":null,\"l\":[1,true]}");
 }

@@ -21,11 +21,15 @@ dg::synth::door_truth closed_door(const poly& leaf) {
 TEST(synth_score_doors, in_scope_width_is_the_mid_height_chord_not_the_x_extent) {
   // Frontal leaf 40 px wide: in scope. A leaf 20 px wide whose edges lean 20 px spans 40 px in
   // x but is 20 px wide: out of scope (the pair range D_ij >= 0.05 W of §3.4.1).
-  EXPECT_TRUE(dg::synth::in_scope(closed_door({{100, 50}, {140, 50}, {140, 400}, {100, 400}}), W, H));
-  EXPECT_FALSE(dg::synth::in_scope(closed_door({{100, 50}, {120, 50}, {140, 400}, {120, 400}}), W, H));
+  EXPECT_TRUE(
+      dg::synth::in_scope(closed_door({{100, 50}, {140, 50}, {140, 400}, {100, 400}}), W, H));
+  EXPECT_FALSE(
+      dg::synth::in_scope(closed_door({{100, 50}, {120, 50}, {140, 400}, {120, 400}}), W, H));
   // A perspective leaf with slanted top and bottom edges, 34 px between its vertical edges.
-  EXPECT_TRUE(dg::synth::in_scope(closed_door({{585, 28}, {619, 60}, {619, 290}, {585, 302}}), W, H));
-  EXPECT_NEAR(dg::synth::detail::mid_height_chord(dg::convex_hull(poly{{585, 28}, {619, 60}, {619, 290}, {585, 302}})),
+  EXPECT_TRUE(
+      dg::synth::in_scope(closed_door({{585, 28}, {619, 60}, {619, 290}, {585, 302}}), W, H));
+  EXPECT_NEAR(dg::synth::detail::mid_height_chord(
+                  dg::convex_hull(poly{{585, 28}, {619, 60}, {619, 290}, {585, 302}})),
               34.0, 1e-9);
   // Open, leafless, cut by the border, degenerate: out of scope.
   auto open = closed_door({{100, 50}, {140, 50}, {140, 400}, {100, 400}});
@@ -45,10 +49,10 @@ TEST(synth_score_doors, matches_one_to_one_and_counts_distractors_and_dont_cares
   t.distractors.push_back(cab);
   using q = dg::quad<double>;
   const std::vector<q> det = {
-      q{{{102, 52}, {198, 52}, {198, 398}, {102, 398}}},   // TP
-      q{{{104, 55}, {196, 55}, {196, 395}, {104, 395}}},   // duplicate: FP (one to one)
-      q{{{400, 50}, {420, 50}, {420, 400}, {400, 400}}},   // on the narrow door: ignored
-      q{{{500, 100}, {600, 100}, {600, 400}, {500, 400}}}, // on the cabinet: distractor FP
+      q{{{102, 52}, {198, 52}, {198, 398}, {102, 398}}},    // TP
+      q{{{104, 55}, {196, 55}, {196, 395}, {104, 395}}},    // duplicate: FP (one to one)
+      q{{{400, 50}, {420, 50}, {420, 400}, {400, 400}}},    // on the narrow door: ignored
+      q{{{500, 100}, {600, 100}, {600, 400}, {500, 400}}},  // on the cabinet: distractor FP
   };
   const auto s = dg::synth::score_doors(det, t, W, H);
   EXPECT_EQ(s.counts.true_positives, 1u);

@@ -20,7 +20,8 @@ double sample(const doorgeom::image<std::uint8_t>& g, double x, double y) {
   y = std::clamp(y, 0.0, double(h - 1) - 1e-9);
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const double fx = x - x0, fy = y - y0;
-  return (1 - fy) * ((1 - fx) * g(x0, y0) + fx * g(x0 + 1, y0)) + fy * ((1 - fx) * g(x0, y0 + 1) + fx * g(x0 + 1, y0 + 1));
+  return (1 - fy) * ((1 - fx) * g(x0, y0) + fx * g(x0 + 1, y0)) +
+         fy * ((1 - fx) * g(x0, y0 + 1) + fx * g(x0 + 1, y0 + 1));
 }
 
 struct edge_check {
@@ -33,8 +34,9 @@ struct edge_check {
 /// Samples closer than 3.5 px to another ground-truth segment are skipped: two real edges that
 /// close together (a casing's front and back lines, a skirting's bottom and the floor) make the
 /// peak ambiguous.
-edge_check check_segment(const doorgeom::image<std::uint8_t>& g, const doorgeom::segment<double>& s, double shift,
-                         const std::vector<ds::segment_truth>& all, std::size_t self) {
+edge_check check_segment(const doorgeom::image<std::uint8_t>& g, const doorgeom::segment<double>& s,
+                         double shift, const std::vector<ds::segment_truth>& all,
+                         std::size_t self) {
   edge_check c;
   const vec2d d = (s.b - s.a).normalized();
   const vec2d n(-d.y(), d.x());
@@ -112,7 +114,8 @@ TEST(synth_segments, occluded_edges_are_removed) {
   const int floor = s.add_material({{0.35, 0.35, 0.35}, ds::finish::matte, 0.0, 0.05});
   const int red = s.add_material({{0.8, 0.1, 0.1}, ds::finish::matte, 0.0, 0.05});
   ds::add_floor_and_ceiling(s, -5, 5, -5, 8, 0, floor, floor);
-  const ds::wall_frame w = ds::make_wall(vec3d(-5, 3, 0), vec3d(5, 3, 0), vec3d(0, 0, 0), 2.6, 0.15);
+  const ds::wall_frame w =
+      ds::make_wall(vec3d(-5, 3, 0), vec3d(5, 3, 0), vec3d(0, 0, 0), 2.6, 0.15);
   ds::door_spec d;
   d.leaf_material.albedo = {0.3, 0.2, 0.1};
   d.frame_material.albedo = {0.2, 0.2, 0.25};
@@ -132,8 +135,9 @@ TEST(synth_segments, occluded_edges_are_removed) {
     }
   EXPECT_GE(frame_edges, 3u);  // left, top, right (front casing)
   // a floating block between camera and door, in front of the middle of the door's left side
-  s.boxes.push_back(ds::detail::make_box(ds::mat3d::Identity(), vec3d(-0.45, 1.5, 1.0), vec3d(0.15, 0.15, 0.3), red,
-                                         ds::surface_class::distractor, s.new_instance()));
+  s.boxes.push_back(ds::detail::make_box(ds::mat3d::Identity(), vec3d(-0.45, 1.5, 1.0),
+                                         vec3d(0.15, 0.15, 0.3), red, ds::surface_class::distractor,
+                                         s.new_instance()));
   const ds::frame hidden = ds::render(sh);
   // every ground-truth segment sample must not be covered by the pillar
   for (const auto& t : hidden.truth.segments) {
@@ -146,7 +150,8 @@ TEST(synth_segments, occluded_edges_are_removed) {
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
           const int uu = std::clamp(u + dx, 0, 199), vv = std::clamp(v + dy, 0, 149);
-          deep_inside = deep_inside && hidden.label(uu, vv) == static_cast<std::uint8_t>(ds::surface_class::distractor);
+          deep_inside = deep_inside && hidden.label(uu, vv) ==
+                                           static_cast<std::uint8_t>(ds::surface_class::distractor);
         }
       EXPECT_FALSE(deep_inside) << "segment through the occluder at " << p.transpose();
     }

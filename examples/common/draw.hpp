@@ -37,7 +37,8 @@ struct canvas {
   }
   /// A line of the given thickness (pixels) from a to b, sampled at half-pixel steps.
   void line(double x0, double y0, double x1, double y1, rgb c, int thickness = 1) {
-    if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1)) return;
+    if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1))
+      return;
     const double len = std::hypot(x1 - x0, y1 - y0);
     const int steps = std::max(1, static_cast<int>(std::min(len, 1e5) * 2));
     const int r = thickness / 2;
@@ -69,8 +70,10 @@ struct canvas {
       ymin = std::min(ymin, double(p.y()));
       ymax = std::max(ymax, double(p.y()));
     }
-    const int x0 = std::max(0, int(std::floor(xmin))), x1 = std::min(width - 1, int(std::ceil(xmax)));
-    const int y0 = std::max(0, int(std::floor(ymin))), y1 = std::min(height - 1, int(std::ceil(ymax)));
+    const int x0 = std::max(0, int(std::floor(xmin))),
+              x1 = std::min(width - 1, int(std::ceil(xmax)));
+    const int y0 = std::max(0, int(std::floor(ymin))),
+              y1 = std::min(height - 1, int(std::ceil(ymax)));
     const std::size_t n = pts.size();
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {

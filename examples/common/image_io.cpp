@@ -141,7 +141,8 @@ bool write_png_gray16(const std::string& path, doorgeom::image_view<const std::u
   chunk(f, "IHDR", ihdr);
   // Raw scanlines: filter byte 0 then big-endian samples.
   std::vector<unsigned char> raw;
-  raw.reserve(static_cast<std::size_t>(img.height()) * (1 + 2 * static_cast<std::size_t>(img.width())));
+  raw.reserve(static_cast<std::size_t>(img.height()) *
+              (1 + 2 * static_cast<std::size_t>(img.width())));
   for (int y = 0; y < img.height(); ++y) {
     raw.push_back(0);
     for (int x = 0; x < img.width(); ++x) {

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Image files for doorgeom's tools (never for the library, which stays I/O-free): PNG, JPEG, PGM/PPM,
-// BMP and TGA in through stb_image (Debian's libstb-dev), 8-bit PNG out through stb_image_write,
-// and 16-bit grayscale PNG out through a small writer of our own (stb writes 8 bits only).
+// Image files for doorgeom's tools (never for the library, which stays I/O-free): PNG, JPEG,
+// PGM/PPM, BMP and TGA in through stb_image (Debian's libstb-dev), 8-bit PNG out through
+// stb_image_write, and 16-bit grayscale PNG out through a small writer of our own (stb writes 8
+// bits only).
 
 #include <cstdint>
 #include <string>

@@ -72,14 +72,30 @@ struct json {
       if (i >= t.size()) fail("unterminated escape", i);
       const char e = t[i++];
       switch (e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
+        case '"':
+          out += '"';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '/':
+          out += '/';
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 't':
+          out += '\t';
+          break;
         case 'u': {
           if (i + 4 > t.size()) fail("short \\u escape", i);
           const unsigned cp = static_cast<unsigned>(std::stoul(t.substr(i, 4), nullptr, 16));
@@ -96,7 +112,8 @@ struct json {
           }
           break;
         }
-        default: fail("bad escape", i);
+        default:
+          fail("bad escape", i);
       }
     }
     return out;
@@ -121,8 +138,14 @@ struct json {
         ++i;
         v.o[key] = parse_value(t, i, depth + 1);
         skip_ws(t, i);
-        if (i < t.size() && t[i] == ',') { ++i; continue; }
-        if (i < t.size() && t[i] == '}') { ++i; break; }
+        if (i < t.size() && t[i] == ',') {
+          ++i;
+          continue;
+        }
+        if (i < t.size() && t[i] == '}') {
+          ++i;
+          break;
+        }
         fail("expected ',' or '}'", i);
       }
     } else if (c == '[') {
@@ -133,8 +156,14 @@ struct json {
       while (true) {
         v.a.push_back(parse_value(t, i, depth + 1));
         skip_ws(t, i);
-        if (i < t.size() && t[i] == ',') { ++i; continue; }
-        if (i < t.size() && t[i] == ']') { ++i; break; }
+        if (i < t.size() && t[i] == ',') {
+          ++i;
+          continue;
+        }
+        if (i < t.size() && t[i] == ']') {
+          ++i;
+          break;
+        }
         fail("expected ',' or ']'", i);
       }
     } else if (c == '"') {

@@ -111,9 +111,10 @@ void write_frame(json_writer& j, const std::string& name, const synth::door_scor
   j.raw("{");
   j.key("frame");
   j.string(name);
-  const std::pair<const char*, double> counts[] = {
-      {"tp", double(s.counts.true_positives)}, {"fp", double(s.counts.false_positives)},
-      {"fn", double(s.counts.false_negatives)}, {"distractor_fp", double(s.distractor_fp)}};
+  const std::pair<const char*, double> counts[] = {{"tp", double(s.counts.true_positives)},
+                                                   {"fp", double(s.counts.false_positives)},
+                                                   {"fn", double(s.counts.false_negatives)},
+                                                   {"distractor_fp", double(s.distractor_fp)}};
   for (const auto& c : counts) {
     j.raw(", ");
     j.key(c.first);
@@ -126,8 +127,10 @@ void write_frame(json_writer& j, const std::string& name, const synth::door_scor
     const auto& d = r.doors[k];
     // The label of a detection on its own (scoring is one to one; the overlap filter leaves
     // no two detections on one door, so alone and together agree).
-    const auto one = synth::score_doors(std::vector<quad<float>>{d.corners}, truth, width, height, scoring);
-    const char* label = one.counts.true_positives ? "tp" : one.ignored ? "ignored"
+    const auto one =
+        synth::score_doors(std::vector<quad<float>>{d.corners}, truth, width, height, scoring);
+    const char* label = one.counts.true_positives ? "tp"
+                        : one.ignored             ? "ignored"
                         : one.distractor_fp       ? "distractor"
                                                   : "fp";
     std::string kind;
@@ -153,14 +156,16 @@ void write_frame(json_writer& j, const std::string& name, const synth::door_scor
     j.key("polygon");
     j.points(d.corners.begin(), d.corners.end());
     const std::pair<const char*, double> fields[] = {
-        {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio}, {"delta", d.delta}, {"lambda", d.lambda},
-        {"aspect", d.aspect}, {"casing_step", d.casing_step}, {"glazing", d.glazing}};
+        {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio}, {"delta", d.delta},
+        {"lambda", d.lambda},         {"aspect", d.aspect},         {"casing_step", d.casing_step},
+        {"glazing", d.glazing}};
     for (const auto& f : fields) {
       j.raw(", ");
       j.key(f.first);
       j.number(f.second);
     }
-    const std::pair<const char*, const segment2f*> segs[] = {{"left", &d.left}, {"right", &d.right}, {"head", &d.head}};
+    const std::pair<const char*, const segment2f*> segs[] = {
+        {"left", &d.left}, {"right", &d.right}, {"head", &d.head}};
     for (const auto& g : segs) {
       j.raw(", ");
       j.key(g.first);
@@ -170,8 +175,10 @@ void write_frame(json_writer& j, const std::string& name, const synth::door_scor
                                   std::make_pair("skirting_right", &d.skirting_right)}) {
       j.raw(", ");
       j.key(key);
-      if (*sk) j.segment(**sk);
-      else j.raw("null");
+      if (*sk)
+        j.segment(**sk);
+      else
+        j.raw("null");
     }
     j.raw("}");
   }
@@ -180,9 +187,10 @@ void write_frame(json_writer& j, const std::string& name, const synth::door_scor
 
 void print_row(const std::string& name, const row& r) {
   const auto prf = r.score.counts.scores();
-  const double share = r.score.detections ? double(r.score.distractor_fp) / double(r.score.detections) : 0.0;
-  std::printf("%-10s %6zu %8zu %6zu %5zu %5zu %5zu %7zu %9.3f %7.3f %7.3f %9zu (%.1f%%)\n", name.c_str(),
-              r.frames, r.in_scope, r.score.detections, r.score.counts.true_positives,
+  const double share =
+      r.score.detections ? double(r.score.distractor_fp) / double(r.score.detections) : 0.0;
+  std::printf("%-10s %6zu %8zu %6zu %5zu %5zu %5zu %7zu %9.3f %7.3f %7.3f %9zu (%.1f%%)\n",
+              name.c_str(), r.frames, r.in_scope, r.score.detections, r.score.counts.true_positives,
               r.score.counts.false_positives, r.score.counts.false_negatives, r.score.ignored,
               prf.precision, prf.recall, prf.f1, r.score.distractor_fp, 100.0 * share);
 }
@@ -224,9 +232,12 @@ int run_eval_lines(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw usage_error{std::string(flag) + " needs a value"};
       return args[++i];
     };
-    if (a == "--params") params_path = value("--params");
-    else if (a == "--preset") preset = value("--preset");
-    else if (a == "--json") json_path = value("--json");
+    if (a == "--params")
+      params_path = value("--params");
+    else if (a == "--preset")
+      preset = value("--preset");
+    else if (a == "--json")
+      json_path = value("--json");
     else if (a == "--segments") {
       segments_from = value("--segments");
       if (segments_from != "lsd" && segments_from != "truth")
@@ -237,22 +248,26 @@ int run_eval_lines(const std::vector<std::string>& args) {
       iou_threshold = std::strtod(v.c_str(), &end);
       if (v.empty() || *end != '\0' || !(iou_threshold > 0 && iou_threshold <= 1))
         throw usage_error{"--iou must be a number in (0, 1]"};
-    } else if (!a.empty() && a[0] == '-') throw usage_error{"unknown option " + a};
-    else if (dir.empty()) dir = a;
-    else throw usage_error{"more than one dataset directory given"};
+    } else if (!a.empty() && a[0] == '-')
+      throw usage_error{"unknown option " + a};
+    else if (dir.empty())
+      dir = a;
+    else
+      throw usage_error{"more than one dataset directory given"};
   }
   if (dir.empty()) throw usage_error{usage};
   line_door_options opt;
   if (!params_path.empty()) opt = load_line_door_options(params_path);
   if (!preset.empty()) {
-    if (!params_path.empty()) throw usage_error{"give either --preset or --params (its \"preset\" key)"};
+    if (!params_path.empty())
+      throw usage_error{"give either --preset or --params (its \"preset\" key)"};
     if (preset == "paper") {
       opt.doors = line_door_params::paper();
       opt.frontend = line_door_frontend_params::paper();
     } else if (preset == "improved" || preset == "doorgeom") {
       opt.doors = line_door_params::improved();
-    }
-    else throw usage_error{"--preset must be paper or improved"};
+    } else
+      throw usage_error{"--preset must be paper or improved"};
     opt.preset = preset == "paper" ? "paper" : "doorgeom";
   }
 
@@ -267,7 +282,8 @@ int run_eval_lines(const std::vector<std::string>& args) {
       !frames->is_array())
     throw usage_error{index_path + ": not a doorgeom-synth-dataset/1 file"};
   const json* ds_preset = index.find("preset");
-  const std::string dataset_preset = ds_preset && ds_preset->type == json::kind::string ? ds_preset->s : "?";
+  const std::string dataset_preset =
+      ds_preset && ds_preset->type == json::kind::string ? ds_preset->s : "?";
 
   synth::door_scoring scoring;
   scoring.iou_threshold = iou_threshold;
@@ -298,15 +314,18 @@ int run_eval_lines(const std::vector<std::string>& args) {
           ws.segments.push_back({{float(g.number_or("x1", 0)), float(g.number_or("y1", 0))},
                                  {float(g.number_or("x2", 0)), float(g.number_or("y2", 0))}});
       detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
-                        gray.height(), opt.doors, ws.doors, result, image_view<const std::uint8_t>(ws.smoothed.view()));
+                        gray.height(), opt.doors, ws.doors, result,
+                        image_view<const std::uint8_t>(ws.smoothed.view()));
     } else {
-      detect_line_doors(image_view<const std::uint8_t>(gray.view()), opt.doors, opt.frontend, ws, result);
+      detect_line_doors(image_view<const std::uint8_t>(gray.view()), opt.doors, opt.frontend, ws,
+                        result);
     }
     quads.clear();
     for (const auto& d : result.doors) quads.push_back(d.corners);
     const auto s = synth::score_doors(quads, truth, gray.width(), gray.height(), scoring);
     std::size_t in_scope = 0;
-    for (const auto& d : truth.doors) in_scope += synth::in_scope(d, gray.width(), gray.height(), scoring);
+    for (const auto& d : truth.doors)
+      in_scope += synth::in_scope(d, gray.width(), gray.height(), scoring);
     if (!json_path.empty()) {
       std::vector<std::string> kinds;
       if (const json* ds = truth_doc.find("distractors"); ds && ds->is_array())
@@ -325,10 +344,11 @@ int run_eval_lines(const std::vector<std::string>& args) {
     }
   }
 
-  std::printf("doorgeom eval lines: %s (%s, %zu frames), preset %s, IoU >= %.2f, segments from %s\n",
-              dir.c_str(), dataset_preset.c_str(), total.frames,
-              opt.preset == "paper" ? "paper" : "improved", iou_threshold,
-              segments_from == "truth" ? "the ground truth" : "doorgeom's LSD");
+  std::printf(
+      "doorgeom eval lines: %s (%s, %zu frames), preset %s, IoU >= %.2f, segments from %s\n",
+      dir.c_str(), dataset_preset.c_str(), total.frames,
+      opt.preset == "paper" ? "paper" : "improved", iou_threshold,
+      segments_from == "truth" ? "the ground truth" : "doorgeom's LSD");
   std::printf("%-10s %6s %8s %6s %5s %5s %5s %7s %9s %7s %7s %s\n", "size", "frames", "in-scope",
               "detect", "TP", "FP", "FN", "ignored", "precision", "recall", "F1", "distractor FP");
   for (const auto& [name, r] : by_size) print_row(name, r);

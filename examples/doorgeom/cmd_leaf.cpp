@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -50,15 +50,15 @@ std::string door_json(const doorgeom::door_leaf& d, const std::string& indent) {
   o << indent << "  \"confidence\": " << num(d.confidence) << ",\n";
   o << indent << "  \"width\": " << num(d.width) << ",\n";
   o << indent << "  \"height\": " << num(d.height) << ",\n";
-  o << indent << "  \"plane\": [" << num(d.plane.normal.x()) << ", " << num(d.plane.normal.y()) << ", "
-    << num(d.plane.normal.z()) << ", " << num(d.plane.d) << "],\n";
+  o << indent << "  \"plane\": [" << num(d.plane.normal.x()) << ", " << num(d.plane.normal.y())
+    << ", " << num(d.plane.normal.z()) << ", " << num(d.plane.d) << "],\n";
   o << indent << "  \"corners\": [";
   for (std::size_t k = 0; k < 4; ++k) o << (k ? ", " : "") << vec(d.corners[k]);
   o << "],\n";
   if (d.has_handle) {
-    o << indent << "  \"handle\": {\"width\": " << num(d.handle_width) << ", \"height\": "
-      << num(d.handle_height) << ", \"floor\": " << num(d.handle_floor) << ", \"frame\": "
-      << num(d.handle_frame) << ", \"corners\": [";
+    o << indent << "  \"handle\": {\"width\": " << num(d.handle_width)
+      << ", \"height\": " << num(d.handle_height) << ", \"floor\": " << num(d.handle_floor)
+      << ", \"frame\": " << num(d.handle_frame) << ", \"corners\": [";
     for (std::size_t k = 0; k < 4; ++k) o << (k ? ", " : "") << vec(d.handle_corners[k]);
     o << "]},\n";
   } else {
@@ -66,11 +66,13 @@ std::string door_json(const doorgeom::door_leaf& d, const std::string& indent) {
   }
   o << indent << "  \"measured\": {";
   for (std::size_t k = 0; k < 8; ++k)
-    o << (k ? ", " : "") << "\"" << doorgeom::door_leaf_measure_names[k] << "\": " << num(d.measured[k]);
+    o << (k ? ", " : "") << "\"" << doorgeom::door_leaf_measure_names[k]
+      << "\": " << num(d.measured[k]);
   o << "},\n";
   o << indent << "  \"ratings\": {";
   for (std::size_t k = 0; k < 8; ++k)
-    o << (k ? ", " : "") << "\"" << doorgeom::door_leaf_measure_names[k] << "\": " << num(d.ratings[k]);
+    o << (k ? ", " : "") << "\"" << doorgeom::door_leaf_measure_names[k]
+      << "\": " << num(d.ratings[k]);
   o << "}\n" << indent << "}";
   return o.str();
 }
@@ -103,13 +105,14 @@ int run_detect(const std::vector<std::string>& args) {
   doorgeom::door_leaf_workspace ws;
   const auto t0 = std::chrono::steady_clock::now();
   const auto& res = doorgeom::detect_door_leaves(cloud.view(), params, ws);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::ostringstream o;
   o << "{\n  \"file\": \"" << in << "\",\n  \"points\": " << cloud.points.size()
     << ",\n  \"width\": " << cloud.view().width() << ",\n  \"height\": " << cloud.view().height()
     << ",\n  \"downsampled\": " << res.downsampled_points << ",\n  \"regions\": " << res.regions
-    << ",\n  \"milliseconds\": " << num(ms) << ",\n  \"threshold\": " << num(params.confidence_threshold)
-    << ",\n  \"doors\": [\n";
+    << ",\n  \"milliseconds\": " << num(ms)
+    << ",\n  \"threshold\": " << num(params.confidence_threshold) << ",\n  \"doors\": [\n";
   const auto& list = all ? res.candidates : res.doors;
   for (std::size_t k = 0; k < list.size(); ++k)
     o << door_json(list[k], "    ") << (k + 1 < list.size() ? ",\n" : "\n");
@@ -136,7 +139,11 @@ int run_eval(const std::vector<std::string>& args) {
   if (dir.empty()) throw usage_error{"eval leaf needs a dataset directory"};
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir)) throw usage_error{"'" + dir + "' is not a directory"};
-  struct row { std::string file; int label; double distance, angle; };
+  struct row {
+    std::string file;
+    int label;
+    double distance, angle;
+  };
   std::vector<row> rows;
   std::ifstream idx(fs::path(dir) / "index.csv");
   if (idx) {
@@ -229,12 +236,16 @@ int run_eval(const std::vector<std::string>& args) {
     int h = 0, t = 0;
     for (long a : angles) {
       auto it = cell.find({a, d});
-      if (it != cell.end()) { h += it->second.first; t += it->second.second; }
+      if (it != cell.end()) {
+        h += it->second.first;
+        t += it->second.second;
+      }
     }
     std::printf("\t%.3f", t ? double(h) / t : 0.0);
   }
   std::printf("\t%.3f\n", pos ? double(hits) / pos : 0.0);
-  std::printf("negatives: %d, false positives: %d (threshold %.2f)\n", neg, fp, params.confidence_threshold);
+  std::printf("negatives: %d, false positives: %d (threshold %.2f)\n", neg, fp,
+              params.confidence_threshold);
   return 0;
 }
 

@@ -31,9 +31,9 @@ void write_door(json_writer& j, const line_door<float>& d, const char* indent) {
   j.points(d.corners.begin(), d.corners.end());
   j.raw(", ");
   const std::pair<const char*, double> fields[] = {
-      {"score", d.score}, {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio},
-      {"delta", d.delta}, {"lambda", d.lambda},         {"basic_score", d.basic},
-      {"extra_score", d.extra}, {"aspect", d.aspect}, {"casing_step", d.casing_step},
+      {"score", d.score},       {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio},
+      {"delta", d.delta},       {"lambda", d.lambda},         {"basic_score", d.basic},
+      {"extra_score", d.extra}, {"aspect", d.aspect},         {"casing_step", d.casing_step},
       {"glazing", d.glazing}};
   for (const auto& f : fields) {
     j.key(f.first);
@@ -62,12 +62,18 @@ void write_door(json_writer& j, const line_door<float>& d, const char* indent) {
 
 const char* rejection_name(rejection r) {
   switch (r) {
-    case rejection::overlap: return "overlap";
-    case rejection::height: return "height";
-    case rejection::confidence: return "confidence";
-    case rejection::aspect: return "aspect";
-    case rejection::frameless: return "frameless";
-    default: return "none";
+    case rejection::overlap:
+      return "overlap";
+    case rejection::height:
+      return "height";
+    case rejection::confidence:
+      return "confidence";
+    case rejection::aspect:
+      return "aspect";
+    case rejection::frameless:
+      return "frameless";
+    default:
+      return "none";
   }
 }
 
@@ -97,7 +103,8 @@ void draw_overlay(const std::string& path, const loaded_image& img,
   static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string enc;
   for (std::size_t i = 0; i < png.size(); i += 3) {
-    const unsigned v = (unsigned(png[i]) << 16) | (i + 1 < png.size() ? unsigned(png[i + 1]) << 8 : 0u) |
+    const unsigned v = (unsigned(png[i]) << 16) |
+                       (i + 1 < png.size() ? unsigned(png[i + 1]) << 8 : 0u) |
                        (i + 2 < png.size() ? unsigned(png[i + 2]) : 0u);
     enc += b64[(v >> 18) & 63];
     enc += b64[(v >> 12) & 63];
@@ -106,7 +113,8 @@ void draw_overlay(const std::string& path, const loaded_image& img,
   }
   std::ofstream f(path);
   if (!f) throw usage_error{"cannot write overlay " + path};
-  f << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\""
+  f << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
+       "width=\""
     << img.width << "\" height=\"" << img.height << "\">\n<image width=\"" << img.width
     << "\" height=\"" << img.height << "\" xlink:href=\"data:image/png;base64," << enc << "\"/>\n";
   for (const auto& d : r.doors) {
@@ -125,14 +133,23 @@ int run_detect_lines(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw usage_error{std::string(flag) + " needs a value"};
       return args[++i];
     };
-    if (a == "--json") json_path = value("--json");
-    else if (a == "--overlay") overlay_path = value("--overlay");
-    else if (a == "--params") params_path = value("--params");
-    else if (!a.empty() && a[0] == '-') throw usage_error{"unknown option " + a};
-    else if (image_path.empty()) image_path = a;
-    else throw usage_error{"more than one image given"};
+    if (a == "--json")
+      json_path = value("--json");
+    else if (a == "--overlay")
+      overlay_path = value("--overlay");
+    else if (a == "--params")
+      params_path = value("--params");
+    else if (!a.empty() && a[0] == '-')
+      throw usage_error{"unknown option " + a};
+    else if (image_path.empty())
+      image_path = a;
+    else
+      throw usage_error{"more than one image given"};
   }
-  if (image_path.empty()) throw usage_error{"usage: doorgeom detect lines IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params FILE.json]"};
+  if (image_path.empty())
+    throw usage_error{
+        "usage: doorgeom detect lines IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params "
+        "FILE.json]"};
   line_door_options opt;
   if (!params_path.empty()) opt = load_line_door_options(params_path);
 
@@ -153,14 +170,16 @@ int run_detect_lines(const std::vector<std::string>& args) {
   t0 = clock_type::now();
   const image_view<const std::uint8_t> smoothed(ws.smoothed.view());
   ws.segments.clear();
-  for (const auto& s : detect_line_segments(smoothed, opt.frontend.lsd, ws.lsd)) ws.segments.push_back(s.segment);
+  for (const auto& s : detect_line_segments(smoothed, opt.frontend.lsd, ws.lsd))
+    ws.segments.push_back(s.segment);
   const double t_lsd = ms_since(t0);
   t0 = clock_type::now();
   canny(smoothed, ws.edges.view(), opt.frontend.canny, ws.canny);
   const double t_canny = ms_since(t0);
   t0 = clock_type::now();
   detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
-                    gray.height(), opt.doors, ws.doors, result, image_view<const std::uint8_t>(ws.smoothed.view()));
+                    gray.height(), opt.doors, ws.doors, result,
+                    image_view<const std::uint8_t>(ws.smoothed.view()));
   const double t_doors = ms_since(t0);
 
   json_writer j;

@@ -29,24 +29,35 @@ int run_segments(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw usage_error{"segments: " + a + " needs a file name"};
       return args[++i];
     };
-    if (a == "--csv") csv = value();
-    else if (a == "--overlay") overlay = value();
-    else if (a == "--smooth") smooth = true;
-    else if (a == "--paper") paper = true;
-    else if (!a.empty() && a[0] == '-') throw usage_error{"segments: unknown option '" + a + "'"};
-    else if (input.empty()) input = a;
-    else throw usage_error{"segments: more than one IMAGE given ('" + a + "')"};
+    if (a == "--csv")
+      csv = value();
+    else if (a == "--overlay")
+      overlay = value();
+    else if (a == "--smooth")
+      smooth = true;
+    else if (a == "--paper")
+      paper = true;
+    else if (!a.empty() && a[0] == '-')
+      throw usage_error{"segments: unknown option '" + a + "'"};
+    else if (input.empty())
+      input = a;
+    else
+      throw usage_error{"segments: more than one IMAGE given ('" + a + "')"};
   }
-  if (input.empty()) throw usage_error{"segments: missing IMAGE (usage: doorgeom segments IMAGE [--csv OUT] [--overlay OUT.png])"};
+  if (input.empty())
+    throw usage_error{
+        "segments: missing IMAGE (usage: doorgeom segments IMAGE [--csv OUT] [--overlay OUT.png])"};
 
   doorgeom::tool::loaded_image file;
   std::string error;
   if (!doorgeom::tool::read_image(input, file, error))
     throw usage_error{error};  // read_image names the file and the reason
   doorgeom::image<std::uint8_t> gray = doorgeom::tool::to_gray8(file);
-  if (smooth) gray = doorgeom::gaussian_blur<std::uint8_t>(gray.view(), doorgeom::gaussian_params{});
+  if (smooth)
+    gray = doorgeom::gaussian_blur<std::uint8_t>(gray.view(), doorgeom::gaussian_params{});
 
-  const doorgeom::lsd_params params = paper ? doorgeom::lsd_params::paper() : doorgeom::lsd_params{};
+  const doorgeom::lsd_params params =
+      paper ? doorgeom::lsd_params::paper() : doorgeom::lsd_params{};
   const auto segments = doorgeom::detect_line_segments<std::uint8_t>(gray.view(), params);
 
   std::FILE* out = stdout;

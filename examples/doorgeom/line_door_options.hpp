@@ -123,14 +123,17 @@ inline line_door_options load_line_door_options(const std::string& path) {
                         : key == "chain_verticals"      ? &d.chain_verticals
                                                         : nullptr;
     if (bool_target) {
-      if (value.type != json::kind::boolean) throw usage_error{path + ": " + key + " must be true or false"};
+      if (value.type != json::kind::boolean)
+        throw usage_error{path + ": " + key + " must be true or false"};
       *bool_target = value.b;
       continue;
     }
     if (!target && !int_target) throw usage_error{path + ": unknown parameter " + key};
     if (!value.is_number()) throw usage_error{path + ": " + key + " must be a number"};
-    if (target) *target = value.n;
-    else *int_target = static_cast<int>(value.n);
+    if (target)
+      *target = value.n;
+    else
+      *int_target = static_cast<int>(value.n);
   }
   d.validate();  // throws doorgeom::invalid_argument naming the field: exit status 2
   return o;

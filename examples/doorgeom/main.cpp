@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return found->run(std::vector<std::string>(args.begin() + static_cast<std::ptrdiff_t>(words),
-                                               args.end()));
+    return found->run(
+        std::vector<std::string>(args.begin() + static_cast<std::ptrdiff_t>(words), args.end()));
   } catch (const usage_error& e) {
     std::fprintf(stderr, "doorgeom: %s\n", e.what.c_str());
     return 2;

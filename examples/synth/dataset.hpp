@@ -22,10 +22,28 @@ class json_writer {
  public:
   const std::string& str() const { return out_; }
 
-  json_writer& begin_object() { value_prefix(); out_ += '{'; first_.push_back(true); return *this; }
-  json_writer& end_object() { first_.pop_back(); out_ += '}'; return *this; }
-  json_writer& begin_array() { value_prefix(); out_ += '['; first_.push_back(true); return *this; }
-  json_writer& end_array() { first_.pop_back(); out_ += ']'; return *this; }
+  json_writer& begin_object() {
+    value_prefix();
+    out_ += '{';
+    first_.push_back(true);
+    return *this;
+  }
+  json_writer& end_object() {
+    first_.pop_back();
+    out_ += '}';
+    return *this;
+  }
+  json_writer& begin_array() {
+    value_prefix();
+    out_ += '[';
+    first_.push_back(true);
+    return *this;
+  }
+  json_writer& end_array() {
+    first_.pop_back();
+    out_ += ']';
+    return *this;
+  }
   json_writer& key(const std::string& k) {
     comma();
     string_literal(k);
@@ -44,13 +62,33 @@ class json_writer {
     }
     return *this;
   }
-  json_writer& value(std::int64_t v) { value_prefix(); out_ += std::to_string(v); return *this; }
-  json_writer& value(std::uint64_t v) { value_prefix(); out_ += std::to_string(v); return *this; }
+  json_writer& value(std::int64_t v) {
+    value_prefix();
+    out_ += std::to_string(v);
+    return *this;
+  }
+  json_writer& value(std::uint64_t v) {
+    value_prefix();
+    out_ += std::to_string(v);
+    return *this;
+  }
   json_writer& value(int v) { return value(static_cast<std::int64_t>(v)); }
-  json_writer& value(bool v) { value_prefix(); out_ += v ? "true" : "false"; return *this; }
-  json_writer& value(const std::string& s) { value_prefix(); string_literal(s); return *this; }
+  json_writer& value(bool v) {
+    value_prefix();
+    out_ += v ? "true" : "false";
+    return *this;
+  }
+  json_writer& value(const std::string& s) {
+    value_prefix();
+    string_literal(s);
+    return *this;
+  }
   json_writer& value(const char* s) { return value(std::string(s)); }
-  json_writer& null() { value_prefix(); out_ += "null"; return *this; }
+  json_writer& null() {
+    value_prefix();
+    out_ += "null";
+    return *this;
+  }
 
  private:
   void comma() {
@@ -70,14 +108,23 @@ class json_writer {
     out_ += '"';
     for (const char c : s) {
       switch (c) {
-        case '"': out_ += "\\\""; break;
-        case '\\': out_ += "\\\\"; break;
-        case '\n': out_ += "\\n"; break;
-        case '\t': out_ += "\\t"; break;
+        case '"':
+          out_ += "\\\"";
+          break;
+        case '\\':
+          out_ += "\\\\";
+          break;
+        case '\n':
+          out_ += "\\n";
+          break;
+        case '\t':
+          out_ += "\\t";
+          break;
         default:
           if (static_cast<unsigned char>(c) < 0x20) {
             char buf[8];
-            std::snprintf(buf, sizeof(buf), "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+            std::snprintf(buf, sizeof(buf), "\\u%04x",
+                          static_cast<unsigned>(static_cast<unsigned char>(c)));
             out_ += buf;
           } else {
             out_ += c;
@@ -144,11 +191,21 @@ inline std::string truth_json(const synth::frame_truth& t) {
     j.key("instance").value(d.instance);
     j.key("leaf_width").value(d.leaf_width).key("leaf_height").value(d.leaf_height);
     j.key("leaf_thickness").value(d.leaf_thickness).key("recess").value(d.recess);
-    j.key("has_leaf").value(d.has_leaf).key("has_frame").value(d.has_frame).key("glass").value(d.glass);
+    j.key("has_leaf")
+        .value(d.has_leaf)
+        .key("has_frame")
+        .value(d.has_frame)
+        .key("glass")
+        .value(d.glass);
     j.key("handle").value(synth::to_string(d.handle));
     j.key("hinge").value(d.hinge == synth::hinge_side::left ? "left" : "right");
     j.key("opens_towards").value(d.opens_towards);
-    j.key("open").value(d.open).key("angle").value(d.angle).key("signed_angle").value(d.signed_angle);
+    j.key("open")
+        .value(d.open)
+        .key("angle")
+        .value(d.angle)
+        .key("signed_angle")
+        .value(d.signed_angle);
     j.key("doorway_px");
     put_polygon(j, d.doorway_px);
     j.key("frame_px");
@@ -222,9 +279,21 @@ inline std::string truth_json(const synth::frame_truth& t) {
   j.key("segments").begin_array();
   for (const synth::segment_truth& s : t.segments) {
     j.begin_object();
-    j.key("x1").value(s.seg.a.x()).key("y1").value(s.seg.a.y()).key("x2").value(s.seg.b.x()).key("y2").value(s.seg.b.y());
+    j.key("x1")
+        .value(s.seg.a.x())
+        .key("y1")
+        .value(s.seg.a.y())
+        .key("x2")
+        .value(s.seg.b.x())
+        .key("y2")
+        .value(s.seg.b.y());
     j.key("kind").value(synth::to_string(s.kind)).key("instance").value(s.instance);
-    j.key("depth_a").value(s.depth_a).key("depth_b").value(s.depth_b).key("contrast").value(s.contrast);
+    j.key("depth_a")
+        .value(s.depth_a)
+        .key("depth_b")
+        .value(s.depth_b)
+        .key("contrast")
+        .value(s.contrast);
     j.end_object();
   }
   j.end_array();
@@ -237,15 +306,18 @@ inline std::string truth_json(const synth::frame_truth& t) {
 /// A float image as a PFM file ("Pf", one channel, little-endian: scale -1, rows bottom to top).
 /// NaN (missing depth) is kept as NaN.
 inline std::string pfm_string(const image<float>& img) {
-  std::string out = "Pf\n" + std::to_string(img.width()) + " " + std::to_string(img.height()) + "\n-1.0\n";
-  out.reserve(out.size() + 4 * static_cast<std::size_t>(img.width()) * static_cast<std::size_t>(img.height()));
+  std::string out =
+      "Pf\n" + std::to_string(img.width()) + " " + std::to_string(img.height()) + "\n-1.0\n";
+  out.reserve(out.size() +
+              4 * static_cast<std::size_t>(img.width()) * static_cast<std::size_t>(img.height()));
   for (int y = img.height() - 1; y >= 0; --y)
     for (int x = 0; x < img.width(); ++x) {
       float v = img(x, y);
       std::uint32_t u;
       std::memcpy(&u, &v, 4);
       const char b[4] = {static_cast<char>(u & 0xFFu), static_cast<char>((u >> 8) & 0xFFu),
-                         static_cast<char>((u >> 16) & 0xFFu), static_cast<char>((u >> 24) & 0xFFu)};
+                         static_cast<char>((u >> 16) & 0xFFu),
+                         static_cast<char>((u >> 24) & 0xFFu)};
       out.append(b, 4);
     }
   return out;

@@ -61,16 +61,26 @@ bool write_file(const std::string& path, const std::string& data) {
 
 tool::rgb edge_colour(ds::edge_kind k) {
   switch (k) {
-    case ds::edge_kind::door_frame_outer: return {0, 200, 255};
-    case ds::edge_kind::door_frame_inner: return {0, 255, 120};
-    case ds::edge_kind::door_leaf: return {255, 220, 0};
-    case ds::edge_kind::glass: return {120, 160, 255};
-    case ds::edge_kind::handle: return {255, 255, 255};
-    case ds::edge_kind::skirting: return {255, 120, 0};
-    case ds::edge_kind::wall_junction: return {160, 160, 160};
-    case ds::edge_kind::distractor: return {255, 40, 40};
-    case ds::edge_kind::window: return {255, 80, 200};
-    case ds::edge_kind::furniture: return {220, 0, 255};
+    case ds::edge_kind::door_frame_outer:
+      return {0, 200, 255};
+    case ds::edge_kind::door_frame_inner:
+      return {0, 255, 120};
+    case ds::edge_kind::door_leaf:
+      return {255, 220, 0};
+    case ds::edge_kind::glass:
+      return {120, 160, 255};
+    case ds::edge_kind::handle:
+      return {255, 255, 255};
+    case ds::edge_kind::skirting:
+      return {255, 120, 0};
+    case ds::edge_kind::wall_junction:
+      return {160, 160, 160};
+    case ds::edge_kind::distractor:
+      return {255, 40, 40};
+    case ds::edge_kind::window:
+      return {255, 80, 200};
+    case ds::edge_kind::furniture:
+      return {220, 0, 255};
   }
   return {255, 255, 255};
 }
@@ -84,8 +94,10 @@ tool::canvas overlay(const ds::frame& f, double scale) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       // box filter over the source pixels covered by this pixel
-      const int x0 = static_cast<int>(x / scale), x1 = std::min(fw, std::max(x0 + 1, static_cast<int>((x + 1) / scale)));
-      const int y0 = static_cast<int>(y / scale), y1 = std::min(fh, std::max(y0 + 1, static_cast<int>((y + 1) / scale)));
+      const int x0 = static_cast<int>(x / scale),
+                x1 = std::min(fw, std::max(x0 + 1, static_cast<int>((x + 1) / scale)));
+      const int y0 = static_cast<int>(y / scale),
+                y1 = std::min(fh, std::max(y0 + 1, static_cast<int>((y + 1) / scale)));
       int r = 0, g = 0, b = 0, n = 0;
       for (int yy = y0; yy < y1; ++yy)
         for (int xx = x0; xx < x1; ++xx) {
@@ -96,23 +108,29 @@ tool::canvas overlay(const ds::frame& f, double scale) {
           ++n;
         }
       n = std::max(n, 1);
-      c.put(x, y, {static_cast<std::uint8_t>(r / n), static_cast<std::uint8_t>(g / n), static_cast<std::uint8_t>(b / n)});
+      c.put(x, y,
+            {static_cast<std::uint8_t>(r / n), static_cast<std::uint8_t>(g / n),
+             static_cast<std::uint8_t>(b / n)});
     }
   auto scaled = [&](const polygon<double>& p) {
     polygon<double> q;
-    for (const auto& v : p) q.emplace_back((v.x() + 0.5) * scale - 0.5, (v.y() + 0.5) * scale - 0.5);
+    for (const auto& v : p)
+      q.emplace_back((v.x() + 0.5) * scale - 0.5, (v.y() + 0.5) * scale - 0.5);
     return q;
   };
   for (const ds::segment_truth& s : f.truth.segments)
-    c.line((s.seg.a.x() + 0.5) * scale - 0.5, (s.seg.a.y() + 0.5) * scale - 0.5, (s.seg.b.x() + 0.5) * scale - 0.5,
-           (s.seg.b.y() + 0.5) * scale - 0.5, edge_colour(s.kind), 1);
+    c.line((s.seg.a.x() + 0.5) * scale - 0.5, (s.seg.a.y() + 0.5) * scale - 0.5,
+           (s.seg.b.x() + 0.5) * scale - 0.5, (s.seg.b.y() + 0.5) * scale - 0.5,
+           edge_colour(s.kind), 1);
   for (const ds::door_truth& d : f.truth.doors) {
     if (d.leaf_pixels + d.frame_pixels == 0) continue;
     c.polygon(scaled(d.doorway_px), {0, 255, 0}, 2);
     if (d.has_leaf && d.open) c.fill_convex(scaled(d.leaf_px), {255, 220, 0}, 0.3);
     if (d.has_handle && d.handle_bbox_px[2] > d.handle_bbox_px[0]) {
-      polygon<double> hb{{d.handle_bbox_px[0], d.handle_bbox_px[1]}, {d.handle_bbox_px[2], d.handle_bbox_px[1]},
-                         {d.handle_bbox_px[2], d.handle_bbox_px[3]}, {d.handle_bbox_px[0], d.handle_bbox_px[3]}};
+      polygon<double> hb{{d.handle_bbox_px[0], d.handle_bbox_px[1]},
+                         {d.handle_bbox_px[2], d.handle_bbox_px[1]},
+                         {d.handle_bbox_px[2], d.handle_bbox_px[3]},
+                         {d.handle_bbox_px[0], d.handle_bbox_px[3]}};
       c.polygon(scaled(hb), {255, 255, 255}, 1);
     }
   }
@@ -133,9 +151,12 @@ tool::canvas depth_picture(const ds::frame& f, int w, int h, double zmax) {
       const float z = f.depth(sx, sy);
       if (!std::isfinite(z)) continue;
       const double t = std::clamp(double(z) / zmax, 0.0, 1.0);
-      const double r = std::clamp(1.5 - std::abs(4 * t - 1), 0.0, 1.0), g = std::clamp(1.5 - std::abs(4 * t - 2), 0.0, 1.0),
+      const double r = std::clamp(1.5 - std::abs(4 * t - 1), 0.0, 1.0),
+                   g = std::clamp(1.5 - std::abs(4 * t - 2), 0.0, 1.0),
                    b = std::clamp(1.5 - std::abs(4 * t - 3), 0.0, 1.0);
-      c.put(x, y, {static_cast<std::uint8_t>(255 * r), static_cast<std::uint8_t>(255 * g), static_cast<std::uint8_t>(255 * b)});
+      c.put(x, y,
+            {static_cast<std::uint8_t>(255 * r), static_cast<std::uint8_t>(255 * g),
+             static_cast<std::uint8_t>(255 * b)});
     }
   return c;
 }
@@ -152,15 +173,19 @@ int contact_sheet(const std::string& path, std::uint64_t seed) {
   // one row per preset: two frames with ground truth, then the depth of the second
   const int cell_w = 256, cell_h = 192, pad = 4;
   const auto& names = ds::presets::names();
-  const std::size_t picks[6][2] = {{0, 1}, {0, 1}, {1, 3 * 7 + 2}, {0, 6}, {4 * 16 + 15, 2 * 16 + 15}, {8, 19}};
-  tool::canvas sheet(3 * (cell_w + pad) + pad, static_cast<int>(names.size()) * (cell_h + pad) + pad, {32, 32, 32});
+  const std::size_t picks[6][2] = {
+      {0, 1}, {0, 1}, {1, 3 * 7 + 2}, {0, 6}, {4 * 16 + 15, 2 * 16 + 15}, {8, 19}};
+  tool::canvas sheet(3 * (cell_w + pad) + pad,
+                     static_cast<int>(names.size()) * (cell_h + pad) + pad, {32, 32, 32});
   ds::render_options opt;
-  opt.noise_free = true;  // clean pictures (and a small PNG); the depth column keeps holes and range limits
+  opt.noise_free =
+      true;  // clean pictures (and a small PNG); the depth column keeps holes and range limits
   for (std::size_t r = 0; r < names.size(); ++r) {
     for (int k = 0; k < 2; ++k) {
       const ds::shot sh = ds::presets::make(names[r], seed, picks[r][k]);
       const ds::frame f = ds::render(sh, opt);
-      const double scale = std::min(double(cell_w) / f.camera.width, double(cell_h) / f.camera.height);
+      const double scale =
+          std::min(double(cell_w) / f.camera.width, double(cell_h) / f.camera.height);
       const tool::canvas ov = overlay(f, scale);
       const int ox = pad + k * (cell_w + pad) + (cell_w - ov.width) / 2;
       const int oy = pad + static_cast<int>(r) * (cell_h + pad) + (cell_h - ov.height) / 2;
@@ -222,12 +247,18 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--preset") preset = next();
-    else if (a == "--out") out_dir = next();
-    else if (a == "--contact-sheet") sheet = next();
-    else if (a == "--pcd") pcd = next();
-    else if (a == "--overlay") overlay_files = true;
-    else if (a == "--noise-free") noise_free = true;
+    if (a == "--preset")
+      preset = next();
+    else if (a == "--out")
+      out_dir = next();
+    else if (a == "--contact-sheet")
+      sheet = next();
+    else if (a == "--pcd")
+      pcd = next();
+    else if (a == "--overlay")
+      overlay_files = true;
+    else if (a == "--noise-free")
+      noise_free = true;
     else if (a == "--list") {
       for (const auto& n : preset_names()) std::printf("%s\n", n.c_str());
       return 0;
@@ -270,7 +301,14 @@ int main(int argc, char** argv) {
   synth_tool::json_writer index;
   index.begin_object();
   index.key("schema").value("doorgeom-synth-dataset/1");
-  index.key("preset").value(preset).key("seed").value(seed).key("start").value(start).key("count").value(count);
+  index.key("preset")
+      .value(preset)
+      .key("seed")
+      .value(seed)
+      .key("start")
+      .value(start)
+      .key("count")
+      .value(count);
   index.key("noise_free").value(noise_free).key("pcd").value(pcd);
   index.key("frames").begin_array();
   for (std::uint64_t k = start; k < start + count; ++k) {
@@ -287,9 +325,12 @@ int main(int argc, char** argv) {
     ok = ok && tool::write_png_gray8(base + "_label.png", f.label.view());
     ok = ok && tool::write_png_gray16(base + "_instance.png", f.instance.view());
     if (pcd != "none") {
-      const bool registered = f.depth.width() == f.rgb.width() && f.depth.height() == f.rgb.height();
-      ok = ok && io::write_pcd(base + "_cloud.pcd", f.cloud.view(), pcd == "ascii" ? io::pcd_format::ascii : io::pcd_format::binary,
-                               registered ? reinterpret_cast<const std::uint8_t*>(f.rgb.data()) : nullptr);
+      const bool registered =
+          f.depth.width() == f.rgb.width() && f.depth.height() == f.rgb.height();
+      ok = ok && io::write_pcd(
+                     base + "_cloud.pcd", f.cloud.view(),
+                     pcd == "ascii" ? io::pcd_format::ascii : io::pcd_format::binary,
+                     registered ? reinterpret_cast<const std::uint8_t*>(f.rgb.data()) : nullptr);
     }
     ok = ok && write_file(base + "_truth.json", synth_tool::truth_json(f.truth));
     if (overlay_files) {
@@ -307,6 +348,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "doorgeom-synth: cannot write %s/dataset.json\n", out_dir.c_str());
     return 1;
   }
-  std::printf("wrote %llu %s frames to %s\n", static_cast<unsigned long long>(count), preset.c_str(), out_dir.c_str());
+  std::printf("wrote %llu %s frames to %s\n", static_cast<unsigned long long>(count),
+              preset.c_str(), out_dir.c_str());
   return 0;
 }

@@ -4,7 +4,9 @@
 
 #include <doorgeom/core/cloud_view.hpp>
 
-struct half_point { float x, y, z; };
+struct half_point {
+  float x, y, z;
+};
 namespace doorgeom {
 template <>
 struct point_traits<half_point> {

@@ -4,7 +4,9 @@
 
 #include <doorgeom/core/cloud_view.hpp>
 
-struct unregistered { float x, y, z; };
+struct unregistered {
+  float x, y, z;
+};
 
 int main() {
   std::vector<unregistered> pts(3);

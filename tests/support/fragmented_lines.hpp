@@ -18,37 +18,39 @@
 namespace doorgeom_test {
 
 struct fragment_scene_params {
-  int lines = 20;                  // ground-truth lines (the thesis: 20 per test)
+  int lines = 20;                    // ground-truth lines (the thesis: 20 per test)
   double width = 600, height = 400;  // image size, px (the thesis' images, §5.1)
   double min_line_length = 80, max_line_length = 320;  // px
-  double min_fragment = 12, max_fragment = 60;          // px, fragment length
-  double overlap_probability = 0.7;  // consecutive fragments overlap (LSD's staggered pieces)...
-  double max_overlap = 10;         // px: ... by U(1, max_overlap)
-  double max_gap = 15;             // px: otherwise a gap U(1, max_gap) separates them
-  double endpoint_sigma = 0.6;     // px, Gaussian noise of every endpoint coordinate
+  double min_fragment = 12, max_fragment = 60;         // px, fragment length
+  double overlap_probability = 0.7;    // consecutive fragments overlap (LSD's staggered pieces)...
+  double max_overlap = 10;             // px: ... by U(1, max_overlap)
+  double max_gap = 15;                 // px: otherwise a gap U(1, max_gap) separates them
+  double endpoint_sigma = 0.6;         // px, Gaussian noise of every endpoint coordinate
   double axis_aligned_fraction = 0.7;  // share of lines within 10 deg of horizontal or vertical
-  double min_separation = 12;      // px between ground-truth lines (rejection sampling; 0 = off)
+  double min_separation = 12;  // px between ground-truth lines (rejection sampling; 0 = off)
 };
 
 // Euclidean distance between two segments (0 when they cross).
 inline double segment_gap(const doorgeom::segment2d& s, const doorgeom::segment2d& t) {
   const auto cr = [](const doorgeom::vec2<double>& o, const doorgeom::vec2<double>& a,
-                     const doorgeom::vec2<double>& b) { return doorgeom::cross2<double>(a - o, b - o); };
+                     const doorgeom::vec2<double>& b) {
+    return doorgeom::cross2<double>(a - o, b - o);
+  };
   const double d1 = cr(s.a, s.b, t.a), d2 = cr(s.a, s.b, t.b), d3 = cr(t.a, t.b, s.a),
                d4 = cr(t.a, t.b, s.b);
   if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return 0;
-  return std::min(std::min(doorgeom::distance_to_segment(t.a, s), doorgeom::distance_to_segment(t.b, s)),
-                  std::min(doorgeom::distance_to_segment(s.a, t), doorgeom::distance_to_segment(s.b, t)));
+  return std::min(
+      std::min(doorgeom::distance_to_segment(t.a, s), doorgeom::distance_to_segment(t.b, s)),
+      std::min(doorgeom::distance_to_segment(s.a, t), doorgeom::distance_to_segment(s.b, t)));
 }
 
 struct fragment_scene {
-  std::vector<doorgeom::segment2d> lines;      // ground truth
-  std::vector<doorgeom::segment2d> segments;   // fragments, shuffled
-  std::vector<int> truth;                      // line index of each fragment
+  std::vector<doorgeom::segment2d> lines;     // ground truth
+  std::vector<doorgeom::segment2d> segments;  // fragments, shuffled
+  std::vector<int> truth;                     // line index of each fragment
 };
 
-inline fragment_scene make_fragment_scene(std::uint64_t seed,
-                                          const fragment_scene_params& p = {}) {
+inline fragment_scene make_fragment_scene(std::uint64_t seed, const fragment_scene_params& p = {}) {
   using doorgeom::vec2;
   doorgeom::random_engine rng(seed);
   fragment_scene sc;
@@ -70,7 +72,8 @@ inline fragment_scene make_fragment_scene(std::uint64_t seed,
     len = std::min(ex > 0 ? sx / std::abs(d.x()) : len, ey > 0 ? sy / std::abs(d.y()) : len);
     const vec2<double> lo(d.x() < 0 ? -d.x() * len : 0.0, d.y() < 0 ? -d.y() * len : 0.0);
     const vec2<double> span(p.width - std::abs(d.x()) * len, p.height - std::abs(d.y()) * len);
-    const vec2<double> a = lo + vec2<double>(rng.uniform(0.0, span.x()), rng.uniform(0.0, span.y()));
+    const vec2<double> a =
+        lo + vec2<double>(rng.uniform(0.0, span.x()), rng.uniform(0.0, span.y()));
     const doorgeom::segment2d candidate(a, a + len * d);
     bool clear = true;
     for (const auto& l : sc.lines) clear = clear && segment_gap(l, candidate) >= p.min_separation;
@@ -89,9 +92,8 @@ inline fragment_scene make_fragment_scene(std::uint64_t seed,
         sc.segments.emplace_back(u, v);
         sc.truth.push_back(k);
       }
-      const double step = rng.uniform01() < p.overlap_probability
-                              ? -rng.uniform(1.0, p.max_overlap)
-                              : rng.uniform(1.0, p.max_gap);
+      const double step = rng.uniform01() < p.overlap_probability ? -rng.uniform(1.0, p.max_overlap)
+                                                                  : rng.uniform(1.0, p.max_gap);
       t += std::max(1.0, f + step);
     }
   }

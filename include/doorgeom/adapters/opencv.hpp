@@ -20,13 +20,41 @@ namespace doorgeom {
 namespace detail {
 template <class T>
 struct cv_depth;
-template <> struct cv_depth<std::uint8_t> { static constexpr int value = CV_8U; static constexpr const char* name = "CV_8U"; };
-template <> struct cv_depth<std::int8_t> { static constexpr int value = CV_8S; static constexpr const char* name = "CV_8S"; };
-template <> struct cv_depth<std::uint16_t> { static constexpr int value = CV_16U; static constexpr const char* name = "CV_16U"; };
-template <> struct cv_depth<std::int16_t> { static constexpr int value = CV_16S; static constexpr const char* name = "CV_16S"; };
-template <> struct cv_depth<std::int32_t> { static constexpr int value = CV_32S; static constexpr const char* name = "CV_32S"; };
-template <> struct cv_depth<float> { static constexpr int value = CV_32F; static constexpr const char* name = "CV_32F"; };
-template <> struct cv_depth<double> { static constexpr int value = CV_64F; static constexpr const char* name = "CV_64F"; };
+template <>
+struct cv_depth<std::uint8_t> {
+  static constexpr int value = CV_8U;
+  static constexpr const char* name = "CV_8U";
+};
+template <>
+struct cv_depth<std::int8_t> {
+  static constexpr int value = CV_8S;
+  static constexpr const char* name = "CV_8S";
+};
+template <>
+struct cv_depth<std::uint16_t> {
+  static constexpr int value = CV_16U;
+  static constexpr const char* name = "CV_16U";
+};
+template <>
+struct cv_depth<std::int16_t> {
+  static constexpr int value = CV_16S;
+  static constexpr const char* name = "CV_16S";
+};
+template <>
+struct cv_depth<std::int32_t> {
+  static constexpr int value = CV_32S;
+  static constexpr const char* name = "CV_32S";
+};
+template <>
+struct cv_depth<float> {
+  static constexpr int value = CV_32F;
+  static constexpr const char* name = "CV_32F";
+};
+template <>
+struct cv_depth<double> {
+  static constexpr int value = CV_64F;
+  static constexpr const char* name = "CV_64F";
+};
 
 inline void check_mat(const cv::Mat& m, int depth, int channels, const char* depth_name) {
   if (m.empty()) return;

@@ -21,7 +21,8 @@ inline cloud_view view_of(const pcl::PointCloud<PointT>& cloud) {
   const auto* first = &cloud.points[0];
   const auto* base = reinterpret_cast<const unsigned char*>(first);
   const auto x_off = reinterpret_cast<const unsigned char*>(&first->x) - base;
-  const bool organized = cloud.height > 1 && std::size_t(cloud.width) * cloud.height == cloud.size();
+  const bool organized =
+      cloud.height > 1 && std::size_t(cloud.width) * cloud.height == cloud.size();
   return cloud_view(base + x_off, cloud.size(), static_cast<std::ptrdiff_t>(sizeof(PointT)),
                     sizeof(float), organized ? cloud.width : 0, organized ? cloud.height : 0);
 }

@@ -39,8 +39,8 @@ namespace doorgeom {
 
 /// Parameters of find_borders.
 struct boundary_params {
-  float cell_size = 0.01f;          ///< raster cell edge in the plane, metres
-  std::size_t min_hole_cells = 3;   ///< smaller holes (sensor dropouts) give no inner border
+  float cell_size = 0.01f;         ///< raster cell edge in the plane, metres
+  std::size_t min_hole_cells = 3;  ///< smaller holes (sensor dropouts) give no inner border
   /// Empty cells whose centres lie inside the points' convex hull (shrunk by one cell) count as
   /// holes even when they connect to the outside: a handle's shadow that reaches the leaf's edge
   /// (seen from an angle, or a handle close to the frame, Table I dframe = 0.02 m) is a notch,
@@ -61,7 +61,7 @@ struct boundary_result {
 /// Scratch for find_borders.
 struct boundary_workspace {
   std::vector<std::int32_t> cell_of_point;
-  std::vector<std::int32_t> grid;   // -2 occupied, -1 unknown empty, 0 outside, k > 0 hole id
+  std::vector<std::int32_t> grid;  // -2 occupied, -1 unknown empty, 0 outside, k > 0 hole id
   std::vector<std::uint32_t> stack, hole_size;
   std::vector<Eigen::Vector2f> hull_pts, hull, hull_edges;
   std::vector<float> hull_thr;
@@ -165,7 +165,8 @@ inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& p
     if (g == -3) g = -1;
   ws.hole_size.assign(1, 0);
   for (std::size_t k = 0; k < ws.grid.size(); ++k)
-    if (ws.grid[k] == -1) ws.hole_size.push_back(flood(k, static_cast<std::int32_t>(ws.hole_size.size())));
+    if (ws.grid[k] == -1)
+      ws.hole_size.push_back(flood(k, static_cast<std::int32_t>(ws.hole_size.size())));
   for (std::size_t h = 1; h < ws.hole_size.size(); ++h)
     if (ws.hole_size[h] >= params.min_hole_cells) {
       ++res.hole_count;
@@ -179,8 +180,10 @@ inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& p
     for (std::int64_t dy = -1; dy <= 1; ++dy)
       for (std::int64_t dx = -1; dx <= 1; ++dx) {
         const std::int32_t g = ws.grid[static_cast<std::size_t>((y + dy) * W + x + dx)];
-        if (g == 0) outer = true;
-        else if (g > 0 && ws.hole_size[static_cast<std::size_t>(g)] >= params.min_hole_cells) inner = true;
+        if (g == 0)
+          outer = true;
+        else if (g > 0 && ws.hole_size[static_cast<std::size_t>(g)] >= params.min_hole_cells)
+          inner = true;
       }
     if (outer) res.outer.push_back(static_cast<std::uint32_t>(i));
     if (inner) res.inner.push_back(static_cast<std::uint32_t>(i));
@@ -190,20 +193,20 @@ inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& p
 
 /// Parameters of fit_vertical_lines (§III-C).
 struct vertical_lines_params {
-  float inlier_threshold = 0.02f;   ///< max distance of an inlier from the line, metres
-  float max_tilt = 0.1745f;         ///< max angle from the plane's vertical, rad (10 deg)
-  float min_separation = 0.3f;      ///< min distance between the two lines, metres
-  std::size_t min_inliers = 10;     ///< a line needs this many inliers
-  std::size_t iterations = 200;     ///< RANSAC samples per line
-  float max_gap = 0.1f;             ///< the line's extent is its longest run of inliers with
-                                    ///< gaps <= max_gap along t, metres (stray inliers excluded)
-  std::uint64_t seed = 0;           ///< random_engine seed
+  float inlier_threshold = 0.02f;  ///< max distance of an inlier from the line, metres
+  float max_tilt = 0.1745f;        ///< max angle from the plane's vertical, rad (10 deg)
+  float min_separation = 0.3f;     ///< min distance between the two lines, metres
+  std::size_t min_inliers = 10;    ///< a line needs this many inliers
+  std::size_t iterations = 200;    ///< RANSAC samples per line
+  float max_gap = 0.1f;            ///< the line's extent is its longest run of inliers with
+                                   ///< gaps <= max_gap along t, metres (stray inliers excluded)
+  std::uint64_t seed = 0;          ///< random_engine seed
 };
 
 /// A near-vertical line s = a + b t in plane coordinates, with the t range of its inliers.
 struct vertical_line {
-  float a = 0, b = 0;               ///< s = a + b t
-  float t_min = 0, t_max = 0;       ///< extent of the inliers along t
+  float a = 0, b = 0;          ///< s = a + b t
+  float t_min = 0, t_max = 0;  ///< extent of the inliers along t
   std::size_t inliers = 0;
   float s_at(float t) const noexcept { return a + b * t; }
   /// Length of the inlier extent measured along the line.
@@ -254,7 +257,11 @@ inline bool fit_one_vertical_line(const std::vector<Eigen::Vector2f>& pts,
     const float thr = prm.inlier_threshold * std::sqrt(1.0f + b * b);
     std::size_t c = 0;
     for (const auto i : pool) c += std::abs(pts[i].x() - (a + b * pts[i].y())) <= thr ? 1u : 0u;
-    if (c > best) { best = c; ba = a; bb = b; }
+    if (c > best) {
+      best = c;
+      ba = a;
+      bb = b;
+    }
   }
   if (best < prm.min_inliers) return false;
   // Least-squares refinement of s = a + b t on the inliers (twice, re-selecting inliers).
@@ -265,7 +272,10 @@ inline bool fit_one_vertical_line(const std::vector<Eigen::Vector2f>& pts,
     for (const auto i : pool) {
       const auto& p = pts[i];
       if (std::abs(p.x() - (ba + bb * p.y())) > thr) continue;
-      st += p.y(); ss += p.x(); stt += double(p.y()) * p.y(); sts += double(p.y()) * p.x();
+      st += p.y();
+      ss += p.x();
+      stt += double(p.y()) * p.y();
+      sts += double(p.y()) * p.x();
       ++c;
     }
     const double den = double(c) * stt - st * st;
@@ -311,7 +321,8 @@ inline const vertical_lines_result& fit_vertical_lines(const std::vector<Eigen::
                                                        const std::vector<std::uint32_t>& subset,
                                                        const vertical_lines_params& params,
                                                        vertical_lines_workspace& ws) {
-  DOORGEOM_CHECK(params.inlier_threshold > 0.0f, "fit_vertical_lines: inlier_threshold must be > 0");
+  DOORGEOM_CHECK(params.inlier_threshold > 0.0f,
+                 "fit_vertical_lines: inlier_threshold must be > 0");
   DOORGEOM_CHECK(params.max_tilt >= 0.0f && params.max_tilt < 1.5f,
                  "fit_vertical_lines: max_tilt must be in [0, 1.5) rad");
   auto& res = ws.result;

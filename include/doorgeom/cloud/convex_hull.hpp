@@ -38,7 +38,8 @@ struct plane_frame {
 
   /// The frame of plane `p` through its point closest to `anchor`, with v along `up` projected
   /// into the plane (when `up` is parallel to the normal, any in-plane direction is used).
-  static plane_frame make(const plane3f& p, const Eigen::Vector3f& up, const Eigen::Vector3f& anchor) {
+  static plane_frame make(const plane3f& p, const Eigen::Vector3f& up,
+                          const Eigen::Vector3f& anchor) {
     plane_frame f;
     f.n = p.normal.normalized();
     f.origin = p.project(anchor);
@@ -134,7 +135,8 @@ struct hull_workspace {
 /// them as they are; non-finite points are ignored.
 template <class It>
 inline const std::vector<Eigen::Vector2f>& region_hull(const cloud_view& cloud, It first, It last,
-                                                       const plane_frame& frame, hull_workspace& ws) {
+                                                       const plane_frame& frame,
+                                                       hull_workspace& ws) {
   ws.pts.clear();
   for (It it = first; it != last; ++it) {
     const std::size_t i = static_cast<std::size_t>(*it);
@@ -206,7 +208,8 @@ inline std::size_t refill_from_hull(const cloud_view& cloud, const plane_frame& 
     if (st.x() < lo.x() || st.y() < lo.y() || st.x() > hi.x() || st.y() > hi.y()) continue;
     bool inside = true;
     if (h <= max_edges) {
-      for (std::size_t e = 0; e < ne && inside; ++e) inside = !(cross2<float>(eab[e], st - ea[e]) < ethr[e]);
+      for (std::size_t e = 0; e < ne && inside; ++e)
+        inside = !(cross2<float>(eab[e], st - ea[e]) < ethr[e]);
     } else {
       inside = inside_grown_hull(hull, st, hull_margin);
     }

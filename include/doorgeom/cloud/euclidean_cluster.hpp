@@ -24,8 +24,8 @@ namespace doorgeom {
 
 /// Parameters of euclidean_cluster (§III-D; the paper gives no values).
 struct euclidean_cluster_params {
-  float tolerance = 0.02f;        ///< link distance, metres
-  std::size_t min_size = 1;       ///< smaller clusters are dropped
+  float tolerance = 0.02f;                                         ///< link distance, metres
+  std::size_t min_size = 1;                                        ///< smaller clusters are dropped
   std::size_t max_size = std::numeric_limits<std::size_t>::max();  ///< larger: dropped
 };
 
@@ -78,8 +78,8 @@ inline const euclidean_cluster_result& euclidean_cluster(const cloud_view& cloud
 }
 
 /// Convenience overload that allocates.
-[[nodiscard]] inline euclidean_cluster_result euclidean_cluster(const cloud_view& cloud,
-                                                                const euclidean_cluster_params& params = {}) {
+[[nodiscard]] inline euclidean_cluster_result euclidean_cluster(
+    const cloud_view& cloud, const euclidean_cluster_params& params = {}) {
   euclidean_cluster_workspace ws;
   euclidean_cluster(cloud, params, ws);
   return std::move(ws.result);

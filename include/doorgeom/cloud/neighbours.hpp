@@ -56,7 +56,9 @@ inline cloud_vf cloud_load(const float* p) noexcept {
   return v;
 }
 /// Lanes of v where mask is set, 0 elsewhere (bitwise, so NaN lanes outside the mask vanish).
-inline cloud_vf cloud_select(cloud_vf v, cloud_vi mask) noexcept { return (cloud_vf)((cloud_vi)v & mask); }
+inline cloud_vf cloud_select(cloud_vf v, cloud_vi mask) noexcept {
+  return (cloud_vf)((cloud_vi)v & mask);
+}
 #endif
 
 /// |d|^2 with one fixed evaluation order, shared by every radius test of this header so that
@@ -174,17 +176,20 @@ class grid_index {
       while (e < m && keys_[e].first == keys_[j].first) ++e;
       std::size_t h = hash(keys_[j].first) & mask_;
       while (table_[h].begin != empty) h = (h + 1) & mask_;
-      table_[h] = slot{keys_[j].first, static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e)};
+      table_[h] =
+          slot{keys_[j].first, static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e)};
       j = e;
     }
     cells_ = occupied;
     // A dense directory of the cells (first sorted position of each cell in z-y-x order) when
     // the grid's box is not much larger than the cloud: a row of cells is then one contiguous
     // range found with two reads instead of a hash lookup per cell.
-    const std::uint64_t box = static_cast<std::uint64_t>(dim_[0]) * static_cast<std::uint64_t>(dim_[1]) *
+    const std::uint64_t box = static_cast<std::uint64_t>(dim_[0]) *
+                              static_cast<std::uint64_t>(dim_[1]) *
                               static_cast<std::uint64_t>(dim_[2]);
     dense_ = packed_ && dim_[0] <= (std::int64_t(1) << 21) && dim_[1] <= (std::int64_t(1) << 21) &&
-             dim_[2] <= (std::int64_t(1) << 21) && box <= std::max<std::uint64_t>(std::uint64_t(1) << 16, 16 * std::uint64_t(m));
+             dim_[2] <= (std::int64_t(1) << 21) &&
+             box <= std::max<std::uint64_t>(std::uint64_t(1) << 16, 16 * std::uint64_t(m));
     if (dense_) {
       dense_start_.resize(static_cast<std::size_t>(box) + 1);
       std::size_t c = 0;
@@ -207,7 +212,8 @@ class grid_index {
     const float r2 = radius * radius;
     std::int64_t c0[3], c1[3];
     for (int k = 0; k < 3; ++k) {
-      c0[k] = std::max<std::int64_t>(static_cast<std::int64_t>(std::floor((q[k] - radius) * inv_)), base_[k]);
+      c0[k] = std::max<std::int64_t>(static_cast<std::int64_t>(std::floor((q[k] - radius) * inv_)),
+                                     base_[k]);
       c1[k] = std::min<std::int64_t>(static_cast<std::int64_t>(std::floor((q[k] + radius) * inv_)),
                                      base_[k] + dim_[k] - 1);
     }
@@ -215,7 +221,8 @@ class grid_index {
       for (std::int64_t y = c0[1]; y <= c1[1]; ++y)
         for_each_row_run(y, z, c0[0], c1[0], [&](std::uint32_t rb, std::uint32_t re) {
           for (std::uint32_t j = rb; j < re; ++j) {
-            const float d2 = detail::squared_distance(xs_[j] - q.x(), ys_[j] - q.y(), zs_[j] - q.z());
+            const float d2 =
+                detail::squared_distance(xs_[j] - q.x(), ys_[j] - q.y(), zs_[j] - q.z());
             if (d2 <= r2) f(idx_[j], d2, pts_[j]);
           }
         });
@@ -242,9 +249,12 @@ class grid_index {
       const std::int64_t cy = static_cast<std::int64_t>(std::floor(pts_[j].y() * inv_));
       const std::int64_t cz = static_cast<std::int64_t>(std::floor(pts_[j].z() * inv_));
       blk.size = 0;
-      const std::int64_t x0 = std::max(cx - reach, base_[0]), x1 = std::min(cx + reach, base_[0] + dim_[0] - 1);
-      for (std::int64_t z = std::max(cz - reach, base_[2]); z <= std::min(cz + reach, base_[2] + dim_[2] - 1); ++z)
-        for (std::int64_t y = std::max(cy - reach, base_[1]); y <= std::min(cy + reach, base_[1] + dim_[1] - 1); ++y)
+      const std::int64_t x0 = std::max(cx - reach, base_[0]),
+                         x1 = std::min(cx + reach, base_[0] + dim_[0] - 1);
+      for (std::int64_t z = std::max(cz - reach, base_[2]);
+           z <= std::min(cz + reach, base_[2] + dim_[2] - 1); ++z)
+        for (std::int64_t y = std::max(cy - reach, base_[1]);
+             y <= std::min(cy + reach, base_[1] + dim_[1] - 1); ++y)
           for_each_row_run(y, z, x0, x1, [&](std::uint32_t rb, std::uint32_t re) {
             const std::size_t len = re - rb;
             blk.reserve_for(blk.size + len + lanes);
@@ -262,7 +272,8 @@ class grid_index {
         blk.x[k] = blk.y[k] = blk.z[k] = nan;
         blk.index[k] = std::numeric_limits<std::uint32_t>::max();
       }
-      f(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e), static_cast<const cell_block&>(blk));
+      f(static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e),
+        static_cast<const cell_block&>(blk));
       j = e;
     }
   }
@@ -275,7 +286,8 @@ class grid_index {
   std::size_t radius_search(const Eigen::Vector3f& q, float radius,
                             std::vector<std::uint32_t>& out) const {
     out.clear();
-    for_each_in_radius(q, radius, [&](std::uint32_t i, float, const Eigen::Vector3f&) { out.push_back(i); });
+    for_each_in_radius(q, radius,
+                       [&](std::uint32_t i, float, const Eigen::Vector3f&) { out.push_back(i); });
     return out.size();
   }
 
@@ -293,7 +305,8 @@ class grid_index {
     for (int a = 0; a < 3; ++a) qc[a] = static_cast<std::int64_t>(std::floor(q[a] * inv_));
     std::int64_t max_ring = 0;
     for (int a = 0; a < 3; ++a)
-      max_ring = std::max({max_ring, std::abs(qc[a] - base_[a]), std::abs(base_[a] + dim_[a] - 1 - qc[a])});
+      max_ring = std::max(
+          {max_ring, std::abs(qc[a] - base_[a]), std::abs(base_[a] + dim_[a] - 1 - qc[a])});
     for (std::int64_t ring = 0; ring <= max_ring; ++ring) {
       for (std::int64_t z = qc[2] - ring; z <= qc[2] + ring; ++z)
         for (std::int64_t y = qc[1] - ring; y <= qc[1] + ring; ++y)
@@ -308,7 +321,8 @@ class grid_index {
             if (!s) continue;
             for (std::uint32_t j = s->begin; j < s->end; ++j) {
               const std::pair<float, std::uint32_t> c(
-                  detail::squared_distance(xs_[j] - q.x(), ys_[j] - q.y(), zs_[j] - q.z()), idx_[j]);
+                  detail::squared_distance(xs_[j] - q.x(), ys_[j] - q.y(), zs_[j] - q.z()),
+                  idx_[j]);
               if (heap_.size() < k) {
                 heap_.push_back(c);
                 std::push_heap(heap_.begin(), heap_.end(), worse);
@@ -364,18 +378,23 @@ class grid_index {
                     static_cast<std::int64_t>(std::floor(p.z() * inv_)));
   }
   std::size_t linear_cell(const Eigen::Vector3f& p) const noexcept {
-    const auto rx = static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.x() * inv_)) - base_[0]);
-    const auto ry = static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.y() * inv_)) - base_[1]);
-    const auto rz = static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.z() * inv_)) - base_[2]);
+    const auto rx =
+        static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.x() * inv_)) - base_[0]);
+    const auto ry =
+        static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.y() * inv_)) - base_[1]);
+    const auto rz =
+        static_cast<std::size_t>(static_cast<std::int64_t>(std::floor(p.z() * inv_)) - base_[2]);
     return rx + static_cast<std::size_t>(dim_[0]) * (ry + static_cast<std::size_t>(dim_[1]) * rz);
   }
   /// g(begin, end) for the sorted ranges of the cells x0..x1 (within the grid) of row (y, z):
   /// one range with the dense directory, else one per occupied cell.
   template <class G>
-  void for_each_row_run(std::int64_t y, std::int64_t z, std::int64_t x0, std::int64_t x1, G&& g) const {
+  void for_each_row_run(std::int64_t y, std::int64_t z, std::int64_t x0, std::int64_t x1,
+                        G&& g) const {
     if (dense_) {
       const auto row = static_cast<std::size_t>(dim_[0]) *
-                       (static_cast<std::size_t>(y - base_[1]) + static_cast<std::size_t>(dim_[1]) * static_cast<std::size_t>(z - base_[2]));
+                       (static_cast<std::size_t>(y - base_[1]) +
+                        static_cast<std::size_t>(dim_[1]) * static_cast<std::size_t>(z - base_[2]));
       const std::uint32_t b = dense_start_[row + static_cast<std::size_t>(x0 - base_[0])];
       const std::uint32_t e = dense_start_[row + static_cast<std::size_t>(x1 - base_[0]) + 1];
       if (b < e) g(b, e);
@@ -424,25 +443,27 @@ struct neighbour_graph {
 /// Caller-owned scratch of the radius-graph builders (build_radius_graph, estimate_normals with
 /// a graph): repeated calls on same-sized input do not allocate.
 struct radius_graph_workspace {
-  cell_block block;                   ///< candidates of the current cell block
-  std::vector<float> d2;              ///< their squared distances from the current point
-  std::vector<std::uint32_t> rows;    ///< rows by sorted position, concatenated (self included)
-  std::vector<std::uint32_t> row_end; ///< end of each sorted position's row in `rows`
+  cell_block block;                    ///< candidates of the current cell block
+  std::vector<float> d2;               ///< their squared distances from the current point
+  std::vector<std::uint32_t> rows;     ///< rows by sorted position, concatenated (self included)
+  std::vector<std::uint32_t> row_end;  ///< end of each sorted position's row in `rows`
   std::vector<std::uint32_t> pos_of, cursor;  ///< sorted position of each point; write cursors
-  std::size_t used = 0;               ///< entries of `rows` in use
+  std::size_t used = 0;                       ///< entries of `rows` in use
 };
 
 namespace detail {
 
 /// Squared distances of the block's candidates from (px, py, pz) into d2[0 .. blk.padded).
-inline void block_distances(const cell_block& blk, float px, float py, float pz, float* d2) noexcept {
+inline void block_distances(const cell_block& blk, float px, float py, float pz,
+                            float* d2) noexcept {
   constexpr std::size_t lanes = cloud_lanes;
   const float* X = blk.x.data();
   const float* Y = blk.y.data();
   const float* Z = blk.z.data();
   for (std::size_t k = 0; k < blk.padded; k += lanes) {
 #ifdef DOORGEOM_CLOUD_VECTOR_EXTENSIONS
-    const cloud_vf dx = cloud_load(X + k) - px, dy = cloud_load(Y + k) - py, dz = cloud_load(Z + k) - pz;
+    const cloud_vf dx = cloud_load(X + k) - px, dy = cloud_load(Y + k) - py,
+                   dz = cloud_load(Z + k) - pz;
     const cloud_vf q = (dx * dx + dy * dy) + dz * dz;
     std::memcpy(d2 + k, &q, sizeof q);
 #else
@@ -456,7 +477,8 @@ inline void block_distances(const cell_block& blk, float px, float py, float pz,
 /// (branch-free compaction; the point itself is included and removed by finish_graph).
 inline void emit_row(const cell_block& blk, const float* d2, float r2, std::uint32_t j,
                      radius_graph_workspace& ws) {
-  if (ws.rows.size() < ws.used + blk.size) ws.rows.resize(std::max(ws.used + blk.size, 2 * ws.rows.size()));
+  if (ws.rows.size() < ws.used + blk.size)
+    ws.rows.resize(std::max(ws.used + blk.size, 2 * ws.rows.size()));
   std::uint32_t* out = ws.rows.data() + ws.used;
   const std::uint32_t* idx = blk.index.data();
   std::size_t c = 0;
@@ -477,7 +499,8 @@ inline void finish_graph(const grid_index& index, std::size_t n, radius_graph_wo
   const std::size_t m = index.size();
   constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
   ws.pos_of.assign(n, none);
-  for (std::size_t j = 0; j < m; ++j) ws.pos_of[index.sorted_index(static_cast<std::uint32_t>(j))] = static_cast<std::uint32_t>(j);
+  for (std::size_t j = 0; j < m; ++j)
+    ws.pos_of[index.sorted_index(static_cast<std::uint32_t>(j))] = static_cast<std::uint32_t>(j);
   g.offsets.assign(n + 1, 0);
   for (std::size_t j = 0; j < m; ++j) {
     const std::uint32_t i = index.sorted_index(static_cast<std::uint32_t>(j));
@@ -504,19 +527,22 @@ inline void finish_graph(const grid_index& index, std::size_t n, radius_graph_wo
 /// each row sorted by index. Reuses the memory of `ws`.
 inline void build_radius_graph(const grid_index& index, std::size_t n, float radius,
                                neighbour_graph& g, radius_graph_workspace& ws) {
-  DOORGEOM_CHECK(std::isfinite(radius) && radius >= 0.0f, "build_radius_graph: radius must be >= 0");
+  DOORGEOM_CHECK(std::isfinite(radius) && radius >= 0.0f,
+                 "build_radius_graph: radius must be >= 0");
   DOORGEOM_CHECK(index.size() <= n, "build_radius_graph: n must be the indexed cloud's size");
   const float r2 = radius * radius;
   ws.used = 0;
   ws.row_end.resize(index.size());
-  index.for_each_cell_block(radius, ws.block, [&](std::uint32_t b, std::uint32_t e, const cell_block& blk) {
-    if (ws.d2.size() < blk.padded) ws.d2.resize(std::max(blk.padded, 2 * ws.d2.size()));
-    for (std::uint32_t j = b; j < e; ++j) {
-      const Eigen::Vector3f& p = index.sorted_point(j);
-      detail::block_distances(blk, p.x(), p.y(), p.z(), ws.d2.data());
-      detail::emit_row(blk, ws.d2.data(), r2, j, ws);
-    }
-  });
+  index.for_each_cell_block(radius, ws.block,
+                            [&](std::uint32_t b, std::uint32_t e, const cell_block& blk) {
+                              if (ws.d2.size() < blk.padded)
+                                ws.d2.resize(std::max(blk.padded, 2 * ws.d2.size()));
+                              for (std::uint32_t j = b; j < e; ++j) {
+                                const Eigen::Vector3f& p = index.sorted_point(j);
+                                detail::block_distances(blk, p.x(), p.y(), p.z(), ws.d2.data());
+                                detail::emit_row(blk, ws.d2.data(), r2, j, ws);
+                              }
+                            });
   detail::finish_graph(index, n, ws, g);
 }
 
@@ -533,19 +559,22 @@ inline void build_radius_graph(const grid_index& index, std::size_t n, float rad
 /// (2 half_window + 1)^2 pixel window around pixel `index` that lie within `radius` (metres) of
 /// it, written to `out` (cleared first; the centre included). Returns the count; 0 when the
 /// centre is invalid. Throws when the cloud is not organized.
-inline std::size_t organized_neighbours(const cloud_view& cloud, std::size_t index,
-                                        int half_window, float radius,
-                                        std::vector<std::uint32_t>& out) {
-  DOORGEOM_CHECK(cloud.is_organized(), "organized_neighbours: cloud must be organized (height > 1)");
+inline std::size_t organized_neighbours(const cloud_view& cloud, std::size_t index, int half_window,
+                                        float radius, std::vector<std::uint32_t>& out) {
+  DOORGEOM_CHECK(cloud.is_organized(),
+                 "organized_neighbours: cloud must be organized (height > 1)");
   DOORGEOM_CHECK(half_window >= 0, "organized_neighbours: half_window must be >= 0");
   out.clear();
   if (index >= cloud.size() || !cloud.is_valid(index)) return 0;
-  const auto w = static_cast<std::int64_t>(cloud.width()), h = static_cast<std::int64_t>(cloud.height());
+  const auto w = static_cast<std::int64_t>(cloud.width()),
+             h = static_cast<std::int64_t>(cloud.height());
   const auto u = static_cast<std::int64_t>(index) % w, v = static_cast<std::int64_t>(index) / w;
   const Eigen::Vector3f c = cloud[index];
   const float r2 = radius * radius;
-  for (std::int64_t y = std::max<std::int64_t>(0, v - half_window); y <= std::min(h - 1, v + half_window); ++y)
-    for (std::int64_t x = std::max<std::int64_t>(0, u - half_window); x <= std::min(w - 1, u + half_window); ++x) {
+  for (std::int64_t y = std::max<std::int64_t>(0, v - half_window);
+       y <= std::min(h - 1, v + half_window); ++y)
+    for (std::int64_t x = std::max<std::int64_t>(0, u - half_window);
+         x <= std::min(w - 1, u + half_window); ++x) {
       const auto j = static_cast<std::size_t>(y * w + x);
       if (!cloud.is_valid(j)) continue;
       if ((cloud[j] - c).squaredNorm() <= r2) out.push_back(static_cast<std::uint32_t>(j));

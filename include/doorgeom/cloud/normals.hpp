@@ -36,8 +36,8 @@ namespace doorgeom {
 /// Parameters of estimate_normals (§III-B). The paper gives no radius; it warns that large
 /// neighbourhoods over-smooth and small ones are noisy. 0.05 m is 2.5 voxels at the default leaf.
 struct normal_params {
-  float radius = 0.05f;                              ///< r, neighbourhood radius, metres (§III-B)
-  std::size_t min_neighbours = 5;                    ///< fewer neighbours: no normal
+  float radius = 0.05f;            ///< r, neighbourhood radius, metres (§III-B)
+  std::size_t min_neighbours = 5;  ///< fewer neighbours: no normal
   Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();  ///< sensor position; normals face it
 };
 
@@ -62,8 +62,14 @@ inline bool sym3_eigvec(const Eigen::Matrix3d& M, double scale, Eigen::Vector3d&
   const double n01 = c01.squaredNorm(), n02 = c02.squaredNorm(), n12 = c12.squaredNorm();
   Eigen::Vector3d v = c01;
   double best = n01;
-  if (n02 > best) { v = c02; best = n02; }
-  if (n12 > best) { v = c12; best = n12; }
+  if (n02 > best) {
+    v = c02;
+    best = n02;
+  }
+  if (n12 > best) {
+    v = c12;
+    best = n12;
+  }
   eval *= scale;
   if (!(best > 1e-24)) return false;
   evec0 = v / std::sqrt(best);
@@ -73,7 +79,8 @@ inline bool sym3_eigvec(const Eigen::Matrix3d& M, double scale, Eigen::Vector3d&
 /// Eigen-decomposition of a symmetric 3x3 matrix in closed form: eigenvalues ascending in
 /// `eval`, the unit eigenvector of the smallest in `evec0`. Returns false when the matrix is zero
 /// or not finite, or when lambda_0 is not separated (then `evec0` is undefined).
-inline bool sym3_smallest(const Eigen::Matrix3d& A, Eigen::Vector3d& eval, Eigen::Vector3d& evec0) noexcept {
+inline bool sym3_smallest(const Eigen::Matrix3d& A, Eigen::Vector3d& eval,
+                          Eigen::Vector3d& evec0) noexcept {
   const double scale = A.cwiseAbs().maxCoeff();
   if (!(scale > 0.0) || !std::isfinite(scale)) return false;
   const Eigen::Matrix3d M = A / scale;
@@ -109,7 +116,8 @@ inline bool sym3_smallest(const Eigen::Matrix3d& A, Eigen::Vector3d& eval, Eigen
 /// of planes); the other two from the remaining quadratic; the eigenvector as in sym3_smallest.
 /// Falls back to sym3_smallest when the matrix is not positive definite enough for that
 /// (c1 <= 0, c0 < 0) or Newton has not settled after 24 steps (nearly equal eigenvalues).
-inline bool sym3_psd_smallest(const Eigen::Matrix3d& A, Eigen::Vector3d& eval, Eigen::Vector3d& evec0) noexcept {
+inline bool sym3_psd_smallest(const Eigen::Matrix3d& A, Eigen::Vector3d& eval,
+                              Eigen::Vector3d& evec0) noexcept {
   const double scale = A.cwiseAbs().maxCoeff();
   if (!(scale > 0.0) || !std::isfinite(scale)) return false;
   const Eigen::Matrix3d M = A * (1.0 / scale);
@@ -192,7 +200,8 @@ inline void block_moments(const cell_block& blk, const Eigen::Vector3f& p, float
   const cloud_vi one = (cloud_vi)(cloud_vf{} + 1.0f);
   cloud_vf v[10] = {};
   for (std::size_t k = 0; k < blk.padded; k += lanes) {
-    const cloud_vf dx = cloud_load(X + k) - px, dy = cloud_load(Y + k) - py, dz = cloud_load(Z + k) - pz;
+    const cloud_vf dx = cloud_load(X + k) - px, dy = cloud_load(Y + k) - py,
+                   dz = cloud_load(Z + k) - pz;
     const cloud_vf q = (dx * dx + dy * dy) + dz * dz;
     std::memcpy(d2 + k, &q, sizeof q);
     const cloud_vi in = q <= r2;
@@ -270,24 +279,25 @@ inline const normals_result& estimate_normals(const cloud_view& cloud, const gri
   radius_graph_workspace& gw = scratch.graph;
   gw.used = 0;
   if (graph) gw.row_end.resize(index.size());
-  index.for_each_cell_block(params.radius, gw.block, [&](std::uint32_t b, std::uint32_t e, const cell_block& blk) {
-    if (gw.d2.size() < blk.padded) gw.d2.resize(std::max(blk.padded, 2 * gw.d2.size()));
-    for (std::uint32_t j = b; j < e; ++j) {
-      const Eigen::Vector3f p = index.sorted_point(j);
-      const std::uint32_t i = index.sorted_index(j);
-      float cnt = 0;
-      float s[9];
-      detail::block_moments(blk, p, r2, gw.d2.data(), cnt, s);
-      if (graph) detail::emit_row(blk, gw.d2.data(), g2, j, gw);
-      if (!(cnt >= min_n)) continue;
-      const Eigen::Vector3d s1(s[0], s[1], s[2]);
-      Eigen::Matrix3d s2;
-      s2 << s[3], s[4], s[5], s[4], s[6], s[7], s[5], s[7], s[8];
-      detail::normal_from_moments(s1, s2, static_cast<std::size_t>(cnt), p, params.viewpoint, out.normals[i],
-                                  out.curvature[i]);
-      if (std::isfinite(out.curvature[i])) ++out.valid;
-    }
-  });
+  index.for_each_cell_block(
+      params.radius, gw.block, [&](std::uint32_t b, std::uint32_t e, const cell_block& blk) {
+        if (gw.d2.size() < blk.padded) gw.d2.resize(std::max(blk.padded, 2 * gw.d2.size()));
+        for (std::uint32_t j = b; j < e; ++j) {
+          const Eigen::Vector3f p = index.sorted_point(j);
+          const std::uint32_t i = index.sorted_index(j);
+          float cnt = 0;
+          float s[9];
+          detail::block_moments(blk, p, r2, gw.d2.data(), cnt, s);
+          if (graph) detail::emit_row(blk, gw.d2.data(), g2, j, gw);
+          if (!(cnt >= min_n)) continue;
+          const Eigen::Vector3d s1(s[0], s[1], s[2]);
+          Eigen::Matrix3d s2;
+          s2 << s[3], s[4], s[5], s[4], s[6], s[7], s[5], s[7], s[8];
+          detail::normal_from_moments(s1, s2, static_cast<std::size_t>(cnt), p, params.viewpoint,
+                                      out.normals[i], out.curvature[i]);
+          if (std::isfinite(out.curvature[i])) ++out.valid;
+        }
+      });
   if (graph) detail::finish_graph(index, n, gw, *graph);
   return out;
 }
@@ -337,7 +347,8 @@ inline const normals_result& estimate_normals_organized(const cloud_view& cloud,
   out.normals.assign(n, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
   out.curvature.assign(n, std::numeric_limits<float>::infinity());
   out.valid = 0;
-  const auto w = static_cast<std::int64_t>(cloud.width()), h = static_cast<std::int64_t>(cloud.height());
+  const auto w = static_cast<std::int64_t>(cloud.width()),
+             h = static_cast<std::int64_t>(cloud.height());
   const float r2 = params.radius * params.radius;
   const std::size_t min_n = std::max<std::size_t>(3, params.min_neighbours);
   for (std::int64_t v = 0; v < h; ++v)
@@ -348,8 +359,10 @@ inline const normals_result& estimate_normals_organized(const cloud_view& cloud,
       Eigen::Vector3d s1 = Eigen::Vector3d::Zero();
       Eigen::Matrix3d s2 = Eigen::Matrix3d::Zero();
       std::size_t cnt = 0;
-      for (std::int64_t y = std::max<std::int64_t>(0, v - half_window); y <= std::min(h - 1, v + half_window); ++y)
-        for (std::int64_t x = std::max<std::int64_t>(0, u - half_window); x <= std::min(w - 1, u + half_window); ++x) {
+      for (std::int64_t y = std::max<std::int64_t>(0, v - half_window);
+           y <= std::min(h - 1, v + half_window); ++y)
+        for (std::int64_t x = std::max<std::int64_t>(0, u - half_window);
+             x <= std::min(w - 1, u + half_window); ++x) {
           const auto j = static_cast<std::size_t>(y * w + x);
           const Eigen::Vector3f q = cloud[j];
           if (!std::isfinite(q.x() + q.y() + q.z())) continue;
@@ -361,7 +374,8 @@ inline const normals_result& estimate_normals_organized(const cloud_view& cloud,
           ++cnt;
         }
       if (cnt < min_n) continue;
-      detail::normal_from_moments(s1, s2, cnt, p, params.viewpoint, out.normals[i], out.curvature[i]);
+      detail::normal_from_moments(s1, s2, cnt, p, params.viewpoint, out.normals[i],
+                                  out.curvature[i]);
       if (std::isfinite(out.curvature[i])) ++out.valid;
     }
   return out;

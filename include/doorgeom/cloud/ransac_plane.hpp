@@ -29,11 +29,11 @@ namespace doorgeom {
 
 /// Parameters of ransac_plane (§III-C; the paper gives no values).
 struct ransac_plane_params {
-  float threshold = 0.01f;             ///< inlier distance to the plane, metres
-  double confidence = 0.99;            ///< p, probability of drawing one all-inlier sample
-  std::size_t max_iterations = 1000;   ///< cap on N
-  bool refine = true;                  ///< least-squares refit on the inliers
-  std::uint64_t seed = 0;              ///< random_engine seed
+  float threshold = 0.01f;            ///< inlier distance to the plane, metres
+  double confidence = 0.99;           ///< p, probability of drawing one all-inlier sample
+  std::size_t max_iterations = 1000;  ///< cap on N
+  bool refine = true;                 ///< least-squares refit on the inliers
+  std::uint64_t seed = 0;             ///< random_engine seed
 };
 
 /// Result of ransac_plane.
@@ -97,7 +97,8 @@ inline const ransac_plane_result& ransac_plane(const cloud_view& cloud, It first
         budget = it + 1;
       } else if (denom < 0.0) {
         const double need = std::ceil(std::log(1.0 - params.confidence) / denom);
-        if (need < static_cast<double>(budget)) budget = std::max<std::size_t>(it + 1, static_cast<std::size_t>(need));
+        if (need < static_cast<double>(budget))
+          budget = std::max<std::size_t>(it + 1, static_cast<std::size_t>(need));
       }
     }
   }

@@ -39,9 +39,9 @@ namespace doorgeom {
 
 /// Parameters of region_growing (§III-C; the paper gives no values).
 struct region_growing_params {
-  float radius = 0.03f;               ///< neighbourhood of a front point, metres (1.5 voxels);
-                                      ///< used by the graph builders, <= the normals' radius
-  float angle_threshold = 0.0873f;    ///< theta, max angle between neighbouring normals, rad (5 deg)
+  float radius = 0.03f;             ///< neighbourhood of a front point, metres (1.5 voxels);
+                                    ///< used by the graph builders, <= the normals' radius
+  float angle_threshold = 0.0873f;  ///< theta, max angle between neighbouring normals, rad (5 deg)
   float curvature_threshold = 0.05f;  ///< c_th, max curvature of a point that keeps growing
   std::size_t min_region_size = 50;   ///< regions with fewer points are discarded (§III-C)
   std::size_t max_region_size = std::numeric_limits<std::size_t>::max();  ///< larger: discarded
@@ -49,18 +49,23 @@ struct region_growing_params {
 
 /// Regions as lists of point indices (CSR: region r is indices[offsets[r] .. offsets[r+1])).
 struct region_growing_result {
-  std::vector<std::int32_t> labels;     ///< region of each point, -1 = none
-  std::vector<std::uint32_t> indices;   ///< point indices, region by region
-  std::vector<std::uint32_t> offsets;   ///< size regions() + 1
+  std::vector<std::int32_t> labels;    ///< region of each point, -1 = none
+  std::vector<std::uint32_t> indices;  ///< point indices, region by region
+  std::vector<std::uint32_t> offsets;  ///< size regions() + 1
   std::size_t regions() const noexcept { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::size_t region_size(std::size_t r) const noexcept { return offsets[r + 1] - offsets[r]; }
-  const std::uint32_t* region_begin(std::size_t r) const noexcept { return indices.data() + offsets[r]; }
-  const std::uint32_t* region_end(std::size_t r) const noexcept { return indices.data() + offsets[r + 1]; }
+  const std::uint32_t* region_begin(std::size_t r) const noexcept {
+    return indices.data() + offsets[r];
+  }
+  const std::uint32_t* region_end(std::size_t r) const noexcept {
+    return indices.data() + offsets[r + 1];
+  }
 };
 
 /// Caller-owned scratch for region_growing.
 struct region_growing_workspace {
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order, order_tmp;  ///< seeds: curvature key, point
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order,
+      order_tmp;  ///< seeds: curvature key, point
   std::vector<std::uint32_t> queue, members, raw_offsets, sizes_order;
   std::vector<std::int32_t> raw_labels;
   region_growing_result result;
@@ -130,7 +135,8 @@ inline const region_growing_result& region_growing(const normals_result& normals
   // (std::sort with the seed order as the tie-break: the stable order without stable_sort's
   // temporary buffer, so a reused workspace allocates nothing.)
   std::sort(ws.sizes_order.begin(), ws.sizes_order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const std::uint32_t sa = ws.raw_offsets[a + 1] - ws.raw_offsets[a], sb = ws.raw_offsets[b + 1] - ws.raw_offsets[b];
+    const std::uint32_t sa = ws.raw_offsets[a + 1] - ws.raw_offsets[a],
+                        sb = ws.raw_offsets[b + 1] - ws.raw_offsets[b];
     return sa != sb ? sa > sb : a < b;
   });
   res.labels.assign(n, -1);
@@ -149,9 +155,9 @@ inline const region_growing_result& region_growing(const normals_result& normals
 
 /// Convenience overload that allocates: builds the radius graph of params.radius from `index`
 /// (a grid_index over the cloud the normals belong to).
-[[nodiscard]] inline region_growing_result region_growing(const normals_result& normals,
-                                                          const grid_index& index,
-                                                          const region_growing_params& params = {}) {
+[[nodiscard]] inline region_growing_result region_growing(
+    const normals_result& normals, const grid_index& index,
+    const region_growing_params& params = {}) {
   DOORGEOM_CHECK(std::isfinite(params.radius) && params.radius > 0.0f,
                  "region_growing: radius must be finite and > 0");
   neighbour_graph g;

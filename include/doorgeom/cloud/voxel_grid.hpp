@@ -36,8 +36,9 @@ namespace doorgeom {
 /// Parameters of voxel_grid (§III-B). The paper gives no leaf size; 0.02 m keeps the handle's
 /// shadow (about 0.11 x 0.08 m, Table I) several voxels wide at every distance of §IV-A.
 struct voxel_grid_params {
-  float leaf_size = 0.02f;            ///< l, edge of the cubic voxels, metres (§III-B); > 0
-  std::size_t min_points_per_voxel = 1;  ///< voxels with fewer points are dropped (PCL's default: 0 = 1)
+  float leaf_size = 0.02f;  ///< l, edge of the cubic voxels, metres (§III-B); > 0
+  std::size_t min_points_per_voxel =
+      1;  ///< voxels with fewer points are dropped (PCL's default: 0 = 1)
 };
 
 /// Result: one centroid per occupied voxel, ordered by voxel key.
@@ -53,8 +54,7 @@ namespace detail {
 /// LSD radix sort of (key, value) pairs on the low `bits` bits of the key, 11 bits per pass.
 /// `tmp` is scratch of the same size. Stable; the result is in `a`.
 inline void radix_sort_pairs(std::vector<std::pair<std::uint64_t, std::uint32_t>>& a,
-                             std::vector<std::pair<std::uint64_t, std::uint32_t>>& tmp,
-                             int bits) {
+                             std::vector<std::pair<std::uint64_t, std::uint32_t>>& tmp, int bits) {
   const std::size_t n = a.size();
   if (n < 2 || bits <= 0) return;
   if (n < 256) {  // insertion sort: stable, in place (no temporary buffer)
@@ -103,9 +103,9 @@ inline int bits_for(std::uint64_t n) noexcept {
 /// Caller-owned scratch for voxel_grid: repeated calls on same-sized clouds do not allocate.
 struct voxel_grid_workspace {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keys, tmp;  ///< occupied voxels: key, slot
-  std::vector<std::uint32_t> table;   ///< hash table: slot of a key, or UINT32_MAX
+  std::vector<std::uint32_t> table;  ///< hash table: slot of a key, or UINT32_MAX
   std::vector<std::uint64_t> slot_key;
-  std::vector<double> slot_sum;       ///< x, y, z sums per slot
+  std::vector<double> slot_sum;  ///< x, y, z sums per slot
   std::vector<std::uint32_t> slot_count;
   voxel_grid_result result;
 };
@@ -129,8 +129,12 @@ inline const voxel_grid_result& voxel_grid(const cloud_view& cloud, const voxel_
   for (std::size_t i = 0; i < n; ++i) {
     const float x = cloud.coord(i, 0), y = cloud.coord(i, 1), z = cloud.coord(i, 2);
     if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) continue;
-    lo[0] = std::min(lo[0], x); lo[1] = std::min(lo[1], y); lo[2] = std::min(lo[2], z);
-    hi[0] = std::max(hi[0], x); hi[1] = std::max(hi[1], y); hi[2] = std::max(hi[2], z);
+    lo[0] = std::min(lo[0], x);
+    lo[1] = std::min(lo[1], y);
+    lo[2] = std::min(lo[2], z);
+    hi[0] = std::max(hi[0], x);
+    hi[1] = std::max(hi[1], y);
+    hi[2] = std::max(hi[2], z);
     ++valid;
   }
   if (valid == 0) return res;
@@ -220,7 +224,8 @@ inline const voxel_grid_result& voxel_grid(const cloud_view& cloud, const voxel_
     const std::size_t c = ws.slot_count[q];
     if (c < min_pts) continue;
     const double w = 1.0 / static_cast<double>(c);
-    res.points.emplace_back(static_cast<float>(ws.slot_sum[3 * q] * w), static_cast<float>(ws.slot_sum[3 * q + 1] * w),
+    res.points.emplace_back(static_cast<float>(ws.slot_sum[3 * q] * w),
+                            static_cast<float>(ws.slot_sum[3 * q + 1] * w),
                             static_cast<float>(ws.slot_sum[3 * q + 2] * w));
     res.counts.push_back(static_cast<std::uint32_t>(c));
   }

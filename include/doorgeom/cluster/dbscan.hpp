@@ -26,7 +26,8 @@
 /// \code
 /// struct my_query {
 ///   std::size_t size() const;                  // number of items
-///   // Calls visit(j) (returning bool) for every item j with d(i, j) <= eps, i itself included when
+///   // Calls visit(j) (returning bool) for every item j with d(i, j) <= eps, i itself included
+///   when
 ///   // i is valid, each j once, in any order; stops as soon as visit returns false.
 ///   // Must be symmetric: j is reported for i exactly when i is reported for j.
 ///   template <class Visit> void for_each_neighbour(std::size_t i, Visit&& visit) const;
@@ -95,8 +96,8 @@ struct has_core_pass<Q, std::void_t<decltype(std::declval<const Q&>().mark_core(
 /// that repeated calls reuse its memory. Two passes: core flags (each query stops at min_pts
 /// neighbours), then expansion from every unlabelled core item in index order.
 /// Optional query hooks (used by point_grid_query): `mark_core(min_pts, is_core)` computes the
-/// core flags itself (in whatever order is fastest; same flags), `reset_labels()`, `on_labelled(j)` and
-/// `may_reach_unlabelled(p)` (false only when every neighbour of p is already labelled) let the
+/// core flags itself (in whatever order is fastest; same flags), `reset_labels()`, `on_labelled(j)`
+/// and `may_reach_unlabelled(p)` (false only when every neighbour of p is already labelled) let the
 /// expansion skip queries that cannot label anything; the labels are the same.
 /// Throws if min_pts < 1.
 template <class Query>

@@ -23,12 +23,12 @@ namespace doorgeom {
 template <class Scalar>
 struct pinhole_camera {
   using scalar = Scalar;
-  Scalar fx = 525;   ///< focal length in pixels along x
-  Scalar fy = 525;   ///< focal length in pixels along y
-  Scalar cx = 319.5; ///< principal point x, pixels
-  Scalar cy = 239.5; ///< principal point y, pixels
-  int width = 640;   ///< image width, pixels
-  int height = 480;  ///< image height, pixels
+  Scalar fx = 525;    ///< focal length in pixels along x
+  Scalar fy = 525;    ///< focal length in pixels along y
+  Scalar cx = 319.5;  ///< principal point x, pixels
+  Scalar cy = 239.5;  ///< principal point y, pixels
+  int width = 640;    ///< image width, pixels
+  int height = 480;   ///< image height, pixels
 
   /// Throws when a focal length is not positive and finite, or the size is negative.
   void validate() const {
@@ -41,7 +41,8 @@ struct pinhole_camera {
   /// A camera of the given size with horizontal field of view `hfov` (radians) and square
   /// pixels, principal point at the image centre.
   static pinhole_camera from_hfov(int w, int h, Scalar hfov) {
-    DOORGEOM_CHECK(hfov > 0 && hfov < Scalar(3.14159), "pinhole_camera::from_hfov: hfov in (0, pi)");
+    DOORGEOM_CHECK(hfov > 0 && hfov < Scalar(3.14159),
+                   "pinhole_camera::from_hfov: hfov in (0, pi)");
     DOORGEOM_CHECK(w > 0 && h > 0, "pinhole_camera::from_hfov: w and h must be > 0");
     pinhole_camera c;
     c.fx = c.fy = Scalar(w) / (Scalar(2) * std::tan(hfov / Scalar(2)));
@@ -68,8 +69,8 @@ struct pinhole_camera {
 
   /// True when the pixel lies inside [-0.5, width - 0.5) x [-0.5, height - 0.5).
   bool in_image(const vec2<Scalar>& px) const noexcept {
-    return px.x() >= Scalar(-0.5) && px.y() >= Scalar(-0.5) && px.x() < Scalar(width) - Scalar(0.5) &&
-           px.y() < Scalar(height) - Scalar(0.5);
+    return px.x() >= Scalar(-0.5) && px.y() >= Scalar(-0.5) &&
+           px.x() < Scalar(width) - Scalar(0.5) && px.y() < Scalar(height) - Scalar(0.5);
   }
 
   /// The camera-frame point at pixel `px` with depth z (distance along the optical axis, not
@@ -108,17 +109,19 @@ inline void depth_to_cloud(image_view<T> depth, const pinhole_camera<Scalar>& ca
     return;
   }
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const double ifx = 1.0 / static_cast<double>(camera.fx), ify = 1.0 / static_cast<double>(camera.fy);
+  const double ifx = 1.0 / static_cast<double>(camera.fx),
+               ify = 1.0 / static_cast<double>(camera.fy);
   const double cx = static_cast<double>(camera.cx), cy = static_cast<double>(camera.cy);
   for (int v = 0; v < h; ++v) {
     const std::remove_const_t<T>* row = depth.row(v);
-    Eigen::Vector3f* dst = out.points.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(w);
+    Eigen::Vector3f* dst =
+        out.points.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(w);
     const double yn = (v - cy) * ify;
     for (int u = 0; u < w; ++u) {
       const double z = static_cast<double>(row[u]) * depth_scale;
       if (std::isfinite(z) && z > 0)
-        dst[u] = Eigen::Vector3f(static_cast<float>((u - cx) * ifx * z),
-                                 static_cast<float>(yn * z), static_cast<float>(z));
+        dst[u] = Eigen::Vector3f(static_cast<float>((u - cx) * ifx * z), static_cast<float>(yn * z),
+                                 static_cast<float>(z));
       else
         dst[u] = Eigen::Vector3f(nan, nan, nan);
     }

@@ -35,8 +35,8 @@ namespace detail {
 
 /// Always-on precondition check. `message` should name the parameter, e.g.
 /// `DOORGEOM_CHECK(eps > 0, "eps must be > 0")`.
-#define DOORGEOM_CHECK(cond, message)                               \
-  do {                                                              \
+#define DOORGEOM_CHECK(cond, message)                                 \
+  do {                                                                \
     if (!(cond)) ::doorgeom::detail::throw_invalid_argument(message); \
   } while (false)
 

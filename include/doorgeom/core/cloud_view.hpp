@@ -42,9 +42,12 @@ class cloud_view {
   cloud_view(const void* base, std::size_t size, std::ptrdiff_t point_stride_bytes,
              std::ptrdiff_t coord_stride_bytes = static_cast<std::ptrdiff_t>(sizeof(float)),
              std::size_t width = 0, std::size_t height = 0)
-      : base_(static_cast<const unsigned char*>(base)), size_(size),
-        point_stride_(point_stride_bytes), coord_stride_(coord_stride_bytes),
-        width_(width == 0 && height == 0 ? size : width), height_(height == 0 ? 1 : height) {
+      : base_(static_cast<const unsigned char*>(base)),
+        size_(size),
+        point_stride_(point_stride_bytes),
+        coord_stride_(coord_stride_bytes),
+        width_(width == 0 && height == 0 ? size : width),
+        height_(height == 0 ? 1 : height) {
     DOORGEOM_CHECK(base != nullptr || size == 0, "cloud_view: base must not be null");
     DOORGEOM_CHECK(width_ * height_ == size_, "cloud_view: width * height must equal size");
   }
@@ -130,9 +133,9 @@ inline cloud_view make_cloud_view(const Eigen::DenseBase<Derived>& m) {
                 "doorgeom: make_cloud_view needs a matrix with direct memory access");
   const auto& d = m.derived();
   const auto fs = static_cast<std::ptrdiff_t>(sizeof(float));
-  const bool three_rows = Derived::RowsAtCompileTime == 3 ||
-                          (Derived::RowsAtCompileTime == Eigen::Dynamic && d.rows() == 3 &&
-                           Derived::ColsAtCompileTime != 3);
+  const bool three_rows =
+      Derived::RowsAtCompileTime == 3 || (Derived::RowsAtCompileTime == Eigen::Dynamic &&
+                                          d.rows() == 3 && Derived::ColsAtCompileTime != 3);
   if (three_rows) {
     return cloud_view(d.data(), static_cast<std::size_t>(d.cols()), d.colStride() * fs,
                       d.rowStride() * fs);
@@ -143,8 +146,7 @@ inline cloud_view make_cloud_view(const Eigen::DenseBase<Derived>& m) {
 }
 
 /// View a std::vector of a registered user point type whose x, y, z are consecutive floats.
-template <class T, class A,
-          class = std::enable_if_t<!std::is_same<T, Eigen::Vector3f>::value>>
+template <class T, class A, class = std::enable_if_t<!std::is_same<T, Eigen::Vector3f>::value>>
 inline cloud_view make_cloud_view(const std::vector<T, A>& pts, std::size_t width = 0,
                                   std::size_t height = 0) {
   static_assert(is_point_adapted_v<T>,

@@ -45,10 +45,12 @@ class image_view {
   }
 
   /// A mutable view converts to a const view.
-  template <class U, class = std::enable_if_t<std::is_same<const U, T>::value &&
-                                              !std::is_same<U, T>::value>>
+  template <class U,
+            class = std::enable_if_t<std::is_same<const U, T>::value && !std::is_same<U, T>::value>>
   image_view(const image_view<U>& other) noexcept
-      : data_(other.data()), width_(other.width()), height_(other.height()),
+      : data_(other.data()),
+        width_(other.width()),
+        height_(other.height()),
         stride_(other.stride()) {}
 
   T* data() const noexcept { return data_; }
@@ -78,8 +80,7 @@ class image_view {
   image_view subview(int x, int y, int w, int h) const {
     DOORGEOM_CHECK(x >= 0 && y >= 0 && w >= 0 && h >= 0 && x + w <= width_ && y + h <= height_,
                    "image_view::subview: rectangle outside the image");
-    return image_view(w > 0 && h > 0 ? data_ + static_cast<std::ptrdiff_t>(y) * stride_ + x
-                                     : data_,
+    return image_view(w > 0 && h > 0 ? data_ + static_cast<std::ptrdiff_t>(y) * stride_ + x : data_,
                       w, h, stride_);
   }
 
@@ -102,15 +103,17 @@ class image_view {
 template <class T, class A>
 inline image_view<T> make_view(std::vector<T, A>& pixels, int width, int height) {
   DOORGEOM_CHECK(width >= 0 && height >= 0, "make_view: width and height must be >= 0");
-  DOORGEOM_CHECK(pixels.size() >= static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
-                 "make_view: pixels.size() must be >= width * height");
+  DOORGEOM_CHECK(
+      pixels.size() >= static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
+      "make_view: pixels.size() must be >= width * height");
   return image_view<T>(pixels.data(), width, height);
 }
 template <class T, class A>
 inline image_view<const T> make_view(const std::vector<T, A>& pixels, int width, int height) {
   DOORGEOM_CHECK(width >= 0 && height >= 0, "make_view: width and height must be >= 0");
-  DOORGEOM_CHECK(pixels.size() >= static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
-                 "make_view: pixels.size() must be >= width * height");
+  DOORGEOM_CHECK(
+      pixels.size() >= static_cast<std::size_t>(width) * static_cast<std::size_t>(height),
+      "make_view: pixels.size() must be >= width * height");
   return image_view<const T>(pixels.data(), width, height);
 }
 
@@ -141,8 +144,8 @@ inline auto make_view(const Eigen::PlainObjectBase<Derived>& m) {
 template <class M, int Options, class Stride>
 inline auto make_view(const Eigen::Map<M, Options, Stride>& m) {
   static_assert(M::IsRowMajor, "doorgeom: make_view needs a row-major Eigen map");
-  using T = std::conditional_t<std::is_const<M>::value, const typename M::Scalar,
-                               typename M::Scalar>;
+  using T =
+      std::conditional_t<std::is_const<M>::value, const typename M::Scalar, typename M::Scalar>;
   DOORGEOM_CHECK(m.innerStride() == 1, "make_view: the map's inner stride must be 1");
   return image_view<T>(const_cast<T*>(m.data()), static_cast<int>(m.cols()),
                        static_cast<int>(m.rows()), static_cast<std::ptrdiff_t>(m.outerStride()));
@@ -160,7 +163,10 @@ class interleaved_view {
   /// `stride` is the row stride in elements (< 0 means width * channels).
   interleaved_view(T* data, int width, int height, int channels, std::ptrdiff_t stride = -1,
                    channel_order order = channel_order::rgb)
-      : data_(data), width_(width), height_(height), channels_(channels),
+      : data_(data),
+        width_(width),
+        height_(height),
+        channels_(channels),
         stride_(stride < 0 ? static_cast<std::ptrdiff_t>(width) * channels : stride),
         order_(order) {
     DOORGEOM_CHECK(width >= 0, "interleaved_view: width must be >= 0");
@@ -172,11 +178,15 @@ class interleaved_view {
                    "interleaved_view: data must not be null for a non-empty image");
   }
 
-  template <class U, class = std::enable_if_t<std::is_same<const U, T>::value &&
-                                              !std::is_same<U, T>::value>>
+  template <class U,
+            class = std::enable_if_t<std::is_same<const U, T>::value && !std::is_same<U, T>::value>>
   interleaved_view(const interleaved_view<U>& o) noexcept
-      : data_(o.data()), width_(o.width()), height_(o.height()), channels_(o.channels()),
-        stride_(o.stride()), order_(o.order()) {}
+      : data_(o.data()),
+        width_(o.width()),
+        height_(o.height()),
+        channels_(o.channels()),
+        stride_(o.stride()),
+        order_(o.order()) {}
 
   T* data() const noexcept { return data_; }
   int width() const noexcept { return width_; }

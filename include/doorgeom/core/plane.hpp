@@ -36,7 +36,7 @@ template <class Scalar>
 struct plane {
   using scalar = Scalar;
   vec3<Scalar> normal = vec3<Scalar>::UnitZ();  ///< unit normal n
-  Scalar d = 0;                                  ///< offset: n . x + d = 0
+  Scalar d = 0;                                 ///< offset: n . x + d = 0
 
   plane() = default;
   plane(const vec3<Scalar>& n, Scalar d_) : normal(n), d(d_) {}
@@ -87,11 +87,11 @@ inline plane<Scalar> transform(const plane<Scalar>& p, const isometry3<Scalar>& 
 /// Result of a least-squares plane fit.
 template <class Scalar>
 struct plane_fit {
-  plane<Scalar> model;      ///< the fitted plane, normal towards the frame's origin
-  vec3<Scalar> centroid;    ///< mean of the points
-  Scalar curvature = 0;     ///< surface variation lambda_0 / (lambda_0 + lambda_1 + lambda_2)
-  Scalar rms = 0;           ///< root-mean-square point-to-plane distance
-  std::size_t count = 0;    ///< points used
+  plane<Scalar> model;    ///< the fitted plane, normal towards the frame's origin
+  vec3<Scalar> centroid;  ///< mean of the points
+  Scalar curvature = 0;   ///< surface variation lambda_0 / (lambda_0 + lambda_1 + lambda_2)
+  Scalar rms = 0;         ///< root-mean-square point-to-plane distance
+  std::size_t count = 0;  ///< points used
 };
 
 /// Total least squares plane through the points yielded by [first, last) (any iterator over

@@ -89,9 +89,8 @@ inline std::size_t convex_hull_raw(vec2<Scalar>* pts, std::size_t n, vec2<Scalar
 /// its size in `count`. Coordinates are taken relative to `origin`.
 template <class Scalar>
 inline const vec2<Scalar>* clip_convex_raw(const vec2<Scalar>* subj, std::size_t n,
-                                           const vec2<Scalar>* clip, std::size_t m,
-                                           vec2<Scalar>* a, vec2<Scalar>* b,
-                                           std::size_t& count) noexcept {
+                                           const vec2<Scalar>* clip, std::size_t m, vec2<Scalar>* a,
+                                           vec2<Scalar>* b, std::size_t& count) noexcept {
   std::copy(subj, subj + n, a);
   std::size_t size = n;
   vec2<Scalar>* in = a;
@@ -243,9 +242,9 @@ inline polygon<Scalar> intersect_convex(const polygon<Scalar>& p, const polygon<
   detail::normalised_copy(p.data(), n, origin, scratch.data());
   detail::normalised_copy(q.data(), m, origin, scratch.data() + n);
   std::size_t count = 0;
-  const vec2<Scalar>* r = detail::clip_convex_raw(scratch.data(), n, scratch.data() + n, m,
-                                                  scratch.data() + n + m,
-                                                  scratch.data() + 2 * (n + m), count);
+  const vec2<Scalar>* r =
+      detail::clip_convex_raw(scratch.data(), n, scratch.data() + n, m, scratch.data() + n + m,
+                              scratch.data() + 2 * (n + m), count);
   polygon<Scalar> out;
   if (count < 3 || !(std::abs(detail::signed_area_raw(r, count)) > Scalar(0))) return out;
   out.reserve(count);
@@ -332,7 +331,8 @@ inline Scalar union_area(const std::vector<polygon<Scalar>>& polys) {
           const Scalar da = cross2<Scalar>(g, a - c) / glen;  // signed distance of a (inside >= 0)
           const Scalar db = cross2<Scalar>(g, b - c) / glen;
           // Relative to the coordinates' magnitude (before and after the shift to `origin`), so
-          // that the test is scale-free: an absolute floor would swallow polygons near 1e-6 in float.
+          // that the test is scale-free: an absolute floor would swallow polygons near 1e-6 in
+          // float.
           const Scalar tol = Scalar(64) * std::numeric_limits<Scalar>::epsilon() *
                              std::max({scale, a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(),
                                        c.cwiseAbs().maxCoeff()});

@@ -92,8 +92,9 @@ class random_engine {
   /// hi itself; such a draw is mapped to the largest Scalar below hi, so hi is never returned.
   template <class Scalar = double>
   Scalar uniform(Scalar lo, Scalar hi) noexcept {
-    const Scalar r = static_cast<Scalar>(
-        static_cast<double>(lo) + (static_cast<double>(hi) - static_cast<double>(lo)) * uniform01());
+    const Scalar r =
+        static_cast<Scalar>(static_cast<double>(lo) +
+                            (static_cast<double>(hi) - static_cast<double>(lo)) * uniform01());
     return (r < hi || !(lo < hi)) ? r : std::nextafter(hi, lo);
   }
 

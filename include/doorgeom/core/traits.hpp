@@ -32,21 +32,22 @@ namespace detail {
 template <class T, class = void>
 struct has_point_accessors : std::false_type {};
 template <class T>
-struct has_point_accessors<
-    T, std::void_t<typename point_traits<T>::scalar,
-                   decltype(point_traits<T>::x(std::declval<const T&>())),
-                   decltype(point_traits<T>::y(std::declval<const T&>())),
-                   decltype(point_traits<T>::z(std::declval<const T&>()))>> : std::true_type {};
+struct has_point_accessors<T, std::void_t<typename point_traits<T>::scalar,
+                                          decltype(point_traits<T>::x(std::declval<const T&>())),
+                                          decltype(point_traits<T>::y(std::declval<const T&>())),
+                                          decltype(point_traits<T>::z(std::declval<const T&>()))>>
+    : std::true_type {};
 
 template <class T, class = void>
 struct has_point_layout : std::false_type {};
 template <class T>
-struct has_point_layout<T, std::void_t<decltype(point_traits<T>::offset_x),
-                                       decltype(point_traits<T>::offset_y),
-                                       decltype(point_traits<T>::offset_z)>>
+struct has_point_layout<
+    T, std::void_t<decltype(point_traits<T>::offset_x), decltype(point_traits<T>::offset_y),
+                   decltype(point_traits<T>::offset_z)>>
     : std::bool_constant<std::is_same<typename point_traits<T>::scalar, float>::value &&
                          point_traits<T>::offset_y == point_traits<T>::offset_x + sizeof(float) &&
-                         point_traits<T>::offset_z == point_traits<T>::offset_x + 2 * sizeof(float)> {};
+                         point_traits<T>::offset_z ==
+                             point_traits<T>::offset_x + 2 * sizeof(float)> {};
 }  // namespace detail
 
 /// True when point_traits<T> provides scalar, x(p), y(p) and z(p).
@@ -60,16 +61,16 @@ constexpr bool is_point_layout_compatible_v = detail::has_point_layout<T>::value
 }  // namespace doorgeom
 
 /// Adapt a point struct with members X, Y, Z of scalar type S. Use at global namespace scope.
-#define DOORGEOM_REGISTER_POINT_3D(T, S, X, Y, Z)                            \
-  namespace doorgeom {                                                       \
-  template <>                                                                \
-  struct point_traits<T> {                                                   \
-    using scalar = S;                                                        \
-    static S x(const T& p) noexcept { return p.X; }                          \
-    static S y(const T& p) noexcept { return p.Y; }                          \
-    static S z(const T& p) noexcept { return p.Z; }                          \
-    static constexpr std::size_t offset_x = offsetof(T, X);                  \
-    static constexpr std::size_t offset_y = offsetof(T, Y);                  \
-    static constexpr std::size_t offset_z = offsetof(T, Z);                  \
-  };                                                                         \
+#define DOORGEOM_REGISTER_POINT_3D(T, S, X, Y, Z)           \
+  namespace doorgeom {                                      \
+  template <>                                               \
+  struct point_traits<T> {                                  \
+    using scalar = S;                                       \
+    static S x(const T& p) noexcept { return p.X; }         \
+    static S y(const T& p) noexcept { return p.Y; }         \
+    static S z(const T& p) noexcept { return p.Z; }         \
+    static constexpr std::size_t offset_x = offsetof(T, X); \
+    static constexpr std::size_t offset_y = offsetof(T, Y); \
+    static constexpr std::size_t offset_z = offsetof(T, Z); \
+  };                                                        \
   }

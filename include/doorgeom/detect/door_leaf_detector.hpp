@@ -82,32 +82,33 @@ namespace doorgeom {
 /// Parameters of detect_door_leaves. Defaults: the paper's values where it gives them (Table I,
 /// threshold 0.8, sensor height 0.74 m) and doorgeom's choices where it gives none.
 struct door_leaf_params {
-  voxel_grid_params voxel{};                 ///< §III-B voxel grid (leaf 0.02 m)
-  normal_params normals{};                   ///< §III-B normals (radius 0.05 m)
-  region_growing_params growing{};           ///< §III-C region growing
-  float max_leaf_tilt = 0.2618f;             ///< max angle of the leaf plane from vertical, rad (15 deg)
-  float min_region_width = 0.3f;             ///< early pruning: region extent along u, metres
-  float max_region_width = 2.0f;             ///< early pruning, metres
-  float min_region_height = 0.4f;            ///< early pruning: extent along v, metres
-  float refill_depth_margin = 0.015f;        ///< §III-C "some millimeter depth in each direction", m
-  float refill_hull_margin = 0.02f;          ///< hull grown by this before the refill, metres
+  voxel_grid_params voxel{};           ///< §III-B voxel grid (leaf 0.02 m)
+  normal_params normals{};             ///< §III-B normals (radius 0.05 m)
+  region_growing_params growing{};     ///< §III-C region growing
+  float max_leaf_tilt = 0.2618f;       ///< max angle of the leaf plane from vertical, rad (15 deg)
+  float min_region_width = 0.3f;       ///< early pruning: region extent along u, metres
+  float max_region_width = 2.0f;       ///< early pruning, metres
+  float min_region_height = 0.4f;      ///< early pruning: extent along v, metres
+  float refill_depth_margin = 0.015f;  ///< §III-C "some millimeter depth in each direction", m
+  float refill_hull_margin = 0.02f;    ///< hull grown by this before the refill, metres
   /// Depth-dependent tolerance c: the refill slab and the RANSAC threshold grow by c z^2 at the
   /// region's range z (structured light quantizes depth in steps of about 2.85e-3 z^2 m at 1/8
   /// pixel disparity, i.e. 7 cm at 5 m). 0 = the paper's fixed millimetres.
   float depth_noise_coefficient = 0.0f;
-  ransac_plane_params ransac{};              ///< §III-C plane for the projection
-  boundary_params boundary{};                ///< §III-C/D border raster
+  ransac_plane_params ransac{};  ///< §III-C plane for the projection
+  boundary_params boundary{};    ///< §III-C/D border raster
   /// The raster cell is max(boundary.cell_size, spacing_factor * s) with s = sqrt(hull area /
   /// leaf points) the mean point spacing, so that far leaves (1 cm pixel spacing at 5 m) do not
   /// turn into sieves of false holes.
   float spacing_factor = 2.0f;
   /// Leaf edges from the frame's depth step (doorgeom; 0 = off, the paper): the refilled points
   /// are binned in vertical columns (and, for the top and bottom, rows) one raster cell wide;
-  /// walking outwards from the middle of the grown region, the leaf ends before the first column whose mean offset towards the sensor
-  /// exceeds leaf_edge_step x the slab half-width (refill_depth_margin + c z^2) above the leaf's
-  /// level (a least-squares line through the central half of the region's columns), or that holds fewer than edge_min_fill x the region's median column
-  /// count. A closed leaf lies behind its frame: the casing, the jamb lining and the stop stand
-  /// in front of it, so the first raised column is the frame, and an empty one the shadow gap
+  /// walking outwards from the middle of the grown region, the leaf ends before the first column
+  /// whose mean offset towards the sensor exceeds leaf_edge_step x the slab half-width
+  /// (refill_depth_margin + c z^2) above the leaf's level (a least-squares line through the central
+  /// half of the region's columns), or that holds fewer than edge_min_fill x the region's median
+  /// column count. A closed leaf lies behind its frame: the casing, the jamb lining and the stop
+  /// stand in front of it, so the first raised column is the frame, and an empty one the shadow gap
   /// between leaf and frame. Without it the refill's hull margin takes the frame (and, for a leaf
   /// flush with its wall, the wall beyond the casing) into the leaf and the frame lines are
   /// fitted outside the leaf. When the region itself was grown across a casing (a flush leaf
@@ -135,8 +136,8 @@ struct door_leaf_params {
   /// filling it (one per voxel.leaf_size^2) is not merged (the wall beside a bricked-up
   /// doorway's niche, 3 cm behind it, is two coplanar strips too).
   float strip_merge_angle = 0.0f;
-  float strip_gap_band = 0.2f;  ///< see strip_merge_angle, metres
-  vertical_lines_params lines{};             ///< §III-C frame lines
+  float strip_gap_band = 0.2f;    ///< see strip_merge_angle, metres
+  vertical_lines_params lines{};  ///< §III-C frame lines
   /// Each side's height is the longest run (gaps <= lines.max_gap) of leaf points within
   /// edge_band inside its frame line, metres: robust to the sparse, broken border of a far leaf
   /// and to the rounded corners of Fig. 9(a).
@@ -153,21 +154,21 @@ struct door_leaf_params {
   /// handle's shadow or reflection, whose size Table I puts at 11 x 8 cm (doorgeom; 0 = off, the
   /// paper).
   float min_handle_cells = 0.0f;
-  door_leaf_measures<double> measures{};     ///< Table I
+  door_leaf_measures<double> measures{};                    ///< Table I
   Eigen::Vector3f up = Eigen::Vector3f(0.0f, -1.0f, 0.0f);  ///< world up in the sensor frame
-  float sensor_height = 0.74f;               ///< lens above the floor, m (§IV-A); NaN = unknown
-  float floor_max_tilt = 0.1745f;            ///< a floor region's normal within this of up, rad
+  float sensor_height = 0.74f;     ///< lens above the floor, m (§IV-A); NaN = unknown
+  float floor_max_tilt = 0.1745f;  ///< a floor region's normal within this of up, rad
   /// When a floor is known (floor region or sensor_height) and a side of the leaf ends within
   /// floor_snap above it, that side is taken to reach the floor (leaves stand on the floor; their
   /// lowest centimetres are often occluded or lost in noise). 0 = off (the paper).
   float floor_snap = 0.0f;
-  float visible_band = 0.3f;                 ///< "cloud-height" band about the leaf plane, metres
+  float visible_band = 0.3f;  ///< "cloud-height" band about the leaf plane, metres
   /// A leaf side ending within this of the visible limit is cut by the field of view there; the
   /// left/right height discrepancy is then measured at the uncut end only (at an angle, the view
   /// cuts the two sides at different heights), metres.
   float view_cut_tolerance = 0.05f;
-  double confidence_threshold = 0.8;         ///< §IV-B: no false positives at or above 0.8
-  std::uint64_t seed = 0;                    ///< seeds the RANSAC steps
+  double confidence_threshold = 0.8;  ///< §IV-B: no false positives at or above 0.8
+  std::uint64_t seed = 0;             ///< seeds the RANSAC steps
 
   /// The paper's settings (Table I, threshold 0.8) with doorgeom's choices where it gives none.
   static door_leaf_params paper() { return door_leaf_params{}; }
@@ -213,33 +214,33 @@ struct door_leaf_params {
 
 /// One rated leaf candidate.
 struct door_leaf {
-  plane3f plane;                              ///< leaf plane (RANSAC, §III-C), normal to the sensor
-  plane_frame frame;                          ///< u right, v up in the leaf plane
-  std::array<Eigen::Vector3f, 4> corners{};   ///< bottom-left, bottom-right, top-right, top-left, m
-  double width = 0, height = 0;               ///< mean leaf width and height, metres
-  double width_bottom = 0, width_top = 0;     ///< width at the bottom and top of the frame lines
-  double height_left = 0, height_right = 0;   ///< lengths of the two frame lines
-  double visible_height = 0;                  ///< Table I "cloud-height" (see the file comment)
-  double height_discrepancy = 0;              ///< heightDis as rated (see view_cut_tolerance)
-  double floor_t = 0;                         ///< floor level along frame.v, metres
-  bool has_handle = false;                    ///< a handle candidate was found (§III-D)
+  plane3f plane;                             ///< leaf plane (RANSAC, §III-C), normal to the sensor
+  plane_frame frame;                         ///< u right, v up in the leaf plane
+  std::array<Eigen::Vector3f, 4> corners{};  ///< bottom-left, bottom-right, top-right, top-left, m
+  double width = 0, height = 0;              ///< mean leaf width and height, metres
+  double width_bottom = 0, width_top = 0;    ///< width at the bottom and top of the frame lines
+  double height_left = 0, height_right = 0;  ///< lengths of the two frame lines
+  double visible_height = 0;                 ///< Table I "cloud-height" (see the file comment)
+  double height_discrepancy = 0;             ///< heightDis as rated (see view_cut_tolerance)
+  double floor_t = 0;                        ///< floor level along frame.v, metres
+  bool has_handle = false;                   ///< a handle candidate was found (§III-D)
   std::array<Eigen::Vector3f, 4> handle_corners{};  ///< handle box in the leaf plane, metres
-  double handle_width = 0, handle_height = 0; ///< kwidth, kheight
-  double handle_floor = 0, handle_frame = 0;  ///< dfloor, dframe
-  std::array<double, 8> measured{};           ///< Table I order (door_leaf_measure_names)
-  std::array<double, 8> ratings{};            ///< per-measure C (NaN: ignored)
-  double confidence = 0;                      ///< uniform mean of the ratings (§III-E)
-  std::size_t region_points = 0;              ///< points of the grown region (downsampled)
-  std::size_t leaf_points = 0;                ///< refilled input points on the RANSAC plane
+  double handle_width = 0, handle_height = 0;       ///< kwidth, kheight
+  double handle_floor = 0, handle_frame = 0;        ///< dfloor, dframe
+  std::array<double, 8> measured{};                 ///< Table I order (door_leaf_measure_names)
+  std::array<double, 8> ratings{};                  ///< per-measure C (NaN: ignored)
+  double confidence = 0;                            ///< uniform mean of the ratings (§III-E)
+  std::size_t region_points = 0;                    ///< points of the grown region (downsampled)
+  std::size_t leaf_points = 0;                      ///< refilled input points on the RANSAC plane
 };
 
 /// Detected doors (confidence >= threshold) and every rated candidate.
 struct door_leaf_result {
-  std::vector<door_leaf> doors;       ///< sorted by confidence, highest first
-  std::vector<door_leaf> candidates;  ///< all rated leaves (doors included), same order, one per
-                                      ///< leaf (duplicates of a better candidate dropped)
-  std::size_t downsampled_points = 0; ///< after the voxel grid
-  std::size_t regions = 0;            ///< after region growing
+  std::vector<door_leaf> doors;        ///< sorted by confidence, highest first
+  std::vector<door_leaf> candidates;   ///< all rated leaves (doors included), same order, one per
+                                       ///< leaf (duplicates of a better candidate dropped)
+  std::size_t downsampled_points = 0;  ///< after the voxel grid
+  std::size_t regions = 0;             ///< after region growing
 };
 
 /// Caller-owned scratch: repeated frames of the same size do not allocate (after the first).
@@ -283,13 +284,11 @@ namespace detail {
 /// frame's depth step (see door_leaf_params::leaf_edge_step). `region` holds the grown region's
 /// points; `cell` is the column width, `step` the raised-offset threshold in metres. An edge
 /// stays infinite when no column ends the leaf on that side.
-inline void leaf_edges_from_frame_step(const cloud_view& cloud, const std::vector<std::uint32_t>& refill,
-                                       const plane_frame& frame, const Eigen::Vector3f& axis,
-                                       const std::vector<Eigen::Vector3f>& region,
-                                       float cell, float step, float min_fill, door_leaf_workspace& ws,
-                                       float& edge_lo, float& edge_hi,
-                                       std::vector<std::pair<float, float>>* runs = nullptr,
-                                       float min_run = 0.0f) {
+inline void leaf_edges_from_frame_step(
+    const cloud_view& cloud, const std::vector<std::uint32_t>& refill, const plane_frame& frame,
+    const Eigen::Vector3f& axis, const std::vector<Eigen::Vector3f>& region, float cell, float step,
+    float min_fill, door_leaf_workspace& ws, float& edge_lo, float& edge_hi,
+    std::vector<std::pair<float, float>>* runs = nullptr, float min_run = 0.0f) {
   if (runs) runs->clear();
   if (region.empty() || refill.empty() || !(cell > 0.0f)) return;
   // Offsets are measured towards the sensor (at the origin of the sensor frame).
@@ -328,15 +327,22 @@ inline void leaf_edges_from_frame_step(const cloud_view& cloud, const std::vecto
   ws.col_tmp.clear();
   for (std::size_t c = m0; c <= m1; ++c) {
     if (ws.col_cnt[c] == 0) continue;
-    const double x = double(c), y = ws.col_sum[c] / double(ws.col_cnt[c]), wc = double(ws.col_cnt[c]);
-    w += wc; sx += wc * x; sy += wc * y; sxx += wc * x * x; sxy += wc * x * y;
+    const double x = double(c), y = ws.col_sum[c] / double(ws.col_cnt[c]),
+                 wc = double(ws.col_cnt[c]);
+    w += wc;
+    sx += wc * x;
+    sy += wc * y;
+    sxx += wc * x * x;
+    sxy += wc * x * y;
     ws.col_tmp.push_back(ws.col_cnt[c]);
   }
   if (ws.col_tmp.empty()) return;
   const double den = w * sxx - sx * sx;
   const double slope = std::abs(den) > 1e-9 ? (w * sxy - sx * sy) / den : 0.0;
   const double icpt = (sy - slope * sx) / w;
-  std::nth_element(ws.col_tmp.begin(), ws.col_tmp.begin() + static_cast<std::ptrdiff_t>(ws.col_tmp.size() / 2), ws.col_tmp.end());
+  std::nth_element(ws.col_tmp.begin(),
+                   ws.col_tmp.begin() + static_cast<std::ptrdiff_t>(ws.col_tmp.size() / 2),
+                   ws.col_tmp.end());
   const double min_cnt = double(min_fill) * double(ws.col_tmp[ws.col_tmp.size() / 2]);
   const auto ends_leaf = [&](std::size_t c) {
     return double(ws.col_cnt[c]) < min_cnt ||
@@ -357,7 +363,10 @@ inline void leaf_edges_from_frame_step(const cloud_view& cloud, const std::vecto
   // wide: a region grown across a flush leaf's casing into the wall holds the leaf as one run.
   if (runs)
     for (std::size_t c = 0; c < n;) {
-      if (ends_leaf(c)) { ++c; continue; }
+      if (ends_leaf(c)) {
+        ++c;
+        continue;
+      }
       std::size_t e = c;
       while (e < n && !ends_leaf(e)) ++e;
       const float lo = c == 0 ? -std::numeric_limits<float>::infinity() : s0 + float(c) * cell;
@@ -369,19 +378,22 @@ inline void leaf_edges_from_frame_step(const cloud_view& cloud, const std::vecto
 
 /// The region pairs to be rated as one leaf split by a glass pane (see
 /// door_leaf_params::strip_merge_angle), in `ws.strip_pairs`.
-inline void find_strip_pairs(const std::vector<Eigen::Vector3f>& points, const region_growing_result& rg,
-                             const door_leaf_params& prm, const Eigen::Vector3f& up, door_leaf_workspace& ws) {
+inline void find_strip_pairs(const std::vector<Eigen::Vector3f>& points,
+                             const region_growing_result& rg, const door_leaf_params& prm,
+                             const Eigen::Vector3f& up, door_leaf_workspace& ws) {
   ws.strip_pairs.clear();
   const float sin_tilt = std::sin(prm.max_leaf_tilt), cos_merge = std::cos(prm.strip_merge_angle);
   ws.strips.assign(rg.regions(), door_leaf_workspace::strip_info{});
   bool any_narrow = false;
   for (std::size_t r = 0; r < rg.regions(); ++r) {
     ws.part_pts.clear();
-    for (const std::uint32_t* it = rg.region_begin(r); it != rg.region_end(r); ++it) ws.part_pts.push_back(points[*it]);
+    for (const std::uint32_t* it = rg.region_begin(r); it != rg.region_end(r); ++it)
+      ws.part_pts.push_back(points[*it]);
     const auto fit = fit_plane<float>(ws.part_pts.begin(), ws.part_pts.end());
     if (!fit || std::abs(fit->model.normal.dot(up)) > sin_tilt) continue;
     const plane_frame f = plane_frame::make(fit->model, up, fit->centroid);
-    Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), hi = -lo;
+    Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()),
+        hi = -lo;
     for (const auto& p : ws.part_pts) {
       const Eigen::Vector2f st = f.to_2d(p);
       lo = lo.cwiseMin(st);
@@ -447,17 +459,21 @@ inline void find_strip_pairs(const std::vector<Eigen::Vector3f>& points, const r
 
 inline void rate_leaf(door_leaf& d, const door_leaf_measures<double>& m) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  d.measured = {d.width, d.height, d.has_handle ? d.handle_width : nan,
-                d.has_handle ? d.handle_height : nan, d.has_handle ? d.handle_floor : nan,
-                d.has_handle ? d.handle_frame : nan, d.height_discrepancy,
+  d.measured = {d.width,
+                d.height,
+                d.has_handle ? d.handle_width : nan,
+                d.has_handle ? d.handle_height : nan,
+                d.has_handle ? d.handle_floor : nan,
+                d.has_handle ? d.handle_frame : nan,
+                d.height_discrepancy,
                 std::abs(d.width_bottom - d.width_top)};
-  const gaussian_measure<double>* ms[8] = {&m.door_width, &m.door_height, &m.handle_width,
-                                           &m.handle_height, &m.handle_floor, &m.handle_frame,
-                                           &m.height_discrepancy, &m.width_discrepancy};
+  const gaussian_measure<double>* ms[8] = {
+      &m.door_width,   &m.door_height,  &m.handle_width,       &m.handle_height,
+      &m.handle_floor, &m.handle_frame, &m.height_discrepancy, &m.width_discrepancy};
   for (int k = 0; k < 8; ++k)
-    d.ratings[static_cast<std::size_t>(k)] = gaussian_rate(
-        *ms[k], d.measured[static_cast<std::size_t>(k)],
-        k == 1 && m.visible_height_ideal ? d.visible_height : nan);
+    d.ratings[static_cast<std::size_t>(k)] =
+        gaussian_rate(*ms[k], d.measured[static_cast<std::size_t>(k)],
+                      k == 1 && m.visible_height_ideal ? d.visible_height : nan);
   d.confidence = combine_ratings(d.ratings.begin(), d.ratings.end());
 }
 
@@ -465,7 +481,8 @@ inline void rate_leaf(door_leaf& d, const door_leaf_measures<double>& m) {
 
 /// Detect closed door leaves in `cloud` (any cloud_view, organized or not; points in metres in
 /// the sensor frame). Results in `ws.result`, returned by reference.
-inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const door_leaf_params& prm,
+inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
+                                                  const door_leaf_params& prm,
                                                   door_leaf_workspace& ws) {
   DOORGEOM_CHECK(std::isfinite(prm.up.norm()) && prm.up.norm() > 0.0f,
                  "detect_door_leaves: up must be a finite non-zero vector");
@@ -511,8 +528,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
   const float sin_tilt = std::sin(prm.max_leaf_tilt);
   // 4a (doorgeom, see strip_merge_angle): pairs of coplanar strips, one leaf split by its glass.
   ws.strip_pairs.clear();
-  if (prm.strip_merge_angle > 0.0f)
-    detail::find_strip_pairs(vg.points, rg, prm, up, ws);
+  if (prm.strip_merge_angle > 0.0f) detail::find_strip_pairs(vg.points, rg, prm, up, ws);
   const std::size_t units = rg.regions() + ws.strip_pairs.size();
   for (std::size_t r = 0; r < units; ++r) {
     // 4: early pruning: vertical plane, door-like extent. Units past the regions are merged
@@ -533,14 +549,16 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     if (!fit) continue;
     if (std::abs(fit->model.normal.dot(up)) > sin_tilt) continue;
     const plane_frame f0 = plane_frame::make(fit->model, up, fit->centroid);
-    Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), hi = -lo;
+    Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()),
+        hi = -lo;
     for (const auto& p : ws.region_pts) {
       const Eigen::Vector2f st = f0.to_2d(p);
       lo = lo.cwiseMin(st);
       hi = hi.cwiseMax(st);
     }
     const Eigen::Vector2f ext = hi - lo;
-    if (ext.x() < prm.min_region_width || ext.x() > prm.max_region_width || ext.y() < prm.min_region_height)
+    if (ext.x() < prm.min_region_width || ext.x() > prm.max_region_width ||
+        ext.y() < prm.min_region_height)
       continue;
 
     // 5: hull and refill from the input cloud.
@@ -555,13 +573,15 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
     ransac_plane_params rp = prm.ransac;
     rp.threshold += depth_tol;
     rp.seed = prm.seed ^ (0x9E3779B97F4A7C15ull * (r + 1));
-    const ransac_plane_result& rr = ransac_plane(cloud, ws.refill.begin(), ws.refill.end(), rp, ws.ransac);
+    const ransac_plane_result& rr =
+        ransac_plane(cloud, ws.refill.begin(), ws.refill.end(), rp, ws.ransac);
     if (!rr.found || std::abs(rr.model.normal.dot(up)) > sin_tilt) continue;
     const plane_frame frame0 = plane_frame::make(rr.model, up, fit->centroid);
     // 7: borders and the two vertical frame lines.
     boundary_params bp = prm.boundary;
     const double hull_area = std::abs(detail::signed_area_raw(hull.data(), hull.size()));
-    const double spacing = std::sqrt(hull_area / static_cast<double>(std::max<std::size_t>(1, rr.inliers.size())));
+    const double spacing =
+        std::sqrt(hull_area / static_cast<double>(std::max<std::size_t>(1, rr.inliers.size())));
     bp.cell_size = std::max(bp.cell_size, static_cast<float>(prm.spacing_factor * spacing));
     const float inf = std::numeric_limits<float>::infinity();
     Eigen::Vector2f edge_lo(-inf, -inf), edge_hi(inf, inf);
@@ -570,11 +590,10 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
       const float step = prm.leaf_edge_step * (prm.refill_depth_margin + depth_tol);
       for (int axis = 0; axis < 2; ++axis) {
         if (axis == 1 || split == 0) {
-          detail::leaf_edges_from_frame_step(cloud, ws.refill, frame0, axis == 0 ? frame0.u : frame0.v,
-                                             ws.region_pts, bp.cell_size, step, prm.edge_min_fill, ws,
-                                             edge_lo[axis], edge_hi[axis],
-                                             axis == 0 && split == 0 ? &ws.segments : nullptr,
-                                             prm.min_region_width);
+          detail::leaf_edges_from_frame_step(
+              cloud, ws.refill, frame0, axis == 0 ? frame0.u : frame0.v, ws.region_pts,
+              bp.cell_size, step, prm.edge_min_fill, ws, edge_lo[axis], edge_hi[axis],
+              axis == 0 && split == 0 ? &ws.segments : nullptr, prm.min_region_width);
           continue;
         }
         // A strip pair: the left edge from the left strip, the right edge from the right one.
@@ -585,219 +604,240 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud, const
         mean[1] /= double(ws.region_pts.size() - split);
         for (int side = 0; side < 2; ++side) {
           const bool first = (side == 0) == (mean[0] <= mean[1]);
-          ws.part_pts.assign(first ? ws.region_pts.begin() : ws.region_pts.begin() + static_cast<std::ptrdiff_t>(split),
-                             first ? ws.region_pts.begin() + static_cast<std::ptrdiff_t>(split) : ws.region_pts.end());
+          ws.part_pts.assign(first ? ws.region_pts.begin()
+                                   : ws.region_pts.begin() + static_cast<std::ptrdiff_t>(split),
+                             first ? ws.region_pts.begin() + static_cast<std::ptrdiff_t>(split)
+                                   : ws.region_pts.end());
           float part_lo = -inf, part_hi = inf;
-          detail::leaf_edges_from_frame_step(cloud, ws.refill, frame0, frame0.u, ws.part_pts, bp.cell_size,
-                                             step, prm.edge_min_fill, ws, part_lo, part_hi);
+          detail::leaf_edges_from_frame_step(cloud, ws.refill, frame0, frame0.u, ws.part_pts,
+                                             bp.cell_size, step, prm.edge_min_fill, ws, part_lo,
+                                             part_hi);
           (side == 0 ? edge_lo.x() : edge_hi.x()) = side == 0 ? part_lo : part_hi;
         }
       }
     }
     if (ws.segments.empty()) ws.segments.emplace_back(edge_lo.x(), edge_hi.x());
     for (std::size_t sg = 0; sg < ws.segments.size(); ++sg) {
-    door_leaf d;
-    d.plane = rr.model;
-    d.frame = frame0;
-    d.region_points = ws.region_pts.size();
-    d.leaf_points = rr.inliers.size();
-    edge_lo.x() = ws.segments[sg].first;
-    edge_hi.x() = ws.segments[sg].second;
-    ws.leaf_2d.clear();
-    for (const auto i : rr.inliers) {
-      const Eigen::Vector2f st = d.frame.to_2d(cloud[i]);
-      if ((st.array() >= edge_lo.array()).all() && (st.array() <= edge_hi.array()).all()) ws.leaf_2d.push_back(st);
-    }
-    const boundary_result& br = find_borders(ws.leaf_2d, bp, ws.boundary);
-    vertical_lines_params lp = prm.lines;
-    lp.seed = prm.seed ^ (0xBF58476D1CE4E5B9ull * (r + 1));
-    const vertical_lines_result& vl = fit_vertical_lines(ws.leaf_2d, br.outer, lp, ws.lines);
-    if (!vl.found) continue;
-    vertical_line L = vl.left;
-    vertical_line R = vl.right;
-    // Side heights from the leaf points along each line (see edge_band).
-    for (int side = 0; side < 2; ++side) {
-      vertical_line& ln = side == 0 ? L : R;
-      ws.edge_t.clear();
-      for (const auto& q : ws.leaf_2d) {
-        const float ds = side == 0 ? q.x() - ln.s_at(q.y()) : ln.s_at(q.y()) - q.x();
-        if (ds >= -prm.lines.inlier_threshold && ds <= prm.edge_band) ws.edge_t.push_back(q.y());
+      door_leaf d;
+      d.plane = rr.model;
+      d.frame = frame0;
+      d.region_points = ws.region_pts.size();
+      d.leaf_points = rr.inliers.size();
+      edge_lo.x() = ws.segments[sg].first;
+      edge_hi.x() = ws.segments[sg].second;
+      ws.leaf_2d.clear();
+      for (const auto i : rr.inliers) {
+        const Eigen::Vector2f st = d.frame.to_2d(cloud[i]);
+        if ((st.array() >= edge_lo.array()).all() && (st.array() <= edge_hi.array()).all())
+          ws.leaf_2d.push_back(st);
       }
-      if (ws.edge_t.empty()) continue;
-      std::sort(ws.edge_t.begin(), ws.edge_t.end());
-      std::size_t rb = 0, bb = 0, be = 0;
-      for (std::size_t k = 1; k <= ws.edge_t.size(); ++k)
-        if (k == ws.edge_t.size() || ws.edge_t[k] - ws.edge_t[k - 1] > prm.lines.max_gap) {
-          if (ws.edge_t[k - 1] - ws.edge_t[rb] > ws.edge_t[be] - ws.edge_t[bb]) { bb = rb; be = k - 1; }
-          rb = k;
+      const boundary_result& br = find_borders(ws.leaf_2d, bp, ws.boundary);
+      vertical_lines_params lp = prm.lines;
+      lp.seed = prm.seed ^ (0xBF58476D1CE4E5B9ull * (r + 1));
+      const vertical_lines_result& vl = fit_vertical_lines(ws.leaf_2d, br.outer, lp, ws.lines);
+      if (!vl.found) continue;
+      vertical_line L = vl.left;
+      vertical_line R = vl.right;
+      // Side heights from the leaf points along each line (see edge_band).
+      for (int side = 0; side < 2; ++side) {
+        vertical_line& ln = side == 0 ? L : R;
+        ws.edge_t.clear();
+        for (const auto& q : ws.leaf_2d) {
+          const float ds = side == 0 ? q.x() - ln.s_at(q.y()) : ln.s_at(q.y()) - q.x();
+          if (ds >= -prm.lines.inlier_threshold && ds <= prm.edge_band) ws.edge_t.push_back(q.y());
         }
-      ln.t_min = ws.edge_t[bb];
-      ln.t_max = ws.edge_t[be];
-    }
-    // Floor level along the leaf's v axis (see the file comment).
-    const double up_v = up.dot(d.frame.v), up_o = up.dot(d.frame.origin);
-    const double leaf_bottom = std::min(L.t_min, R.t_min);
-    bool floor_known = false, bottom_out_of_view = false;
-    d.floor_t = leaf_bottom;
-    if (up_v > 0.5) {
-      double best_floor = std::numeric_limits<double>::quiet_NaN();
-      for (const double h : floors) {  // the highest horizontal region just below the leaf
-        const double t = (h - up_o) / up_v;
-        if (t <= leaf_bottom + 0.05 && t >= leaf_bottom - static_cast<double>(prm.floor_snap) - 0.1 &&
-            !(t <= best_floor))
-          best_floor = t;
+        if (ws.edge_t.empty()) continue;
+        std::sort(ws.edge_t.begin(), ws.edge_t.end());
+        std::size_t rb = 0, bb = 0, be = 0;
+        for (std::size_t k = 1; k <= ws.edge_t.size(); ++k)
+          if (k == ws.edge_t.size() || ws.edge_t[k] - ws.edge_t[k - 1] > prm.lines.max_gap) {
+            if (ws.edge_t[k - 1] - ws.edge_t[rb] > ws.edge_t[be] - ws.edge_t[bb]) {
+              bb = rb;
+              be = k - 1;
+            }
+            rb = k;
+          }
+        ln.t_min = ws.edge_t[bb];
+        ln.t_max = ws.edge_t[be];
       }
-      float vis_min = std::numeric_limits<float>::max();
-      for (const auto& p : vg.points) {
-        if (!(std::abs(d.frame.height(p)) <= prm.visible_band)) continue;
-        const Eigen::Vector2f st = d.frame.to_2d(p);
-        if (st.x() >= L.s_at(st.y()) && st.x() <= R.s_at(st.y())) vis_min = std::min(vis_min, st.y());
+      // Floor level along the leaf's v axis (see the file comment).
+      const double up_v = up.dot(d.frame.v), up_o = up.dot(d.frame.origin);
+      const double leaf_bottom = std::min(L.t_min, R.t_min);
+      bool floor_known = false, bottom_out_of_view = false;
+      d.floor_t = leaf_bottom;
+      if (up_v > 0.5) {
+        double best_floor = std::numeric_limits<double>::quiet_NaN();
+        for (const double h : floors) {  // the highest horizontal region just below the leaf
+          const double t = (h - up_o) / up_v;
+          if (t <= leaf_bottom + 0.05 &&
+              t >= leaf_bottom - static_cast<double>(prm.floor_snap) - 0.1 && !(t <= best_floor))
+            best_floor = t;
+        }
+        float vis_min = std::numeric_limits<float>::max();
+        for (const auto& p : vg.points) {
+          if (!(std::abs(d.frame.height(p)) <= prm.visible_band)) continue;
+          const Eigen::Vector2f st = d.frame.to_2d(p);
+          if (st.x() >= L.s_at(st.y()) && st.x() <= R.s_at(st.y()))
+            vis_min = std::min(vis_min, st.y());
+        }
+        const bool bottom_cut = leaf_bottom - static_cast<double>(vis_min) < 0.05;
+        if (std::isfinite(best_floor)) {
+          d.floor_t = best_floor;
+          floor_known = true;
+        } else if (bottom_cut && std::isfinite(prm.sensor_height)) {
+          // The leaf's bottom is out of view: the floor from the sensor height, no snapping.
+          d.floor_t = (-static_cast<double>(prm.sensor_height) - up_o) / up_v;
+          bottom_out_of_view = true;
+        }
       }
-      const bool bottom_cut = leaf_bottom - static_cast<double>(vis_min) < 0.05;
-      if (std::isfinite(best_floor)) {
-        d.floor_t = best_floor;
-        floor_known = true;
-      } else if (bottom_cut && std::isfinite(prm.sensor_height)) {
-        // The leaf's bottom is out of view: the floor from the sensor height, no snapping.
-        d.floor_t = (-static_cast<double>(prm.sensor_height) - up_o) / up_v;
-        bottom_out_of_view = true;
-      }
-    }
-    const double snap_to = floor_known ? d.floor_t : leaf_bottom;
-    if (!bottom_out_of_view && prm.floor_snap > 0.0f)
-      for (vertical_line* ln : {&L, &R})
-        if (ln->t_min - snap_to <= prm.floor_snap) ln->t_min = static_cast<float>(snap_to);
+      const double snap_to = floor_known ? d.floor_t : leaf_bottom;
+      if (!bottom_out_of_view && prm.floor_snap > 0.0f)
+        for (vertical_line* ln : {&L, &R})
+          if (ln->t_min - snap_to <= prm.floor_snap) ln->t_min = static_cast<float>(snap_to);
 
-    const float tb = std::max(L.t_min, R.t_min), tt = std::min(L.t_max, R.t_max);
-    d.width_bottom = R.s_at(tb) - L.s_at(tb);
-    d.width_top = R.s_at(tt) - L.s_at(tt);
-    d.width = 0.5 * (d.width_bottom + d.width_top);
-    d.height_left = L.length();
-    d.height_right = R.length();
-    d.height = 0.5 * (d.height_left + d.height_right);
-    d.corners = {d.frame.to_3d({L.s_at(L.t_min), L.t_min}), d.frame.to_3d({R.s_at(R.t_min), R.t_min}),
-                 d.frame.to_3d({R.s_at(R.t_max), R.t_max}), d.frame.to_3d({L.s_at(L.t_max), L.t_max})};
+      const float tb = std::max(L.t_min, R.t_min), tt = std::min(L.t_max, R.t_max);
+      d.width_bottom = R.s_at(tb) - L.s_at(tb);
+      d.width_top = R.s_at(tt) - L.s_at(tt);
+      d.width = 0.5 * (d.width_bottom + d.width_top);
+      d.height_left = L.length();
+      d.height_right = R.length();
+      d.height = 0.5 * (d.height_left + d.height_right);
+      d.corners = {
+          d.frame.to_3d({L.s_at(L.t_min), L.t_min}), d.frame.to_3d({R.s_at(R.t_min), R.t_min}),
+          d.frame.to_3d({R.s_at(R.t_max), R.t_max}), d.frame.to_3d({L.s_at(L.t_max), L.t_max})};
 
-    // Visible extent ("cloud-height") along each frame line: the downsampled points within
-    // visible_band of the leaf plane and edge_band inside the line. A side whose end reaches the
-    // visible limit (within view_cut_tolerance) is cut by the field of view there.
-    float vis_lo[2], vis_hi[2];
-    for (int side = 0; side < 2; ++side) {
-      const vertical_line& ln = side == 0 ? L : R;
-      vis_lo[side] = std::numeric_limits<float>::max();
-      vis_hi[side] = -vis_lo[side];
-      for (const auto& p : vg.points) {
-        if (!(std::abs(d.frame.height(p)) <= prm.visible_band)) continue;
-        const Eigen::Vector2f st = d.frame.to_2d(p);
-        const float ds = side == 0 ? st.x() - ln.s_at(st.y()) : ln.s_at(st.y()) - st.x();
-        if (ds < -prm.lines.inlier_threshold || ds > prm.edge_band) continue;
-        vis_lo[side] = std::min(vis_lo[side], st.y());
-        vis_hi[side] = std::max(vis_hi[side], st.y());
+      // Visible extent ("cloud-height") along each frame line: the downsampled points within
+      // visible_band of the leaf plane and edge_band inside the line. A side whose end reaches the
+      // visible limit (within view_cut_tolerance) is cut by the field of view there.
+      float vis_lo[2], vis_hi[2];
+      for (int side = 0; side < 2; ++side) {
+        const vertical_line& ln = side == 0 ? L : R;
+        vis_lo[side] = std::numeric_limits<float>::max();
+        vis_hi[side] = -vis_lo[side];
+        for (const auto& p : vg.points) {
+          if (!(std::abs(d.frame.height(p)) <= prm.visible_band)) continue;
+          const Eigen::Vector2f st = d.frame.to_2d(p);
+          const float ds = side == 0 ? st.x() - ln.s_at(st.y()) : ln.s_at(st.y()) - st.x();
+          if (ds < -prm.lines.inlier_threshold || ds > prm.edge_band) continue;
+          vis_lo[side] = std::min(vis_lo[side], st.y());
+          vis_hi[side] = std::max(vis_hi[side], st.y());
+        }
+        if (vis_hi[side] < vis_lo[side]) vis_lo[side] = vis_hi[side] = 0.5f * (ln.t_min + ln.t_max);
       }
-      if (vis_hi[side] < vis_lo[side]) vis_lo[side] = vis_hi[side] = 0.5f * (ln.t_min + ln.t_max);
-    }
-    d.visible_height = 0.5 * (double(vis_hi[0] - vis_lo[0]) + double(vis_hi[1] - vis_lo[1]));
-    {
-      const float tol = prm.view_cut_tolerance;
-      const bool top_cut = L.t_max >= vis_hi[0] - tol && R.t_max >= vis_hi[1] - tol;
-      const bool bottom_cut = L.t_min <= vis_lo[0] + tol && R.t_min <= vis_lo[1] + tol;
-      // heightDis compares the sides where the view does not cut them (both ends cut: 0).
-      if (top_cut && bottom_cut) {
-        d.height_discrepancy = 0.0;
-      } else if (top_cut) {
-        d.height_discrepancy = std::abs(double(L.t_min) - double(R.t_min));
-      } else if (bottom_cut) {
-        d.height_discrepancy = std::abs(double(L.t_max) - double(R.t_max));
-      } else {
-        d.height_discrepancy = std::abs(d.height_left - d.height_right);
+      d.visible_height = 0.5 * (double(vis_hi[0] - vis_lo[0]) + double(vis_hi[1] - vis_lo[1]));
+      {
+        const float tol = prm.view_cut_tolerance;
+        const bool top_cut = L.t_max >= vis_hi[0] - tol && R.t_max >= vis_hi[1] - tol;
+        const bool bottom_cut = L.t_min <= vis_lo[0] + tol && R.t_min <= vis_lo[1] + tol;
+        // heightDis compares the sides where the view does not cut them (both ends cut: 0).
+        if (top_cut && bottom_cut) {
+          d.height_discrepancy = 0.0;
+        } else if (top_cut) {
+          d.height_discrepancy = std::abs(double(L.t_min) - double(R.t_min));
+        } else if (bottom_cut) {
+          d.height_discrepancy = std::abs(double(L.t_max) - double(R.t_max));
+        } else {
+          d.height_discrepancy = std::abs(d.height_left - d.height_right);
+        }
       }
-    }
 
-    // 8: handle candidates from the inner border points.
-    ws.inner_pts.clear();
-    for (const auto i : br.inner) ws.inner_pts.emplace_back(ws.leaf_2d[i].x(), ws.leaf_2d[i].y(), 0.0f);
-    const euclidean_cluster_result& cl = euclidean_cluster(make_cloud_view(ws.inner_pts), prm.handle_cluster, ws.clusters);
-    double best = -1;
-    const auto consider = [&](const Eigen::Vector2f& blo, const Eigen::Vector2f& bhi) {
-      const float tc = 0.5f * (blo.y() + bhi.y());
-      // Outside the frame lines (a shadow may touch a line: tolerance 2 inlier thresholds).
-      const float slack = 2.0f * prm.lines.inlier_threshold;
-      if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) return;
-      const double kw = bhi.x() - blo.x(), kh = bhi.y() - blo.y();
-      const double min_extent = double(prm.min_handle_cells) * double(bp.cell_size);
-      if (kw < min_extent || kh < min_extent) return;
-      const double dfl = tc - d.floor_t;
-      const double dfr = std::max(0.0, double(std::min(blo.x() - L.s_at(tc), R.s_at(tc) - bhi.x())));
-      const double r4[4] = {gaussian_rate(prm.measures.handle_width, kw),
-                            gaussian_rate(prm.measures.handle_height, kh),
-                            gaussian_rate(prm.measures.handle_floor, dfl),
-                            gaussian_rate(prm.measures.handle_frame, dfr)};
-      const double score = combine_ratings(r4, r4 + 4);
-      if (score > best) {
-        best = score;
-        d.has_handle = true;
-        d.handle_width = kw;
-        d.handle_height = kh;
-        d.handle_floor = dfl;
-        d.handle_frame = dfr;
-        d.handle_corners = {d.frame.to_3d({blo.x(), blo.y()}), d.frame.to_3d({bhi.x(), blo.y()}),
-                            d.frame.to_3d({bhi.x(), bhi.y()}), d.frame.to_3d({blo.x(), bhi.y()})};
-      }
-    };
-    const double kw_max = prm.measures.handle_width.ideals[0] + prm.handle_split_deviations * prm.measures.handle_width.deviation;
-    const double kh_max = prm.measures.handle_height.ideals[0] + prm.handle_split_deviations * prm.measures.handle_height.deviation;
-    for (std::size_t c = 0; c < cl.clusters(); ++c) {
-      Eigen::Vector2f blo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), bhi = -blo;
-      for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
-        const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
-        blo = blo.cwiseMin(q);
-        bhi = bhi.cwiseMax(q);
-      }
-      consider(blo, bhi);
-      if (!(prm.handle_split_deviations > 0.0f) || (bhi.x() - blo.x() <= kw_max && bhi.y() - blo.y() <= kh_max))
-        continue;
-      // A handle's shadow joined to a larger hole (a glass inlay next to the handle): the hole's
-      // border in columns (rows) that are handle-sized across is the handle's part.
-      for (int axis = 0; axis < 2; ++axis) {
-        const int other = 1 - axis;
-        const float cell = bp.cell_size;
-        const double nb = std::floor(double(bhi[axis] - blo[axis]) / cell) + 1.0;
-        if (!(nb >= 1.0 && nb < 1e5)) continue;
-        const auto nbins = static_cast<std::size_t>(nb);
-        const float big = std::numeric_limits<float>::max();
-        ws.split_lo.assign(nbins, big);
-        ws.split_hi.assign(nbins, -big);
+      // 8: handle candidates from the inner border points.
+      ws.inner_pts.clear();
+      for (const auto i : br.inner)
+        ws.inner_pts.emplace_back(ws.leaf_2d[i].x(), ws.leaf_2d[i].y(), 0.0f);
+      const euclidean_cluster_result& cl =
+          euclidean_cluster(make_cloud_view(ws.inner_pts), prm.handle_cluster, ws.clusters);
+      double best = -1;
+      const auto consider = [&](const Eigen::Vector2f& blo, const Eigen::Vector2f& bhi) {
+        const float tc = 0.5f * (blo.y() + bhi.y());
+        // Outside the frame lines (a shadow may touch a line: tolerance 2 inlier thresholds).
+        const float slack = 2.0f * prm.lines.inlier_threshold;
+        if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) return;
+        const double kw = bhi.x() - blo.x(), kh = bhi.y() - blo.y();
+        const double min_extent = double(prm.min_handle_cells) * double(bp.cell_size);
+        if (kw < min_extent || kh < min_extent) return;
+        const double dfl = tc - d.floor_t;
+        const double dfr =
+            std::max(0.0, double(std::min(blo.x() - L.s_at(tc), R.s_at(tc) - bhi.x())));
+        const double r4[4] = {gaussian_rate(prm.measures.handle_width, kw),
+                              gaussian_rate(prm.measures.handle_height, kh),
+                              gaussian_rate(prm.measures.handle_floor, dfl),
+                              gaussian_rate(prm.measures.handle_frame, dfr)};
+        const double score = combine_ratings(r4, r4 + 4);
+        if (score > best) {
+          best = score;
+          d.has_handle = true;
+          d.handle_width = kw;
+          d.handle_height = kh;
+          d.handle_floor = dfl;
+          d.handle_frame = dfr;
+          d.handle_corners = {d.frame.to_3d({blo.x(), blo.y()}), d.frame.to_3d({bhi.x(), blo.y()}),
+                              d.frame.to_3d({bhi.x(), bhi.y()}), d.frame.to_3d({blo.x(), bhi.y()})};
+        }
+      };
+      const double kw_max = prm.measures.handle_width.ideals[0] +
+                            prm.handle_split_deviations * prm.measures.handle_width.deviation;
+      const double kh_max = prm.measures.handle_height.ideals[0] +
+                            prm.handle_split_deviations * prm.measures.handle_height.deviation;
+      for (std::size_t c = 0; c < cl.clusters(); ++c) {
+        Eigen::Vector2f blo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()),
+            bhi = -blo;
         for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
           const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
-          const auto bin = std::min(nbins - 1, static_cast<std::size_t>((q[axis] - blo[axis]) / cell));
-          ws.split_lo[bin] = std::min(ws.split_lo[bin], q[other]);
-          ws.split_hi[bin] = std::max(ws.split_hi[bin], q[other]);
+          blo = blo.cwiseMin(q);
+          bhi = bhi.cwiseMax(q);
         }
-        const double across_max = axis == 0 ? kh_max : kw_max;
-        for (std::size_t r0 = 0; r0 < nbins;) {
-          const auto small = [&](std::size_t k) {
-            return ws.split_hi[k] >= ws.split_lo[k] && double(ws.split_hi[k] - ws.split_lo[k]) <= across_max;
-          };
-          if (!small(r0)) { ++r0; continue; }
-          std::size_t r1 = r0;
-          Eigen::Vector2f slo(big, big), shi(-big, -big);
-          while (r1 < nbins && small(r1)) {
-            slo[other] = std::min(slo[other], ws.split_lo[r1]);
-            shi[other] = std::max(shi[other], ws.split_hi[r1]);
-            ++r1;
+        consider(blo, bhi);
+        if (!(prm.handle_split_deviations > 0.0f) ||
+            (bhi.x() - blo.x() <= kw_max && bhi.y() - blo.y() <= kh_max))
+          continue;
+        // A handle's shadow joined to a larger hole (a glass inlay next to the handle): the hole's
+        // border in columns (rows) that are handle-sized across is the handle's part.
+        for (int axis = 0; axis < 2; ++axis) {
+          const int other = 1 - axis;
+          const float cell = bp.cell_size;
+          const double nb = std::floor(double(bhi[axis] - blo[axis]) / cell) + 1.0;
+          if (!(nb >= 1.0 && nb < 1e5)) continue;
+          const auto nbins = static_cast<std::size_t>(nb);
+          const float big = std::numeric_limits<float>::max();
+          ws.split_lo.assign(nbins, big);
+          ws.split_hi.assign(nbins, -big);
+          for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
+            const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
+            const auto bin =
+                std::min(nbins - 1, static_cast<std::size_t>((q[axis] - blo[axis]) / cell));
+            ws.split_lo[bin] = std::min(ws.split_lo[bin], q[other]);
+            ws.split_hi[bin] = std::max(ws.split_hi[bin], q[other]);
           }
-          slo[axis] = blo[axis] + float(r0) * cell;
-          shi[axis] = std::min(bhi[axis], blo[axis] + float(r1) * cell);
-          // A run that spans the whole hole is not a part of it.
-          if (r0 > 0 || r1 < nbins) consider(slo, shi);
-          r0 = r1;
+          const double across_max = axis == 0 ? kh_max : kw_max;
+          for (std::size_t r0 = 0; r0 < nbins;) {
+            const auto small = [&](std::size_t k) {
+              return ws.split_hi[k] >= ws.split_lo[k] &&
+                     double(ws.split_hi[k] - ws.split_lo[k]) <= across_max;
+            };
+            if (!small(r0)) {
+              ++r0;
+              continue;
+            }
+            std::size_t r1 = r0;
+            Eigen::Vector2f slo(big, big), shi(-big, -big);
+            while (r1 < nbins && small(r1)) {
+              slo[other] = std::min(slo[other], ws.split_lo[r1]);
+              shi[other] = std::max(shi[other], ws.split_hi[r1]);
+              ++r1;
+            }
+            slo[axis] = blo[axis] + float(r0) * cell;
+            shi[axis] = std::min(bhi[axis], blo[axis] + float(r1) * cell);
+            // A run that spans the whole hole is not a part of it.
+            if (r0 > 0 || r1 < nbins) consider(slo, shi);
+            r0 = r1;
+          }
         }
       }
-    }
 
-    // 9: rating.
-    detail::rate_leaf(d, prm.measures);
-    res.candidates.push_back(d);
+      // 9: rating.
+      detail::rate_leaf(d, prm.measures);
+      res.candidates.push_back(d);
     }  // segments
   }
   // By confidence, highest first, ties in candidate order (stable, without stable_sort's buffer).

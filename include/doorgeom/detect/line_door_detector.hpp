@@ -135,33 +135,33 @@ struct line_door_params {
                                          ///< paper: no, "for speed", §3.3)
   merge_params merge{};                  ///< merging thresholds
   // §3.4.1 — pairs of verticals
-  double min_width_ratio = 0.05;     ///< D_ij >= 0.05 W_im (paper)
-  double max_width_ratio = 0.8;      ///< D_ij <= 0.8 W_im (paper)
-  double parallel_thres_deg = 4.0;   ///< ParallelThres: theta_lr below this, degrees
-  double length_thres_ratio = 0.2;   ///< LengthThres = this * image height
-  double length_similarity = 0.5;    ///< min(len_l, len_r) / max(len_l, len_r) at least this
+  double min_width_ratio = 0.05;    ///< D_ij >= 0.05 W_im (paper)
+  double max_width_ratio = 0.8;     ///< D_ij <= 0.8 W_im (paper)
+  double parallel_thres_deg = 4.0;  ///< ParallelThres: theta_lr below this, degrees
+  double length_thres_ratio = 0.2;  ///< LengthThres = this * image height
+  double length_similarity = 0.5;   ///< min(len_l, len_r) / max(len_l, len_r) at least this
   // §3.4.2 — head line
-  double head_margin_x = 0.15;       ///< search rectangle extends this * D_ij beyond the tops in x
-  double head_margin_y = 0.15;       ///< ... and this * mean vertical length above/below the tops
-  double fill_ratio_min = 0.6;       ///< FR threshold (paper)
-  bool head_by_delta = false;        ///< choose the head line by FR * Delta among those with FR >=
-                                     ///< the threshold (doorgeom; paper: the highest FR, §3.4.2)
-  fill_ratio_params fill{};          ///< vertical reach of the FR walk (paper: the pixels above/below)
+  double head_margin_x = 0.15;  ///< search rectangle extends this * D_ij beyond the tops in x
+  double head_margin_y = 0.15;  ///< ... and this * mean vertical length above/below the tops
+  double fill_ratio_min = 0.6;  ///< FR threshold (paper)
+  bool head_by_delta = false;   ///< choose the head line by FR * Delta among those with FR >=
+                                ///< the threshold (doorgeom; paper: the highest FR, §3.4.2)
+  fill_ratio_params fill{};     ///< vertical reach of the FR walk (paper: the pixels above/below)
   // §3.5 — skirting lines
-  double skirting_margin_x = 0.25;   ///< rectangle half-width at a bottom endpoint, * door width
-  double skirting_margin_y = 0.06;   ///< rectangle half-height, * mean vertical length
-  double skirting_collinear_deg = 6.0;    ///< SL, SR collinear: angle at most this
+  double skirting_margin_x = 0.25;      ///< rectangle half-width at a bottom endpoint, * door width
+  double skirting_margin_y = 0.06;      ///< rectangle half-height, * mean vertical length
+  double skirting_collinear_deg = 6.0;  ///< SL, SR collinear: angle at most this
   double skirting_collinear_dist = 0.02;  ///< ... and endpoint offsets at most this * image height
   // §3.6 — scoring and filters
-  double basic_score = 1.0;          ///< S_b: score of a perfect basic part
-  double extra_score = 1.0;          ///< S_e: score for collinear skirting lines
-  double overlap_iou = 0.0;          ///< two doors overlap when their IoU exceeds this
-  double height_ratio = 0.6;         ///< r: doors shorter than r * the best door's height go (paper)
-  double min_confidence = 0.0;       ///< keep doors with confidence >= this (paper: no threshold)
-  double min_delta = 0.0;            ///< drop candidates with Delta below this before the overlap
-                                     ///< filter (doorgeom; paper: 0, no such rule)
-  bool bottom_from_skirting = false; ///< bottom corners on the skirting line when SL, SR are
-                                     ///< collinear (doorgeom; paper: the verticals' bottom ends)
+  double basic_score = 1.0;     ///< S_b: score of a perfect basic part
+  double extra_score = 1.0;     ///< S_e: score for collinear skirting lines
+  double overlap_iou = 0.0;     ///< two doors overlap when their IoU exceeds this
+  double height_ratio = 0.6;    ///< r: doors shorter than r * the best door's height go (paper)
+  double min_confidence = 0.0;  ///< keep doors with confidence >= this (paper: no threshold)
+  double min_delta = 0.0;       ///< drop candidates with Delta below this before the overlap
+                                ///< filter (doorgeom; paper: 0, no such rule)
+  bool bottom_from_skirting = false;  ///< bottom corners on the skirting line when SL, SR are
+                                      ///< collinear (doorgeom; paper: the verticals' bottom ends)
   // doorgeom's extensions (all off in the paper preset; see the file comment)
   bool skirting_pair_search = false;  ///< choose SL, SR jointly: the nearest collinear pair in the
                                       ///< two rectangles (paper: each nearest on its own, §3.5)
@@ -187,26 +187,26 @@ struct line_door_params {
   // doorgeom's shape and frame rules against door-like distractors (file comment, "shape and
   // frame rules"); applied to the doors the overlap filter kept, before the height filter.
   // All off (0) in the paper preset.
-  double min_aspect = 0;              ///< drop a door whose perspective-corrected height / width is
-                                      ///< below this (0 = off; DIN 18101 leaves: 1.79 and more)
-  double max_aspect = 0;              ///< ... or above this (0 = off; DIN 18101 leaves: up to 3.46)
-  double aspect_hfov_deg = 60;        ///< horizontal field of view assumed for that correction,
-                                      ///< degrees (principal point at the image centre)
-  double frameless_max_step = 0;      ///< frameless-glazed rule: a door whose head shows no second
-                                      ///< edge (casing) stronger than this, grey levels per 2 px
-                                      ///< on the smoothed image, ... (0 = off; needs the image)
-  double glazing_min_cover = 0.5;     ///< ... and whose two inner verticals (a window's sides)
-                                      ///< each cover at least this share of LV / RV is dropped
-  double casing_offset_min = 0.012;   ///< the second edge is looked for at offsets from the head
-                                      ///< of at least this * door height ...
-  double casing_offset_max = 0.06;    ///< ... up to this * door height (casings 4.5-8 cm, frames
-                                      ///< to 10 cm on a 2 m door: 2-5 %)
-  double casing_min_px = 3;           ///< ... and at least this many pixels (the door's own edge
-                                      ///< spreads over +-2 px after smoothing)
-  double glazing_offset_min = 0.06;   ///< inner verticals: offset inwards from LV / RV at least
-                                      ///< this * door width ...
-  double glazing_offset_max = 0.3;    ///< ... and at most this * door width
-  double glazing_max_angle_deg = 4;   ///< ... parallel to LV / RV within this angle, degrees
+  double min_aspect = 0;             ///< drop a door whose perspective-corrected height / width is
+                                     ///< below this (0 = off; DIN 18101 leaves: 1.79 and more)
+  double max_aspect = 0;             ///< ... or above this (0 = off; DIN 18101 leaves: up to 3.46)
+  double aspect_hfov_deg = 60;       ///< horizontal field of view assumed for that correction,
+                                     ///< degrees (principal point at the image centre)
+  double frameless_max_step = 0;     ///< frameless-glazed rule: a door whose head shows no second
+                                     ///< edge (casing) stronger than this, grey levels per 2 px
+                                     ///< on the smoothed image, ... (0 = off; needs the image)
+  double glazing_min_cover = 0.5;    ///< ... and whose two inner verticals (a window's sides)
+                                     ///< each cover at least this share of LV / RV is dropped
+  double casing_offset_min = 0.012;  ///< the second edge is looked for at offsets from the head
+                                     ///< of at least this * door height ...
+  double casing_offset_max = 0.06;   ///< ... up to this * door height (casings 4.5-8 cm, frames
+                                     ///< to 10 cm on a 2 m door: 2-5 %)
+  double casing_min_px = 3;          ///< ... and at least this many pixels (the door's own edge
+                                     ///< spreads over +-2 px after smoothing)
+  double glazing_offset_min = 0.06;  ///< inner verticals: offset inwards from LV / RV at least
+                                     ///< this * door width ...
+  double glazing_offset_max = 0.3;   ///< ... and at most this * door width
+  double glazing_max_angle_deg = 4;  ///< ... parallel to LV / RV within this angle, degrees
   // doorgeom's recall extensions (off in the paper preset; see the file comment)
   double bottom_max_aspect = 1e9;     ///< bottom evidence: height / width at most this (off by
                                       ///< default; a door cut by the border shows less than its
@@ -279,8 +279,9 @@ struct line_door_params {
     DOORGEOM_CHECK(vertical_tolerance_deg > 0 && vertical_tolerance_deg < 45,
                    "line_door_params: vertical_tolerance_deg must be in (0, 45)");
     merge.validate();
-    DOORGEOM_CHECK(min_width_ratio >= 0 && min_width_ratio < max_width_ratio && max_width_ratio <= 1,
-                   "line_door_params: need 0 <= min_width_ratio < max_width_ratio <= 1");
+    DOORGEOM_CHECK(
+        min_width_ratio >= 0 && min_width_ratio < max_width_ratio && max_width_ratio <= 1,
+        "line_door_params: need 0 <= min_width_ratio < max_width_ratio <= 1");
     DOORGEOM_CHECK(parallel_thres_deg >= 0 && parallel_thres_deg <= 90,
                    "line_door_params: parallel_thres_deg must be in [0, 90]");
     DOORGEOM_CHECK(length_thres_ratio >= 0 && length_thres_ratio <= 1,
@@ -298,39 +299,50 @@ struct line_door_params {
                    "line_door_params: skirting collinearity tolerances must be >= 0");
     DOORGEOM_CHECK(basic_score > 0, "line_door_params: basic_score (S_b) must be > 0");
     DOORGEOM_CHECK(extra_score >= 0, "line_door_params: extra_score (S_e) must be >= 0");
-    DOORGEOM_CHECK(overlap_iou >= 0 && overlap_iou < 1, "line_door_params: overlap_iou must be in [0, 1)");
-    DOORGEOM_CHECK(height_ratio >= 0 && height_ratio <= 1, "line_door_params: height_ratio must be in [0, 1]");
+    DOORGEOM_CHECK(overlap_iou >= 0 && overlap_iou < 1,
+                   "line_door_params: overlap_iou must be in [0, 1)");
+    DOORGEOM_CHECK(height_ratio >= 0 && height_ratio <= 1,
+                   "line_door_params: height_ratio must be in [0, 1]");
     DOORGEOM_CHECK(min_confidence >= 0 && min_confidence <= 1,
                    "line_door_params: min_confidence must be in [0, 1]");
-    DOORGEOM_CHECK(min_delta >= 0 && min_delta <= 1, "line_door_params: min_delta must be in [0, 1]");
+    DOORGEOM_CHECK(min_delta >= 0 && min_delta <= 1,
+                   "line_door_params: min_delta must be in [0, 1]");
     DOORGEOM_CHECK(converging_thres_deg >= 0 && converging_thres_deg <= 45,
                    "line_door_params: converging_thres_deg must be in [0, 45]");
     DOORGEOM_CHECK(vanishing_min_dist >= 0 && vanishing_max_dx >= 0,
                    "line_door_params: vanishing_min_dist and vanishing_max_dx must be >= 0");
     DOORGEOM_CHECK(foot_margin_y >= 0 && foot_coverage >= 0 && foot_coverage <= 1,
                    "line_door_params: foot_margin_y must be >= 0, foot_coverage in [0, 1]");
-    DOORGEOM_CHECK(border_margin >= 0 && border_margin <= 1, "line_door_params: border_margin must be in [0, 1]");
+    DOORGEOM_CHECK(border_margin >= 0 && border_margin <= 1,
+                   "line_door_params: border_margin must be in [0, 1]");
     DOORGEOM_CHECK(bottom_min_fill >= 0 && bottom_min_fill <= 1 && bottom_min_delta >= 0 &&
                        bottom_min_delta <= 1 && bottom_min_aspect >= 0,
-                   "line_door_params: bottom_min_fill, bottom_min_delta must be in [0, 1], bottom_min_aspect >= 0");
-    DOORGEOM_CHECK(min_aspect >= 0 && max_aspect >= 0 && (max_aspect == 0 || max_aspect >= min_aspect),
-                   "line_door_params: min_aspect and max_aspect must be >= 0, max_aspect >= min_aspect");
+                   "line_door_params: bottom_min_fill, bottom_min_delta must be in [0, 1], "
+                   "bottom_min_aspect >= 0");
+    DOORGEOM_CHECK(
+        min_aspect >= 0 && max_aspect >= 0 && (max_aspect == 0 || max_aspect >= min_aspect),
+        "line_door_params: min_aspect and max_aspect must be >= 0, max_aspect >= min_aspect");
     DOORGEOM_CHECK(aspect_hfov_deg > 0 && aspect_hfov_deg < 180,
                    "line_door_params: aspect_hfov_deg must be in (0, 180)");
-    DOORGEOM_CHECK(frameless_max_step >= 0 && glazing_min_cover >= 0 && glazing_min_cover <= 1,
-                   "line_door_params: frameless_max_step must be >= 0, glazing_min_cover in [0, 1]");
-    DOORGEOM_CHECK(casing_offset_min >= 0 && casing_offset_max >= casing_offset_min && casing_min_px >= 1 &&
-                       casing_min_px <= 100,
-                   "line_door_params: need 0 <= casing_offset_min <= casing_offset_max, casing_min_px in [1, 100]");
+    DOORGEOM_CHECK(
+        frameless_max_step >= 0 && glazing_min_cover >= 0 && glazing_min_cover <= 1,
+        "line_door_params: frameless_max_step must be >= 0, glazing_min_cover in [0, 1]");
+    DOORGEOM_CHECK(casing_offset_min >= 0 && casing_offset_max >= casing_offset_min &&
+                       casing_min_px >= 1 && casing_min_px <= 100,
+                   "line_door_params: need 0 <= casing_offset_min <= casing_offset_max, "
+                   "casing_min_px in [1, 100]");
     DOORGEOM_CHECK(glazing_offset_min >= 0 && glazing_offset_max >= glazing_offset_min &&
                        glazing_max_angle_deg >= 0 && glazing_max_angle_deg < 90,
-                   "line_door_params: need 0 <= glazing_offset_min <= glazing_offset_max, glazing_max_angle_deg in [0, 90)");
-    DOORGEOM_CHECK(bottom_max_aspect >= 0 && bottom_max_head_deg >= 0 && bottom_max_head_deg <= 90,
-                   "line_door_params: bottom_max_aspect must be >= 0, bottom_max_head_deg in [0, 90]");
-    DOORGEOM_CHECK(chain_max_gap >= 0 && chain_max_offset >= 0 && chain_max_angle_deg >= 0 &&
-                       chain_max_angle_deg <= 90 && chain_min_length >= 0,
-                   "line_door_params: chain_max_gap, chain_max_offset, chain_min_length must be >= 0, "
-                   "chain_max_angle_deg in [0, 90]");
+                   "line_door_params: need 0 <= glazing_offset_min <= glazing_offset_max, "
+                   "glazing_max_angle_deg in [0, 90)");
+    DOORGEOM_CHECK(
+        bottom_max_aspect >= 0 && bottom_max_head_deg >= 0 && bottom_max_head_deg <= 90,
+        "line_door_params: bottom_max_aspect must be >= 0, bottom_max_head_deg in [0, 90]");
+    DOORGEOM_CHECK(
+        chain_max_gap >= 0 && chain_max_offset >= 0 && chain_max_angle_deg >= 0 &&
+            chain_max_angle_deg <= 90 && chain_min_length >= 0,
+        "line_door_params: chain_max_gap, chain_max_offset, chain_min_length must be >= 0, "
+        "chain_max_angle_deg in [0, 90]");
   }
 };
 
@@ -339,16 +351,16 @@ template <class Scalar>
 struct line_door {
   /// Corners clockwise on screen from the top-left: TL, TR, BR, BL (pixels).
   quad<Scalar> corners;
-  segment<Scalar> left, right, head;            ///< LV, RV (top to bottom) and HL as detected
-  std::optional<segment<Scalar>> skirting_left;  ///< SL
-  std::optional<segment<Scalar>> skirting_right; ///< SR
-  double fill_ratio = 0;   ///< FR of the extended head line
-  double delta = 0;        ///< Delta = 1 - max(d_l, d_r) / w
-  double lambda = 0;       ///< lambda = cos angle(lv, rv)
-  double basic = 0;        ///< s_b
-  double extra = 0;        ///< s_e
-  double score = 0;        ///< s_b + s_e
-  double confidence = 0;   ///< score / (S_b + S_e), in [0, 1]
+  segment<Scalar> left, right, head;              ///< LV, RV (top to bottom) and HL as detected
+  std::optional<segment<Scalar>> skirting_left;   ///< SL
+  std::optional<segment<Scalar>> skirting_right;  ///< SR
+  double fill_ratio = 0;                          ///< FR of the extended head line
+  double delta = 0;                               ///< Delta = 1 - max(d_l, d_r) / w
+  double lambda = 0;                              ///< lambda = cos angle(lv, rv)
+  double basic = 0;                               ///< s_b
+  double extra = 0;                               ///< s_e
+  double score = 0;                               ///< s_b + s_e
+  double confidence = 0;                          ///< score / (S_b + S_e), in [0, 1]
   // doorgeom's shape and frame measurements (0 unless the rule that needs them is on)
   double aspect = 0;       ///< perspective-corrected height / width (min_aspect, max_aspect)
   double casing_step = 0;  ///< strongest second edge beside the head, grey levels per 2 px
@@ -364,12 +376,12 @@ enum class rejection { none, overlap, height, confidence, aspect, frameless };
 
 template <class Scalar>
 struct line_door_result {
-  std::vector<line_door<Scalar>> doors;        ///< kept, by decreasing score
-  std::vector<line_door<Scalar>> rejected;     ///< candidates dropped by the filters
-  std::vector<rejection> rejected_by;          ///< reason per rejected candidate
-  std::size_t vertical_segments = 0;           ///< after merging
-  std::size_t vertical_pairs = 0;              ///< pairs passing §3.4.1
-  std::size_t candidates = 0;                  ///< pairs with a head line
+  std::vector<line_door<Scalar>> doors;     ///< kept, by decreasing score
+  std::vector<line_door<Scalar>> rejected;  ///< candidates dropped by the filters
+  std::vector<rejection> rejected_by;       ///< reason per rejected candidate
+  std::size_t vertical_segments = 0;        ///< after merging
+  std::size_t vertical_pairs = 0;           ///< pairs passing §3.4.1
+  std::size_t candidates = 0;               ///< pairs with a head line
 };
 
 /// Reusable buffers: after the first frame, a frame with no more segments allocates nothing.
@@ -400,7 +412,8 @@ inline double head_delta(const segment<Scalar>& h, const segment<Scalar>& e) {
   const double w = static_cast<double>((tr - tl).norm());
   const vec2<Scalar>& hl = h.a.x() <= h.b.x() ? h.a : h.b;
   const vec2<Scalar>& hr = h.a.x() <= h.b.x() ? h.b : h.a;
-  const double dl = static_cast<double>((hl - tl).norm()), dr = static_cast<double>((hr - tr).norm());
+  const double dl = static_cast<double>((hl - tl).norm()),
+               dr = static_cast<double>((hr - tr).norm());
   return w > 0 ? std::clamp(1.0 - std::max(dl, dr) / w, 0.0, 1.0) : 0.0;
 }
 
@@ -467,9 +480,11 @@ inline bool has_foot_line(const std::vector<segment<Scalar>>& others, const vec2
     const double x1 = static_cast<double>(std::max(s.a.x(), s.b.x()));
     if (x1 <= x0 || std::min(x1, rx) - std::max(x0, lx) < coverage * (rx - lx)) continue;
     const double ax = static_cast<double>(s.a.x()), ay = static_cast<double>(s.a.y());
-    const double slope = static_cast<double>(s.b.y() - s.a.y()) / static_cast<double>(s.b.x() - s.a.x());
+    const double slope =
+        static_cast<double>(s.b.y() - s.a.y()) / static_cast<double>(s.b.x() - s.a.x());
     const double yl = ay + slope * (lx - ax), yr = ay + slope * (rx - ax);
-    if (std::abs(yl - static_cast<double>(lb.y())) <= my && std::abs(yr - static_cast<double>(rb.y())) <= my)
+    if (std::abs(yl - static_cast<double>(lb.y())) <= my &&
+        std::abs(yr - static_cast<double>(rb.y())) <= my)
       return true;
   }
   return false;
@@ -483,11 +498,17 @@ inline bool has_foot_line(const std::vector<segment<Scalar>>& others, const vec2
 /// quadrilateral's own ratio when the system is singular or a scale comes out non-positive.
 template <class Scalar>
 inline double corrected_aspect(const quad<Scalar>& q, int width, int height, double hfov_rad) {
-  auto dist = [](double ax, double ay, double bx, double by) { return std::hypot(ax - bx, ay - by); };
-  const double img_w = (dist(double(q[0].x()), double(q[0].y()), double(q[1].x()), double(q[1].y())) +
-                        dist(double(q[3].x()), double(q[3].y()), double(q[2].x()), double(q[2].y()))) / 2;
-  const double img_h = (dist(double(q[0].x()), double(q[0].y()), double(q[3].x()), double(q[3].y())) +
-                        dist(double(q[1].x()), double(q[1].y()), double(q[2].x()), double(q[2].y()))) / 2;
+  auto dist = [](double ax, double ay, double bx, double by) {
+    return std::hypot(ax - bx, ay - by);
+  };
+  const double img_w =
+      (dist(double(q[0].x()), double(q[0].y()), double(q[1].x()), double(q[1].y())) +
+       dist(double(q[3].x()), double(q[3].y()), double(q[2].x()), double(q[2].y()))) /
+      2;
+  const double img_h =
+      (dist(double(q[0].x()), double(q[0].y()), double(q[3].x()), double(q[3].y())) +
+       dist(double(q[1].x()), double(q[1].y()), double(q[2].x()), double(q[2].y()))) /
+      2;
   const double fallback = img_w > 0 ? img_h / img_w : 0.0;
   const double f = 0.5 * double(width) / std::tan(0.5 * hfov_rad);
   const double cx = 0.5 * (double(width) - 1), cy = 0.5 * (double(height) - 1);
@@ -508,10 +529,12 @@ inline double corrected_aspect(const quad<Scalar>& q, int width, int height, dou
   };
   const double D = det3(c0, c1, c2);
   if (!(std::abs(D) > 1e-12) || !std::isfinite(D)) return fallback;
-  const double s_tr = det3(r[0], c1, c2) / D, s_bl = det3(c0, r[0], c2) / D, s_br = det3(c0, c1, r[0]) / D;
+  const double s_tr = det3(r[0], c1, c2) / D, s_bl = det3(c0, r[0], c2) / D,
+               s_br = det3(c0, c1, r[0]) / D;
   if (!(s_tr > 0 && s_bl > 0 && s_br > 0)) return fallback;
   auto d3 = [](const double* a, double sa, const double* b, double sb) {
-    return std::sqrt((sa * a[0] - sb * b[0]) * (sa * a[0] - sb * b[0]) + (sa * a[1] - sb * b[1]) * (sa * a[1] - sb * b[1]) +
+    return std::sqrt((sa * a[0] - sb * b[0]) * (sa * a[0] - sb * b[0]) +
+                     (sa * a[1] - sb * b[1]) * (sa * a[1] - sb * b[1]) +
                      (sa * a[2] - sb * b[2]) * (sa * a[2] - sb * b[2]));
   };
   const double w3 = (d3(r[0], 1.0, r[1], s_tr) + d3(r[3], s_bl, r[2], s_br)) / 2;
@@ -526,8 +549,8 @@ inline double corrected_aspect(const quad<Scalar>& q, int width, int height, dou
 /// at 1).
 template <class Scalar>
 inline double parallel_cover(const vec2<Scalar>& a, const vec2<Scalar>& b, double lo, double hi,
-                           const std::vector<segment<Scalar>>& segs, double max_angle_rad,
-                           int side = 0) {
+                             const std::vector<segment<Scalar>>& segs, double max_angle_rad,
+                             int side = 0) {
   const double ax = static_cast<double>(a.x()), ay = static_cast<double>(a.y());
   const double dx = static_cast<double>(b.x()) - ax, dy = static_cast<double>(b.y()) - ay;
   const double L = std::hypot(dx, dy);
@@ -542,7 +565,8 @@ inline double parallel_cover(const vec2<Scalar>& a, const vec2<Scalar>& b, doubl
     if (!(sl > 0) || std::abs(ux * (ey - sy) - uy * (ex - sx)) > sin_max * sl) continue;
     const double oa = sx * nx + sy * ny, ob = ex * nx + ey * ny;
     if ((oa > 0) != (ob > 0)) continue;
-    if (std::min(std::abs(oa), std::abs(ob)) < lo || std::max(std::abs(oa), std::abs(ob)) > hi) continue;
+    if (std::min(std::abs(oa), std::abs(ob)) < lo || std::max(std::abs(oa), std::abs(ob)) > hi)
+      continue;
     const double ta = sx * ux + sy * uy, tb = ex * ux + ey * uy;
     const double c = std::min(t1, std::max(ta, tb)) - std::max(t0, std::min(ta, tb));
     if (c > 0) cover[oa > 0 ? 1 : 0] += c;
@@ -758,24 +782,29 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       const double mean_len = (ll + lr) / 2;
       const double x0 = static_cast<double>(lv.a.x()) - p.head_margin_x * D;
       const double x1 = static_cast<double>(rv.a.x()) + p.head_margin_x * D;
-      const double y0 = static_cast<double>(std::min(lv.a.y(), rv.a.y())) - p.head_margin_y * mean_len;
-      const double y1 = static_cast<double>(std::max(lv.a.y(), rv.a.y())) + p.head_margin_y * mean_len;
+      const double y0 =
+          static_cast<double>(std::min(lv.a.y(), rv.a.y())) - p.head_margin_y * mean_len;
+      const double y1 =
+          static_cast<double>(std::max(lv.a.y(), rv.a.y())) + p.head_margin_y * mean_len;
       const segment<Scalar>* best_head = nullptr;
       fill_ratio_result<Scalar> best_fr;
       double best_q = 0;
-      // Both endpoints must lie in the rectangle, so only segments whose smaller x is >= x0 qualify.
+      // Both endpoints must lie in the rectangle, so only segments whose smaller x is >= x0
+      // qualify.
       auto first = std::lower_bound(O.begin(), O.end(), x0, [](const segment<Scalar>& s, double x) {
         return static_cast<double>(std::min(s.a.x(), s.b.x())) < x;
       });
       for (auto it = first; it != O.end(); ++it) {
         const auto& s = *it;
         if (static_cast<double>(std::min(s.a.x(), s.b.x())) > x1) break;
-        if (!detail::in_rect(s.a, x0, x1, y0, y1) || !detail::in_rect(s.b, x0, x1, y0, y1)) continue;
+        if (!detail::in_rect(s.a, x0, x1, y0, y1) || !detail::in_rect(s.b, x0, x1, y0, y1))
+          continue;
         // Stop the walk once it cannot beat the threshold or the best head line so far.
         if (!p.head_by_delta) {
           const double bar = std::max(p.fill_ratio_min, best_head ? best_fr.ratio : 0.0);
           const auto fr = fill_ratio(s, lv, rv, edges, p.fill, bar);
-          if (fr.valid && fr.ratio >= p.fill_ratio_min && (!best_head || fr.ratio > best_fr.ratio)) {
+          if (fr.valid && fr.ratio >= p.fill_ratio_min &&
+              (!best_head || fr.ratio > best_fr.ratio)) {
             best_head = &s;
             best_fr = fr;
           }
@@ -831,13 +860,16 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
         const double door_w = static_cast<double>((tr - tl).norm());
         const double door_h = static_cast<double>(d.height());
         const double border = H - 1 - p.border_margin * H;
-        const bool at_border = static_cast<double>(lv.b.y()) >= border &&
-                               static_cast<double>(rv.b.y()) >= border;
+        const bool at_border =
+            static_cast<double>(lv.b.y()) >= border && static_cast<double>(rv.b.y()) >= border;
         const double head_deg = std::atan2(std::abs(static_cast<double>(tr.y() - tl.y())),
-                                           std::abs(static_cast<double>(tr.x() - tl.x()))) / deg;
+                                           std::abs(static_cast<double>(tr.x() - tl.x()))) /
+                                deg;
         if (door_w > 0 && door_h >= p.bottom_min_aspect * door_w &&
             door_h <= p.bottom_max_aspect * door_w && head_deg <= p.bottom_max_head_deg &&
-            (at_border || (p.foot_line_evidence && detail::has_foot_line(O, lv.b, rv.b, p.foot_margin_y * mean_len, p.foot_coverage))))
+            (at_border ||
+             (p.foot_line_evidence &&
+              detail::has_foot_line(O, lv.b, rv.b, p.foot_margin_y * mean_len, p.foot_coverage))))
           d.extra = p.extra_score;
       }
       if (skirting && p.bottom_from_skirting) {
@@ -894,24 +926,30 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
       rejection why = rejection::none;
       if (p.min_aspect > 0 || p.max_aspect > 0) {
         d.aspect = detail::corrected_aspect(d.corners, width, height, p.aspect_hfov_deg * deg);
-        if (d.aspect < p.min_aspect || (p.max_aspect > 0 && d.aspect > p.max_aspect)) why = rejection::aspect;
+        if (d.aspect < p.min_aspect || (p.max_aspect > 0 && d.aspect > p.max_aspect))
+          why = rejection::aspect;
       }
       if (why == rejection::none && frameless_rule) {
         const double h = static_cast<double>(d.height());
-        const double w = static_cast<double>(((d.corners[1] - d.corners[0]).norm() + (d.corners[2] - d.corners[3]).norm()) / Scalar(2));
+        const double w = static_cast<double>(
+            ((d.corners[1] - d.corners[0]).norm() + (d.corners[2] - d.corners[3]).norm()) /
+            Scalar(2));
         // Offsets in whole pixels, at most 128 (casing_step's profile; a larger door is far
         // bigger than any image here).
         const double lo = std::min(128.0, std::max(p.casing_min_px, p.casing_offset_min * h));
         const double hi = std::min(128.0, std::max(lo + 1, p.casing_offset_max * h));
-        d.casing_step = detail::casing_step(d.corners[0], d.corners[1], static_cast<int>(std::lround(lo)),
-                                            static_cast<int>(std::lround(hi)), gray);
+        d.casing_step =
+            detail::casing_step(d.corners[0], d.corners[1], static_cast<int>(std::lround(lo)),
+                                static_cast<int>(std::lround(hi)), gray);
         const double ang = p.glazing_max_angle_deg * deg;
         const double glo = p.glazing_offset_min * w, ghi = p.glazing_offset_max * w;
         // The normal (-dy, dx) of a side run top to bottom points to -x: the inside of the door
         // is side -1 of TL -> BL and side +1 of TR -> BR.
-        d.glazing = std::min(detail::parallel_cover(d.corners[0], d.corners[3], glo, ghi, ws.verticals_raw, ang, -1),
-                             detail::parallel_cover(d.corners[1], d.corners[2], glo, ghi, ws.verticals_raw, ang, 1));
-        if (d.casing_step < p.frameless_max_step && d.glazing >= p.glazing_min_cover) why = rejection::frameless;
+        d.glazing = std::min(
+            detail::parallel_cover(d.corners[0], d.corners[3], glo, ghi, ws.verticals_raw, ang, -1),
+            detail::parallel_cover(d.corners[1], d.corners[2], glo, ghi, ws.verticals_raw, ang, 1));
+        if (d.casing_step < p.frameless_max_step && d.glazing >= p.glazing_min_cover)
+          why = rejection::frameless;
       }
       if (why != rejection::none)
         reject(d, why);
@@ -967,12 +1005,13 @@ inline void line_door_frontend(image_view<const std::uint8_t> gray,
 
 /// The whole pipeline on a grayscale frame: front end, then detect_line_doors.
 inline void detect_line_doors(image_view<const std::uint8_t> gray, const line_door_params& p,
-                              const line_door_frontend_params& fp,
-                              line_door_detector_workspace& ws, line_door_result<float>& out) {
+                              const line_door_frontend_params& fp, line_door_detector_workspace& ws,
+                              line_door_result<float>& out) {
   p.validate();
   line_door_frontend(gray, fp, ws);
   detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
-                    gray.height(), p, ws.doors, out, image_view<const std::uint8_t>(ws.smoothed.view()));
+                    gray.height(), p, ws.doors, out,
+                    image_view<const std::uint8_t>(ws.smoothed.view()));
 }
 
 /// Convenience overload (allocates its workspace).

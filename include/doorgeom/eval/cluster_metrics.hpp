@@ -32,7 +32,9 @@ struct pair_counts {
 };
 
 namespace detail {
-inline std::uint64_t pairs_of(std::uint64_t n) noexcept { return n * (n - (n > 0)) / 2; }
+inline std::uint64_t pairs_of(std::uint64_t n) noexcept {
+  return n * (n - (n > 0)) / 2;
+}
 
 /// Sum of C(run, 2) over runs of equal keys in a sorted sequence.
 template <class It, class Key>

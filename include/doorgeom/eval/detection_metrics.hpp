@@ -68,9 +68,9 @@ struct detection_match {
 
 struct detection_result {
   detection_counts counts;
-  std::vector<detection_match> matches;            ///< the one-to-one matches
-  std::vector<std::size_t> unmatched_detections;   ///< false positives
-  std::vector<std::size_t> unmatched_truths;       ///< false negatives
+  std::vector<detection_match> matches;           ///< the one-to-one matches
+  std::vector<std::size_t> unmatched_detections;  ///< false positives
+  std::vector<std::size_t> unmatched_truths;      ///< false negatives
   prf scores() const noexcept { return counts.scores(); }
 };
 
@@ -111,13 +111,13 @@ inline detection_result match_detections(const std::vector<Poly>& detections,
 
 /// The thesis' area-based scores (§5.2) of one image.
 struct area_scores {
-  double tp_area = 0;   ///< |P intersect G|
-  double fp_area = 0;   ///< |P| - TP
-  double fn_area = 0;   ///< |G| - TP
-  double accuracy = 1;  ///< TP / (TP + FP + FN), eq. 5.4
-  double precision = 1; ///< eq. 5.1 on areas
-  double recall = 1;    ///< eq. 5.2 on areas
-  double f1 = 1;        ///< eq. 5.3
+  double tp_area = 0;    ///< |P intersect G|
+  double fp_area = 0;    ///< |P| - TP
+  double fn_area = 0;    ///< |G| - TP
+  double accuracy = 1;   ///< TP / (TP + FP + FN), eq. 5.4
+  double precision = 1;  ///< eq. 5.1 on areas
+  double recall = 1;     ///< eq. 5.2 on areas
+  double f1 = 1;         ///< eq. 5.3
 };
 
 /// Area-based scores of predicted against ground-truth convex polygons (either orientation; use

@@ -106,9 +106,13 @@ struct segment_match_result {
   double truth_length = 0;
   double covered_truth_length = 0;
   double precision() const noexcept {
-    return detections > 0 ? static_cast<double>(matched_detections) / static_cast<double>(detections) : 1.0;
+    return detections > 0
+               ? static_cast<double>(matched_detections) / static_cast<double>(detections)
+               : 1.0;
   }
-  double recall() const noexcept { return truth_length > 0 ? covered_truth_length / truth_length : 1.0; }
+  double recall() const noexcept {
+    return truth_length > 0 ? covered_truth_length / truth_length : 1.0;
+  }
   segment_match_result& operator+=(const segment_match_result& o) noexcept {
     detections += o.detections;
     matched_detections += o.matched_detections;
@@ -120,9 +124,9 @@ struct segment_match_result {
 
 /// Segment-level precision and recall (see the file comment).
 template <class Scalar>
-[[nodiscard]] inline segment_match_result match_segments(const std::vector<segment<Scalar>>& truth,
-                                                         const std::vector<segment<Scalar>>& detected,
-                                                         const segment_match_params& p = {}) {
+[[nodiscard]] inline segment_match_result match_segments(
+    const std::vector<segment<Scalar>>& truth, const std::vector<segment<Scalar>>& detected,
+    const segment_match_params& p = {}) {
   DOORGEOM_CHECK(p.max_distance >= 0, "match_segments: max_distance must be >= 0");
   DOORGEOM_CHECK(p.max_angle_deg >= 0, "match_segments: max_angle_deg must be >= 0");
   segment_match_result out;
@@ -140,7 +144,8 @@ template <class Scalar>
     for (std::size_t i = 0; i < detected.size(); ++i) {
       const segment<double> d = detected[i].template cast<double>();
       if (!(angle_between(g, d) <= max_angle)) continue;
-      if (!(distance_to_line(d.a, g) <= p.max_distance && distance_to_line(d.b, g) <= p.max_distance))
+      if (!(distance_to_line(d.a, g) <= p.max_distance &&
+            distance_to_line(d.b, g) <= p.max_distance))
         continue;
       const double ta = (d.a - g.a).dot(dir), tb = (d.b - g.a).dot(dir);
       const double lo = std::min(ta, tb), hi = std::max(ta, tb);

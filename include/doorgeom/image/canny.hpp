@@ -45,8 +45,8 @@ struct canny_params {
 /// Reusable buffers: a call on a same-sized image allocates nothing.
 struct canny_workspace {
   std::vector<std::int16_t> dx, dy;
-  std::vector<std::int32_t> mag;     ///< (w+2) x (h+2), zero frame
-  std::vector<std::uint8_t> map;     ///< (w+2) x (h+2): 0 weak, 1 none, 2 edge
+  std::vector<std::int32_t> mag;  ///< (w+2) x (h+2), zero frame
+  std::vector<std::uint8_t> map;  ///< (w+2) x (h+2): 0 weak, 1 none, 2 edge
   std::vector<std::int32_t> stack;
   std::vector<std::uint8_t> normalised;  ///< depth variant: the 8-bit depth image
   std::vector<std::uint8_t> invalid;     ///< depth variant: no-data mask
@@ -145,7 +145,8 @@ inline void canny_core(image_view<const std::uint8_t> src, image_view<std::uint8
 }
 
 inline void check_canny_params(const canny_params& p) {
-  DOORGEOM_CHECK(p.aperture == 3, "canny: params.aperture must be 3 (only the 3x3 Sobel is implemented)");
+  DOORGEOM_CHECK(p.aperture == 3,
+                 "canny: params.aperture must be 3 (only the 3x3 Sobel is implemented)");
   DOORGEOM_CHECK(std::isfinite(p.low_threshold) && std::isfinite(p.high_threshold),
                  "canny: params.low_threshold and params.high_threshold must be finite");
 }
@@ -192,8 +193,10 @@ inline void canny_depth(image_view<const T> depth, image_view<std::uint8_t> edge
   ws.normalised.resize(n);
   ws.invalid.resize(n);
   auto valid = [](T v) {
-    if constexpr (std::is_same<T, float>::value) return std::isfinite(v);
-    else return v != 0;
+    if constexpr (std::is_same<T, float>::value)
+      return std::isfinite(v);
+    else
+      return v != 0;
   };
   double lo = 0, hi = 0;
   bool any = false;
@@ -211,8 +214,8 @@ inline void canny_depth(image_view<const T> depth, image_view<std::uint8_t> edge
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const T v = depth(x, y);
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
-                            static_cast<std::size_t>(x);
+      const std::size_t i =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
       const bool ok = valid(v);
       ws.invalid[i] = ok ? 0 : 1;
       ws.normalised[i] =

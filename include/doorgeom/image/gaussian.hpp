@@ -24,8 +24,8 @@
 ///   average of its *valid* neighbours (normalised convolution; exact, since numerator and
 ///   denominator are both separable).
 ///
-/// `gaussian_blur(src, dst, params, workspace)` writes into a caller-owned view of the same size and
-/// allocates nothing once the workspace has seen an image of that width.
+/// `gaussian_blur(src, dst, params, workspace)` writes into a caller-owned view of the same size
+/// and allocates nothing once the workspace has seen an image of that width.
 
 #include <algorithm>
 #include <cmath>
@@ -42,8 +42,9 @@ namespace doorgeom {
 
 /// Parameters of the separable Gaussian low-pass.
 struct gaussian_params {
-  int ksize = 5;       ///< kernel size in pixels, odd >= 1 (5x5: lsd-door-detection §3.2)
-  double sigma = 0.0;  ///< standard deviation in pixels; <= 0: OpenCV's rule (file comment; not in the paper)
+  int ksize = 5;  ///< kernel size in pixels, odd >= 1 (5x5: lsd-door-detection §3.2)
+  double sigma =
+      0.0;  ///< standard deviation in pixels; <= 0: OpenCV's rule (file comment; not in the paper)
 };
 
 /// The sigma of the sampled Gaussian for `p` when it is not one of the fixed kernels.
@@ -58,10 +59,14 @@ inline std::vector<double> gaussian_kernel(int ksize, double sigma) {
   DOORGEOM_CHECK(ksize >= 1 && ksize % 2 == 1, "gaussian_kernel: ksize must be odd and >= 1");
   if (!(sigma > 0) && ksize <= 7) {
     switch (ksize) {
-      case 1: return {1.0};
-      case 3: return {0.25, 0.5, 0.25};
-      case 5: return {0.0625, 0.25, 0.375, 0.25, 0.0625};
-      default: return {0.03125, 0.109375, 0.21875, 0.28125, 0.21875, 0.109375, 0.03125};
+      case 1:
+        return {1.0};
+      case 3:
+        return {0.25, 0.5, 0.25};
+      case 5:
+        return {0.0625, 0.25, 0.375, 0.25, 0.0625};
+      default:
+        return {0.03125, 0.109375, 0.21875, 0.28125, 0.21875, 0.109375, 0.03125};
     }
   }
   gaussian_params p{ksize, sigma};
@@ -85,7 +90,7 @@ struct gaussian_workspace {
   std::vector<std::uint32_t> kernel_q;  ///< Q8 kernel for uint8 input
   std::vector<float> row_f, acc_f, num_f, den_f;
   std::vector<std::uint16_t> row_q, acc_q;
-  std::vector<float> tmp_f, tmp_w;      ///< horizontal pass, float paths
+  std::vector<float> tmp_f, tmp_w;  ///< horizontal pass, float paths
   int cached_ksize = -1;
   double cached_sigma = -1;
 };
@@ -113,8 +118,8 @@ inline void prepare_gaussian_kernel(const gaussian_params& p, gaussian_workspace
     ws.kernel_q[i] = static_cast<std::uint32_t>(std::llround(k[i] * 256.0));
     sum += ws.kernel_q[i];
   }
-  ws.kernel_q[k.size() / 2] =
-      static_cast<std::uint32_t>(static_cast<std::int64_t>(ws.kernel_q[k.size() / 2]) + (256 - sum));
+  ws.kernel_q[k.size() / 2] = static_cast<std::uint32_t>(
+      static_cast<std::int64_t>(ws.kernel_q[k.size() / 2]) + (256 - sum));
   ws.cached_ksize = p.ksize;
   ws.cached_sigma = p.sigma;
 }
@@ -139,7 +144,8 @@ inline void gaussian_u8(image_view<const std::uint8_t> src, image_view<std::uint
   std::uint16_t kq8[64], kq16[64];
   for (int k = 0; k < K; ++k) {
     kq8[k] = static_cast<std::uint16_t>(ws.kernel_q[static_cast<std::size_t>(k)]);
-    kq16[k] = static_cast<std::uint16_t>(std::min<std::uint32_t>(65535u, ws.kernel_q[static_cast<std::size_t>(k)] << 8));
+    kq16[k] = static_cast<std::uint16_t>(
+        std::min<std::uint32_t>(65535u, ws.kernel_q[static_cast<std::size_t>(k)] << 8));
   }
   ws.row_q.resize(static_cast<std::size_t>(w + 2 * r));
   ws.acc_q.resize(static_cast<std::size_t>(w));
@@ -166,7 +172,8 @@ inline void gaussian_u8(image_view<const std::uint8_t> src, image_view<std::uint
       const std::uint16_t* __restrict a = pad + k;
       const std::uint32_t kk = kq16[k];
       for (int x = 0; x < w; ++x)
-        acc[x] = static_cast<std::uint16_t>(acc[x] + ((static_cast<std::uint32_t>(a[x]) * kk) >> 16));
+        acc[x] =
+            static_cast<std::uint16_t>(acc[x] + ((static_cast<std::uint32_t>(a[x]) * kk) >> 16));
     }
     std::uint8_t* __restrict d = dst.row(y);
     for (int x = 0; x < w; ++x) d[x] = static_cast<std::uint8_t>(acc[x] >> 8);
@@ -220,7 +227,8 @@ inline void gaussian_u8_small(image_view<const std::uint8_t> src, image_view<std
       for (int x = 0; x < w; ++x)
         d[x] = static_cast<std::uint8_t>(
             static_cast<std::uint16_t>(t2 * v[x] + t1 * (pad[x + 1] + pad[x + 3]) +
-                                       t0 * (pad[x] + pad[x + 4]) + half) >> shift);
+                                       t0 * (pad[x] + pad[x + 4]) + half) >>
+            shift);
     }
   }
 }
@@ -233,11 +241,13 @@ inline int small_integer_kernel(const gaussian_workspace& ws, std::uint16_t* tap
   for (int b = 1; b <= 4; ++b) {
     const std::uint32_t unit = 1u << (8 - b);
     bool ok = true;
-    for (int k = 0; k < K && ok; ++k) ok = ws.kernel_q[static_cast<std::size_t>(k)] % unit == 0 &&
-                                          ws.kernel_q[static_cast<std::size_t>(k)] ==
-                                              ws.kernel_q[static_cast<std::size_t>(K - 1 - k)];
+    for (int k = 0; k < K && ok; ++k)
+      ok = ws.kernel_q[static_cast<std::size_t>(k)] % unit == 0 &&
+           ws.kernel_q[static_cast<std::size_t>(k)] ==
+               ws.kernel_q[static_cast<std::size_t>(K - 1 - k)];
     if (!ok) continue;
-    for (int k = 0; k < K; ++k) taps[k] = static_cast<std::uint16_t>(ws.kernel_q[static_cast<std::size_t>(k)] / unit);
+    for (int k = 0; k < K; ++k)
+      taps[k] = static_cast<std::uint16_t>(ws.kernel_q[static_cast<std::size_t>(k)] / unit);
     return 2 * b;
   }
   return 0;
@@ -282,10 +292,10 @@ inline void gaussian_float(image_view<const T> src, image_view<T> dst, gaussian_
     const float* c = ws.tmp_f.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
     for (int x = 0; x < w; ++x) acc[x] = kf[r] * c[x];
     for (int k = 0; k < r; ++k) {
-      const float* a = ws.tmp_f.data() +
-          static_cast<std::size_t>(reflect101(y - r + k, h)) * static_cast<std::size_t>(w);
-      const float* b = ws.tmp_f.data() +
-          static_cast<std::size_t>(reflect101(y + r - k, h)) * static_cast<std::size_t>(w);
+      const float* a = ws.tmp_f.data() + static_cast<std::size_t>(reflect101(y - r + k, h)) *
+                                             static_cast<std::size_t>(w);
+      const float* b = ws.tmp_f.data() + static_cast<std::size_t>(reflect101(y + r - k, h)) *
+                                             static_cast<std::size_t>(w);
       const float kk = kf[k];
       for (int x = 0; x < w; ++x) acc[x] += kk * (a[x] + b[x]);
     }
@@ -390,7 +400,8 @@ inline void gaussian_blur(image_view<const T> src, image_view<T> dst, const gaus
 
 /// Convenience overload: returns a new image (allocates).
 template <class T>
-[[nodiscard]] inline image<T> gaussian_blur(image_view<const T> src, const gaussian_params& params = {}) {
+[[nodiscard]] inline image<T> gaussian_blur(image_view<const T> src,
+                                            const gaussian_params& params = {}) {
   image<T> out(src.width(), src.height());
   gaussian_workspace ws;
   gaussian_blur<T>(src, out.view(), params, ws);

@@ -98,7 +98,8 @@ template <class T>
   for (int y = 0; y < src.height(); ++y)
     for (int x = 0; x < src.width(); ++x) {
       const float a = static_cast<float>(gx(x, y)), b = static_cast<float>(gy(x, y));
-      out.magnitude(x, y) = norm == gradient_norm::l1 ? std::abs(a) + std::abs(b) : std::hypot(a, b);
+      out.magnitude(x, y) =
+          norm == gradient_norm::l1 ? std::abs(a) + std::abs(b) : std::hypot(a, b);
       out.orientation(x, y) = std::atan2(b, a);
     }
   return out;

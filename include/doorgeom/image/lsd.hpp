@@ -79,9 +79,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
-#include <cstring>
 #include <vector>
 
 #if defined(__SSE2__)
@@ -97,11 +97,11 @@ namespace doorgeom {
 
 /// LSD parameters; defaults are the published ones (IPOL 2012 §4, TPAMI 2010 §4).
 struct lsd_params {
-  double scale = 0.8;              ///< S: sub-sampling scale in (0, 1], 1 = none (IPOL §4.1)
-  double sigma_scale = 0.6;        ///< Σ: Gaussian sigma = Σ / S, in sub-sampled pixels (§4.1)
-  double quant = 2.0;              ///< q: gradient quantisation error bound, grey levels (§4.2)
-  double angle_tolerance = 22.5;   ///< τ: region-growing angle tolerance, degrees (§4.4); p = τ/180
-  double log_eps = 0.0;            ///< -log10 ε: detection threshold on -log10 NFA (§4.6)
+  double scale = 0.8;             ///< S: sub-sampling scale in (0, 1], 1 = none (IPOL §4.1)
+  double sigma_scale = 0.6;       ///< Σ: Gaussian sigma = Σ / S, in sub-sampled pixels (§4.1)
+  double quant = 2.0;             ///< q: gradient quantisation error bound, grey levels (§4.2)
+  double angle_tolerance = 22.5;  ///< τ: region-growing angle tolerance, degrees (§4.4); p = τ/180
+  double log_eps = 0.0;           ///< -log10 ε: detection threshold on -log10 NFA (§4.6)
   double density_threshold = 0.7;  ///< D: minimal density of aligned points in the rectangle (§4.7)
   int n_bins = 1024;               ///< number of bins of the gradient pseudo-ordering (§4.3)
   bool refine = true;              ///< density check and region refinement of §4.7
@@ -134,10 +134,10 @@ struct lsd_params {
 
 /// One detected segment.
 struct lsd_segment {
-  segment2f segment;      ///< endpoints in input pixels (pixel centres at integers)
-  float width = 0;        ///< rectangle width, input pixels
-  float log_nfa = 0;      ///< -log10(NFA) of the validated rectangle (> log_eps)
-  float precision = 0;    ///< p: the angle tolerance / pi that validated it
+  segment2f segment;    ///< endpoints in input pixels (pixel centres at integers)
+  float width = 0;      ///< rectangle width, input pixels
+  float log_nfa = 0;    ///< -log10(NFA) of the validated rectangle (> log_eps)
+  float precision = 0;  ///< p: the angle tolerance / pi that validated it
 };
 
 /// Reusable buffers of `detect_line_segments`. Not thread-safe: one per thread.
@@ -148,8 +148,8 @@ struct lsd_workspace {
   };
   // Sub-sampling.
   std::vector<float> kernel_x, kernel_y;
-  std::vector<float> kernel_x4;  ///< kernel_x regrouped per 4 outputs: [group][tap][lane]
-  std::vector<std::int32_t> tap_x, tap_y;      ///< mirrored source index of every tap
+  std::vector<float> kernel_x4;            ///< kernel_x regrouped per 4 outputs: [group][tap][lane]
+  std::vector<std::int32_t> tap_x, tap_y;  ///< mirrored source index of every tap
   std::vector<std::int32_t> start_x, start_y;  ///< unmirrored index of the first tap
   std::vector<float> vertical, sub;
   std::vector<float> row_cache;  ///< 8 input rows converted to float (7-tap vertical pass)
@@ -163,7 +163,7 @@ struct lsd_workspace {
   // Regions and output.
   std::vector<region_point> region;
   std::vector<lsd_segment> segments;
-  std::vector<double> log_factorial;  ///< ln(i!) table of the NFA, grown on demand
+  std::vector<double> log_factorial;            ///< ln(i!) table of the NFA, grown on demand
   std::vector<double> profile, profile_sorted;  ///< along-axis profile of the half-maximum ends
   // Cached geometry.
   int in_w = -1, in_h = -1, sub_w = 0, sub_h = 0, kernel_taps = 0;
@@ -270,14 +270,16 @@ class lsd_engine {
       }
       build_kernel(h, ws_.sub_h, sigma, half, ws_.kernel_y, ws_.tap_y, ws_.start_y);
       // + 8: the 4-output horizontal pass loads 8 samples per output (7 used).
-      ws_.vertical.resize(static_cast<std::size_t>(ws_.sub_h) * static_cast<std::size_t>(w + 2 * half + 2) + 8);
+      ws_.vertical.resize(
+          static_cast<std::size_t>(ws_.sub_h) * static_cast<std::size_t>(w + 2 * half + 2) + 8);
       ws_.row_cache.resize(8 * static_cast<std::size_t>(w));
     } else {
       ws_.sub_w = w;
       ws_.sub_h = h;
       ws_.kernel_taps = 0;
     }
-    const std::size_t ns = static_cast<std::size_t>(ws_.sub_w) * static_cast<std::size_t>(ws_.sub_h);
+    const std::size_t ns =
+        static_cast<std::size_t>(ws_.sub_w) * static_cast<std::size_t>(ws_.sub_h);
     ws_.sub.resize(ns);
     const std::size_t nf =
         static_cast<std::size_t>(ws_.sub_w + 2) * static_cast<std::size_t>(ws_.sub_h + 2);
@@ -295,7 +297,8 @@ class lsd_engine {
     ws_.segments.reserve(ns / 2 + 1);
     ws_.log_factorial.reserve(std::min<std::size_t>(4 * ns + 1024, std::size_t(1) << 20));
     // A rectangle is at most the sub-sampled image's diagonal long: one bin per pixel of it.
-    ws_.profile.resize(static_cast<std::size_t>(ws_.sub_w) + static_cast<std::size_t>(ws_.sub_h) + 4);
+    ws_.profile.resize(static_cast<std::size_t>(ws_.sub_w) + static_cast<std::size_t>(ws_.sub_h) +
+                       4);
     ws_.profile_sorted.resize(ws_.profile.size());
   }
 
@@ -348,7 +351,8 @@ class lsd_engine {
     int tag[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
     constexpr bool cache_rows = !std::is_same<T, float>::value;
     auto float_row = [&](int r) -> const float* {
-      float* slot = ws_.row_cache.data() + static_cast<std::size_t>(r & 7) * static_cast<std::size_t>(w);
+      float* slot =
+          ws_.row_cache.data() + static_cast<std::size_t>(r & 7) * static_cast<std::size_t>(w);
       if (tag[r & 7] != r) {
         tag[r & 7] = r;
         const T* __restrict s = img.row(r);
@@ -368,7 +372,8 @@ class lsd_engine {
         const float* __restrict s4 = float_row(iy[4]);
         const float* __restrict s5 = float_row(iy[5]);
         const float* __restrict s6 = float_row(iy[6]);
-        const float k0 = ky[0], k1 = ky[1], k2 = ky[2], k3 = ky[3], k4 = ky[4], k5 = ky[5], k6 = ky[6];
+        const float k0 = ky[0], k1 = ky[1], k2 = ky[2], k3 = ky[3], k4 = ky[4], k5 = ky[5],
+                    k6 = ky[6];
         for (int x = 0; x < w; ++x) {
           float a = k0 * s0[x];
           a += k1 * s1[x];
@@ -389,7 +394,8 @@ class lsd_engine {
         const T* __restrict s4 = img.row(iy[4]);
         const T* __restrict s5 = img.row(iy[5]);
         const T* __restrict s6 = img.row(iy[6]);
-        const float k0 = ky[0], k1 = ky[1], k2 = ky[2], k3 = ky[3], k4 = ky[4], k5 = ky[5], k6 = ky[6];
+        const float k0 = ky[0], k1 = ky[1], k2 = ky[2], k3 = ky[3], k4 = ky[4], k5 = ky[5],
+                    k6 = ky[6];
         for (int x = 0; x < w; ++x) {
           float a = k0 * static_cast<float>(s0[x]);
           a += k1 * static_cast<float>(s1[x]);
@@ -451,8 +457,10 @@ class lsd_engine {
           for (; i + 4 <= Ws; i += 4, kx += 4 * K, k4 += 4 * K) {
             const float* b = v + start[i];
             const __m128 l0 = _mm_loadu_ps(b), l1 = _mm_loadu_ps(b + 1), l2 = _mm_loadu_ps(b + 2);
-            const __m128 l3 = _mm_loadu_ps(b + 3), l4 = _mm_loadu_ps(b + 4), l5 = _mm_loadu_ps(b + 5);
-            const __m128 l6 = _mm_loadu_ps(b + 6), l7 = _mm_loadu_ps(b + 7), l8 = _mm_loadu_ps(b + 8);
+            const __m128 l3 = _mm_loadu_ps(b + 3), l4 = _mm_loadu_ps(b + 4),
+                         l5 = _mm_loadu_ps(b + 5);
+            const __m128 l6 = _mm_loadu_ps(b + 6), l7 = _mm_loadu_ps(b + 7),
+                         l8 = _mm_loadu_ps(b + 8);
             const __m128 l9 = _mm_loadu_ps(b + 9);
             constexpr int lo2 = _MM_SHUFFLE(1, 0, 1, 0);
             __m128 a = _mm_setzero_ps();
@@ -475,7 +483,8 @@ class lsd_engine {
           const float* q1 = v + start[i + 1];
           const float* q2 = v + start[i + 2];
           const float* q3 = v + start[i + 3];
-          __m128 r0 = _mm_loadu_ps(q0), r1 = _mm_loadu_ps(q1), r2 = _mm_loadu_ps(q2), r3 = _mm_loadu_ps(q3);
+          __m128 r0 = _mm_loadu_ps(q0), r1 = _mm_loadu_ps(q1), r2 = _mm_loadu_ps(q2),
+                 r3 = _mm_loadu_ps(q3);
           _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
           __m128 h0 = _mm_loadu_ps(q0 + 4), h1 = _mm_loadu_ps(q1 + 4), h2 = _mm_loadu_ps(q2 + 4),
                  h3 = _mm_loadu_ps(q3 + 4);
@@ -568,7 +577,8 @@ class lsd_engine {
           vmax = _mm_max_ps(vmax, mm);
           _mm_storeu_ps(mg + x, mm);
           const __m128i ix = _mm_cvtps_epi32(vx), iy = _mm_cvtps_epi32(vy);
-          const __m128i packed = _mm_packs_epi32(_mm_unpacklo_epi32(ix, iy), _mm_unpackhi_epi32(ix, iy));
+          const __m128i packed =
+              _mm_packs_epi32(_mm_unpacklo_epi32(ix, iy), _mm_unpackhi_epi32(ix, iy));
           _mm_storeu_si128(reinterpret_cast<__m128i*>(u + 2 * x), packed);
           const __m128i d16 = _mm_packs_epi32(_mm_castps_si128(def), _mm_castps_si128(def));
           const __m128i d8 = _mm_packs_epi16(d16, d16);
@@ -577,7 +587,8 @@ class lsd_engine {
           // Branch-free compaction: the defined lanes' indices in lane order, then nc moves on
           // by their number (the buffer has 3 spare entries for the unused tail of a store).
           const int bits = _mm_movemask_ps(def);
-          const __m128i lanes = _mm_load_si128(reinterpret_cast<const __m128i*>(compact_lanes[bits]));
+          const __m128i lanes =
+              _mm_load_si128(reinterpret_cast<const __m128i*>(compact_lanes[bits]));
           _mm_storeu_si128(reinterpret_cast<__m128i*>(cand + nc),
                            _mm_add_epi32(lanes, _mm_set1_epi32(static_cast<int>(base) + x)));
           nc += static_cast<std::size_t>(compact_lanes[bits][4]);
@@ -659,10 +670,13 @@ class lsd_engine {
       std::memcpy(&w, st + j, 4);
       return _mm_cvtsi32_si128(w);
     };
-    const __m128i rows = _mm_unpacklo_epi64(_mm_unpacklo_epi32(load4(i - F - 1), load4(i - 1)), load4(i + F - 1));
-    const unsigned z = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(rows, _mm_setzero_si128())));
+    const __m128i rows =
+        _mm_unpacklo_epi64(_mm_unpacklo_epi32(load4(i - F - 1), load4(i - 1)), load4(i + F - 1));
+    const unsigned z =
+        static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(rows, _mm_setzero_si128())));
     return (z & 7u) | ((z >> 1) & 8u) | ((z >> 2) & 16u) | ((z >> 3) & 0xe0u);
-#elif defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#elif defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && \
+    __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
     // Three 4-byte loads (the 4th byte is never used; it stays inside the framed row). Status
     // bytes are 0, 1 or 2, so adding 0x7f to a byte sets its bit 7 exactly when it is non-zero,
     // without carries into the next byte.
@@ -711,13 +725,17 @@ class lsd_engine {
         unsigned mask = unused_neighbours(st, pt.index, F, off);
         if (mask == 0) continue;
         const std::int16_t* p = u + 2 * static_cast<std::ptrdiff_t>(pt.index);
-        const __m128 top = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p - 2 * (F + 1))));
-        const __m128 mid = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p - 2)));
-        const __m128 bot = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 2 * (F - 2))));
+        const __m128 top =
+            _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p - 2 * (F + 1))));
+        const __m128 mid =
+            _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p - 2)));
+        const __m128 bot =
+            _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 2 * (F - 2))));
         // a = (top 0, top 1, top 2, mid 0), b = (mid 2, bot 1, bot 2, bot 3) as (x, y) int16 pairs.
         const __m128 t2m0 = _mm_shuffle_ps(top, mid, _MM_SHUFFLE(0, 0, 2, 2));
         const __m128i a = _mm_castps_si128(_mm_shuffle_ps(top, t2m0, _MM_SHUFFLE(2, 0, 1, 0)));
-        const __m128i b = _mm_castps_si128(_mm_move_ss(bot, _mm_shuffle_ps(mid, mid, _MM_SHUFFLE(2, 2, 2, 2))));
+        const __m128i b =
+            _mm_castps_si128(_mm_move_ss(bot, _mm_shuffle_ps(mid, mid, _MM_SHUFFLE(2, 2, 2, 2))));
         const __m128 ax = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_slli_epi32(a, 16), 16));
         const __m128 ay = _mm_cvtepi32_ps(_mm_srai_epi32(a, 16));
         const __m128 bx = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_slli_epi32(b, 16), 16));
@@ -727,10 +745,12 @@ class lsd_engine {
           const __m128 thr = _mm_set1_ps(c2 * (Sx * Sx + Sy * Sy));
           const __m128 da = _mm_add_ps(_mm_mul_ps(ax, vsx), _mm_mul_ps(ay, vsy));
           const __m128 db = _mm_add_ps(_mm_mul_ps(bx, vsx), _mm_mul_ps(by, vsy));
-          const __m128 oka = _mm_and_ps(_mm_cmpgt_ps(da, zero), _mm_cmpge_ps(_mm_mul_ps(da, da), thr));
-          const __m128 okb = _mm_and_ps(_mm_cmpgt_ps(db, zero), _mm_cmpge_ps(_mm_mul_ps(db, db), thr));
-          const unsigned pass =
-              mask & (static_cast<unsigned>(_mm_movemask_ps(oka)) | (static_cast<unsigned>(_mm_movemask_ps(okb)) << 4));
+          const __m128 oka =
+              _mm_and_ps(_mm_cmpgt_ps(da, zero), _mm_cmpge_ps(_mm_mul_ps(da, da), thr));
+          const __m128 okb =
+              _mm_and_ps(_mm_cmpgt_ps(db, zero), _mm_cmpge_ps(_mm_mul_ps(db, db), thr));
+          const unsigned pass = mask & (static_cast<unsigned>(_mm_movemask_ps(oka)) |
+                                        (static_cast<unsigned>(_mm_movemask_ps(okb)) << 4));
           if (pass == 0) break;
           const int k = lowest_bit(pass);
           const std::int32_t q = pt.index + off[k];
@@ -773,7 +793,9 @@ class lsd_engine {
     std::size_t size() const noexcept { return n; }
     lsd_workspace::region_point& operator[](std::size_t i) const noexcept { return first[i]; }
   };
-  region_span region() const noexcept { return {ws_.region.data(), reg_n_}; }
+  region_span region() const noexcept {
+    return {ws_.region.data(), reg_n_};
+  }
 
   // static_cast<int>(std::ceil(v)) and (floor) for the pixel-range bounds, without the libm
   // sequence of baseline x86-64: exact for |v| <= 1e9, and v is clamped there first (the callers
@@ -851,10 +873,10 @@ class lsd_engine {
     const __m128d c = _mm_set_pd(r.cy, r.cx);
     __m128d s2 = _mm_setzero_pd(), s3 = _mm_setzero_pd();
     for (const auto& pt : reg) {
-      const __m128d e = _mm_sub_pd(xy(pt), c);                // (ex, ey)
+      const __m128d e = _mm_sub_pd(xy(pt), c);                       // (ex, ey)
       const __m128d t = _mm_mul_pd(_mm_set1_pd(mass(pt.index)), e);  // (m ex, m ey)
-      s2 = _mm_add_pd(s2, _mm_mul_pd(t, e));                  // (sxx, syy)
-      s3 = _mm_add_pd(s3, _mm_mul_pd(t, _mm_shuffle_pd(e, e, 1)));  // lane 0: sxy
+      s2 = _mm_add_pd(s2, _mm_mul_pd(t, e));                         // (sxx, syy)
+      s3 = _mm_add_pd(s3, _mm_mul_pd(t, _mm_shuffle_pd(e, e, 1)));   // lane 0: sxy
     }
     double m2[2], m3[2];
     _mm_storeu_pd(m2, s2);
@@ -932,21 +954,20 @@ class lsd_engine {
 
   double density(const lsd_rect& r) const noexcept {
     const double a = r.length() * r.width();
-    return a > 0 ? static_cast<double>(reg_n_) / a
-                 : std::numeric_limits<double>::infinity();
+    return a > 0 ? static_cast<double>(reg_n_) / a : std::numeric_limits<double>::infinity();
   }
 
   // Number of x in [x0, x1] with u(x) . (idx, idy) >= icp (Q14 x Q14 integers; exact).
-  static int count_aligned(const std::int16_t* u, int x0, int x1, std::int32_t idx, std::int32_t idy,
-                           std::int32_t icp) noexcept {
+  static int count_aligned(const std::int16_t* u, int x0, int x1, std::int32_t idx,
+                           std::int32_t idy, std::int32_t icp) noexcept {
     int kk = 0;
     int x = x0;
 #if defined(__SSE2__)
     // u . d for four pixels with one multiply-add of the interleaved Q14 pairs.
     {
-      const __m128i dd = _mm_set1_epi32(static_cast<int>(
-          (static_cast<std::uint32_t>(static_cast<std::uint16_t>(idy)) << 16) |
-          static_cast<std::uint16_t>(idx)));
+      const __m128i dd = _mm_set1_epi32(
+          static_cast<int>((static_cast<std::uint32_t>(static_cast<std::uint16_t>(idy)) << 16) |
+                           static_cast<std::uint16_t>(idx)));
       const __m128i thr = _mm_set1_epi32(icp - 1);
       __m128i cnt = _mm_setzero_si128();
       for (; x + 3 <= x1; x += 4) {
@@ -1041,11 +1062,21 @@ class lsd_engine {
   template <class Fn>
   static void batch_dispatch(int m, Fn&& f) {
     switch (m) {
-      case 1: f(std::integral_constant<int, 1>{}); break;
-      case 2: f(std::integral_constant<int, 2>{}); break;
-      case 3: f(std::integral_constant<int, 3>{}); break;
-      case 4: f(std::integral_constant<int, 4>{}); break;
-      default: f(std::integral_constant<int, 5>{}); break;
+      case 1:
+        f(std::integral_constant<int, 1>{});
+        break;
+      case 2:
+        f(std::integral_constant<int, 2>{});
+        break;
+      case 3:
+        f(std::integral_constant<int, 3>{});
+        break;
+      case 4:
+        f(std::integral_constant<int, 4>{});
+        break;
+      default:
+        f(std::integral_constant<int, 5>{});
+        break;
     }
   }
 
@@ -1054,8 +1085,8 @@ class lsd_engine {
   template <int M>
   static void batch_row_thresholds(const std::int16_t* u, const std::uint8_t* st, int x0, int x1,
                                    double w0, double dy, std::int32_t idx, std::int32_t idy,
-                                   const std::int32_t* icp, bool need_status, double wlo, double whi,
-                                   std::int64_t* n, std::int64_t* k) noexcept {
+                                   const std::int32_t* icp, bool need_status, double wlo,
+                                   double whi, std::int64_t* n, std::int64_t* k) noexcept {
     int nn = 0, kk[M] = {};
     std::int32_t t[M];
     for (int j = 0; j < M; ++j) t[j] = icp[j];
@@ -1229,9 +1260,10 @@ class lsd_engine {
     if (same_band)
       for (int j = 1; j < m; ++j) n[j] = n[0];
     for (int j = 0; j < m; ++j)
-      out[j] = n[j] == 0 ? -log_nt_
-                         : -(log_nt_ + log10_binomial_tail(n[j], k[j], cand[j].p, log_factorials(n[j]),
-                                                           precision_logs(cand[j].p)));
+      out[j] = n[j] == 0
+                   ? -log_nt_
+                   : -(log_nt_ + log10_binomial_tail(n[j], k[j], cand[j].p, log_factorials(n[j]),
+                                                     precision_logs(cand[j].p)));
   }
 
   // §4.8: when the rectangle is not yet meaningful, try finer precisions, a thinner rectangle and
@@ -1257,7 +1289,10 @@ class lsd_engine {
           rec = cand[j];
         }
     };
-    auto finer = [](lsd_rect& r) { r.p *= 0.5; return true; };
+    auto finer = [](lsd_rect& r) {
+      r.p *= 0.5;
+      return true;
+    };
     stage(finer);
     if (best > p_.log_eps) return best;
     stage([](lsd_rect& r) {
@@ -1301,8 +1336,8 @@ class lsd_engine {
       if (ddx * ddx + ddy * ddy < radius * radius) {
         const float u = ws_.dir[2 * static_cast<std::size_t>(pt.index)];
         const float v = ws_.dir[2 * static_cast<std::size_t>(pt.index) + 1];
-        const double a = std::atan2(static_cast<double>(su * v - sv * u),
-                                    static_cast<double>(su * u + sv * v));
+        const double a =
+            std::atan2(static_cast<double>(su * v - sv * u), static_cast<double>(su * u + sv * v));
         sum += a;
         sum2 += a * a;
         ++n;
@@ -1319,7 +1354,8 @@ class lsd_engine {
     // Shrink the region around the seed.
     const double e1x = rec.cx + rec.lmin * rec.dx, e1y = rec.cy + rec.lmin * rec.dy;
     const double e2x = rec.cx + rec.lmax * rec.dx, e2y = rec.cy + rec.lmax * rec.dy;
-    double rad = std::max(std::hypot(e1x - seed.x, e1y - seed.y), std::hypot(e2x - seed.x, e2y - seed.y));
+    double rad =
+        std::max(std::hypot(e1x - seed.x, e1y - seed.y), std::hypot(e2x - seed.x, e2y - seed.y));
     (void)tau;
     while (density(rec) < p_.density_threshold) {
       rad *= 0.75;
@@ -1507,7 +1543,8 @@ class lsd_engine {
 /// Check `p` (throws doorgeom::invalid_argument naming the field).
 inline void check_lsd_params(const lsd_params& p) {
   DOORGEOM_CHECK(p.scale > 0 && p.scale <= 1, "lsd: params.scale must be in (0, 1]");
-  DOORGEOM_CHECK(p.sigma_scale > 0 && std::isfinite(p.sigma_scale), "lsd: params.sigma_scale must be > 0");
+  DOORGEOM_CHECK(p.sigma_scale > 0 && std::isfinite(p.sigma_scale),
+                 "lsd: params.sigma_scale must be > 0");
   DOORGEOM_CHECK(p.quant >= 0 && std::isfinite(p.quant), "lsd: params.quant must be >= 0");
   DOORGEOM_CHECK(p.angle_tolerance > 0 && p.angle_tolerance < 180,
                  "lsd: params.angle_tolerance must be in (0, 180) degrees");

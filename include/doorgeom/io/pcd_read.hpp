@@ -37,16 +37,16 @@ namespace doorgeom {
 
 /// The header of a PCD file.
 struct pcd_header {
-  std::string version;             ///< e.g. "0.7"
-  std::vector<std::string> fields; ///< field names in order
-  std::vector<int> sizes;          ///< bytes per element of each field
-  std::vector<char> types;         ///< 'F', 'I' or 'U' per field
-  std::vector<int> counts;         ///< elements per field
-  std::size_t width = 0;           ///< WIDTH
-  std::size_t height = 1;          ///< HEIGHT (> 1: organized)
-  std::size_t points = 0;          ///< POINTS (= width * height)
-  std::string data;                ///< "ascii", "binary" or "binary_compressed"
-  std::size_t data_offset = 0;     ///< byte offset of the data section in the buffer
+  std::string version;              ///< e.g. "0.7"
+  std::vector<std::string> fields;  ///< field names in order
+  std::vector<int> sizes;           ///< bytes per element of each field
+  std::vector<char> types;          ///< 'F', 'I' or 'U' per field
+  std::vector<int> counts;          ///< elements per field
+  std::size_t width = 0;            ///< WIDTH
+  std::size_t height = 1;           ///< HEIGHT (> 1: organized)
+  std::size_t points = 0;           ///< POINTS (= width * height)
+  std::string data;                 ///< "ascii", "binary" or "binary_compressed"
+  std::size_t data_offset = 0;      ///< byte offset of the data section in the buffer
   /// Bytes of one point's record (sum of size * count).
   std::size_t record_size() const {
     std::size_t s = 0;
@@ -110,20 +110,60 @@ inline std::size_t lzf_decompress(const unsigned char* in, std::size_t in_len, u
 inline double pcd_load_value(const unsigned char* p, char type, int size) noexcept {
   switch (type) {
     case 'F':
-      if (size == 4) { float v; std::memcpy(&v, p, 4); return v; }
-      if (size == 8) { double v; std::memcpy(&v, p, 8); return v; }
+      if (size == 4) {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      if (size == 8) {
+        double v;
+        std::memcpy(&v, p, 8);
+        return v;
+      }
       break;
     case 'I':
-      if (size == 1) { std::int8_t v; std::memcpy(&v, p, 1); return v; }
-      if (size == 2) { std::int16_t v; std::memcpy(&v, p, 2); return v; }
-      if (size == 4) { std::int32_t v; std::memcpy(&v, p, 4); return v; }
-      if (size == 8) { std::int64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+      if (size == 1) {
+        std::int8_t v;
+        std::memcpy(&v, p, 1);
+        return v;
+      }
+      if (size == 2) {
+        std::int16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      if (size == 4) {
+        std::int32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      if (size == 8) {
+        std::int64_t v;
+        std::memcpy(&v, p, 8);
+        return static_cast<double>(v);
+      }
       break;
     case 'U':
-      if (size == 1) { std::uint8_t v; std::memcpy(&v, p, 1); return v; }
-      if (size == 2) { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
-      if (size == 4) { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
-      if (size == 8) { std::uint64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+      if (size == 1) {
+        std::uint8_t v;
+        std::memcpy(&v, p, 1);
+        return v;
+      }
+      if (size == 2) {
+        std::uint16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      if (size == 4) {
+        std::uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+      if (size == 8) {
+        std::uint64_t v;
+        std::memcpy(&v, p, 8);
+        return static_cast<double>(v);
+      }
       break;
     default:
       break;
@@ -282,7 +322,8 @@ inline pcd_header parse_pcd_header(const void* data, std::size_t size) {
       float v[3];
       for (int k = 0; k < 3; ++k) {
         const auto f = static_cast<std::size_t>(xyz[k]);
-        v[k] = static_cast<float>(detail::pcd_load_value(r + field_offset[f], h.types[f], h.sizes[f]));
+        v[k] =
+            static_cast<float>(detail::pcd_load_value(r + field_offset[f], h.types[f], h.sizes[f]));
       }
       cloud.points[i] = Eigen::Vector3f(v[0], v[1], v[2]);
     }
@@ -294,7 +335,8 @@ inline pcd_header parse_pcd_header(const void* data, std::size_t size) {
   std::uint32_t csize = 0, usize = 0;
   std::memcpy(&csize, body, 4);
   std::memcpy(&usize, body + 4, 4);
-  if (csize > body_size - 8) detail::pcd_fail("binary_compressed: compressed size exceeds the file");
+  if (csize > body_size - 8)
+    detail::pcd_fail("binary_compressed: compressed size exceeds the file");
   if (rec != 0 && n > std::numeric_limits<std::size_t>::max() / rec)
     detail::pcd_fail("binary_compressed: size overflow");
   if (static_cast<std::size_t>(usize) != n * rec)
@@ -308,7 +350,8 @@ inline pcd_header parse_pcd_header(const void* data, std::size_t size) {
     float v[3];
     for (int k = 0; k < 3; ++k) {
       const auto f = static_cast<std::size_t>(xyz[k]);
-      const std::size_t elem = static_cast<std::size_t>(h.sizes[f]) * static_cast<std::size_t>(h.counts[f]);
+      const std::size_t elem =
+          static_cast<std::size_t>(h.sizes[f]) * static_cast<std::size_t>(h.counts[f]);
       // Field-major layout: field f's block starts at n * (offset of f within a record).
       const unsigned char* p = raw.data() + n * field_offset[f] + i * elem;
       v[k] = static_cast<float>(detail::pcd_load_value(p, h.types[f], h.sizes[f]));

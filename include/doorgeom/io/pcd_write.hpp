@@ -88,7 +88,8 @@ inline std::string pcd_string(const cloud_view& cloud, pcd_format format = pcd_f
         detail::append_float(out, cloud.coord(i, k));
       }
       if (rgb) {
-        const std::uint32_t packed = (std::uint32_t(rgb[3 * i]) << 16) | (std::uint32_t(rgb[3 * i + 1]) << 8) |
+        const std::uint32_t packed = (std::uint32_t(rgb[3 * i]) << 16) |
+                                     (std::uint32_t(rgb[3 * i + 1]) << 8) |
                                      std::uint32_t(rgb[3 * i + 2]);
         out += ' ';
         out += std::to_string(packed);
@@ -100,7 +101,8 @@ inline std::string pcd_string(const cloud_view& cloud, pcd_format format = pcd_f
     for (std::size_t i = 0; i < n; ++i) {
       for (int k = 0; k < 3; ++k) detail::put_le32(out, detail::float_bits(cloud.coord(i, k)));
       if (rgb)
-        detail::put_le32(out, (std::uint32_t(rgb[3 * i]) << 16) | (std::uint32_t(rgb[3 * i + 1]) << 8) |
+        detail::put_le32(out, (std::uint32_t(rgb[3 * i]) << 16) |
+                                  (std::uint32_t(rgb[3 * i + 1]) << 8) |
                                   std::uint32_t(rgb[3 * i + 2]));
     }
   }
@@ -108,16 +110,16 @@ inline std::string pcd_string(const cloud_view& cloud, pcd_format format = pcd_f
 }
 
 /// Write `cloud` to a stream in PCD format; returns false when the stream fails.
-inline bool write_pcd(std::ostream& os, const cloud_view& cloud, pcd_format format = pcd_format::binary,
-                      const std::uint8_t* rgb = nullptr) {
+inline bool write_pcd(std::ostream& os, const cloud_view& cloud,
+                      pcd_format format = pcd_format::binary, const std::uint8_t* rgb = nullptr) {
   const std::string s = pcd_string(cloud, format, rgb);
   os.write(s.data(), static_cast<std::streamsize>(s.size()));
   return static_cast<bool>(os);
 }
 
 /// Write `cloud` to the file `path`; returns false when it cannot be written.
-inline bool write_pcd(const std::string& path, const cloud_view& cloud, pcd_format format = pcd_format::binary,
-                      const std::uint8_t* rgb = nullptr) {
+inline bool write_pcd(const std::string& path, const cloud_view& cloud,
+                      pcd_format format = pcd_format::binary, const std::uint8_t* rgb = nullptr) {
   std::ofstream f(path, std::ios::binary);
   if (!f) return false;
   return write_pcd(f, cloud, format, rgb) && static_cast<bool>(f.flush());

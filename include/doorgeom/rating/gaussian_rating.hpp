@@ -60,7 +60,8 @@ inline Scalar gaussian_rate(const gaussian_measure<Scalar>& m, Scalar measured,
   if (m.ignored()) return std::numeric_limits<Scalar>::quiet_NaN();
   if (std::isnan(measured)) return Scalar(0);
   Scalar dist = std::numeric_limits<Scalar>::infinity();
-  for (std::size_t k = 0; k < m.ideal_count; ++k) dist = std::min(dist, std::abs(m.ideals[k] - measured));
+  for (std::size_t k = 0; k < m.ideal_count; ++k)
+    dist = std::min(dist, std::abs(m.ideals[k] - measured));
   if (std::isfinite(extra_ideal)) dist = std::min(dist, std::abs(extra_ideal - measured));
   if (!std::isfinite(dist)) return Scalar(0);
   const Scalar z = dist / m.deviation;
@@ -86,21 +87,29 @@ inline double combine_ratings(It first, It last) {
 template <class Scalar = double>
 struct door_leaf_measures {
   /// dwidth: mean door width, DIN 18101 widths 0.735 / 0.86 / 0.985, dev 0.06
-  gaussian_measure<Scalar> door_width = gaussian_measure<Scalar>::make({Scalar(0.735), Scalar(0.86), Scalar(0.985)}, Scalar(0.06));
+  gaussian_measure<Scalar> door_width =
+      gaussian_measure<Scalar>::make({Scalar(0.735), Scalar(0.86), Scalar(0.985)}, Scalar(0.06));
   /// dheight: mean door height, ideal 1.9 or the visible cloud height, dev 0.10
-  gaussian_measure<Scalar> door_height = gaussian_measure<Scalar>::make({Scalar(1.9)}, Scalar(0.10));
+  gaussian_measure<Scalar> door_height =
+      gaussian_measure<Scalar>::make({Scalar(1.9)}, Scalar(0.10));
   /// kwidth: handle set width 0.11, dev 0.08
-  gaussian_measure<Scalar> handle_width = gaussian_measure<Scalar>::make({Scalar(0.11)}, Scalar(0.08));
+  gaussian_measure<Scalar> handle_width =
+      gaussian_measure<Scalar>::make({Scalar(0.11)}, Scalar(0.08));
   /// kheight: handle set height 0.08, dev 0.06
-  gaussian_measure<Scalar> handle_height = gaussian_measure<Scalar>::make({Scalar(0.08)}, Scalar(0.06));
+  gaussian_measure<Scalar> handle_height =
+      gaussian_measure<Scalar>::make({Scalar(0.08)}, Scalar(0.06));
   /// dfloor: handle set distance to the floor 1.05, dev 0.01
-  gaussian_measure<Scalar> handle_floor = gaussian_measure<Scalar>::make({Scalar(1.05)}, Scalar(0.01));
+  gaussian_measure<Scalar> handle_floor =
+      gaussian_measure<Scalar>::make({Scalar(1.05)}, Scalar(0.01));
   /// dframe: handle set distance to the frame 0.02, dev 0.04
-  gaussian_measure<Scalar> handle_frame = gaussian_measure<Scalar>::make({Scalar(0.02)}, Scalar(0.04));
+  gaussian_measure<Scalar> handle_frame =
+      gaussian_measure<Scalar>::make({Scalar(0.02)}, Scalar(0.04));
   /// heightDis: discrepancy of height left / right 0, dev 0.04
-  gaussian_measure<Scalar> height_discrepancy = gaussian_measure<Scalar>::make({Scalar(0)}, Scalar(0.04));
+  gaussian_measure<Scalar> height_discrepancy =
+      gaussian_measure<Scalar>::make({Scalar(0)}, Scalar(0.04));
   /// widthDis: discrepancy of width bottom / top 0, dev 0.03
-  gaussian_measure<Scalar> width_discrepancy = gaussian_measure<Scalar>::make({Scalar(0)}, Scalar(0.03));
+  gaussian_measure<Scalar> width_discrepancy =
+      gaussian_measure<Scalar>::make({Scalar(0)}, Scalar(0.03));
   /// Use the visible cloud height as a second dheight ideal (Table I "1,9;cloud-height").
   bool visible_height_ideal = true;
 };

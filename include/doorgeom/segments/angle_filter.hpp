@@ -51,10 +51,10 @@ inline void validate(const angle_filter_params& p) {
                  "vertical_min_deg must be <= vertical_max_deg");
   DOORGEOM_CHECK(p.horizontal_min_deg <= p.horizontal_max_deg,
                  "horizontal_min_deg must be <= horizontal_max_deg");
-  DOORGEOM_CHECK(p.horizontal_max_deg < p.vertical_min_deg ||
-                     p.vertical_max_deg < p.horizontal_min_deg,
-                 "horizontal_min_deg..horizontal_max_deg and vertical_min_deg..vertical_max_deg "
-                 "must not overlap");
+  DOORGEOM_CHECK(
+      p.horizontal_max_deg < p.vertical_min_deg || p.vertical_max_deg < p.horizontal_min_deg,
+      "horizontal_min_deg..horizontal_max_deg and vertical_min_deg..vertical_max_deg "
+      "must not overlap");
 }
 
 /// The group of one segment (§4.2.4, angles of §4.1). Does not validate `p` (filter_by_angle
@@ -90,9 +90,15 @@ template <class Scalar>
   angle_filter_result r;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     switch (classify_orientation(segments[i], p)) {
-      case segment_orientation::vertical: r.vertical.push_back(i); break;
-      case segment_orientation::horizontal: r.horizontal.push_back(i); break;
-      case segment_orientation::outlier: r.outliers.push_back(i); break;
+      case segment_orientation::vertical:
+        r.vertical.push_back(i);
+        break;
+      case segment_orientation::horizontal:
+        r.horizontal.push_back(i);
+        break;
+      case segment_orientation::outlier:
+        r.outliers.push_back(i);
+        break;
     }
   }
   return r;

@@ -70,11 +70,11 @@
 /// segment's own box, reports each candidate from exactly one cell (the lowest cell the two boxes
 /// share), and keeps those with distance <= eps. Every pluggable distance must be at least the
 /// Euclidean distance between the two segments (both distances here are: D_perp and M are each at
-/// least the distance between some point of s and some point of t), so no neighbour is missed; the final
-/// test is the same `distance(s_min, s_max) <= eps` as in the brute force (always called with the
-/// lower index first), so the neighbour sets, and hence the labels, are identical. Segments whose
-/// expanded box covers more than 64 cells (rare, very long diagonal ones) are kept in a list that
-/// every query scans. The cell side is max(eps, mean expanded box side). The cells are a dense
+/// least the distance between some point of s and some point of t), so no neighbour is missed; the
+/// final test is the same `distance(s_min, s_max) <= eps` as in the brute force (always called with
+/// the lower index first), so the neighbour sets, and hence the labels, are identical. Segments
+/// whose expanded box covers more than 64 cells (rare, very long diagonal ones) are kept in a list
+/// that every query scans. The cell side is max(eps, mean expanded box side). The cells are a dense
 /// array of per-cell lists (built by counting sort) unless that array would be much larger than
 /// the entries (sparse scenes, far outliers); then sorted (cell, segment) keys are searched.
 /// `segment_dbscan_into` asks the index once per segment for its neighbours j >= i only and runs
@@ -212,8 +212,7 @@ struct modified_segment_distance {
   double max_angle_deg = 10;  ///< degrees: segments cluster only if their angle <= this (§4.2.4)
 
   void validate() const {
-    DOORGEOM_CHECK(max_angle_deg >= 0 && max_angle_deg <= 90,
-                   "max_angle_deg must be in [0, 90]");
+    DOORGEOM_CHECK(max_angle_deg >= 0 && max_angle_deg <= 90, "max_angle_deg must be in [0, 90]");
   }
   /// The same distance with tan(max_angle) computed once (used by the DBSCAN front-ends).
   prepared_modified_segment_distance prepare() const noexcept {
@@ -254,8 +253,8 @@ void validate_distance(const D& d) {
 template <class D, class = void>
 struct has_prepare : std::false_type {};
 template <class D>
-struct has_prepare<D, std::void_t<decltype(std::declval<const D&>().prepare())>>
-    : std::true_type {};
+struct has_prepare<D, std::void_t<decltype(std::declval<const D&>().prepare())>> : std::true_type {
+};
 /// `d.prepare()` when the policy offers it (a cheaper equivalent functor), else `d` itself.
 template <class D>
 auto prepare_distance(const D& d) {
@@ -344,7 +343,8 @@ class segment_index_query {
     if (dense_) {
       cell_start_.assign(cells + 1, 0);
       for (std::size_t i = 0; i < n; ++i)
-        if (valid_[i] && !is_large(range_[i])) for_cells(range_[i], [&](std::uint64_t c) { ++cell_start_[c + 1]; });
+        if (valid_[i] && !is_large(range_[i]))
+          for_cells(range_[i], [&](std::uint64_t c) { ++cell_start_[c + 1]; });
       for (std::uint64_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
       fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
       for (std::size_t i = 0; i < n; ++i)
@@ -376,8 +376,8 @@ class segment_index_query {
   }
 
   /// As for_each_neighbour, but only neighbours j >= first; candidates below `first` are
-  /// skipped before their distance is evaluated (precomputed_neighbours::build uses first = i, so that
-  /// each pair's distance is computed once).
+  /// skipped before their distance is evaluated (precomputed_neighbours::build uses first = i, so
+  /// that each pair's distance is computed once).
   template <class Visit>
   void for_each_neighbour_from(std::size_t i, std::size_t first, Visit&& visit) const {
     if (!valid_[i]) return;

@@ -37,11 +37,11 @@ struct fill_ratio_params {
 
 template <class Scalar>
 struct fill_ratio_result {
-  double ratio = 0;                  ///< FR in [0, 1]
-  segment<Scalar> extended;          ///< p_l -> p_r
-  std::size_t filled = 0;            ///< ed_ij: walked pixels counted as edge
-  std::size_t length = 0;            ///< len_ij: walked pixels
-  bool valid = false;                ///< false when the extension does not exist
+  double ratio = 0;          ///< FR in [0, 1]
+  segment<Scalar> extended;  ///< p_l -> p_r
+  std::size_t filled = 0;    ///< ed_ij: walked pixels counted as edge
+  std::size_t length = 0;    ///< len_ij: walked pixels
+  bool valid = false;        ///< false when the extension does not exist
 };
 
 namespace detail {
@@ -78,7 +78,8 @@ inline fill_ratio_result<Scalar> fill_ratio_of(const vec2<Scalar>& p, const vec2
   // Across-walk neighbours: in y for a near-horizontal walk (the paper), in x otherwise.
   const long ox = horizontal ? 0 : 1, oy = horizontal ? 1 : 0;
   const double sx = dx / double(steps), sy = dy / double(steps);
-  const long need = stop_below > 0 ? static_cast<long>(std::ceil(stop_below * double(n) - 1e-9)) : 0;
+  const long need =
+      stop_below > 0 ? static_cast<long>(std::ceil(stop_below * double(n) - 1e-9)) : 0;
   long filled = 0;
   for (long k = 0; k < n; ++k) {
     const long x = detail::round_half_up(px + double(k) * sx);
@@ -103,8 +104,7 @@ inline fill_ratio_result<Scalar> fill_ratio_of(const vec2<Scalar>& p, const vec2
 template <class Scalar, class T>
 inline fill_ratio_result<Scalar> fill_ratio(const segment<Scalar>& head,
                                             const segment<Scalar>& left,
-                                            const segment<Scalar>& right,
-                                            image_view<const T> edges,
+                                            const segment<Scalar>& right, image_view<const T> edges,
                                             const fill_ratio_params& params = {},
                                             double stop_below = 0) {
   params.validate();

@@ -61,7 +61,8 @@ struct is_near_vertical {
   double tolerance_deg = 10.0;
   template <class Scalar>
   bool operator()(const segment<Scalar>& s) const noexcept {
-    return static_cast<double>(angle_to_vertical(s)) <= tolerance_deg * constants<double>::deg_to_rad();
+    return static_cast<double>(angle_to_vertical(s)) <=
+           tolerance_deg * constants<double>::deg_to_rad();
   }
 };
 
@@ -140,7 +141,8 @@ inline segment<Scalar> fuse_segments(const std::vector<segment<Scalar>>& segs,
   for (std::size_t k = 0; k < count; ++k) {
     const auto& s = segs[members[k]];
     const double w = static_cast<double>(length(s));
-    const Eigen::Vector2d p = s.a.template cast<double>() - o - c, q = s.b.template cast<double>() - o - c;
+    const Eigen::Vector2d p = s.a.template cast<double>() - o - c,
+                          q = s.b.template cast<double>() - o - c;
     C += w * (p * p.transpose() + q * q.transpose());
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es;
@@ -229,7 +231,8 @@ inline void merge_collinear(const std::vector<segment<Scalar>>& segs, const merg
       const std::size_t j = ws.order[v];
       if (ws.box[4 * j] > ws.box[4 * i + 1]) break;
       if (ws.box[4 * j + 2] > ws.box[4 * i + 3] || ws.box[4 * i + 2] > ws.box[4 * j + 3]) continue;
-      if (mergeable(segs[ws.selected[i]], segs[ws.selected[j]], p)) detail::uf_union(ws.parent, i, j);
+      if (mergeable(segs[ws.selected[i]], segs[ws.selected[j]], p))
+        detail::uf_union(ws.parent, i, j);
     }
   }
   detail::emit_groups(segs, ws, out);
@@ -260,7 +263,8 @@ template <class Scalar, class Select = select_all>
   std::iota(ws.parent.begin(), ws.parent.end(), std::size_t(0));
   for (std::size_t i = 0; i < m; ++i)
     for (std::size_t j = i + 1; j < m; ++j)
-      if (mergeable(segs[ws.selected[i]], segs[ws.selected[j]], p)) detail::uf_union(ws.parent, i, j);
+      if (mergeable(segs[ws.selected[i]], segs[ws.selected[j]], p))
+        detail::uf_union(ws.parent, i, j);
   std::vector<segment<Scalar>> out;
   detail::emit_groups(segs, ws, out);
   return out;
@@ -340,7 +344,8 @@ inline void chain_collinear(const std::vector<segment<Scalar>>& segs, const chai
       if (d.dot(t.b - t.a) < 0) std::swap(t.a, t.b);
       if (!(static_cast<double>(angle_between(u, t)) <= max_angle)) continue;
       const double g = static_cast<double>(d.dot(t.a - u.b));
-      if (g < -p.max_overlap || g > p.max_gap || !(static_cast<double>(d.dot(t.b - u.b)) > 0)) continue;
+      if (g < -p.max_overlap || g > p.max_gap || !(static_cast<double>(d.dot(t.b - u.b)) > 0))
+        continue;
       if (!(static_cast<double>(distance_to_line(t.a, u)) <= p.max_offset) ||
           !(static_cast<double>(distance_to_line(u.b, t)) <= p.max_offset))
         continue;
@@ -354,7 +359,8 @@ inline void chain_collinear(const std::vector<segment<Scalar>>& segs, const chai
     ws.members.clear();
     // The successor relation strictly advances the far end along each step's direction; the
     // count guard makes termination unconditional.
-    for (std::size_t k = i; k != n && ws.members.size() <= n; k = ws.next[k]) ws.members.push_back(k);
+    for (std::size_t k = i; k != n && ws.members.size() <= n; k = ws.next[k])
+      ws.members.push_back(k);
     out.push_back(fuse_segments(segs, ws.members.data(), ws.members.size()));
   }
 }

@@ -59,24 +59,24 @@ namespace doorgeom {
 /// implementation, §4.2.5): stop_probability 0.99; max_trials is raised from 100 to 1000 because
 /// the adaptive bound stops far earlier on clean clusters anyway.
 struct ransac_params {
-  double inlier_threshold = 1.0;     ///< residual <= this is an inlier (px for lines); > 0
-  double confidence = 0.99;          ///< p: probability of drawing one all-inlier sample; (0, 1]
+  double inlier_threshold = 1.0;      ///< residual <= this is an inlier (px for lines); > 0
+  double confidence = 0.99;           ///< p: probability of drawing one all-inlier sample; (0, 1]
   std::size_t max_iterations = 1000;  ///< hard cap on iterations; >= 1
   std::size_t min_iterations = 1;     ///< iterations run even when the adaptive bound is lower
-  std::uint64_t seed = 0;            ///< seed of doorgeom::random_engine
-  std::size_t refit_rounds = 4;      ///< refit-and-recount rounds on the best model's inliers
+  std::uint64_t seed = 0;             ///< seed of doorgeom::random_engine
+  std::size_t refit_rounds = 4;       ///< refit-and-recount rounds on the best model's inliers
 };
 
 /// Outcome of a RANSAC run.
 template <class Model>
 struct ransac_result {
-  Model model{};                      ///< the refitted best model (valid when success)
-  std::vector<std::size_t> inliers;   ///< indices with residual <= threshold under `model`
-  std::size_t iterations = 0;         ///< iterations run (samples drawn)
+  Model model{};                        ///< the refitted best model (valid when success)
+  std::vector<std::size_t> inliers;     ///< indices with residual <= threshold under `model`
+  std::size_t iterations = 0;           ///< iterations run (samples drawn)
   std::size_t required_iterations = 0;  ///< the final adaptive bound N
-  std::size_t refits = 0;             ///< refits accepted
-  bool converged = false;             ///< the last refit kept the inlier set: model = refit(inliers)
-  bool success = false;               ///< false: fewer items than a sample, or no model found
+  std::size_t refits = 0;               ///< refits accepted
+  bool converged = false;  ///< the last refit kept the inlier set: model = refit(inliers)
+  bool success = false;    ///< false: fewer items than a sample, or no model found
 };
 
 /// N = ceil(log(1 - p) / log(1 - w^s)) for inlier ratio w, sample size s, confidence p, before
@@ -101,8 +101,8 @@ struct ransac_workspace {
 /// bad parameter (naming it).
 template <class Model>
 [[nodiscard]] ransac_result<typename Model::model_type> ransac(const Model& model,
-                                                              const ransac_params& params,
-                                                              ransac_workspace& ws) {
+                                                               const ransac_params& params,
+                                                               ransac_workspace& ws) {
   DOORGEOM_CHECK(params.inlier_threshold > 0, "inlier_threshold must be > 0");
   DOORGEOM_CHECK(params.confidence > 0 && params.confidence <= 1, "confidence must be in (0, 1]");
   DOORGEOM_CHECK(params.max_iterations >= 1, "max_iterations must be >= 1");
@@ -228,12 +228,12 @@ struct line_prototype_params {
 /// One line prototype.
 template <class Scalar>
 struct line_prototype {
-  segment<Scalar> seg;               ///< spans the inliers' projections onto the fitted line
-  line<Scalar> fitted;               ///< the refitted line (unit direction)
-  int cluster = dbscan_noise;        ///< the cluster label it was fitted to
-  std::size_t point_count = 0;       ///< interpolated points of the cluster
-  std::size_t inlier_count = 0;      ///< of those, inliers of the line
-  std::size_t iterations = 0;        ///< RANSAC iterations run
+  segment<Scalar> seg;           ///< spans the inliers' projections onto the fitted line
+  line<Scalar> fitted;           ///< the refitted line (unit direction)
+  int cluster = dbscan_noise;    ///< the cluster label it was fitted to
+  std::size_t point_count = 0;   ///< interpolated points of the cluster
+  std::size_t inlier_count = 0;  ///< of those, inliers of the line
+  std::size_t iterations = 0;    ///< RANSAC iterations run
 };
 
 /// Caller-owned scratch memory for prototype fitting.

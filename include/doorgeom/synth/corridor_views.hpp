@@ -32,7 +32,7 @@ inline shot corridor_door_views(std::uint64_t seed, std::size_t index) {
   const double vfov = 2 * std::atan2(sh.camera.height / 2.0, sh.camera.fy);
   for (int attempt = 0; attempt < 200; ++attempt) {
     const auto& d = doors[rng.uniform_index(doors.size())];
-    if (std::abs(d.signed_angle) > 1e-6) continue;           // closed doors only
+    if (std::abs(d.signed_angle) > 1e-6) continue;  // closed doors only
     if (std::abs(d.wall.n.z()) > 1e-6 || std::abs(d.wall.n.x()) > 0.5) continue;  // side walls
     const double corridor_w = 2 * std::abs(d.wall.origin.y());
     vec3d c = vec3d::Zero(), top = vec3d::Zero();
@@ -64,7 +64,8 @@ inline shot corridor_door_views(std::uint64_t seed, std::size_t index) {
     const double half_angle = std::atan2(half_w * std::cos(phi), dist) + 0.05;
     if (half_angle > hfov / 2 * 0.9) continue;
     const vec3d to = vec3d(c.x(), c.y(), cam_h) - eye;
-    const double yaw = std::atan2(to.y(), to.x()) + deg2rad(rng.uniform(-0.25, 0.25)) * (hfov / 2 - half_angle);
+    const double yaw =
+        std::atan2(to.y(), to.x()) + deg2rad(rng.uniform(-0.25, 0.25)) * (hfov / 2 - half_angle);
     sh.T_world_camera = camera_pose(eye, yaw, pitch, deg2rad(rng.uniform(-0.5, 0.5)));
     (void)top;
     return sh;

@@ -5,14 +5,16 @@
 /// hallway sweep, approach). Each preset is a function (seed, index) -> shot: the same arguments
 /// always give the same scene, camera and noise seed; render(shot) gives the frame.
 ///
-/// | preset            | paper                                  | native size          | depth sensor      |
+/// | preset            | paper                                  | native size          | depth
+/// sensor      |
 /// |-------------------|----------------------------------------|----------------------|-------------------|
-/// | corridor_lines    | lsd-door-detection-indoor-vehicle      | 640x480, 640x320     | ideal             |
-/// | open_doors_rgbd   | monocular-depth-door-detection-thesis  | 600x400, 400x600     | monocular         |
-/// | door_leaf_3d      | door-leaf-detection-3d-sensor          | 640x480              | structured_light  |
-/// | hallway_sweep     | hallway-doorway-depth-colour           | 640x480 (+120x120)   | tof               |
-/// | demonstration     | teaching-doors-drawers-ddd             | 640x480              | structured_light  |
-/// | approach          | (robot driving towards a door)         | 640x480              | structured_light  |
+/// | corridor_lines    | lsd-door-detection-indoor-vehicle      | 640x480, 640x320     | ideal | |
+/// open_doors_rgbd   | monocular-depth-door-detection-thesis  | 600x400, 400x600     | monocular |
+/// | door_leaf_3d      | door-leaf-detection-3d-sensor          | 640x480              |
+/// structured_light  | | hallway_sweep     | hallway-doorway-depth-colour           | 640x480
+/// (+120x120)   | tof               | | demonstration     | teaching-doors-drawers-ddd | 640x480 |
+/// structured_light  | | approach          | (robot driving towards a door)         | 640x480 |
+/// structured_light  |
 ///
 /// Sequences are indexed flat: index = sequence * frames_per_sequence + frame.
 
@@ -36,7 +38,8 @@ namespace doorgeom::synth {
 /// Camera pose (x right, y down, z forward) at `eye` looking along the world direction given by
 /// `yaw` (about +z from +x) and `pitch` (up positive), with `roll` about the optical axis.
 inline isometry3d camera_pose(const vec3d& eye, double yaw, double pitch, double roll = 0.0) {
-  const vec3d fwd(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+  const vec3d fwd(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                  std::sin(pitch));
   const vec3d up = vec3d::UnitZ();
   vec3d right = fwd.cross(up);
   if (right.norm() < 1e-9) right = vec3d(std::sin(yaw), -std::cos(yaw), 0);
@@ -68,8 +71,8 @@ inline std::uint64_t mix_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t
 
 /// What every preset's shot starts with: its name, seed and index, the sequence and frame
 /// numbers (-1 for single frames) and the seed of its image and sensor noise (salted per preset).
-inline shot new_shot(const char* preset, std::uint64_t seed, std::size_t index, std::uint64_t noise_salt,
-                     int sequence = -1, int frame_in_sequence = -1) {
+inline shot new_shot(const char* preset, std::uint64_t seed, std::size_t index,
+                     std::uint64_t noise_salt, int sequence = -1, int frame_in_sequence = -1) {
   shot sh;
   sh.preset = preset;
   sh.seed = seed;
@@ -95,19 +98,22 @@ inline std::array<double, 3> three(random_engine& rng) {
 }
 
 inline const std::vector<colour>& wall_palette() {
-  static const std::vector<colour> p{{0.86, 0.84, 0.78}, {0.8, 0.8, 0.8}, {0.78, 0.84, 0.78},
-                                     {0.9, 0.88, 0.84}, {0.82, 0.8, 0.86}};
+  static const std::vector<colour> p{{0.86, 0.84, 0.78},
+                                     {0.8, 0.8, 0.8},
+                                     {0.78, 0.84, 0.78},
+                                     {0.9, 0.88, 0.84},
+                                     {0.82, 0.8, 0.86}};
   return p;
 }
 inline const std::vector<colour>& leaf_palette() {
   static const std::vector<colour> p{{0.55, 0.38, 0.22}, {0.42, 0.27, 0.15}, {0.7, 0.55, 0.38},
-                                     {0.35, 0.4, 0.45}, {0.25, 0.4, 0.3}, {0.3, 0.35, 0.55},
-                                     {0.6, 0.62, 0.6}, {0.95, 0.95, 0.93}};
+                                     {0.35, 0.4, 0.45},  {0.25, 0.4, 0.3},   {0.3, 0.35, 0.55},
+                                     {0.6, 0.62, 0.6},   {0.95, 0.95, 0.93}};
   return p;
 }
 inline const std::vector<colour>& frame_palette() {
-  static const std::vector<colour> p{{0.92, 0.92, 0.9}, {0.45, 0.45, 0.47}, {0.5, 0.34, 0.2},
-                                     {0.25, 0.25, 0.27}};
+  static const std::vector<colour> p{
+      {0.92, 0.92, 0.9}, {0.45, 0.45, 0.47}, {0.5, 0.34, 0.2}, {0.25, 0.25, 0.27}};
   return p;
 }
 
@@ -115,13 +121,15 @@ inline const std::vector<colour>& frame_palette() {
 inline door_spec random_door(random_engine& rng, double p_open, double max_recess = 0.08) {
   door_spec d;
   const double wr = rng.uniform01();
-  d.leaf_width = din18101_leaf_widths[wr < 0.1 ? 0 : (wr < 0.3 ? 1 : (wr < 0.7 ? 2 : (wr < 0.9 ? 3 : 4)))];
+  d.leaf_width =
+      din18101_leaf_widths[wr < 0.1 ? 0 : (wr < 0.3 ? 1 : (wr < 0.7 ? 2 : (wr < 0.9 ? 3 : 4)))];
   d.leaf_height = din18101_leaf_heights[rng.uniform01() < 0.7 ? 0 : 1];
   d.recess = rng.uniform01() < 0.3 ? 0.0 : rng.uniform(0.0, max_recess);
   d.hinge = rng.uniform01() < 0.5 ? hinge_side::left : hinge_side::right;
   d.opens_towards = rng.uniform01() < 0.5 ? 1 : -1;
   if (rng.uniform01() < p_open) {
-    d.angle = rng.uniform01() < 0.4 ? deg2rad(rng.uniform(15.0, 55.0)) : deg2rad(rng.uniform(65.0, 100.0));
+    d.angle = rng.uniform01() < 0.4 ? deg2rad(rng.uniform(15.0, 55.0))
+                                    : deg2rad(rng.uniform(65.0, 100.0));
   }
   const double hr = rng.uniform01();
   d.handle = hr < 0.7 ? handle_kind::lever : (hr < 0.92 ? handle_kind::knob : handle_kind::none);
@@ -137,21 +145,24 @@ inline door_spec random_door(random_engine& rng, double p_open, double max_reces
 /// One thing on a wall, placed along u.
 struct wall_item {
   bool is_door = true;
-  double u = 0;                 ///< centre along the wall
+  double u = 0;  ///< centre along the wall
   door_spec door;
   distractor_kind kind = distractor_kind::poster;
   double width = 0.6, height = 0.8, bottom = 1.0;
 };
 
 /// Build a wall with doors and distractors, and its skirting (interrupted at doorways).
-inline void furnish_wall(scene& s, random_engine& rng, const wall_frame& w, const std::vector<wall_item>& items,
-                         int wall_mat, int skirting_mat, double skirting_height) {
+inline void furnish_wall(scene& s, random_engine& rng, const wall_frame& w,
+                         const std::vector<wall_item>& items, int wall_mat, int skirting_mat,
+                         double skirting_height) {
   std::vector<wall_opening> openings;
   std::vector<std::array<double, 2>> gaps;
   std::vector<int> opening_ids(items.size(), 0);
   std::vector<wall_item> fitted = items;
   for (wall_item& it : fitted)  // a recess cannot be deeper than the wall allows
-    if (it.is_door) it.door.recess = std::clamp(it.door.recess, 0.0, std::max(0.0, w.thickness - it.door.leaf_thickness - 0.01));
+    if (it.is_door)
+      it.door.recess = std::clamp(it.door.recess, 0.0,
+                                  std::max(0.0, w.thickness - it.door.leaf_thickness - 0.01));
   for (std::size_t i = 0; i < fitted.size(); ++i) {
     const wall_item& it = fitted[i];
     if (it.is_door) {
@@ -160,7 +171,8 @@ inline void furnish_wall(scene& s, random_engine& rng, const wall_frame& w, cons
       const double cw = it.door.has_frame ? it.door.casing_width : 0.0;
       gaps.push_back({o.u0 - cw, o.u1 + cw});
     } else if (it.kind == distractor_kind::window || it.kind == distractor_kind::bricked_doorway) {
-      const wall_opening o = distractor_opening(s, it.kind, it.u, it.width, it.height, it.bottom, rng.uniform(0.02, 0.06));
+      const wall_opening o = distractor_opening(s, it.kind, it.u, it.width, it.height, it.bottom,
+                                                rng.uniform(0.02, 0.06));
       opening_ids[i] = o.instance;
       openings.push_back(o);
       if (it.bottom < skirting_height) gaps.push_back({o.u0, o.u1});
@@ -174,7 +186,8 @@ inline void furnish_wall(scene& s, random_engine& rng, const wall_frame& w, cons
     if (it.is_door)
       add_door(s, w, it.door, it.u);
     else
-      add_distractor(s, w, it.kind, it.u, it.width, it.height, it.bottom, three(rng), opening_ids[i]);
+      add_distractor(s, w, it.kind, it.u, it.width, it.height, it.bottom, three(rng),
+                     opening_ids[i]);
   }
   if (skirting_height > 0) add_skirting(s, w, skirting_height, 0.015, skirting_mat, gaps);
 }
@@ -225,17 +238,20 @@ inline dressing dress(scene& s, random_engine& rng) {
   dressing d;
   const colour wc = jitter(rng, pick(rng, wall_palette()), 0.03);
   d.wall = s.add_material({wc, finish::matte, rng.uniform(0.0, 0.04), 0.08});
-  d.wall2 = s.add_material({jitter(rng, pick(rng, wall_palette()), 0.05), finish::matte, 0.02, 0.1});
-  d.floor = s.add_material({jitter(rng, colour{0.45, 0.42, 0.38}, 0.1), finish::glossy, rng.uniform(0.05, 0.2), 0.15});
+  d.wall2 =
+      s.add_material({jitter(rng, pick(rng, wall_palette()), 0.05), finish::matte, 0.02, 0.1});
+  d.floor = s.add_material(
+      {jitter(rng, colour{0.45, 0.42, 0.38}, 0.1), finish::glossy, rng.uniform(0.05, 0.2), 0.15});
   d.ceiling = s.add_material({{0.93, 0.93, 0.92}, finish::matte, 0.0, 0.1});
-  d.skirting = s.add_material({jitter(rng, colour{0.3, 0.28, 0.26}, 0.08), finish::glossy, 0.0, 0.1});
+  d.skirting =
+      s.add_material({jitter(rng, colour{0.3, 0.28, 0.26}, 0.08), finish::glossy, 0.0, 0.1});
   d.skirting_height = rng.uniform(0.06, 0.1);
   return d;
 }
 
 /// Place items along a wall of length L from `start`, spaced by random gaps; returns the items.
-inline std::vector<wall_item> populate(random_engine& rng, double L, double start, double p_door, double p_open,
-                                       bool with_openings, double max_recess) {
+inline std::vector<wall_item> populate(random_engine& rng, double L, double start, double p_door,
+                                       double p_open, bool with_openings, double max_recess) {
   std::vector<wall_item> items;
   double u = start;
   while (true) {
@@ -270,7 +286,8 @@ inline shot corridor_lines(std::uint64_t seed, std::size_t index) {
   s.floor_reflectivity = rng.uniform(0.08, 0.3);
   s.ambient = rng.uniform(0.2, 0.3);
   const double room_depth = rng.uniform(3.0, 4.5);
-  add_floor_and_ceiling(s, -1.0, L + 1.0, -0.5 * W - room_depth - 1, 0.5 * W + room_depth + 1, H, dr.floor, dr.ceiling);
+  add_floor_and_ceiling(s, -1.0, L + 1.0, -0.5 * W - room_depth - 1, 0.5 * W + room_depth + 1, H,
+                        dr.floor, dr.ceiling);
   // side walls (left: y = +W/2, right: y = -W/2), rooms behind them, end walls
   for (int side = 0; side < 2; ++side) {
     const double y = side == 0 ? 0.5 * W : -0.5 * W;
@@ -278,16 +295,20 @@ inline shot corridor_lines(std::uint64_t seed, std::size_t index) {
     const auto items = detail::populate(rng, L, 0.5, 0.6, 0.25, false, 0.08);
     detail::furnish_wall(s, rng, w, items, dr.wall, dr.skirting, dr.skirting_height);
     const double yb = side == 0 ? 0.5 * W + t + room_depth : -0.5 * W - t - room_depth;
-    const wall_frame back = make_wall(vec3d(-1, yb, 0), vec3d(L + 1, yb, 0), vec3d(0, 0, 0), H, 0.1);
+    const wall_frame back =
+        make_wall(vec3d(-1, yb, 0), vec3d(L + 1, yb, 0), vec3d(0, 0, 0), H, 0.1);
     build_wall(s, back, {}, dr.wall2);
   }
-  const wall_frame end_wall = make_wall(vec3d(L, -0.5 * W, 0), vec3d(L, 0.5 * W, 0), vec3d(0, 0, 0), H, 0.15);
+  const wall_frame end_wall =
+      make_wall(vec3d(L, -0.5 * W, 0), vec3d(L, 0.5 * W, 0), vec3d(0, 0, 0), H, 0.15);
   detail::furnish_wall(s, rng, end_wall, {}, dr.wall2, dr.skirting, dr.skirting_height);
-  const wall_frame start_wall = make_wall(vec3d(0, -0.5 * W, 0), vec3d(0, 0.5 * W, 0), vec3d(1, 0, 0), H, 0.15);
+  const wall_frame start_wall =
+      make_wall(vec3d(0, -0.5 * W, 0), vec3d(0, 0.5 * W, 0), vec3d(1, 0, 0), H, 0.15);
   build_wall(s, start_wall, {}, dr.wall2);
   const double spacing = rng.uniform(2.5, 3.5);
-  add_light_tubes(s, vec3d(1.0, 0, H), vec3d(L - 1.0, 0, H), std::max(2, static_cast<int>((L - 2.0) / spacing)),
-                  rng.uniform(0.7, 1.0), rng.uniform(2.0, 3.0));
+  add_light_tubes(s, vec3d(1.0, 0, H), vec3d(L - 1.0, 0, H),
+                  std::max(2, static_cast<int>((L - 2.0) / spacing)), rng.uniform(0.7, 1.0),
+                  rng.uniform(2.0, 3.0));
   // camera
   const bool landscape43 = index % 2 == 0;
   sh.camera = pinhole_camerad::from_hfov(640, landscape43 ? 480 : 320, deg2rad(60.0));
@@ -323,7 +344,8 @@ inline shot open_doors_rgbd(std::uint64_t seed, std::size_t index) {
   s.floor_reflectivity = rng.uniform(0.0, 0.1);
   add_floor_and_ceiling(s, -L, 2 * L, -2.0, D + 6.0, H, dr.floor, dr.ceiling);
   // the wall facing the camera, at y = D, front towards -y; a room behind it
-  const wall_frame w = make_wall(vec3d(0, D, 0), vec3d(L, D, 0), vec3d(0, 0, 0), H, rng.uniform(0.12, 0.2));
+  const wall_frame w =
+      make_wall(vec3d(0, D, 0), vec3d(L, D, 0), vec3d(0, 0, 0), H, rng.uniform(0.12, 0.2));
   std::vector<detail::wall_item> items;
   const int n_doors = rng.uniform01() < 0.5 ? 1 : 2;
   double u = rng.uniform(0.8, 1.5);
@@ -333,7 +355,8 @@ inline shot open_doors_rgbd(std::uint64_t seed, std::size_t index) {
     if (door) {
       it.door = detail::random_door(rng, 0.85, 0.06);
       if (rng.uniform01() < 0.15) it.door.has_leaf = false;  // an empty doorway
-      if (it.door.has_leaf && it.door.angle == 0.0 && rng.uniform01() < 0.5) it.door.angle = deg2rad(rng.uniform(20.0, 90.0));
+      if (it.door.has_leaf && it.door.angle == 0.0 && rng.uniform01() < 0.5)
+        it.door.angle = deg2rad(rng.uniform(20.0, 90.0));
     } else {
       it = detail::random_distractor(rng, true);
       if (rng.uniform01() < 0.6) {
@@ -357,10 +380,12 @@ inline shot open_doors_rgbd(std::uint64_t seed, std::size_t index) {
     items = rev;
   }
   detail::furnish_wall(s, rng, w, items, dr.wall, dr.skirting, dr.skirting_height);
-  const wall_frame back = make_wall(vec3d(-L, D + 4.0, 0), vec3d(2 * L, D + 4.0, 0), vec3d(0, 0, 0), H, 0.1);
+  const wall_frame back =
+      make_wall(vec3d(-L, D + 4.0, 0), vec3d(2 * L, D + 4.0, 0), vec3d(0, 0, 0), H, 0.1);
   build_wall(s, back, {}, dr.wall2);
   // a cupboard in the room behind, visible through open doors
-  add_furniture(s, make_wall(vec3d(-L, D + 3.9, 0), vec3d(2 * L, D + 3.9, 0), vec3d(0, 0, 0), H, 0.01),
+  add_furniture(s,
+                make_wall(vec3d(-L, D + 3.9, 0), vec3d(2 * L, D + 3.9, 0), vec3d(0, 0, 0), H, 0.01),
                 furniture_kind::wardrobe, L + rng.uniform(0.0, 2.0), 0, 0, detail::three(rng));
   add_light_tubes(s, vec3d(1, 0.5 * D, H), vec3d(L - 1, 0.5 * D, H), 3, 0.8, 2.5);
   add_light_tubes(s, vec3d(1, D + 2, H), vec3d(L - 1, D + 2, H), 2, 0.8, 2.5, false);
@@ -368,11 +393,13 @@ inline shot open_doors_rgbd(std::uint64_t seed, std::size_t index) {
   sh.camera = landscape ? pinhole_camerad::from_hfov(600, 400, deg2rad(65.0))
                         : pinhole_camerad::from_hfov(400, 600, deg2rad(48.0));
   // look at one of the doors
-  const double target_u = items.empty() ? 0.5 * L : items[static_cast<std::size_t>(rng.uniform_index(items.size()))].u;
+  const double target_u =
+      items.empty() ? 0.5 * L : items[static_cast<std::size_t>(rng.uniform_index(items.size()))].u;
   const vec3d target = w.at(target_u, 0, rng.uniform(1.0, 1.4));
   const double dist = rng.uniform(2.0, std::max(2.1, D - 0.5));
   const double az = deg2rad(rng.uniform(-30.0, 30.0));
-  const vec3d eye = target + dist * (std::cos(az) * w.n + std::sin(az) * w.u) + vec3d(0, 0, rng.uniform(-0.3, 0.4));
+  const vec3d eye = target + dist * (std::cos(az) * w.n + std::sin(az) * w.u) +
+                    vec3d(0, 0, rng.uniform(-0.3, 0.4));
   sh.T_world_camera = look_at(eye, target);
   sh.sensor = sensors::monocular();
   sh.effects.blur_sigma = 0.8;
@@ -388,23 +415,84 @@ inline door_spec door_leaf_3d_type(int k) {
   DOORGEOM_CHECK(k >= 0 && k < 12, "door_leaf_3d_type: k must be in [0, 12)");
   door_spec d;
   d.angle = 0;
-  const colour wood{0.55, 0.38, 0.22}, white{0.93, 0.93, 0.9}, grey{0.55, 0.56, 0.57}, dark{0.35, 0.22, 0.12};
+  const colour wood{0.55, 0.38, 0.22}, white{0.93, 0.93, 0.9}, grey{0.55, 0.56, 0.57},
+      dark{0.35, 0.22, 0.12};
   switch (k) {
-    case 0: d.leaf_width = 0.86; d.leaf_material.albedo = wood; d.recess = 0.02; break;
-    case 1: d.leaf_width = 0.985; d.leaf_material.albedo = white; d.recess = 0.0; break;
-    case 2: d.leaf_width = 0.735; d.leaf_material.albedo = grey; d.handle = handle_kind::knob; d.recess = 0.03; break;
-    case 3: d.leaf_width = 0.86; d.leaf_height = 2.11; d.leaf_material.albedo = dark; d.glass = true; d.recess = 0.02; break;
+    case 0:
+      d.leaf_width = 0.86;
+      d.leaf_material.albedo = wood;
+      d.recess = 0.02;
+      break;
+    case 1:
+      d.leaf_width = 0.985;
+      d.leaf_material.albedo = white;
+      d.recess = 0.0;
+      break;
+    case 2:
+      d.leaf_width = 0.735;
+      d.leaf_material.albedo = grey;
+      d.handle = handle_kind::knob;
+      d.recess = 0.03;
+      break;
+    case 3:
+      d.leaf_width = 0.86;
+      d.leaf_height = 2.11;
+      d.leaf_material.albedo = dark;
+      d.glass = true;
+      d.recess = 0.02;
+      break;
     case 4:  // flat steel sheet leaf: the frame barely stands out (Fig. 9a)
-      d.leaf_width = 1.11; d.leaf_height = 2.11; d.leaf_material = {{0.6, 0.62, 0.64}, finish::glossy, 0.0, 0.05};
-      d.recess = 0.003; d.casing_depth = 0.003; break;
-    case 5: d.leaf_width = 0.86; d.leaf_material.albedo = white; d.handle = handle_kind::knob; d.recess = 0.05; break;
-    case 6: d.leaf_width = 0.985; d.leaf_height = 2.11; d.leaf_material.albedo = {0.25, 0.4, 0.3}; d.recess = 0.1; break;
-    case 7: d.leaf_width = 0.61; d.leaf_material.albedo = {0.7, 0.55, 0.38}; d.handle = handle_kind::knob; d.recess = 0.015; break;
+      d.leaf_width = 1.11;
+      d.leaf_height = 2.11;
+      d.leaf_material = {{0.6, 0.62, 0.64}, finish::glossy, 0.0, 0.05};
+      d.recess = 0.003;
+      d.casing_depth = 0.003;
+      break;
+    case 5:
+      d.leaf_width = 0.86;
+      d.leaf_material.albedo = white;
+      d.handle = handle_kind::knob;
+      d.recess = 0.05;
+      break;
+    case 6:
+      d.leaf_width = 0.985;
+      d.leaf_height = 2.11;
+      d.leaf_material.albedo = {0.25, 0.4, 0.3};
+      d.recess = 0.1;
+      break;
+    case 7:
+      d.leaf_width = 0.61;
+      d.leaf_material.albedo = {0.7, 0.55, 0.38};
+      d.handle = handle_kind::knob;
+      d.recess = 0.015;
+      break;
     case 8:  // large glass element that splits the leaf (Fig. 9b)
-      d.leaf_width = 0.86; d.leaf_material.albedo = wood; d.glass = true; d.glass_rect = {0.3, 0.15, 0.7, 0.9}; d.recess = 0.02; break;
-    case 9: d.leaf_width = 0.735; d.leaf_height = 2.11; d.leaf_material.albedo = {0.3, 0.35, 0.55}; d.recess = 0.15; break;
-    case 10: d.leaf_width = 0.86; d.leaf_material.albedo = grey; d.hinge = hinge_side::right; d.has_frame = false; d.recess = 0.04; break;
-    default: d.leaf_width = 0.985; d.leaf_material.albedo = wood; d.handle = handle_kind::knob; d.hinge = hinge_side::right; d.recess = 0.04; break;
+      d.leaf_width = 0.86;
+      d.leaf_material.albedo = wood;
+      d.glass = true;
+      d.glass_rect = {0.3, 0.15, 0.7, 0.9};
+      d.recess = 0.02;
+      break;
+    case 9:
+      d.leaf_width = 0.735;
+      d.leaf_height = 2.11;
+      d.leaf_material.albedo = {0.3, 0.35, 0.55};
+      d.recess = 0.15;
+      break;
+    case 10:
+      d.leaf_width = 0.86;
+      d.leaf_material.albedo = grey;
+      d.hinge = hinge_side::right;
+      d.has_frame = false;
+      d.recess = 0.04;
+      break;
+    default:
+      d.leaf_width = 0.985;
+      d.leaf_material.albedo = wood;
+      d.handle = handle_kind::knob;
+      d.hinge = hinge_side::right;
+      d.recess = 0.04;
+      break;
   }
   return d;
 }
@@ -420,8 +508,8 @@ inline door_spec door_leaf_3d_type(int k) {
 /// and looks at the door centre horizontally.
 inline shot door_leaf_3d(std::uint64_t seed, std::size_t index) {
   const std::size_t c = index % 105, recording = index / 105;
-  random_engine rng(detail::mix_seed(seed, c, 3));           // the scene: same for all recordings
-  random_engine jit(detail::mix_seed(seed, index, 33));      // per-recording pose jitter
+  random_engine rng(detail::mix_seed(seed, c, 3));       // the scene: same for all recordings
+  random_engine jit(detail::mix_seed(seed, index, 33));  // per-recording pose jitter
   shot sh = detail::new_shot("door_leaf_3d", seed, index, 103, static_cast<int>(recording));
   scene& s = sh.world;
   const bool positive = c < 84;
@@ -431,7 +519,8 @@ inline shot door_leaf_3d(std::uint64_t seed, std::size_t index) {
   const double H = 2.7, L = 7.0, t = 0.2;
   const detail::dressing dr = detail::dress(s, rng);
   add_floor_and_ceiling(s, -4, L + 4, -4, 6, H, dr.floor, dr.ceiling);
-  const wall_frame w = make_wall(vec3d(0, 0, 0), vec3d(L, 0, 0), vec3d(0, -1, 0), H, t);  // front towards -y
+  const wall_frame w =
+      make_wall(vec3d(0, 0, 0), vec3d(L, 0, 0), vec3d(0, -1, 0), H, t);  // front towards -y
   std::vector<detail::wall_item> items;
   detail::wall_item it;
   it.u = 0.5 * L;
@@ -453,13 +542,15 @@ inline shot door_leaf_3d(std::uint64_t seed, std::size_t index) {
     } else {
       detail::furnish_wall(s, rng, w, {}, dr.wall, dr.skirting, dr.skirting_height);
       if (neg == 1)
-        add_distractor(s, w, distractor_kind::stacked_boxes, 0.5 * L, rng.uniform(0.5, 0.7), rng.uniform(1.2, 1.7), 0,
-                       detail::three(rng));
+        add_distractor(s, w, distractor_kind::stacked_boxes, 0.5 * L, rng.uniform(0.5, 0.7),
+                       rng.uniform(1.2, 1.7), 0, detail::three(rng));
       else
-        add_distractor(s, w, distractor_kind::standing_banner, 0.5 * L, 0.85, 1.95, 0.08, detail::three(rng));
+        add_distractor(s, w, distractor_kind::standing_banner, 0.5 * L, 0.85, 1.95, 0.08,
+                       detail::three(rng));
     }
   }
-  const wall_frame back = make_wall(vec3d(-4, 4.0, 0), vec3d(L + 4, 4.0, 0), vec3d(0, 0, 0), H, 0.1);
+  const wall_frame back =
+      make_wall(vec3d(-4, 4.0, 0), vec3d(L + 4, 4.0, 0), vec3d(0, 0, 0), H, 0.1);
   build_wall(s, back, {}, dr.wall2);
   add_light_tubes(s, vec3d(1.5, -1.5, H), vec3d(L - 1.5, -1.5, H), 2, 0.9, 2.5);
   add_light_tubes(s, vec3d(2, 2.0, H), vec3d(L - 2, 2.0, H), 2, 0.6, 2.0, false);
@@ -487,7 +578,8 @@ inline constexpr std::size_t approach_frames = 20;       ///< frames per approac
 inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
   const std::size_t sweep = index / hallway_sweep_frames, k = index % hallway_sweep_frames;
   random_engine rng(detail::mix_seed(seed, sweep, 4));
-  shot sh = detail::new_shot("hallway_sweep", seed, index, 104, static_cast<int>(sweep), static_cast<int>(k));
+  shot sh = detail::new_shot("hallway_sweep", seed, index, 104, static_cast<int>(sweep),
+                             static_cast<int>(k));
   scene& s = sh.world;
   const double L = 8.0, H = 2.7, W = rng.uniform(1.6, 2.2);
   const detail::dressing dr = detail::dress(s, rng);
@@ -506,12 +598,16 @@ inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
     if (u > o.u0 - 0.2 && u < o.u1 + 0.2) continue;
     const double sz = 0.15, z = rng.uniform(0.95, 1.25);
     const int black = s.add_material({{0.05, 0.05, 0.05}, finish::matte, 0.0, 0.05});
-    const int colourful = s.add_material({{rng.uniform(0.2, 1.0), rng.uniform(0.2, 1.0), rng.uniform(0.0, 0.4)}, finish::matte, 0.0, 0.05});
+    const int colourful =
+        s.add_material({{rng.uniform(0.2, 1.0), rng.uniform(0.2, 1.0), rng.uniform(0.0, 0.4)},
+                        finish::matte,
+                        0.0,
+                        0.05});
     const int id = s.new_instance();
-    add_wall_panel(s, w, u - 0.5 * sz, u + 0.5 * sz, z - 0.5 * sz, z + 0.5 * sz, 0, 0.001, black, surface_class::distractor, id,
-                   edge_kind::distractor);
-    add_wall_panel(s, w, u - 0.25 * sz, u + 0.15 * sz, z - 0.2 * sz, z + 0.25 * sz, 0.001, 0.001, colourful,
+    add_wall_panel(s, w, u - 0.5 * sz, u + 0.5 * sz, z - 0.5 * sz, z + 0.5 * sz, 0, 0.001, black,
                    surface_class::distractor, id, edge_kind::distractor);
+    add_wall_panel(s, w, u - 0.25 * sz, u + 0.15 * sz, z - 0.2 * sz, z + 0.25 * sz, 0.001, 0.001,
+                   colourful, surface_class::distractor, id, edge_kind::distractor);
     distractor_model dm;
     dm.instance = id;
     dm.kind = distractor_kind::poster;
@@ -519,9 +615,11 @@ inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
                   w.at(u + 0.5 * sz, 0.001, z + 0.5 * sz), w.at(u - 0.5 * sz, 0.001, z + 0.5 * sz)};
     s.distractors.push_back(dm);
   }
-  const wall_frame opposite = make_wall(vec3d(-2, -W, 0), vec3d(L + 2, -W, 0), vec3d(0, 0, 0), H, 0.15);
+  const wall_frame opposite =
+      make_wall(vec3d(-2, -W, 0), vec3d(L + 2, -W, 0), vec3d(0, 0, 0), H, 0.15);
   build_wall(s, opposite, {}, dr.wall2);
-  const wall_frame back = make_wall(vec3d(-2, 4.0, 0), vec3d(L + 2, 4.0, 0), vec3d(0, 0, 0), H, 0.1);
+  const wall_frame back =
+      make_wall(vec3d(-2, 4.0, 0), vec3d(L + 2, 4.0, 0), vec3d(0, 0, 0), H, 0.1);
   build_wall(s, back, {}, dr.wall2);
   add_light_tubes(s, vec3d(0.5, -0.5 * W, H), vec3d(L - 0.5, -0.5 * W, H), 4, 0.9, 2.5);
   sh.camera = pinhole_camerad::from_hfov(640, 480, deg2rad(60.0));
@@ -543,7 +641,8 @@ inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
 inline shot demonstration(std::uint64_t seed, std::size_t index) {
   const std::size_t seq = index / demonstration_frames, k = index % demonstration_frames;
   random_engine rng(detail::mix_seed(seed, seq, 5));
-  shot sh = detail::new_shot("demonstration", seed, index, 105, static_cast<int>(seq), static_cast<int>(k));
+  shot sh = detail::new_shot("demonstration", seed, index, 105, static_cast<int>(seq),
+                             static_cast<int>(k));
   scene& s = sh.world;
   const double H = 2.6, L = 5.0;
   const detail::dressing dr = detail::dress(s, rng);
@@ -566,21 +665,23 @@ inline shot demonstration(std::uint64_t seed, std::size_t index) {
     dist = rng.uniform(2.4, 2.9);
   } else {
     detail::furnish_wall(s, rng, w, {}, dr.wall, dr.skirting, dr.skirting_height);
-    const furniture_kind kinds[5] = {furniture_kind::kitchen_cabinet, furniture_kind::kitchen_cabinet,
-                                     furniture_kind::kitchen_cabinet, furniture_kind::nightstand,
-                                     furniture_kind::wardrobe};
+    const furniture_kind kinds[5] = {
+        furniture_kind::kitchen_cabinet, furniture_kind::kitchen_cabinet,
+        furniture_kind::kitchen_cabinet, furniture_kind::nightstand, furniture_kind::wardrobe};
     const furniture_kind kind = kinds[object];
     const bool drawer = object == 2;
     const double angle = drawer ? 0.0 : ease * deg2rad(rng.uniform(75.0, 95.0));
     const double ext = drawer ? ease * rng.uniform(0.3, 0.4) : 0.0;
     const int moving = drawer ? 2 : 0;  // cabinet: doors 0, 1 then the drawer; others: door 0
     add_furniture(s, w, kind, 0.5 * L, angle, ext, detail::three(rng), moving);
-    const double hgt = kind == furniture_kind::wardrobe ? 1.0 : (kind == furniture_kind::nightstand ? 0.3 : 0.5);
+    const double hgt =
+        kind == furniture_kind::wardrobe ? 1.0 : (kind == furniture_kind::nightstand ? 0.3 : 0.5);
     target = w.at(0.5 * L, 0.4, hgt);
     dist = kind == furniture_kind::wardrobe ? rng.uniform(2.3, 2.8) : rng.uniform(1.5, 2.0);
   }
   add_light_tubes(s, vec3d(1, -1.5, H), vec3d(L - 1, -1.5, H), 2, 0.9, 2.5);
-  const wall_frame back = make_wall(vec3d(-3, 4.0, 0), vec3d(L + 3, 4.0, 0), vec3d(0, 0, 0), H, 0.1);
+  const wall_frame back =
+      make_wall(vec3d(-3, 4.0, 0), vec3d(L + 3, 4.0, 0), vec3d(0, 0, 0), H, 0.1);
   build_wall(s, back, {}, dr.wall2);
   sh.camera = pinhole_camerad();
   const double az = deg2rad(rng.uniform(-25.0, 25.0));
@@ -593,13 +694,15 @@ inline shot demonstration(std::uint64_t seed, std::size_t index) {
   return sh;
 }
 
-/// A robot driving towards a door: 20 frames from 3-4 m (diagonally) to 0.8 m in front of it, lens at
-/// 0.74 m, heading at the door with a small wobble; structured-light depth. index = run * 20 + frame.
+/// A robot driving towards a door: 20 frames from 3-4 m (diagonally) to 0.8 m in front of it, lens
+/// at 0.74 m, heading at the door with a small wobble; structured-light depth. index = run * 20 +
+/// frame.
 inline shot approach(std::uint64_t seed, std::size_t index) {
   const std::size_t run = index / approach_frames, k = index % approach_frames;
   random_engine rng(detail::mix_seed(seed, run, 6));
   random_engine wob(detail::mix_seed(seed, index, 66));
-  shot sh = detail::new_shot("approach", seed, index, 106, static_cast<int>(run), static_cast<int>(k));
+  shot sh =
+      detail::new_shot("approach", seed, index, 106, static_cast<int>(run), static_cast<int>(k));
   scene& s = sh.world;
   const double L = 10.0, H = rng.uniform(2.6, 2.9), W = rng.uniform(1.8, 2.4);
   const detail::dressing dr = detail::dress(s, rng);
@@ -616,9 +719,11 @@ inline shot approach(std::uint64_t seed, std::size_t index) {
   for (const auto& it : items)
     if (std::abs(it.u - 0.5 * L) > half + 0.5 * detail::item_width(it)) kept.push_back(it);
   detail::furnish_wall(s, rng, w, kept, dr.wall, dr.skirting, dr.skirting_height);
-  const wall_frame opposite = make_wall(vec3d(-1, -W, 0), vec3d(L + 1, -W, 0), vec3d(0, 0, 0), H, 0.15);
+  const wall_frame opposite =
+      make_wall(vec3d(-1, -W, 0), vec3d(L + 1, -W, 0), vec3d(0, 0, 0), H, 0.15);
   build_wall(s, opposite, {}, dr.wall2);
-  const wall_frame back = make_wall(vec3d(-1, 4.0, 0), vec3d(L + 1, 4.0, 0), vec3d(0, 0, 0), H, 0.1);
+  const wall_frame back =
+      make_wall(vec3d(-1, 4.0, 0), vec3d(L + 1, 4.0, 0), vec3d(0, 0, 0), H, 0.1);
   build_wall(s, back, {}, dr.wall2);
   add_light_tubes(s, vec3d(1, -0.5 * W, H), vec3d(L - 1, -0.5 * W, H), 3, 0.9, 2.5);
   sh.camera = pinhole_camerad();
@@ -632,8 +737,9 @@ inline shot approach(std::uint64_t seed, std::size_t index) {
   pos.z() = 0.74;
   const vec3d look = door_c + vec3d(0, 0, 0.74) + (1.0 - f) * 0.3 * side * w.u;
   const vec3d dir = look - pos;
-  sh.T_world_camera = camera_pose(pos, std::atan2(dir.y(), dir.x()) + deg2rad(wob.uniform(-2.0, 2.0)),
-                                  deg2rad(wob.uniform(-1.0, 1.0)));
+  sh.T_world_camera =
+      camera_pose(pos, std::atan2(dir.y(), dir.x()) + deg2rad(wob.uniform(-2.0, 2.0)),
+                  deg2rad(wob.uniform(-1.0, 1.0)));
   sh.sensor = sensors::structured_light();
   sh.effects.blur_sigma = 0.6;
   sh.effects.noise_sigma = 2.0;

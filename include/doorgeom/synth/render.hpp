@@ -56,26 +56,27 @@ static_assert(sizeof(rgb8) == 3, "rgb8 must be 3 bytes");
 
 /// Image formation effects applied after shading.
 struct image_effects {
-  double exposure = 1.0;       ///< 8-bit value = 255 * exposure * radiance
-  double blur_sigma = 0.0;     ///< Gaussian blur, px
-  double noise_sigma = 0.0;    ///< additive Gaussian noise, 8-bit levels
-  double vignetting = 0.0;     ///< relative brightness loss at the image corners
+  double exposure = 1.0;     ///< 8-bit value = 255 * exposure * radiance
+  double blur_sigma = 0.0;   ///< Gaussian blur, px
+  double noise_sigma = 0.0;  ///< additive Gaussian noise, 8-bit levels
+  double vignetting = 0.0;   ///< relative brightness loss at the image corners
 };
 
 /// Everything needed to render one frame: a scene, a camera and its pose, a sensor, effects.
 /// Presets return these; edit any field before rendering.
 struct shot {
-  std::string preset;                                ///< preset name ("" for hand-made shots)
-  std::uint64_t seed = 0;                            ///< preset seed
-  std::size_t index = 0;                             ///< preset index
-  int sequence = -1;                                 ///< sequence number, -1 for single frames
-  int frame_in_sequence = -1;                        ///< frame number in the sequence
-  scene world;                                       ///< the scene
-  pinhole_camerad camera;                            ///< colour camera intrinsics
-  isometry3d T_world_camera = isometry3d::Identity();///< colour camera pose (x right, y down, z forward)
-  sensor_model sensor;                               ///< depth sensor
-  image_effects effects;                             ///< image formation
-  std::uint64_t noise_seed = 0;                      ///< seed of image noise and sensor noise
+  std::string preset;          ///< preset name ("" for hand-made shots)
+  std::uint64_t seed = 0;      ///< preset seed
+  std::size_t index = 0;       ///< preset index
+  int sequence = -1;           ///< sequence number, -1 for single frames
+  int frame_in_sequence = -1;  ///< frame number in the sequence
+  scene world;                 ///< the scene
+  pinhole_camerad camera;      ///< colour camera intrinsics
+  isometry3d T_world_camera =
+      isometry3d::Identity();    ///< colour camera pose (x right, y down, z forward)
+  sensor_model sensor;           ///< depth sensor
+  image_effects effects;         ///< image formation
+  std::uint64_t noise_seed = 0;  ///< seed of image noise and sensor noise
 };
 
 /// The same shot with the colour camera's resolution scaled by `factor` (same field of view):
@@ -94,21 +95,22 @@ inline shot scaled(shot sh, double factor) {
 
 /// What to compute.
 struct render_options {
-  bool images = true;         ///< rgb and gray
-  bool depth = true;          ///< depth and cloud
-  bool labels = true;         ///< class and instance images
-  bool segments = true;       ///< ground-truth line segments
-  bool noise_free = false;    ///< skip image blur/noise/vignetting and sensor noise/dropouts
+  bool images = true;               ///< rgb and gray
+  bool depth = true;                ///< depth and cloud
+  bool labels = true;               ///< class and instance images
+  bool segments = true;             ///< ground-truth line segments
+  bool noise_free = false;          ///< skip image blur/noise/vignetting and sensor noise/dropouts
   double min_segment_length = 5.0;  ///< shortest ground-truth segment kept, px
 };
 
 /// A ground-truth line segment: the visible part of a feature edge in the image.
 struct segment_truth {
-  segment<double> seg;          ///< endpoints, px
+  segment<double> seg;  ///< endpoints, px
   edge_kind kind = edge_kind::door_leaf;
-  int instance = 0;             ///< object (0 = scenery)
+  int instance = 0;                 ///< object (0 = scenery)
   double depth_a = 0, depth_b = 0;  ///< z of the endpoints, m
-  double contrast = 0;          ///< mean |intensity step| across the segment in the noise-free gray image, 8-bit levels
+  double contrast =
+      0;  ///< mean |intensity step| across the segment in the noise-free gray image, 8-bit levels
 };
 
 /// A door as seen in one frame (camera frame, pixels).
@@ -119,23 +121,24 @@ struct door_truth {
   handle_kind handle = handle_kind::none;
   hinge_side hinge = hinge_side::left;
   int opens_towards = -1;
-  bool open = false;            ///< angle > 1 degree
-  double angle = 0;             ///< theta >= 0, rad
-  double signed_angle = 0;      ///< rotation about the world's +z from closed, rad
-  polygon<double> doorway_px;   ///< clear opening (near-plane clipped, not image clipped)
-  polygon<double> frame_px;     ///< outer frame outline
-  polygon<double> leaf_px;      ///< leaf front face
+  bool open = false;                      ///< angle > 1 degree
+  double angle = 0;                       ///< theta >= 0, rad
+  double signed_angle = 0;                ///< rotation about the world's +z from closed, rad
+  polygon<double> doorway_px;             ///< clear opening (near-plane clipped, not image clipped)
+  polygon<double> frame_px;               ///< outer frame outline
+  polygon<double> leaf_px;                ///< leaf front face
   std::array<vec3d, 4> doorway_camera{};  ///< clear opening corners (bl, br, tr, tl), camera frame
-  isometry3d T_camera_leaf = isometry3d::Identity();  ///< leaf box: x = normal, y = width, z = height
-  vec3d leaf_size = vec3d::Zero();        ///< (thickness, width, height)
-  vec3d axis_point = vec3d::Zero();       ///< hinge axis point (floor level), camera frame
-  vec3d axis_direction = vec3d::Zero();   ///< hinge axis direction (world up), camera frame
+  isometry3d T_camera_leaf =
+      isometry3d::Identity();            ///< leaf box: x = normal, y = width, z = height
+  vec3d leaf_size = vec3d::Zero();       ///< (thickness, width, height)
+  vec3d axis_point = vec3d::Zero();      ///< hinge axis point (floor level), camera frame
+  vec3d axis_direction = vec3d::Zero();  ///< hinge axis direction (world up), camera frame
   bool has_handle = false;
   isometry3d T_camera_handle = isometry3d::Identity();
   vec3d handle_size = vec3d::Zero();
   std::array<double, 4> handle_bbox_px{{0, 0, 0, 0}};  ///< x0 y0 x1 y1 of the projected handle box
-  std::size_t leaf_pixels = 0;            ///< pixels labelled door_leaf/glass/handle of this door
-  std::size_t frame_pixels = 0;           ///< pixels labelled door_frame of this door
+  std::size_t leaf_pixels = 0;   ///< pixels labelled door_leaf/glass/handle of this door
+  std::size_t frame_pixels = 0;  ///< pixels labelled door_frame of this door
 };
 
 struct distractor_truth {
@@ -178,17 +181,17 @@ struct frame_truth {
 
 /// A rendered frame.
 struct frame {
-  pinhole_camerad camera;                        ///< colour camera
+  pinhole_camerad camera;  ///< colour camera
   isometry3d T_world_camera = isometry3d::Identity();
-  image<rgb8> rgb;                               ///< colour image
-  image<std::uint8_t> gray;                      ///< BT.601 luminance of the same image
-  pinhole_camerad depth_camera;                  ///< camera of `depth` (the colour camera unless tof)
+  image<rgb8> rgb;               ///< colour image
+  image<std::uint8_t> gray;      ///< BT.601 luminance of the same image
+  pinhole_camerad depth_camera;  ///< camera of `depth` (the colour camera unless tof)
   isometry3d T_camera_depth = isometry3d::Identity();  ///< depth camera in the colour camera frame
-  image<float> depth;                            ///< z in metres, NaN = no measurement
-  point_cloud cloud;                             ///< organized, depth camera frame, NaN = missing
-  image<std::uint8_t> label;                     ///< surface_class per pixel (colour camera)
-  image<std::uint16_t> instance;                 ///< object id per pixel (colour camera)
-  image<float> exact_depth;                      ///< exact z per colour pixel (before the sensor model)
+  image<float> depth;                                  ///< z in metres, NaN = no measurement
+  point_cloud cloud;              ///< organized, depth camera frame, NaN = missing
+  image<std::uint8_t> label;      ///< surface_class per pixel (colour camera)
+  image<std::uint16_t> instance;  ///< object id per pixel (colour camera)
+  image<float> exact_depth;       ///< exact z per colour pixel (before the sensor model)
   frame_truth truth;
 };
 
@@ -197,15 +200,15 @@ namespace detail {
 /// A box prepared for casting rays from one camera centre: the camera centre and the rotation
 /// into box coordinates.
 struct cast_box {
-  mat3d R_box_camera;       ///< camera-frame vectors to box coordinates
-  vec3d origin_box;         ///< camera centre in box coordinates
+  mat3d R_box_camera;  ///< camera-frame vectors to box coordinates
+  vec3d origin_box;    ///< camera centre in box coordinates
   vec3d half;
-  int index = 0;            ///< index into scene::boxes
-  bool mirrored = false;    ///< mirror image below the floor (reflections)
+  int index = 0;          ///< index into scene::boxes
+  bool mirrored = false;  ///< mirror image below the floor (reflections)
   // the same as plain arrays for the inner loop (fast also in unoptimised builds)
-  double r[9] = {};         ///< R_box_camera, row-major
-  double o[3] = {};         ///< origin_box
-  double h[3] = {};         ///< half
+  double r[9] = {};  ///< R_box_camera, row-major
+  double o[3] = {};  ///< origin_box
+  double h[3] = {};  ///< half
   void pack() {
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) r[3 * i + j] = R_box_camera(i, j);
@@ -223,9 +226,10 @@ struct hit {
 };
 
 /// Slab test of the ray t * d (camera frame, d.z() = 1) against a box for t in (t_min, best.t).
-inline bool intersect(const cast_box& b, const double* d, double t_min, double t_max, double& t_hit, int& axis,
-                      int& sign) noexcept {
-  const double db[3] = {b.r[0] * d[0] + b.r[1] * d[1] + b.r[2] * d[2], b.r[3] * d[0] + b.r[4] * d[1] + b.r[5] * d[2],
+inline bool intersect(const cast_box& b, const double* d, double t_min, double t_max, double& t_hit,
+                      int& axis, int& sign) noexcept {
+  const double db[3] = {b.r[0] * d[0] + b.r[1] * d[1] + b.r[2] * d[2],
+                        b.r[3] * d[0] + b.r[4] * d[1] + b.r[5] * d[2],
                         b.r[6] * d[0] + b.r[7] * d[1] + b.r[8] * d[2]};
   double t0 = t_min, t1 = t_max;
   int ax = -1, sg = 0;
@@ -294,7 +298,7 @@ struct view {
   bool screen_rect(const cast_box& b, double& x0, double& y0, double& x1, double& y1) const {
     const double near_z = 1e-4;
     const mat3d R = b.R_box_camera.transpose();  // box -> camera
-    const vec3d c = -(R * b.origin_box);          // box centre in camera
+    const vec3d c = -(R * b.origin_box);         // box centre in camera
     std::array<vec3d, 8> p;
     for (int k = 0; k < 8; ++k) {
       const vec3d o((k & 1) ? b.half.x() : -b.half.x(), (k & 2) ? b.half.y() : -b.half.y(),
@@ -305,7 +309,8 @@ struct view {
     x1 = y1 = -std::numeric_limits<double>::infinity();
     bool any = false;
     auto take = [&](const vec3d& q) {
-      const double u = camera.fx * q.x() / q.z() + camera.cx, v = camera.fy * q.y() / q.z() + camera.cy;
+      const double u = camera.fx * q.x() / q.z() + camera.cx,
+                   v = camera.fy * q.y() / q.z() + camera.cy;
       x0 = std::min(x0, u);
       x1 = std::max(x1, u);
       y0 = std::min(y0, v);
@@ -336,7 +341,8 @@ struct view {
     if (with_mirror) add_items(s, true);
     tiles_x = (cam.width + tile - 1) / tile;
     tiles_y = (cam.height + tile - 1) / tile;
-    const std::size_t n_tiles = static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
+    const std::size_t n_tiles =
+        static_cast<std::size_t>(tiles_x) * static_cast<std::size_t>(tiles_y);
     std::vector<std::array<int, 4>> rects(items.size());
     std::vector<std::uint32_t> counts(n_tiles + 1, 0);
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -356,7 +362,8 @@ struct view {
       r = {tx0, ty0, tx1, ty1};
       for (int ty = ty0; ty <= ty1; ++ty)
         for (int tx = tx0; tx <= tx1; ++tx)
-          ++counts[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx)];
+          ++counts[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) +
+                   static_cast<std::size_t>(tx)];
     }
     offsets.assign(n_tiles + 1, 0);
     for (std::size_t t = 0; t < n_tiles; ++t) offsets[t + 1] = offsets[t] + counts[t];
@@ -366,8 +373,8 @@ struct view {
       const std::array<int, 4>& r = rects[i];
       for (int ty = r[1]; ty <= r[3]; ++ty)
         for (int tx = r[0]; tx <= r[2]; ++tx)
-          bins[fill[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx)]++] =
-              static_cast<std::uint32_t>(i);
+          bins[fill[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) +
+                    static_cast<std::size_t>(tx)]++] = static_cast<std::uint32_t>(i);
     }
   }
 
@@ -382,7 +389,8 @@ struct view {
     hit h;
     const int tx = std::clamp(static_cast<int>(std::floor((u + 0.5) / tile)), 0, tiles_x - 1);
     const int ty = std::clamp(static_cast<int>(std::floor((v + 0.5) / tile)), 0, tiles_y - 1);
-    const std::size_t t = static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) + static_cast<std::size_t>(tx);
+    const std::size_t t = static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x) +
+                          static_cast<std::size_t>(tx);
     const double dd[3] = {d.x(), d.y(), d.z()};
     const std::uint32_t* bin = bins.data();
     const cast_box* it = items.data();
@@ -408,8 +416,8 @@ struct view {
 /// Box-Muller and bounded to +-3.46 sigma.
 inline double fast_normal(random_engine& rng) noexcept {
   const std::uint64_t u = rng();
-  const double sum = double(u & 0xFFFFu) + double((u >> 16) & 0xFFFFu) + double((u >> 32) & 0xFFFFu) +
-                     double((u >> 48) & 0xFFFFu);
+  const double sum = double(u & 0xFFFFu) + double((u >> 16) & 0xFFFFu) +
+                     double((u >> 32) & 0xFFFFu) + double((u >> 48) & 0xFFFFu);
   return (sum / 65536.0 - 2.0) * 1.7320508075688772;
 }
 
@@ -497,7 +505,8 @@ inline colour shade_point(const scene& s, const surface_point& sp, const vec3d& 
 
 /// Near-plane clipped projection of a planar polygon given in the camera frame.
 template <std::size_t N>
-inline polygon<double> project_polygon(const pinhole_camerad& cam, const std::array<vec3d, N>& pts_camera) {
+inline polygon<double> project_polygon(const pinhole_camerad& cam,
+                                       const std::array<vec3d, N>& pts_camera) {
   const double near_z = 0.01;
   std::vector<vec3d> in(pts_camera.begin(), pts_camera.end()), out;
   for (std::size_t i = 0; i < in.size(); ++i) {
@@ -508,7 +517,8 @@ inline polygon<double> project_polygon(const pinhole_camerad& cam, const std::ar
     if (ia != ib) out.push_back(a + (near_z - a.z()) / (b.z() - a.z()) * (b - a));
   }
   polygon<double> px;
-  for (const vec3d& q : out) px.emplace_back(cam.fx * q.x() / q.z() + cam.cx, cam.fy * q.y() / q.z() + cam.cy);
+  for (const vec3d& q : out)
+    px.emplace_back(cam.fx * q.x() / q.z() + cam.cx, cam.fy * q.y() / q.z() + cam.cy);
   return px;
 }
 
@@ -522,8 +532,9 @@ inline std::array<vec3d, N> to_camera(const isometry3d& T_cw, const std::array<v
 inline std::array<vec3d, 8> box_corners(const isometry3d& T, const vec3d& size) {
   std::array<vec3d, 8> c;
   for (int k = 0; k < 8; ++k)
-    c[static_cast<std::size_t>(k)] = T * vec3d(((k & 1) ? 0.5 : -0.5) * size.x(), ((k & 2) ? 0.5 : -0.5) * size.y(),
-                                               ((k & 4) ? 0.5 : -0.5) * size.z());
+    c[static_cast<std::size_t>(k)] =
+        T * vec3d(((k & 1) ? 0.5 : -0.5) * size.x(), ((k & 2) ? 0.5 : -0.5) * size.y(),
+                  ((k & 4) ? 0.5 : -0.5) * size.z());
   return c;
 }
 
@@ -536,9 +547,11 @@ inline double bilinear(const std::vector<float>& img, int w, int h, double x, do
   const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
   const double fx = x - x0, fy = y - y0;
   auto at = [&](int xx, int yy) {
-    return double(img[static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(xx)]);
+    return double(img[static_cast<std::size_t>(yy) * static_cast<std::size_t>(w) +
+                      static_cast<std::size_t>(xx)]);
   };
-  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x1, y0)) + fy * ((1 - fx) * at(x0, y1) + fx * at(x1, y1));
+  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x1, y0)) +
+         fy * ((1 - fx) * at(x0, y1) + fx * at(x1, y1));
 }
 
 /// Visible parts of the scene's feature edges as image segments (occlusion by ray casting).
@@ -583,7 +596,8 @@ inline void visible_segments(const scene& s, const view& v, const std::vector<fl
       for (int k = 1; k <= 7; ++k) {
         const vec2d q = first_px + (double(k) / 8.0) * (last_px - first_px);
         const vec2d qa = q + 1.5 * nrm, qb = q - 1.5 * nrm;
-        acc += std::abs(bilinear(luminance, w, h, qa.x(), qa.y()) - bilinear(luminance, w, h, qb.x(), qb.y()));
+        acc += std::abs(bilinear(luminance, w, h, qa.x(), qa.y()) -
+                        bilinear(luminance, w, h, qb.x(), qb.y()));
         ++cnt;
       }
       st.contrast = acc / cnt;
@@ -633,8 +647,8 @@ inline void visible_segments(const scene& s, const view& v, const std::vector<fl
 
 /// Ray-cast the exact depth samples of a camera at a pose (`supersample` x `supersample` rays per
 /// pixel, row-major at the supersampled resolution).
-inline std::vector<depth_sample> cast_depth(const scene& s, const pinhole_camerad& cam, const isometry3d& T_world_camera,
-                                            int supersample = 1) {
+inline std::vector<depth_sample> cast_depth(const scene& s, const pinhole_camerad& cam,
+                                            const isometry3d& T_world_camera, int supersample = 1) {
   DOORGEOM_CHECK(supersample >= 1, "cast_depth: supersample must be >= 1");
   pinhole_camerad c2 = cam;
   c2.width = cam.width * supersample;
@@ -645,12 +659,14 @@ inline std::vector<depth_sample> cast_depth(const scene& s, const pinhole_camera
   c2.cy = (cam.cy + 0.5) * supersample - 0.5;
   detail::view v;
   v.build(s, c2, T_world_camera, false);
-  std::vector<depth_sample> out(static_cast<std::size_t>(c2.width) * static_cast<std::size_t>(c2.height));
+  std::vector<depth_sample> out(static_cast<std::size_t>(c2.width) *
+                                static_cast<std::size_t>(c2.height));
   for (int y = 0; y < c2.height; ++y)
     for (int x = 0; x < c2.width; ++x) {
       const vec3d d = v.ray(x, y);
       const detail::hit h = v.cast(x, y, d, 1e-6, -1, false);
-      depth_sample& ds = out[static_cast<std::size_t>(y) * static_cast<std::size_t>(c2.width) + static_cast<std::size_t>(x)];
+      depth_sample& ds = out[static_cast<std::size_t>(y) * static_cast<std::size_t>(c2.width) +
+                             static_cast<std::size_t>(x)];
       if (h.item < 0) continue;
       const detail::cast_box& cb = v.items[static_cast<std::size_t>(h.item)];
       const box& b = s.boxes[static_cast<std::size_t>(cb.index)];
@@ -689,7 +705,8 @@ inline frame render(const shot& sh, const render_options& opt = {}) {
   const double scale255 = 255.0 * sh.effects.exposure;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+      const std::size_t i =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
       const vec3d d = v.ray(x, y);
       const detail::hit hh = v.cast(x, y, d, 1e-6, -1, false);
       if (hh.item < 0) continue;
@@ -742,15 +759,18 @@ inline frame render(const shot& sh, const render_options& opt = {}) {
   if (opt.images) {
     clean_lum.resize(npx);
     for (std::size_t i = 0; i < npx; ++i)
-      clean_lum[i] = std::min(255.0f, 0.299f * rgbf[3 * i] + 0.587f * rgbf[3 * i + 1] + 0.114f * rgbf[3 * i + 2]);
+      clean_lum[i] = std::min(
+          255.0f, 0.299f * rgbf[3 * i] + 0.587f * rgbf[3 * i + 1] + 0.114f * rgbf[3 * i + 2]);
     if (!opt.noise_free) {
       if (sh.effects.vignetting > 0) {
         const double r2max = 0.25 * (double(w) * w + double(h) * h);
         for (int y = 0; y < h; ++y)
           for (int x = 0; x < w; ++x) {
             const double dx = x - 0.5 * (w - 1), dy = y - 0.5 * (h - 1);
-            const auto g = static_cast<float>(1.0 - sh.effects.vignetting * (dx * dx + dy * dy) / r2max);
-            const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+            const auto g =
+                static_cast<float>(1.0 - sh.effects.vignetting * (dx * dx + dy * dy) / r2max);
+            const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                                  static_cast<std::size_t>(x);
             for (int c = 0; c < 3; ++c) rgbf[3 * i + static_cast<std::size_t>(c)] *= g;
           }
       }
@@ -764,7 +784,8 @@ inline frame render(const shot& sh, const render_options& opt = {}) {
     };
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
-        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
+        const std::size_t i =
+            static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x);
         double r = rgbf[3 * i], g = rgbf[3 * i + 1], bl = rgbf[3 * i + 2];
         const double lum = 0.299 * r + 0.587 * g + 0.114 * bl;
         double gl = lum;
@@ -808,7 +829,8 @@ inline frame render(const shot& sh, const render_options& opt = {}) {
         f.depth_camera = pinhole_camerad::from_hfov(tp.width, tp.height, deg2rad(tp.hfov_deg));
         f.T_camera_depth = isometry3d::Identity();
         f.T_camera_depth.translation() = vec3d(tp.baseline, 0, 0);
-        const std::vector<depth_sample> sub = cast_depth(s, f.depth_camera, sh.T_world_camera * f.T_camera_depth, 2);
+        const std::vector<depth_sample> sub =
+            cast_depth(s, f.depth_camera, sh.T_world_camera * f.T_camera_depth, 2);
         apply_tof(sub, tp.width, tp.height, tp, dseed, f.depth);
         break;
       }
@@ -838,7 +860,8 @@ inline frame render(const shot& sh, const render_options& opt = {}) {
   auto count = [&](int id, std::initializer_list<surface_class> cls) {
     std::size_t n = 0;
     if (id < 0 || static_cast<std::size_t>(id) >= counts.size()) return n;
-    for (surface_class c : cls) n += counts[static_cast<std::size_t>(id)][static_cast<std::size_t>(c)];
+    for (surface_class c : cls)
+      n += counts[static_cast<std::size_t>(id)][static_cast<std::size_t>(c)];
     return n;
   };
   for (const door_model& d : s.doors) {
@@ -885,7 +908,8 @@ inline frame render(const shot& sh, const render_options& opt = {}) {
         }
       if (any) dt.handle_bbox_px = {x0, y0, x1, y1};
     }
-    dt.leaf_pixels = count(d.instance, {surface_class::door_leaf, surface_class::glass, surface_class::handle});
+    dt.leaf_pixels =
+        count(d.instance, {surface_class::door_leaf, surface_class::glass, surface_class::handle});
     dt.frame_pixels = count(d.instance, {surface_class::door_frame});
     t.doors.push_back(dt);
   }
@@ -894,7 +918,8 @@ inline frame render(const shot& sh, const render_options& opt = {}) {
     dt.instance = dm.instance;
     dt.kind = dm.kind;
     dt.outline_px = detail::project_polygon(cam, detail::to_camera(T_cw, dm.outline));
-    dt.pixels = count(dm.instance, {surface_class::distractor, surface_class::glass, surface_class::outside});
+    dt.pixels = count(dm.instance,
+                      {surface_class::distractor, surface_class::glass, surface_class::outside});
     t.distractors.push_back(dt);
   }
   for (const part_model& p : s.parts) {
@@ -913,7 +938,8 @@ inline frame render(const shot& sh, const render_options& opt = {}) {
                                      p.T_world_panel * vec3d(hs.x(), hs.y(), hs.z()),
                                      p.T_world_panel * vec3d(hs.x(), -hs.y(), hs.z())};
     pt.front_px = detail::project_polygon(cam, detail::to_camera(T_cw, front));
-    pt.pixels = count(p.instance, {surface_class::furniture_door, surface_class::furniture_drawer, surface_class::handle});
+    pt.pixels = count(p.instance, {surface_class::furniture_door, surface_class::furniture_drawer,
+                                   surface_class::handle});
     t.parts.push_back(pt);
   }
   if (opt.segments) {
@@ -926,7 +952,8 @@ inline frame render(const shot& sh, const render_options& opt = {}) {
 }
 
 /// Doors whose leaf or frame covers at least `min_pixels` pixels.
-inline std::vector<const door_truth*> visible_doors(const frame_truth& t, std::size_t min_pixels = 200) {
+inline std::vector<const door_truth*> visible_doors(const frame_truth& t,
+                                                    std::size_t min_pixels = 200) {
   std::vector<const door_truth*> out;
   for (const door_truth& d : t.doors)
     if (d.leaf_pixels + d.frame_pixels >= min_pixels) out.push_back(&d);

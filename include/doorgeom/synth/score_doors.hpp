@@ -30,16 +30,16 @@
 namespace doorgeom::synth {
 
 struct door_scoring {
-  double iou_threshold = 0.5;    ///< detection / truth match
-  double dont_care_iou = 0.3;    ///< overlap that ties a detection to an out-of-scope object
-  double min_width_ratio = 0.05; ///< in-scope leaf width, fraction of the image width
+  double iou_threshold = 0.5;     ///< detection / truth match
+  double dont_care_iou = 0.3;     ///< overlap that ties a detection to an out-of-scope object
+  double min_width_ratio = 0.05;  ///< in-scope leaf width, fraction of the image width
 };
 
 struct door_score {
-  detection_counts counts;          ///< TP, FP, FN over in-scope doors
-  std::size_t ignored = 0;          ///< detections on don't-care doors
-  std::size_t distractor_fp = 0;    ///< false positives on distractors
-  std::size_t detections = 0;       ///< all detections
+  detection_counts counts;        ///< TP, FP, FN over in-scope doors
+  std::size_t ignored = 0;        ///< detections on don't-care doors
+  std::size_t distractor_fp = 0;  ///< false positives on distractors
+  std::size_t detections = 0;     ///< all detections
   door_score& operator+=(const door_score& o) {
     counts += o.counts;
     ignored += o.ignored;

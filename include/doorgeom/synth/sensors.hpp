@@ -34,10 +34,14 @@ enum class sensor_kind : std::uint8_t {
 
 inline const char* to_string(sensor_kind k) noexcept {
   switch (k) {
-    case sensor_kind::ideal: return "ideal";
-    case sensor_kind::structured_light: return "structured_light";
-    case sensor_kind::tof: return "tof";
-    case sensor_kind::monocular: return "monocular";
+    case sensor_kind::ideal:
+      return "ideal";
+    case sensor_kind::structured_light:
+      return "structured_light";
+    case sensor_kind::tof:
+      return "tof";
+    case sensor_kind::monocular:
+      return "monocular";
   }
   return "ideal";
 }
@@ -46,18 +50,18 @@ inline const char* to_string(sensor_kind k) noexcept {
 /// 2012) for Kinect v1, sigma_z(z) = 0.0012 + 0.0019 (z - 0.4)^2 m; depth from disparity
 /// quantised to 1/8 pixel with baseline 7.5 cm (z = f b / d).
 struct structured_light_params {
-  double min_range = 0.5;          ///< m; nearer surfaces give no depth
-  double max_range = 4.5;          ///< m; farther surfaces give no depth
-  double sigma_a = 0.0012;         ///< sigma_z = sigma_a + sigma_b (z - sigma_z0)^2, m
-  double sigma_b = 0.0019;         ///< 1/m
-  double sigma_z0 = 0.4;           ///< m
-  double baseline = 0.075;         ///< projector-camera baseline b, m
-  double subpixel = 8.0;           ///< disparity resolution: 1/subpixel pixel
-  double max_incidence_deg = 78.0; ///< grazing angle beyond which the pattern is lost, deg
-  bool drop_glass = true;          ///< no depth on glass (door-leaf-detection-3d-sensor §V)
-  bool drop_metal = true;          ///< no depth on specular metal, e.g. chrome handles (§V, Fig. 10)
-  double edge_dropout = 0.5;       ///< probability of losing a pixel next to a depth jump
-  double edge_jump = 0.05;         ///< relative depth jump that counts as an edge
+  double min_range = 0.5;           ///< m; nearer surfaces give no depth
+  double max_range = 4.5;           ///< m; farther surfaces give no depth
+  double sigma_a = 0.0012;          ///< sigma_z = sigma_a + sigma_b (z - sigma_z0)^2, m
+  double sigma_b = 0.0019;          ///< 1/m
+  double sigma_z0 = 0.4;            ///< m
+  double baseline = 0.075;          ///< projector-camera baseline b, m
+  double subpixel = 8.0;            ///< disparity resolution: 1/subpixel pixel
+  double max_incidence_deg = 78.0;  ///< grazing angle beyond which the pattern is lost, deg
+  bool drop_glass = true;           ///< no depth on glass (door-leaf-detection-3d-sensor §V)
+  bool drop_metal = true;     ///< no depth on specular metal, e.g. chrome handles (§V, Fig. 10)
+  double edge_dropout = 0.5;  ///< probability of losing a pixel next to a depth jump
+  double edge_jump = 0.05;    ///< relative depth jump that counts as an edge
 };
 
 /// A DepthSense-311-like time-of-flight camera: 120 x 120 depth beside the VGA colour camera,
@@ -65,25 +69,26 @@ struct structured_light_params {
 /// data further than 1 meter"). Mixed pixels at depth discontinuities ("flying pixels") come from
 /// averaging 2 x 2 sub-rays per pixel.
 struct tof_params {
-  int width = 120;                 ///< depth image width, px
-  int height = 120;                ///< depth image height, px
-  double hfov_deg = 57.3;          ///< horizontal (and, square pixels, vertical) field of view, deg (DS311 data sheet)
-  double min_range = 0.15;         ///< m
-  double max_range = 1.2;          ///< m
-  double sigma_relative = 0.01;    ///< noise standard deviation as a fraction of z
-  double baseline = 0.025;         ///< offset of the depth camera to the colour camera's right, m
+  int width = 120;   ///< depth image width, px
+  int height = 120;  ///< depth image height, px
+  double hfov_deg =
+      57.3;  ///< horizontal (and, square pixels, vertical) field of view, deg (DS311 data sheet)
+  double min_range = 0.15;       ///< m
+  double max_range = 1.2;        ///< m
+  double sigma_relative = 0.01;  ///< noise standard deviation as a fraction of z
+  double baseline = 0.025;       ///< offset of the depth camera to the colour camera's right, m
 };
 
 /// Depth estimated from one colour image (ZoeDepth stand-in): smooth, blurred across edges,
 /// scaled and biased, with a low-frequency error field.
 struct monocular_params {
-  double blur_sigma_px = 5.0;      ///< edge blur, px (at 640 px image width; scaled with the width)
-  double scale_min = 0.85;         ///< global scale error drawn from [scale_min, scale_max]
+  double blur_sigma_px = 5.0;  ///< edge blur, px (at 640 px image width; scaled with the width)
+  double scale_min = 0.85;     ///< global scale error drawn from [scale_min, scale_max]
   double scale_max = 1.2;
-  double bias_max = 0.15;          ///< global offset drawn from [-bias_max, bias_max], m
-  double field_amplitude = 0.06;   ///< relative amplitude of the smooth error field
-  double max_depth = 10.0;         ///< predictions are clamped to this, m
-  double sigma_relative = 0.005;   ///< per-pixel noise as a fraction of z
+  double bias_max = 0.15;         ///< global offset drawn from [-bias_max, bias_max], m
+  double field_amplitude = 0.06;  ///< relative amplitude of the smooth error field
+  double max_depth = 10.0;        ///< predictions are clamped to this, m
+  double sigma_relative = 0.005;  ///< per-pixel noise as a fraction of z
 };
 
 /// Which sensor renders the depth, with each model's parameters.
@@ -95,7 +100,9 @@ struct sensor_model {
 };
 
 namespace sensors {
-inline sensor_model ideal() { return sensor_model{}; }
+inline sensor_model ideal() {
+  return sensor_model{};
+}
 inline sensor_model structured_light() {
   sensor_model s;
   s.kind = sensor_kind::structured_light;
@@ -116,8 +123,8 @@ inline sensor_model monocular() {
 /// What the renderer knows about each depth pixel before a sensor model is applied.
 struct depth_sample {
   float z = std::numeric_limits<float>::quiet_NaN();  ///< exact z, m (NaN: nothing hit)
-  float cos_incidence = 1.0f;                          ///< |cos| of the angle between ray and normal
-  finish kind = finish::matte;                         ///< surface finish hit
+  float cos_incidence = 1.0f;                         ///< |cos| of the angle between ray and normal
+  finish kind = finish::matte;                        ///< surface finish hit
 };
 
 namespace detail {
@@ -147,10 +154,12 @@ inline void gaussian_blur(std::vector<float>& img, int w, int h, int channels, d
           float acc = 0;
           if (x >= r && x < w - r) {
             const float* p = src + (static_cast<std::size_t>(x - r)) * C + c;
-            for (int i = 0; i <= 2 * r; ++i) acc += k[static_cast<std::size_t>(i)] * p[static_cast<std::size_t>(i) * C];
+            for (int i = 0; i <= 2 * r; ++i)
+              acc += k[static_cast<std::size_t>(i)] * p[static_cast<std::size_t>(i) * C];
           } else {
             for (int i = -r; i <= r; ++i)
-              acc += k[static_cast<std::size_t>(i + r)] * src[static_cast<std::size_t>(std::clamp(x + i, 0, w - 1)) * C + c];
+              acc += k[static_cast<std::size_t>(i + r)] *
+                     src[static_cast<std::size_t>(std::clamp(x + i, 0, w - 1)) * C + c];
           }
           dst[static_cast<std::size_t>(x) * C + c] = acc;
         }
@@ -168,8 +177,10 @@ inline void gaussian_blur(std::vector<float>& img, int w, int h, int channels, d
     return;
   }
   const auto idx = [&](int x, int y, int c) {
-    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) *
-               static_cast<std::size_t>(channels) + static_cast<std::size_t>(c);
+    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+            static_cast<std::size_t>(x)) *
+               static_cast<std::size_t>(channels) +
+           static_cast<std::size_t>(c);
   };
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
@@ -207,8 +218,10 @@ inline void apply_structured_light(const std::vector<depth_sample>& in, int w, i
   const double fb = fx * p.baseline;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const depth_sample& s = in[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
-      const double noise = rng.normal();  // drawn for every pixel: the sequence does not depend on the scene
+      const depth_sample& s = in[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                                 static_cast<std::size_t>(x)];
+      const double noise =
+          rng.normal();  // drawn for every pixel: the sequence does not depend on the scene
       const double z = double(s.z);
       if (!std::isfinite(z) || z < p.min_range || z > p.max_range) continue;
       if (p.drop_glass && s.kind == finish::glass) continue;
@@ -258,7 +271,9 @@ inline void apply_tof(const std::vector<depth_sample>& in, int w, int h, const t
       int n = 0;
       for (int dy = 0; dy < 2; ++dy)
         for (int dx = 0; dx < 2; ++dx) {
-          const double z = double(in[static_cast<std::size_t>(2 * y + dy) * W2 + static_cast<std::size_t>(2 * x + dx)].z);
+          const double z = double(
+              in[static_cast<std::size_t>(2 * y + dy) * W2 + static_cast<std::size_t>(2 * x + dx)]
+                  .z);
           if (!std::isfinite(z)) continue;
           sum += z;
           ++n;
@@ -274,8 +289,8 @@ inline void apply_tof(const std::vector<depth_sample>& in, int w, int h, const t
 
 /// Estimated monocular depth from the exact registered depth `z` (w x h): blur, global
 /// scale/bias, smooth error field, noise, clamping. Pixels without a surface get max_depth.
-inline void apply_monocular(const std::vector<depth_sample>& in, int w, int h, const monocular_params& p,
-                            std::uint64_t seed, image<float>& out) {
+inline void apply_monocular(const std::vector<depth_sample>& in, int w, int h,
+                            const monocular_params& p, std::uint64_t seed, image<float>& out) {
   out.resize(w, h, std::numeric_limits<float>::quiet_NaN());
   if (w <= 0 || h <= 0) return;
   random_engine rng(seed);
@@ -291,7 +306,8 @@ inline void apply_monocular(const std::vector<depth_sample>& in, int w, int h, c
   std::vector<float> z(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
   for (std::size_t i = 0; i < z.size(); ++i) {
     const float v = in[i].z;
-    z[i] = std::isfinite(v) ? std::min(v, static_cast<float>(p.max_depth)) : static_cast<float>(p.max_depth);
+    z[i] = std::isfinite(v) ? std::min(v, static_cast<float>(p.max_depth))
+                            : static_cast<float>(p.max_depth);
   }
   detail::gaussian_blur(z, w, h, 1, p.blur_sigma_px * double(w) / 640.0);
   for (int y = 0; y < h; ++y)
@@ -300,7 +316,8 @@ inline void apply_monocular(const std::vector<depth_sample>& in, int w, int h, c
       double field = 1.0;
       for (int k = 0; k < 2; ++k)
         field += fa[k] * std::sin(6.283185307179586 * (ff[k][0] * fx + ff[k][1] * fy) + fp[k]);
-      const double zi = double(z[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)]);
+      const double zi = double(z[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+                                 static_cast<std::size_t>(x)]);
       double e = (scale * zi + bias) * field * (1.0 + p.sigma_relative * rng.normal());
       e = std::clamp(e, 0.05, p.max_depth);
       out(x, y) = static_cast<float>(e);

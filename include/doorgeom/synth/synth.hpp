@@ -7,7 +7,8 @@
 ///
 /// \code
 /// #include <doorgeom/synth/synth.hpp>
-/// auto f = doorgeom::synth::render(doorgeom::synth::presets::door_leaf_3d(/*seed*/ 1, /*index*/ 0));
+/// auto f = doorgeom::synth::render(doorgeom::synth::presets::door_leaf_3d(/*seed*/ 1, /*index*/
+/// 0));
 /// // f.depth (structured light), f.cloud (organized), f.truth.doors[0].T_camera_leaf ...
 /// \endcode
 
