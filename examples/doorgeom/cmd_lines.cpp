@@ -172,6 +172,7 @@ int run_detect_lines(const std::vector<std::string>& args) {
   ws.segments.clear();
   for (const auto& s : detect_line_segments(smoothed, opt.frontend.lsd, ws.lsd))
     ws.segments.push_back(s.segment);
+  line_door_edge_pass(smoothed, opt.frontend, ws);  // doorgeom's second pass (edge_quant)
   const double t_lsd = ms_since(t0);
   t0 = clock_type::now();
   canny(smoothed, ws.edges.view(), opt.frontend.canny, ws.canny);
@@ -179,7 +180,7 @@ int run_detect_lines(const std::vector<std::string>& args) {
   t0 = clock_type::now();
   detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
                     gray.height(), opt.doors, ws.doors, result,
-                    image_view<const std::uint8_t>(ws.smoothed.view()));
+                    image_view<const std::uint8_t>(ws.smoothed.view()), &ws.edge_verticals);
   const double t_doors = ms_since(t0);
 
   json_writer j;

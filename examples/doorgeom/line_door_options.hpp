@@ -104,6 +104,9 @@ inline line_door_options load_line_door_options(const std::string& path) {
       {"lsd.density_threshold", &fe.lsd.density_threshold},
       {"canny.low_threshold", &fe.canny.low_threshold},
       {"canny.high_threshold", &fe.canny.high_threshold},
+      {"edge_quant", &fe.edge_quant},
+      {"edge_vertical_tolerance_deg", &fe.edge_vertical_tolerance_deg},
+      {"edge_dedup_px", &fe.edge_dedup_px},
   };
   for (const auto& [key, value] : doc.o) {
     if (key == "preset") continue;

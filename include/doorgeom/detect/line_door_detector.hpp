@@ -394,6 +394,7 @@ struct line_door_workspace {
   std::vector<std::size_t> order;
   chain_workspace chain;
   std::vector<segment<Scalar>> chains;
+  std::vector<segment<Scalar>> verticals_pool;  ///< verticals_raw + the door-edge verticals
 };
 
 namespace detail {
@@ -619,6 +620,32 @@ inline double casing_step(const vec2<Scalar>& a, const vec2<Scalar>& b, int lo, 
   return best;
 }
 
+/// True when some segment of `pool` runs along `s`: both ends of `s` within `tol` pixels of its
+/// line and `s` inside its extent (extended by `tol`) — `s` adds nothing to the pool.
+template <class Scalar>
+inline bool covered_by(const segment<Scalar>& s, const std::vector<segment<Scalar>>& pool,
+                       double tol) {
+  for (const auto& t : pool) {
+    const double dx = static_cast<double>(t.b.x() - t.a.x());
+    const double dy = static_cast<double>(t.b.y() - t.a.y());
+    const double len = std::sqrt(dx * dx + dy * dy);
+    if (!(len > 0)) continue;
+    const double ux = dx / len, uy = dy / len;
+    bool inside = true;
+    for (const auto& q : {s.a, s.b}) {
+      const double qx = static_cast<double>(q.x() - t.a.x());
+      const double qy = static_cast<double>(q.y() - t.a.y());
+      const double along = qx * ux + qy * uy;
+      if (!(std::abs(qx * uy - qy * ux) <= tol && along >= -tol && along <= len + tol)) {
+        inside = false;
+        break;
+      }
+    }
+    if (inside) return true;
+  }
+  return false;
+}
+
 }  // namespace detail
 
 /// The image front end of §3.2-3.3: a 5x5 Gaussian low-pass, LSD on the smoothed image, and a
@@ -658,12 +685,42 @@ struct line_door_frontend_params {
     return c;
   }();
 
+  /// doorgeom: a second LSD pass for the door edges (0 = off; `paper()`: off). The same LSD
+  /// (`lsd` above) runs again on the smoothed frame with the gradient quantisation q =
+  /// `edge_quant` (threshold rho = q / sin tau), and its near-vertical segments that the first
+  /// pass does not already give (`edge_dedup_px`) are offered to the detector as candidates for
+  /// LV and RV only (detect_line_doors' `edge_verticals`): the head line, skirting and glazing
+  /// searches still see the first pass alone.
+  /// Why (diagnosis on corridor_lines seed 7, 1 000 frames, README): of the 10 doors found with
+  /// the ground-truth segments but not with LSD, 6 lacked a door edge: a doorway seen obliquely
+  /// whose leaf is narrower than D_ij >= 0.05 W, so the pair must be the frame's outer edges, of
+  /// frame against wall, 3-20 grey levels; after the 5x5 Gaussian their |g| (median 2-9 along
+  /// the edge) hovers around rho = 5.2 of q = 2, and LSD returns nothing or pieces (best piece
+  /// 2-39 % of the edge). Lowering q for the whole front end recovers them but changes every
+  /// other segment: on the photographs, q = 1.5 lost 3 of 22 doors (a region grown into the
+  /// neighbouring texture took a door edge; more floor clutter beat the skirting pair; more
+  /// inner verticals triggered the frameless-glazed rule on the best candidate, whose overlap
+  /// then removed the right one). The second pass leaves all that unchanged and adds only
+  /// verticals. Measured (improved door preset, edge_quant 0 -> 1.5, P / R at IoU 0.5; README,
+  /// bench/README.md "Line-door segment supply"): held-out seed 1: corridor_lines 1 000 frames
+  /// 0.950 / 0.850 -> 0.953 / 0.894, 300 frames 0.968 / 0.833 -> 0.971 / 0.917,
+  /// corridor_door_views 0.993 / 0.869 -> 0.981 / 0.905; photographs 1.000 / 0.786 -> 1.000 /
+  /// 0.821; tuning seed 7: corridor_lines 1 000 unchanged (0.955 / 0.857), 300 0.870 / 0.833 ->
+  /// 0.875 / 0.875, corridor_door_views 1.000 / 0.926 -> 1.000 / 0.914. 1.5 is the value the
+  /// whole-front-end trial had used, not tuned further.
+  double edge_quant = 1.5;
+  double edge_vertical_tolerance_deg = 10.0;  ///< second pass: keep segments at most this far
+                                              ///< from the image's vertical axis, degrees
+  double edge_dedup_px = 1.5;  ///< second pass: drop a vertical that lies within this many
+                               ///< pixels of a first-pass segment along its whole length
+
   /// The paper's front end: the published LSD (`lsd_params::paper()`), 5x5 Gaussian, Canny
-  /// with OpenCV's customary thresholds 50 / 150.
+  /// with OpenCV's customary thresholds 50 / 150, no second LSD pass.
   static line_door_frontend_params paper() {
     line_door_frontend_params p;
     p.lsd = lsd_params::paper();
     p.canny = canny_params{};
+    p.edge_quant = 0.0;
     return p;
   }
 };
@@ -676,6 +733,8 @@ struct line_door_detector_workspace {
   canny_workspace canny;
   image<std::uint8_t> smoothed, edges;
   std::vector<segment2f> segments;
+  lsd_workspace lsd_edges;                ///< second LSD pass (edge_quant)
+  std::vector<segment2f> edge_verticals;  ///< its verticals the first pass lacks
   line_door_workspace<float> doors;
 };
 
@@ -684,12 +743,17 @@ struct line_door_detector_workspace {
 /// `gray` (optional) is the frame's intensity image, best smoothed like the front end's (the
 /// whole pipeline passes its 5x5 Gaussian output): the frameless-glazed rule reads the casing
 /// step on it and is skipped when it is empty.
+/// `edge_verticals` (optional, doorgeom) are extra candidates for the door edges LV, RV only,
+/// e.g. the front end's second, more sensitive LSD pass (line_door_frontend_params::edge_quant):
+/// the near-vertical ones join the pool of §3.3's merge and the pair search of §3.4.1, but not
+/// the head-line, skirting or glazing searches, which see `segments` alone.
 template <class Scalar, class E>
 inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
                               image_view<const E> edges, int width, int height,
                               const line_door_params& p, line_door_workspace<Scalar>& ws,
                               line_door_result<Scalar>& out,
-                              image_view<const std::uint8_t> gray = {}) {
+                              image_view<const std::uint8_t> gray = {},
+                              const std::vector<segment<Scalar>>* edge_verticals = nullptr) {
   p.validate();
   DOORGEOM_CHECK(width >= 0 && height >= 0, "detect_line_doors: width and height must be >= 0");
   out.doors.clear();
@@ -714,12 +778,22 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
     merge_collinear(ws.others_raw, p.merge, ws.merge, ws.others);
   else
     ws.others = ws.others_raw;
+  // doorgeom: the door-edge verticals of a second segment source join the pair search only
+  // (verticals_raw, which the glazing rule reads, stays the first source's).
+  const std::vector<segment<Scalar>>* vin = &ws.verticals_raw;
+  if (edge_verticals && !edge_verticals->empty()) {
+    ws.verticals_pool = ws.verticals_raw;
+    for (const auto& s : *edge_verticals)
+      if (!is_degenerate(s) && all_finite(s.a) && all_finite(s.b) && vertical(s))
+        ws.verticals_pool.push_back(s.a.y() <= s.b.y() ? s : segment<Scalar>(s.b, s.a));
+    vin = &ws.verticals_pool;
+  }
   if (p.merge_verticals) {
-    merge_collinear(ws.verticals_raw, p.merge, ws.merge, ws.verticals);
+    merge_collinear(*vin, p.merge, ws.merge, ws.verticals);
     for (auto& s : ws.verticals)
       if (s.a.y() > s.b.y()) std::swap(s.a, s.b);
   } else {
-    ws.verticals = ws.verticals_raw;
+    ws.verticals = *vin;
   }
   if (p.chain_verticals) {
     // doorgeom: a door edge in several collinear pieces is offered as one vertical as well.
@@ -985,7 +1059,32 @@ template <class Scalar, class E>
   return out;
 }
 
-/// Front end only (§3.2-3.3): smoothed image, LSD segments and the Canny edge map into `ws`.
+/// doorgeom's second LSD pass for the door edges (line_door_frontend_params::edge_quant): the
+/// near-vertical segments of LSD at q = edge_quant on the smoothed frame that no segment of the
+/// first pass (ws.segments, already filled) runs along, into ws.edge_verticals; empty when
+/// edge_quant is 0.
+inline void line_door_edge_pass(image_view<const std::uint8_t> smoothed,
+                                const line_door_frontend_params& fp,
+                                line_door_detector_workspace& ws) {
+  DOORGEOM_CHECK(fp.edge_quant >= 0 && std::isfinite(fp.edge_quant),
+                 "line_door_frontend_params: edge_quant must be >= 0");
+  DOORGEOM_CHECK(fp.edge_vertical_tolerance_deg > 0 && fp.edge_vertical_tolerance_deg < 45,
+                 "line_door_frontend_params: edge_vertical_tolerance_deg must be in (0, 45)");
+  DOORGEOM_CHECK(fp.edge_dedup_px >= 0 && std::isfinite(fp.edge_dedup_px),
+                 "line_door_frontend_params: edge_dedup_px must be >= 0");
+  ws.edge_verticals.clear();
+  if (!(fp.edge_quant > 0) || smoothed.empty()) return;
+  lsd_params second = fp.lsd;
+  second.quant = fp.edge_quant;
+  const auto& more = detect_line_segments(smoothed, second, ws.lsd_edges);
+  const is_near_vertical vertical{fp.edge_vertical_tolerance_deg};
+  for (const auto& s : more)
+    if (vertical(s.segment) && !detail::covered_by(s.segment, ws.segments, fp.edge_dedup_px))
+      ws.edge_verticals.push_back(s.segment);
+}
+
+/// Front end only (§3.2-3.3): smoothed image, LSD segments and the Canny edge map into `ws`, and
+/// (doorgeom, `edge_quant` > 0) the second pass's door-edge verticals into ws.edge_verticals.
 inline void line_door_frontend(image_view<const std::uint8_t> gray,
                                const line_door_frontend_params& fp,
                                line_door_detector_workspace& ws) {
@@ -995,12 +1094,14 @@ inline void line_door_frontend(image_view<const std::uint8_t> gray,
     ws.edges.resize(w, h);
   }
   ws.segments.clear();
+  ws.edge_verticals.clear();
   if (gray.empty()) return;
   gaussian_blur(gray, ws.smoothed.view(), fp.blur, ws.blur);
   const image_view<const std::uint8_t> smoothed(ws.smoothed.view());
   const auto& found = detect_line_segments(smoothed, fp.lsd, ws.lsd);
   for (const auto& s : found) ws.segments.push_back(s.segment);
   canny(smoothed, ws.edges.view(), fp.canny, ws.canny);
+  line_door_edge_pass(smoothed, fp, ws);
 }
 
 /// The whole pipeline on a grayscale frame: front end, then detect_line_doors.
@@ -1011,7 +1112,7 @@ inline void detect_line_doors(image_view<const std::uint8_t> gray, const line_do
   line_door_frontend(gray, fp, ws);
   detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
                     gray.height(), p, ws.doors, out,
-                    image_view<const std::uint8_t>(ws.smoothed.view()));
+                    image_view<const std::uint8_t>(ws.smoothed.view()), &ws.edge_verticals);
 }
 
 /// Convenience overload (allocates its workspace).
