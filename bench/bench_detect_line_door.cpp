@@ -112,7 +112,7 @@ const dg::image<std::uint8_t>& corridor_gray(int height) {
   return g;
 }
 
-enum stage { smooth, lsd, canny, doors, total };
+enum stage { smooth, lsd, canny, doors, total, edge_pass };  // edge_pass: doorgeom's 2nd LSD
 void bm_line_door_pipeline(benchmark::State& state) {
   const auto& g = corridor_gray(static_cast<int>(state.range(0)));
   const auto which = static_cast<stage>(state.range(1));
@@ -136,21 +136,25 @@ void bm_line_door_pipeline(benchmark::State& state) {
         break;
       case doors:
         dg::detect_line_doors(ws.segments, dg::image_view<const std::uint8_t>(ws.edges.view()),
-                              g.width(), g.height(), params, ws.doors, r);
+                              g.width(), g.height(), params, ws.doors, r, smoothed,
+                              &ws.edge_verticals);
         break;
       case total:
         dg::detect_line_doors(v, params, fp, ws, r);
         break;
+      case edge_pass:
+        dg::line_door_edge_pass(smoothed, fp, ws);
+        break;
     }
     benchmark::ClobberMemory();
   }
-  static const char* names[] = {"smooth", "lsd", "canny", "doors", "total"};
+  static const char* names[] = {"smooth", "lsd", "canny", "doors", "total", "edge pass"};
   state.SetLabel(names[which]);
   state.counters["segments"] = double(ws.segments.size());
   state.counters["doors"] = double(r.doors.size());
 }
 BENCHMARK(bm_line_door_pipeline)
-    ->ArgsProduct({{320, 480}, {smooth, lsd, canny, doors, total}})
+    ->ArgsProduct({{320, 480}, {smooth, lsd, canny, doors, total, edge_pass}})
     ->Unit(benchmark::kMillisecond);
 
 #ifdef DOORGEOM_HAVE_OPENCV

@@ -394,7 +394,7 @@ struct line_door_workspace {
   std::vector<std::size_t> order;
   chain_workspace chain;
   std::vector<segment<Scalar>> chains;
-  std::vector<segment<Scalar>> verticals_pool;  ///< verticals_raw + the door-edge verticals
+  std::vector<segment<Scalar>> verticals_pool, edge_merged;  ///< the door-edge verticals
 };
 
 namespace detail {
@@ -745,8 +745,9 @@ struct line_door_detector_workspace {
 /// step on it and is skipped when it is empty.
 /// `edge_verticals` (optional, doorgeom) are extra candidates for the door edges LV, RV only,
 /// e.g. the front end's second, more sensitive LSD pass (line_door_frontend_params::edge_quant):
-/// the near-vertical ones join the pool of §3.3's merge and the pair search of §3.4.1, but not
-/// the head-line, skirting or glazing searches, which see `segments` alone.
+/// the near-vertical ones are merged among themselves (§3.3) and offered to the pair search of
+/// §3.4.1 (and the chaining) beside the verticals of `segments`, but not to the head-line,
+/// skirting or glazing searches, which see `segments` alone.
 template <class Scalar, class E>
 inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
                               image_view<const E> edges, int width, int height,
@@ -778,22 +779,31 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
     merge_collinear(ws.others_raw, p.merge, ws.merge, ws.others);
   else
     ws.others = ws.others_raw;
-  // doorgeom: the door-edge verticals of a second segment source join the pair search only
-  // (verticals_raw, which the glazing rule reads, stays the first source's).
-  const std::vector<segment<Scalar>>* vin = &ws.verticals_raw;
-  if (edge_verticals && !edge_verticals->empty()) {
-    ws.verticals_pool = ws.verticals_raw;
-    for (const auto& s : *edge_verticals)
-      if (!is_degenerate(s) && all_finite(s.a) && all_finite(s.b) && vertical(s))
-        ws.verticals_pool.push_back(s.a.y() <= s.b.y() ? s : segment<Scalar>(s.b, s.a));
-    vin = &ws.verticals_pool;
-  }
   if (p.merge_verticals) {
-    merge_collinear(*vin, p.merge, ws.merge, ws.verticals);
+    merge_collinear(ws.verticals_raw, p.merge, ws.merge, ws.verticals);
     for (auto& s : ws.verticals)
       if (s.a.y() > s.b.y()) std::swap(s.a, s.b);
   } else {
-    ws.verticals = *vin;
+    ws.verticals = ws.verticals_raw;
+  }
+  if (edge_verticals && !edge_verticals->empty()) {
+    // doorgeom: the door-edge verticals of a second segment source, merged among themselves
+    // and offered beside the first source's (which they neither replace nor lengthen: a merge
+    // across the sources joined door edges with floor reflections below them), to the pair
+    // search only (verticals_raw, which the glazing rule reads, stays the first source's).
+    ws.verticals_pool.clear();
+    for (const auto& s : *edge_verticals)
+      if (!is_degenerate(s) && all_finite(s.a) && all_finite(s.b) && vertical(s))
+        ws.verticals_pool.push_back(s.a.y() <= s.b.y() ? s : segment<Scalar>(s.b, s.a));
+    if (p.merge_verticals) {
+      merge_collinear(ws.verticals_pool, p.merge, ws.merge, ws.edge_merged);
+      for (auto s : ws.edge_merged) {
+        if (s.a.y() > s.b.y()) std::swap(s.a, s.b);
+        ws.verticals.push_back(s);
+      }
+    } else {
+      ws.verticals.insert(ws.verticals.end(), ws.verticals_pool.begin(), ws.verticals_pool.end());
+    }
   }
   if (p.chain_verticals) {
     // doorgeom: a door edge in several collinear pieces is offered as one vertical as well.
