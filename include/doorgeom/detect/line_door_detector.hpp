@@ -691,12 +691,12 @@ struct line_door_frontend_params {
   /// pass does not already give (`edge_dedup_px`) are offered to the detector as candidates for
   /// LV and RV only (detect_line_doors' `edge_verticals`): the head line, skirting and glazing
   /// searches still see the first pass alone.
-  /// Why (diagnosis on corridor_lines seed 7, 1 000 frames, README): of the 10 doors found with
-  /// the ground-truth segments but not with LSD, 6 lacked a door edge: a doorway seen obliquely
-  /// whose leaf is narrower than D_ij >= 0.05 W, so the pair must be the frame's outer edges, of
-  /// frame against wall, 3-20 grey levels; after the 5x5 Gaussian their |g| (median 2-9 along
-  /// the edge) hovers around rho = 5.2 of q = 2, and LSD returns nothing or pieces (best piece
-  /// 2-39 % of the edge). Lowering q for the whole front end recovers them but changes every
+  /// Why (diagnosis on corridor_lines seed 7, 1 000 frames, bench/README.md): of the 10 doors found
+  /// with the ground-truth segments but not with LSD, 6 lacked a door edge: a doorway seen
+  /// obliquely whose leaf is narrower than D_ij >= 0.05 W, so the pair must be the frame's outer
+  /// edges, of frame against wall, 3-20 grey levels; after the 5x5 Gaussian their |g| (median 2-9
+  /// along the edge) hovers around rho = 5.2 of q = 2, and LSD returns nothing or pieces (best
+  /// piece 2-39 % of the edge). Lowering q for the whole front end recovers them but changes every
   /// other segment: on the photographs, q = 1.5 lost 3 of 22 doors (a region grown into the
   /// neighbouring texture took a door edge; more floor clutter beat the skirting pair; more
   /// inner verticals triggered the frameless-glazed rule on the best candidate, whose overlap
@@ -704,10 +704,12 @@ struct line_door_frontend_params {
   /// verticals. Measured (improved door preset, edge_quant 0 -> 1.5, P / R at IoU 0.5; README,
   /// bench/README.md "Line-door segment supply"): held-out seed 1: corridor_lines 1 000 frames
   /// 0.950 / 0.850 -> 0.953 / 0.894, 300 frames 0.968 / 0.833 -> 0.971 / 0.917,
-  /// corridor_door_views 0.993 / 0.869 -> 0.981 / 0.905; photographs 1.000 / 0.786 -> 1.000 /
-  /// 0.821; tuning seed 7: corridor_lines 1 000 unchanged (0.955 / 0.857), 300 0.870 / 0.833 ->
-  /// 0.875 / 0.875, corridor_door_views 1.000 / 0.926 -> 1.000 / 0.914. 1.5 is the value the
-  /// whole-front-end trial had used, not tuned further.
+  /// corridor_door_views 0.993 / 0.869 -> 0.987 / 0.905; photographs 1.000 / 0.786 -> 1.000 /
+  /// 0.821; tuning seed 7: corridor_lines 1 000 0.955 / 0.857 -> 0.955 / 0.867, 300 0.870 /
+  /// 0.833 -> 0.875 / 0.875, corridor_door_views 1.000 / 0.926 -> 1.000 / 0.914. q = 1.5 is the
+  /// whole-front-end trial's value; 1.2 and 1.0 found more doors on seed 7 but cost precision
+  /// (q = 1.0, in an earlier variant that merged both sources' verticals: corridor_lines
+  /// seed 1 P 0.928, photographs P 0.957).
   double edge_quant = 1.5;
   double edge_vertical_tolerance_deg = 10.0;  ///< second pass: keep segments at most this far
                                               ///< from the image's vertical axis, degrees
