@@ -9,6 +9,8 @@
 // total: precision, recall, F1, and the false positives on distractors. --json OUT writes the
 // rows and a "frames" list: per frame its counts and every detection with its label ("tp", "fp",
 // "distractor" plus the distractor's "kind", "ignored"), corners, scores and segments.
+// --by-kind also prints the in-scope doors, true positives and recall per door kind: framed or
+// frameless (the truth's has_frame), glazed or not (its glass).
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -83,6 +85,7 @@ synth::frame_truth parse_truth(const json& doc, const std::string& path) {
       door.open = read_bool(d, "open", false);
       door.has_leaf = read_bool(d, "has_leaf", true);
       door.has_frame = read_bool(d, "has_frame", true);
+      door.glass = read_bool(d, "glass", false);
       door.frame_px = read_polygon(d.find("frame_px"), path + ": frame_px");
       door.leaf_px = read_polygon(d.find("leaf_px"), path + ": leaf_px");
       t.doors.push_back(std::move(door));
@@ -223,9 +226,10 @@ void write_row(json_writer& j, const std::string& name, const row& r) {
 int run_eval_lines(const std::vector<std::string>& args) {
   static const char* usage =
       "usage: doorgeom eval lines DATASET_DIR [--preset paper|improved] [--params FILE.json] "
-      "[--iou T] [--segments lsd|truth] [--json OUT]";
+      "[--iou T] [--segments lsd|truth] [--json OUT] [--by-kind]";
   std::string dir, params_path, preset, json_path, segments_from = "lsd";
   double iou_threshold = 0.5;
+  bool by_kind = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> std::string {
@@ -238,6 +242,8 @@ int run_eval_lines(const std::vector<std::string>& args) {
       preset = value("--preset");
     else if (a == "--json")
       json_path = value("--json");
+    else if (a == "--by-kind")
+      by_kind = true;
     else if (a == "--segments") {
       segments_from = value("--segments");
       if (segments_from != "lsd" && segments_from != "truth")
@@ -293,6 +299,9 @@ int run_eval_lines(const std::vector<std::string>& args) {
   line_door_result<float> result;
   std::vector<quad<float>> quads;
   json_writer frames_json;  // the --json "frames" list
+  // --by-kind: in-scope doors and true positives per door kind (framed or not x glazed or not)
+  std::size_t kind_in_scope[4] = {0, 0, 0, 0}, kind_tp[4] = {0, 0, 0, 0};
+  auto kind_of = [](const synth::door_truth& d) { return (d.has_frame ? 0 : 2) + (d.glass ? 1 : 0); };
   for (const auto& f : frames->a) {
     if (f.type != json::kind::string) throw usage_error{index_path + ": frames must be strings"};
     const std::string base = dir + "/" + f.s;
@@ -326,6 +335,20 @@ int run_eval_lines(const std::vector<std::string>& args) {
     std::size_t in_scope = 0;
     for (const auto& d : truth.doors)
       in_scope += synth::in_scope(d, gray.width(), gray.height(), scoring);
+    if (by_kind)
+      for (int k = 0; k < 4; ++k) {
+        // The doors of kind k alone: a detection matches at most one door (the overlap filter
+        // leaves no two detections on one door), so the true positives add up to the total.
+        synth::frame_truth t = truth;
+        t.doors.clear();
+        for (const auto& d : truth.doors)
+          if (kind_of(d) == k) {
+            t.doors.push_back(d);
+            kind_in_scope[k] += synth::in_scope(d, gray.width(), gray.height(), scoring);
+          }
+        kind_tp[k] +=
+            synth::score_doors(quads, t, gray.width(), gray.height(), scoring).counts.true_positives;
+      }
     if (!json_path.empty()) {
       std::vector<std::string> kinds;
       if (const json* ds = truth_doc.find("distractors"); ds && ds->is_array())
@@ -353,6 +376,13 @@ int run_eval_lines(const std::vector<std::string>& args) {
               "detect", "TP", "FP", "FN", "ignored", "precision", "recall", "F1", "distractor FP");
   for (const auto& [name, r] : by_size) print_row(name, r);
   print_row("all", total);
+  if (by_kind) {
+    std::printf("%-18s %8s %5s %7s\n", "door kind", "in-scope", "TP", "recall");
+    const char* names[4] = {"framed", "framed, glazed", "frameless", "frameless, glazed"};
+    for (int k = 0; k < 4; ++k)
+      std::printf("%-18s %8zu %5zu %7.3f\n", names[k], kind_in_scope[k], kind_tp[k],
+                  kind_in_scope[k] ? double(kind_tp[k]) / double(kind_in_scope[k]) : 0.0);
+  }
 
   if (!json_path.empty()) {
     json_writer j;
@@ -393,7 +423,7 @@ int run_eval_lines(const std::vector<std::string>& args) {
 const register_command reg_eval_lines{
     {"eval lines",
      "DATASET_DIR [--preset paper|improved] [--params FILE.json] [--iou T] [--segments lsd|truth] "
-     "[--json OUT]",
+     "[--json OUT] [--by-kind]",
      "score the line-segment door detector on a doorgeom-synth dataset (precision, recall, F1, "
      "false positives on distractors)",
      run_eval_lines}};

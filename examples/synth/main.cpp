@@ -25,6 +25,7 @@
 #include <sys/stat.h>
 
 #include <doorgeom/io/pcd_write.hpp>
+#include <doorgeom/synth/corridor_frameless.hpp>
 #include <doorgeom/synth/corridor_views.hpp>
 #include <doorgeom/synth/synth.hpp>
 
@@ -38,17 +39,20 @@ using namespace doorgeom;
 namespace ds = doorgeom::synth;
 
 // The presets plus the corridor_door_views variant of corridor_lines (synth/corridor_views.hpp,
-// the line-door detector's evaluation set).
+// the line-door detector's evaluation set) and its frameless-door variant corridor_frameless
+// (synth/corridor_frameless.hpp, default options).
 const std::vector<std::string>& preset_names() {
   static const std::vector<std::string> n = [] {
     auto v = ds::presets::names();
     v.push_back("corridor_door_views");
+    v.push_back("corridor_frameless");
     return v;
   }();
   return n;
 }
 ds::shot make_shot(const std::string& name, std::uint64_t seed, std::size_t index) {
   if (name == "corridor_door_views") return ds::presets::corridor_door_views(seed, index);
+  if (name == "corridor_frameless") return ds::presets::corridor_frameless(seed, index);
   return ds::presets::make(name, seed, index);
 }
 

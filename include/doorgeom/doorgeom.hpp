@@ -53,6 +53,7 @@
 #include "doorgeom/io/pcd_read.hpp"
 #include "doorgeom/io/pcd_write.hpp"
 
+#include "doorgeom/synth/corridor_frameless.hpp"
 #include "doorgeom/synth/corridor_views.hpp"
 #include "doorgeom/synth/presets.hpp"
 #include "doorgeom/synth/render.hpp"

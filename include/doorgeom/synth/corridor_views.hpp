@@ -20,14 +20,16 @@
 #include "doorgeom/synth/presets.hpp"
 #include "doorgeom/synth/render.hpp"
 
-namespace doorgeom::synth::presets {
+namespace doorgeom::synth {
 
-inline shot corridor_door_views(std::uint64_t seed, std::size_t index) {
-  shot sh = corridor_lines(seed, index);
-  sh.preset = "corridor_door_views";
+namespace detail {
+
+/// corridor_door_views' camera: re-poses `sh`'s camera (kept when no door can be framed) on a
+/// closed side-wall door of its scene, drawn with a generator seeded by (seed, index).
+inline void aim_at_closed_door(shot& sh, std::uint64_t seed, std::size_t index) {
   random_engine rng(detail::mix_seed(seed, index, 9001));
   const auto& doors = sh.world.doors;
-  if (doors.empty()) return sh;
+  if (doors.empty()) return;
   const double hfov = 2 * std::atan2(sh.camera.width / 2.0, sh.camera.fx);
   const double vfov = 2 * std::atan2(sh.camera.height / 2.0, sh.camera.fy);
   for (int attempt = 0; attempt < 200; ++attempt) {
@@ -68,9 +70,21 @@ inline shot corridor_door_views(std::uint64_t seed, std::size_t index) {
         std::atan2(to.y(), to.x()) + deg2rad(rng.uniform(-0.25, 0.25)) * (hfov / 2 - half_angle);
     sh.T_world_camera = camera_pose(eye, yaw, pitch, deg2rad(rng.uniform(-0.5, 0.5)));
     (void)top;
-    return sh;
+    return;
   }
+}
+
+}  // namespace detail
+
+namespace presets {
+
+inline shot corridor_door_views(std::uint64_t seed, std::size_t index) {
+  shot sh = corridor_lines(seed, index);
+  sh.preset = "corridor_door_views";
+  detail::aim_at_closed_door(sh, seed, index);
   return sh;
 }
 
-}  // namespace doorgeom::synth::presets
+}  // namespace presets
+
+}  // namespace doorgeom::synth

@@ -269,16 +269,66 @@ inline std::vector<wall_item> populate(random_engine& rng, double L, double star
 
 }  // namespace detail
 
-namespace presets {
+/// How the corridor_frameless variant (synth/corridor_frameless.hpp) changes corridor_lines'
+/// doors. The default changes nothing: corridor_lines itself.
+struct frameless_options {
+  double share = 0.0;   ///< probability that a door has no frame (no jamb linings, no casings)
+  double glazed = 0.0;  ///< probability that a frameless door's leaf has a glazing panel
+  double flush = 0.0;   ///< probability that a frameless leaf's face is flush with the wall
+                        ///< (recess 0; else 0 ... 0.05 m)
+};
 
-/// lsd-door-detection-indoor-vehicle (§4): corridor images at 640x480 (even index) and 640x320
-/// (odd index, the paper's timing size), camera at the height of an indoor autonomous vehicle
-/// (0.45-1.0 m), along-the-corridor views (index % 3 == 0) and oblique views towards a wall; fire
-/// cabinets, posters and paintings as door-like distractors; light tubes; polished floor
-/// reflections; ideal depth.
-inline shot corridor_lines(std::uint64_t seed, std::size_t index) {
-  random_engine rng(detail::mix_seed(seed, index, 1));
-  shot sh = detail::new_shot("corridor_lines", seed, index, 101);
+/// The glazing panels of corridor_frameless' glazed frameless leaves, (u0, v0, u1, v1) as
+/// fractions of the leaf's width (from its left edge seen from the front) and height: 0 a vision
+/// panel in the upper half (door_spec's default, the inlay corridor_lines' framed doors have),
+/// 1 a narrow vision strip on the latch side, 2 a fully glazed leaf (stiles and rails 15 % of
+/// the width, 8 % of the height), 3 the upper half glazed. `hinge` picks the latch side of 1.
+inline std::array<double, 4> glazing_panel(int type, hinge_side hinge) {
+  DOORGEOM_CHECK(type >= 0 && type < 4, "glazing_panel: type must be in [0, 4)");
+  switch (type) {
+    case 1:
+      return hinge == hinge_side::left ? std::array<double, 4>{{0.62, 0.35, 0.8, 0.88}}
+                                       : std::array<double, 4>{{0.2, 0.35, 0.38, 0.88}};
+    case 2:
+      return {{0.15, 0.08, 0.85, 0.92}};
+    case 3:
+      return {{0.15, 0.5, 0.85, 0.9}};
+    default:
+      return {{0.2, 0.45, 0.8, 0.9}};
+  }
+}
+
+namespace detail {
+
+/// corridor_frameless' change to one wall's items, drawn from its own generator `vrng` so that
+/// the corridor (and every other random choice of corridor_lines) stays the same: each door loses
+/// its frame with probability o.share; a frameless leaf gets a glazing panel (glazing_panel,
+/// type uniform in 0..3) with probability o.glazed, else none, and is flush with probability
+/// o.flush. The doors keep their places along the wall (their casings' room stays empty wall).
+inline void strip_frames(std::vector<wall_item>& items, random_engine& vrng,
+                         const frameless_options& o) {
+  for (wall_item& it : items) {
+    if (!it.is_door) continue;
+    if (!(vrng.uniform01() < o.share)) continue;
+    door_spec& d = it.door;
+    d.has_frame = false;
+    d.glass = vrng.uniform01() < o.glazed;
+    const int type = static_cast<int>(vrng.uniform_index(4));
+    if (d.glass) d.glass_rect = glazing_panel(type, d.hinge);
+    d.recess = vrng.uniform01() < o.flush ? 0.0 : vrng.uniform(0.0, 0.05);
+  }
+}
+
+/// corridor_lines' scene, camera and effects under the preset name `name`; `o` varies the doors
+/// (strip_frames; nothing when o.share == 0).
+inline shot corridor_lines_shot(std::uint64_t seed, std::size_t index, const char* name,
+                                const frameless_options& o) {
+  DOORGEOM_CHECK(o.share >= 0 && o.share <= 1 && o.glazed >= 0 && o.glazed <= 1 && o.flush >= 0 &&
+                     o.flush <= 1,
+                 "frameless_options: share, glazed and flush must be in [0, 1]");
+  random_engine rng(mix_seed(seed, index, 1));
+  random_engine vrng(mix_seed(seed, index, 77));  // only strip_frames draws from it
+  shot sh = new_shot(name, seed, index, 101);
   scene& s = sh.world;
   const double L = rng.uniform(16.0, 24.0), W = rng.uniform(1.8, 2.6), H = rng.uniform(2.6, 3.0);
   const double t = rng.uniform(0.12, 0.2);
@@ -292,7 +342,8 @@ inline shot corridor_lines(std::uint64_t seed, std::size_t index) {
   for (int side = 0; side < 2; ++side) {
     const double y = side == 0 ? 0.5 * W : -0.5 * W;
     const wall_frame w = make_wall(vec3d(0, y, 0), vec3d(L, y, 0), vec3d(0, 0, 0), H, t);
-    const auto items = detail::populate(rng, L, 0.5, 0.6, 0.25, false, 0.08);
+    auto items = detail::populate(rng, L, 0.5, 0.6, 0.25, false, 0.08);
+    if (o.share > 0) strip_frames(items, vrng, o);
     detail::furnish_wall(s, rng, w, items, dr.wall, dr.skirting, dr.skirting_height);
     const double yb = side == 0 ? 0.5 * W + t + room_depth : -0.5 * W - t - room_depth;
     const wall_frame back =
@@ -329,6 +380,19 @@ inline shot corridor_lines(std::uint64_t seed, std::size_t index) {
   sh.effects.vignetting = 0.15;
   sh.effects.exposure = rng.uniform(0.9, 1.15);
   return sh;
+}
+
+}  // namespace detail
+
+namespace presets {
+
+/// lsd-door-detection-indoor-vehicle (§4): corridor images at 640x480 (even index) and 640x320
+/// (odd index, the paper's timing size), camera at the height of an indoor autonomous vehicle
+/// (0.45-1.0 m), along-the-corridor views (index % 3 == 0) and oblique views towards a wall; fire
+/// cabinets, posters and paintings as door-like distractors; light tubes; polished floor
+/// reflections; ideal depth.
+inline shot corridor_lines(std::uint64_t seed, std::size_t index) {
+  return detail::corridor_lines_shot(seed, index, "corridor_lines", frameless_options{});
 }
 
 /// monocular-depth-door-detection-thesis (§5): a wall with open and semi-open doors and empty
