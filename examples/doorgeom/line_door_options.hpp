@@ -83,6 +83,7 @@ inline line_door_options load_line_door_options(const std::string& path) {
       {"aspect_hfov_deg", &d.aspect_hfov_deg},
       {"frameless_max_step", &d.frameless_max_step},
       {"glazing_min_cover", &d.glazing_min_cover},
+      {"glazing_max_cover", &d.glazing_max_cover},
       {"casing_offset_min", &d.casing_offset_min},
       {"casing_offset_max", &d.casing_offset_max},
       {"casing_min_px", &d.casing_min_px},

@@ -197,6 +197,9 @@ struct line_door_params {
                                      ///< on the smoothed image, ... (0 = off; needs the image)
   double glazing_min_cover = 0.5;    ///< ... and whose two inner verticals (a window's sides)
                                      ///< each cover at least this share of LV / RV is dropped
+  double glazing_max_cover = 1;      ///< ... unless they cover more than this (doorgeom; 1 =
+                                     ///< off): a fully glazed leaf, not a cabinet's window
+                                     ///< (bench/README.md, "Frameless doors")
   double casing_offset_min = 0.012;  ///< the second edge is looked for at offsets from the head
                                      ///< of at least this * door height ...
   double casing_offset_max = 0.06;   ///< ... up to this * door height (casings 4.5-8 cm, frames
@@ -325,8 +328,10 @@ struct line_door_params {
     DOORGEOM_CHECK(aspect_hfov_deg > 0 && aspect_hfov_deg < 180,
                    "line_door_params: aspect_hfov_deg must be in (0, 180)");
     DOORGEOM_CHECK(
-        frameless_max_step >= 0 && glazing_min_cover >= 0 && glazing_min_cover <= 1,
-        "line_door_params: frameless_max_step must be >= 0, glazing_min_cover in [0, 1]");
+        frameless_max_step >= 0 && glazing_min_cover >= 0 && glazing_min_cover <= 1 &&
+            glazing_max_cover >= glazing_min_cover && glazing_max_cover <= 1,
+        "line_door_params: frameless_max_step must be >= 0, glazing_min_cover in [0, 1], "
+        "glazing_max_cover in [glazing_min_cover, 1]");
     DOORGEOM_CHECK(casing_offset_min >= 0 && casing_offset_max >= casing_offset_min &&
                        casing_min_px >= 1 && casing_min_px <= 100,
                    "line_door_params: need 0 <= casing_offset_min <= casing_offset_max, "
@@ -948,7 +953,8 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
         d.glazing = std::min(
             detail::parallel_cover(d.corners[0], d.corners[3], glo, ghi, ws.verticals_raw, ang, -1),
             detail::parallel_cover(d.corners[1], d.corners[2], glo, ghi, ws.verticals_raw, ang, 1));
-        if (d.casing_step < p.frameless_max_step && d.glazing >= p.glazing_min_cover)
+        if (d.casing_step < p.frameless_max_step && d.glazing >= p.glazing_min_cover &&
+            d.glazing <= p.glazing_max_cover)
           why = rejection::frameless;
       }
       if (why != rejection::none)
