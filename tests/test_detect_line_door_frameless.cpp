@@ -39,7 +39,9 @@ const cached_frame& frame(std::size_t index) {
 
 /// Door kinds as `doorgeom eval lines --by-kind` counts them.
 enum kind { framed = 0, framed_glazed = 1, frameless = 2, frameless_glazed = 3 };
-int kind_of(const dg::synth::door_truth& d) { return (d.has_frame ? 0 : 2) + (d.glass ? 1 : 0); }
+int kind_of(const dg::synth::door_truth& d) {
+  return (d.has_frame ? 0 : 2) + (d.glass ? 1 : 0);
+}
 
 struct tally {
   dg::synth::door_score all;
@@ -98,7 +100,7 @@ TEST(detect_line_door_frameless, improved_preset_finds_frameless_doors) {
   EXPECT_EQ(t.in_scope[framed] + t.in_scope[framed_glazed], 13u);
   EXPECT_EQ(t.in_scope[frameless] + t.in_scope[frameless_glazed], 11u);
   const auto prf = t.all.counts.scores();
-  EXPECT_GE(prf.precision, 0.93);  // measured 1.000 (19 of 19)
+  EXPECT_GE(prf.precision, 0.93);                           // measured 1.000 (19 of 19)
   EXPECT_GE(t.tp[framed] + t.tp[framed_glazed], 12u);       // measured 13 of 13
   EXPECT_GE(t.tp[frameless] + t.tp[frameless_glazed], 5u);  // measured 6 of 11
   EXPECT_LE(t.all.distractor_fp, 1u);                       // measured 0

@@ -67,9 +67,10 @@ TEST(synth_corridor_frameless, frameless_doors_have_no_frame_boxes_and_glazed_on
       }
     }
   }
-  std::printf("corridor_frameless seed 1, 20 scenes: %zu doors, %zu frameless, %zu of them glazed, "
-              "%zu flush, %zu panel shapes\n",
-              doors, frameless, glazed, flush, panels.size());
+  std::printf(
+      "corridor_frameless seed 1, 20 scenes: %zu doors, %zu frameless, %zu of them glazed, "
+      "%zu flush, %zu panel shapes\n",
+      doors, frameless, glazed, flush, panels.size());
   ASSERT_GT(doors, 100u);
   EXPECT_GT(frameless, doors * 35 / 100);  // share 0.5
   EXPECT_LT(frameless, doors * 65 / 100);

@@ -301,7 +301,9 @@ int run_eval_lines(const std::vector<std::string>& args) {
   json_writer frames_json;  // the --json "frames" list
   // --by-kind: in-scope doors and true positives per door kind (framed or not x glazed or not)
   std::size_t kind_in_scope[4] = {0, 0, 0, 0}, kind_tp[4] = {0, 0, 0, 0};
-  auto kind_of = [](const synth::door_truth& d) { return (d.has_frame ? 0 : 2) + (d.glass ? 1 : 0); };
+  auto kind_of = [](const synth::door_truth& d) {
+    return (d.has_frame ? 0 : 2) + (d.glass ? 1 : 0);
+  };
   for (const auto& f : frames->a) {
     if (f.type != json::kind::string) throw usage_error{index_path + ": frames must be strings"};
     const std::string base = dir + "/" + f.s;
@@ -346,8 +348,8 @@ int run_eval_lines(const std::vector<std::string>& args) {
             t.doors.push_back(d);
             kind_in_scope[k] += synth::in_scope(d, gray.width(), gray.height(), scoring);
           }
-        kind_tp[k] +=
-            synth::score_doors(quads, t, gray.width(), gray.height(), scoring).counts.true_positives;
+        kind_tp[k] += synth::score_doors(quads, t, gray.width(), gray.height(), scoring)
+                          .counts.true_positives;
       }
     if (!json_path.empty()) {
       std::vector<std::string> kinds;

@@ -32,7 +32,9 @@ namespace doorgeom::synth::presets {
 
 /// corridor_frameless' default options: half the doors frameless, half of those glazed, half of
 /// those flush.
-inline frameless_options corridor_frameless_defaults() { return {0.5, 0.5, 0.5}; }
+inline frameless_options corridor_frameless_defaults() {
+  return {0.5, 0.5, 0.5};
+}
 
 /// corridor_door_views with frameless, partly glazed doors (file comment).
 inline shot corridor_frameless(std::uint64_t seed, std::size_t index,
