@@ -58,6 +58,15 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
   add_test(NAME cli_eval_lines_truth_segments COMMAND doorgeom_cli eval lines ${eval_ds} --segments truth)
   set_tests_properties(cli_eval_lines_truth_segments PROPERTIES FIXTURES_REQUIRED eval_lines_ds
                        PASS_REGULAR_EXPRESSION "segments from the ground truth.*${row}")
+  # corridor_frameless: 4 frames with 2 framed glazed and 2 frameless glazed doors in scope (the
+  # truth's has_frame / glass, independent of the detector), counted per kind by --by-kind.
+  set(frameless_ds ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_frameless)
+  add_test(NAME cli_eval_lines_frameless_dataset
+           COMMAND doorgeom_synth --preset corridor_frameless --count 4 --seed 1 --pcd none --out ${frameless_ds})
+  set_tests_properties(cli_eval_lines_frameless_dataset PROPERTIES FIXTURES_SETUP eval_lines_frameless_ds)
+  add_test(NAME cli_eval_lines_by_kind COMMAND doorgeom_cli eval lines ${frameless_ds} --by-kind)
+  set_tests_properties(cli_eval_lines_by_kind PROPERTIES FIXTURES_REQUIRED eval_lines_frameless_ds
+                       PASS_REGULAR_EXPRESSION "corridor_frameless, 4 frames.*\nframed +0 +0 .*\nframed, glazed +2 +[0-2] .*\nframeless +0 +0 .*\nframeless, glazed +2 +[0-2] ")
   set(expect ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect_exit.cmake)
   add_test(NAME cli_eval_lines_bad_segments
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines;${eval_ds};--segments;hough"
