@@ -569,6 +569,30 @@ TEST(detect_line_door, chain_verticals_joins_a_door_edge_cut_by_a_hinge) {
   EXPECT_FALSE(dg::line_door_params::paper().chain_verticals);
 }
 
+TEST(detect_line_door, chain_gap_per_length_bridges_a_long_gap_between_long_pieces) {
+  // The right edge in two long pieces with a 35 px gap (a hinge hiding more of it), over
+  // chain_max_gap 0.05 * H = 24 px; with chain_gap_per_length 0.25 the limit is 0.25 * 155 px.
+  frame f;
+  f.add(seg(250, 60, 250, 420));
+  f.add(seg(350, 60, 350, 230));
+  f.add(seg(350, 265, 350, 420));
+  f.add(seg(250, 60, 350, 60));
+  f.add(seg(100, 420, 248, 420));
+  f.add(seg(352, 420, 500, 420));
+  auto p = dg::line_door_params::improved();
+  p.chain_gap_per_length = 0;
+  EXPECT_TRUE(f.detect(p).doors.empty());
+  p.chain_gap_per_length = 0.25;
+  const auto r = f.detect(p);
+  ASSERT_EQ(r.doors.size(), 1u);
+  EXPECT_NEAR(r.doors[0].corners[1].x(), 350, 1e-6);
+  EXPECT_NEAR(r.doors[0].corners[2].y(), 420, 1e-6);
+  EXPECT_DOUBLE_EQ(dg::line_door_params::paper().chain_gap_per_length, 0.0);
+  EXPECT_DOUBLE_EQ(dg::line_door_params::improved().chain_gap_per_length, 0.25);
+  p.chain_gap_per_length = -0.1;
+  EXPECT_THROW((void)f.detect(p), dg::invalid_argument);
+}
+
 TEST(detect_line_door, border_evidence_needs_a_nearly_frontal_view) {
   // Doors whose verticals run into the bottom border (no skirting in view).
   auto p = dg::line_door_params::improved();

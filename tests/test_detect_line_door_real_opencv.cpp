@@ -105,10 +105,11 @@ TEST(detect_line_door_real, mcindoor_doors) {
   }
   // Measured (27 photos, 28 doors): paper (published LSD) P 0.462 R 0.214; improved P 1.000
   // R 0.786 (README; P 0.833 R 0.536 before this round's shape and frame rules, chained
-  // verticals, the frontal border evidence, LSD without sub-sampling and Canny 25 / 75). The
-  // issue's precision bar (P >= 0.90) is met, its recall bar (R >= 0.80) not yet; these floors
-  // guard what the improved preset reaches.
+  // verticals, the frontal border evidence, LSD without sub-sampling and Canny 25 / 75), R 0.821
+  // with the length-scaled chain gap (chain_gap_per_length 0.25: 23 of 28). The bars
+  // (P >= 0.90, R >= 0.80) are met; these floors guard what the improved preset reaches (0.80 is
+  // one door under 0.821).
   EXPECT_GE(scores[1].precision, 0.90);
-  EXPECT_GE(scores[1].recall, 0.75);
+  EXPECT_GE(scores[1].recall, 0.80);
   EXPECT_GT(scores[1].recall, scores[0].recall);
 }

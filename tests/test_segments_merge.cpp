@@ -159,6 +159,27 @@ TEST(segments_chain, a_hinge_gap_is_bridged_up_to_max_gap_only) {
   EXPECT_TRUE(out.empty());
 }
 
+// gap_per_length (doorgeom): two long fragments bridge a gap over max_gap, two short ones do not.
+TEST(segments_chain, long_fragments_bridge_a_longer_gap_with_gap_per_length) {
+  dg::chain_workspace ws;
+  std::vector<seg> out;
+  dg::chain_params p;
+  p.max_gap = 24;
+  const std::vector<seg> lng{seg(200, 60, 200, 230), seg(200, 265, 200, 420)};  // 35 px gap
+  dg::chain_collinear(lng, p, ws, out);
+  EXPECT_TRUE(out.empty());  // off (0): max_gap only
+  p.gap_per_length = 0.25;   // 0.25 * 155 = 38.75 px >= 35
+  dg::chain_collinear(lng, p, ws, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].b.y() - out[0].a.y(), 360, 1e-6);
+  // The shorter fragment sets the limit: 0.25 * 100 = 25 px < 35.
+  dg::chain_collinear(std::vector<seg>{seg(200, 130, 200, 230), seg(200, 265, 200, 420)}, p, ws,
+                      out);
+  EXPECT_TRUE(out.empty());
+  p.gap_per_length = -1;
+  EXPECT_THROW(dg::chain_collinear(lng, p, ws, out), dg::invalid_argument);
+}
+
 TEST(segments_chain, parallel_neighbour_short_pieces_and_degenerate_input_are_not_chained) {
   dg::chain_workspace ws;
   std::vector<seg> out;

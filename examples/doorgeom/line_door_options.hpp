@@ -95,6 +95,7 @@ inline line_door_options load_line_door_options(const std::string& path) {
       {"chain_max_offset", &d.chain_max_offset},
       {"chain_max_angle_deg", &d.chain_max_angle_deg},
       {"chain_min_length", &d.chain_min_length},
+      {"chain_gap_per_length", &d.chain_gap_per_length},
       {"blur.sigma", &fe.blur.sigma},
       {"lsd.scale", &fe.lsd.scale},
       {"lsd.sigma_scale", &fe.lsd.sigma_scale},

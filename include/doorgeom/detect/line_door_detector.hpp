@@ -78,6 +78,16 @@
 ///   pair search *beside* its pieces, so a door found from one piece is not lost. Loosening the
 ///   merge itself instead (max_line_distance 4 px, max_gap 40 px) fused door edges with their
 ///   frames and head lines with casings and lost doors everywhere.
+/// - length-scaled chain gap (`chain_gap_per_length`, 0.25 in `improved()`): a hinge or a lock
+///   hides a length of a door edge that does not shrink with the image, and a door seen from
+///   close by is cut by a longer gap than chain_max_gap * H; two *long* fragments may bridge a
+///   gap up to chain_gap_per_length times the shorter one's length (short texture pieces keep
+///   the fixed limit). Measured (improved preset, 0 -> 0.25): real photographs R 0.786 -> 0.821,
+///   P 1.000 -> 1.000 (DOR_S3_66: a 46 px gap at the lower hinge, 0.053 H, between pieces of 286
+///   and 249 px); corridor_lines seed 7 and seed 1 (300 and 1 000 frames) and corridor_door_views
+///   seed 7 unchanged; corridor_door_views seed 1 R 0.869 -> 0.863 (one door: a 37 px gap of an
+///   out-of-scope door near the camera is now bridged, that door becomes the tallest and the
+///   height filter r drops the in-scope door beside it). Any value in 0.2-0.5 measured the same.
 ///
 /// doorgeom's shape and frame rules (off in `paper()`, on in `improved()`), applied to the doors
 /// the overlap filter kept and before the height filter, against the distractors the skirting
@@ -225,6 +235,8 @@ struct line_door_params {
   double chain_max_offset = 3.0;      ///< ... lateral offset at the junction, px
   double chain_max_angle_deg = 3.0;   ///< ... angle between consecutive fragments, degrees
   double chain_min_length = 0.03;     ///< ... fragments shorter than this * H do not take part
+  double chain_gap_per_length = 0.0;  ///< ... the gap may also reach this * the shorter
+                                      ///< fragment's length (0 = off; file comment)
 
   /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
   static line_door_params paper() { return line_door_params{}; }
@@ -272,6 +284,7 @@ struct line_door_params {
     p.bottom_evidence = true;
     p.bottom_max_aspect = 3.0;
     p.bottom_max_head_deg = 20.0;
+    p.chain_gap_per_length = 0.25;
     return p;
   }
 
@@ -340,8 +353,9 @@ struct line_door_params {
         "line_door_params: bottom_max_aspect must be >= 0, bottom_max_head_deg in [0, 90]");
     DOORGEOM_CHECK(
         chain_max_gap >= 0 && chain_max_offset >= 0 && chain_max_angle_deg >= 0 &&
-            chain_max_angle_deg <= 90 && chain_min_length >= 0,
-        "line_door_params: chain_max_gap, chain_max_offset, chain_min_length must be >= 0, "
+            chain_max_angle_deg <= 90 && chain_min_length >= 0 && chain_gap_per_length >= 0,
+        "line_door_params: chain_max_gap, chain_max_offset, chain_min_length, "
+        "chain_gap_per_length must be >= 0, "
         "chain_max_angle_deg in [0, 90]");
   }
 };
@@ -728,6 +742,7 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
     cp.max_offset = p.chain_max_offset;
     cp.max_angle_deg = p.chain_max_angle_deg;
     cp.min_length = p.chain_min_length * H;
+    cp.gap_per_length = p.chain_gap_per_length;
     chain_collinear(ws.verticals, cp, ws.chain, ws.chains);
     for (auto s : ws.chains) {
       if (s.a.y() > s.b.y()) std::swap(s.a, s.b);

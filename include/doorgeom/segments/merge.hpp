@@ -277,8 +277,10 @@ template <class Scalar, class Select = select_all>
 /// the shorter piece against the longer's line, refuses them). A fragment t *continues* u when,
 /// with d the unit direction of u and t oriented along d,
 ///   1. angle_between(u, t) <= max_angle,
-///   2. the gap g = (t.a - u.b) . d lies in [-max_overlap, max_gap] and t ends beyond u
-///      ((t.b - u.b) . d > 0),
+///   2. the gap g = (t.a - u.b) . d lies in [-max_overlap, G] and t ends beyond u
+///      ((t.b - u.b) . d > 0), where G = max(max_gap, gap_per_length * min(|u|, |t|)): two long
+///      fragments may bridge a longer gap (a hinge or a lock hides more of a long door edge than
+///      LSD cuts from a short texture line); gap_per_length = 0 (default) keeps G = max_gap,
 ///   3. the junction is tight: t.a lies within max_offset of u's line and u.b within max_offset
 ///      of t's line.
 /// Each fragment takes as its successor the continuing fragment whose start is nearest to its end
@@ -297,10 +299,13 @@ struct chain_params {
   double max_overlap = 4.0;    ///< facing endpoints may overlap by this much, px
   double max_offset = 3.0;     ///< lateral offset at the junction, px
   double min_length = 0.0;     ///< fragments shorter than this do not take part, px
+  double gap_per_length = 0.0;  ///< the gap may also reach this * the shorter fragment's length
+                                ///< (0 = off: max_gap only)
 
   void validate() const {
     DOORGEOM_CHECK(max_angle_deg >= 0 && max_angle_deg <= 90,
                    "chain_params: max_angle_deg must be in [0, 90]");
+    DOORGEOM_CHECK(gap_per_length >= 0, "chain_params: gap_per_length must be >= 0");
     DOORGEOM_CHECK(max_gap >= 0 && max_overlap >= 0 && max_offset >= 0 && min_length >= 0,
                    "chain_params: max_gap, max_overlap, max_offset and min_length must be >= 0");
   }
@@ -337,6 +342,7 @@ inline void chain_collinear(const std::vector<segment<Scalar>>& segs, const chai
     if (!usable(segs[i])) continue;
     const segment<Scalar> u = oriented(i);
     const vec2<Scalar> d = direction(u);
+    const double len_u = static_cast<double>(length(u));
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i || !usable(segs[j])) continue;
@@ -344,7 +350,9 @@ inline void chain_collinear(const std::vector<segment<Scalar>>& segs, const chai
       if (d.dot(t.b - t.a) < 0) std::swap(t.a, t.b);
       if (!(static_cast<double>(angle_between(u, t)) <= max_angle)) continue;
       const double g = static_cast<double>(d.dot(t.a - u.b));
-      if (g < -p.max_overlap || g > p.max_gap || !(static_cast<double>(d.dot(t.b - u.b)) > 0))
+      const double max_gap =
+          std::max(p.max_gap, p.gap_per_length * std::min(len_u, static_cast<double>(length(t))));
+      if (g < -p.max_overlap || g > max_gap || !(static_cast<double>(d.dot(t.b - u.b)) > 0))
         continue;
       if (!(static_cast<double>(distance_to_line(t.a, u)) <= p.max_offset) ||
           !(static_cast<double>(distance_to_line(u.b, t)) <= p.max_offset))
