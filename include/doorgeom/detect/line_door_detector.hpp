@@ -78,6 +78,16 @@
 ///   pair search *beside* its pieces, so a door found from one piece is not lost. Loosening the
 ///   merge itself instead (max_line_distance 4 px, max_gap 40 px) fused door edges with their
 ///   frames and head lines with casings and lost doors everywhere.
+/// - length-scaled chain gap (`chain_gap_per_length`, 0.25 in `improved()`): a hinge or a lock
+///   hides a length of a door edge that does not shrink with the image, and a door seen from
+///   close by is cut by a longer gap than chain_max_gap * H; two *long* fragments may bridge a
+///   gap up to chain_gap_per_length times the shorter one's length (short texture pieces keep
+///   the fixed limit). Measured (improved preset, 0 -> 0.25): real photographs R 0.786 -> 0.821,
+///   P 1.000 -> 1.000 (DOR_S3_66: a 46 px gap at the lower hinge, 0.053 H, between pieces of 286
+///   and 249 px); corridor_lines seed 7 and seed 1 (300 and 1 000 frames) and corridor_door_views
+///   seed 7 unchanged; corridor_door_views seed 1 R 0.869 -> 0.863 (one door: a 37 px gap of an
+///   out-of-scope door near the camera is now bridged, that door becomes the tallest and the
+///   height filter r drops the in-scope door beside it). Any value in 0.2-0.5 measured the same.
 ///
 /// doorgeom's shape and frame rules (off in `paper()`, on in `improved()`), applied to the doors
 /// the overlap filter kept and before the height filter, against the distractors the skirting
@@ -197,6 +207,9 @@ struct line_door_params {
                                      ///< on the smoothed image, ... (0 = off; needs the image)
   double glazing_min_cover = 0.5;    ///< ... and whose two inner verticals (a window's sides)
                                      ///< each cover at least this share of LV / RV is dropped
+  double glazing_max_cover = 1;      ///< ... unless they cover more than this (doorgeom; 1 =
+                                     ///< off): a fully glazed leaf, not a cabinet's window
+                                     ///< (bench/README.md, "Frameless doors")
   double casing_offset_min = 0.012;  ///< the second edge is looked for at offsets from the head
                                      ///< of at least this * door height ...
   double casing_offset_max = 0.06;   ///< ... up to this * door height (casings 4.5-8 cm, frames
@@ -225,6 +238,8 @@ struct line_door_params {
   double chain_max_offset = 3.0;      ///< ... lateral offset at the junction, px
   double chain_max_angle_deg = 3.0;   ///< ... angle between consecutive fragments, degrees
   double chain_min_length = 0.03;     ///< ... fragments shorter than this * H do not take part
+  double chain_gap_per_length = 0.0;  ///< ... the gap may also reach this * the shorter
+                                      ///< fragment's length (0 = off; file comment)
 
   /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
   static line_door_params paper() { return line_door_params{}; }
@@ -272,6 +287,7 @@ struct line_door_params {
     p.bottom_evidence = true;
     p.bottom_max_aspect = 3.0;
     p.bottom_max_head_deg = 20.0;
+    p.chain_gap_per_length = 0.25;
     return p;
   }
 
@@ -325,8 +341,10 @@ struct line_door_params {
     DOORGEOM_CHECK(aspect_hfov_deg > 0 && aspect_hfov_deg < 180,
                    "line_door_params: aspect_hfov_deg must be in (0, 180)");
     DOORGEOM_CHECK(
-        frameless_max_step >= 0 && glazing_min_cover >= 0 && glazing_min_cover <= 1,
-        "line_door_params: frameless_max_step must be >= 0, glazing_min_cover in [0, 1]");
+        frameless_max_step >= 0 && glazing_min_cover >= 0 && glazing_min_cover <= 1 &&
+            glazing_max_cover >= glazing_min_cover && glazing_max_cover <= 1,
+        "line_door_params: frameless_max_step must be >= 0, glazing_min_cover in [0, 1], "
+        "glazing_max_cover in [glazing_min_cover, 1]");
     DOORGEOM_CHECK(casing_offset_min >= 0 && casing_offset_max >= casing_offset_min &&
                        casing_min_px >= 1 && casing_min_px <= 100,
                    "line_door_params: need 0 <= casing_offset_min <= casing_offset_max, "
@@ -338,11 +356,12 @@ struct line_door_params {
     DOORGEOM_CHECK(
         bottom_max_aspect >= 0 && bottom_max_head_deg >= 0 && bottom_max_head_deg <= 90,
         "line_door_params: bottom_max_aspect must be >= 0, bottom_max_head_deg in [0, 90]");
-    DOORGEOM_CHECK(
-        chain_max_gap >= 0 && chain_max_offset >= 0 && chain_max_angle_deg >= 0 &&
-            chain_max_angle_deg <= 90 && chain_min_length >= 0,
-        "line_door_params: chain_max_gap, chain_max_offset, chain_min_length must be >= 0, "
-        "chain_max_angle_deg in [0, 90]");
+    DOORGEOM_CHECK(chain_max_gap >= 0 && chain_max_offset >= 0 && chain_max_angle_deg >= 0 &&
+                       chain_max_angle_deg <= 90 && chain_min_length >= 0 &&
+                       chain_gap_per_length >= 0,
+                   "line_door_params: chain_max_gap, chain_max_offset, chain_min_length, "
+                   "chain_gap_per_length must be >= 0, "
+                   "chain_max_angle_deg in [0, 90]");
   }
 };
 
@@ -814,6 +833,7 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
     cp.max_offset = p.chain_max_offset;
     cp.max_angle_deg = p.chain_max_angle_deg;
     cp.min_length = p.chain_min_length * H;
+    cp.gap_per_length = p.chain_gap_per_length;
     chain_collinear(ws.verticals, cp, ws.chain, ws.chains);
     for (auto s : ws.chains) {
       if (s.a.y() > s.b.y()) std::swap(s.a, s.b);
@@ -1034,7 +1054,8 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
         d.glazing = std::min(
             detail::parallel_cover(d.corners[0], d.corners[3], glo, ghi, ws.verticals_raw, ang, -1),
             detail::parallel_cover(d.corners[1], d.corners[2], glo, ghi, ws.verticals_raw, ang, 1));
-        if (d.casing_step < p.frameless_max_step && d.glazing >= p.glazing_min_cover)
+        if (d.casing_step < p.frameless_max_step && d.glazing >= p.glazing_min_cover &&
+            d.glazing <= p.glazing_max_cover)
           why = rejection::frameless;
       }
       if (why != rejection::none)
