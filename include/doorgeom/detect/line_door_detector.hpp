@@ -725,7 +725,10 @@ struct line_door_frontend_params {
   /// 0.950 / 0.850 -> 0.953 / 0.894, 300 frames 0.968 / 0.833 -> 0.971 / 0.917,
   /// corridor_door_views 0.993 / 0.869 -> 0.987 / 0.905; photographs 1.000 / 0.786 -> 1.000 /
   /// 0.821; tuning seed 7: corridor_lines 1 000 0.955 / 0.857 -> 0.955 / 0.867, 300 0.870 /
-  /// 0.833 -> 0.875 / 0.875, corridor_door_views 1.000 / 0.926 -> 1.000 / 0.914. q = 1.5 is the
+  /// 0.833 -> 0.875 / 0.875, corridor_door_views 1.000 / 0.926 -> 1.000 / 0.914. With
+  /// chain_gap_per_length on as well (improved()), the synthetic figures are the same, except
+  /// corridor_door_views seed 1 0.993 / 0.863 -> 0.987 / 0.905, and the photographs stay at
+  /// 1.000 / 0.821 (both rules recover the same door there). q = 1.5 is the
   /// whole-front-end trial's value; 1.2 and 1.0 found more doors on seed 7 but cost precision
   /// (q = 1.0, in an earlier variant that merged both sources' verticals: corridor_lines
   /// seed 1 P 0.928, photographs P 0.957).
