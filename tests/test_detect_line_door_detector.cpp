@@ -242,6 +242,7 @@ TEST(detect_line_door, paper_preset_keeps_the_papers_rules_only) {
   EXPECT_TRUE(q.skirting_pair_search);
   EXPECT_GT(q.converging_thres_deg, q.parallel_thres_deg);
   EXPECT_GE(q.min_confidence, 0.75);
+  EXPECT_DOUBLE_EQ(q.height_ratio, 0.6);  // the paper's r (0.7 re-measured on 2026-12-15: worse)
 }
 
 TEST(detect_line_door, skirting_pair_search_prefers_the_collinear_pair) {

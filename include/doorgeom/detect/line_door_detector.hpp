@@ -252,7 +252,11 @@ struct line_door_params {
   /// further rules win much of that recall back: SL and SR are searched as a collinear pair (the
   /// nearest-each rule of §3.5 often picks a short casing foot instead of the skirting), and
   /// verticals that converge to a vertical vanishing point (a pitched camera, theta_lr up to 10
-  /// degrees) pass the parallel test; doors shorter than 0.7 (not 0.6) of the best door go.
+  /// degrees) pass the parallel test. The height filter keeps the paper's r = 0.6: 0.7 paid
+  /// before the second LSD pass and the longer chains, which now offer tall out-of-scope
+  /// candidates that 0.7 let remove shorter true doors (seed 7 tuning, 2026-12-15: corridor_lines
+  /// 1 000 frames R 0.867 -> 0.878, corridor_door_views F1 unchanged; held out seed 1 R 0.894 ->
+  /// 0.903, photographs unchanged).
   /// Merging the collinear non-verticals as well as the verticals (head and skirting lines in
   /// one piece) then raises precision and recall a little more, and choosing the head line by
   /// FR * Delta (a casing's top edge can fill its extension as well as the leaf's, but reaches
@@ -276,7 +280,6 @@ struct line_door_params {
     p.skirting_margin_y = 0.1;
     p.skirting_pair_search = true;
     p.converging_thres_deg = 10.0;
-    p.height_ratio = 0.7;
     p.merge_others = true;
     p.head_by_delta = true;
     p.min_aspect = 0.75;
