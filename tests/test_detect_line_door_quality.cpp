@@ -76,7 +76,7 @@ TEST(detect_line_door_quality, improved_defaults_keep_precision_and_recall) {
   EXPECT_GE(prf.precision, 0.93);  // measured 1.000 (19 of 19; 0.950 with the border evidence
                                    // before the shape and frame rules)
   EXPECT_GE(prf.recall, 0.77);     // measured 0.864 (19 of 22)
-  EXPECT_LE(double(s.distractor_fp), 0.035 * double(s.detections));  // measured 0 of 32
+  EXPECT_LE(double(s.distractor_fp), 0.035 * double(s.detections));  // measured 0 of 33
 }
 
 TEST(detect_line_door_quality, paper_preset_finds_the_doors_but_keeps_look_alikes) {
@@ -92,10 +92,10 @@ TEST(detect_line_door_quality, corridor_lines_improved_beats_paper_precision) {
   const auto pap = run("corridor_lines", kCorridor, dg::line_door_params::paper(), "paper");
   EXPECT_EQ(imp.counts.true_positives + imp.counts.false_negatives, 15u);
   const auto a = imp.counts.scores(), b = pap.counts.scores();
-  EXPECT_GE(a.recall, 0.6);                                             // measured 0.733 (11 of 15)
-  EXPECT_GE(a.precision, 0.90);                                         // measured 1.000 (11 of 11)
-  EXPECT_GE(b.recall, 0.73);                                            // measured 0.800 (12 of 15)
-  EXPECT_LE(double(imp.distractor_fp), 0.05 * double(imp.detections));  // measured 0 of 32
+  EXPECT_GE(a.recall, 0.8);      // measured 0.933 (14 of 15; 0.733 before the second LSD pass)
+  EXPECT_GE(a.precision, 0.90);  // measured 1.000 (14 of 14)
+  EXPECT_GE(b.recall, 0.73);     // measured 0.800 (12 of 15)
+  EXPECT_LE(double(imp.distractor_fp), 0.05 * double(imp.detections));  // measured 0 of 35
   EXPECT_GT(a.precision, b.precision + 0.5);  // measured 1.000 against 0.235
 }
 

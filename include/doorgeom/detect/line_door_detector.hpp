@@ -924,9 +924,21 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
         }
         // doorgeom: of the head lines with FR >= the threshold, the one with the highest
         // FR * Delta (the segment that fills the extended line *and* reaches its corners).
-        const auto fr = fill_ratio(s, lv, rv, edges, p.fill, p.fill_ratio_min);
+        // Delta needs only the extension, so the walk is skipped when even FR = 1 cannot beat
+        // the best so far, and otherwise stops once FR >= best / Delta is out of reach (the
+        // same head line wins; the bar sits a hair low so that rounding cannot change that).
+        if (is_degenerate(s)) continue;
+        const auto hl = line<Scalar>::through(s);
+        const auto pl = intersect(hl, line<Scalar>::through(lv));
+        const auto pr = intersect(hl, line<Scalar>::through(rv));
+        if (!pl || !pr) continue;
+        const double delta = detail::head_delta(s, segment<Scalar>(*pl, *pr));
+        if (best_head && !(delta > best_q)) continue;
+        const double bar =
+            std::max(p.fill_ratio_min, best_head ? best_q / delta * (1 - 1e-9) : 0.0);
+        const auto fr = fill_ratio_of(*pl, *pr, edges, p.fill, bar);
         if (!fr.valid || !(fr.ratio >= p.fill_ratio_min)) continue;
-        const double q = fr.ratio * detail::head_delta(s, fr.extended);
+        const double q = fr.ratio * delta;
         if (!best_head || q > best_q) {
           best_head = &s;
           best_fr = fr;
