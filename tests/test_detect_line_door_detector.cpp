@@ -546,17 +546,26 @@ TEST(detect_line_door, shape_rules_are_off_in_the_paper_preset_and_validated) {
   EXPECT_THROW((void)f.detect(bad), dg::invalid_argument);
 }
 
+namespace {
+// A door from x 250 to 350, y 60 to 420, with skirting, whose right edge is cut by a hinge: an
+// upper piece down to y 230 and a lower piece from `lower_top` down.
+frame door_with_hinge_gap(double lower_top) {
+  frame f;
+  f.add(seg(250, 60, 250, 420));
+  f.add(seg(350, 60, 350, 230));
+  f.add(seg(350, lower_top, 350, 420));
+  f.add(seg(250, 60, 350, 60));
+  f.add(seg(100, 420, 248, 420));
+  f.add(seg(352, 420, 500, 420));
+  return f;
+}
+}  // namespace
+
 TEST(detect_line_door, chain_verticals_joins_a_door_edge_cut_by_a_hinge) {
   // The right edge comes in two pieces with a 20 px gap (a hinge): neither piece passes §3.4.1
   // alone (the upper ends above the middle row, the lower starts below it) and the merge gap
   // (12 px) does not bridge them; the chain does.
-  frame f;
-  f.add(seg(250, 60, 250, 420));
-  f.add(seg(350, 60, 350, 230));
-  f.add(seg(350, 250, 350, 420));
-  f.add(seg(250, 60, 350, 60));
-  f.add(seg(100, 420, 248, 420));
-  f.add(seg(352, 420, 500, 420));
+  frame f = door_with_hinge_gap(250);
   auto p = dg::line_door_params::improved();
   p.chain_verticals = false;
   EXPECT_TRUE(f.detect(p).doors.empty());
@@ -573,13 +582,7 @@ TEST(detect_line_door, chain_verticals_joins_a_door_edge_cut_by_a_hinge) {
 TEST(detect_line_door, chain_gap_per_length_bridges_a_long_gap_between_long_pieces) {
   // The right edge in two long pieces with a 35 px gap (a hinge hiding more of it), over
   // chain_max_gap 0.05 * H = 24 px; with chain_gap_per_length 0.25 the limit is 0.25 * 155 px.
-  frame f;
-  f.add(seg(250, 60, 250, 420));
-  f.add(seg(350, 60, 350, 230));
-  f.add(seg(350, 265, 350, 420));
-  f.add(seg(250, 60, 350, 60));
-  f.add(seg(100, 420, 248, 420));
-  f.add(seg(352, 420, 500, 420));
+  frame f = door_with_hinge_gap(265);
   auto p = dg::line_door_params::improved();
   p.chain_gap_per_length = 0;
   EXPECT_TRUE(f.detect(p).doors.empty());
