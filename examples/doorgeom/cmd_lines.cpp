@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -172,8 +173,10 @@ int run_detect_lines(const std::vector<std::string>& args) {
   ws.segments.clear();
   for (const auto& s : detect_line_segments(smoothed, opt.frontend.lsd, ws.lsd))
     ws.segments.push_back(s.segment);
-  line_door_edge_pass(smoothed, opt.frontend, ws);  // doorgeom's second pass (edge_quant)
   const double t_lsd = ms_since(t0);
+  t0 = clock_type::now();
+  line_door_edge_pass(smoothed, opt.frontend, ws);  // doorgeom's second pass (edge_quant)
+  const double t_edge = ms_since(t0);
   t0 = clock_type::now();
   canny(smoothed, ws.edges.view(), opt.frontend.canny, ws.canny);
   const double t_canny = ms_since(t0);
@@ -232,10 +235,14 @@ int run_detect_lines(const std::vector<std::string>& args) {
   j.raw("},\n  ");
   j.key("timing_ms");
   j.raw("{");
-  const std::pair<const char*, double> times[] = {{"read", t_read},   {"smooth", t_blur},
-                                                  {"lsd", t_lsd},     {"canny", t_canny},
-                                                  {"doors", t_doors}, {"total", ms_since(t_start)}};
-  for (std::size_t k = 0; k < 6; ++k) {
+  const std::pair<const char*, double> times[] = {{"read", t_read},
+                                                  {"smooth", t_blur},
+                                                  {"lsd", t_lsd},
+                                                  {"edge_pass", t_edge},
+                                                  {"canny", t_canny},
+                                                  {"doors", t_doors},
+                                                  {"total", ms_since(t_start)}};
+  for (std::size_t k = 0; k < std::size(times); ++k) {
     if (k) j.raw(", ");
     j.key(times[k].first);
     j.number(times[k].second);
