@@ -65,3 +65,21 @@ TEST(synth_score_doors, matches_one_to_one_and_counts_distractors_and_dont_cares
   EXPECT_EQ(none.counts.false_negatives, 1u);
   EXPECT_EQ(none.detections, 0u);
 }
+
+TEST(synth_score_doors, reports_which_in_scope_doors_were_matched) {
+  dg::synth::frame_truth t;
+  t.doors.push_back(closed_door({{400, 50}, {420, 50}, {420, 400}, {400, 400}}));  // too narrow
+  t.doors.push_back(closed_door({{100, 50}, {200, 50}, {200, 400}, {100, 400}}));
+  t.doors.push_back(closed_door({{250, 50}, {350, 50}, {350, 400}, {250, 400}}));
+  using q = dg::quad<double>;
+  const std::vector<q> det = {
+      q{{{252, 52}, {348, 52}, {348, 398}, {252, 398}}},  // the third door
+      q{{{400, 50}, {420, 50}, {420, 400}, {400, 400}}},  // the out-of-scope one: not listed
+  };
+  std::vector<std::size_t> matched = {7, 8, 9};  // replaced, not appended to
+  const auto s = dg::synth::score_doors(det, t, W, H, {}, &matched);
+  EXPECT_EQ(s.counts.true_positives, 1u);
+  EXPECT_EQ(matched, std::vector<std::size_t>{2});
+  (void)dg::synth::score_doors(std::vector<q>{}, t, W, H, {}, &matched);
+  EXPECT_TRUE(matched.empty());
+}

@@ -301,6 +301,7 @@ int run_eval_lines(const std::vector<std::string>& args) {
   json_writer frames_json;  // the --json "frames" list
   // --by-kind: in-scope doors and true positives per door kind (framed or not x glazed or not)
   std::size_t kind_in_scope[4] = {0, 0, 0, 0}, kind_tp[4] = {0, 0, 0, 0};
+  std::vector<std::size_t> matched_doors;  // per frame: the truth doors a detection matched
   auto kind_of = [](const synth::door_truth& d) {
     return (d.has_frame ? 0 : 2) + (d.glass ? 1 : 0);
   };
@@ -333,24 +334,15 @@ int run_eval_lines(const std::vector<std::string>& args) {
     }
     quads.clear();
     for (const auto& d : result.doors) quads.push_back(d.corners);
-    const auto s = synth::score_doors(quads, truth, gray.width(), gray.height(), scoring);
+    const auto s =
+        synth::score_doors(quads, truth, gray.width(), gray.height(), scoring, &matched_doors);
     std::size_t in_scope = 0;
     for (const auto& d : truth.doors)
-      in_scope += synth::in_scope(d, gray.width(), gray.height(), scoring);
-    if (by_kind)
-      for (int k = 0; k < 4; ++k) {
-        // The doors of kind k alone: a detection matches at most one door (the overlap filter
-        // leaves no two detections on one door), so the true positives add up to the total.
-        synth::frame_truth t = truth;
-        t.doors.clear();
-        for (const auto& d : truth.doors)
-          if (kind_of(d) == k) {
-            t.doors.push_back(d);
-            kind_in_scope[k] += synth::in_scope(d, gray.width(), gray.height(), scoring);
-          }
-        kind_tp[k] += synth::score_doors(quads, t, gray.width(), gray.height(), scoring)
-                          .counts.true_positives;
+      if (synth::in_scope(d, gray.width(), gray.height(), scoring)) {
+        ++in_scope;
+        ++kind_in_scope[kind_of(d)];
       }
+    for (std::size_t k : matched_doors) ++kind_tp[kind_of(truth.doors[k])];
     if (!json_path.empty()) {
       std::vector<std::string> kinds;
       if (const json* ds = truth_doc.find("distractors"); ds && ds->is_array())

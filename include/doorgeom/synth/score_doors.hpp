@@ -82,20 +82,26 @@ inline bool in_scope(const door_truth& d, int width, int height, const door_scor
   return detail::mid_height_chord(convex_hull(d.leaf_px)) >= s.min_width_ratio * width;
 }
 
-/// Score detected door quadrilaterals (any corner order) against one frame's truth.
+/// Score detected door quadrilaterals (any corner order) against one frame's truth. With
+/// `matched_doors`, the indices into truth.doors of the in-scope doors that a detection matched
+/// (one per true positive) replace its contents.
 template <class Scalar>
 inline door_score score_doors(const std::vector<quad<Scalar>>& detections, const frame_truth& truth,
-                              int width, int height, const door_scoring& s = {}) {
+                              int width, int height, const door_scoring& s = {},
+                              std::vector<std::size_t>* matched_doors = nullptr) {
   std::vector<polygon<double>> det, leaf, outer, dont_care, distractors;
+  std::vector<std::size_t> leaf_door;  // leaf[j] is truth.doors[leaf_door[j]]
   for (const auto& q : detections) {
     polygon<double> p;
     for (const auto& c : q) p.push_back(c.template cast<double>());
     det.push_back(convex_hull(p));
   }
-  for (const auto& d : truth.doors) {
+  for (std::size_t k = 0; k < truth.doors.size(); ++k) {
+    const auto& d = truth.doors[k];
     const auto l = convex_hull(d.leaf_px);
     if (in_scope(d, width, height, s)) {
       leaf.push_back(l);
+      leaf_door.push_back(k);
       outer.push_back(convex_hull(d.frame_px.size() >= 3 ? d.frame_px : d.leaf_px));
     } else {
       dont_care.push_back(l);
@@ -117,10 +123,12 @@ inline door_score score_doors(const std::vector<quad<Scalar>>& detections, const
   std::vector<char> used_d(det.size(), 0), used_t(leaf.size(), 0);
   door_score out;
   out.detections = det.size();
+  if (matched_doors) matched_doors->clear();
   for (const auto& p : pairs)
     if (!used_d[p.detection] && !used_t[p.truth]) {
       used_d[p.detection] = used_t[p.truth] = 1;
       ++out.counts.true_positives;
+      if (matched_doors) matched_doors->push_back(leaf_door[p.truth]);
     }
   out.counts.false_negatives = leaf.size() - out.counts.true_positives;
   for (std::size_t i = 0; i < det.size(); ++i) {
