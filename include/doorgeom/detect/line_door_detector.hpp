@@ -647,23 +647,14 @@ inline double casing_step(const vec2<Scalar>& a, const vec2<Scalar>& b, int lo, 
 template <class Scalar>
 inline bool covered_by(const segment<Scalar>& s, const std::vector<segment<Scalar>>& pool,
                        double tol) {
+  const Scalar d = static_cast<Scalar>(tol);
   for (const auto& t : pool) {
-    const double dx = static_cast<double>(t.b.x() - t.a.x());
-    const double dy = static_cast<double>(t.b.y() - t.a.y());
-    const double len = std::sqrt(dx * dx + dy * dy);
-    if (!(len > 0)) continue;
-    const double ux = dx / len, uy = dy / len;
-    bool inside = true;
-    for (const auto& q : {s.a, s.b}) {
-      const double qx = static_cast<double>(q.x() - t.a.x());
-      const double qy = static_cast<double>(q.y() - t.a.y());
-      const double along = qx * ux + qy * uy;
-      if (!(std::abs(qx * uy - qy * ux) <= tol && along >= -tol && along <= len + tol)) {
-        inside = false;
-        break;
-      }
-    }
-    if (inside) return true;
+    if (is_degenerate(t)) continue;
+    const vec2<Scalar> u = (t.b - t.a).normalized();
+    const auto ts = projection_interval(t, u), ss = projection_interval(s, u);
+    if (distance_to_line(s.a, t) <= d && distance_to_line(s.b, t) <= d && ss[0] >= ts[0] - d &&
+        ss[1] <= ts[1] + d)
+      return true;
   }
   return false;
 }
