@@ -319,7 +319,9 @@ int run_eval_lines(const std::vector<std::string>& args) {
       // The door search alone: the frame's ground-truth segments instead of the detector's (the
       // edge image for the fill ratio still comes from the front end). Separates what the
       // segment detector loses from what the door search loses.
-      line_door_frontend(image_view<const std::uint8_t>(gray.view()), opt.frontend, ws);
+      line_door_frontend_params edges_only = opt.frontend;
+      edges_only.edge_quant = 0;  // no second LSD pass: the truth gives every door edge
+      line_door_frontend(image_view<const std::uint8_t>(gray.view()), edges_only, ws);
       ws.segments.clear();
       if (const json* segs = truth_doc.find("segments"); segs && segs->is_array())
         for (const auto& g : segs->a)
