@@ -17,6 +17,9 @@ option(DOORGEOM_BUILD_EXAMPLES "Build the example tools" ${DOORGEOM_MASTER_PROJE
 option(DOORGEOM_INSTALL "Generate the install target" ${DOORGEOM_MASTER_PROJECT})
 option(DOORGEOM_WERROR "Treat warnings as errors on doorgeom's own targets" OFF)
 set(DOORGEOM_SANITIZE "" CACHE STRING "Sanitizers for doorgeom's own targets, e.g. address,undefined")
+# Development builds of one area: keeps only the test and benchmark sources whose file name matches
+# this regex (e.g. "rgbd|angle_filter"). Empty (the default): all of them.
+set(DOORGEOM_SOURCE_FILTER "" CACHE STRING "Regex on test/bench file names to build (empty: all)")
 
 if(NOT TARGET Eigen3::Eigen)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -3,6 +3,13 @@
 # when found (DOORGEOM_HAVE_OPENCV / DOORGEOM_HAVE_PCL) and run side by side with doorgeom.
 find_package(benchmark REQUIRED)
 file(GLOB DOORGEOM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+if(DOORGEOM_SOURCE_FILTER)  # development builds of one area (DOORGEOM_SOURCE_FILTER, top-level CMakeLists.txt)
+  list(FILTER DOORGEOM_BENCH_SOURCES INCLUDE REGEX "${DOORGEOM_SOURCE_FILTER}")
+  if(NOT DOORGEOM_BENCH_SOURCES)
+    message(STATUS "doorgeom_bench: no benchmark matches DOORGEOM_SOURCE_FILTER")
+    return()
+  endif()
+endif()
 add_executable(doorgeom_bench ${DOORGEOM_BENCH_SOURCES})
 target_link_libraries(doorgeom_bench PRIVATE doorgeom::doorgeom doorgeom_project_options
                       benchmark::benchmark_main)

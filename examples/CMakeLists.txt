@@ -6,10 +6,16 @@ if(NOT DOORGEOM_STB_INCLUDE_DIR)
   return()
 endif()
 
-add_library(doorgeom_tool_io STATIC common/image_io.cpp)
+# The tools parse options with CLI11 and read and write JSON with nlohmann-json (Debian's
+# libcli11-dev, nlohmann-json3-dev); the library itself uses neither.
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(doorgeom_tool_io STATIC common/image_io.cpp common/depth_io.cpp common/output_file.cpp)
 target_include_directories(doorgeom_tool_io SYSTEM PRIVATE ${DOORGEOM_STB_INCLUDE_DIR})
 target_include_directories(doorgeom_tool_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(doorgeom_tool_io PUBLIC doorgeom::doorgeom PRIVATE doorgeom_project_options)
+target_link_libraries(doorgeom_tool_io PUBLIC doorgeom::doorgeom CLI11::CLI11 nlohmann_json::nlohmann_json
+                      PRIVATE doorgeom_project_options)
 
 add_executable(core_demo core_demo.cpp)
 target_link_libraries(core_demo PRIVATE doorgeom_tool_io doorgeom_project_options)

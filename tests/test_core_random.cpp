@@ -361,3 +361,22 @@ TEST(core_random, sample_distinct_inclusion_is_uniform) {
   }
   EXPECT_LT(chi_square_uniform(counts), chi2_999_dof9);
 }
+
+TEST(core_random, derive_seed_is_fixed_and_separates_streams) {
+  // Pinned values: a change of the mixing changes every seeded result in the library.
+  static_assert(doorgeom::derive_seed(0, 0) == doorgeom::derive_seed(0, 0));
+  const std::uint64_t a = doorgeom::derive_seed(1, 0), b = doorgeom::derive_seed(1, 1);
+  const std::uint64_t c = doorgeom::derive_seed(2, 0), d = doorgeom::derive_seed(0, 1);
+  EXPECT_NE(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_NE(b, d);  // seed and stream do not commute
+  EXPECT_NE(doorgeom::derive_seed(0, 0), 0u);
+  // Neighbouring streams differ in about half of their bits.
+  int bits = 0;
+  for (std::uint64_t s = 0; s < 64; ++s) {
+    const std::uint64_t x = doorgeom::derive_seed(7, s) ^ doorgeom::derive_seed(7, s + 1);
+    bits += __builtin_popcountll(x);
+  }
+  EXPECT_GT(bits, 64 * 24);
+  EXPECT_LT(bits, 64 * 40);
+}

@@ -6,8 +6,11 @@
 // Exit status: 0 success, 2 unreadable input or bad parameter (one clear line on stderr), 1 other
 // failure.
 
+#include <cstdio>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace doorgeom::tool {
 
@@ -28,5 +31,33 @@ struct register_command {
 struct usage_error {
   std::string what;
 };
+
+/// Parses a command's arguments (those after its words) with CLI11. Returns false when --help was
+/// asked for: the help, with every option's default, is then on stdout and the command returns 0.
+/// A usage error throws usage_error with CLI11's one-line message.
+inline bool parse_args(CLI::App& app, const std::vector<std::string>& args) {
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 consumes from the back
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return false;
+  } catch (const CLI::CallForAllHelp&) {
+    std::fputs(app.help("", CLI::AppFormatMode::All).c_str(), stdout);
+    return false;
+  } catch (const CLI::ParseError& e) {
+    throw usage_error{std::string(e.what()) + " (see " + app.get_name() + " --help)"};
+  }
+  return true;
+}
+
+/// Settings every command's CLI11 app shares: help shows each option's default.
+///   CLI::App app{"Detect open doors and doorways", "doorgeom detect rgbd"};
+///   tool::init_app(app);
+///   app.add_option("RGB", rgb_path, "colour image")->required();
+///   if (!tool::parse_args(app, args)) return 0;
+inline void init_app(CLI::App& app) {
+  app.option_defaults()->always_capture_default();
+}
 
 }  // namespace doorgeom::tool

@@ -164,4 +164,14 @@ class random_engine {
   bool has_spare_ = false;
 };
 
+/// The seed of an independent stream number `stream` derived from a user's `seed` (one per
+/// cluster, per frame, per hypothesis...): two splitmix64 rounds over seed and stream, so that
+/// nearby seeds and nearby streams give unrelated sequences. The one way doorgeom mixes seeds.
+constexpr std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream) noexcept {
+  std::uint64_t s = seed ^ (stream * 0xD1B54A32D192ED03ull);
+  const std::uint64_t a = splitmix64(s);
+  s ^= a;
+  return splitmix64(s);
+}
+
 }  // namespace doorgeom

@@ -4,9 +4,15 @@
 /// Eigen vector aliases used throughout doorgeom. Points are column vectors in the frame the
 /// caller names (pixels for image geometry, metres for 3-D); no hidden frame conventions.
 
+#include <cmath>
+#include <cstdint>
+
 #include <Eigen/Core>
 
 namespace doorgeom {
+
+/// Index into an input (point, pixel, segment) as stored in a result (docs/conventions.md).
+using index_t = std::uint32_t;
 
 template <class Scalar>
 using vec2 = Eigen::Matrix<Scalar, 2, 1>;
