@@ -35,6 +35,13 @@ target_include_directories(doorgeom INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(doorgeom INTERFACE Eigen3::Eigen)
 
+# The synthetic scene generator (<doorgeom/synth.hpp>): the same header tree, its own target so
+# that a project says when it uses the generator; it is not in the umbrella header.
+add_library(doorgeom_synth_headers INTERFACE)
+add_library(doorgeom::synth ALIAS doorgeom_synth_headers)
+set_target_properties(doorgeom_synth_headers PROPERTIES EXPORT_NAME synth)
+target_link_libraries(doorgeom_synth_headers INTERFACE doorgeom)
+
 # Flags for doorgeom's own executables (tests, benchmarks, examples); never leaked to consumers.
 add_library(doorgeom_project_options INTERFACE)
 target_compile_options(doorgeom_project_options INTERFACE
@@ -56,7 +63,7 @@ endif()
 if(DOORGEOM_INSTALL)
   include(CMakePackageConfigHelpers)
   install(DIRECTORY include/doorgeom DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(TARGETS doorgeom EXPORT doorgeomTargets)
+  install(TARGETS doorgeom doorgeom_synth_headers EXPORT doorgeomTargets)
   install(EXPORT doorgeomTargets NAMESPACE doorgeom::
           DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/doorgeom)
   configure_package_config_file(cmake/doorgeomConfig.cmake.in

@@ -11,7 +11,7 @@ if(DOORGEOM_SOURCE_FILTER)  # development builds of one area (DOORGEOM_SOURCE_FI
   endif()
 endif()
 add_executable(doorgeom_bench ${DOORGEOM_BENCH_SOURCES})
-target_link_libraries(doorgeom_bench PRIVATE doorgeom::doorgeom doorgeom_project_options
+target_link_libraries(doorgeom_bench PRIVATE doorgeom::doorgeom doorgeom::synth doorgeom_project_options
                       benchmark::benchmark_main)
 if(NOT CMAKE_BUILD_TYPE OR CMAKE_BUILD_TYPE STREQUAL "Debug")
   message(STATUS "doorgeom_bench: build with -DCMAKE_BUILD_TYPE=Release for meaningful figures")

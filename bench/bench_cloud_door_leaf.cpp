@@ -123,11 +123,13 @@ void bm_doorgeom_ransac_plane(benchmark::State& state) {
   const auto& f = fx();
   doorgeom::ransac_plane_workspace ws;
   doorgeom::ransac_plane_params p;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(
-        doorgeom::ransac_plane(f.voxels.view(), f.leaf_region.begin(), f.leaf_region.end(), p, ws)
-            .found);
-  state.counters["iterations"] = static_cast<double>(ws.result.iterations);
+  doorgeom::ransac_plane_result plane;
+  for (auto _ : state) {
+    doorgeom::ransac_plane(f.voxels.view(), f.leaf_region.begin(), f.leaf_region.end(), p, ws,
+                           plane);
+    benchmark::DoNotOptimize(plane.found);
+  }
+  state.counters["iterations"] = static_cast<double>(plane.iterations);
   count(state, f.leaf_region.size());
 }
 void bm_doorgeom_pipeline(benchmark::State& state) {

@@ -82,8 +82,11 @@ void bm_fit_vertical_lines(benchmark::State& state) {
   doorgeom::boundary_workspace bws;
   const auto outer = doorgeom::find_borders(pts, {}, bws).outer;
   doorgeom::vertical_lines_workspace ws;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(doorgeom::fit_vertical_lines(pts, outer, {}, ws).found);
+  doorgeom::vertical_lines_result lines;
+  for (auto _ : state) {
+    doorgeom::fit_vertical_lines(pts, outer, {}, ws, lines);
+    benchmark::DoNotOptimize(lines.found);
+  }
   state.counters["border_points"] = static_cast<double>(outer.size());
 }
 void bm_euclidean_cluster(benchmark::State& state) {

@@ -55,7 +55,7 @@ void bm_ransac_prototypes_scene(benchmark::State& state) {
   doorgeom::line_prototype_workspace<double> ws;
   std::vector<doorgeom::line_prototype<double>> protos;
   for (auto _ : state) {
-    protos = doorgeom::line_prototypes(sc.segments, labels, params, ws);
+    doorgeom::line_prototypes(sc.segments, labels, params, ws, protos);
     benchmark::DoNotOptimize(protos.data());
   }
   state.counters["prototypes"] = double(protos.size());

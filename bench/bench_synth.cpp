@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include <doorgeom/synth/synth.hpp>
+#include <doorgeom/synth.hpp>
 
 namespace ds = doorgeom::synth;
 

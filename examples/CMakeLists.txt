@@ -14,7 +14,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(doorgeom_tool_io STATIC common/image_io.cpp common/depth_io.cpp common/output_file.cpp)
 target_include_directories(doorgeom_tool_io SYSTEM PRIVATE ${DOORGEOM_STB_INCLUDE_DIR})
 target_include_directories(doorgeom_tool_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(doorgeom_tool_io PUBLIC doorgeom::doorgeom CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(doorgeom_tool_io PUBLIC doorgeom::doorgeom doorgeom::synth CLI11::CLI11 nlohmann_json::nlohmann_json
                       PRIVATE doorgeom_project_options)
 
 add_executable(core_demo core_demo.cpp)

@@ -36,7 +36,7 @@ function(doorgeom_test_binary name)
   else()
     target_sources(${name} PRIVATE support/allocation_counter.cpp)
   endif()
-  target_link_libraries(${name} PRIVATE doorgeom::doorgeom doorgeom_project_options GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE doorgeom::doorgeom doorgeom::synth doorgeom_project_options GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DOORGEOM_SHARED_DATA_DIR="${DOORGEOM_SHARED_DATA_DIR}"
     DOORGEOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <doorgeom/cloud/boundary.hpp>
@@ -77,7 +78,8 @@ TEST(cloud_boundary, two_vertical_lines_give_width_and_height) {
   doorgeom::boundary_workspace bws;
   const auto& b = doorgeom::find_borders(pts, doorgeom::boundary_params{0.01f}, bws);
   doorgeom::vertical_lines_workspace ws;
-  const auto& l = doorgeom::fit_vertical_lines(pts, b.outer, {}, ws);
+  doorgeom::vertical_lines_result l;
+  doorgeom::fit_vertical_lines(pts, b.outer, {}, ws, l);
   ASSERT_TRUE(l.found);
   EXPECT_NEAR(l.left.s_at(1.0f), 0.0f, 0.012f);
   EXPECT_NEAR(l.right.s_at(1.0f), 0.9f, 0.012f);
@@ -86,7 +88,7 @@ TEST(cloud_boundary, two_vertical_lines_give_width_and_height) {
   EXPECT_NEAR(l.right.length(), 2.0f, 0.02f);
   // Same seed, same lines.
   const auto first = l.left.a;
-  EXPECT_EQ(doorgeom::fit_vertical_lines(pts, b.outer, {}, ws).left.a, first);
+  EXPECT_EQ(doorgeom::fit_vertical_lines(pts, b.outer).left.a, first);
   // Only horizontal edges: no vertical lines.
   std::vector<P> h;
   std::vector<std::uint32_t> all;
@@ -95,11 +97,57 @@ TEST(cloud_boundary, two_vertical_lines_give_width_and_height) {
     h.push_back(P(0.005f * i, 1.0f));
   }
   for (std::uint32_t i = 0; i < h.size(); ++i) all.push_back(i);
-  EXPECT_FALSE(doorgeom::fit_vertical_lines(h, all, {}, ws).found);
+  EXPECT_FALSE(doorgeom::fit_vertical_lines(h, all).found);
   // A single vertical line: the second is missing.
   std::vector<P> one;
   for (int j = 0; j < 100; ++j) one.push_back(P(0.3f, 0.01f * j));
   std::vector<std::uint32_t> idx(one.size());
   for (std::uint32_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  EXPECT_FALSE(doorgeom::fit_vertical_lines(one, idx, {}, ws).found);
+  EXPECT_FALSE(doorgeom::fit_vertical_lines(one, idx).found);
+}
+
+TEST(cloud_boundary, vertical_lines_params_are_validated_by_name) {
+  const std::vector<P> pts{P(0, 0), P(0, 1)};
+  const std::vector<std::uint32_t> idx{0, 1};
+  auto message = [&](doorgeom::vertical_lines_params p) -> std::string {
+    try {
+      (void)doorgeom::fit_vertical_lines(pts, idx, p);
+    } catch (const doorgeom::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  doorgeom::vertical_lines_params p;
+  p.inlier_threshold_m = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_NE(message(p).find("vertical_lines_params.inlier_threshold_m"), std::string::npos);
+  p = {};
+  p.max_tilt_rad = 2.0f;
+  EXPECT_NE(message(p).find("vertical_lines_params.max_tilt_rad"), std::string::npos);
+  p = {};
+  p.iterations = 0;
+  EXPECT_NE(message(p).find("vertical_lines_params.iterations"), std::string::npos);
+  p = {};
+  p.max_gap_m = -1.0f;
+  EXPECT_NE(message(p).find("vertical_lines_params.max_gap_m"), std::string::npos);
+  p = {};
+  p.min_separation_m = std::numeric_limits<float>::infinity();
+  EXPECT_NE(message(p).find("vertical_lines_params.min_separation_m"), std::string::npos);
+}
+
+TEST(cloud_boundary, second_line_keeps_the_separation) {
+  // Two lines 0.2 m apart and a third 0.9 m away: with min_separation_m 0.3 the second line is the
+  // far one; with 0.1 it may be the near one.
+  std::vector<P> pts;
+  for (int j = 0; j < 200; ++j) {
+    pts.push_back(P(0.0f, 0.01f * j));
+    pts.push_back(P(0.2f, 0.01f * j));
+    if (j % 2 == 0) pts.push_back(P(0.9f, 0.01f * j));
+  }
+  std::vector<std::uint32_t> idx(pts.size());
+  for (std::uint32_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  const auto l = doorgeom::fit_vertical_lines(pts, idx);
+  ASSERT_TRUE(l.found);
+  const float gap = l.right.s_at(1.0f) - l.left.s_at(1.0f);
+  EXPECT_GE(gap, 0.3f - 0.02f);
+  EXPECT_GT(l.right.s_at(1.0f), 0.85f);
 }

@@ -18,7 +18,7 @@ TEST(cloud_ransac_plane, finds_the_plane_among_outliers_deterministically) {
   for (int i = 0; i < 400; ++i)
     pts.emplace_back(rng.uniform<float>(0, 1), rng.uniform<float>(0, 1), rng.uniform<float>(1, 4));
   doorgeom::ransac_plane_params p;
-  p.threshold = 0.01f;
+  p.threshold_m = 0.01f;
   p.seed = 42;
   const auto a = doorgeom::ransac_plane(doorgeom::make_cloud_view(pts), p);
   ASSERT_TRUE(a.found);
@@ -59,10 +59,10 @@ TEST(cloud_ransac_plane, degenerate_inputs) {
     EXPECT_TRUE(r.inliers.empty());
   }
   doorgeom::ransac_plane_params bad;
-  bad.threshold = 0.0f;
+  bad.threshold_m = 0.0f;
   EXPECT_THROW((void)doorgeom::ransac_plane(doorgeom::make_cloud_view(line), bad),
                doorgeom::invalid_argument);
-  bad.threshold = 0.01f;
+  bad.threshold_m = 0.01f;
   bad.confidence = 1.0;
   EXPECT_THROW((void)doorgeom::ransac_plane(doorgeom::make_cloud_view(line), bad),
                doorgeom::invalid_argument);

@@ -140,7 +140,7 @@ TEST(cloud_pcl, ransac_plane_agrees_with_sac_segmentation) {
   pcl::ModelCoefficients coef;
   seg.segment(inl, coef);
   doorgeom::ransac_plane_params p;
-  p.threshold = 0.01f;
+  p.threshold_m = 0.01f;
   const auto ours = doorgeom::ransac_plane(doorgeom::make_cloud_view(pts), p);
   ASSERT_TRUE(ours.found);
   V n(coef.values[0], coef.values[1], coef.values[2]);

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <doorgeom/detect/door_leaf_detector.hpp>
-#include <doorgeom/synth/synth.hpp>
+#include <doorgeom/synth.hpp>
 
 namespace {
 struct tally {

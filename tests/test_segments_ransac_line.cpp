@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// RANSAC line prototypes (thesis §4.2.5): the generic loop's control flow on a mock model, the
-// orientation-free line model (a vertical cluster fits as well as a horizontal one -- the case
-// scikit-learn's RANSACRegressor fails on), the TLS refit, prototype extent and length filter,
-// degenerate input and bad parameters.
+// RANSAC line prototypes (thesis §4.2.5): the orientation-free line model (a vertical cluster fits
+// as well as a horizontal one -- the case scikit-learn's RANSACRegressor fails on), the TLS refit,
+// prototype extent and length filter, degenerate input and bad parameters. The RANSAC loop itself
+// is tested in test_robust_ransac.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,135 +21,7 @@ namespace {
 using doorgeom::segment2d;
 using doorgeom::vec2;
 
-// Mock model: items 0..good-1 are "inliers". A sample made only of inliers fits the good model
-// (all `good` items are inliers of it); any other sample fits a model whose only inliers are the
-// sample itself. Samples containing item `degenerate` are degenerate. Counts the calls.
-struct mock_model {
-  using model_type = int;  // 1 = good, 0 = bad (inliers: the sample)
-  static constexpr std::size_t sample_size = 2;
-  std::size_t n = 100, good = 50, degenerate = 1000;
-  mutable std::size_t fits = 0, refits = 0, refit_count = 0;
-  mutable std::size_t last_sample[2] = {0, 0};
-
-  std::size_t size() const { return n; }
-  bool fit_minimal(const std::size_t* s, model_type& out) const {
-    ++fits;
-    last_sample[0] = s[0];
-    last_sample[1] = s[1];
-    if (s[0] == degenerate || s[1] == degenerate) return false;
-    out = (s[0] < good && s[1] < good) ? 1 : 0;
-    return true;
-  }
-  double residual(const model_type& m, std::size_t i) const {
-    if (m == 1) return i < good ? 0.0 : 5.0;
-    return (i == last_sample[0] || i == last_sample[1]) ? 0.0 : 5.0;
-  }
-  bool refit(const std::size_t*, std::size_t count, model_type& out) const {
-    ++refits;
-    refit_count = count;
-    return out == 1;
-  }
-};
-
-TEST(segments_ransac_line, required_iterations_formula) {
-  using doorgeom::ransac_required_iterations;
-  // ceil(log(0.01) / log(1 - 0.25)) = ceil(16.008) = 17
-  EXPECT_EQ(ransac_required_iterations(0.5, 2, 0.99), 17u);
-  EXPECT_EQ(ransac_required_iterations(0.5, 2, 0.999), 25u);
-  EXPECT_EQ(ransac_required_iterations(1.0, 2, 0.99), 0u);
-  EXPECT_EQ(ransac_required_iterations(0.0, 2, 0.99), std::numeric_limits<std::size_t>::max());
-  EXPECT_EQ(ransac_required_iterations(0.5, 2, 1.0), std::numeric_limits<std::size_t>::max());
-}
-
-TEST(segments_ransac_line, mock_model_control_flow) {
-  doorgeom::ransac_workspace ws;
-  for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    mock_model m;
-    doorgeom::ransac_params p;
-    p.seed = seed;
-    const auto r = doorgeom::ransac(m, p, ws);
-    ASSERT_TRUE(r.success);
-    EXPECT_EQ(r.model, 1);
-    EXPECT_EQ(r.inliers.size(), 50u);
-    EXPECT_EQ(r.iterations, m.fits);
-    // The bound becomes 17 once the good model (w = 0.5) is found; more only if it came later.
-    EXPECT_EQ(r.required_iterations, 17u);
-    EXPECT_GE(r.iterations, 17u);
-    EXPECT_EQ(r.iterations == 17u, true) << "good model found late, seed " << seed;
-    EXPECT_EQ(m.refit_count, 50u);
-    EXPECT_TRUE(r.converged);
-  }
-  {  // Higher confidence, more iterations.
-    mock_model m;
-    doorgeom::ransac_params p;
-    p.confidence = 0.999;
-    const auto r = doorgeom::ransac(m, p, ws);
-    EXPECT_EQ(r.iterations, 25u);
-  }
-  {  // min_iterations raises the bound.
-    mock_model m;
-    doorgeom::ransac_params p;
-    p.min_iterations = 40;
-    EXPECT_EQ(doorgeom::ransac(m, p, ws).iterations, 40u);
-  }
-  {  // No good model: every sample is its own model with 2 inliers, w = 0.02, N ~ 11500 > cap.
-    mock_model m;
-    m.good = 0;
-    doorgeom::ransac_params p;
-    p.max_iterations = 300;
-    const auto r = doorgeom::ransac(m, p, ws);
-    EXPECT_EQ(r.iterations, 300u);
-    EXPECT_EQ(m.fits, 300u);
-    EXPECT_EQ(r.inliers.size(), 2u);
-    EXPECT_EQ(m.refits, 1u);  // refit refused (bad model): the sampled model is kept
-  }
-  {  // Degenerate samples count as iterations and never become the model.
-    mock_model m;
-    m.n = 2;
-    m.good = 2;
-    m.degenerate = 0;
-    doorgeom::ransac_params p;
-    p.max_iterations = 50;
-    const auto r = doorgeom::ransac(m, p, ws);
-    EXPECT_FALSE(r.success);
-    EXPECT_EQ(r.iterations, 50u);
-  }
-  {  // Fewer items than a sample: no iteration at all.
-    mock_model m;
-    m.n = 1;
-    const auto r = doorgeom::ransac(m, doorgeom::ransac_params{}, ws);
-    EXPECT_FALSE(r.success);
-    EXPECT_EQ(r.iterations, 0u);
-    EXPECT_EQ(m.fits, 0u);
-  }
-}
-
 TEST(segments_ransac_line, bad_parameters_throw_naming_them) {
-  mock_model m;
-  doorgeom::ransac_workspace ws;
-  auto message = [&](doorgeom::ransac_params p) -> std::string {
-    try {
-      (void)doorgeom::ransac(m, p, ws);
-    } catch (const doorgeom::invalid_argument& e) {
-      return e.what();
-    }
-    return "";
-  };
-  doorgeom::ransac_params p;
-  p.inlier_threshold = 0;
-  EXPECT_NE(message(p).find("inlier_threshold"), std::string::npos);
-  p = {};
-  p.confidence = 0;
-  EXPECT_NE(message(p).find("confidence"), std::string::npos);
-  p = {};
-  p.confidence = 1.5;
-  EXPECT_NE(message(p).find("confidence"), std::string::npos);
-  p = {};
-  p.max_iterations = 0;
-  EXPECT_NE(message(p).find("max_iterations"), std::string::npos);
-  p = {};
-  p.min_iterations = 5000;
-  EXPECT_NE(message(p).find("min_iterations"), std::string::npos);
   const std::vector<segment2d> segs{segment2d(0, 0, 50, 0)};
   doorgeom::line_prototype_params lp;
   lp.point_spacing = 0;
@@ -157,6 +30,25 @@ TEST(segments_ransac_line, bad_parameters_throw_naming_them) {
   lp.min_length = -1;
   EXPECT_THROW((void)doorgeom::line_prototypes(segs, {0}, lp), std::invalid_argument);
   EXPECT_THROW((void)doorgeom::line_prototypes(segs, {0, 0}), std::invalid_argument);
+  lp = {};
+  lp.point_spacing = 1e-300;  // would interpolate without bound
+  EXPECT_THROW((void)doorgeom::line_prototypes(segs, {0}, lp), std::invalid_argument);
+  lp = {};
+  lp.ransac.max_iterations = 0;  // nested params are validated too
+  EXPECT_THROW((void)doorgeom::line_prototypes(segs, {0}, lp), std::invalid_argument);
+}
+
+TEST(segments_ransac_line, labels_must_be_compact) {
+  // A label of INT_MAX must not size a table of 2^31 entries: a clear error instead.
+  const std::vector<segment2d> segs{segment2d(0, 0, 50, 0), segment2d(0, 1, 50, 1)};
+  try {
+    (void)doorgeom::line_prototypes(segs, {0, std::numeric_limits<int>::max()});
+    FAIL() << "no exception";
+  } catch (const doorgeom::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("labels must be < labels.size()"), std::string::npos);
+  }
+  EXPECT_THROW((void)doorgeom::line_prototypes(segs, {0, 2}), doorgeom::invalid_argument);
+  EXPECT_EQ(doorgeom::line_prototypes(segs, {1, 1}).size(), 1u);  // label 1 < 2: fine
 }
 
 using doorgeom_test::ransac_cluster_at;
@@ -177,7 +69,8 @@ TEST(segments_ransac_line, vertical_cluster_fits_as_well_as_horizontal) {
       const std::vector<int> labels(segs.size(), 0);
       doorgeom::line_prototype_params p;
       p.ransac.seed = seed;
-      const auto protos = doorgeom::line_prototypes(segs, labels, p, ws);
+      std::vector<doorgeom::line_prototype<double>> protos;
+      doorgeom::line_prototypes(segs, labels, p, ws, protos);
       ASSERT_EQ(protos.size(), 1u);
       err[k] = angle_error_deg(protos[0].fitted, angles[k]);
       len[k] = doorgeom::length(protos[0].seg);
@@ -202,12 +95,11 @@ TEST(segments_ransac_line, refit_is_total_least_squares_of_the_inliers) {
   const auto segs = ransac_cluster_at(37, 4);
   std::vector<vec2<double>> pts;
   for (const auto& s : segs) doorgeom::interpolate_segment(s, 1.0, pts);
-  const doorgeom::line_model<double> model{pts.data(), pts.size()};
-  doorgeom::ransac_workspace ws;
+  const doorgeom::line_estimator<double> model{pts.data(), pts.size()};
   doorgeom::ransac_params p;
   p.seed = 9;
-  const auto r = doorgeom::ransac(model, p, ws);
-  ASSERT_TRUE(r.success);
+  const auto r = doorgeom::ransac(model, p);
+  ASSERT_TRUE(r.found);
   ASSERT_TRUE(r.converged);
   // Reference TLS: eigenvector of the largest eigenvalue of the inliers' covariance.
   Eigen::Vector2d c = Eigen::Vector2d::Zero();

@@ -11,7 +11,7 @@
 #include <pcl/point_types.h>
 
 #include <doorgeom/io/pcd_write.hpp>
-#include <doorgeom/synth/synth.hpp>
+#include <doorgeom/synth.hpp>
 
 namespace ds = doorgeom::synth;
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <doorgeom/synth/synth.hpp>
+#include <doorgeom/synth.hpp>
 
 namespace ds = doorgeom::synth;
 using ds::vec2d;

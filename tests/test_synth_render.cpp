@@ -8,7 +8,7 @@
 #include <string>
 
 #include <doorgeom/io/pcd_write.hpp>
-#include <doorgeom/synth/synth.hpp>
+#include <doorgeom/synth.hpp>
 
 #include "../examples/synth/dataset.hpp"
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include <doorgeom/synth/synth.hpp>
+#include <doorgeom/synth.hpp>
 
 namespace ds = doorgeom::synth;
 using ds::vec2d;

@@ -25,9 +25,7 @@
 #include <sys/stat.h>
 
 #include <doorgeom/io/pcd_write.hpp>
-#include <doorgeom/synth/corridor_frameless.hpp>
-#include <doorgeom/synth/corridor_views.hpp>
-#include <doorgeom/synth/synth.hpp>
+#include <doorgeom/synth.hpp>
 
 #include "dataset.hpp"
 #include "draw.hpp"
@@ -37,24 +35,6 @@ namespace {
 
 using namespace doorgeom;
 namespace ds = doorgeom::synth;
-
-// The presets plus the corridor_door_views variant of corridor_lines (synth/corridor_views.hpp,
-// the line-door detector's evaluation set) and its frameless-door variant corridor_frameless
-// (synth/corridor_frameless.hpp, default options).
-const std::vector<std::string>& preset_names() {
-  static const std::vector<std::string> n = [] {
-    auto v = ds::presets::names();
-    v.push_back("corridor_door_views");
-    v.push_back("corridor_frameless");
-    return v;
-  }();
-  return n;
-}
-ds::shot make_shot(const std::string& name, std::uint64_t seed, std::size_t index) {
-  if (name == "corridor_door_views") return ds::presets::corridor_door_views(seed, index);
-  if (name == "corridor_frameless") return ds::presets::corridor_frameless(seed, index);
-  return ds::presets::make(name, seed, index);
-}
 
 bool write_file(const std::string& path, const std::string& data) {
   std::ofstream f(path, std::ios::binary);
@@ -176,7 +156,10 @@ void blit(tool::canvas& dst, const tool::canvas& src, int ox, int oy) {
 int contact_sheet(const std::string& path, std::uint64_t seed) {
   // one row per preset: two frames with ground truth, then the depth of the second
   const int cell_w = 256, cell_h = 192, pad = 4;
-  const auto& names = ds::presets::names();
+  std::vector<std::string> names;  // the papers' presets and the approach, not their variants
+  for (const auto& e : ds::presets::registry())
+    if (!e.variant_of) names.emplace_back(e.name);
+  names.resize(std::min<std::size_t>(names.size(), 6));  // one row of `picks` each
   const std::size_t picks[6][2] = {
       {0, 1}, {0, 1}, {1, 3 * 7 + 2}, {0, 6}, {4 * 16 + 15, 2 * 16 + 15}, {8, 19}};
   tool::canvas sheet(3 * (cell_w + pad) + pad,
@@ -264,7 +247,7 @@ int main(int argc, char** argv) {
     else if (a == "--noise-free")
       noise_free = true;
     else if (a == "--list") {
-      for (const auto& n : preset_names()) std::printf("%s\n", n.c_str());
+      for (const auto& n : ds::presets::names()) std::printf("%s\n", n.c_str());
       return 0;
     } else if (a == "--count" || a == "--seed" || a == "--start") {
       std::uint64_t v;
@@ -287,7 +270,7 @@ int main(int argc, char** argv) {
     usage();
     return 2;
   }
-  const auto& names = preset_names();
+  const auto& names = ds::presets::names();
   if (std::find(names.begin(), names.end(), preset) == names.end()) {
     std::fprintf(stderr, "doorgeom-synth: unknown preset %s (see --list)\n", preset.c_str());
     return 2;
@@ -316,7 +299,8 @@ int main(int argc, char** argv) {
   index.key("noise_free").value(noise_free).key("pcd").value(pcd);
   index.key("frames").begin_array();
   for (std::uint64_t k = start; k < start + count; ++k) {
-    const ds::frame f = ds::render(make_shot(preset, seed, static_cast<std::size_t>(k)), opt);
+    const ds::frame f =
+        ds::render(ds::presets::make(preset, seed, static_cast<std::size_t>(k)), opt);
     char stem[32];
     std::snprintf(stem, sizeof(stem), "%06llu", static_cast<unsigned long long>(k));
     const std::string base = out_dir + "/" + stem;

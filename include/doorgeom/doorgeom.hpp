@@ -31,6 +31,12 @@
 #include "doorgeom/segments/ransac_line.hpp"
 
 #include "doorgeom/cluster/dbscan.hpp"
+#include "doorgeom/cluster/labels.hpp"
+
+#include "doorgeom/robust/line_model.hpp"
+#include "doorgeom/robust/plane_model.hpp"
+#include "doorgeom/robust/ransac.hpp"
+#include "doorgeom/robust/vertical_line_model.hpp"
 
 #include "doorgeom/cloud/boundary.hpp"
 #include "doorgeom/cloud/convex_hull.hpp"
@@ -52,12 +58,3 @@
 
 #include "doorgeom/io/pcd_read.hpp"
 #include "doorgeom/io/pcd_write.hpp"
-
-#include "doorgeom/synth/corridor_frameless.hpp"
-#include "doorgeom/synth/corridor_views.hpp"
-#include "doorgeom/synth/presets.hpp"
-#include "doorgeom/synth/render.hpp"
-#include "doorgeom/synth/scene.hpp"
-#include "doorgeom/synth/score_doors.hpp"
-#include "doorgeom/synth/sensors.hpp"
-#include "doorgeom/synth/synth.hpp"

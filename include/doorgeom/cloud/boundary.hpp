@@ -34,6 +34,8 @@
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/polygon.hpp"
 #include "doorgeom/core/random.hpp"
+#include "doorgeom/robust/ransac.hpp"
+#include "doorgeom/robust/vertical_line_model.hpp"
 
 namespace doorgeom {
 
@@ -193,14 +195,27 @@ inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& p
 
 /// Parameters of fit_vertical_lines (§III-C).
 struct vertical_lines_params {
-  float inlier_threshold = 0.02f;  ///< max distance of an inlier from the line, metres
-  float max_tilt = 0.1745f;        ///< max angle from the plane's vertical, rad (10 deg)
-  float min_separation = 0.3f;     ///< min distance between the two lines, metres
-  std::size_t min_inliers = 10;    ///< a line needs this many inliers
-  std::size_t iterations = 200;    ///< RANSAC samples per line
-  float max_gap = 0.1f;            ///< the line's extent is its longest run of inliers with
-                                   ///< gaps <= max_gap along t, metres (stray inliers excluded)
-  std::uint64_t seed = 0;          ///< random_engine seed
+  float inlier_threshold_m = 0.02f;  ///< max distance of an inlier from the line
+  float max_tilt_rad = 0.1745f;      ///< max angle from the plane's vertical (10 deg); [0, 1.5)
+  float min_separation_m = 0.3f;     ///< min distance between the two lines
+  std::size_t min_inliers = 10;      ///< a line needs this many inliers
+  std::size_t iterations = 200;      ///< RANSAC samples per line; in [1, 10^7]
+  float max_gap_m = 0.1f;            ///< the extent is the longest run of inliers with gaps <= this
+  std::uint64_t seed = 0;            ///< random_engine seed
+
+  /// Throws doorgeom::invalid_argument naming the first field out of range.
+  void validate() const {
+    DOORGEOM_CHECK(std::isfinite(inlier_threshold_m) && inlier_threshold_m > 0.0f,
+                   "vertical_lines_params.inlier_threshold_m must be finite and > 0");
+    DOORGEOM_CHECK(max_tilt_rad >= 0.0f && max_tilt_rad < 1.5f,
+                   "vertical_lines_params.max_tilt_rad must be in [0, 1.5)");
+    DOORGEOM_CHECK(std::isfinite(min_separation_m) && min_separation_m >= 0.0f,
+                   "vertical_lines_params.min_separation_m must be finite and >= 0");
+    DOORGEOM_CHECK(iterations >= 1 && iterations <= 10'000'000,
+                   "vertical_lines_params.iterations must be in [1, 10^7]");
+    DOORGEOM_CHECK(std::isfinite(max_gap_m) && max_gap_m >= 0.0f,
+                   "vertical_lines_params.max_gap_m must be finite and >= 0");
+  }
 };
 
 /// A near-vertical line s = a + b t in plane coordinates, with the t range of its inliers.
@@ -223,83 +238,47 @@ struct vertical_lines_result {
 struct vertical_lines_workspace {
   std::vector<std::uint32_t> pool, rest;
   std::vector<float> ts;
-  vertical_lines_result result;
+  ransac_workspace ransac;
+  ransac_result<vertical_line_model> fit;
 };
 
 namespace detail {
 
+// One frame line through pts[pool] by RANSAC (robust/ransac.hpp, vertical_line_estimator) with a
+// fixed number of samples drawn from `rng`, two least-squares refits, and the extent of its
+// longest run of inliers with gaps <= max_gap_m.
 inline bool fit_one_vertical_line(const std::vector<Eigen::Vector2f>& pts,
                                   const std::vector<std::uint32_t>& pool,
                                   const vertical_lines_params& prm, random_engine& rng,
-                                  const vertical_line* other, vertical_line& out,
-                                  std::vector<float>& ts) {
-  const std::size_t m = pool.size();
-  if (m < std::max<std::size_t>(2, prm.min_inliers)) return false;
-  const float max_slope = std::tan(prm.max_tilt);
-  std::size_t best = 0;
-  float ba = 0, bb = 0;
-  const auto far_enough = [&](float a, float b, float t) {
-    if (!other) return true;
-    return std::abs((a + b * t) - other->s_at(t)) >= prm.min_separation;
-  };
-  const float other_mid = other ? 0.5f * (other->t_min + other->t_max) : 0.0f;
-  for (std::size_t it = 0; it < prm.iterations; ++it) {
-    std::uint32_t s[2];
-    rng.sample_distinct(m, 2, s);
-    const Eigen::Vector2f& p = pts[pool[s[0]]];
-    const Eigen::Vector2f& q = pts[pool[s[1]]];
-    const float dt = q.y() - p.y();
-    if (!(std::abs(dt) > 1e-6f)) continue;
-    const float b = (q.x() - p.x()) / dt;
-    if (!(std::abs(b) <= max_slope)) continue;
-    const float a = p.x() - b * p.y();
-    if (!far_enough(a, b, other_mid)) continue;
-    const float thr = prm.inlier_threshold * std::sqrt(1.0f + b * b);
-    std::size_t c = 0;
-    for (const auto i : pool) c += std::abs(pts[i].x() - (a + b * pts[i].y())) <= thr ? 1u : 0u;
-    if (c > best) {
-      best = c;
-      ba = a;
-      bb = b;
-    }
+                                  const vertical_line* other, vertical_lines_workspace& ws,
+                                  vertical_line& out) {
+  if (pool.size() < std::max<std::size_t>(2, prm.min_inliers)) return false;
+  vertical_line_model other_model;
+  vertical_line_estimator est{pts.data(), pool.data(), pool.size(), std::tan(prm.max_tilt_rad)};
+  if (other) {
+    other_model = vertical_line_model{other->a, other->b};
+    est.other = &other_model;
+    est.other_mid_t = 0.5f * (other->t_min + other->t_max);
+    est.min_separation = prm.min_separation_m;
   }
-  if (best < prm.min_inliers) return false;
-  // Least-squares refinement of s = a + b t on the inliers (twice, re-selecting inliers).
-  for (int round = 0; round < 2; ++round) {
-    const float thr = prm.inlier_threshold * std::sqrt(1.0f + bb * bb);
-    double st = 0, ss = 0, stt = 0, sts = 0;
-    std::size_t c = 0;
-    for (const auto i : pool) {
-      const auto& p = pts[i];
-      if (std::abs(p.x() - (ba + bb * p.y())) > thr) continue;
-      st += p.y();
-      ss += p.x();
-      stt += double(p.y()) * p.y();
-      sts += double(p.y()) * p.x();
-      ++c;
-    }
-    const double den = double(c) * stt - st * st;
-    if (c < 2 || !(std::abs(den) > 1e-12)) break;
-    const double b = (double(c) * sts - st * ss) / den;
-    if (!(std::abs(b) <= max_slope)) break;
-    bb = static_cast<float>(b);
-    ba = static_cast<float>((ss - b * st) / double(c));
-  }
+  ransac_params rp;
+  rp.inlier_threshold = static_cast<double>(prm.inlier_threshold_m);
+  rp.confidence = 1.0;  // the paper's loop: a fixed number of samples
+  rp.max_iterations = prm.iterations;
+  rp.refit_rounds = 2;
+  ransac(est, rp, rng, ws.ransac, ws.fit);
+  if (!ws.fit.found || ws.fit.sample_inliers < prm.min_inliers) return false;
   out = vertical_line{};
-  out.a = ba;
-  out.b = bb;
-  const float thr = prm.inlier_threshold * std::sqrt(1.0f + bb * bb);
+  out.a = ws.fit.model.a;
+  out.b = ws.fit.model.b;
+  auto& ts = ws.ts;
   ts.clear();
-  for (const auto i : pool) {
-    const auto& p = pts[i];
-    if (std::abs(p.x() - (ba + bb * p.y())) <= thr) ts.push_back(p.y());
-  }
-  if (ts.empty()) return false;
+  for (const auto k : ws.fit.inliers) ts.push_back(pts[pool[k]].y());
   std::sort(ts.begin(), ts.end());
-  // Longest run (by length along t) whose consecutive gaps are <= max_gap.
+  // Longest run (by length along t) whose consecutive gaps are <= max_gap_m.
   std::size_t rb = 0, best_b = 0, best_e = 0;
   for (std::size_t k = 1; k <= ts.size(); ++k) {
-    if (k == ts.size() || ts[k] - ts[k - 1] > prm.max_gap) {
+    if (k == ts.size() || ts[k] - ts[k - 1] > prm.max_gap_m) {
       if (ts[k - 1] - ts[rb] > ts[best_e] - ts[best_b] || best_e == best_b) {
         best_b = rb;
         best_e = k - 1;
@@ -316,38 +295,47 @@ inline bool fit_one_vertical_line(const std::vector<Eigen::Vector2f>& pts,
 }  // namespace detail
 
 /// Two near-vertical lines through the points `subset` of `pts` (plane coordinates: s right,
-/// t up), §III-C. `found` is false when either line cannot be fitted.
-inline const vertical_lines_result& fit_vertical_lines(const std::vector<Eigen::Vector2f>& pts,
-                                                       const std::vector<std::uint32_t>& subset,
-                                                       const vertical_lines_params& params,
-                                                       vertical_lines_workspace& ws) {
-  DOORGEOM_CHECK(params.inlier_threshold > 0.0f,
-                 "fit_vertical_lines: inlier_threshold must be > 0");
-  DOORGEOM_CHECK(params.max_tilt >= 0.0f && params.max_tilt < 1.5f,
-                 "fit_vertical_lines: max_tilt must be in [0, 1.5) rad");
-  auto& res = ws.result;
-  res = vertical_lines_result{};
+/// t up), §III-C: the first by RANSAC over all of them, the second over the points that are not
+/// inliers of the first and at least min_separation_m away from it. `found` is false when either
+/// line cannot be fitted. Clears `out`.
+inline void fit_vertical_lines(const std::vector<Eigen::Vector2f>& pts,
+                               const std::vector<std::uint32_t>& subset,
+                               const vertical_lines_params& params, vertical_lines_workspace& ws,
+                               vertical_lines_result& out) {
+  params.validate();
+  out = vertical_lines_result{};
   ws.pool.clear();
   for (const auto i : subset)
     if (i < pts.size() && std::isfinite(pts[i].x() + pts[i].y())) ws.pool.push_back(i);
   random_engine rng(params.seed);
   vertical_line first, second;
-  if (!detail::fit_one_vertical_line(pts, ws.pool, params, rng, nullptr, first, ws.ts)) return res;
+  if (!detail::fit_one_vertical_line(pts, ws.pool, params, rng, nullptr, ws, first)) return;
   ws.rest.clear();
-  const float thr = params.inlier_threshold * std::sqrt(1.0f + first.b * first.b);
+  const double norm = std::sqrt(1.0 + double(first.b) * double(first.b));
   for (const auto i : ws.pool)
-    if (std::abs(pts[i].x() - first.s_at(pts[i].y())) > thr) ws.rest.push_back(i);
-  if (!detail::fit_one_vertical_line(pts, ws.rest, params, rng, &first, second, ws.ts)) return res;
+    if (double(std::abs(pts[i].x() - first.s_at(pts[i].y()))) / norm >
+        double(params.inlier_threshold_m))
+      ws.rest.push_back(i);
+  if (!detail::fit_one_vertical_line(pts, ws.rest, params, rng, &first, ws, second)) return;
   const float tm = 0.5f * (first.t_min + first.t_max);
   if (first.s_at(tm) <= second.s_at(tm)) {
-    res.left = first;
-    res.right = second;
+    out.left = first;
+    out.right = second;
   } else {
-    res.left = second;
-    res.right = first;
+    out.left = second;
+    out.right = first;
   }
-  res.found = true;
-  return res;
+  out.found = true;
+}
+
+/// Two near-vertical lines, by value.
+[[nodiscard]] inline vertical_lines_result fit_vertical_lines(
+    const std::vector<Eigen::Vector2f>& pts, const std::vector<std::uint32_t>& subset,
+    const vertical_lines_params& params = {}) {
+  vertical_lines_workspace ws;
+  vertical_lines_result out;
+  fit_vertical_lines(pts, subset, params, ws, out);
+  return out;
 }
 
 }  // namespace doorgeom

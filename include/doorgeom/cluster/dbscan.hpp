@@ -48,13 +48,11 @@
 
 #include <Eigen/Core>
 
+#include "doorgeom/cluster/labels.hpp"
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/types.hpp"
 
 namespace doorgeom {
-
-/// Label of noise items.
-inline constexpr int dbscan_noise = -1;
 
 /// DBSCAN parameters (Ester et al. 1996; the thesis §4.2.4 gives no values, these are
 /// scikit-learn's defaults, the implementation the thesis used).

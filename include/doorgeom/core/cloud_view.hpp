@@ -83,6 +83,7 @@ class cloud_view {
 
   /// Coordinate k of point i (unchecked).
   float coord(std::size_t i, int k) const noexcept {
+    DOORGEOM_ASSERT(i < size_ && k >= 0 && k < 3);
     float v;
     std::memcpy(&v, base_ + static_cast<std::ptrdiff_t>(i) * point_stride_ + k * coord_stride_,
                 sizeof(float));

@@ -66,10 +66,16 @@ class image_view {
     return x >= 0 && y >= 0 && x < width_ && y < height_;
   }
 
-  /// Pointer to the first pixel of row y (unchecked).
-  T* row(int y) const noexcept { return data_ + static_cast<std::ptrdiff_t>(y) * stride_; }
-  /// Pixel (x, y) (unchecked).
-  T& operator()(int x, int y) const noexcept { return row(y)[x]; }
+  /// Pointer to the first pixel of row y (checked only by DOORGEOM_ASSERT).
+  T* row(int y) const noexcept {
+    DOORGEOM_ASSERT(y >= 0 && y <= height_);
+    return data_ + static_cast<std::ptrdiff_t>(y) * stride_;
+  }
+  /// Pixel (x, y) (checked only by DOORGEOM_ASSERT).
+  T& operator()(int x, int y) const noexcept {
+    DOORGEOM_ASSERT(contains(x, y));
+    return row(y)[x];
+  }
   /// Pixel (x, y); throws when outside.
   T& at(int x, int y) const {
     DOORGEOM_CHECK(contains(x, y), "image_view::at: (x, y) outside the image");

@@ -254,9 +254,11 @@ struct door_leaf_workspace {
   hull_workspace hull;
   std::vector<std::uint32_t> refill;
   ransac_plane_workspace ransac;
+  ransac_plane_result plane;
   std::vector<Eigen::Vector2f> leaf_2d;
   boundary_workspace boundary;
   vertical_lines_workspace lines;
+  vertical_lines_result frame_lines;
   std::vector<Eigen::Vector3f> inner_pts, region_pts;
   std::vector<float> edge_t;
   std::vector<double> col_sum;
@@ -571,10 +573,10 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
 
     // 6: RANSAC plane and projection.
     ransac_plane_params rp = prm.ransac;
-    rp.threshold += depth_tol;
+    rp.threshold_m += depth_tol;
     rp.seed = prm.seed ^ (0x9E3779B97F4A7C15ull * (r + 1));
-    const ransac_plane_result& rr =
-        ransac_plane(cloud, ws.refill.begin(), ws.refill.end(), rp, ws.ransac);
+    ransac_plane(cloud, ws.refill.begin(), ws.refill.end(), rp, ws.ransac, ws.plane);
+    const ransac_plane_result& rr = ws.plane;
     if (!rr.found || std::abs(rr.model.normal.dot(up)) > sin_tilt) continue;
     const plane_frame frame0 = plane_frame::make(rr.model, up, fit->centroid);
     // 7: borders and the two vertical frame lines.
@@ -634,7 +636,8 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
       const boundary_result& br = find_borders(ws.leaf_2d, bp, ws.boundary);
       vertical_lines_params lp = prm.lines;
       lp.seed = prm.seed ^ (0xBF58476D1CE4E5B9ull * (r + 1));
-      const vertical_lines_result& vl = fit_vertical_lines(ws.leaf_2d, br.outer, lp, ws.lines);
+      fit_vertical_lines(ws.leaf_2d, br.outer, lp, ws.lines, ws.frame_lines);
+      const vertical_lines_result& vl = ws.frame_lines;
       if (!vl.found) continue;
       vertical_line L = vl.left;
       vertical_line R = vl.right;
@@ -644,13 +647,14 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
         ws.edge_t.clear();
         for (const auto& q : ws.leaf_2d) {
           const float ds = side == 0 ? q.x() - ln.s_at(q.y()) : ln.s_at(q.y()) - q.x();
-          if (ds >= -prm.lines.inlier_threshold && ds <= prm.edge_band) ws.edge_t.push_back(q.y());
+          if (ds >= -prm.lines.inlier_threshold_m && ds <= prm.edge_band)
+            ws.edge_t.push_back(q.y());
         }
         if (ws.edge_t.empty()) continue;
         std::sort(ws.edge_t.begin(), ws.edge_t.end());
         std::size_t rb = 0, bb = 0, be = 0;
         for (std::size_t k = 1; k <= ws.edge_t.size(); ++k)
-          if (k == ws.edge_t.size() || ws.edge_t[k] - ws.edge_t[k - 1] > prm.lines.max_gap) {
+          if (k == ws.edge_t.size() || ws.edge_t[k] - ws.edge_t[k - 1] > prm.lines.max_gap_m) {
             if (ws.edge_t[k - 1] - ws.edge_t[rb] > ws.edge_t[be] - ws.edge_t[bb]) {
               bb = rb;
               be = k - 1;
@@ -718,7 +722,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
           if (!(std::abs(d.frame.height(p)) <= prm.visible_band)) continue;
           const Eigen::Vector2f st = d.frame.to_2d(p);
           const float ds = side == 0 ? st.x() - ln.s_at(st.y()) : ln.s_at(st.y()) - st.x();
-          if (ds < -prm.lines.inlier_threshold || ds > prm.edge_band) continue;
+          if (ds < -prm.lines.inlier_threshold_m || ds > prm.edge_band) continue;
           vis_lo[side] = std::min(vis_lo[side], st.y());
           vis_hi[side] = std::max(vis_hi[side], st.y());
         }
@@ -751,7 +755,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
       const auto consider = [&](const Eigen::Vector2f& blo, const Eigen::Vector2f& bhi) {
         const float tc = 0.5f * (blo.y() + bhi.y());
         // Outside the frame lines (a shadow may touch a line: tolerance 2 inlier thresholds).
-        const float slack = 2.0f * prm.lines.inlier_threshold;
+        const float slack = 2.0f * prm.lines.inlier_threshold_m;
         if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) return;
         const double kw = bhi.x() - blo.x(), kh = bhi.y() - blo.y();
         const double min_extent = double(prm.min_handle_cells) * double(bp.cell_size);

@@ -561,6 +561,40 @@ inline door_spec door_leaf_3d_type(int k) {
   return d;
 }
 
+/// What a door_leaf_3d index stands for (see door_leaf_3d): the case index % 105, the recording
+/// index / 105, whether the scene holds a door (cases 0-83) or a negative (84-104), the door type
+/// (door_leaf_3d_type, -1 for negatives) or negative scene (0 bricked-up doorway, 1 cardboard
+/// stack, 2 standing banner; -1 for doors), and the sensor position (0-6) with its distance and
+/// azimuth.
+struct door_leaf_3d_case {
+  std::size_t case_index = 0;
+  std::size_t recording = 0;
+  bool positive = true;
+  int door_type = -1;
+  int negative_scene = -1;
+  int position = 0;
+  double distance_m = 0;
+  double angle_deg = 0;
+};
+
+/// Decodes a door_leaf_3d index (the one place its layout is written down).
+inline door_leaf_3d_case decode_door_leaf_3d(std::size_t index) noexcept {
+  static const double distances[7] = {0.9, 0.9, 0.9, 1.4, 1.4, 1.4, 2.2};
+  static const double angles[7] = {-20, 0, 20, -20, 0, 20, 0};
+  door_leaf_3d_case k;
+  k.case_index = index % 105;
+  k.recording = index / 105;
+  k.positive = k.case_index < 84;
+  k.position = static_cast<int>(k.positive ? k.case_index % 7 : (k.case_index - 84) % 7);
+  if (k.positive)
+    k.door_type = static_cast<int>(k.case_index / 7);
+  else
+    k.negative_scene = static_cast<int>((k.case_index - 84) / 7);
+  k.distance_m = distances[k.position];
+  k.angle_deg = angles[k.position];
+  return k;
+}
+
 /// door-leaf-detection-3d-sensor §IV: closed doors recorded at distances 0.9 / 1.4 / 2.2 m and
 /// angles -20 / 0 / +20 degrees (2.2 m head-on only: 7 positions), lens 0.74 m above the floor,
 /// vertical angle 0, PrimeSense structured light at 640x480. index % 105 selects the case: 0-83
@@ -571,15 +605,13 @@ inline door_spec door_leaf_3d_type(int k) {
 /// around the door centre (on the wall's front plane), at azimuth `angle` from the wall normal,
 /// and looks at the door centre horizontally.
 inline shot door_leaf_3d(std::uint64_t seed, std::size_t index) {
-  const std::size_t c = index % 105, recording = index / 105;
+  const door_leaf_3d_case k = decode_door_leaf_3d(index);
+  const std::size_t c = k.case_index, recording = k.recording;
   random_engine rng(detail::mix_seed(seed, c, 3));       // the scene: same for all recordings
   random_engine jit(detail::mix_seed(seed, index, 33));  // per-recording pose jitter
   shot sh = detail::new_shot("door_leaf_3d", seed, index, 103, static_cast<int>(recording));
   scene& s = sh.world;
-  const bool positive = c < 84;
-  const int pos = static_cast<int>(positive ? c % 7 : (c - 84) % 7);
-  static const double distances[7] = {0.9, 0.9, 0.9, 1.4, 1.4, 1.4, 2.2};
-  static const double angles[7] = {-20, 0, 20, -20, 0, 20, 0};
+  const bool positive = k.positive;
   const double H = 2.7, L = 7.0, t = 0.2;
   const detail::dressing dr = detail::dress(s, rng);
   add_floor_and_ceiling(s, -4, L + 4, -4, 6, H, dr.floor, dr.ceiling);
@@ -589,12 +621,12 @@ inline shot door_leaf_3d(std::uint64_t seed, std::size_t index) {
   detail::wall_item it;
   it.u = 0.5 * L;
   if (positive) {
-    it.door = door_leaf_3d_type(static_cast<int>(c / 7));
+    it.door = door_leaf_3d_type(k.door_type);
     it.door.frame_material.albedo = detail::jitter(rng, it.door.frame_material.albedo, 0.03);
     items.push_back(it);
     detail::furnish_wall(s, rng, w, items, dr.wall, dr.skirting, dr.skirting_height);
   } else {
-    const int neg = static_cast<int>((c - 84) / 7);
+    const int neg = k.negative_scene;
     if (neg == 0) {
       it.is_door = false;
       it.kind = distractor_kind::bricked_doorway;
@@ -620,8 +652,8 @@ inline shot door_leaf_3d(std::uint64_t seed, std::size_t index) {
   add_light_tubes(s, vec3d(2, 2.0, H), vec3d(L - 2, 2.0, H), 2, 0.6, 2.0, false);
   sh.camera = pinhole_camerad();  // 640x480, f = 525 px (PrimeSense nominal)
   const vec3d centre = w.at(0.5 * L, 0, 0);
-  const double az = deg2rad(angles[pos] + jit.uniform(-0.5, 0.5));
-  const double dist = distances[pos] + jit.uniform(-0.01, 0.01);
+  const double az = deg2rad(k.angle_deg + jit.uniform(-0.5, 0.5));
+  const double dist = k.distance_m + jit.uniform(-0.01, 0.01);
   const vec3d eye = centre + dist * (std::cos(az) * w.n + std::sin(az) * w.u) + vec3d(0, 0, 0.74);
   const vec3d look = centre + vec3d(0, 0, 0.74);
   sh.T_world_camera = look_at(eye, look);
@@ -808,25 +840,6 @@ inline shot approach(std::uint64_t seed, std::size_t index) {
   sh.effects.blur_sigma = 0.6;
   sh.effects.noise_sigma = 2.0;
   return sh;
-}
-
-/// Names of all presets.
-inline const std::vector<std::string>& names() {
-  static const std::vector<std::string> n{"corridor_lines", "open_doors_rgbd", "door_leaf_3d",
-                                          "hallway_sweep",  "demonstration",   "approach"};
-  return n;
-}
-
-/// A preset by name; throws doorgeom::invalid_argument for an unknown name.
-inline shot make(const std::string& name, std::uint64_t seed, std::size_t index) {
-  if (name == "corridor_lines") return corridor_lines(seed, index);
-  if (name == "open_doors_rgbd") return open_doors_rgbd(seed, index);
-  if (name == "door_leaf_3d") return door_leaf_3d(seed, index);
-  if (name == "hallway_sweep") return hallway_sweep(seed, index);
-  if (name == "demonstration") return demonstration(seed, index);
-  if (name == "approach") return approach(seed, index);
-  DOORGEOM_CHECK(false, "presets::make: name must be one of presets::names()");
-  return shot{};
 }
 
 }  // namespace presets
