@@ -11,6 +11,8 @@ if(DOORGEOM_SOURCE_FILTER)  # development builds of one area (DOORGEOM_SOURCE_FI
   endif()
 endif()
 add_executable(doorgeom_bench ${DOORGEOM_BENCH_SOURCES})
+# Shared scene fixtures of the tests (tests/support/), reached by name, never by relative path.
+target_include_directories(doorgeom_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(doorgeom_bench PRIVATE doorgeom::doorgeom doorgeom::synth doorgeom_project_options
                       benchmark::benchmark_main)
 if(NOT CMAKE_BUILD_TYPE OR CMAKE_BUILD_TYPE STREQUAL "Debug")

@@ -14,7 +14,7 @@
 #include <doorgeom/cloud/voxel_grid.hpp>
 #include <doorgeom/detect/door_leaf_detector.hpp>
 
-#include "../tests/cloud_test_scene.hpp"
+#include "cloud_test_scene.hpp"
 
 #ifdef DOORGEOM_HAVE_PCL
 #include <pcl/features/normal_3d.h>

@@ -14,7 +14,7 @@
 #include <doorgeom/cloud/voxel_grid.hpp>
 #include <doorgeom/io/pcd_read.hpp>
 
-#include "../tests/cloud_test_scene.hpp"
+#include "cloud_test_scene.hpp"
 
 #ifndef DOORGEOM_BENCH_SHARED_DATA
 #define DOORGEOM_BENCH_SHARED_DATA "../shared/data"  // relative to the project root

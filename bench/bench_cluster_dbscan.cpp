@@ -6,7 +6,7 @@
 
 #include <doorgeom/cluster/dbscan.hpp>
 
-#include "../tests/support/fragmented_lines.hpp"
+#include "fragmented_lines.hpp"
 #include "peer_dump_util.hpp"
 
 namespace {

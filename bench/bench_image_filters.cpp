@@ -8,7 +8,7 @@
 #include <doorgeom/image/canny.hpp>
 #include <doorgeom/image/gaussian.hpp>
 
-#include "../tests/image_scenes.hpp"
+#include "image_scenes.hpp"
 
 #ifdef DOORGEOM_HAVE_OPENCV
 #include <opencv2/core.hpp>

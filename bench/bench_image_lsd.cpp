@@ -12,7 +12,7 @@
 #include <doorgeom/eval/segment_metrics.hpp>
 #include <doorgeom/image/lsd.hpp>
 
-#include "../tests/image_scenes.hpp"
+#include "image_scenes.hpp"
 
 #ifdef DOORGEOM_HAVE_OPENCV
 #include <opencv2/core.hpp>

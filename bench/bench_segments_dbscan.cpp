@@ -7,7 +7,7 @@
 
 #include <doorgeom/segments/dbscan.hpp>
 
-#include "../tests/support/fragmented_lines.hpp"
+#include "fragmented_lines.hpp"
 #include "peer_dump_util.hpp"
 
 namespace {

@@ -34,6 +34,7 @@
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/polygon.hpp"
 #include "doorgeom/core/random.hpp"
+#include "doorgeom/detail/polygon_kernels.hpp"
 #include "doorgeom/robust/ransac.hpp"
 #include "doorgeom/robust/vertical_line_model.hpp"
 

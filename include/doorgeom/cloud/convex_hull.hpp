@@ -25,6 +25,7 @@
 #include "doorgeom/core/plane.hpp"
 #include "doorgeom/core/polygon.hpp"
 #include "doorgeom/core/types.hpp"
+#include "doorgeom/detail/polygon_kernels.hpp"
 
 namespace doorgeom {
 
@@ -63,67 +64,6 @@ struct plane_frame {
   /// Signed distance of x from the plane.
   float height(const Eigen::Vector3f& x) const noexcept { return (x - origin).dot(n); }
 };
-
-namespace detail {
-
-/// Drop the points that lie well inside the octagon of the extreme points in the eight
-/// directions of 45 degree steps (Akl-Toussaint): they cannot be vertices of the convex hull, so
-/// the hull of the remaining points is the hull of all of them, and the sort of Andrew's monotone
-/// chain only sees the points near the boundary. "Well inside" means more than 1e-5 of the
-/// extent (plus 1e-6 of the coordinates' magnitude) from every edge, far beyond the rounding
-/// of the orientation tests. Non-finite points are dropped too. Keeps the order of the others.
-inline void drop_hull_interior(std::vector<Eigen::Vector2f>& pts) {
-  std::size_t m = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    if (std::isfinite(pts[i].x() + pts[i].y())) pts[m++] = pts[i];
-  pts.resize(m);
-  if (m < 16) return;
-  // Support points in directions 0, 45, ..., 315 degrees: CCW order along the hull.
-  const float dirs[8][2] = {{0, -1}, {1, -1}, {1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}};
-  Eigen::Vector2f ext[8];
-  float best[8];
-  for (int d = 0; d < 8; ++d) {
-    ext[d] = pts[0];
-    best[d] = dirs[d][0] * pts[0].x() + dirs[d][1] * pts[0].y();
-  }
-  float mag = 0.0f;
-  for (const auto& p : pts) {
-    mag = std::max({mag, std::abs(p.x()), std::abs(p.y())});
-    for (int d = 0; d < 8; ++d) {
-      const float v = dirs[d][0] * p.x() + dirs[d][1] * p.y();
-      if (v > best[d]) {
-        best[d] = v;
-        ext[d] = p;
-      }
-    }
-  }
-  const float extent = std::max(ext[2].x() - ext[6].x(), ext[4].y() - ext[0].y());
-  if (!(extent > 0.0f)) return;
-  const float tol = 1e-5f * extent + 1e-6f * mag;
-  Eigen::Vector2f a[8], ab[8];
-  float thr[8];
-  int ne = 0;
-  for (int d = 0; d < 8; ++d) {
-    const Eigen::Vector2f e = ext[(d + 1) % 8] - ext[d];
-    const float len = e.norm();
-    if (!(len > tol)) continue;
-    a[ne] = ext[d];
-    ab[ne] = e;
-    thr[ne] = tol * len;
-    ++ne;
-  }
-  if (ne < 3) return;
-  m = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    const Eigen::Vector2f p = pts[i];
-    bool inner = true;
-    for (int e = 0; e < ne && inner; ++e) inner = cross2<float>(ab[e], p - a[e]) > thr[e];
-    if (!inner) pts[m++] = p;
-  }
-  pts.resize(m);
-}
-
-}  // namespace detail
 
 /// Scratch for region_hull.
 struct hull_workspace {

@@ -7,7 +7,7 @@
 /// Why not y = f(x): the monocular-depth thesis (§4.2.5) used scikit-learn's RANSACRegressor,
 /// which regresses y on x and so cannot fit a vertical line (x = const makes every sample
 /// degenerate). Door side edges are vertical; this model fits them exactly as well as horizontal
-/// ones (tests/test_robust_line_model.cpp).
+/// ones (tests/test_segments_ransac_line.cpp).
 
 #include <cmath>
 #include <cstddef>

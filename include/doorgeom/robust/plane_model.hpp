@@ -28,8 +28,8 @@ struct plane_estimator {
 
   std::size_t size() const noexcept { return count; }
   bool fit_minimal(const index_t* s, model_type& out) const {
-    const auto pl = plane3f::through(cloud[indices[s[0]]], cloud[indices[s[1]]],
-                                     cloud[indices[s[2]]]);
+    const auto pl =
+        plane3f::through(cloud[indices[s[0]]], cloud[indices[s[1]]], cloud[indices[s[2]]]);
     if (!pl) return false;
     out = *pl;
     return true;

@@ -59,8 +59,7 @@ struct ransac_params {
   void validate() const {
     DOORGEOM_CHECK(std::isfinite(inlier_threshold) && inlier_threshold > 0,
                    "ransac_params.inlier_threshold must be finite and > 0");
-    DOORGEOM_CHECK(confidence > 0 && confidence <= 1,
-                   "ransac_params.confidence must be in (0, 1]");
+    DOORGEOM_CHECK(confidence > 0 && confidence <= 1, "ransac_params.confidence must be in (0, 1]");
     DOORGEOM_CHECK(max_iterations >= 1 && max_iterations <= 100'000'000,
                    "ransac_params.max_iterations must be in [1, 10^8]");
     DOORGEOM_CHECK(min_iterations <= max_iterations,

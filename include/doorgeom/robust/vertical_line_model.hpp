@@ -31,10 +31,10 @@ struct vertical_line_estimator {
   const Eigen::Vector2f* points = nullptr;
   const std::uint32_t* pool = nullptr;
   std::size_t count = 0;
-  float max_slope = 0;                           ///< tan of the largest tilt from vertical
-  const vertical_line_model* other = nullptr;    ///< the first line, for the second's separation
-  float other_mid_t = 0;                         ///< t at which the separation is measured
-  float min_separation = 0;                      ///< |s - s_other| at other_mid_t, metres
+  float max_slope = 0;                         ///< tan of the largest tilt from vertical
+  const vertical_line_model* other = nullptr;  ///< the first line, for the second's separation
+  float other_mid_t = 0;                       ///< t at which the separation is measured
+  float min_separation = 0;                    ///< |s - s_other| at other_mid_t, metres
 
   std::size_t size() const noexcept { return count; }
   bool fit_minimal(const index_t* s, model_type& out) const noexcept {
