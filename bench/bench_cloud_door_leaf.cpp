@@ -53,7 +53,8 @@ struct fixture {
     doorgeom::estimate_normals(voxels.view(), index, doorgeom::normal_params{normal_radius},
                                normals, &graph, 0.03f, sc);
     doorgeom::region_growing_workspace ws;
-    const auto& rg = doorgeom::region_growing(normals, graph, {}, ws);
+    doorgeom::region_growing_result rg;
+    doorgeom::region_growing(normals, graph, {}, ws, rg);
     for (std::size_t r = 0; r < rg.regions(); ++r) {
       const auto n = normals.normals[*rg.region_begin(r)];
       if (std::abs(n.y()) < 0.3f) {
@@ -98,14 +99,16 @@ void bm_doorgeom_normals(benchmark::State& state) {
 void bm_doorgeom_region_growing(benchmark::State& state) {
   const auto& f = fx();
   doorgeom::region_growing_workspace ws;
+  doorgeom::region_growing_result rg;
   doorgeom::neighbour_graph g;
   doorgeom::radius_graph_workspace gws;
   for (auto _ : state) {
     doorgeom::build_radius_graph(f.index, f.voxels.points.size(), 0.03f, g,
                                  gws);  // neighbours included
-    benchmark::DoNotOptimize(doorgeom::region_growing(f.normals, g, {}, ws).regions());
+    doorgeom::region_growing(f.normals, g, {}, ws, rg);
+    benchmark::DoNotOptimize(rg.regions());
   }
-  state.counters["regions"] = static_cast<double>(ws.result.regions());
+  state.counters["regions"] = static_cast<double>(rg.regions());
   count(state, f.voxels.points.size());
 }
 void bm_doorgeom_convex_hull(benchmark::State& state) {
@@ -113,10 +116,12 @@ void bm_doorgeom_convex_hull(benchmark::State& state) {
   const auto pl = doorgeom::plane3f::from_point_normal(V3(0, 0, 2.64f), V3(0, 0, -1));
   const auto frame = doorgeom::plane_frame::make(pl, V3(0, -1, 0), V3(0, 0, 2.64f));
   doorgeom::hull_workspace ws;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(doorgeom::region_hull(f.voxels.view(), f.leaf_region.begin(),
-                                                   f.leaf_region.end(), frame, ws)
-                                 .size());
+  std::vector<Eigen::Vector2f> hull;
+  for (auto _ : state) {
+    doorgeom::region_hull(f.voxels.view(), f.leaf_region.begin(), f.leaf_region.end(), frame, ws,
+                          hull);
+    benchmark::DoNotOptimize(hull.size());
+  }
   count(state, f.leaf_region.size());
 }
 void bm_doorgeom_ransac_plane(benchmark::State& state) {

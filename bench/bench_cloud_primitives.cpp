@@ -73,14 +73,17 @@ std::vector<Eigen::Vector2f> leaf_points() {
 void bm_find_borders(benchmark::State& state) {
   const auto pts = leaf_points();
   doorgeom::boundary_workspace ws;
-  for (auto _ : state) benchmark::DoNotOptimize(doorgeom::find_borders(pts, {}, ws).outer.size());
+  doorgeom::boundary_result borders;
+  for (auto _ : state) {
+    doorgeom::find_borders(pts, {}, ws, borders);
+    benchmark::DoNotOptimize(borders.outer.size());
+  }
   state.counters["points"] = static_cast<double>(pts.size());
-  state.counters["inner"] = static_cast<double>(ws.result.inner.size());
+  state.counters["inner"] = static_cast<double>(borders.inner.size());
 }
 void bm_fit_vertical_lines(benchmark::State& state) {
   const auto pts = leaf_points();
-  doorgeom::boundary_workspace bws;
-  const auto outer = doorgeom::find_borders(pts, {}, bws).outer;
+  const auto outer = doorgeom::find_borders(pts).outer;
   doorgeom::vertical_lines_workspace ws;
   doorgeom::vertical_lines_result lines;
   for (auto _ : state) {
@@ -91,10 +94,12 @@ void bm_fit_vertical_lines(benchmark::State& state) {
 }
 void bm_euclidean_cluster(benchmark::State& state) {
   doorgeom::euclidean_cluster_workspace ws;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(
-        doorgeom::euclidean_cluster(voxels().view(), {0.03f, 1}, ws).clusters());
-  state.counters["clusters"] = static_cast<double>(ws.result.clusters());
+  doorgeom::euclidean_cluster_result clusters;
+  for (auto _ : state) {
+    doorgeom::euclidean_cluster(voxels().view(), {0.03f, 1}, ws, clusters);
+    benchmark::DoNotOptimize(clusters.clusters());
+  }
+  state.counters["clusters"] = static_cast<double>(clusters.clusters());
 }
 void bm_read_pcd_office1(benchmark::State& state) {
   const std::string path = std::string(DOORGEOM_BENCH_SHARED_DATA) + "/pcl-office1/office1.pcd";

@@ -25,7 +25,7 @@ std::vector<P> leaf_with_hole(float hx0, float hx1, float hy0, float hy1) {
 TEST(cloud_boundary, outer_and_inner_borders) {
   const auto pts = leaf_with_hole(0.7f, 0.82f, 1.0f, 1.08f);
   doorgeom::boundary_workspace ws;
-  const auto& b = doorgeom::find_borders(pts, doorgeom::boundary_params{0.01f, 3}, ws);
+  const auto b = doorgeom::find_borders(pts, doorgeom::boundary_params{0.01f, 3});
   EXPECT_EQ(b.hole_count, 1u);
   ASSERT_FALSE(b.outer.empty());
   ASSERT_FALSE(b.inner.empty());
@@ -39,9 +39,9 @@ TEST(cloud_boundary, outer_and_inner_borders) {
     EXPECT_TRUE(p.x() > 0.67f && p.x() < 0.85f && p.y() > 0.97f && p.y() < 1.11f) << p.transpose();
   }
   // No hole: no inner border. Tiny holes (dropouts) are ignored.
-  EXPECT_TRUE(doorgeom::find_borders(leaf_with_hole(2, 2, 2, 2), {}, ws).inner.empty());
+  EXPECT_TRUE(doorgeom::find_borders(leaf_with_hole(2, 2, 2, 2)).inner.empty());
   EXPECT_TRUE(doorgeom::find_borders(leaf_with_hole(0.4f, 0.412f, 1.0f, 1.012f),
-                                     doorgeom::boundary_params{0.01f, 3}, ws)
+                                     doorgeom::boundary_params{0.01f, 3})
                   .inner.empty());
 }
 
@@ -50,10 +50,10 @@ TEST(cloud_boundary, notch_at_the_edge_is_a_hole_only_within_the_hull) {
   doorgeom::boundary_workspace ws;
   doorgeom::boundary_params enclosed_only;
   enclosed_only.holes_within_hull = false;
-  const auto& b = doorgeom::find_borders(pts, enclosed_only, ws);
+  const auto b = doorgeom::find_borders(pts, enclosed_only);
   EXPECT_EQ(b.hole_count, 0u);
   EXPECT_TRUE(b.inner.empty());
-  const auto& h = doorgeom::find_borders(pts, doorgeom::boundary_params{}, ws);  // the default
+  const auto h = doorgeom::find_borders(pts, doorgeom::boundary_params{});  // the default
   EXPECT_EQ(h.hole_count, 1u);  // the notch lies inside the convex hull: a handle at the edge
   ASSERT_FALSE(h.inner.empty());
   for (auto i : h.inner) EXPECT_GT(pts[i].x(), 0.77f);
@@ -62,21 +62,22 @@ TEST(cloud_boundary, notch_at_the_edge_is_a_hole_only_within_the_hull) {
 TEST(cloud_boundary, degenerate_inputs) {
   doorgeom::boundary_workspace ws;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_TRUE(doorgeom::find_borders({}, {}, ws).outer.empty());
-  EXPECT_TRUE(doorgeom::find_borders({P(nan, nan)}, {}, ws).outer.empty());
-  EXPECT_EQ(doorgeom::find_borders({P(1, 1)}, {}, ws).outer.size(), 1u);
-  EXPECT_EQ(doorgeom::find_borders(std::vector<P>(10, P(1, 1)), {}, ws).outer.size(), 10u);
-  EXPECT_THROW(doorgeom::find_borders({P(1, 1)}, doorgeom::boundary_params{0.0f}, ws),
+  EXPECT_TRUE(doorgeom::find_borders({}).outer.empty());
+  EXPECT_TRUE(doorgeom::find_borders({P(nan, nan)}).outer.empty());
+  EXPECT_EQ(doorgeom::find_borders({P(1, 1)}).outer.size(), 1u);
+  EXPECT_EQ(doorgeom::find_borders(std::vector<P>(10, P(1, 1))).outer.size(), 10u);
+  EXPECT_THROW((void)doorgeom::find_borders({P(1, 1)}, doorgeom::boundary_params{0.0f}),
                doorgeom::invalid_argument);
   EXPECT_THROW(
-      doorgeom::find_borders({P(0, 0), P(1e6f, 1e6f)}, doorgeom::boundary_params{0.001f}, ws),
+      (void)doorgeom::find_borders({P(0, 0), P(1e6f, 1e6f)}, doorgeom::boundary_params{0.001f}),
       doorgeom::invalid_argument);
 }
 
 TEST(cloud_boundary, two_vertical_lines_give_width_and_height) {
   const auto pts = leaf_with_hole(2, 2, 2, 2);
   doorgeom::boundary_workspace bws;
-  const auto& b = doorgeom::find_borders(pts, doorgeom::boundary_params{0.01f}, bws);
+  doorgeom::boundary_result b;
+  doorgeom::find_borders(pts, doorgeom::boundary_params{0.01f}, bws, b);
   doorgeom::vertical_lines_workspace ws;
   doorgeom::vertical_lines_result l;
   doorgeom::fit_vertical_lines(pts, b.outer, {}, ws, l);

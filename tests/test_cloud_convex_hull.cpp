@@ -44,7 +44,8 @@ TEST(cloud_convex_hull, hull_of_region_and_refill) {
   const auto pl = doorgeom::plane3f::from_point_normal(V(0, 0, 2), V(0, 0, -1));
   const auto f = doorgeom::plane_frame::make(pl, V(0, -1, 0), V(0.5f, -1, 2));
   doorgeom::hull_workspace ws;
-  const auto& hull = doorgeom::region_hull(view, region.begin(), region.end(), f, ws);
+  std::vector<Eigen::Vector2f> hull;
+  doorgeom::region_hull(view, region.begin(), region.end(), f, ws, hull);
   ASSERT_EQ(hull.size(), 4u);  // a rectangle, collinear points removed
   EXPECT_NEAR(std::abs(doorgeom::detail::signed_area_raw(hull.data(), hull.size())), 0.8f * 1.8f,
               1e-4f);
@@ -57,10 +58,11 @@ TEST(cloud_convex_hull, hull_of_region_and_refill) {
                doorgeom::invalid_argument);
   // Degenerate regions: fewer than three points, collinear points.
   std::vector<std::uint32_t> two = {0, 1};
-  EXPECT_LT(doorgeom::region_hull(view, two.begin(), two.end(), f, ws).size(), 3u);
-  EXPECT_EQ(doorgeom::refill_from_hull(view, f, ws.hull, 0.01f, 0.0f, out), 0u);
+  doorgeom::region_hull(view, two.begin(), two.end(), f, ws, hull);
+  EXPECT_LT(hull.size(), 3u);
+  EXPECT_EQ(doorgeom::refill_from_hull(view, f, hull, 0.01f, 0.0f, out), 0u);
   std::vector<std::uint32_t> col = {0, 1, 2, 3};  // i = 0, j = 0..3: one vertical line
-  EXPECT_LT(doorgeom::region_hull(view, col.begin(), col.end(), f, ws).size(), 3u);
+  EXPECT_LT(doorgeom::region_hull(view, col.begin(), col.end(), f).size(), 3u);
 }
 
 // Dropping the points inside the octagon of extreme points before the monotone chain changes

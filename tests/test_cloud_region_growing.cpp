@@ -74,16 +74,17 @@ TEST(cloud_region_growing, thresholds_and_min_size) {
   p.min_region_size = 2000;  // larger than the cloud: nothing survives
   EXPECT_EQ(grow(pts, p).regions(), 0u);
   p.min_region_size = 10;
-  p.angle_threshold = 0.0f;  // no neighbour is exactly parallel: only singleton regions, dropped
+  p.angle_threshold_rad =
+      0.0f;  // no neighbour is exactly parallel: only singleton regions, dropped
   EXPECT_EQ(grow(pts, p).regions(), 0u);
-  p.angle_threshold = 0.5f;
+  p.angle_threshold_rad = 0.5f;
   p.curvature_threshold = 1.0f;
   const auto r = grow(pts, p);
   ASSERT_EQ(r.regions(), 1u);
   EXPECT_EQ(r.region_size(0), pts.size());
   p.max_region_size = 100;
   EXPECT_EQ(grow(pts, p).regions(), 0u);
-  p.angle_threshold = -1.0f;
+  p.angle_threshold_rad = -1.0f;
   EXPECT_THROW((void)grow(pts, p), doorgeom::invalid_argument);
 }
 
@@ -118,6 +119,7 @@ TEST(cloud_region_growing, reused_workspaces_allocate_nothing) {
   doorgeom::normals_scratch sc;
   doorgeom::region_growing_workspace rws;
   std::vector<std::int32_t> labels;
+  doorgeom::region_growing_result rg;
   std::size_t allocations = 0;
   for (int pass = 0; pass < 2; ++pass) {
     doorgeom::test::count_allocations scope;
@@ -125,7 +127,7 @@ TEST(cloud_region_growing, reused_workspaces_allocate_nothing) {
     idx.build(vg.view(), 0.05f);
     doorgeom::estimate_normals(vg.view(), idx, doorgeom::normal_params{0.05f}, normals, &g, 0.03f,
                                sc);
-    const auto& rg = doorgeom::region_growing(normals, g, doorgeom::region_growing_params{}, rws);
+    doorgeom::region_growing(normals, g, doorgeom::region_growing_params{}, rws, rg);
     allocations = scope.count();
     if (pass == 0) {
       labels = rg.labels;
@@ -148,7 +150,8 @@ TEST(cloud_region_growing, reused_workspaces_allocate_nothing) {
   pairs.indices = {2, 3, 0, 1};
   doorgeom::region_growing_params p;
   p.min_region_size = 1;
-  const auto& r = doorgeom::region_growing(flat, pairs, p, rws);
+  doorgeom::region_growing_result r;
+  doorgeom::region_growing(flat, pairs, p, rws, r);
   ASSERT_EQ(r.regions(), 2u);
   EXPECT_EQ(std::vector<std::uint32_t>(r.region_begin(0), r.region_end(0)),
             (std::vector<std::uint32_t>{0, 2}));

@@ -116,8 +116,7 @@ TEST(cloud_pcl, hull_area_matches_pcl_convex_hull) {
   const auto f = doorgeom::plane_frame::make(pl, V(0, -1, 0), V(0, 0, 3));
   std::vector<std::uint32_t> all(pts.size());
   for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-  doorgeom::hull_workspace ws;
-  const auto& hull = doorgeom::region_hull(view, all.begin(), all.end(), f, ws);
+  const auto hull = doorgeom::region_hull(view, all.begin(), all.end(), f);
   EXPECT_EQ(hull.size(), hull_pts.size());
   EXPECT_NEAR(std::abs(doorgeom::detail::signed_area_raw(hull.data(), hull.size())),
               ch.getTotalArea(), 1e-5);

@@ -50,6 +50,12 @@ struct boundary_params {
   /// not a hole, and would otherwise give no inner border. false: holes are only the empty
   /// regions enclosed by points.
   bool holes_within_hull = true;
+
+  /// Throws doorgeom::invalid_argument naming the first field out of range.
+  void validate() const {
+    DOORGEOM_CHECK(std::isfinite(cell_size) && cell_size > 0.0f,
+                   "boundary_params.cell_size must be finite and > 0");
+  }
 };
 
 /// Border labels of a set of 2-D points.
@@ -68,15 +74,14 @@ struct boundary_workspace {
   std::vector<std::uint32_t> stack, hole_size;
   std::vector<Eigen::Vector2f> hull_pts, hull, hull_edges;
   std::vector<float> hull_thr;
-  boundary_result result;
 };
 
 /// Outer and inner border points of the 2-D points `pts` (§III-C/D); see the file comment.
-inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& pts,
-                                           const boundary_params& params, boundary_workspace& ws) {
-  DOORGEOM_CHECK(std::isfinite(params.cell_size) && params.cell_size > 0.0f,
-                 "find_borders: cell_size must be finite and > 0");
-  auto& res = ws.result;
+/// Clears `out`; allocates only while the workspace and `out` grow.
+inline void find_borders(const std::vector<Eigen::Vector2f>& pts, const boundary_params& params,
+                         boundary_workspace& ws, boundary_result& out) {
+  params.validate();
+  auto& res = out;
   res.outer.clear();
   res.inner.clear();
   res.hole_count = res.hole_cells = res.occupied_cells = 0;
@@ -89,7 +94,7 @@ inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& p
     hi = hi.cwiseMax(p);
     ++finite;
   }
-  if (finite == 0) return res;
+  if (finite == 0) return;
   const float inv = 1.0f / params.cell_size;
   const double wd = std::floor(double(hi.x() - lo.x()) * inv) + 3.0;
   const double hd = std::floor(double(hi.y() - lo.y()) * inv) + 3.0;
@@ -191,7 +196,15 @@ inline const boundary_result& find_borders(const std::vector<Eigen::Vector2f>& p
     if (outer) res.outer.push_back(static_cast<std::uint32_t>(i));
     if (inner) res.inner.push_back(static_cast<std::uint32_t>(i));
   }
-  return res;
+}
+
+/// Outer and inner border points, by value.
+[[nodiscard]] inline boundary_result find_borders(const std::vector<Eigen::Vector2f>& pts,
+                                                  const boundary_params& params = {}) {
+  boundary_workspace ws;
+  boundary_result out;
+  find_borders(pts, params, ws, out);
+  return out;
 }
 
 /// Parameters of fit_vertical_lines (§III-C).

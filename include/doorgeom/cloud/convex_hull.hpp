@@ -67,25 +67,33 @@ struct plane_frame {
 
 /// Scratch for region_hull.
 struct hull_workspace {
-  std::vector<Eigen::Vector2f> pts, hull;
+  std::vector<Eigen::Vector2f> pts;
 };
 
-/// 2-D convex hull (positive orientation) of the points `indices` of `cloud` projected into
-/// `frame` (§III-C), in `ws.hull`; returned by reference. Fewer than 3 distinct points yield
-/// them as they are; non-finite points are ignored.
+/// 2-D convex hull (positive orientation) of the points [first, last) (indices into `cloud`)
+/// projected into `frame` (§III-C), into `out`. Fewer than 3 distinct points yield them as they
+/// are; non-finite and out-of-range points are ignored.
 template <class It>
-inline const std::vector<Eigen::Vector2f>& region_hull(const cloud_view& cloud, It first, It last,
-                                                       const plane_frame& frame,
-                                                       hull_workspace& ws) {
+void region_hull(const cloud_view& cloud, It first, It last, const plane_frame& frame,
+                 hull_workspace& ws, std::vector<Eigen::Vector2f>& out) {
   ws.pts.clear();
   for (It it = first; it != last; ++it) {
     const std::size_t i = static_cast<std::size_t>(*it);
     if (i < cloud.size() && cloud.is_valid(i)) ws.pts.push_back(frame.to_2d(cloud[i]));
   }
   detail::drop_hull_interior(ws.pts);
-  ws.hull.resize(ws.pts.size() + 1);
-  ws.hull.resize(detail::convex_hull_raw(ws.pts.data(), ws.pts.size(), ws.hull.data()));
-  return ws.hull;
+  out.resize(ws.pts.size() + 1);
+  out.resize(detail::convex_hull_raw(ws.pts.data(), ws.pts.size(), out.data()));
+}
+
+/// 2-D convex hull of projected cloud points, by value.
+template <class It>
+[[nodiscard]] std::vector<Eigen::Vector2f> region_hull(const cloud_view& cloud, It first, It last,
+                                                       const plane_frame& frame) {
+  hull_workspace ws;
+  std::vector<Eigen::Vector2f> out;
+  region_hull(cloud, first, last, frame, ws, out);
+  return out;
 }
 
 /// True when 2-D point x lies inside the convex polygon `hull` (positive orientation) grown

@@ -27,6 +27,13 @@ struct euclidean_cluster_params {
   float tolerance = 0.02f;                                         ///< link distance, metres
   std::size_t min_size = 1;                                        ///< smaller clusters are dropped
   std::size_t max_size = std::numeric_limits<std::size_t>::max();  ///< larger: dropped
+
+  /// Throws doorgeom::invalid_argument naming the first field out of range.
+  void validate() const {
+    DOORGEOM_CHECK(std::isfinite(tolerance) && tolerance > 0.0f,
+                   "euclidean_cluster_params.tolerance must be finite and > 0");
+    DOORGEOM_CHECK(min_size <= max_size, "euclidean_cluster_params.min_size must be <= max_size");
+  }
 };
 
 /// Clusters in CSR form: cluster c is indices[offsets[c] .. offsets[c+1]).
@@ -42,16 +49,13 @@ struct euclidean_cluster_workspace {
   grid_index index;
   std::vector<std::uint8_t> seen;
   std::vector<std::uint32_t> queue;
-  euclidean_cluster_result result;
 };
 
-/// Cluster the finite points of `cloud` (§III-D) into `ws.result`.
-inline const euclidean_cluster_result& euclidean_cluster(const cloud_view& cloud,
-                                                         const euclidean_cluster_params& params,
-                                                         euclidean_cluster_workspace& ws) {
-  DOORGEOM_CHECK(std::isfinite(params.tolerance) && params.tolerance > 0.0f,
-                 "euclidean_cluster: tolerance must be finite and > 0");
-  auto& res = ws.result;
+/// Cluster the finite points of `cloud` (§III-D) into `out` (cleared first).
+inline void euclidean_cluster(const cloud_view& cloud, const euclidean_cluster_params& params,
+                              euclidean_cluster_workspace& ws, euclidean_cluster_result& out) {
+  params.validate();
+  auto& res = out;
   res.indices.clear();
   res.offsets.assign(1, 0);
   const std::size_t n = cloud.size();
@@ -74,15 +78,15 @@ inline const euclidean_cluster_result& euclidean_cluster(const cloud_view& cloud
     res.indices.insert(res.indices.end(), ws.queue.begin(), ws.queue.end());
     res.offsets.push_back(static_cast<std::uint32_t>(res.indices.size()));
   }
-  return res;
 }
 
 /// Convenience overload that allocates.
 [[nodiscard]] inline euclidean_cluster_result euclidean_cluster(
     const cloud_view& cloud, const euclidean_cluster_params& params = {}) {
   euclidean_cluster_workspace ws;
-  euclidean_cluster(cloud, params, ws);
-  return std::move(ws.result);
+  euclidean_cluster_result out;
+  euclidean_cluster(cloud, params, ws, out);
+  return out;
 }
 
 }  // namespace doorgeom

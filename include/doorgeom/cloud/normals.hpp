@@ -39,6 +39,15 @@ struct normal_params {
   float radius = 0.05f;            ///< r, neighbourhood radius, metres (§III-B)
   std::size_t min_neighbours = 5;  ///< fewer neighbours: no normal
   Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();  ///< sensor position; normals face it
+
+  /// Throws doorgeom::invalid_argument naming the first field out of range.
+  void validate() const {
+    DOORGEOM_CHECK(std::isfinite(radius) && radius > 0.0f,
+                   "normal_params.radius must be finite and > 0");
+    DOORGEOM_CHECK(min_neighbours <= 1'000'000, "normal_params.min_neighbours must be <= 10^6");
+    DOORGEOM_CHECK(std::isfinite(viewpoint.x() + viewpoint.y() + viewpoint.z()),
+                   "normal_params.viewpoint must be finite");
+  }
 };
 
 /// Normals and curvature per input point (NaN normal, +inf curvature where undefined).
@@ -254,18 +263,16 @@ inline void block_moments(const cell_block& blk, const Eigen::Vector3f& p, float
 /// Normals and curvature of every point of `cloud` (§III-B) using the neighbour index `index`
 /// built over the same cloud, and, when `graph` is not null, the radius graph of `graph_radius`
 /// (<= params.radius; neighbours sorted by index, the point itself excluded) in the same pass
-/// (the region growing's neighbourhoods). Writes into `out` (reusing its memory) and returns it.
+/// (the region growing's neighbourhoods). Writes into `out`, reusing its memory.
 ///
 /// The neighbourhood N(p) is exactly the points within params.radius (the grid's candidates are
 /// tested one by one); the moments are summed in float relative to p, in a fixed order that
 /// depends only on the index (vectorized lanes), so the result is deterministic; the 3x3
 /// eigenproblem is solved in double.
-inline const normals_result& estimate_normals(const cloud_view& cloud, const grid_index& index,
-                                              const normal_params& params, normals_result& out,
-                                              neighbour_graph* graph, float graph_radius,
-                                              normals_scratch& scratch) {
-  DOORGEOM_CHECK(std::isfinite(params.radius) && params.radius > 0.0f,
-                 "estimate_normals: radius must be finite and > 0");
+inline void estimate_normals(const cloud_view& cloud, const grid_index& index,
+                             const normal_params& params, normals_result& out,
+                             neighbour_graph* graph, float graph_radius, normals_scratch& scratch) {
+  params.validate();
   DOORGEOM_CHECK(index.size() <= cloud.size(), "estimate_normals: index must be built over cloud");
   DOORGEOM_CHECK(!graph || (graph_radius >= 0.0f && graph_radius <= params.radius),
                  "estimate_normals: graph_radius must be in [0, radius]");
@@ -299,50 +306,47 @@ inline const normals_result& estimate_normals(const cloud_view& cloud, const gri
         }
       });
   if (graph) detail::finish_graph(index, n, gw, *graph);
-  return out;
 }
 
 /// Normals and curvature of every point of `cloud` using an index built over it (no graph).
-inline const normals_result& estimate_normals(const cloud_view& cloud, const grid_index& index,
-                                              const normal_params& params, normals_result& out) {
+inline void estimate_normals(const cloud_view& cloud, const grid_index& index,
+                             const normal_params& params, normals_result& out) {
   normals_scratch scratch;
-  return estimate_normals(cloud, index, params, out, nullptr, 0.0f, scratch);
+  estimate_normals(cloud, index, params, out, nullptr, 0.0f, scratch);
 }
 
 /// Caller-owned scratch for the self-indexing estimate_normals.
 struct normals_workspace {
   grid_index index;
   normals_scratch scratch;
-  normals_result result;
 };
 
 /// Normals and curvature of `cloud` (§III-B); builds a grid of cell = radius in `ws`.
-inline const normals_result& estimate_normals(const cloud_view& cloud, const normal_params& params,
-                                              normals_workspace& ws) {
-  DOORGEOM_CHECK(std::isfinite(params.radius) && params.radius > 0.0f,
-                 "estimate_normals: radius must be finite and > 0");
+inline void estimate_normals(const cloud_view& cloud, const normal_params& params,
+                             normals_workspace& ws, normals_result& out) {
+  params.validate();
   ws.index.build(cloud, params.radius);
-  return estimate_normals(cloud, ws.index, params, ws.result, nullptr, 0.0f, ws.scratch);
+  estimate_normals(cloud, ws.index, params, out, nullptr, 0.0f, ws.scratch);
 }
 
-/// Convenience overload that allocates.
+/// Normals and curvature of `cloud`, by value.
 [[nodiscard]] inline normals_result estimate_normals(const cloud_view& cloud,
                                                      const normal_params& params = {}) {
   normals_workspace ws;
-  estimate_normals(cloud, params, ws);
-  return std::move(ws.result);
+  normals_result out;
+  estimate_normals(cloud, params, ws, out);
+  return out;
 }
 
 /// Normals of an organized cloud from image neighbourhoods: the neighbours of pixel (u, v) are
 /// the valid points of the (2 half_window + 1)^2 window within `params.radius` of it (no index
 /// needed). Same conventions as estimate_normals. Throws when the cloud is not organized.
-inline const normals_result& estimate_normals_organized(const cloud_view& cloud, int half_window,
-                                                        const normal_params& params,
-                                                        normals_result& out) {
+inline void estimate_normals_organized(const cloud_view& cloud, int half_window,
+                                       const normal_params& params, normals_result& out) {
   DOORGEOM_CHECK(cloud.is_organized(), "estimate_normals_organized: cloud must be organized");
-  DOORGEOM_CHECK(half_window >= 1, "estimate_normals_organized: half_window must be >= 1");
-  DOORGEOM_CHECK(std::isfinite(params.radius) && params.radius > 0.0f,
-                 "estimate_normals_organized: radius must be finite and > 0");
+  DOORGEOM_CHECK(half_window >= 1 && half_window <= 64,
+                 "estimate_normals_organized: half_window must be in [1, 64]");
+  params.validate();
   const std::size_t n = cloud.size();
   out.normals.assign(n, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
   out.curvature.assign(n, std::numeric_limits<float>::infinity());
@@ -378,6 +382,14 @@ inline const normals_result& estimate_normals_organized(const cloud_view& cloud,
                                   out.curvature[i]);
       if (std::isfinite(out.curvature[i])) ++out.valid;
     }
+}
+
+/// Normals of an organized cloud from image neighbourhoods, by value.
+[[nodiscard]] inline normals_result estimate_normals_organized(const cloud_view& cloud,
+                                                               int half_window,
+                                                               const normal_params& params = {}) {
+  normals_result out;
+  estimate_normals_organized(cloud, half_window, params, out);
   return out;
 }
 

@@ -39,12 +39,24 @@ namespace doorgeom {
 
 /// Parameters of region_growing (§III-C; the paper gives no values).
 struct region_growing_params {
-  float radius = 0.03f;             ///< neighbourhood of a front point, metres (1.5 voxels);
-                                    ///< used by the graph builders, <= the normals' radius
-  float angle_threshold = 0.0873f;  ///< theta, max angle between neighbouring normals, rad (5 deg)
-  float curvature_threshold = 0.05f;  ///< c_th, max curvature of a point that keeps growing
-  std::size_t min_region_size = 50;   ///< regions with fewer points are discarded (§III-C)
+  float radius = 0.03f;                 ///< neighbourhood of a front point, metres (1.5 voxels);
+                                        ///< used by the graph builders, <= the normals' radius
+  float angle_threshold_rad = 0.0873f;  ///< theta, max angle between neighbouring normals (5 deg)
+  float curvature_threshold = 0.05f;    ///< c_th, max curvature of a point that keeps growing
+  std::size_t min_region_size = 50;     ///< regions with fewer points are discarded (§III-C)
   std::size_t max_region_size = std::numeric_limits<std::size_t>::max();  ///< larger: discarded
+
+  /// Throws doorgeom::invalid_argument naming the first field out of range.
+  void validate() const {
+    DOORGEOM_CHECK(std::isfinite(radius) && radius > 0.0f,
+                   "region_growing_params.radius must be finite and > 0");
+    DOORGEOM_CHECK(angle_threshold_rad >= 0.0f && angle_threshold_rad <= constants<float>::pi(),
+                   "region_growing_params.angle_threshold_rad must be in [0, pi]");
+    DOORGEOM_CHECK(!std::isnan(curvature_threshold),
+                   "region_growing_params.curvature_threshold must not be NaN");
+    DOORGEOM_CHECK(min_region_size <= max_region_size,
+                   "region_growing_params.min_region_size must be <= max_region_size");
+  }
 };
 
 /// Regions as lists of point indices (CSR: region r is indices[offsets[r] .. offsets[r+1])).
@@ -68,25 +80,23 @@ struct region_growing_workspace {
       order_tmp;  ///< seeds: curvature key, point
   std::vector<std::uint32_t> queue, members, raw_offsets, sizes_order;
   std::vector<std::int32_t> raw_labels;
-  region_growing_result result;
 };
 
 /// Grow regions over the points of `normals` (one entry per cloud point) with the neighbourhoods
 /// of `graph` (a radius graph of params.radius over the same points, e.g. from
-/// estimate_normals or build_radius_graph), §III-C. Writes into `ws.result` and returns it.
-inline const region_growing_result& region_growing(const normals_result& normals,
-                                                   const neighbour_graph& graph,
-                                                   const region_growing_params& params,
-                                                   region_growing_workspace& ws) {
-  DOORGEOM_CHECK(params.angle_threshold >= 0.0f && params.angle_threshold <= constants<float>::pi(),
-                 "region_growing: angle_threshold must be in [0, pi]");
+/// estimate_normals or build_radius_graph), §III-C. Clears `out`; allocates only while the
+/// workspace and `out` grow.
+inline void region_growing(const normals_result& normals, const neighbour_graph& graph,
+                           const region_growing_params& params, region_growing_workspace& ws,
+                           region_growing_result& out) {
+  params.validate();
   DOORGEOM_CHECK(normals.curvature.size() == normals.normals.size(),
                  "region_growing: normals and curvature must have the same size");
   DOORGEOM_CHECK(graph.size() == normals.normals.size(),
                  "region_growing: graph must have one entry per point");
   const std::size_t n = normals.normals.size();
-  const float cos_th = std::cos(params.angle_threshold);
-  auto& res = ws.result;
+  const float cos_th = std::cos(params.angle_threshold_rad);
+  auto& res = out;
   // Seeds by increasing curvature, ties by index: a stable LSD radix sort (from index order) of
   // the curvature's bits mapped to an order-preserving unsigned key (-0 taken as +0).
   ws.order.clear();
@@ -150,7 +160,6 @@ inline const region_growing_result& region_growing(const normals_result& normals
     }
     res.offsets.push_back(static_cast<std::uint32_t>(res.indices.size()));
   }
-  return res;
 }
 
 /// Convenience overload that allocates: builds the radius graph of params.radius from `index`
@@ -158,15 +167,15 @@ inline const region_growing_result& region_growing(const normals_result& normals
 [[nodiscard]] inline region_growing_result region_growing(
     const normals_result& normals, const grid_index& index,
     const region_growing_params& params = {}) {
-  DOORGEOM_CHECK(std::isfinite(params.radius) && params.radius > 0.0f,
-                 "region_growing: radius must be finite and > 0");
+  params.validate();
   neighbour_graph g;
   std::vector<std::uint32_t> scratch;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   build_radius_graph(index, normals.normals.size(), params.radius, g, scratch, pairs);
   region_growing_workspace ws;
-  region_growing(normals, g, params, ws);
-  return std::move(ws.result);
+  region_growing_result out;
+  region_growing(normals, g, params, ws, out);
+  return out;
 }
 
 }  // namespace doorgeom

@@ -59,6 +59,12 @@ namespace doorgeom {
 struct dbscan_params {
   double eps = 0.5;         ///< eps: neighbourhood radius, same unit as the coordinates; > 0
   std::size_t min_pts = 5;  ///< MinPts: |N_eps(p)| >= min_pts makes p core, p counted; >= 1
+
+  /// Throws doorgeom::invalid_argument naming the first field out of range.
+  void validate() const {
+    DOORGEOM_CHECK(std::isfinite(eps) && eps > 0, "dbscan_params.eps must be finite and > 0");
+    DOORGEOM_CHECK(min_pts >= 1, "dbscan_params.min_pts must be >= 1");
+  }
 };
 
 /// Result of a DBSCAN run.
@@ -478,8 +484,7 @@ template <class Scalar, int D>
 void dbscan_points_into(const std::vector<Eigen::Matrix<Scalar, D, 1>>& points,
                         const dbscan_params& params, dbscan_result& out,
                         point_dbscan_workspace<Scalar, D>& ws) {
-  DOORGEOM_CHECK(params.eps > 0, "eps must be > 0");
-  DOORGEOM_CHECK(params.min_pts >= 1, "min_pts must be >= 1");
+  params.validate();
   ws.grid.build(points.data(), points.size(), params.eps);
   dbscan_into(ws.grid, params.min_pts, out, ws.dbscan);
 }
@@ -498,7 +503,7 @@ template <class Scalar, int D>
 template <class Scalar, int D>
 [[nodiscard]] dbscan_result dbscan_points_brute_force(
     const std::vector<Eigen::Matrix<Scalar, D, 1>>& points, const dbscan_params& params) {
-  DOORGEOM_CHECK(params.eps > 0, "eps must be > 0");
+  params.validate();
   const double eps2 = params.eps * params.eps;
   // Distances are squared distances compared against eps^2 (as in the grid): pass sqrt-free
   // values through a query whose eps is eps^2.

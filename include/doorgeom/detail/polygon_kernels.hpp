@@ -125,7 +125,6 @@ inline Scalar intersection_area_raw(const vec2<Scalar>* p, std::size_t n, const 
   return std::abs(signed_area_raw(r, count));
 }
 
-
 /// Drop the points that lie well inside the octagon of the extreme points in the eight
 /// directions of 45 degree steps (Akl-Toussaint): they cannot be vertices of the convex hull, so
 /// the hull of the remaining points is the hull of all of them, and the sort of Andrew's monotone

@@ -251,12 +251,15 @@ struct door_leaf_workspace {
   normals_scratch normals_scratch_;
   neighbour_graph graph;
   region_growing_workspace growing;
+  region_growing_result regions;
   hull_workspace hull;
+  std::vector<Eigen::Vector2f> hull_points;
   std::vector<std::uint32_t> refill;
   ransac_plane_workspace ransac;
   ransac_plane_result plane;
   std::vector<Eigen::Vector2f> leaf_2d;
   boundary_workspace boundary;
+  boundary_result borders;
   vertical_lines_workspace lines;
   vertical_lines_result frame_lines;
   std::vector<Eigen::Vector3f> inner_pts, region_pts;
@@ -277,6 +280,7 @@ struct door_leaf_workspace {
   std::vector<std::size_t> cand_order;  ///< candidate ranking
   std::vector<door_leaf> cand_sorted;   ///< candidates in ranked order (swapped with the result)
   euclidean_cluster_workspace clusters;
+  euclidean_cluster_result handle_clusters;
   door_leaf_result result;
 };
 
@@ -508,7 +512,8 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
   ws.index.build(vcloud, prm.normals.radius);
   estimate_normals(vcloud, ws.index, prm.normals, ws.normals, &ws.graph, prm.growing.radius,
                    ws.normals_scratch_);
-  const region_growing_result& rg = region_growing(ws.normals, ws.graph, prm.growing, ws.growing);
+  region_growing(ws.normals, ws.graph, prm.growing, ws.growing, ws.regions);
+  const region_growing_result& rg = ws.regions;
   res.regions = rg.regions();
 
   // Floor candidates: the horizontal regions (their mean height along up).
@@ -566,7 +571,8 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
     // 5: hull and refill from the input cloud.
     const float range = fit->centroid.norm();
     const float depth_tol = prm.depth_noise_coefficient * range * range;
-    const auto& hull = region_hull(vcloud, ws.unit_idx.begin(), ws.unit_idx.end(), f0, ws.hull);
+    region_hull(vcloud, ws.unit_idx.begin(), ws.unit_idx.end(), f0, ws.hull, ws.hull_points);
+    const auto& hull = ws.hull_points;
     refill_from_hull(cloud, f0, hull, prm.refill_depth_margin + depth_tol, prm.refill_hull_margin,
                      ws.refill);
     if (ws.refill.size() < 3) continue;
@@ -633,7 +639,8 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
         if ((st.array() >= edge_lo.array()).all() && (st.array() <= edge_hi.array()).all())
           ws.leaf_2d.push_back(st);
       }
-      const boundary_result& br = find_borders(ws.leaf_2d, bp, ws.boundary);
+      find_borders(ws.leaf_2d, bp, ws.boundary, ws.borders);
+      const boundary_result& br = ws.borders;
       vertical_lines_params lp = prm.lines;
       lp.seed = prm.seed ^ (0xBF58476D1CE4E5B9ull * (r + 1));
       fit_vertical_lines(ws.leaf_2d, br.outer, lp, ws.lines, ws.frame_lines);
@@ -749,8 +756,9 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
       ws.inner_pts.clear();
       for (const auto i : br.inner)
         ws.inner_pts.emplace_back(ws.leaf_2d[i].x(), ws.leaf_2d[i].y(), 0.0f);
-      const euclidean_cluster_result& cl =
-          euclidean_cluster(make_cloud_view(ws.inner_pts), prm.handle_cluster, ws.clusters);
+      euclidean_cluster(make_cloud_view(ws.inner_pts), prm.handle_cluster, ws.clusters,
+                        ws.handle_clusters);
+      const euclidean_cluster_result& cl = ws.handle_clusters;
       double best = -1;
       const auto consider = [&](const Eigen::Vector2f& blo, const Eigen::Vector2f& bhi) {
         const float tc = 0.5f * (blo.y() + bhi.y());

@@ -45,6 +45,15 @@ struct gaussian_params {
   int ksize = 5;  ///< kernel size in pixels, odd >= 1 (5x5: lsd-door-detection §3.2)
   double sigma =
       0.0;  ///< standard deviation in pixels; <= 0: OpenCV's rule (file comment; not in the paper)
+
+  /// Throws doorgeom::invalid_argument naming the first field out of range. The kernel is
+  /// bounded (ksize <= 255, sigma <= 1000 px) so that no parameter asks for unbounded work.
+  void validate() const {
+    DOORGEOM_CHECK(ksize >= 1 && ksize <= 255 && ksize % 2 == 1,
+                   "gaussian_params.ksize must be odd and in [1, 255]");
+    DOORGEOM_CHECK(std::isfinite(sigma) && sigma <= 1000,
+                   "gaussian_params.sigma must be finite and <= 1000");
+  }
 };
 
 /// The sigma of the sampled Gaussian for `p` when it is not one of the fixed kernels.
@@ -366,8 +375,7 @@ inline void gaussian_blur(image_view<const T> src, image_view<T> dst, const gaus
   static_assert(std::is_same<T, std::uint8_t>::value || std::is_same<T, std::uint16_t>::value ||
                     std::is_same<T, float>::value,
                 "doorgeom: gaussian_blur supports uint8_t, uint16_t and float");
-  DOORGEOM_CHECK(params.ksize >= 1 && params.ksize % 2 == 1,
-                 "gaussian_blur: params.ksize must be odd and >= 1");
+  params.validate();
   DOORGEOM_CHECK(src.width() == dst.width() && src.height() == dst.height(),
                  "gaussian_blur: dst must have the size of src");
   DOORGEOM_CHECK((!std::is_same<T, std::uint8_t>::value || params.ksize <= 63),

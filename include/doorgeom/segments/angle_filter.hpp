@@ -31,31 +31,31 @@ struct angle_filter_params {
   double vertical_max_deg = 90;    ///< deg: vertical if alpha <= this (§4.1 assumption 3)
   double horizontal_min_deg = 0;   ///< deg: horizontal if alpha >= this (§4.1 assumption 4)
   double horizontal_max_deg = 30;  ///< deg: horizontal if alpha <= this (90 - 60, assumption 4)
+
+  /// Throws doorgeom::invalid_argument naming the bound when a bound is outside [0, 90] (NaN
+  /// included), a range is reversed (min > max) or the two ranges overlap.
+  void validate() const {
+    const auto in_range = [](double v) { return v >= 0 && v <= 90; };
+    DOORGEOM_CHECK(in_range(vertical_min_deg),
+                   "angle_filter_params.vertical_min_deg must be in [0, 90]");
+    DOORGEOM_CHECK(in_range(vertical_max_deg),
+                   "angle_filter_params.vertical_max_deg must be in [0, 90]");
+    DOORGEOM_CHECK(in_range(horizontal_min_deg),
+                   "angle_filter_params.horizontal_min_deg must be in [0, 90]");
+    DOORGEOM_CHECK(in_range(horizontal_max_deg),
+                   "angle_filter_params.horizontal_max_deg must be in [0, 90]");
+    DOORGEOM_CHECK(vertical_min_deg <= vertical_max_deg,
+                   "angle_filter_params.vertical_min_deg must be <= vertical_max_deg");
+    DOORGEOM_CHECK(horizontal_min_deg <= horizontal_max_deg,
+                   "angle_filter_params.horizontal_min_deg must be <= horizontal_max_deg");
+    DOORGEOM_CHECK(horizontal_max_deg < vertical_min_deg || vertical_max_deg < horizontal_min_deg,
+                   "angle_filter_params: horizontal_min_deg..horizontal_max_deg and "
+                   "vertical_min_deg..vertical_max_deg must not overlap");
+  }
 };
 
 /// The three groups of the filter.
 enum class segment_orientation : std::uint8_t { vertical, horizontal, outlier };
-
-/// Throws doorgeom::invalid_argument naming the bound when a bound is outside [0, 90], a range is
-/// reversed (min > max) or the two ranges overlap.
-inline void validate(const angle_filter_params& p) {
-  DOORGEOM_CHECK(p.vertical_min_deg >= 0 && p.vertical_min_deg <= 90,
-                 "vertical_min_deg must be in [0, 90]");
-  DOORGEOM_CHECK(p.vertical_max_deg >= 0 && p.vertical_max_deg <= 90,
-                 "vertical_max_deg must be in [0, 90]");
-  DOORGEOM_CHECK(p.horizontal_min_deg >= 0 && p.horizontal_min_deg <= 90,
-                 "horizontal_min_deg must be in [0, 90]");
-  DOORGEOM_CHECK(p.horizontal_max_deg >= 0 && p.horizontal_max_deg <= 90,
-                 "horizontal_max_deg must be in [0, 90]");
-  DOORGEOM_CHECK(p.vertical_min_deg <= p.vertical_max_deg,
-                 "vertical_min_deg must be <= vertical_max_deg");
-  DOORGEOM_CHECK(p.horizontal_min_deg <= p.horizontal_max_deg,
-                 "horizontal_min_deg must be <= horizontal_max_deg");
-  DOORGEOM_CHECK(
-      p.horizontal_max_deg < p.vertical_min_deg || p.vertical_max_deg < p.horizontal_min_deg,
-      "horizontal_min_deg..horizontal_max_deg and vertical_min_deg..vertical_max_deg "
-      "must not overlap");
-}
 
 /// The group of one segment (§4.2.4, angles of §4.1). Does not validate `p` (filter_by_angle
 /// does); degenerate segments are outliers.
@@ -86,7 +86,7 @@ struct angle_filter_result {
 template <class Scalar>
 [[nodiscard]] angle_filter_result filter_by_angle(const std::vector<segment<Scalar>>& segments,
                                                   const angle_filter_params& p = {}) {
-  validate(p);
+  p.validate();
   angle_filter_result r;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     switch (classify_orientation(segments[i], p)) {

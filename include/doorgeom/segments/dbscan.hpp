@@ -232,6 +232,13 @@ struct modified_segment_distance {
 struct segment_dbscan_params {
   double eps = 6;           ///< px: neighbourhood radius eps of the segment distance; > 0
   std::size_t min_pts = 2;  ///< MinPts, the segment itself counted (sklearn min_samples); >= 1
+
+  /// Throws doorgeom::invalid_argument naming the first field out of range.
+  void validate() const {
+    DOORGEOM_CHECK(std::isfinite(eps) && eps > 0,
+                   "segment_dbscan_params.eps must be finite and > 0");
+    DOORGEOM_CHECK(min_pts >= 1, "segment_dbscan_params.min_pts must be >= 1");
+  }
 };
 
 /// True when a segment takes part in clustering: finite coordinates and non-zero length.
@@ -499,8 +506,7 @@ template <class Scalar, class Distance>
 void segment_dbscan_into(const std::vector<segment<Scalar>>& segments,
                          const segment_dbscan_params& params, const Distance& distance,
                          dbscan_result& out, segment_dbscan_workspace<Scalar, Distance>& ws) {
-  DOORGEOM_CHECK(params.eps > 0, "eps must be > 0");
-  DOORGEOM_CHECK(params.min_pts >= 1, "min_pts must be >= 1");
+  params.validate();
   ws.index.build(segments.data(), segments.size(), params.eps, distance);
   // Each pair's distance once: the index reports i itself and its neighbours j > i, the graph
   // stores both directions.
@@ -526,8 +532,7 @@ template <class Scalar, class Distance = modified_segment_distance>
 [[nodiscard]] dbscan_result segment_dbscan_brute_force(const std::vector<segment<Scalar>>& segments,
                                                        const segment_dbscan_params& params = {},
                                                        const Distance& distance = {}) {
-  DOORGEOM_CHECK(params.eps > 0, "eps must be > 0");
-  DOORGEOM_CHECK(params.min_pts >= 1, "min_pts must be >= 1");
+  params.validate();
   detail::validate_distance(distance);
   const auto prepared = detail::prepare_distance(distance);
   auto q = make_brute_force_query(

@@ -47,11 +47,14 @@ struct merge_params {
   double max_line_distance = 2.0;  ///< offset of the shorter's endpoints from the longer's line, px
   double max_gap = 12.0;           ///< gap between facing endpoints along the line, px
 
+  /// Throws doorgeom::invalid_argument naming the first field out of range (NaN included).
   void validate() const {
     DOORGEOM_CHECK(max_angle_deg >= 0 && max_angle_deg <= 90,
-                   "merge_params: max_angle_deg must be in [0, 90]");
-    DOORGEOM_CHECK(max_line_distance >= 0, "merge_params: max_line_distance must be >= 0");
-    DOORGEOM_CHECK(max_gap >= 0, "merge_params: max_gap must be >= 0");
+                   "merge_params.max_angle_deg must be in [0, 90]");
+    DOORGEOM_CHECK(std::isfinite(max_line_distance) && max_line_distance >= 0,
+                   "merge_params.max_line_distance must be finite and >= 0");
+    DOORGEOM_CHECK(std::isfinite(max_gap) && max_gap >= 0,
+                   "merge_params.max_gap must be finite and >= 0");
   }
 };
 
@@ -302,12 +305,16 @@ struct chain_params {
   double gap_per_length = 0.0;  ///< the gap may also reach this * the shorter fragment's length
                                 ///< (0 = off: max_gap only)
 
+  /// Throws doorgeom::invalid_argument naming the first field out of range (NaN included).
   void validate() const {
+    const auto ok = [](double v) { return std::isfinite(v) && v >= 0; };
     DOORGEOM_CHECK(max_angle_deg >= 0 && max_angle_deg <= 90,
-                   "chain_params: max_angle_deg must be in [0, 90]");
-    DOORGEOM_CHECK(gap_per_length >= 0, "chain_params: gap_per_length must be >= 0");
-    DOORGEOM_CHECK(max_gap >= 0 && max_overlap >= 0 && max_offset >= 0 && min_length >= 0,
-                   "chain_params: max_gap, max_overlap, max_offset and min_length must be >= 0");
+                   "chain_params.max_angle_deg must be in [0, 90]");
+    DOORGEOM_CHECK(ok(max_gap), "chain_params.max_gap must be finite and >= 0");
+    DOORGEOM_CHECK(ok(max_overlap), "chain_params.max_overlap must be finite and >= 0");
+    DOORGEOM_CHECK(ok(max_offset), "chain_params.max_offset must be finite and >= 0");
+    DOORGEOM_CHECK(ok(min_length), "chain_params.min_length must be finite and >= 0");
+    DOORGEOM_CHECK(ok(gap_per_length), "chain_params.gap_per_length must be finite and >= 0");
   }
 };
 
