@@ -157,3 +157,31 @@ TEST(cloud_neighbours, graph_and_search_with_small_cells_and_wrapped_keys) {
               std::vector<std::uint32_t>{static_cast<std::uint32_t>(last - 1)});
   }
 }
+
+TEST(cloud_neighbours, huge_coordinates_throw_and_far_queries_are_clamped) {
+  const std::vector<V> far = {V(-1e30f, 0, 0), V(1, 0, 0)};
+  doorgeom::grid_index g;
+  EXPECT_THROW(g.build(doorgeom::make_cloud_view(far), 0.1f), doorgeom::invalid_argument);
+  const std::vector<V> unit = {V(0, 0, 0), V(1, 1, 1)};
+  EXPECT_THROW(g.build(doorgeom::make_cloud_view(unit), 1e-30f), doorgeom::invalid_argument);
+  // A valid grid queried far outside (query cell beyond int64 before clamping) finds nothing and
+  // a huge radius finds everything.
+  g.build(doorgeom::make_cloud_view(unit), 0.5f);
+  std::vector<std::uint32_t> out;
+  EXPECT_EQ(g.radius_search(V(1e30f, 0, 0), 1.0f, out), 0u);
+  EXPECT_EQ(g.radius_search(V(0, 0, 0), 1e30f, out), 2u);
+  std::vector<float> d2;
+  EXPECT_EQ(g.knn_search(V(0.9f, 0.9f, 0.9f), 1, out, d2), 1u);
+  EXPECT_EQ(out[0], 1u);
+}
+
+// A query whose x range lies entirely outside the grid (while y and z overlap it) must not index
+// the dense cell directory out of bounds.
+TEST(cloud_neighbours, query_beside_the_grid_in_x_finds_nothing) {
+  const std::vector<V> unit = {V(0, 0, 0), V(1, 1, 1), V(0.5f, 0.5f, 0.5f)};
+  doorgeom::grid_index g(doorgeom::make_cloud_view(unit), 0.5f);
+  std::vector<std::uint32_t> out;
+  EXPECT_EQ(g.radius_search(V(100, 0.5f, 0.5f), 1.0f, out), 0u);
+  EXPECT_EQ(g.radius_search(V(-100, 0.5f, 0.5f), 1.0f, out), 0u);
+  EXPECT_EQ(g.radius_search(V(1.2f, 1, 1), 0.5f, out), 1u);
+}

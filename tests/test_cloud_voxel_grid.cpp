@@ -147,3 +147,23 @@ TEST(cloud_voxel_grid, organized_noisy_scene_equals_reference_exactly_and_reuse_
   EXPECT_EQ(ws.result.points, first);
 #endif
 }
+
+// Coordinates whose cell index does not fit in 64 bits are rejected before the float-to-integer
+// conversion (which would be undefined behaviour), not silently wrapped.
+TEST(cloud_voxel_grid, huge_coordinates_or_tiny_leaf_throw_instead_of_overflowing) {
+  const std::vector<V> far = {V(-1e30f, 0, 0), V(1, 0, 0)};
+  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(far)), doorgeom::invalid_argument);
+  const std::vector<V> int64_min = {V(-9.223372e18f, 0, 0), V(1, 1, 1)};  // an I8 field's INT64_MIN
+  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(int64_min)), doorgeom::invalid_argument);
+  const std::vector<V> unit = {V(0, 0, 0), V(1, 1, 1)};
+  voxel_grid_params tiny;
+  tiny.leaf_size = 1e-30f;
+  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(unit), tiny), doorgeom::invalid_argument);
+  tiny.leaf_size = 1e-45f;  // 1 / leaf is infinite
+  EXPECT_THROW((void)voxel_grid(doorgeom::make_cloud_view(unit), tiny), doorgeom::invalid_argument);
+  // Large but representable extents still work: 1 km at 1 cm.
+  const std::vector<V> km = {V(-500, 0, 0), V(500, 0, 0)};
+  voxel_grid_params cm;
+  cm.leaf_size = 0.01f;
+  EXPECT_EQ(voxel_grid(doorgeom::make_cloud_view(km), cm).points.size(), 2u);
+}

@@ -107,3 +107,26 @@ TEST(image_canny, depth_variant) {
   EXPECT_TRUE(e16(29, 30) || e16(30, 30));
   EXPECT_EQ(e16(5, 5), 0);
 }
+
+// Thresholds that would overflow the integer conversion (1e300) or make no sense (negative, NaN)
+// are rejected by canny_params::validate naming the field.
+TEST(image_canny, thresholds_validated_before_the_integer_conversion) {
+  const image<std::uint8_t> img(8, 8, 0);
+  for (const double bad : {1e300, -1.0, std::numeric_limits<double>::quiet_NaN(), 1e7}) {
+    canny_params p;
+    p.high_threshold = bad;
+    try {
+      (void)canny(img.view(), p);
+      ADD_FAILURE() << "accepted high_threshold " << bad;
+    } catch (const doorgeom::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("canny_params.high_threshold"), std::string::npos);
+    }
+    p = canny_params{};
+    p.low_threshold = bad;
+    EXPECT_THROW((void)canny(img.view(), p), doorgeom::invalid_argument);
+  }
+  canny_params max;
+  max.low_threshold = max.high_threshold = canny_params::max_threshold;
+  max.l2_gradient = true;
+  EXPECT_EQ(count_edges(canny(img.view(), max)), 0);
+}

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -219,4 +220,113 @@ TEST(io_pcd_read, office1_binary_compressed) {
   EXPECT_LT(valid, 307200u);
   // The centre pixel sees the door at about 5.1 m (the cloud's own metric).
   EXPECT_NEAR(c.points[240 * 640 + 310].z(), 5.13f, 0.1f);
+}
+
+// --- malformed input: limits, overflow and strict parsing
+// -----------------------------------------
+namespace {
+std::string xyz_header(const std::string& data, const std::string& width, const std::string& height,
+                       const std::string& points, const std::string& size = "4 4 4",
+                       const std::string& type = "F F F") {
+  return "VERSION 0.7\nFIELDS x y z\nSIZE " + size + "\nTYPE " + type + "\nCOUNT 1 1 1\nWIDTH " +
+         width + "\nHEIGHT " + height + "\nPOINTS " + points + "\nDATA " + data + "\n";
+}
+std::string message_of(const std::string& s, const doorgeom::pcd_read_params& p = {}) {
+  try {
+    (void)doorgeom::parse_pcd(s.data(), s.size(), p);
+  } catch (const doorgeom::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST(io_pcd_read, declared_points_checked_against_the_data_before_allocating) {
+  // 10^12 points in a 150-byte ascii file: rejected before a 12 TB resize.
+  const std::string a = xyz_header("ascii", "1000000000000", "1", "1000000000000") + "1 2 3\n";
+  doorgeom::pcd_read_params unlimited;
+  unlimited.max_points = std::numeric_limits<std::size_t>::max();
+  EXPECT_NE(message_of(a, unlimited).find("ascii data ends early"), std::string::npos)
+      << message_of(a, unlimited);
+  // The default limit names its parameter.
+  EXPECT_NE(message_of(a).find("pcd_read_params.max_points"), std::string::npos) << message_of(a);
+  // 300 M binary points with 12 bytes of data.
+  const std::string b = xyz_header("binary", "300000000", "1", "300000000") + std::string(12, '\0');
+  EXPECT_NE(message_of(b, unlimited).find("binary data ends early"), std::string::npos);
+  // binary_compressed declaring 3.6 GB uncompressed in a few bytes: rejected before the buffer.
+  std::string c = xyz_header("binary_compressed", "300000000", "1", "300000000");
+  const std::uint32_t cs = 4, us = 3600000000u;
+  c.append(reinterpret_cast<const char*>(&cs), 4);
+  c.append(reinterpret_cast<const char*>(&us), 4);
+  c.append("\x01\x00\x00\x00", 4);
+  EXPECT_NE(message_of(c, unlimited).find("exceeds what the compressed size holds"),
+            std::string::npos)
+      << message_of(c, unlimited);
+}
+
+TEST(io_pcd_read, width_times_height_overflow_is_rejected) {
+  // 4611686018427387905 x 4 wraps to 4 in 64 bits.
+  const std::string s =
+      xyz_header("ascii", "4611686018427387905", "4", "4") + "1 2 3\n4 5 6\n7 8 9\n1 1 1\n";
+  EXPECT_NE(message_of(s).find("WIDTH * HEIGHT overflows"), std::string::npos) << message_of(s);
+  // The view itself refuses such a grid as well.
+  const float xyz[12] = {};
+  EXPECT_THROW(doorgeom::cloud_view(xyz, 4, 12, 4, std::size_t(4611686018427387905ull), 4),
+               doorgeom::invalid_argument);
+}
+
+TEST(io_pcd_read, strict_types_sizes_and_numbers) {
+  const std::string pts = "1 2 3\n";
+  // Unknown TYPE letters and sizes a type does not have.
+  EXPECT_NE(message_of(xyz_header("ascii", "1", "1", "1", "4 4 4", "X X X") + pts)
+                .find("TYPE must be F, I or U"),
+            std::string::npos);
+  EXPECT_NE(message_of(xyz_header("ascii", "1", "1", "1", "2 4 4", "F F F") + pts)
+                .find("SIZE 2 is not a size of TYPE F"),
+            std::string::npos);
+  EXPECT_NE(message_of(xyz_header("ascii", "1", "1", "1", "4 4 4", "FF F F") + pts).find("TYPE"),
+            std::string::npos);
+  // Numbers are whole tokens.
+  EXPECT_NE(message_of(xyz_header("ascii", "1", "1", "1") + "1abc 2 3\n").find("bad ascii value"),
+            std::string::npos);
+  EXPECT_NE(message_of(xyz_header("ascii", "1abc", "1", "1") + pts).find("WIDTH"),
+            std::string::npos);
+  EXPECT_NE(message_of(xyz_header("ascii", "1", "1", "-1") + pts).find("POINTS"),
+            std::string::npos);
+  EXPECT_NE(
+      message_of(xyz_header("ascii", "1", "1", "99999999999999999999999") + pts).find("too large"),
+      std::string::npos);
+  EXPECT_NE(message_of(xyz_header("ascii", "1 2", "1", "1") + pts).find("exactly one value"),
+            std::string::npos);
+  // The well-formed file still reads, nan included.
+  const std::string ok = xyz_header("ascii", "2", "1", "2") + "1 2 3\nnan nan nan\n";
+  const auto c = doorgeom::parse_pcd(ok.data(), ok.size());
+  ASSERT_EQ(c.points.size(), 2u);
+  EXPECT_EQ(c.points[0], V(1, 2, 3));
+  EXPECT_TRUE(std::isnan(c.points[1].x()));
+}
+
+TEST(io_pcd_read, read_pcd_names_the_file_and_rejects_directories) {
+  const std::string dir = ::testing::TempDir();
+  try {
+    (void)doorgeom::read_pcd(dir);
+    ADD_FAILURE() << "a directory was read";
+  } catch (const doorgeom::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+  const std::string path = dir + "/doorgeom_bad_type.pcd";
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << xyz_header("ascii", "1", "1", "1", "4 4 4", "X X X") << "1 2 3\n";
+  }
+  try {
+    (void)doorgeom::read_pcd(path);
+    ADD_FAILURE() << "a bad TYPE was read";
+  } catch (const doorgeom::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": TYPE"), std::string::npos) << e.what();
+  }
+  doorgeom::pcd_read_params tiny;
+  tiny.max_file_bytes = 16;
+  EXPECT_THROW((void)doorgeom::read_pcd(path, tiny), doorgeom::invalid_argument);
+  std::remove(path.c_str());
 }

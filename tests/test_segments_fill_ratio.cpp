@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <doorgeom/core/image_view.hpp>
 #include <doorgeom/segments/fill_ratio.hpp>
 
@@ -61,4 +63,26 @@ TEST(segments_fill_ratio, degenerate_cases_are_invalid_not_crashes) {
   EXPECT_THROW((void)dg::fill_ratio(seg(0, 5, 9, 5), seg(0, 0, 0, 9), seg(9, 0, 9, 9), v,
                                     dg::fill_ratio_params{-1}),
                dg::invalid_argument);
+}
+
+// vertical_reach sets the work per walked pixel: it is bounded, and the walk never looks outside
+// the image, so a reach far beyond the image height costs no more than the height itself.
+TEST(segments_fill_ratio, vertical_reach_is_bounded_and_clipped_to_the_image) {
+  const auto edges = edge_row(300, 200, 10, 100, 150);
+  const dg::image_view<const std::uint8_t> view(edges.view());
+  dg::fill_ratio_params huge;
+  huge.vertical_reach = 200000;
+  EXPECT_THROW((void)dg::fill_ratio_of<double>({100, 150}, {200, 150}, view, huge),
+               dg::invalid_argument);
+  huge.vertical_reach = std::numeric_limits<int>::max();
+  EXPECT_THROW((void)dg::fill_ratio_of<double>({100, 150}, {200, 150}, view, huge),
+               dg::invalid_argument);
+  dg::fill_ratio_params tall, height;
+  tall.vertical_reach = 100000;
+  height.vertical_reach = 200;
+  const auto a = dg::fill_ratio_of<double>({100, 150}, {200, 150}, view, tall);
+  const auto b = dg::fill_ratio_of<double>({100, 150}, {200, 150}, view, height);
+  EXPECT_EQ(a.filled, 51u);
+  EXPECT_EQ(a.filled, b.filled);
+  EXPECT_EQ(a.length, b.length);
 }

@@ -129,6 +129,10 @@ class grid_index {
       return;
     }
     for (int k = 0; k < 3; ++k) {
+      // Cell coordinates must fit before they become integers (see detail::fits_cell_range).
+      DOORGEOM_CHECK(detail::fits_cell_range(lo[k] * inv_) && detail::fits_cell_range(hi[k] * inv_),
+                     "grid_index: cell_size too small for the cloud's coordinates (|p / cell_size| "
+                     "must be < 2^61)");
       base_[k] = static_cast<std::int64_t>(std::floor(lo[k] * inv_));
       const auto top = static_cast<std::int64_t>(std::floor(hi[k] * inv_));
       dim_[k] = top - base_[k] + 1;
@@ -212,9 +216,8 @@ class grid_index {
     const float r2 = radius * radius;
     std::int64_t c0[3], c1[3];
     for (int k = 0; k < 3; ++k) {
-      c0[k] = std::max<std::int64_t>(static_cast<std::int64_t>(std::floor((q[k] - radius) * inv_)),
-                                     base_[k]);
-      c1[k] = std::min<std::int64_t>(static_cast<std::int64_t>(std::floor((q[k] + radius) * inv_)),
+      c0[k] = std::max<std::int64_t>(detail::floor_clamped((q[k] - radius) * inv_), base_[k]);
+      c1[k] = std::min<std::int64_t>(detail::floor_clamped((q[k] + radius) * inv_),
                                      base_[k] + dim_[k] - 1);
     }
     for (std::int64_t z = c0[2]; z <= c1[2]; ++z)
@@ -239,7 +242,7 @@ class grid_index {
   template <class F>
   void for_each_cell_block(float radius, cell_block& blk, F&& f) const {
     const std::size_t m = pts_.size();
-    const auto reach = static_cast<std::int64_t>(std::ceil(radius * inv_));
+    const auto reach = -detail::floor_clamped(-(radius * inv_));  // ceil, clamped
     constexpr std::size_t lanes = detail::cloud_lanes;
     for (std::size_t j = 0; j < m;) {
       std::size_t e = j;
@@ -302,7 +305,7 @@ class grid_index {
     const auto worse = [](const std::pair<float, std::uint32_t>& a,
                           const std::pair<float, std::uint32_t>& b) { return a < b; };
     std::int64_t qc[3];
-    for (int a = 0; a < 3; ++a) qc[a] = static_cast<std::int64_t>(std::floor(q[a] * inv_));
+    for (int a = 0; a < 3; ++a) qc[a] = detail::floor_clamped(q[a] * inv_);
     std::int64_t max_ring = 0;
     for (int a = 0; a < 3; ++a)
       max_ring = std::max(
@@ -391,6 +394,7 @@ class grid_index {
   template <class G>
   void for_each_row_run(std::int64_t y, std::int64_t z, std::int64_t x0, std::int64_t x1,
                         G&& g) const {
+    if (x0 > x1) return;  // the query's x range misses the grid (the dense lookup would overrun)
     if (dense_) {
       const auto row = static_cast<std::size_t>(dim_[0]) *
                        (static_cast<std::size_t>(y - base_[1]) +

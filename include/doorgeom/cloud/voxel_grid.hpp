@@ -91,6 +91,22 @@ inline std::int64_t floor_to_int(float v) noexcept {
   return t - (static_cast<float>(t) > v ? 1 : 0);
 }
 
+/// True when v is finite and |v| < 2^61, so floor(v) converts to int64 and differences of two
+/// such values do not overflow (the guard of every float-to-cell conversion).
+inline bool fits_cell_range(double v) noexcept {
+  constexpr double limit = 2305843009213693952.0;  // 2^61
+  return v > -limit && v < limit;
+}
+
+/// floor(v) as int64 for any v: NaN gives 0, values beyond +-2^61 are clamped to +-2^61 (for
+/// query coordinates, which are clamped to the grid anyway).
+inline std::int64_t floor_clamped(double v) noexcept {
+  constexpr double limit = 2305843009213693952.0;  // 2^61
+  if (!(v > -limit)) return v != v ? 0 : -static_cast<std::int64_t>(limit);
+  if (!(v < limit)) return static_cast<std::int64_t>(limit);
+  return static_cast<std::int64_t>(std::floor(v));
+}
+
 /// Number of bits needed to hold values < n (n >= 1).
 inline int bits_for(std::uint64_t n) noexcept {
   int b = 0;
@@ -142,6 +158,11 @@ inline const voxel_grid_result& voxel_grid(const cloud_view& cloud, const voxel_
   std::int64_t base[3];
   std::uint64_t dim[3];
   for (int k = 0; k < 3; ++k) {
+    // Cell coordinates must fit in 62 bits before they are converted to integers (every point's
+    // x / l lies between lo / l and hi / l: the float product is monotone).
+    DOORGEOM_CHECK(detail::fits_cell_range(lo[k] * inv) && detail::fits_cell_range(hi[k] * inv),
+                   "voxel_grid: leaf_size too small for the cloud's coordinates (|p / leaf_size| "
+                   "must be < 2^61)");
     base[k] = static_cast<std::int64_t>(std::floor(lo[k] * inv));
     const auto top = static_cast<std::int64_t>(std::floor(hi[k] * inv));
     dim[k] = static_cast<std::uint64_t>(top - base[k]) + 1u;

@@ -49,7 +49,9 @@ class cloud_view {
         width_(width == 0 && height == 0 ? size : width),
         height_(height == 0 ? 1 : height) {
     DOORGEOM_CHECK(base != nullptr || size == 0, "cloud_view: base must not be null");
-    DOORGEOM_CHECK(width_ * height_ == size_, "cloud_view: width * height must equal size");
+    // width_ <= size_ / height_ first: the product cannot wrap past 2^64 (height_ >= 1 here).
+    DOORGEOM_CHECK(width_ <= size_ / height_ && width_ * height_ == size_,
+                   "cloud_view: width * height must equal size");
   }
 
   /// Points stored as consecutive floats x y z with `point_stride_bytes` between points (12 for

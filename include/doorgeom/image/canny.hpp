@@ -40,6 +40,20 @@ struct canny_params {
   double high_threshold = 150.0;  ///< hysteresis high threshold, Sobel units (not in the thesis)
   int aperture = 3;               ///< Sobel aperture; only 3 is supported
   bool l2_gradient = false;       ///< true: L2 norm sqrt(Gx^2+Gy^2); false: L1 |Gx|+|Gy|
+  /// Largest threshold accepted (the 3x3 Sobel magnitude never exceeds 2040 in L1, 1443 in L2).
+  static constexpr double max_threshold = 1e6;
+  /// Throws doorgeom::invalid_argument naming the field: thresholds finite and in [0, 1e6],
+  /// aperture 3.
+  void validate() const {
+    DOORGEOM_CHECK(
+        std::isfinite(low_threshold) && low_threshold >= 0.0 && low_threshold <= max_threshold,
+        "canny_params.low_threshold must be finite and in [0, 1e6]");
+    DOORGEOM_CHECK(
+        std::isfinite(high_threshold) && high_threshold >= 0.0 && high_threshold <= max_threshold,
+        "canny_params.high_threshold must be finite and in [0, 1e6]");
+    DOORGEOM_CHECK(aperture == 3,
+                   "canny_params.aperture must be 3 (only the 3x3 Sobel is implemented)");
+  }
 };
 
 /// Reusable buffers: a call on a same-sized image allocates nothing.
@@ -144,20 +158,13 @@ inline void canny_core(image_view<const std::uint8_t> src, image_view<std::uint8
   }
 }
 
-inline void check_canny_params(const canny_params& p) {
-  DOORGEOM_CHECK(p.aperture == 3,
-                 "canny: params.aperture must be 3 (only the 3x3 Sobel is implemented)");
-  DOORGEOM_CHECK(std::isfinite(p.low_threshold) && std::isfinite(p.high_threshold),
-                 "canny: params.low_threshold and params.high_threshold must be finite");
-}
-
 }  // namespace detail
 
 /// Canny edge map of an 8-bit image into `edges` (same size): 255 on edges, 0 elsewhere.
 /// Semantics of `cv::Canny(src, edges, low, high, 3, l2_gradient)` (see the file comment).
 inline void canny(image_view<const std::uint8_t> src, image_view<std::uint8_t> edges,
                   const canny_params& params, canny_workspace& ws) {
-  detail::check_canny_params(params);
+  params.validate();
   DOORGEOM_CHECK(edges.width() == src.width() && edges.height() == src.height(),
                  "canny: edges must have the size of src");
   if (src.empty()) return;
@@ -184,7 +191,7 @@ inline void canny_depth(image_view<const T> depth, image_view<std::uint8_t> edge
                         const canny_params& params, canny_workspace& ws) {
   static_assert(std::is_same<T, float>::value || std::is_same<T, std::uint16_t>::value,
                 "doorgeom: canny_depth supports float and uint16_t depth");
-  detail::check_canny_params(params);
+  params.validate();
   DOORGEOM_CHECK(edges.width() == depth.width() && edges.height() == depth.height(),
                  "canny_depth: edges must have the size of depth");
   const int w = depth.width(), h = depth.height();

@@ -30,8 +30,12 @@ namespace doorgeom {
 
 struct fill_ratio_params {
   int vertical_reach = 1;  ///< rows above and below pt_i that also count (Alg. 2, line 8), px
+  /// Largest vertical_reach accepted: far beyond any image's height (the walk never looks outside
+  /// the image, so the work per pixel is also bounded by the image size).
+  static constexpr int max_vertical_reach = 100000;
   void validate() const {
-    DOORGEOM_CHECK(vertical_reach >= 0, "fill_ratio_params: vertical_reach must be >= 0");
+    DOORGEOM_CHECK(vertical_reach >= 0 && vertical_reach <= max_vertical_reach,
+                   "fill_ratio_params.vertical_reach must be in [0, 100000]");
   }
 };
 
@@ -85,7 +89,11 @@ inline fill_ratio_result<Scalar> fill_ratio_of(const vec2<Scalar>& p, const vec2
     const long x = detail::round_half_up(px + double(k) * sx);
     const long y = detail::round_half_up(py + double(k) * sy);
     bool hit = false;
-    for (int o = -reach; o <= reach && !hit; ++o) {
+    // Only the offsets that stay inside the image are looked at: at most one image column or
+    // row per walked pixel, whatever the reach.
+    const long c = horizontal ? y : x, extent = horizontal ? h : w;
+    const long o0 = std::max<long>(-reach, -c), o1 = std::min<long>(reach, extent - 1 - c);
+    for (long o = o0; o <= o1 && !hit; ++o) {
       const long xx = x + o * ox, yy = y + o * oy;
       if (xx >= 0 && yy >= 0 && xx < w && yy < h)
         hit = edges(static_cast<int>(xx), static_cast<int>(yy)) != T(0);
