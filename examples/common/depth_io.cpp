@@ -123,7 +123,7 @@ bool read_depth(const std::string& path, image<float>& out, std::string& error,
                 std::size_t max_pixels) {
   if (ends_with(path, ".pfm")) return read_pfm(path, out, error, max_pixels);
   loaded_image li;
-  if (!read_image(path, li, error)) return false;
+  if (!read_image(path, li, error, max_pixels)) return false;
   if (li.bit_depth != 16 || li.channels != 1) {
     error = path + ": a depth PNG must be 16-bit with one channel (millimetres)";
     return false;

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "image_io.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+
+#include <sys/stat.h>
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -27,13 +30,44 @@
 
 namespace doorgeom::tool {
 
-bool read_image(const std::string& path, loaded_image& out, std::string& error) {
+namespace {
+// stbi_failure_reason() is NULL when a decoder fails without setting one (e.g. a deflate block
+// of the reserved type 3): never build a std::string from it directly.
+std::string failure_reason() {
+  const char* r = stbi_failure_reason();
+  return r && *r ? r : "corrupt or unsupported file";
+}
+}  // namespace
+
+bool read_image(const std::string& path, loaded_image& out, std::string& error,
+                std::size_t max_pixels) {
   out = loaded_image{};
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    error = path + ": cannot read image (" + std::strerror(errno) + ")";
+    return false;
+  }
+  if (S_ISDIR(st.st_mode)) {
+    error = path + ": is a directory, not an image";
+    return false;
+  }
+  // The declared size, from the header alone, against the limits before anything is decoded.
   int w = 0, h = 0, c = 0;
+  if (!stbi_info(path.c_str(), &w, &h, &c)) {
+    error = path + ": cannot read image (" + failure_reason() + ")";
+    return false;
+  }
+  if (w <= 0 || h <= 0 || w > max_image_side || h > max_image_side ||
+      static_cast<std::size_t>(w) > max_pixels / static_cast<std::size_t>(h)) {
+    error = path + ": " + std::to_string(w) + "x" + std::to_string(h) +
+            " image exceeds the limits (at most " + std::to_string(max_pixels) +
+            " pixels, --max-pixels; at most " + std::to_string(max_image_side) + " per side)";
+    return false;
+  }
   if (stbi_is_16_bit(path.c_str())) {
     stbi_us* p = stbi_load_16(path.c_str(), &w, &h, &c, 0);
     if (!p) {
-      error = path + ": cannot read image (" + stbi_failure_reason() + ")";
+      error = path + ": cannot read image (" + failure_reason() + ")";
       return false;
     }
     out.data16.assign(p, p + static_cast<std::size_t>(w) * h * c);
@@ -42,7 +76,7 @@ bool read_image(const std::string& path, loaded_image& out, std::string& error) 
   } else {
     stbi_uc* p = stbi_load(path.c_str(), &w, &h, &c, 0);
     if (!p) {
-      error = path + ": cannot read image (" + stbi_failure_reason() + ")";
+      error = path + ": cannot read image (" + failure_reason() + ")";
       return false;
     }
     out.data8.assign(p, p + static_cast<std::size_t>(w) * h * c);
@@ -86,24 +120,41 @@ std::vector<std::uint8_t> to_rgb8(const loaded_image& in) {
   return rgb;
 }
 
+namespace {
+// stb's file writer ignores fwrite errors: encode into memory, then write with every write and
+// the close checked.
+bool write_bytes(const std::string& path, const std::vector<unsigned char>& bytes) {
+  if (bytes.empty()) return false;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return false;
+  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  const bool flushed = std::fflush(f) == 0;
+  const bool closed = std::fclose(f) == 0;
+  return wrote && flushed && closed;
+}
+void append_to_vector(void* ctx, void* data, int size) {
+  auto* v = static_cast<std::vector<unsigned char>*>(ctx);
+  const auto* d = static_cast<const unsigned char*>(data);
+  v->insert(v->end(), d, d + size);
+}
+}  // namespace
+
 bool write_png_gray8(const std::string& path, doorgeom::image_view<const std::uint8_t> img) {
-  return stbi_write_png(path.c_str(), img.width(), img.height(), 1, img.data(),
-                        static_cast<int>(img.stride())) != 0;
+  std::vector<unsigned char> png;
+  if (!stbi_write_png_to_func(append_to_vector, &png, img.width(), img.height(), 1, img.data(),
+                              static_cast<int>(img.stride())))
+    return false;
+  return write_bytes(path, png);
 }
 
 bool write_png_rgb8(const std::string& path, int width, int height, const std::uint8_t* rgb) {
-  return stbi_write_png(path.c_str(), width, height, 3, rgb, 3 * width) != 0;
+  return write_bytes(path, encode_png_rgb8(width, height, rgb));
 }
 
 std::vector<unsigned char> encode_png_rgb8(int width, int height, const std::uint8_t* rgb) {
   std::vector<unsigned char> out;
-  stbi_write_png_to_func(
-      [](void* ctx, void* data, int size) {
-        auto* v = static_cast<std::vector<unsigned char>*>(ctx);
-        const auto* d = static_cast<const unsigned char*>(data);
-        v->insert(v->end(), d, d + size);
-      },
-      &out, width, height, 3, rgb, 3 * width);
+  if (!stbi_write_png_to_func(append_to_vector, &out, width, height, 3, rgb, 3 * width))
+    out.clear();
   return out;
 }
 
@@ -173,7 +224,8 @@ bool write_png_gray16(const std::string& path, doorgeom::image_view<const std::u
   put32(z, (b << 16) | a);
   chunk(f, "IDAT", z);
   chunk(f, "IEND", {});
-  return static_cast<bool>(f);
+  f.close();
+  return !f.fail();
 }
 
 }  // namespace doorgeom::tool

@@ -5,11 +5,14 @@
 // stb_image_write, and 16-bit grayscale PNG out through a small writer of our own (stb writes 8
 // bits only).
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include <doorgeom/core/image_view.hpp>
+
+#include "depth_io.hpp"  // default_max_pixels
 
 namespace doorgeom::tool {
 
@@ -24,8 +27,14 @@ struct loaded_image {
   std::vector<std::uint16_t> data16;
 };
 
-/// Read an image file; false with a one-line reason in `error` when it cannot be read.
-bool read_image(const std::string& path, loaded_image& out, std::string& error);
+/// Longest side the tools decode (stb's own limit is 2^24; a 16777216 x 1 strip is no photo).
+inline constexpr int max_image_side = 65535;
+
+/// Read an image file; false with a one-line reason naming the file in `error` when it cannot be
+/// read. The size declared in the header is checked against `max_pixels` and max_image_side
+/// before anything is decoded (a 119-byte PGM may declare 30000 x 30000).
+bool read_image(const std::string& path, loaded_image& out, std::string& error,
+                std::size_t max_pixels = default_max_pixels);
 
 /// Luminance (ITU-R BT.601 weights) as 8-bit gray; 16-bit inputs are scaled to 8 bits.
 doorgeom::image<std::uint8_t> to_gray8(const loaded_image& in);

@@ -1,254 +1,154 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// A small JSON reader and writer for the tools (parameter files, ground truth, results). Reads
-// RFC 8259 documents into a value tree; numbers are doubles; \u escapes outside ASCII are kept as
-// UTF-8. Not for the library, which does no I/O.
+// JSON for the tools (parameter files, ground truth, results) through nlohmann-json: a strict
+// RFC 8259 reader (no NaN, infinities or hex numbers; bad \u escapes are errors) that names the
+// file in every error, checked conversions of JSON numbers to the integers and floats the tools
+// use, and output helpers (non-finite numbers as null, values rounded to the digits the tools
+// print). Not for the library, which does no I/O.
 
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <map>
-#include <memory>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
-#include <vector>
+
+#include <sys/stat.h>
+
+#include <nlohmann/json.hpp>
 
 namespace doorgeom::tool {
 
-struct json {
-  enum class kind { null, boolean, number, string, array, object };
-  kind type = kind::null;
-  bool b = false;
-  double n = 0;
-  std::string s;
-  std::vector<json> a;
-  std::map<std::string, json> o;
+/// Objects keep their keys in insertion order (the order the tools write them).
+using json = nlohmann::ordered_json;
 
-  bool is_object() const { return type == kind::object; }
-  bool is_array() const { return type == kind::array; }
-  bool is_number() const { return type == kind::number; }
-  /// Member `key` of an object, or nullptr.
-  const json* find(const std::string& key) const {
-    if (type != kind::object) return nullptr;
-    auto it = o.find(key);
-    return it == o.end() ? nullptr : &it->second;
-  }
-  double number_or(const std::string& key, double fallback) const {
-    const json* v = find(key);
-    return v && v->type == kind::number ? v->n : fallback;
-  }
-
-  /// Parse a document; throws std::runtime_error("json: ... at offset N") on malformed input.
-  static json parse(const std::string& text) {
-    std::size_t i = 0;
-    json v = parse_value(text, i, 0);
-    skip_ws(text, i);
-    if (i != text.size()) fail("trailing characters", i);
-    return v;
-  }
-
- private:
-  [[noreturn]] static void fail(const char* what, std::size_t at) {
-    throw std::runtime_error(std::string("json: ") + what + " at offset " + std::to_string(at));
-  }
-  static void skip_ws(const std::string& t, std::size_t& i) {
-    while (i < t.size() && (t[i] == ' ' || t[i] == '\n' || t[i] == '\r' || t[i] == '\t')) ++i;
-  }
-  static void expect(const std::string& t, std::size_t& i, const char* word) {
-    for (const char* c = word; *c; ++c, ++i)
-      if (i >= t.size() || t[i] != *c) fail("unexpected token", i);
-  }
-  static std::string parse_string(const std::string& t, std::size_t& i) {
-    if (t[i] != '"') fail("expected a string", i);
-    ++i;
-    std::string out;
-    while (true) {
-      if (i >= t.size()) fail("unterminated string", i);
-      const char c = t[i++];
-      if (c == '"') break;
-      if (c != '\\') {
-        out += c;
-        continue;
-      }
-      if (i >= t.size()) fail("unterminated escape", i);
-      const char e = t[i++];
-      switch (e) {
-        case '"':
-          out += '"';
-          break;
-        case '\\':
-          out += '\\';
-          break;
-        case '/':
-          out += '/';
-          break;
-        case 'b':
-          out += '\b';
-          break;
-        case 'f':
-          out += '\f';
-          break;
-        case 'n':
-          out += '\n';
-          break;
-        case 'r':
-          out += '\r';
-          break;
-        case 't':
-          out += '\t';
-          break;
-        case 'u': {
-          if (i + 4 > t.size()) fail("short \\u escape", i);
-          const unsigned cp = static_cast<unsigned>(std::stoul(t.substr(i, 4), nullptr, 16));
-          i += 4;
-          if (cp < 0x80) {
-            out += static_cast<char>(cp);
-          } else if (cp < 0x800) {
-            out += static_cast<char>(0xC0 | (cp >> 6));
-            out += static_cast<char>(0x80 | (cp & 0x3F));
-          } else {
-            out += static_cast<char>(0xE0 | (cp >> 12));
-            out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (cp & 0x3F));
-          }
-          break;
-        }
-        default:
-          fail("bad escape", i);
-      }
-    }
-    return out;
-  }
-  static json parse_value(const std::string& t, std::size_t& i, int depth) {
-    if (depth > 256) fail("nesting too deep", i);
-    skip_ws(t, i);
-    if (i >= t.size()) fail("unexpected end", i);
-    json v;
-    const char c = t[i];
-    if (c == '{') {
-      v.type = kind::object;
-      ++i;
-      skip_ws(t, i);
-      if (i < t.size() && t[i] == '}') return ++i, v;
-      while (true) {
-        skip_ws(t, i);
-        if (i >= t.size()) fail("unexpected end", i);
-        std::string key = parse_string(t, i);
-        skip_ws(t, i);
-        if (i >= t.size() || t[i] != ':') fail("expected ':'", i);
-        ++i;
-        v.o[key] = parse_value(t, i, depth + 1);
-        skip_ws(t, i);
-        if (i < t.size() && t[i] == ',') {
-          ++i;
-          continue;
-        }
-        if (i < t.size() && t[i] == '}') {
-          ++i;
-          break;
-        }
-        fail("expected ',' or '}'", i);
-      }
-    } else if (c == '[') {
-      v.type = kind::array;
-      ++i;
-      skip_ws(t, i);
-      if (i < t.size() && t[i] == ']') return ++i, v;
-      while (true) {
-        v.a.push_back(parse_value(t, i, depth + 1));
-        skip_ws(t, i);
-        if (i < t.size() && t[i] == ',') {
-          ++i;
-          continue;
-        }
-        if (i < t.size() && t[i] == ']') {
-          ++i;
-          break;
-        }
-        fail("expected ',' or ']'", i);
-      }
-    } else if (c == '"') {
-      v.type = kind::string;
-      v.s = parse_string(t, i);
-    } else if (c == 't') {
-      expect(t, i, "true");
-      v.type = kind::boolean;
-      v.b = true;
-    } else if (c == 'f') {
-      expect(t, i, "false");
-      v.type = kind::boolean;
-    } else if (c == 'n') {
-      expect(t, i, "null");
-    } else {
-      const char* begin = t.c_str() + i;
-      char* end = nullptr;
-      v.n = std::strtod(begin, &end);
-      if (end == begin) fail("expected a value", i);
-      i += static_cast<std::size_t>(end - begin);
-      v.type = kind::number;
-    }
-    return v;
-  }
+/// A malformed or unreadable JSON input (exit status 2; the message names the file).
+struct json_error : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
 };
 
-/// Appends JSON text; the caller writes punctuation structure through these helpers.
-struct json_writer {
-  std::string out;
-  void raw(const std::string& s) { out += s; }
-  void number(double v) {
-    if (!std::isfinite(v)) {
-      out += "null";
-      return;
-    }
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    out += buf;
+/// The text of `path`; throws json_error for a missing file, a directory or a read error.
+inline std::string read_text_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw json_error(path + ": cannot read (" + std::strerror(errno) + ")");
+  if (S_ISDIR(st.st_mode)) throw json_error(path + ": is a directory, not a file");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw json_error(path + ": cannot read");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  if (f.bad()) throw json_error(path + ": read error");
+  return ss.str();
+}
+
+/// Parses `text` strictly; `where` (a file name) starts every error message.
+inline json parse_json(const std::string& text, const std::string& where) {
+  try {
+    return json::parse(text);  // RFC 8259: NaN, Infinity, hex and bad escapes are parse errors
+  } catch (const json::exception& e) {
+    throw json_error(where + ": invalid JSON: " + e.what());
   }
-  void string(const std::string& s) {
-    out += '"';
-    for (char c : s) {
-      if (c == '"' || c == '\\') {
-        out += '\\';
-        out += c;
-      } else if (static_cast<unsigned char>(c) < 0x20) {
-        char buf[8];
-        std::snprintf(buf, sizeof buf, "\\u%04x", c);
-        out += buf;
-      } else {
-        out += c;
-      }
-    }
-    out += '"';
+}
+
+inline json read_json_file(const std::string& path) {
+  return parse_json(read_text_file(path), path);
+}
+
+/// `v` as a double; throws json_error("WHERE must be a number") otherwise.
+inline double to_number(const json& v, const std::string& where) {
+  if (!v.is_number()) throw json_error(where + " must be a number");
+  return v.get<double>();
+}
+
+/// `v` as a double in [lo, hi].
+inline double to_number_in(const json& v, const std::string& where, double lo, double hi) {
+  const double d = to_number(v, where);
+  if (!(d >= lo && d <= hi))
+    throw json_error(where + " must be in [" + json(lo).dump() + ", " + json(hi).dump() + "]");
+  return d;
+}
+
+/// `v` as a float: a number within the float range (a larger double would make the conversion
+/// undefined).
+inline float to_float(const json& v, const std::string& where) {
+  const double lim = static_cast<double>(std::numeric_limits<float>::max());
+  return static_cast<float>(to_number_in(v, where, -lim, lim));
+}
+
+/// `v` as an integer in [lo, hi]: a JSON integer, or a number with no fractional part (2.0);
+/// 2.5, 1e300 and strings are errors naming `where`.
+inline long long to_integer(const json& v, const std::string& where, long long lo, long long hi) {
+  const std::string range = " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(std::numeric_limits<long long>::max()) ||
+        static_cast<long long>(u) > hi || static_cast<long long>(u) < lo)
+      throw json_error(where + " must be an integer" + range);
+    return static_cast<long long>(u);
   }
-  void key(const std::string& k) {
-    string(k);
-    out += ": ";
+  if (v.is_number_integer()) {
+    const auto i = v.get<std::int64_t>();
+    if (i < lo || i > hi) throw json_error(where + " must be an integer" + range);
+    return i;
   }
-  /// [x1, y1, x2, y2] of a segment (members a, b with x(), y()).
-  template <class Segment>
-  void segment(const Segment& s) {
-    raw("[");
-    number(s.a.x());
-    raw(", ");
-    number(s.a.y());
-    raw(", ");
-    number(s.b.x());
-    raw(", ");
-    number(s.b.y());
-    raw("]");
+  if (v.is_number_float()) {
+    const double d = v.get<double>();
+    if (!(d >= static_cast<double>(lo) && d <= static_cast<double>(hi)) || d != std::floor(d))
+      throw json_error(where + " must be an integer" + range);
+    return static_cast<long long>(d);
   }
-  /// [[x, y], ...] of the points in [first, last) (each with x(), y()).
-  template <class It>
-  void points(It first, It last) {
-    raw("[");
-    for (It it = first; it != last; ++it) {
-      raw(it == first ? "[" : ", [");
-      number(it->x());
-      raw(", ");
-      number(it->y());
-      raw("]");
-    }
-    raw("]");
-  }
-};
+  throw json_error(where + " must be an integer" + range);
+}
+
+inline int to_int(const json& v, const std::string& where, int lo = std::numeric_limits<int>::min(),
+                  int hi = std::numeric_limits<int>::max()) {
+  return static_cast<int>(to_integer(v, where, lo, hi));
+}
+
+/// A number for output: null when not finite, else rounded to `digits` significant digits so
+/// that the file shows what the tools measured, not float noise (123.456 rather than
+/// 123.45600128173828).
+inline json out_number(double v, int digits = 6) {
+  if (!std::isfinite(v)) return nullptr;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  const double r = std::strtod(buf, nullptr);
+  // Whole numbers print as integers ("3", not "3.0"), as the tools always wrote them.
+  if (r == std::floor(r) && std::abs(r) < 9007199254740992.0) return static_cast<std::int64_t>(r);
+  return r;
+}
+
+/// A number for output with `decimals` digits after the point (null when not finite).
+inline json out_fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return nullptr;
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return std::strtod(buf, nullptr);
+}
+
+/// [x1, y1, x2, y2] of a segment (members a, b with x(), y()).
+template <class Segment>
+json out_segment(const Segment& s) {
+  return json::array(
+      {out_number(s.a.x()), out_number(s.a.y()), out_number(s.b.x()), out_number(s.b.y())});
+}
+
+/// [[x, y], ...] of the points in [first, last) (each with x(), y()).
+template <class It>
+json out_points(It first, It last) {
+  json a = json::array();
+  for (It it = first; it != last; ++it) a.push_back({out_number(it->x()), out_number(it->y())});
+  return a;
+}
+
+/// The document as text: `indent` spaces per level (-1: one line), a final newline, invalid UTF-8
+/// in strings (e.g. from file names) replaced rather than thrown.
+inline std::string dump_json(const json& doc, int indent = 1) {
+  return doc.dump(indent, ' ', false, json::error_handler_t::replace) + "\n";
+}
 
 }  // namespace doorgeom::tool

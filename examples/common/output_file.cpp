@@ -6,6 +6,7 @@
 #include <cstring>
 #include <utility>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace doorgeom::tool {
@@ -24,15 +25,28 @@ std::string temp_name_for(const std::string& path) {
 
 output_file::output_file(std::string path) : path_(std::move(path)), temp_(temp_name_for(path_)) {
   if (path_.empty() || path_.back() == '/') fail(path_, "not a file name");
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) fail(path_, "is a directory");
+    // A device or pipe (/dev/stdout, /dev/full, a FIFO) is written in place: it cannot be
+    // replaced by a rename, and must not be.
+    if (!S_ISREG(st.st_mode)) {
+      temp_ = path_;
+      direct_ = true;
+    }
+  }
 }
 
 output_file::output_file(output_file&& other) noexcept
-    : path_(std::move(other.path_)), temp_(std::move(other.temp_)), committed_(other.committed_) {
+    : path_(std::move(other.path_)),
+      temp_(std::move(other.temp_)),
+      committed_(other.committed_),
+      direct_(other.direct_) {
   other.committed_ = true;  // the moved-from object owns nothing
 }
 
 output_file::~output_file() {
-  if (!committed_) std::remove(temp_.c_str());
+  if (!committed_ && !direct_) std::remove(temp_.c_str());
 }
 
 void output_file::write(const std::string& data) {
@@ -43,13 +57,18 @@ void output_file::write(const std::string& data) {
   const bool flushed = std::fflush(f) == 0;
   const bool closed = std::fclose(f) == 0;
   if (!wrote || !flushed || !closed) {
-    std::remove(temp_.c_str());
-    fail(path_, std::strerror(wrote ? errno : saved));
+    const int e = wrote ? errno : saved;
+    if (!direct_) std::remove(temp_.c_str());
+    fail(path_, std::strerror(e));
   }
 }
 
 void output_file::commit() {
   if (committed_) return;
+  if (direct_) {
+    committed_ = true;
+    return;
+  }
   if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
     const int saved = errno;
     std::remove(temp_.c_str());
@@ -57,6 +76,13 @@ void output_file::commit() {
     fail(path_, std::strerror(saved));
   }
   committed_ = true;
+}
+
+void write_stdout(const std::string& data) {
+  const bool wrote = std::fwrite(data.data(), 1, data.size(), stdout) == data.size();
+  const int saved = errno;
+  if (!wrote || std::fflush(stdout) != 0)
+    fail("standard output", std::strerror(wrote ? errno : saved));
 }
 
 void write_file_atomically(const std::string& path, const std::string& data) {

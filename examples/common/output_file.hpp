@@ -9,7 +9,9 @@
 //   ...                                         // every other output likewise
 //   json.commit();                              // rename; throws tool::io_error on failure
 //
-// An output_file that is destroyed uncommitted removes its temporary file.
+// An output_file that is destroyed uncommitted removes its temporary file. A target that exists
+// and is not a regular file (a device such as /dev/stdout or /dev/full, a FIFO) is written in
+// place, with the same checks; a directory is an error.
 
 #include <stdexcept>
 #include <string>
@@ -44,7 +46,11 @@ class output_file {
   std::string path_;
   std::string temp_;
   bool committed_ = false;
+  bool direct_ = false;  ///< the target is a device or pipe: written in place
 };
+
+/// Writes `data` to standard output, checking the write and the flush; throws io_error.
+void write_stdout(const std::string& data);
 
 /// write + commit in one step, for a command with a single output.
 void write_file_atomically(const std::string& path, const std::string& data);

@@ -6,6 +6,7 @@
 // Exit status: 0 success, 2 unreadable input or bad parameter (one clear line on stderr), 1 other
 // failure.
 
+#include <cstddef>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -49,6 +50,16 @@ inline bool parse_args(CLI::App& app, const std::vector<std::string>& args) {
     throw usage_error{std::string(e.what()) + " (see " + app.get_name() + " --help)"};
   }
   return true;
+}
+
+/// The value of a --max-pixels option: a positive integer (digits only); usage_error otherwise.
+inline std::size_t parse_max_pixels(const std::string& v) {
+  std::size_t n = 0;
+  bool ok = !v.empty() && v.size() <= 19;
+  for (const char c : v) ok = ok && c >= '0' && c <= '9';
+  if (ok) n = static_cast<std::size_t>(std::stoull(v));
+  if (!ok || n == 0) throw usage_error{"--max-pixels must be a positive integer, not '" + v + "'"};
+  return n;
 }
 
 /// Settings every command's CLI11 app shares: help shows each option's default.

@@ -13,12 +13,12 @@
 // frameless (the truth's has_frame), glazed or not (its glass).
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <sys/stat.h>
 
 #include <doorgeom/detect/line_door_detector.hpp>
 #include <doorgeom/synth/score_doors.hpp>
@@ -27,73 +27,83 @@
 #include "image_io.hpp"
 #include "json.hpp"
 #include "line_door_options.hpp"
+#include "output_file.hpp"
 
 namespace doorgeom::tool {
 namespace {
 
-bool read_text(const std::string& path, std::string& out) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return false;
-  std::stringstream ss;
-  ss << f.rdbuf();
-  out = ss.str();
-  return true;
-}
+// Every size and coordinate read from a truth file is checked before it is converted: a camera
+// width of 1e300 or a non-integral width is an error naming the file and the field.
+constexpr double max_coordinate_px = 1e7;
+constexpr int max_image_side_px = 1 << 20;
 
-json read_json(const std::string& path) {
-  std::string text;
-  if (!read_text(path, text)) throw usage_error{path + ": cannot read"};
-  try {
-    return json::parse(text);
-  } catch (const std::exception& e) {
-    throw usage_error{path + ": " + e.what()};
-  }
-}
-
-polygon<double> read_polygon(const json* v, const std::string& where) {
+polygon<double> read_polygon(const json& o, const char* key, const std::string& where) {
   polygon<double> p;
-  if (!v || v->type == json::kind::null) return p;
-  if (!v->is_array()) throw usage_error{where + ": expected an array of [x, y] points"};
-  for (const auto& q : v->a) {
-    if (!q.is_array() || q.a.size() != 2 || !q.a[0].is_number() || !q.a[1].is_number())
-      throw usage_error{where + ": expected an array of [x, y] points"};
-    p.push_back({q.a[0].n, q.a[1].n});
+  const auto v = o.find(key);
+  if (v == o.end() || v->is_null()) return p;
+  const std::string what = where + ": " + key;
+  if (!v->is_array()) throw usage_error{what + ": expected an array of [x, y] points"};
+  for (const auto& q : *v) {
+    if (!q.is_array() || q.size() != 2)
+      throw usage_error{what + ": expected an array of [x, y] points"};
+    p.push_back({to_number_in(q[0], what + " x", -max_coordinate_px, max_coordinate_px),
+                 to_number_in(q[1], what + " y", -max_coordinate_px, max_coordinate_px)});
   }
   return p;
 }
 
 bool read_bool(const json& o, const char* key, bool fallback) {
-  const json* v = o.find(key);
-  return v && v->type == json::kind::boolean ? v->b : fallback;
+  const auto v = o.find(key);
+  return v != o.end() && v->is_boolean() ? v->get<bool>() : fallback;
+}
+
+std::string read_string(const json& o, const char* key, const std::string& fallback) {
+  const auto v = o.find(key);
+  return v != o.end() && v->is_string() ? v->get<std::string>() : fallback;
+}
+
+/// A {"x1", "y1", "x2", "y2"} segment of a truth file (missing coordinates are 0).
+segment2f truth_segment(const json& g, const std::string& where) {
+  if (!g.is_object()) throw usage_error{where + ": segments must be objects"};
+  float c[4] = {0, 0, 0, 0};
+  const char* keys[4] = {"x1", "y1", "x2", "y2"};
+  for (int k = 0; k < 4; ++k)
+    if (const auto v = g.find(keys[k]); v != g.end())
+      c[k] = static_cast<float>(
+          to_number_in(*v, where + ": segments." + keys[k], -max_coordinate_px, max_coordinate_px));
+  return {{c[0], c[1]}, {c[2], c[3]}};
 }
 
 /// The parts of a doorgeom-synth-truth/1 document that door scoring needs.
 synth::frame_truth parse_truth(const json& doc, const std::string& path) {
   if (!doc.is_object()) throw usage_error{path + ": expected a JSON object"};
-  const json* schema = doc.find("schema");
-  if (!schema || schema->s != "doorgeom-synth-truth/1")
+  if (read_string(doc, "schema", "") != "doorgeom-synth-truth/1")
     throw usage_error{path + ": not a doorgeom-synth-truth/1 file"};
   synth::frame_truth t;
-  if (const json* c = doc.find("camera")) {
-    t.camera.width = static_cast<int>(c->number_or("width", 0));
-    t.camera.height = static_cast<int>(c->number_or("height", 0));
+  if (const auto c = doc.find("camera"); c != doc.end() && c->is_object()) {
+    if (const auto w = c->find("width"); w != c->end())
+      t.camera.width = to_int(*w, path + ": camera.width", 0, max_image_side_px);
+    if (const auto h = c->find("height"); h != c->end())
+      t.camera.height = to_int(*h, path + ": camera.height", 0, max_image_side_px);
   }
-  if (const json* doors = doc.find("doors"); doors && doors->is_array())
-    for (const auto& d : doors->a) {
+  if (const auto doors = doc.find("doors"); doors != doc.end() && doors->is_array())
+    for (const auto& d : *doors) {
+      if (!d.is_object()) throw usage_error{path + ": doors must be objects"};
       synth::door_truth door;
       door.doorway_camera.fill(synth::vec3d::Zero());  // Eigen leaves it uninitialized
       door.open = read_bool(d, "open", false);
       door.has_leaf = read_bool(d, "has_leaf", true);
       door.has_frame = read_bool(d, "has_frame", true);
       door.glass = read_bool(d, "glass", false);
-      door.frame_px = read_polygon(d.find("frame_px"), path + ": frame_px");
-      door.leaf_px = read_polygon(d.find("leaf_px"), path + ": leaf_px");
+      door.frame_px = read_polygon(d, "frame_px", path);
+      door.leaf_px = read_polygon(d, "leaf_px", path);
       t.doors.push_back(std::move(door));
     }
-  if (const json* ds = doc.find("distractors"); ds && ds->is_array())
-    for (const auto& d : ds->a) {
+  if (const auto ds = doc.find("distractors"); ds != doc.end() && ds->is_array())
+    for (const auto& d : *ds) {
+      if (!d.is_object()) throw usage_error{path + ": distractors must be objects"};
       synth::distractor_truth x;
-      x.outline_px = read_polygon(d.find("outline_px"), path + ": outline_px");
+      x.outline_px = read_polygon(d, "outline_px", path);
       t.distractors.push_back(std::move(x));
     }
   return t;
@@ -107,25 +117,18 @@ struct row {
 /// One frame's entry of the --json "frames" list: its counts and every detection with its label
 /// ("tp", "fp", "distractor": a false positive on a distractor, then "kind" names it, or
 /// "ignored": on an out-of-scope door), so that the false positives can be looked at one by one.
-void write_frame(json_writer& j, const std::string& name, const synth::door_score& s,
-                 const line_door_result<float>& r, const synth::frame_truth& truth,
-                 const std::vector<std::string>& kinds, int width, int height,
-                 const synth::door_scoring& scoring) {
-  j.raw("{");
-  j.key("frame");
-  j.string(name);
+json frame_json(const std::string& name, const synth::door_score& s,
+                const line_door_result<float>& r, const synth::frame_truth& truth,
+                const std::vector<std::string>& kinds, int width, int height,
+                const synth::door_scoring& scoring) {
+  json j;
+  j["frame"] = name;
   const std::pair<const char*, double> counts[] = {{"tp", double(s.counts.true_positives)},
                                                    {"fp", double(s.counts.false_positives)},
                                                    {"fn", double(s.counts.false_negatives)},
                                                    {"distractor_fp", double(s.distractor_fp)}};
-  for (const auto& c : counts) {
-    j.raw(", ");
-    j.key(c.first);
-    j.number(c.second);
-  }
-  j.raw(", ");
-  j.key("detections");
-  j.raw("[");
+  for (const auto& c : counts) j[c.first] = out_number(c.second, 17);
+  j["detections"] = json::array();
   for (std::size_t k = 0; k < r.doors.size(); ++k) {
     const auto& d = r.doors[k];
     // The label of a detection on its own (scoring is one to one; the overlap filter leaves
@@ -147,45 +150,23 @@ void write_frame(json_writer& j, const std::string& name, const synth::door_scor
         if (v > best) best = v, kind = kinds[i];
       }
     }
-    j.raw(k ? ",\n   {" : "\n   {");
-    j.key("label");
-    j.string(label);
-    if (!kind.empty()) {
-      j.raw(", ");
-      j.key("kind");
-      j.string(kind);
-    }
-    j.raw(", ");
-    j.key("polygon");
-    j.points(d.corners.begin(), d.corners.end());
+    json det;
+    det["label"] = label;
+    if (!kind.empty()) det["kind"] = kind;
+    det["polygon"] = out_points(d.corners.begin(), d.corners.end());
     const std::pair<const char*, double> fields[] = {
         {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio}, {"delta", d.delta},
         {"lambda", d.lambda},         {"aspect", d.aspect},         {"casing_step", d.casing_step},
         {"glazing", d.glazing}};
-    for (const auto& f : fields) {
-      j.raw(", ");
-      j.key(f.first);
-      j.number(f.second);
-    }
+    for (const auto& f : fields) det[f.first] = out_number(f.second);
     const std::pair<const char*, const segment2f*> segs[] = {
         {"left", &d.left}, {"right", &d.right}, {"head", &d.head}};
-    for (const auto& g : segs) {
-      j.raw(", ");
-      j.key(g.first);
-      j.segment(*g.second);
-    }
-    for (const auto& [key, sk] : {std::make_pair("skirting_left", &d.skirting_left),
-                                  std::make_pair("skirting_right", &d.skirting_right)}) {
-      j.raw(", ");
-      j.key(key);
-      if (*sk)
-        j.segment(**sk);
-      else
-        j.raw("null");
-    }
-    j.raw("}");
+    for (const auto& g : segs) det[g.first] = out_segment(*g.second);
+    det["skirting_left"] = d.skirting_left ? out_segment(*d.skirting_left) : json(nullptr);
+    det["skirting_right"] = d.skirting_right ? out_segment(*d.skirting_right) : json(nullptr);
+    j["detections"].push_back(std::move(det));
   }
-  j.raw("]}");
+  return j;
 }
 
 void print_row(const std::string& name, const row& r) {
@@ -198,9 +179,8 @@ void print_row(const std::string& name, const row& r) {
               prf.precision, prf.recall, prf.f1, r.score.distractor_fp, 100.0 * share);
 }
 
-void write_row(json_writer& j, const std::string& name, const row& r) {
+json row_json(const std::string& name, const row& r) {
   const auto prf = r.score.counts.scores();
-  j.raw("{");
   const std::pair<const char*, double> fields[] = {
       {"frames", double(r.frames)},
       {"in_scope_doors", double(r.in_scope)},
@@ -213,23 +193,20 @@ void write_row(json_writer& j, const std::string& name, const row& r) {
       {"precision", prf.precision},
       {"recall", prf.recall},
       {"f1", prf.f1}};
-  j.key("size");
-  j.string(name);
-  for (const auto& f : fields) {
-    j.raw(", ");
-    j.key(f.first);
-    j.number(f.second);
-  }
-  j.raw("}");
+  json j;
+  j["size"] = name;
+  for (const auto& f : fields) j[f.first] = out_number(f.second, 17);
+  return j;
 }
 
 int run_eval_lines(const std::vector<std::string>& args) {
   static const char* usage =
       "usage: doorgeom eval lines DATASET_DIR [--preset paper|improved] [--params FILE.json] "
-      "[--iou T] [--segments lsd|truth] [--json OUT] [--by-kind]";
+      "[--iou T] [--segments lsd|truth] [--json OUT] [--by-kind] [--max-pixels N]";
   std::string dir, params_path, preset, json_path, segments_from = "lsd";
   double iou_threshold = 0.5;
   bool by_kind = false;
+  std::size_t max_pixels = default_max_pixels;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> std::string {
@@ -244,6 +221,8 @@ int run_eval_lines(const std::vector<std::string>& args) {
       json_path = value("--json");
     else if (a == "--by-kind")
       by_kind = true;
+    else if (a == "--max-pixels")
+      max_pixels = parse_max_pixels(value("--max-pixels"));
     else if (a == "--segments") {
       segments_from = value("--segments");
       if (segments_from != "lsd" && segments_from != "truth")
@@ -278,18 +257,15 @@ int run_eval_lines(const std::vector<std::string>& args) {
   }
 
   const std::string index_path = dir + "/dataset.json";
-  std::string text;
-  if (!read_text(index_path, text))
+  struct stat st {};
+  if (::stat(index_path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
     throw usage_error{dir + ": not a doorgeom-synth dataset (cannot read dataset.json)"};
-  const json index = read_json(index_path);
-  const json* schema = index.find("schema");
-  const json* frames = index.find("frames");
-  if (!index.is_object() || !schema || schema->s != "doorgeom-synth-dataset/1" || !frames ||
-      !frames->is_array())
+  const json index = read_json_file(index_path);
+  if (!index.is_object() || read_string(index, "schema", "") != "doorgeom-synth-dataset/1" ||
+      !index.contains("frames") || !index["frames"].is_array())
     throw usage_error{index_path + ": not a doorgeom-synth-dataset/1 file"};
-  const json* ds_preset = index.find("preset");
-  const std::string dataset_preset =
-      ds_preset && ds_preset->type == json::kind::string ? ds_preset->s : "?";
+  const json& frames = index["frames"];
+  const std::string dataset_preset = read_string(index, "preset", "?");
 
   synth::door_scoring scoring;
   scoring.iou_threshold = iou_threshold;
@@ -298,22 +274,24 @@ int run_eval_lines(const std::vector<std::string>& args) {
   line_door_detector_workspace ws;
   line_door_result<float> result;
   std::vector<quad<float>> quads;
-  json_writer frames_json;  // the --json "frames" list
+  json frames_json = json::array();  // the --json "frames" list
   // --by-kind: in-scope doors and true positives per door kind (framed or not x glazed or not)
   std::size_t kind_in_scope[4] = {0, 0, 0, 0}, kind_tp[4] = {0, 0, 0, 0};
   std::vector<std::size_t> matched_doors;  // per frame: the truth doors a detection matched
   auto kind_of = [](const synth::door_truth& d) {
     return (d.has_frame ? 0 : 2) + (d.glass ? 1 : 0);
   };
-  for (const auto& f : frames->a) {
-    if (f.type != json::kind::string) throw usage_error{index_path + ": frames must be strings"};
-    const std::string base = dir + "/" + f.s;
+  for (const auto& f : frames) {
+    if (!f.is_string()) throw usage_error{index_path + ": frames must be strings"};
+    const std::string frame_name = f.get<std::string>();
+    const std::string base = dir + "/" + frame_name;
     loaded_image img;
     std::string error;
-    if (!read_image(base + "_gray.png", img, error) && !read_image(base + "_rgb.png", img, error))
+    if (!read_image(base + "_gray.png", img, error, max_pixels) &&
+        !read_image(base + "_rgb.png", img, error, max_pixels))
       throw usage_error{error};
     const auto gray = to_gray8(img);
-    const json truth_doc = read_json(base + "_truth.json");
+    const json truth_doc = read_json_file(base + "_truth.json");
     const auto truth = parse_truth(truth_doc, base + "_truth.json");
     if (segments_from == "truth") {
       // The door search alone: the frame's ground-truth segments instead of the detector's (the
@@ -323,10 +301,8 @@ int run_eval_lines(const std::vector<std::string>& args) {
       edges_only.edge_quant = 0;  // no second LSD pass: the truth gives every door edge
       line_door_frontend(image_view<const std::uint8_t>(gray.view()), edges_only, ws);
       ws.segments.clear();
-      if (const json* segs = truth_doc.find("segments"); segs && segs->is_array())
-        for (const auto& g : segs->a)
-          ws.segments.push_back({{float(g.number_or("x1", 0)), float(g.number_or("y1", 0))},
-                                 {float(g.number_or("x2", 0)), float(g.number_or("y2", 0))}});
+      if (const auto segs = truth_doc.find("segments"); segs != truth_doc.end() && segs->is_array())
+        for (const auto& g : *segs) ws.segments.push_back(truth_segment(g, base + "_truth.json"));
       detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
                         gray.height(), opt.doors, ws.doors, result,
                         image_view<const std::uint8_t>(ws.smoothed.view()));
@@ -347,13 +323,11 @@ int run_eval_lines(const std::vector<std::string>& args) {
     for (std::size_t k : matched_doors) ++kind_tp[kind_of(truth.doors[k])];
     if (!json_path.empty()) {
       std::vector<std::string> kinds;
-      if (const json* ds = truth_doc.find("distractors"); ds && ds->is_array())
-        for (const auto& d : ds->a) {
-          const json* k = d.find("kind");
-          kinds.push_back(k && k->type == json::kind::string ? k->s : "?");
-        }
-      frames_json.raw(frames_json.out.empty() ? "\n  " : ",\n  ");
-      write_frame(frames_json, f.s, s, result, truth, kinds, gray.width(), gray.height(), scoring);
+      if (const auto ds = truth_doc.find("distractors"); ds != truth_doc.end() && ds->is_array())
+        for (const auto& d : *ds)
+          kinds.push_back(d.is_object() ? read_string(d, "kind", "?") : "?");
+      frames_json.push_back(
+          frame_json(frame_name, s, result, truth, kinds, gray.width(), gray.height(), scoring));
     }
     row& r = by_size[std::to_string(gray.width()) + "x" + std::to_string(gray.height())];
     for (row* x : {&r, &total}) {
@@ -381,37 +355,16 @@ int run_eval_lines(const std::vector<std::string>& args) {
   }
 
   if (!json_path.empty()) {
-    json_writer j;
-    j.raw("{");
-    j.key("dataset");
-    j.string(dir);
-    j.raw(", ");
-    j.key("dataset_preset");
-    j.string(dataset_preset);
-    j.raw(", ");
-    j.key("preset");
-    j.string(opt.preset == "paper" ? "paper" : "improved");
-    j.raw(", ");
-    j.key("iou");
-    j.number(iou_threshold);
-    j.raw(",\n ");
-    j.key("rows");
-    j.raw("[");
-    bool first = true;
-    for (const auto& [name, r] : by_size) {
-      j.raw(first ? "\n  " : ",\n  ");
-      first = false;
-      write_row(j, name, r);
-    }
-    j.raw(first ? "\n  " : ",\n  ");
-    write_row(j, "all", total);
-    j.raw("],\n ");
-    j.key("frames");
-    j.raw("[");
-    j.raw(frames_json.out);
-    j.raw("]}\n");
-    std::ofstream out(json_path);
-    if (!out || !(out << j.out)) throw usage_error{"cannot write " + json_path};
+    json j;
+    j["dataset"] = dir;
+    j["dataset_preset"] = dataset_preset;
+    j["preset"] = opt.preset == "paper" ? "paper" : "improved";
+    j["iou"] = out_number(iou_threshold);
+    j["rows"] = json::array();
+    for (const auto& [name, r] : by_size) j["rows"].push_back(row_json(name, r));
+    j["rows"].push_back(row_json("all", total));
+    j["frames"] = std::move(frames_json);
+    write_file_atomically(json_path, dump_json(j, 1));  // temporary + rename; io_error: exit 2
   }
   return 0;
 }
@@ -419,7 +372,7 @@ int run_eval_lines(const std::vector<std::string>& args) {
 const register_command reg_eval_lines{
     {"eval lines",
      "DATASET_DIR [--preset paper|improved] [--params FILE.json] [--iou T] [--segments lsd|truth] "
-     "[--json OUT] [--by-kind]",
+     "[--json OUT] [--by-kind] [--max-pixels N]",
      "score the line-segment door detector on a doorgeom-synth dataset (precision, recall, F1, "
      "false positives on distractors)",
      run_eval_lines}};

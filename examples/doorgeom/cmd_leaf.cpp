@@ -4,6 +4,7 @@
 // `doorgeom eval leaf DATASET_DIR [--paper|--improved]`: detection rates in the layout of the
 // paper's Table II over a directory of PCD files.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,62 +20,51 @@
 #include <doorgeom/io/pcd_read.hpp>
 
 #include "cli.hpp"
+#include "json.hpp"
+#include "output_file.hpp"
 
 namespace {
 
 using doorgeom::tool::usage_error;
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f", v);
-  return buf;
+using doorgeom::tool::json;
+using doorgeom::tool::out_fixed;
+
+json num(double v) {
+  return out_fixed(v, 4);
 }
 
-std::string vec(const Eigen::Vector3f& p) {
-  // Appended piece by piece: GCC 12 in C++20 mode warns falsely (-Wrestrict) on
-  // "literal" + std::string&&.
-  std::string s = "[";
-  s += num(p.x());
-  s += ", ";
-  s += num(p.y());
-  s += ", ";
-  s += num(p.z());
-  s += "]";
-  return s;
+json vec(const Eigen::Vector3f& p) {
+  return json::array({num(p.x()), num(p.y()), num(p.z())});
 }
 
-std::string door_json(const doorgeom::door_leaf& d, const std::string& indent) {
-  std::ostringstream o;
-  o << indent << "{\n";
-  o << indent << "  \"confidence\": " << num(d.confidence) << ",\n";
-  o << indent << "  \"width\": " << num(d.width) << ",\n";
-  o << indent << "  \"height\": " << num(d.height) << ",\n";
-  o << indent << "  \"plane\": [" << num(d.plane.normal.x()) << ", " << num(d.plane.normal.y())
-    << ", " << num(d.plane.normal.z()) << ", " << num(d.plane.d) << "],\n";
-  o << indent << "  \"corners\": [";
-  for (std::size_t k = 0; k < 4; ++k) o << (k ? ", " : "") << vec(d.corners[k]);
-  o << "],\n";
+json door_json(const doorgeom::door_leaf& d) {
+  json o;
+  o["confidence"] = num(d.confidence);
+  o["width"] = num(d.width);
+  o["height"] = num(d.height);
+  o["plane"] = {num(d.plane.normal.x()), num(d.plane.normal.y()), num(d.plane.normal.z()),
+                num(d.plane.d)};
+  o["corners"] = json::array();
+  for (std::size_t k = 0; k < 4; ++k) o["corners"].push_back(vec(d.corners[k]));
   if (d.has_handle) {
-    o << indent << "  \"handle\": {\"width\": " << num(d.handle_width)
-      << ", \"height\": " << num(d.handle_height) << ", \"floor\": " << num(d.handle_floor)
-      << ", \"frame\": " << num(d.handle_frame) << ", \"corners\": [";
-    for (std::size_t k = 0; k < 4; ++k) o << (k ? ", " : "") << vec(d.handle_corners[k]);
-    o << "]},\n";
+    json h = {{"width", num(d.handle_width)},
+              {"height", num(d.handle_height)},
+              {"floor", num(d.handle_floor)},
+              {"frame", num(d.handle_frame)},
+              {"corners", json::array()}};
+    for (std::size_t k = 0; k < 4; ++k) h["corners"].push_back(vec(d.handle_corners[k]));
+    o["handle"] = h;
   } else {
-    o << indent << "  \"handle\": null,\n";
+    o["handle"] = nullptr;
   }
-  o << indent << "  \"measured\": {";
-  for (std::size_t k = 0; k < 8; ++k)
-    o << (k ? ", " : "") << "\"" << doorgeom::door_leaf_measure_names[k]
-      << "\": " << num(d.measured[k]);
-  o << "},\n";
-  o << indent << "  \"ratings\": {";
-  for (std::size_t k = 0; k < 8; ++k)
-    o << (k ? ", " : "") << "\"" << doorgeom::door_leaf_measure_names[k]
-      << "\": " << num(d.ratings[k]);
-  o << "}\n" << indent << "}";
-  return o.str();
+  o["measured"] = json::object();
+  o["ratings"] = json::object();
+  for (std::size_t k = 0; k < 8; ++k) {
+    o["measured"][doorgeom::door_leaf_measure_names[k]] = num(d.measured[k]);
+    o["ratings"][doorgeom::door_leaf_measure_names[k]] = num(d.ratings[k]);
+  }
+  return o;
 }
 
 doorgeom::door_leaf_params preset(const std::vector<std::string>& args) {
@@ -107,25 +97,73 @@ int run_detect(const std::vector<std::string>& args) {
   const auto& res = doorgeom::detect_door_leaves(cloud.view(), params, ws);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  std::ostringstream o;
-  o << "{\n  \"file\": \"" << in << "\",\n  \"points\": " << cloud.points.size()
-    << ",\n  \"width\": " << cloud.view().width() << ",\n  \"height\": " << cloud.view().height()
-    << ",\n  \"downsampled\": " << res.downsampled_points << ",\n  \"regions\": " << res.regions
-    << ",\n  \"milliseconds\": " << num(ms)
-    << ",\n  \"threshold\": " << num(params.confidence_threshold) << ",\n  \"doors\": [\n";
-  const auto& list = all ? res.candidates : res.doors;
-  for (std::size_t k = 0; k < list.size(); ++k)
-    o << door_json(list[k], "    ") << (k + 1 < list.size() ? ",\n" : "\n");
-  o << "  ]\n}\n";
+  json o;
+  o["file"] = in;  // escaped by the writer: any path is valid JSON
+  o["points"] = cloud.points.size();
+  o["width"] = cloud.view().width();
+  o["height"] = cloud.view().height();
+  o["downsampled"] = res.downsampled_points;
+  o["regions"] = res.regions;
+  o["milliseconds"] = num(ms);
+  o["threshold"] = num(params.confidence_threshold);
+  o["doors"] = json::array();
+  for (const auto& d : all ? res.candidates : res.doors) o["doors"].push_back(door_json(d));
+  const std::string text = doorgeom::tool::dump_json(o, 2);
   if (json_out.empty()) {
-    std::fputs(o.str().c_str(), stdout);
+    doorgeom::tool::write_stdout(text);
   } else {
-    std::ofstream f(json_out);
-    if (!f) throw usage_error{"cannot write '" + json_out + "'"};
-    f << o.str();
+    doorgeom::tool::write_file_atomically(json_out, text);
     std::printf("%zu door(s) -> %s\n", res.doors.size(), json_out.c_str());
   }
   return 0;
+}
+
+struct row {
+  std::string file;
+  int label;
+  double distance, angle;
+};
+
+/// A number that is the whole of `field` (strtod; "nan", "inf" and hex are rejected).
+bool parse_csv_number(const std::string& field, double& out) {
+  if (field.empty()) return false;
+  for (const char c : field)
+    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' ||
+          c == 'e' || c == 'E'))
+      return false;
+  char* end = nullptr;
+  out = std::strtod(field.c_str(), &end);
+  return end == field.c_str() + field.size() && std::isfinite(out);
+}
+
+/// One row `file,label,distance,angle` of index.csv: label 0 or 1, distance in [0, 100] m, angle
+/// in [-180, 180] deg (both may be empty on a negative, label 0); anything else is a usage error
+/// naming the file and line.
+row parse_index_row(const std::string& line, const std::string& where) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) f.push_back(cell);
+  if (!line.empty() && line.back() == ',') f.push_back("");
+  if (f.size() != 4)
+    throw usage_error{where + ": expected 4 fields file,label,distance,angle, got " +
+                      std::to_string(f.size())};
+  row r{f[0], 0, 0, 0};
+  if (r.file.empty()) throw usage_error{where + ": empty file name"};
+  if (f[1] != "0" && f[1] != "1")
+    throw usage_error{where + ": label must be 0 or 1, not '" + f[1] + "'"};
+  r.label = f[1] == "1" ? 1 : 0;
+  if (r.label == 0 && f[2].empty() && f[3].empty()) {  // a negative scene needs no pose
+    r.distance = r.angle = NAN;
+    return r;
+  }
+  if (!parse_csv_number(f[2], r.distance) || r.distance < 0 || r.distance > 100)
+    throw usage_error{where + ": distance must be a number of metres in [0, 100], not '" + f[2] +
+                      "'"};
+  if (!parse_csv_number(f[3], r.angle) || r.angle < -180 || r.angle > 180)
+    throw usage_error{where + ": angle must be a number of degrees in [-180, 180], not '" + f[3] +
+                      "'"};
+  return r;
 }
 
 // Dataset layouts read by eval leaf: DATASET_DIR/index.csv with a header line and rows
@@ -139,26 +177,20 @@ int run_eval(const std::vector<std::string>& args) {
   if (dir.empty()) throw usage_error{"eval leaf needs a dataset directory"};
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir)) throw usage_error{"'" + dir + "' is not a directory"};
-  struct row {
-    std::string file;
-    int label;
-    double distance, angle;
-  };
   std::vector<row> rows;
-  std::ifstream idx(fs::path(dir) / "index.csv");
+  const std::string index_path = (fs::path(dir) / "index.csv").string();
+  std::ifstream idx(index_path);
   if (idx) {
     std::string line;
-    std::getline(idx, line);
+    std::getline(idx, line);  // the header line
+    std::size_t line_no = 1;
     while (std::getline(idx, line)) {
+      ++line_no;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
       if (line.empty()) continue;
-      std::stringstream ss(line);
-      std::string f, l, d, a;
-      std::getline(ss, f, ',');
-      std::getline(ss, l, ',');
-      std::getline(ss, d, ',');
-      std::getline(ss, a, ',');
-      rows.push_back({f, std::atoi(l.c_str()), std::atof(d.c_str()), std::atof(a.c_str())});
+      rows.push_back(parse_index_row(line, index_path + ":" + std::to_string(line_no)));
     }
+    if (idx.bad()) throw usage_error{index_path + ": read error"};
   } else {
     // A doorgeom-synth directory of the door_leaf_3d preset: NNNNNN_cloud.pcd, where the frame
     // index NNNNNN encodes the case (index % 105: 0-83 doors, type = c / 7, position = c % 7;

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `doorgeom detect lines`: the monocular line-segment door detector (lsd-door-detection-indoor-
 // vehicle) on one image file, with JSON output and an overlay picture.
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "image_io.hpp"
 #include "json.hpp"
 #include "line_door_options.hpp"
+#include "output_file.hpp"
 
 namespace doorgeom::tool {
 namespace {
@@ -25,40 +27,21 @@ double ms_since(clock_type::time_point t0) {
   return std::chrono::duration<double, std::milli>(clock_type::now() - t0).count();
 }
 
-void write_door(json_writer& j, const line_door<float>& d, const char* indent) {
-  j.raw(indent);
-  j.raw("{");
-  j.key("polygon");
-  j.points(d.corners.begin(), d.corners.end());
-  j.raw(", ");
+json door_json(const line_door<float>& d) {
+  json o;
+  o["polygon"] = out_points(d.corners.begin(), d.corners.end());
   const std::pair<const char*, double> fields[] = {
       {"score", d.score},       {"confidence", d.confidence}, {"fill_ratio", d.fill_ratio},
       {"delta", d.delta},       {"lambda", d.lambda},         {"basic_score", d.basic},
       {"extra_score", d.extra}, {"aspect", d.aspect},         {"casing_step", d.casing_step},
       {"glazing", d.glazing}};
-  for (const auto& f : fields) {
-    j.key(f.first);
-    j.number(f.second);
-    j.raw(", ");
-  }
-  j.key("left");
-  j.segment(d.left);
-  j.raw(", ");
-  j.key("right");
-  j.segment(d.right);
-  j.raw(", ");
-  j.key("head");
-  j.segment(d.head);
-  for (const auto& [name, sk] : {std::make_pair("skirting_left", &d.skirting_left),
-                                 std::make_pair("skirting_right", &d.skirting_right)}) {
-    j.raw(", ");
-    j.key(name);
-    if (*sk)
-      j.segment(**sk);
-    else
-      j.raw("null");
-  }
-  j.raw("}");
+  for (const auto& f : fields) o[f.first] = out_number(f.second);
+  o["left"] = out_segment(d.left);
+  o["right"] = out_segment(d.right);
+  o["head"] = out_segment(d.head);
+  o["skirting_left"] = d.skirting_left ? out_segment(*d.skirting_left) : json(nullptr);
+  o["skirting_right"] = d.skirting_right ? out_segment(*d.skirting_right) : json(nullptr);
+  return o;
 }
 
 const char* rejection_name(rejection r) {
@@ -78,8 +61,10 @@ const char* rejection_name(rejection r) {
   }
 }
 
-void draw_overlay(const std::string& path, const loaded_image& img,
-                  const line_door_result<float>& r, const std::vector<segment2f>& segments) {
+/// Draws the overlay into `out` (its temporary file; committed by the caller with the others).
+void draw_overlay(output_file& out, const loaded_image& img, const line_door_result<float>& r,
+                  const std::vector<segment2f>& segments) {
+  const std::string& path = out.path();
   canvas c(img.width, img.height);
   const auto rgb = to_rgb8(img);
   for (std::size_t i = 0; i < rgb.size(); ++i)  // dim the photo so the drawing stands out
@@ -95,8 +80,8 @@ void draw_overlay(const std::string& path, const loaded_image& img,
   }
   const bool svg = path.size() > 4 && path.substr(path.size() - 4) == ".svg";
   if (!svg) {
-    if (!write_png_rgb8(path, c.width, c.height, c.pixels.data()))
-      throw usage_error{"cannot write overlay " + path};
+    if (!write_png_rgb8(out.temp_path(), c.width, c.height, c.pixels.data()))
+      throw io_error{"cannot write overlay " + path + ": " + std::strerror(errno)};
     return;
   }
   // SVG: the photo embedded as PNG, vector outlines on top.
@@ -112,8 +97,7 @@ void draw_overlay(const std::string& path, const loaded_image& img,
     enc += i + 1 < png.size() ? b64[(v >> 6) & 63] : '=';
     enc += i + 2 < png.size() ? b64[v & 63] : '=';
   }
-  std::ofstream f(path);
-  if (!f) throw usage_error{"cannot write overlay " + path};
+  std::ostringstream f;
   f << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
        "width=\""
     << img.width << "\" height=\"" << img.height << "\">\n<image width=\"" << img.width
@@ -124,10 +108,12 @@ void draw_overlay(const std::string& path, const loaded_image& img,
     f << "\"><title>door score " << d.score << "</title></polygon>\n";
   }
   f << "</svg>\n";
+  out.write(f.str());
 }
 
 int run_detect_lines(const std::vector<std::string>& args) {
   std::string image_path, json_path, overlay_path, params_path;
+  std::size_t max_pixels = default_max_pixels;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> std::string {
@@ -140,6 +126,8 @@ int run_detect_lines(const std::vector<std::string>& args) {
       overlay_path = value("--overlay");
     else if (a == "--params")
       params_path = value("--params");
+    else if (a == "--max-pixels")
+      max_pixels = parse_max_pixels(value("--max-pixels"));
     else if (!a.empty() && a[0] == '-')
       throw usage_error{"unknown option " + a};
     else if (image_path.empty())
@@ -150,14 +138,14 @@ int run_detect_lines(const std::vector<std::string>& args) {
   if (image_path.empty())
     throw usage_error{
         "usage: doorgeom detect lines IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params "
-        "FILE.json]"};
+        "FILE.json] [--max-pixels N]"};
   line_door_options opt;
   if (!params_path.empty()) opt = load_line_door_options(params_path);
 
   const auto t_start = clock_type::now();
   loaded_image img;
   std::string error;
-  if (!read_image(image_path, img, error)) throw usage_error{error};
+  if (!read_image(image_path, img, error, max_pixels)) throw usage_error{error};
   const auto gray = to_gray8(img);
   const double t_read = ms_since(t_start);
 
@@ -186,55 +174,22 @@ int run_detect_lines(const std::vector<std::string>& args) {
                     image_view<const std::uint8_t>(ws.smoothed.view()), &ws.edge_verticals);
   const double t_doors = ms_since(t0);
 
-  json_writer j;
-  j.raw("{\n  ");
-  j.key("width");
-  j.number(gray.width());
-  j.raw(",\n  ");
-  j.key("height");
-  j.number(gray.height());
-  j.raw(",\n  ");
-  j.key("preset");
-  j.string(opt.preset);
-  j.raw(",\n  ");
-  j.key("doors");
-  j.raw("[");
-  for (std::size_t k = 0; k < result.doors.size(); ++k) {
-    j.raw(k ? ",\n" : "\n");
-    write_door(j, result.doors[k], "    ");
-  }
-  j.raw(result.doors.empty() ? "],\n  " : "\n  ],\n  ");
-  j.key("rejected");
-  j.raw("[");
-  for (std::size_t k = 0; k < result.rejected.size(); ++k) {
-    j.raw(k ? ",\n    {" : "\n    {");
-    j.key("reason");
-    j.string(rejection_name(result.rejected_by[k]));
-    j.raw(", ");
-    j.key("polygon");
-    j.points(result.rejected[k].corners.begin(), result.rejected[k].corners.end());
-    j.raw(", ");
-    j.key("score");
-    j.number(result.rejected[k].score);
-    j.raw("}");
-  }
-  j.raw(result.rejected.empty() ? "],\n  " : "\n  ],\n  ");
-  j.key("stats");
-  j.raw("{");
-  j.key("segments");
-  j.number(double(ws.segments.size()));
-  j.raw(", ");
-  j.key("verticals");
-  j.number(double(result.vertical_segments));
-  j.raw(", ");
-  j.key("vertical_pairs");
-  j.number(double(result.vertical_pairs));
-  j.raw(", ");
-  j.key("candidates");
-  j.number(double(result.candidates));
-  j.raw("},\n  ");
-  j.key("timing_ms");
-  j.raw("{");
+  json j;
+  j["width"] = gray.width();
+  j["height"] = gray.height();
+  j["preset"] = opt.preset;
+  j["doors"] = json::array();
+  for (const auto& d : result.doors) j["doors"].push_back(door_json(d));
+  j["rejected"] = json::array();
+  for (std::size_t k = 0; k < result.rejected.size(); ++k)
+    j["rejected"].push_back({{"reason", rejection_name(result.rejected_by[k])},
+                             {"polygon", out_points(result.rejected[k].corners.begin(),
+                                                    result.rejected[k].corners.end())},
+                             {"score", out_number(result.rejected[k].score)}});
+  j["stats"] = {{"segments", ws.segments.size()},
+                {"verticals", result.vertical_segments},
+                {"vertical_pairs", result.vertical_pairs},
+                {"candidates", result.candidates}};
   const std::pair<const char*, double> times[] = {{"read", t_read},
                                                   {"smooth", t_blur},
                                                   {"lsd", t_lsd},
@@ -242,26 +197,29 @@ int run_detect_lines(const std::vector<std::string>& args) {
                                                   {"canny", t_canny},
                                                   {"doors", t_doors},
                                                   {"total", ms_since(t_start)}};
-  for (std::size_t k = 0; k < std::size(times); ++k) {
-    if (k) j.raw(", ");
-    j.key(times[k].first);
-    j.number(times[k].second);
-  }
-  j.raw("}\n}\n");
+  j["timing_ms"] = json::object();
+  for (const auto& t : times) j["timing_ms"][t.first] = out_number(t.second);
 
-  if (!overlay_path.empty()) draw_overlay(overlay_path, img, result, ws.segments);
-  if (json_path.empty()) {
-    std::fwrite(j.out.data(), 1, j.out.size(), stdout);
-  } else {
-    std::ofstream f(json_path);
-    if (!f) throw usage_error{"cannot write " + json_path};
-    f << j.out;
+  // Every output goes to a temporary file first; all are renamed only when all are written.
+  std::vector<output_file> outputs;
+  if (!overlay_path.empty()) {
+    outputs.emplace_back(overlay_path);
+    draw_overlay(outputs.back(), img, result, ws.segments);
   }
+  const std::string text = dump_json(j, 2);
+  if (json_path.empty()) {
+    write_stdout(text);
+  } else {
+    outputs.emplace_back(json_path);
+    outputs.back().write(text);
+  }
+  for (auto& o : outputs) o.commit();
   return 0;
 }
 
 const register_command reg_detect_lines{
-    {"detect lines", "IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params FILE.json]",
+    {"detect lines",
+     "IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params FILE.json] [--max-pixels N]",
      "doors in one camera image by the line-segment door model (LSD + head line + skirting)",
      run_detect_lines}};
 

@@ -15,6 +15,7 @@
 #include "cli.hpp"
 #include "draw.hpp"
 #include "image_io.hpp"
+#include "output_file.hpp"
 
 namespace {
 
@@ -23,6 +24,7 @@ using doorgeom::tool::usage_error;
 int run_segments(const std::vector<std::string>& args) {
   std::string input, csv, overlay;
   bool smooth = false, paper = false;
+  std::size_t max_pixels = doorgeom::tool::default_max_pixels;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> std::string {
@@ -37,6 +39,8 @@ int run_segments(const std::vector<std::string>& args) {
       smooth = true;
     else if (a == "--paper")
       paper = true;
+    else if (a == "--max-pixels")
+      max_pixels = doorgeom::tool::parse_max_pixels(value());
     else if (!a.empty() && a[0] == '-')
       throw usage_error{"segments: unknown option '" + a + "'"};
     else if (input.empty())
@@ -50,7 +54,7 @@ int run_segments(const std::vector<std::string>& args) {
 
   doorgeom::tool::loaded_image file;
   std::string error;
-  if (!doorgeom::tool::read_image(input, file, error))
+  if (!doorgeom::tool::read_image(input, file, error, max_pixels))
     throw usage_error{error};  // read_image names the file and the reason
   doorgeom::image<std::uint8_t> gray = doorgeom::tool::to_gray8(file);
   if (smooth)
@@ -60,16 +64,21 @@ int run_segments(const std::vector<std::string>& args) {
       paper ? doorgeom::lsd_params::paper() : doorgeom::lsd_params{};
   const auto segments = doorgeom::detect_line_segments<std::uint8_t>(gray.view(), params);
 
-  std::FILE* out = stdout;
-  if (!csv.empty()) {
-    out = std::fopen(csv.c_str(), "w");
-    if (!out) throw usage_error{"cannot write '" + csv + "'"};
+  std::string text;
+  char line[200];
+  for (const auto& s : segments) {
+    std::snprintf(line, sizeof line, "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", s.segment.a.x(),
+                  s.segment.a.y(), s.segment.b.x(), s.segment.b.y(), s.width, s.log_nfa);
+    text += line;
   }
-  for (const auto& s : segments)
-    std::fprintf(out, "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", s.segment.a.x(), s.segment.a.y(),
-                 s.segment.b.x(), s.segment.b.y(), s.width, s.log_nfa);
-  if (out != stdout && std::fclose(out) != 0) throw usage_error{"cannot write '" + csv + "'"};
-
+  // Outputs go to temporary files and are renamed together at the end (nothing half-written).
+  std::vector<doorgeom::tool::output_file> outputs;
+  if (!csv.empty()) {
+    outputs.emplace_back(csv);
+    outputs.back().write(text);
+  } else {
+    doorgeom::tool::write_stdout(text);
+  }
   if (!overlay.empty()) {
     doorgeom::tool::canvas c(gray.width(), gray.height());
     for (int y = 0; y < gray.height(); ++y)
@@ -79,9 +88,12 @@ int run_segments(const std::vector<std::string>& args) {
       }
     for (const auto& s : segments)
       c.line(s.segment.a.x(), s.segment.a.y(), s.segment.b.x(), s.segment.b.y(), {255, 40, 40}, 1);
-    if (!doorgeom::tool::write_png_rgb8(overlay, c.width, c.height, c.pixels.data()))
-      throw usage_error{"cannot write '" + overlay + "'"};
+    outputs.emplace_back(overlay);
+    if (!doorgeom::tool::write_png_rgb8(outputs.back().temp_path(), c.width, c.height,
+                                        c.pixels.data()))
+      throw doorgeom::tool::io_error{"cannot write " + overlay};
   }
+  for (auto& o : outputs) o.commit();
   if (!csv.empty() || !overlay.empty())
     std::fprintf(stderr, "doorgeom segments: %zu segments in %s (%dx%d)\n", segments.size(),
                  input.c_str(), gray.width(), gray.height());
@@ -89,7 +101,7 @@ int run_segments(const std::vector<std::string>& args) {
 }
 
 const doorgeom::tool::register_command reg{
-    {"segments", "IMAGE [--csv OUT] [--overlay OUT.png] [--smooth] [--paper]",
+    {"segments", "IMAGE [--csv OUT] [--overlay OUT.png] [--smooth] [--paper] [--max-pixels N]",
      "LSD line segments of an image: x1,y1,x2,y2,width,log_nfa per line", &run_segments}};
 
 }  // namespace

@@ -3,10 +3,9 @@
 // Parameter files for the line-door tool commands: a flat JSON object, e.g.
 //   {"preset": "paper", "fill_ratio_min": 0.55, "lsd.quant": 2.0, "canny.low_threshold": 40}
 // "preset" ("paper" or "doorgeom") is applied first, then every other key overrides one field.
-// An unknown key or a non-number value is a usage error naming the key.
+// An unknown key, a non-number value or a non-integral value for an integer field is a usage
+// error naming the file and the key.
 
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,24 +24,15 @@ struct line_door_options {
 };
 
 inline line_door_options load_line_door_options(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw usage_error{path + ": cannot read parameter file"};
-  std::stringstream ss;
-  ss << f.rdbuf();
-  json doc;
-  try {
-    doc = json::parse(ss.str());
-  } catch (const std::exception& e) {
-    throw usage_error{path + ": " + e.what()};
-  }
+  const json doc = read_json_file(path);  // names the file; a directory or bad JSON: exit 2
   if (!doc.is_object()) throw usage_error{path + ": expected a JSON object"};
   line_door_options o;
-  if (const json* p = doc.find("preset")) {
-    if (p->type != json::kind::string || (p->s != "paper" && p->s != "doorgeom"))
+  if (const auto p = doc.find("preset"); p != doc.end()) {
+    if (!p->is_string() || (*p != "paper" && *p != "doorgeom"))
       throw usage_error{path + ": preset must be \"paper\" or \"doorgeom\""};
-    o.preset = p->s;
-    o.doors = p->s == "paper" ? line_door_params::paper() : line_door_params::improved();
-    if (p->s == "paper") o.frontend = line_door_frontend_params::paper();
+    o.preset = p->get<std::string>();
+    o.doors = o.preset == "paper" ? line_door_params::paper() : line_door_params::improved();
+    if (o.preset == "paper") o.frontend = line_door_frontend_params::paper();
   }
   auto& d = o.doors;
   auto& fe = o.frontend;
@@ -110,7 +100,7 @@ inline line_door_options load_line_door_options(const std::string& path) {
       {"edge_vertical_tolerance_deg", &fe.edge_vertical_tolerance_deg},
       {"edge_dedup_px", &fe.edge_dedup_px},
   };
-  for (const auto& [key, value] : doc.o) {
+  for (const auto& [key, value] : doc.items()) {
     if (key == "preset") continue;
     double* target = nullptr;
     for (const auto& field : fields)
@@ -128,17 +118,17 @@ inline line_door_options load_line_door_options(const std::string& path) {
                         : key == "chain_verticals"      ? &d.chain_verticals
                                                         : nullptr;
     if (bool_target) {
-      if (value.type != json::kind::boolean)
-        throw usage_error{path + ": " + key + " must be true or false"};
-      *bool_target = value.b;
+      if (!value.is_boolean()) throw usage_error{path + ": " + key + " must be true or false"};
+      *bool_target = value.get<bool>();
       continue;
     }
     if (!target && !int_target) throw usage_error{path + ": unknown parameter " + key};
-    if (!value.is_number()) throw usage_error{path + ": " + key + " must be a number"};
+    // Checked conversions: a double for real fields, an integral number within int for the
+    // integer ones (the params' own validate() then checks the range).
     if (target)
-      *target = value.n;
+      *target = to_number(value, path + ": " + key);
     else
-      *int_target = static_cast<int>(value.n);
+      *int_target = to_int(value, path + ": " + key);
   }
   d.validate();  // throws doorgeom::invalid_argument naming the field: exit status 2
   return o;

@@ -7,6 +7,7 @@
 #include <doorgeom/version.hpp>
 
 #include "cli.hpp"
+#include "output_file.hpp"
 
 namespace doorgeom::tool {
 std::vector<command>& commands() {
@@ -60,6 +61,9 @@ int main(int argc, char** argv) {
         std::vector<std::string>(args.begin() + static_cast<std::ptrdiff_t>(words), args.end()));
   } catch (const usage_error& e) {
     std::fprintf(stderr, "doorgeom: %s\n", e.what.c_str());
+    return 2;
+  } catch (const io_error& e) {  // an output that cannot be written: nothing is left behind
+    std::fprintf(stderr, "doorgeom: %s\n", e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "%s\n", e.what());

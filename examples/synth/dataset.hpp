@@ -1,141 +1,108 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// doorgeom-synth's file encoders that need no image library: a small JSON emitter, the ground
-// truth as JSON (schema in docs/synth.md, "doorgeom-synth-truth/1"), depth as PFM and as
+// doorgeom-synth's file encoders that need no image library: a JSON emitter (nlohmann-json), the
+// ground truth as JSON (schema in docs/synth.md, "doorgeom-synth-truth/1"), depth as PFM and as
 // millimetres for 16-bit PNG. Header-only so that tests can check them byte for byte.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include <doorgeom/synth/render.hpp>
 
 namespace doorgeom::synth_tool {
 
-/// Minimal streaming JSON writer: objects, arrays, numbers (9 significant digits, NaN and
-/// infinities as null), strings (escaped), booleans. Commas are inserted automatically.
+/// Streaming front end to nlohmann-json: objects, arrays, numbers (9 significant digits, NaN and
+/// infinities as null, whole numbers as integers), strings (escaped by nlohmann-json), booleans;
+/// keys keep their order. str() is the compact document.
 class json_writer {
  public:
-  const std::string& str() const { return out_; }
+  const std::string& str() const {
+    text_ = root_.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+    return text_;
+  }
 
   json_writer& begin_object() {
-    value_prefix();
-    out_ += '{';
-    first_.push_back(true);
+    stack_.push_back(&add(nlohmann::ordered_json::object()));
     return *this;
   }
   json_writer& end_object() {
-    first_.pop_back();
-    out_ += '}';
+    stack_.pop_back();
     return *this;
   }
   json_writer& begin_array() {
-    value_prefix();
-    out_ += '[';
-    first_.push_back(true);
+    stack_.push_back(&add(nlohmann::ordered_json::array()));
     return *this;
   }
   json_writer& end_array() {
-    first_.pop_back();
-    out_ += ']';
+    stack_.pop_back();
     return *this;
   }
   json_writer& key(const std::string& k) {
-    comma();
-    string_literal(k);
-    out_ += ':';
-    after_key_ = true;
+    key_ = k;
     return *this;
   }
   json_writer& value(double v) {
-    value_prefix();
-    if (!std::isfinite(v)) {
-      out_ += "null";
-    } else {
-      char buf[40];
-      std::snprintf(buf, sizeof(buf), "%.9g", v == 0.0 ? 0.0 : v);  // no "-0"
-      out_ += buf;
-    }
+    if (!std::isfinite(v)) return null();
+    char buf[40];
+    std::snprintf(buf, sizeof(buf), "%.9g", v == 0.0 ? 0.0 : v);  // no "-0"
+    const double r = std::strtod(buf, nullptr);
+    if (r == std::floor(r) && std::abs(r) < 9007199254740992.0)
+      add(static_cast<std::int64_t>(r));
+    else
+      add(r);
     return *this;
   }
   json_writer& value(std::int64_t v) {
-    value_prefix();
-    out_ += std::to_string(v);
+    add(v);
     return *this;
   }
   json_writer& value(std::uint64_t v) {
-    value_prefix();
-    out_ += std::to_string(v);
+    add(v);
     return *this;
   }
   json_writer& value(int v) { return value(static_cast<std::int64_t>(v)); }
   json_writer& value(bool v) {
-    value_prefix();
-    out_ += v ? "true" : "false";
+    add(v);
     return *this;
   }
   json_writer& value(const std::string& s) {
-    value_prefix();
-    string_literal(s);
+    add(s);
     return *this;
   }
   json_writer& value(const char* s) { return value(std::string(s)); }
   json_writer& null() {
-    value_prefix();
-    out_ += "null";
+    add(nullptr);
     return *this;
   }
 
  private:
-  void comma() {
-    if (!first_.empty()) {
-      if (!first_.back()) out_ += ',';
-      first_.back() = false;
+  // Adds v to the innermost open container (under the pending key in an object) and returns it.
+  // Only the innermost container grows, so the pointers to the enclosing ones stay valid.
+  nlohmann::ordered_json& add(nlohmann::ordered_json v) {
+    if (stack_.empty()) {
+      root_ = std::move(v);
+      return root_;
     }
-  }
-  void value_prefix() {
-    if (after_key_) {
-      after_key_ = false;
-      return;
+    nlohmann::ordered_json& top = *stack_.back();
+    if (top.is_object()) {
+      top[key_] = std::move(v);
+      return top[key_];
     }
-    comma();
+    top.push_back(std::move(v));
+    return top.back();
   }
-  void string_literal(const std::string& s) {
-    out_ += '"';
-    for (const char c : s) {
-      switch (c) {
-        case '"':
-          out_ += "\\\"";
-          break;
-        case '\\':
-          out_ += "\\\\";
-          break;
-        case '\n':
-          out_ += "\\n";
-          break;
-        case '\t':
-          out_ += "\\t";
-          break;
-        default:
-          if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof(buf), "\\u%04x",
-                          static_cast<unsigned>(static_cast<unsigned char>(c)));
-            out_ += buf;
-          } else {
-            out_ += c;
-          }
-      }
-    }
-    out_ += '"';
-  }
-  std::string out_;
-  std::vector<bool> first_;
-  bool after_key_ = false;
+  nlohmann::ordered_json root_;
+  std::vector<nlohmann::ordered_json*> stack_;
+  std::string key_;
+  mutable std::string text_;
 };
 
 namespace detail {

@@ -32,6 +32,7 @@
 #include "dataset.hpp"
 #include "draw.hpp"
 #include "image_io.hpp"
+#include "output_file.hpp"
 
 namespace {
 
@@ -56,11 +57,27 @@ ds::shot make_shot(const std::string& name, std::uint64_t seed, std::size_t inde
   return ds::presets::make(name, seed, index);
 }
 
+// Every file is written under a temporary name and renamed when complete (tool::output_file),
+// with every write checked: a failed run leaves no half-written file.
+template <class Writer>
+bool write_atomically(const std::string& path, Writer&& writer) {
+  try {
+    tool::output_file f(path);
+    if (!writer(f.temp_path())) return false;
+    f.commit();
+    return true;
+  } catch (const tool::io_error&) {
+    return false;
+  }
+}
+
 bool write_file(const std::string& path, const std::string& data) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) return false;
-  f.write(data.data(), static_cast<std::streamsize>(data.size()));
-  return static_cast<bool>(f.flush());
+  try {
+    tool::write_file_atomically(path, data);
+    return true;
+  } catch (const tool::io_error&) {
+    return false;
+  }
 }
 
 tool::rgb edge_colour(ds::edge_kind k) {
@@ -200,7 +217,9 @@ int contact_sheet(const std::string& path, std::uint64_t seed) {
       }
     }
   }
-  if (!tool::write_png_rgb8(path, sheet.width, sheet.height, sheet.pixels.data())) {
+  if (!write_atomically(path, [&](const std::string& tmp) {
+        return tool::write_png_rgb8(tmp, sheet.width, sheet.height, sheet.pixels.data());
+      })) {
     std::fprintf(stderr, "doorgeom-synth: cannot write %s\n", path.c_str());
     return 1;
   }
@@ -298,7 +317,7 @@ int main(int argc, char** argv) {
   }
   if (!make_dirs(out_dir)) {
     std::fprintf(stderr, "doorgeom-synth: cannot create %s\n", out_dir.c_str());
-    return 1;
+    return 2;
   }
   ds::render_options opt;
   opt.noise_free = noise_free;
@@ -321,36 +340,50 @@ int main(int argc, char** argv) {
     std::snprintf(stem, sizeof(stem), "%06llu", static_cast<unsigned long long>(k));
     const std::string base = out_dir + "/" + stem;
     bool ok = true;
-    ok = ok && tool::write_png_rgb8(base + "_rgb.png", f.rgb.width(), f.rgb.height(),
-                                    reinterpret_cast<const std::uint8_t*>(f.rgb.data()));
-    ok = ok && tool::write_png_gray8(base + "_gray.png", f.gray.view());
-    ok = ok && tool::write_png_gray16(base + "_depth.png", synth_tool::depth_to_mm(f.depth).view());
+    ok = ok && write_atomically(base + "_rgb.png", [&](const std::string& tmp) {
+           return tool::write_png_rgb8(tmp, f.rgb.width(), f.rgb.height(),
+                                       reinterpret_cast<const std::uint8_t*>(f.rgb.data()));
+         });
+    ok = ok && write_atomically(base + "_gray.png", [&](const std::string& tmp) {
+           return tool::write_png_gray8(tmp, f.gray.view());
+         });
+    ok = ok && write_atomically(base + "_depth.png", [&](const std::string& tmp) {
+           return tool::write_png_gray16(tmp, synth_tool::depth_to_mm(f.depth).view());
+         });
     ok = ok && write_file(base + "_depth.pfm", synth_tool::pfm_string(f.depth));
-    ok = ok && tool::write_png_gray8(base + "_label.png", f.label.view());
-    ok = ok && tool::write_png_gray16(base + "_instance.png", f.instance.view());
+    ok = ok && write_atomically(base + "_label.png", [&](const std::string& tmp) {
+           return tool::write_png_gray8(tmp, f.label.view());
+         });
+    ok = ok && write_atomically(base + "_instance.png", [&](const std::string& tmp) {
+           return tool::write_png_gray16(tmp, f.instance.view());
+         });
     if (pcd != "none") {
       const bool registered =
           f.depth.width() == f.rgb.width() && f.depth.height() == f.rgb.height();
-      ok = ok && io::write_pcd(
-                     base + "_cloud.pcd", f.cloud.view(),
-                     pcd == "ascii" ? io::pcd_format::ascii : io::pcd_format::binary,
-                     registered ? reinterpret_cast<const std::uint8_t*>(f.rgb.data()) : nullptr);
+      ok = ok && write_atomically(base + "_cloud.pcd", [&](const std::string& tmp) {
+             return io::write_pcd(
+                 tmp, f.cloud.view(),
+                 pcd == "ascii" ? io::pcd_format::ascii : io::pcd_format::binary,
+                 registered ? reinterpret_cast<const std::uint8_t*>(f.rgb.data()) : nullptr);
+           });
     }
     ok = ok && write_file(base + "_truth.json", synth_tool::truth_json(f.truth));
     if (overlay_files) {
       const tool::canvas c = overlay(f, 1.0);
-      ok = ok && tool::write_png_rgb8(base + "_overlay.png", c.width, c.height, c.pixels.data());
+      ok = ok && write_atomically(base + "_overlay.png", [&](const std::string& tmp) {
+             return tool::write_png_rgb8(tmp, c.width, c.height, c.pixels.data());
+           });
     }
     if (!ok) {
       std::fprintf(stderr, "doorgeom-synth: cannot write frame %s in %s\n", stem, out_dir.c_str());
-      return 1;
+      return 2;
     }
     index.value(std::string(stem));
   }
   index.end_array().end_object();
   if (!write_file(out_dir + "/dataset.json", index.str() + "\n")) {
     std::fprintf(stderr, "doorgeom-synth: cannot write %s/dataset.json\n", out_dir.c_str());
-    return 1;
+    return 2;
   }
   std::printf("wrote %llu %s frames to %s\n", static_cast<unsigned long long>(count),
               preset.c_str(), out_dir.c_str());

@@ -117,12 +117,15 @@ inline bool write_pcd(std::ostream& os, const cloud_view& cloud,
   return static_cast<bool>(os);
 }
 
-/// Write `cloud` to the file `path`; returns false when it cannot be written.
+/// Write `cloud` to the file `path`; returns false when it cannot be written (open, every write,
+/// the flush and the close are checked: a full disk is an error, not a short file).
 inline bool write_pcd(const std::string& path, const cloud_view& cloud,
                       pcd_format format = pcd_format::binary, const std::uint8_t* rgb = nullptr) {
   std::ofstream f(path, std::ios::binary);
   if (!f) return false;
-  return write_pcd(f, cloud, format, rgb) && static_cast<bool>(f.flush());
+  if (!write_pcd(f, cloud, format, rgb) || !f.flush()) return false;
+  f.close();
+  return !f.fail();
 }
 
 }  // namespace doorgeom::io
