@@ -94,3 +94,25 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines"
                    -DEXPECT_STATUS=2 "-DEXPECT_STDERR=usage: doorgeom eval lines" -P ${expect})
 endif()
+
+# --- robustness: malformed input to the tools (docs/robustness.md) ---
+# examples/tests/robustness.py makes each case's inputs at test time (PNG chunks, PGM, PCD, JSON
+# written byte by byte with Python's standard library) and checks exit status 2, one line on
+# stderr and nothing left behind; one test per defect class.
+if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES AND Python3_Interpreter_FOUND)
+  set(robust_ds ${CMAKE_CURRENT_BINARY_DIR}/robustness_dataset)
+  add_test(NAME cli_robustness_dataset
+           COMMAND doorgeom_synth --preset corridor_door_views --count 2 --seed 3 --pcd none --out ${robust_ds})
+  set_tests_properties(cli_robustness_dataset PROPERTIES FIXTURES_SETUP robustness_ds)
+  foreach(case png_null_failure_reason pixel_limit pcd_sizes voxel_overflow json_casts write_errors
+               nothing_half_written leaf_json_escaped exit_codes json_reader_strict pcd_strict
+               eval_leaf_index synth_write_errors)
+    add_test(NAME cli_robustness_${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/robustness.py ${case}
+                     $<TARGET_FILE:doorgeom_cli> $<TARGET_FILE:doorgeom_synth> ${robust_ds}
+                     ${CMAKE_CURRENT_BINARY_DIR}/robustness)
+    set_tests_properties(cli_robustness_${case} PROPERTIES FIXTURES_REQUIRED robustness_ds
+                         PASS_REGULAR_EXPRESSION "PASS ${case}" TIMEOUT 300)
+  endforeach()
+endif()
+# --- end robustness ---
