@@ -40,12 +40,14 @@ namespace ds = doorgeom::synth;
 
 // The presets plus the corridor_door_views variant of corridor_lines (synth/corridor_views.hpp,
 // the line-door detector's evaluation set) and its frameless-door variant corridor_frameless
-// (synth/corridor_frameless.hpp, default options).
+// (synth/corridor_frameless.hpp, default options), and hallway_sweep over its variations
+// (hallway_cases: same-colour recess, flush poster, no markers, exposure per frame, direction).
 const std::vector<std::string>& preset_names() {
   static const std::vector<std::string> n = [] {
     auto v = ds::presets::names();
     v.push_back("corridor_door_views");
     v.push_back("corridor_frameless");
+    v.push_back("hallway_cases");
     return v;
   }();
   return n;
@@ -53,6 +55,7 @@ const std::vector<std::string>& preset_names() {
 ds::shot make_shot(const std::string& name, std::uint64_t seed, std::size_t index) {
   if (name == "corridor_door_views") return ds::presets::corridor_door_views(seed, index);
   if (name == "corridor_frameless") return ds::presets::corridor_frameless(seed, index);
+  if (name == "hallway_cases") return ds::presets::hallway_cases(seed, index);
   return ds::presets::make(name, seed, index);
 }
 

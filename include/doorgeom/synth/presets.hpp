@@ -635,11 +635,28 @@ inline constexpr std::size_t hallway_sweep_frames = 12;  ///< frames per sweep
 inline constexpr std::size_t demonstration_frames = 16;  ///< frames per demonstration
 inline constexpr std::size_t approach_frames = 20;       ///< frames per approach
 
+/// What a hallway sweep shows (hallway_sweep_options::wall_case).
+enum class hallway_case : std::uint8_t {
+  recessed_door,       ///< a recessed door of its own colours (the paper's positive case)
+  same_colour_recess,  ///< a recessed door whose leaf and frame have the wall's colour (§6.3.2)
+  flush_poster,        ///< no door: a door-sized coloured poster flush with the wall
+};
+
+/// Variations of hallway_sweep. The defaults give hallway_sweep's own shots, byte for byte.
+struct hallway_sweep_options {
+  hallway_case wall_case = hallway_case::recessed_door;  ///< what stands in the middle of the sweep
+  bool markers = true;                                   ///< the square stitching markers of §4.1
+  bool exposure_per_frame = false;  ///< a new exposure for every frame (else one per sweep)
+  bool right_to_left = false;       ///< the camera travels towards -u (the image moves right)
+};
+
 /// hallway-doorway-depth-colour §4: the camera faces a hallway wall perpendicularly at 0.68 m
 /// and translates parallel to it (frames overlap by about 60 %); one (recessed, differently
 /// coloured) door per sweep, square markers on the wall for stitching (§4.2); a DepthSense-like
 /// ToF camera (120x120) beside the 640x480 colour camera. index = sweep * 12 + frame.
-inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
+/// `o` varies the sweep (hallway_sweep_options); its extra draws come from generators of their
+/// own, so a default `o` gives the same shot as before the options existed.
+inline shot hallway_sweep(std::uint64_t seed, std::size_t index, const hallway_sweep_options& o) {
   const std::size_t sweep = index / hallway_sweep_frames, k = index % hallway_sweep_frames;
   random_engine rng(detail::mix_seed(seed, sweep, 4));
   shot sh = detail::new_shot("hallway_sweep", seed, index, 104, static_cast<int>(sweep),
@@ -654,12 +671,23 @@ inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
   door.door = detail::random_door(rng, 0.0, 0.15);
   door.door.recess = rng.uniform(0.05, 0.15);
   door.u = rng.uniform(3.6, 4.4);
-  items.push_back(door);
+  if (o.wall_case == hallway_case::same_colour_recess) {
+    door.door.leaf_material = s.materials[static_cast<std::size_t>(dr.wall)];
+    door.door.frame_material = s.materials[static_cast<std::size_t>(dr.wall)];
+  }
+  detail::wall_item poster;
+  poster.is_door = false;
+  poster.kind = distractor_kind::poster;
+  poster.u = door.u;
+  poster.width = detail::item_width(door);
+  poster.height = 2.0;
+  poster.bottom = 0.1;
+  items.push_back(o.wall_case == hallway_case::flush_poster ? poster : door);
   detail::furnish_wall(s, rng, w, items, dr.wall, dr.skirting, dr.skirting_height);
   // stitching markers: small high-contrast squares every ~0.45 m
   for (double u = 1.2; u < L - 1.0; u += rng.uniform(0.4, 0.5)) {
-    const wall_opening o = door_opening(door.door, door.u);
-    if (u > o.u0 - 0.2 && u < o.u1 + 0.2) continue;
+    const wall_opening op = door_opening(door.door, door.u);
+    if (u > op.u0 - 0.2 && u < op.u1 + 0.2) continue;
     const double sz = 0.15, z = rng.uniform(0.95, 1.25);
     const int black = s.add_material({{0.05, 0.05, 0.05}, finish::matte, 0.0, 0.05});
     const int colourful =
@@ -667,6 +695,7 @@ inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
                         finish::matte,
                         0.0,
                         0.05});
+    if (!o.markers) continue;
     const int id = s.new_instance();
     add_wall_panel(s, w, u - 0.5 * sz, u + 0.5 * sz, z - 0.5 * sz, z + 0.5 * sz, 0, 0.001, black,
                    surface_class::distractor, id, edge_kind::distractor);
@@ -688,13 +717,44 @@ inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
   add_light_tubes(s, vec3d(0.5, -0.5 * W, H), vec3d(L - 0.5, -0.5 * W, H), 4, 0.9, 2.5);
   sh.camera = pinhole_camerad::from_hfov(640, 480, deg2rad(60.0));
   const double step = 0.3, height = rng.uniform(0.75, 1.0);
-  const double u = door.u - 0.5 * step * double(hallway_sweep_frames - 1) + step * double(k);
+  const double kk = o.right_to_left ? double(hallway_sweep_frames - 1 - k) : double(k);
+  const double u = door.u - 0.5 * step * double(hallway_sweep_frames - 1) + step * kk;
   const vec3d eye = w.at(u, 0.68, height);
   sh.T_world_camera = camera_pose(eye, std::atan2(-w.n.y(), -w.n.x()), 0.0);
   sh.sensor = sensors::tof();
   sh.effects.blur_sigma = 0.6;
   sh.effects.noise_sigma = 2.0;
   sh.effects.exposure = rng.uniform(0.8, 1.2);  // the paper's frames differ in exposure (§5)
+  if (o.exposure_per_frame) {
+    random_engine ex(detail::mix_seed(seed, index, 44));
+    sh.effects.exposure = ex.uniform(0.75, 1.25);
+  }
+  return sh;
+}
+
+/// hallway_sweep with the default options (a recessed coloured door, markers, one exposure per
+/// sweep, travelling towards +u).
+inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
+  return hallway_sweep(seed, index, hallway_sweep_options{});
+}
+
+/// The options of sweep number `sweep` of the `hallway_cases` set: the case cycles with the sweep
+/// (recessed door, same-colour recess, flush poster), markers are off for (sweep / 3) odd, the
+/// exposure changes every frame for (sweep / 6) odd and the camera travels right to left for
+/// (sweep / 12) odd, so 24 consecutive sweeps hold every combination once.
+inline hallway_sweep_options hallway_cases_options(std::size_t sweep) {
+  hallway_sweep_options o;
+  o.wall_case = static_cast<hallway_case>(sweep % 3);
+  o.markers = (sweep / 3) % 2 == 0;
+  o.exposure_per_frame = (sweep / 6) % 2 == 1;
+  o.right_to_left = (sweep / 12) % 2 == 1;
+  return o;
+}
+
+/// hallway_sweep over all its variations (hallway_cases_options); index = sweep * 12 + frame.
+inline shot hallway_cases(std::uint64_t seed, std::size_t index) {
+  shot sh = hallway_sweep(seed, index, hallway_cases_options(index / hallway_sweep_frames));
+  sh.preset = "hallway_cases";
   return sh;
 }
 
