@@ -647,7 +647,8 @@ struct hallway_sweep_options {
   hallway_case wall_case = hallway_case::recessed_door;  ///< what stands in the middle of the sweep
   bool markers = true;                                   ///< the square stitching markers of §4.1
   bool exposure_per_frame = false;  ///< a new exposure for every frame (else one per sweep)
-  bool right_to_left = false;       ///< the camera travels towards -u (the image moves right)
+  bool reverse = false;  ///< the camera travels the other way (hallway_sweep's own sweeps show
+                         ///< the wall further to the left in every next frame)
 };
 
 /// hallway-doorway-depth-colour §4: the camera faces a hallway wall perpendicularly at 0.68 m
@@ -717,7 +718,7 @@ inline shot hallway_sweep(std::uint64_t seed, std::size_t index, const hallway_s
   add_light_tubes(s, vec3d(0.5, -0.5 * W, H), vec3d(L - 0.5, -0.5 * W, H), 4, 0.9, 2.5);
   sh.camera = pinhole_camerad::from_hfov(640, 480, deg2rad(60.0));
   const double step = 0.3, height = rng.uniform(0.75, 1.0);
-  const double kk = o.right_to_left ? double(hallway_sweep_frames - 1 - k) : double(k);
+  const double kk = o.reverse ? double(hallway_sweep_frames - 1 - k) : double(k);
   const double u = door.u - 0.5 * step * double(hallway_sweep_frames - 1) + step * kk;
   const vec3d eye = w.at(u, 0.68, height);
   sh.T_world_camera = camera_pose(eye, std::atan2(-w.n.y(), -w.n.x()), 0.0);
@@ -733,21 +734,21 @@ inline shot hallway_sweep(std::uint64_t seed, std::size_t index, const hallway_s
 }
 
 /// hallway_sweep with the default options (a recessed coloured door, markers, one exposure per
-/// sweep, travelling towards +u).
+/// sweep).
 inline shot hallway_sweep(std::uint64_t seed, std::size_t index) {
   return hallway_sweep(seed, index, hallway_sweep_options{});
 }
 
 /// The options of sweep number `sweep` of the `hallway_cases` set: the case cycles with the sweep
 /// (recessed door, same-colour recess, flush poster), markers are off for (sweep / 3) odd, the
-/// exposure changes every frame for (sweep / 6) odd and the camera travels right to left for
+/// exposure changes every frame for (sweep / 6) odd and the camera travels the other way for
 /// (sweep / 12) odd, so 24 consecutive sweeps hold every combination once.
 inline hallway_sweep_options hallway_cases_options(std::size_t sweep) {
   hallway_sweep_options o;
   o.wall_case = static_cast<hallway_case>(sweep % 3);
   o.markers = (sweep / 3) % 2 == 0;
   o.exposure_per_frame = (sweep / 6) % 2 == 1;
-  o.right_to_left = (sweep / 12) % 2 == 1;
+  o.reverse = (sweep / 12) % 2 == 1;
   return o;
 }
 

@@ -1,0 +1,444 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `doorgeom detect hallway FRAMES_DIR` and `doorgeom eval hallway DATASET_DIR`: the hallway
+// doorway detector (hallway-doorway-depth-colour, detect/hallway_doorway_detector.hpp) on a sweep
+// of colour + depth frames.
+//
+// detect: FRAMES_DIR holds NNNNNN_rgb.png and NNNNNN_depth.(pfm|png) pairs, taken in name order
+// (doorgeom-synth writes them; a .pfm is preferred to a .png of the same frame). The depth may be
+// smaller than the colour images; it is scaled to them (§4.2.1.1) or, with --calibration FILE (a
+// JSON object with "camera", "depth_camera" and "T_camera_depth" as in a doorgeom-synth truth
+// file), reprojected. --json OUT writes {"offsets_px", "offsets_y_px", "scores", "direction",
+// "panorama": {"width", "height"}, "wall_depth_m", "doorways": [{"x0_px", "x1_px", "x0_m",
+// "x1_m", "depth_offset_m", "delta_e"}], "rejected": [...]}; --panorama OUT.png the colour
+// panorama.
+//
+// eval: on a doorgeom-synth hallway_sweep or hallway_cases set, sweep by sweep (12 frames each,
+// the truth's "sequence"), the registration error against the truth offsets (the x shift of the
+// same ground-truth outline between consecutive frames) and the doorways at interval IoU >= 0.5,
+// by case (synth/presets.hpp hallway_cases_options).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <dirent.h>
+
+#include <nlohmann/json.hpp>
+
+#include <doorgeom/detect/hallway_doorway_detector.hpp>
+#include <doorgeom/synth/presets.hpp>
+
+#include "cli.hpp"
+#include "depth_io.hpp"
+#include "image_io.hpp"
+#include "output_file.hpp"
+
+namespace doorgeom::tool {
+namespace {
+
+using njson = nlohmann::json;
+
+struct loaded_frame {
+  std::string name;
+  std::vector<std::uint8_t> rgb;
+  int width = 0, height = 0;
+  image<float> depth;
+};
+
+njson read_json_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw usage_error{path + ": cannot read"};
+  try {
+    return njson::parse(f);
+  } catch (const std::exception& e) {
+    throw usage_error{path + ": " + e.what()};
+  }
+}
+
+std::vector<std::string> list_dir(const std::string& dir) {
+  std::vector<std::string> names;
+  DIR* d = opendir(dir.c_str());
+  if (!d) throw usage_error{dir + ": cannot open the directory"};
+  while (dirent* e = readdir(d)) names.emplace_back(e->d_name);
+  closedir(d);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool ends_with(const std::string& s, const std::string& t) {
+  return s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0;
+}
+
+/// The frame prefixes of FRAMES_DIR with their depth files (file comment).
+std::vector<std::pair<std::string, std::string>> frame_files(const std::string& dir) {
+  const std::vector<std::string> names = list_dir(dir);
+  std::map<std::string, int> rgb;
+  std::map<std::string, std::string> depth;
+  for (const std::string& n : names) {
+    if (ends_with(n, "_rgb.png")) rgb[n.substr(0, n.size() - 8)] = 1;
+    if (ends_with(n, "_depth.pfm")) depth[n.substr(0, n.size() - 10)] = n;
+    if (ends_with(n, "_depth.png") && !depth.count(n.substr(0, n.size() - 10)))
+      depth[n.substr(0, n.size() - 10)] = n;
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [p, one] : rgb) {
+    (void)one;
+    if (!depth.count(p))
+      throw usage_error{dir + ": unpaired frames: " + p + "_rgb.png has no depth"};
+    out.emplace_back(p, dir + "/" + depth[p]);
+  }
+  for (const auto& [p, f] : depth)
+    if (!rgb.count(p)) throw usage_error{dir + ": unpaired frames: " + f + " has no colour image"};
+  if (out.empty()) throw usage_error{dir + ": no frames (NNNNNN_rgb.png + NNNNNN_depth.pfm|png)"};
+  return out;
+}
+
+loaded_frame load_frame(const std::string& dir, const std::string& prefix,
+                        const std::string& depth_path) {
+  loaded_frame f;
+  f.name = prefix;
+  loaded_image im;
+  std::string err;
+  if (!read_image(dir + "/" + prefix + "_rgb.png", im, err)) throw usage_error{err};
+  f.rgb = to_rgb8(im);
+  f.width = im.width;
+  f.height = im.height;
+  if (!read_depth(depth_path, f.depth, err)) throw usage_error{err};
+  return f;
+}
+
+std::optional<depth_calibration> read_calibration(const njson& j, pinhole_camerad& colour) {
+  auto cam = [](const njson& c) {
+    pinhole_camerad k;
+    k.width = c.at("width").get<int>();
+    k.height = c.at("height").get<int>();
+    k.fx = c.at("fx").get<double>();
+    k.fy = c.at("fy").get<double>();
+    k.cx = c.at("cx").get<double>();
+    k.cy = c.at("cy").get<double>();
+    return k;
+  };
+  try {
+    colour = cam(j.at("camera"));
+    depth_calibration c;
+    c.depth_camera = cam(j.at("depth_camera"));
+    const njson& T = j.at("T_camera_depth");
+    if (!T.is_array() || T.size() != 16) throw usage_error{"T_camera_depth must be 16 numbers"};
+    Eigen::Matrix4d m;
+    for (int i = 0; i < 16; ++i) m(i / 4, i % 4) = T[static_cast<std::size_t>(i)].get<double>();
+    c.T_camera_depth.matrix() = m;
+    return c;
+  } catch (const njson::exception& e) {
+    throw usage_error{std::string("calibration: ") + e.what()};
+  }
+}
+
+hallway_doorway_params preset_params(const std::string& preset) {
+  if (preset == "paper") return hallway_doorway_params::paper();
+  if (preset == "improved") return hallway_doorway_params{};
+  throw usage_error{"--preset must be paper or improved"};
+}
+
+hallway_sweep make_sweep(const std::vector<loaded_frame>& frames) {
+  hallway_sweep s;
+  for (const loaded_frame& f : frames) {
+    hallway_frame h;
+    h.colour = rgb8_view(f.rgb.data(), f.width, f.height, 3);
+    h.depth = f.depth.view();
+    s.frames.push_back(h);
+  }
+  // without a calibration: a 60-degree colour camera (metres along the wall only)
+  if (!frames.empty())
+    s.colour_camera =
+        pinhole_camerad::from_hfov(frames[0].width, frames[0].height, 1.0471975511965976);
+  return s;
+}
+
+njson result_json(const hallway_doorway_result& r) {
+  njson j;
+  j["offsets_px"] = r.offsets_px;
+  j["offsets_y_px"] = r.offsets_y_px;
+  njson scores = njson::array();
+  for (double s : r.scores) scores.push_back(std::isfinite(s) ? njson(s) : njson(nullptr));
+  j["scores"] = scores;
+  j["direction"] =
+      r.direction == 0 ? "none" : (r.direction > 0 ? "left_to_right" : "right_to_left");
+  j["panorama"] = {{"width", r.width}, {"height", r.height}};
+  j["wall_depth_m"] = r.wall_depth_m;
+  j["doorways"] = njson::array();
+  for (const hallway_doorway& d : r.doorways)
+    j["doorways"].push_back({{"x0_px", d.x0_px},
+                             {"x1_px", d.x1_px},
+                             {"x0_m", d.x0_m},
+                             {"x1_m", d.x1_m},
+                             {"depth_offset_m", d.depth_offset_m},
+                             {"delta_e", d.delta_e}});
+  j["rejected"] = njson::array();
+  for (const hallway_rejection& d : r.rejected)
+    j["rejected"].push_back({{"x0_px", d.x0_px},
+                             {"x1_px", d.x1_px},
+                             {"depth_offset_m", d.depth_offset_m},
+                             {"delta_e", d.delta_e},
+                             {"reason", d.reason}});
+  return j;
+}
+
+int run_detect(const std::vector<std::string>& args) {
+  CLI::App app{
+      "Doorways in a hallway sweep of colour + depth frames (hallway-doorway-depth-colour)",
+      "doorgeom detect hallway"};
+  init_app(app);
+  std::string dir, json_path, panorama_path, calibration_path, preset = "improved";
+  app.add_option("FRAMES_DIR", dir, "directory of NNNNNN_rgb.png + NNNNNN_depth.(pfm|png)")
+      ->required();
+  app.add_option("--json", json_path, "write the result as JSON here");
+  app.add_option("--panorama", panorama_path, "write the colour panorama (PNG) here");
+  app.add_option(
+      "--calibration", calibration_path,
+      "JSON with camera, depth_camera, T_camera_depth (e.g. a doorgeom-synth truth file)");
+  app.add_option("--preset", preset, "paper | improved");
+  if (!parse_args(app, args)) return 0;
+  hallway_doorway_params p = preset_params(preset);
+  std::vector<loaded_frame> frames;
+  for (const auto& [prefix, depth] : frame_files(dir))
+    frames.push_back(load_frame(dir, prefix, depth));
+  hallway_sweep sweep = make_sweep(frames);
+  if (!calibration_path.empty())
+    sweep.calibration = read_calibration(read_json_file(calibration_path), sweep.colour_camera);
+  const hallway_doorway_result r = detect_hallway_doorways(sweep, p);
+  std::optional<output_file> json_out, png_out;
+  if (!json_path.empty()) {
+    json_out.emplace(json_path);
+    json_out->write(result_json(r).dump(2) + "\n");
+  }
+  if (!panorama_path.empty()) {
+    png_out.emplace(panorama_path);
+    if (r.width == 0 ||
+        !write_png_rgb8(png_out->temp_path(), r.width, r.height, r.panorama_rgb.data()))
+      throw usage_error{"cannot write " + panorama_path};
+  }
+  if (json_out) json_out->commit();
+  if (png_out) png_out->commit();
+  std::printf("%zu frames, %s, panorama %dx%d, %zu doorway(s)\n", frames.size(),
+              r.direction > 0 ? "left to right" : (r.direction < 0 ? "right to left" : "one frame"),
+              r.width, r.height, r.doorways.size());
+  for (const hallway_doorway& d : r.doorways)
+    std::printf("  doorway columns [%d, %d) = [%.3f, %.3f] m, %.3f m deep, delta-E %.1f\n", d.x0_px,
+                d.x1_px, d.x0_m, d.x1_m, d.depth_offset_m, d.delta_e);
+  return 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// eval
+
+struct case_tally {
+  int sweeps = 0, truth = 0, tp = 0, fp = 0, sweeps_with_detection = 0;
+};
+
+double interval_iou(double a0, double a1, double b0, double b1) {
+  const double inter = std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+  const double uni = std::max(a1, b1) - std::min(a0, b0);
+  return uni > 0 ? inter / uni : 0.0;
+}
+
+/// x extent of a polygon [[x, y], ...] of a truth file.
+bool x_extent(const njson& poly, double& x0, double& x1) {
+  if (!poly.is_array() || poly.empty()) return false;
+  x0 = 1e300;
+  x1 = -1e300;
+  for (const njson& q : poly) {
+    x0 = std::min(x0, q.at(0).get<double>());
+    x1 = std::max(x1, q.at(0).get<double>());
+  }
+  return true;
+}
+
+/// The outline (door: doorway_px; else a distractor) of `instance` in a truth file.
+bool outline_of(const njson& truth, int instance, double& x0, double& x1) {
+  for (const njson& d : truth.at("doors"))
+    if (d.at("instance").get<int>() == instance) return x_extent(d.at("doorway_px"), x0, x1);
+  for (const njson& d : truth.at("distractors"))
+    if (d.at("instance").get<int>() == instance) return x_extent(d.at("outline_px"), x0, x1);
+  return false;
+}
+
+int run_eval(const std::vector<std::string>& args) {
+  CLI::App app{"Score the hallway doorway detector on a doorgeom-synth hallway set",
+               "doorgeom eval hallway"};
+  init_app(app);
+  std::string dir, preset = "improved", json_path;
+  app.add_option("DATASET_DIR", dir, "a doorgeom-synth hallway_sweep or hallway_cases dataset")
+      ->required();
+  app.add_option("--preset", preset, "paper | improved");
+  app.add_option("--json", json_path, "write per-sweep figures as JSON here");
+  if (!parse_args(app, args)) return 0;
+  const hallway_doorway_params p = preset_params(preset);
+  const njson index = read_json_file(dir + "/dataset.json");
+  if (!index.is_object() || index.value("schema", "") != "doorgeom-synth-dataset/1")
+    throw usage_error{dir + ": not a doorgeom-synth dataset (dataset.json)"};
+  const std::string set = index.value("preset", "");
+  if (set != "hallway_sweep" && set != "hallway_cases")
+    throw usage_error{dir + ": preset must be hallway_sweep or hallway_cases, not " + set};
+  std::map<int, std::vector<std::string>> sweeps;
+  for (const njson& f : index.at("frames")) {
+    const std::string name = f.get<std::string>();
+    const njson t = read_json_file(dir + "/" + name + "_truth.json");
+    sweeps[t.at("sequence").get<int>()].push_back(name);
+  }
+  const char* case_names[3] = {"recessed, coloured", "recessed, same colour", "flush poster"};
+  case_tally cases[3];
+  std::vector<double> errors;
+  int within2_markers[2] = {0, 0}, pairs_markers[2] = {0, 0}, within2_exposure[2] = {0, 0},
+      pairs_exposure[2] = {0, 0};
+  njson per_sweep = njson::array();
+  double total_ms = 0;
+  for (const auto& [seq, names] : sweeps) {
+    const synth::presets::hallway_sweep_options o =
+        set == "hallway_cases"
+            ? synth::presets::hallway_cases_options(static_cast<std::size_t>(seq))
+            : synth::presets::hallway_sweep_options{};
+    std::vector<loaded_frame> frames;
+    std::vector<njson> truth;
+    for (const std::string& n : names) {
+      const std::string depth = dir + "/" + n + "_depth.pfm";
+      frames.push_back(
+          load_frame(dir, n, std::ifstream(depth).good() ? depth : dir + "/" + n + "_depth.png"));
+      truth.push_back(read_json_file(dir + "/" + n + "_truth.json"));
+    }
+    hallway_sweep sweep = make_sweep(frames);
+    sweep.calibration = read_calibration(truth[0], sweep.colour_camera);
+    const auto t0 = std::chrono::steady_clock::now();
+    const hallway_doorway_result r = detect_hallway_doorways(sweep, p);
+    total_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    // truth offsets: the x shift of the same outline between consecutive frames
+    std::vector<double> true_dx;
+    int target = -1;  // the door (or, without one, the widest poster)
+    {
+      const njson& doors = truth[0].at("doors");
+      if (!doors.empty()) target = doors[0].at("instance").get<int>();
+      double widest = 0;
+      if (target < 0)
+        for (const njson& d : truth[0].at("distractors")) {
+          double a, b;
+          if (x_extent(d.at("outline_px"), a, b) && b - a > widest) {
+            widest = b - a;
+            target = d.at("instance").get<int>();
+          }
+        }
+    }
+    for (std::size_t k = 0; k + 1 < truth.size(); ++k) {
+      double a0, a1, b0, b1;
+      if (!outline_of(truth[k], target, a0, a1) || !outline_of(truth[k + 1], target, b0, b1))
+        throw usage_error{"truth of sweep " + std::to_string(seq) + ": no common outline"};
+      true_dx.push_back(a0 - b0);
+    }
+    // truth placement and the target's interval in panorama columns
+    std::vector<double> X(truth.size(), 0.0);
+    for (std::size_t k = 1; k < truth.size(); ++k) X[k] = X[k - 1] + true_dx[k - 1];
+    const double xmin = *std::min_element(X.begin(), X.end());
+    double best_c = 1e300, t0x = 0, t1x = 0;
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      double a, b;
+      if (!outline_of(truth[k], target, a, b)) continue;
+      const double c = std::fabs(0.5 * (a + b) - 0.5 * frames[k].width);
+      if (c < best_c) {
+        best_c = c;
+        t0x = a + std::round(X[k] - xmin);
+        t1x = b + std::round(X[k] - xmin);
+      }
+    }
+    int within = 0;
+    njson errs = njson::array();
+    for (std::size_t k = 0; k < true_dx.size(); ++k) {
+      const double e = k < r.offsets_px.size() ? std::fabs(r.offsets_px[k] - true_dx[k]) : 1e9;
+      errors.push_back(e);
+      errs.push_back(e);
+      const bool ok = e <= 2.0;
+      within += ok;
+      within2_markers[o.markers ? 0 : 1] += ok;
+      ++pairs_markers[o.markers ? 0 : 1];
+      within2_exposure[o.exposure_per_frame ? 1 : 0] += ok;
+      ++pairs_exposure[o.exposure_per_frame ? 1 : 0];
+    }
+    const int c = static_cast<int>(o.wall_case);
+    case_tally& ct = cases[c];
+    ++ct.sweeps;
+    const bool has_door = o.wall_case != synth::presets::hallway_case::flush_poster;
+    ct.truth += has_door;
+    int matched = 0;
+    for (const hallway_doorway& d : r.doorways) {
+      const bool m = matched == 0 && interval_iou(d.x0_px, d.x1_px, t0x, t1x) >= 0.5;
+      if (m)
+        ++matched;
+      else
+        ++ct.fp;
+    }
+    ct.tp += has_door ? matched : 0;
+    if (!has_door) ct.fp += matched;
+    ct.sweeps_with_detection += !r.doorways.empty();
+    per_sweep.push_back({{"sequence", seq},
+                         {"case", case_names[c]},
+                         {"markers", o.markers},
+                         {"exposure_per_frame", o.exposure_per_frame},
+                         {"reverse", o.reverse},
+                         {"offset_errors_px", errs},
+                         {"truth_interval_px", {t0x, t1x}},
+                         {"result", result_json(r)}});
+  }
+  double mean = 0;
+  int within = 0;
+  for (double e : errors) {
+    mean += e;
+    within += e <= 2.0;
+  }
+  const double n = std::max<double>(1, errors.size());
+  std::printf("%s, %zu sweeps, preset %s, %.1f ms per sweep\n", set.c_str(), sweeps.size(),
+              preset.c_str(), total_ms / std::max<std::size_t>(1, sweeps.size()));
+  std::printf("registration: %zu pairs, mean error %.2f px, within 2 px %.1f %%\n", errors.size(),
+              mean / n, 100.0 * within / n);
+  auto share = [](int a, int b) { return b > 0 ? 100.0 * a / b : 0.0; };
+  std::printf("  markers: %.1f %% of %d pairs; no markers: %.1f %% of %d\n",
+              share(within2_markers[0], pairs_markers[0]), pairs_markers[0],
+              share(within2_markers[1], pairs_markers[1]), pairs_markers[1]);
+  std::printf("  one exposure per sweep: %.1f %% of %d pairs; exposure per frame: %.1f %% of %d\n",
+              share(within2_exposure[0], pairs_exposure[0]), pairs_exposure[0],
+              share(within2_exposure[1], pairs_exposure[1]), pairs_exposure[1]);
+  std::printf("%-24s %6s %6s %4s %4s %9s %7s %s\n", "case", "sweeps", "doors", "tp", "fp",
+              "precision", "recall", "sweeps with a detection");
+  for (int c = 0; c < 3; ++c) {
+    const case_tally& t = cases[c];
+    if (t.sweeps == 0) continue;
+    const double prec = t.tp + t.fp > 0 ? static_cast<double>(t.tp) / (t.tp + t.fp) : 1.0;
+    const double rec = t.truth > 0 ? static_cast<double>(t.tp) / t.truth : 0.0;
+    std::printf("%-24s %6d %6d %4d %4d %9.3f %7.3f %d\n", case_names[c], t.sweeps, t.truth, t.tp,
+                t.fp, prec, rec, t.sweeps_with_detection);
+  }
+  if (!json_path.empty()) {
+    njson j{{"preset", preset},
+            {"dataset", set},
+            {"mean_offset_error_px", mean / n},
+            {"share_within_2px", within / n},
+            {"sweeps", per_sweep}};
+    write_file_atomically(json_path, j.dump(1) + "\n");
+  }
+  return 0;
+}
+
+const register_command reg_detect{
+    {"detect hallway",
+     "FRAMES_DIR [--json OUT] [--panorama OUT.png] [--calibration FILE] "
+     "[--preset paper|improved]",
+     "doorways in a colour + depth hallway sweep (hallway paper)", run_detect}};
+const register_command reg_eval{
+    {"eval hallway", "DATASET_DIR [--preset paper|improved] [--json OUT]",
+     "score the hallway doorway detector on a doorgeom-synth set", run_eval}};
+
+}  // namespace
+}  // namespace doorgeom::tool
