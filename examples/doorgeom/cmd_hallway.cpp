@@ -167,6 +167,8 @@ njson result_json(const hallway_doorway_result& r) {
   njson scores = njson::array();
   for (double s : r.scores) scores.push_back(std::isfinite(s) ? njson(s) : njson(nullptr));
   j["scores"] = scores;
+  j["peak_widths_px"] = r.peak_widths_px;
+  j["ambiguous"] = r.ambiguous;
   j["direction"] =
       r.direction == 0 ? "none" : (r.direction > 0 ? "left_to_right" : "right_to_left");
   j["panorama"] = {{"width", r.width}, {"height", r.height}};
@@ -273,12 +275,23 @@ int run_eval(const std::vector<std::string>& args) {
                "doorgeom eval hallway"};
   init_app(app);
   std::string dir, preset = "improved", json_path;
+  int max_peak_width = -1, strip_width = -1;
+  double ambiguity_drop = -1;
+  app.add_option("--max-peak-width", max_peak_width,
+                 "override registration.max_peak_width_px (-1: the preset's)");
+  app.add_option("--strip-width", strip_width,
+                 "override registration.strip_width_px (-1: the preset's)");
+  app.add_option("--ambiguity-drop", ambiguity_drop,
+                 "override registration.ambiguity_drop (-1: the preset's)");
   app.add_option("DATASET_DIR", dir, "a doorgeom-synth hallway_sweep or hallway_cases dataset")
       ->required();
   app.add_option("--preset", preset, "paper | improved");
   app.add_option("--json", json_path, "write per-sweep figures as JSON here");
   if (!parse_args(app, args)) return 0;
-  const hallway_doorway_params p = preset_params(preset);
+  hallway_doorway_params p = preset_params(preset);
+  if (max_peak_width >= 0) p.registration.max_peak_width_px = max_peak_width;
+  if (strip_width >= 0) p.registration.strip_width_px = strip_width;
+  if (ambiguity_drop >= 0) p.registration.ambiguity_drop = ambiguity_drop;
   const njson index = read_json_file(dir + "/dataset.json");
   if (!index.is_object() || index.value("schema", "") != "doorgeom-synth-dataset/1")
     throw usage_error{dir + ": not a doorgeom-synth dataset (dataset.json)"};

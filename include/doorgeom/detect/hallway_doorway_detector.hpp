@@ -88,6 +88,24 @@ inline double reference_depth(hallway_doorway_workspace& ws) {
   return ws.scratch[ws.scratch.size() / 2];
 }
 
+/// Ambiguous pairs take the median of the unambiguous offsets (registration.hpp); none when all
+/// are ambiguous.
+inline void replace_ambiguous(hallway_doorway_workspace& ws, hallway_doorway_result& out) {
+  for (int axis = 0; axis < 2; ++axis) {
+    std::vector<double>& off = axis == 0 ? out.offsets_px : out.offsets_y_px;
+    ws.scratch.clear();
+    for (std::size_t k = 0; k < off.size(); ++k)
+      if (!out.ambiguous[k]) ws.scratch.push_back(static_cast<float>(off[k]));
+    if (ws.scratch.empty()) return;
+    std::nth_element(ws.scratch.begin(),
+                     ws.scratch.begin() + static_cast<long>(ws.scratch.size() / 2),
+                     ws.scratch.end());
+    const double med = ws.scratch[ws.scratch.size() / 2];
+    for (std::size_t k = 0; k < off.size(); ++k)
+      if (out.ambiguous[k]) off[k] = med;
+  }
+}
+
 /// Step 2 (§4.3-4.6) for every consecutive pair.
 inline void register_frames(const hallway_sweep& s, const hallway_doorway_params& p,
                             hallway_doorway_workspace& ws, hallway_doorway_result& out) {
@@ -103,10 +121,14 @@ inline void register_frames(const hallway_sweep& s, const hallway_doorway_params
     out.offsets_px.push_back(r.found ? r.dx * scale : 0.0);
     out.offsets_y_px.push_back(r.found ? r.dy * scale : 0.0);
     out.scores.push_back(r.found ? r.score : std::numeric_limits<double>::quiet_NaN());
+    out.peak_widths_px.push_back(r.peak_width_px);
+    out.ambiguous.push_back(!r.found || (p.registration.max_peak_width_px > 0 &&
+                                         r.peak_width_px > p.registration.max_peak_width_px));
     const double g = p.registration.compensate_exposure && r.found ? r.gain : 1.0;
     out.gains[k + 1] = out.gains[k] * std::clamp(g, 0.25, 4.0);
   }
   out.direction = dir;
+  if (p.registration.max_peak_width_px > 0) replace_ambiguous(ws, out);
 }
 
 }  // namespace hallway

@@ -34,10 +34,12 @@ struct hallway_registration_params {
   int margin_px = 8;             ///< the strip keeps this far from the frame's edge, px
   int window_search_px = 160;    ///< the strip may move this far inwards to more texture (paper: 0)
   double depth_spread_m = 0.01;  ///< strips of less depth spread are preferred as templates, m
-  bool depth_scaled = true;      ///< offsets rescaled to the wall's depth (paper: false)
-  int max_dy_px = 8;             ///< vertical search, +- px
-  int min_shift_px = 16;         ///< smallest |dx| searched, px
-  int marker_margin_px = 24;     ///< a marker's template window grows by this, px (§4.5)
+  double ambiguity_drop = 0.001;  ///< score drop that bounds a peak's width
+  int max_peak_width_px = 72;     ///< wider peaks are ambiguous; 0: never (paper: 0)
+  bool depth_scaled = true;       ///< offsets rescaled to the wall's depth (paper: false)
+  int max_dy_px = 8;              ///< vertical search, +- px
+  int min_shift_px = 16;          ///< smallest |dx| searched, px
+  int marker_margin_px = 24;      ///< a marker's template window grows by this, px (§4.5)
   int pyramid_factor = 4;  ///< coarse search on images reduced by this, then refined (paper: 1)
   bool subpixel = true;    ///< sub-pixel parabola (paper: false, §4.3.1)
   double depth_agreement = 0.4;    ///< relative depth difference counted as agreeing (§5.5: 40 %)
@@ -53,6 +55,10 @@ struct hallway_registration_params {
                    "hallway_registration_params.window_search_px must be in [0, 4096]");
     DOORGEOM_CHECK(std::isfinite(depth_spread_m) && depth_spread_m >= 0,
                    "hallway_registration_params.depth_spread_m must be finite and >= 0");
+    DOORGEOM_CHECK(std::isfinite(ambiguity_drop) && ambiguity_drop > 0 && ambiguity_drop < 2,
+                   "hallway_registration_params.ambiguity_drop must be in (0, 2)");
+    DOORGEOM_CHECK(max_peak_width_px >= 0,
+                   "hallway_registration_params.max_peak_width_px must be >= 0");
     DOORGEOM_CHECK(max_dy_px >= 0 && max_dy_px <= 256,
                    "hallway_registration_params.max_dy_px must be in [0, 256]");
     DOORGEOM_CHECK(min_shift_px >= 0 && min_shift_px <= 4096,
@@ -130,6 +136,7 @@ struct hallway_doorway_params {
     p.registration.pyramid_factor = 1;
     p.registration.window_search_px = 0;
     p.registration.depth_scaled = false;
+    p.registration.max_peak_width_px = 0;
     p.registration.subpixel = false;
     p.registration.compensate_exposure = false;
     p.lines = line_model_params::paper();

@@ -28,8 +28,14 @@
 /// - Parallax (doorgeom's extension): a window on a recessed door leaf moves less than the wall
 ///   (shift = f T / z). Strips of one depth (standard deviation <= `depth_spread_m`) are preferred
 ///   as templates, and with `depth_scaled` the offset is rescaled to the sweep's reference depth
-///   (the median of all registered depth: the wall), dx_wall = dx z_template / z_ref, so that the
-///   panorama is stitched on the wall plane. The report stitches pixel offsets as found.
+///   (the median of all registered depth: the wall), dx_wall = dx z_template / z_ref, z_template
+///   the template's depth weighted by its horizontal grey gradient (what NCC locks onto), so that
+///   the panorama is stitched on the wall plane. The report stitches pixel offsets as found.
+/// - Ambiguity (doorgeom's extension): on a wall without texture (a uniform door leaf or poster
+///   filling the strip) NCC has a broad ridge rather than a peak. A pair whose peak is wider than
+///   `max_peak_width_px` (positions along x within `ambiguity_drop` of the best score, counted on
+///   the level searched first) is ambiguous; its offset becomes the median of the sweep's
+///   unambiguous offsets (a steady robot). The report takes every peak as found.
 /// - Exposure (doorgeom's extension): the gain of frame k+1 relative to frame k is the ratio of
 ///   the template's mean grey to its match's; gains multiply along the sweep.
 #include <algorithm>
@@ -54,6 +60,7 @@ struct pair_registration {
   pixel_box match;  ///< its match in frame k+1 (integer peak)
   double gain = 1;  ///< mean grey of the template / of the match
   double depth_m = std::numeric_limits<double>::quiet_NaN();  ///< mean depth of the template
+  double peak_width_px = 0;  ///< positions along x within ambiguity_drop of the peak, px
 };
 
 /// Box-average reduction of `src` by `f` into `dst`.
@@ -80,6 +87,35 @@ inline void copy_box(const image<float>& src, const pixel_box& b, image<float>& 
     std::copy(src.data() + static_cast<std::size_t>(y) * src.width() + b.x0,
               src.data() + static_cast<std::size_t>(y) * src.width() + b.x1,
               dst.data() + static_cast<std::size_t>(y - b.y0) * dst.width());
+}
+
+/// Contiguous positions along the peak's row whose score is within `drop` of the peak.
+inline int peak_width(const ncc_result& m, double drop) {
+  const int y = m.y - m.origin_y, x = m.x - m.origin_x;
+  const float lim = static_cast<float>(m.score - drop);
+  int n = 1;
+  for (int i = x - 1; i >= 0 && m.scores(i, y) >= lim; --i) ++n;
+  for (int i = x + 1; i < m.scores.width() && m.scores(i, y) >= lim; ++i) ++n;
+  return n;
+}
+
+/// Mean valid depth inside `b` weighted by the horizontal grey gradient |g(x + 1) - g(x)|: the
+/// depth of what NCC locks onto.
+inline double texture_weighted_depth(const image<float>& g, const image<float>& d,
+                                     const pixel_box& b) {
+  double s = 0, sw = 0;
+  for (int y = b.y0; y < b.y1; y += 2) {
+    const float* gr = g.data() + static_cast<std::size_t>(y) * g.width();
+    const float* dr = d.data() + static_cast<std::size_t>(y) * d.width();
+    for (int x = b.x0; x + 1 < b.x1; ++x) {
+      const float z = dr[x];
+      if (!(std::isfinite(z) && z > 0)) continue;
+      const double wgt = std::fabs(gr[x + 1] - gr[x]) + 1e-3;
+      s += wgt * z;
+      sw += wgt;
+    }
+  }
+  return sw > 0 ? s / sw : std::numeric_limits<double>::quiet_NaN();
 }
 
 /// Standard deviation of the valid depth inside `b` (every 4th pixel); 0 when none is valid.
@@ -226,9 +262,10 @@ inline pair_registration register_direction(std::size_t a, std::size_t b, int di
     cp.max_x = std::max(cp.min_x, xhi / f);
     cp.min_y = (ylo + f - 1) / f;
     cp.max_y = std::max(cp.min_y, yhi / f);
-    ncc_match(ws.coarse[b].view(), ws.templ.view(), cp, ws.ncc, ws.match);
-    if (!ws.match.found) return r;
-    const int gx = ws.match.x * f + (t.x0 - tc.x0 * f), gy = ws.match.y * f + (t.y0 - tc.y0 * f);
+    ncc_match(ws.coarse[b].view(), ws.templ.view(), cp, ws.ncc, ws.match2);
+    if (!ws.match2.found) return r;
+    r.peak_width_px = f * detail::peak_width(ws.match2, p.ambiguity_drop);
+    const int gx = ws.match2.x * f + (t.x0 - tc.x0 * f), gy = ws.match2.y * f + (t.y0 - tc.y0 * f);
     fx_lo = std::max(xlo, gx - f - 1);
     fx_hi = std::min(xhi, gx + f + 1);
     fy_lo = std::max(ylo, gy - f - 1);
@@ -242,13 +279,15 @@ inline pair_registration register_direction(std::size_t a, std::size_t b, int di
   np.max_y = fy_hi;
   ncc_match(gb.view(), ws.templ.view(), np, ws.ncc, ws.match);
   if (!ws.match.found) return r;
+  if (!(f > 1 && tw / f >= 4 && th / f >= 4))
+    r.peak_width_px = detail::peak_width(ws.match, p.ambiguity_drop);
   r.found = true;
   r.dx = t.x0 - ws.match.sub_x;
   r.dy = t.y0 - ws.match.sub_y;
   r.score = ws.match.score;
   r.match = {ws.match.x, ws.match.y, ws.match.x + tw, ws.match.y + th};
   const double ma = detail::box_mean(ga, t), mb = detail::box_mean(gb, r.match);
-  r.depth_m = detail::box_mean(ws.depth[a], t);
+  r.depth_m = detail::texture_weighted_depth(ga, ws.depth[a], t);
   r.gain = (std::isfinite(ma) && std::isfinite(mb) && mb > 1e-6) ? ma / mb : 1.0;
   return r;
 }

@@ -67,6 +67,8 @@ struct hallway_doorway_result {
                                      ///< shows the wall further to the right)
   std::vector<double> offsets_y_px;  ///< dy per pair (positive: the wall further down)
   std::vector<double> scores;        ///< NCC score per pair (NaN: not registered)
+  std::vector<double> peak_widths_px;      ///< width of each pair's NCC peak, px
+  std::vector<std::uint8_t> ambiguous;     ///< 1: the pair's offset is the sweep's median
   std::vector<int> frame_x, frame_y;       ///< placement of each frame in the panorama, px
   std::vector<double> gains;               ///< exposure gain applied to each frame (1: none)
   int width = 0, height = 0;               ///< panorama size, px
@@ -84,6 +86,8 @@ struct hallway_doorway_result {
     offsets_px.clear();
     offsets_y_px.clear();
     scores.clear();
+    peak_widths_px.clear();
+    ambiguous.clear();
     frame_x.clear();
     frame_y.clear();
     gains.clear();
