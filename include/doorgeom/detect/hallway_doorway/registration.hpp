@@ -28,9 +28,9 @@
 /// - Parallax (doorgeom's extension): a window on a recessed door leaf moves less than the wall
 ///   (shift = f T / z). Strips of one depth (standard deviation <= `depth_spread_m`) are preferred
 ///   as templates, and with `depth_scaled` the offset is rescaled to the sweep's reference depth
-///   (the median of all registered depth: the wall), dx_wall = dx z_template / z_ref, z_template
-///   the template's depth weighted by its horizontal grey gradient (what NCC locks onto), so that
-///   the panorama is stitched on the wall plane. The report stitches pixel offsets as found.
+///   (the median of all registered depth: the wall), dx_wall = dx z_template / z_ref, when the
+///   template is of one depth (spread <= `depth_spread_m`); a template across a depth edge keeps
+///   its pixel offset (its edges, at the opening, lie on the wall plane).
 /// - Ambiguity (doorgeom's extension): on a wall without texture (a uniform door leaf or poster
 ///   filling the strip) NCC has a broad ridge rather than a peak. A pair whose peak is wider than
 ///   `max_peak_width_px` (positions along x within `ambiguity_drop` of the best score, counted on
@@ -59,7 +59,7 @@ struct pair_registration {
   pixel_box templ;  ///< template window in frame k
   pixel_box match;  ///< its match in frame k+1 (integer peak)
   double gain = 1;  ///< mean grey of the template / of the match
-  double depth_m = std::numeric_limits<double>::quiet_NaN();  ///< mean depth of the template
+  double depth_m = std::numeric_limits<double>::quiet_NaN();  ///< template depth (NaN: mixed)
   double peak_width_px = 0;  ///< positions along x within ambiguity_drop of the peak, px
 };
 
@@ -99,27 +99,11 @@ inline int peak_width(const ncc_result& m, double drop) {
   return n;
 }
 
-/// Mean valid depth inside `b` weighted by the horizontal grey gradient |g(x + 1) - g(x)|: the
-/// depth of what NCC locks onto.
-inline double texture_weighted_depth(const image<float>& g, const image<float>& d,
-                                     const pixel_box& b) {
-  double s = 0, sw = 0;
-  for (int y = b.y0; y < b.y1; y += 2) {
-    const float* gr = g.data() + static_cast<std::size_t>(y) * g.width();
-    const float* dr = d.data() + static_cast<std::size_t>(y) * d.width();
-    for (int x = b.x0; x + 1 < b.x1; ++x) {
-      const float z = dr[x];
-      if (!(std::isfinite(z) && z > 0)) continue;
-      const double wgt = std::fabs(gr[x + 1] - gr[x]) + 1e-3;
-      s += wgt * z;
-      sw += wgt;
-    }
-  }
-  return sw > 0 ? s / sw : std::numeric_limits<double>::quiet_NaN();
-}
-
-/// Standard deviation of the valid depth inside `b` (every 4th pixel); 0 when none is valid.
-inline double box_depth_spread(const image<float>& d, const pixel_box& b) {
+/// Standard deviation of the valid depth inside `b` grown by 8 px left and right (every 4th
+/// pixel; the depth's edges may lie a few pixels off the colour's); 0 when none is valid.
+inline double box_depth_spread(const image<float>& d, pixel_box b) {
+  b.x0 = std::max(0, b.x0 - 8);
+  b.x1 = std::min(d.width(), b.x1 + 8);
   double s = 0, s2 = 0;
   std::size_t n = 0;
   for (int y = b.y0; y < b.y1; y += 4)
@@ -287,7 +271,8 @@ inline pair_registration register_direction(std::size_t a, std::size_t b, int di
   r.score = ws.match.score;
   r.match = {ws.match.x, ws.match.y, ws.match.x + tw, ws.match.y + th};
   const double ma = detail::box_mean(ga, t), mb = detail::box_mean(gb, r.match);
-  r.depth_m = detail::texture_weighted_depth(ga, ws.depth[a], t);
+  if (detail::box_depth_spread(ws.depth[a], t) <= p.depth_spread_m)
+    r.depth_m = detail::box_mean(ws.depth[a], t);
   r.gain = (std::isfinite(ma) && std::isfinite(mb) && mb > 1e-6) ? ma / mb : 1.0;
   return r;
 }
