@@ -94,3 +94,45 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines"
                    -DEXPECT_STATUS=2 "-DEXPECT_STDERR=usage: doorgeom eval lines" -P ${expect})
 endif()
+
+# --- detect hallway / eval hallway ---
+if(TARGET doorgeom_synth)
+  # 12 frames of one hallway_cases sweep (a recessed coloured door with markers)
+  set(hallway_ds ${CMAKE_CURRENT_BINARY_DIR}/hallway_sweep_ds)
+  add_test(NAME cli_hallway_dataset
+           COMMAND doorgeom_synth --preset hallway_cases --count 12 --seed 1 --pcd none --out ${hallway_ds})
+  set_tests_properties(cli_hallway_dataset PROPERTIES FIXTURES_SETUP hallway_ds)
+  add_test(NAME cli_detect_hallway
+           COMMAND doorgeom_cli detect hallway ${hallway_ds} --calibration ${hallway_ds}/000000_truth.json
+                   --json ${CMAKE_CURRENT_BINARY_DIR}/hallway.json --panorama ${CMAKE_CURRENT_BINARY_DIR}/hallway.png)
+  set_tests_properties(cli_detect_hallway PROPERTIES FIXTURES_REQUIRED hallway_ds
+                       PASS_REGULAR_EXPRESSION "12 frames, right to left, panorama [0-9]+x[0-9]+, 1 doorway")
+  add_test(NAME cli_detect_hallway_paper
+           COMMAND doorgeom_cli detect hallway ${hallway_ds} --preset paper)
+  set_tests_properties(cli_detect_hallway_paper PROPERTIES FIXTURES_REQUIRED hallway_ds
+                       PASS_REGULAR_EXPRESSION "12 frames")
+  add_test(NAME cli_eval_hallway COMMAND doorgeom_cli eval hallway ${hallway_ds})
+  set_tests_properties(cli_eval_hallway PROPERTIES FIXTURES_REQUIRED hallway_ds
+                       PASS_REGULAR_EXPRESSION "registration: 11 pairs.*recessed, coloured +1 +1 +1 +0")
+  set(expect ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect_exit.cmake)
+  add_test(NAME cli_detect_hallway_no_frames
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;detect;hallway;${CMAKE_CURRENT_SOURCE_DIR}/tests"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=no frames" -P ${expect})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hallway_unpaired)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hallway_unpaired/000000_depth.png "")
+  add_test(NAME cli_detect_hallway_unpaired
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;detect;hallway;${CMAKE_CURRENT_BINARY_DIR}/hallway_unpaired"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=unpaired frames" -P ${expect})
+  add_test(NAME cli_detect_hallway_bad_preset
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;detect;hallway;${hallway_ds};--preset;fast"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=--preset must be paper or improved" -P ${expect})
+  set_tests_properties(cli_detect_hallway_bad_preset PROPERTIES FIXTURES_REQUIRED hallway_ds)
+  add_test(NAME cli_eval_hallway_bad_dir
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;hallway;${CMAKE_CURRENT_BINARY_DIR}/no_such_dataset"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=cannot read" -P ${expect})
+  # the bundled example sweep (examples/data/hallway, see examples/data/README.md)
+  add_test(NAME cli_detect_hallway_bundled
+           COMMAND doorgeom_cli detect hallway ${CMAKE_CURRENT_SOURCE_DIR}/data/hallway
+                   --calibration ${CMAKE_CURRENT_SOURCE_DIR}/data/hallway/calibration.json)
+  set_tests_properties(cli_detect_hallway_bundled PROPERTIES PASS_REGULAR_EXPRESSION "12 frames, .*1 doorway")
+endif()

@@ -23,6 +23,8 @@
 #include "doorgeom/image/gaussian.hpp"
 #include "doorgeom/image/gradient.hpp"
 #include "doorgeom/image/lsd.hpp"
+#include "doorgeom/image/median.hpp"
+#include "doorgeom/image/resize_nearest.hpp"
 
 #include "doorgeom/segments/angle_filter.hpp"
 #include "doorgeom/segments/dbscan.hpp"
@@ -31,6 +33,12 @@
 #include "doorgeom/segments/ransac_line.hpp"
 
 #include "doorgeom/cluster/dbscan.hpp"
+#include "doorgeom/cluster/kmeans.hpp"
+
+#include "doorgeom/profile/colour.hpp"
+#include "doorgeom/profile/depth_profile.hpp"
+#include "doorgeom/profile/line_models.hpp"
+#include "doorgeom/profile/ncc.hpp"
 
 #include "doorgeom/cloud/boundary.hpp"
 #include "doorgeom/cloud/convex_hull.hpp"
@@ -44,6 +52,7 @@
 #include "doorgeom/rating/gaussian_rating.hpp"
 
 #include "doorgeom/detect/door_leaf_detector.hpp"
+#include "doorgeom/detect/hallway_doorway_detector.hpp"
 #include "doorgeom/detect/line_door_detector.hpp"
 
 #include "doorgeom/eval/cluster_metrics.hpp"
