@@ -25,7 +25,8 @@
 ///   (offset (s[-1] - s[+1]) / (2 (s[-1] - 2 s[0] + s[+1])), clamped to +-0.5; none at the
 ///   range's edge or where a neighbour is NaN). The paper works in whole pixels (§4.3.1).
 /// - Sums of the image window come from double-precision integral images; the correlation is
-///   accumulated in float, a row of positions at a time (vectorizes).
+///   accumulated in float, a row of positions at a time when a row has 32 or more positions, one
+///   dot product per position (eight partial sums) otherwise; both vectorize.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -165,13 +166,29 @@ inline void ncc_match(image_view<const float> img, image_view<const float> templ
   for (int py = 0; py < ny; ++py) {
     std::fill(ws.acc.begin(), ws.acc.end(), 0.0f);
     float* acc = ws.acc.data();
-    for (int ty = 0; ty < th; ++ty) {
-      const float* irow = img.row(y0 + py + ty) + x0;
-      const float* trow = ws.templ.data() + static_cast<std::size_t>(ty) * tw;
-      for (int tx = 0; tx < tw; ++tx) {
-        const float t = trow[tx];
-        const float* src = irow + tx;
-        for (int px = 0; px < nx; ++px) acc[px] += t * src[px];
+    if (nx >= 32) {  // many positions: a row of positions at a time (vectorizes over x)
+      for (int ty = 0; ty < th; ++ty) {
+        const float* irow = img.row(y0 + py + ty) + x0;
+        const float* trow = ws.templ.data() + static_cast<std::size_t>(ty) * tw;
+        for (int tx = 0; tx < tw; ++tx) {
+          const float t = trow[tx];
+          const float* src = irow + tx;
+          for (int px = 0; px < nx; ++px) acc[px] += t * src[px];
+        }
+      }
+    } else {  // few positions: one dot product per template row, eight partial sums
+      for (int px = 0; px < nx; ++px) {
+        float part[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+        for (int ty = 0; ty < th; ++ty) {
+          const float* irow = img.row(y0 + py + ty) + x0 + px;
+          const float* trow = ws.templ.data() + static_cast<std::size_t>(ty) * tw;
+          int tx = 0;
+          for (; tx + 8 <= tw; tx += 8)
+            for (int j = 0; j < 8; ++j) part[j] += trow[tx + j] * irow[tx + j];
+          for (; tx < tw; ++tx) part[0] += trow[tx] * irow[tx];
+        }
+        acc[px] = ((part[0] + part[1]) + (part[2] + part[3])) +
+                  ((part[4] + part[5]) + (part[6] + part[7]));
       }
     }
     const double* a = ws.sum.data() + static_cast<std::size_t>(py) * istride;
