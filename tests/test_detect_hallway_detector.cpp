@@ -169,3 +169,37 @@ TEST(DetectHallway, WarmCallAllocatesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DetectHallway,
+     MarkerRegionsChooseTheTemplate) {  // §4.5: the marker nearest the edge of travel
+  const image<float> g(320, 240, 0.0f), d(320, 240, 0.7f);
+  hallway_registration_params p;
+  std::vector<pixel_box> markers{{40, 90, 70, 120}, {170, 100, 200, 130}};
+  const pixel_box right = hallway::template_window(g, 1, d, 320, 240, +1, markers, p);
+  EXPECT_EQ(right.x0, 170 - p.marker_margin_px);
+  EXPECT_EQ(right.x1, 200 + p.marker_margin_px);
+  EXPECT_EQ(right.y0, 100 - p.marker_margin_px);
+  const pixel_box left = hallway::template_window(g, 1, d, 320, 240, -1, markers, p);
+  EXPECT_EQ(left.x0, 40 - p.marker_margin_px);
+  // without markers: the strip at the edge of travel
+  const pixel_box strip = hallway::template_window(g, 1, d, 320, 240, +1, {}, p);
+  EXPECT_EQ(strip.x1, 320 - p.margin_px);
+  EXPECT_EQ(strip.y0, p.max_dy_px);
+  // a registration with marker regions passed still finds the offsets
+  hallway_fixture f;
+  f.build();
+  hallway_sweep s = f.sweep();
+  for (int k = 0; k < f.frames; ++k)
+    for (int m = 0; m < 10; ++m) {
+      const int wx = m * 130 + 40 - k * f.step_px;  // the fixture's markers, in frame k
+      if (wx >= 0 && wx + 30 <= f.width)
+        s.frames[static_cast<std::size_t>(k)].markers.push_back(
+            {wx, 90 + m % 3 * 10, wx + 30, 120 + m % 3 * 10});
+    }
+  const hallway_doorway_result r = detect_hallway_doorways(s, fast_params());
+  for (double dx : r.offsets_px) EXPECT_NEAR(dx, 100.0, 1.0);
+}
+
+}  // namespace
