@@ -12,7 +12,7 @@
 #include <doorgeom/detect/door_leaf_detector.hpp>
 #include <doorgeom/detect/line_door_detector.hpp>
 #include <doorgeom/synth/corridor_views.hpp>
-#include <doorgeom/synth/synth.hpp>
+#include <doorgeom/synth.hpp>
 
 namespace dg = doorgeom;
 
