@@ -99,10 +99,10 @@ struct ransac_workspace {
 
 /// Generic RANSAC (see the file comment for the model concept and the control flow). Throws on a
 /// bad parameter (naming it).
+/// This overload writes into `r` (its inlier vector's capacity is reused: no allocation once warm).
 template <class Model>
-[[nodiscard]] ransac_result<typename Model::model_type> ransac(const Model& model,
-                                                               const ransac_params& params,
-                                                               ransac_workspace& ws) {
+void ransac(const Model& model, const ransac_params& params, ransac_workspace& ws,
+            ransac_result<typename Model::model_type>& r) {
   DOORGEOM_CHECK(params.inlier_threshold > 0, "inlier_threshold must be > 0");
   DOORGEOM_CHECK(params.confidence > 0 && params.confidence <= 1, "confidence must be in (0, 1]");
   DOORGEOM_CHECK(params.max_iterations >= 1, "max_iterations must be >= 1");
@@ -110,9 +110,12 @@ template <class Model>
                  "min_iterations must be <= max_iterations");
   using model_type = typename Model::model_type;
   constexpr std::size_t s = Model::sample_size;
-  ransac_result<model_type> r;
+  r.model = model_type{};
+  r.inliers.clear();
+  r.iterations = r.required_iterations = r.refits = 0;
+  r.converged = r.success = false;
   const std::size_t n = model.size();
-  if (n < s) return r;
+  if (n < s) return;
   random_engine rng(params.seed);
   std::size_t sample[s > 0 ? s : 1];
   std::size_t best_count = 0;
@@ -134,7 +137,7 @@ template <class Model>
     }
   }
   r.required_iterations = required;
-  if (best_count == 0) return r;
+  if (best_count == 0) return;
   auto collect = [&](const model_type& m) {
     ws.inliers.clear();
     for (std::size_t i = 0; i < n; ++i)
@@ -160,8 +163,17 @@ template <class Model>
     }
   }
   r.model = best;
-  r.inliers = ws.inliers;
+  r.inliers.assign(ws.inliers.begin(), ws.inliers.end());
   r.success = !r.inliers.empty();
+}
+
+/// Generic RANSAC, by value (see the overload above).
+template <class Model>
+[[nodiscard]] ransac_result<typename Model::model_type> ransac(const Model& model,
+                                                               const ransac_params& params,
+                                                               ransac_workspace& ws) {
+  ransac_result<typename Model::model_type> r;
+  ransac(model, params, ws, r);
   return r;
 }
 
@@ -242,6 +254,7 @@ struct line_prototype_workspace {
   std::vector<vec2<Scalar>> points;
   ransac_workspace ransac;
   std::vector<std::size_t> members, start, fill, cluster;
+  ransac_result<line<Scalar>> result;  ///< the last cluster's RANSAC outcome (capacity reused)
 };
 
 /// Append the points interpolated along `s` (§4.2.5): k = max(1, ceil(length / spacing))
@@ -284,7 +297,8 @@ template <class Scalar>
   std::uint64_t mix = params.ransac.seed ^ (cluster_seed * 0x9E3779B97F4A7C15ull);
   rp.seed = splitmix64(mix);
   const line_model<Scalar> model{ws.points.data(), ws.points.size()};
-  const auto r = ransac(model, rp, ws.ransac);
+  ransac(model, rp, ws.ransac, ws.result);
+  const auto& r = ws.result;
   if (!r.success) return std::nullopt;
   const line<Scalar>& l = r.model;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
