@@ -43,7 +43,7 @@ inline bool assemble_doorway(rgbd_door& m) noexcept {
   for (const vec2<float>& p : {corner, door_line.b})
     if (p.y() > low.y()) low = p;
   const line2f bottom = mirrored_bottom(m.doorway_top, low);
-  quad<float> q{};
+  quad<float> q = detail::zero_quad();
   const segment2f& left = config3 ? door_line : m.doorway_side;
   const segment2f& right = config3 ? m.doorway_side : door_line;
   if (!door_corners(left, right, m.doorway_top, bottom, q)) return false;

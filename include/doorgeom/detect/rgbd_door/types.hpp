@@ -72,11 +72,20 @@ inline const char* to_string(rgbd_door_config c) noexcept {
   return "unsuitable";
 }
 
+namespace detail {
+inline quad<float> zero_quad() noexcept {
+  const vec2<float> z = vec2<float>::Zero();
+  return {z, z, z, z};
+}
+}  // namespace detail
+
 /// One door model (§4.3.2), and after validation one detection (§4.4).
 struct rgbd_door {
-  quad<float> polygon{};     ///< door corners: top-left, top-right, bottom-right, bottom-left (px)
+  /// Door corners: top-left, top-right, bottom-right, bottom-left (px).
+  quad<float> polygon = detail::zero_quad();
   bool has_doorway = false;  ///< §4.4.4-4.4.5: the doorway differs from the door
-  quad<float> doorway{};     ///< doorway corners in the same order (valid when has_doorway)
+  /// Doorway corners in the same order (valid when has_doorway).
+  quad<float> doorway = detail::zero_quad();
   rgbd_door_config config = rgbd_door_config::unsuitable;
   /// In [0, 1]: the mean agreeing share of the control arrays of the left, right and upper edge
   /// tests (§4.3.1), i.e. how much of the three depth edges shows the door's depth step.
