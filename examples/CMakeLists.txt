@@ -94,3 +94,51 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines"
                    -DEXPECT_STATUS=2 "-DEXPECT_STDERR=usage: doorgeom eval lines" -P ${expect})
 endif()
+
+# --- doorgeom detect rgbd / eval rgbd ---
+# `detect rgbd` on the bundled example pair (two open doors), its failure exits, and `eval rgbd`
+# on a small open_doors_rgbd set that doorgeom-synth writes first (a fixture).
+if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
+  set(rgbd_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set(rgbd_rgb ${rgbd_data}/open_doors_rgbd_7_4_rgb.png)
+  set(rgbd_depth ${rgbd_data}/open_doors_rgbd_7_4_depth.png)
+  set(rgbd_expect ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect_exit.cmake)
+  add_test(NAME cli_detect_rgbd_example COMMAND doorgeom_cli detect rgbd ${rgbd_rgb} ${rgbd_depth}
+           --overlay ${CMAKE_CURRENT_BINARY_DIR}/rgbd_overlay.png)
+  set_tests_properties(cli_detect_rgbd_example PROPERTIES
+                       PASS_REGULAR_EXPRESSION "\"kind\": \"open_door\".*\"kind\": \"open_door\".*\"width\": 600")
+  add_test(NAME cli_detect_rgbd_paper COMMAND doorgeom_cli detect rgbd ${rgbd_rgb} ${rgbd_depth}
+           --preset paper)
+  set_tests_properties(cli_detect_rgbd_paper PROPERTIES PASS_REGULAR_EXPRESSION "\"preset\": \"paper\"")
+  add_test(NAME cli_detect_rgbd_missing_file
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;detect;rgbd;${rgbd_rgb};${rgbd_data}/no_such_depth.pfm"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=no_such_depth.pfm" -P ${rgbd_expect})
+  add_test(NAME cli_detect_rgbd_channels
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;detect;rgbd;${rgbd_depth};${rgbd_depth}"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=3 or 4 channels" -P ${rgbd_expect})
+  add_test(NAME cli_detect_rgbd_bad_preset
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;detect;rgbd;${rgbd_rgb};${rgbd_depth};--preset;best"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=--preset must be paper or improved" -P ${rgbd_expect})
+  set(rgbd_ds ${CMAKE_CURRENT_BINARY_DIR}/eval_rgbd_dataset)
+  add_test(NAME cli_eval_rgbd_dataset
+           COMMAND doorgeom_synth --preset open_doors_rgbd --count 4 --seed 1 --pcd none --out ${rgbd_ds})
+  set_tests_properties(cli_eval_rgbd_dataset PROPERTIES FIXTURES_SETUP eval_rgbd_ds)
+  # frame 1 of the set is 400x600, the example 600x400
+  add_test(NAME cli_detect_rgbd_size_mismatch
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;detect;rgbd;${rgbd_rgb};${rgbd_ds}/000001_depth.png"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=differ in size" -P ${rgbd_expect})
+  set_tests_properties(cli_detect_rgbd_size_mismatch PROPERTIES FIXTURES_REQUIRED eval_rgbd_ds)
+  set(rgbd_row "all +4 +[0-9]+ +[0-9]+ +[01]\\.[0-9][0-9][0-9] +[01]\\.[0-9][0-9][0-9]")
+  add_test(NAME cli_eval_rgbd_improved COMMAND doorgeom_cli eval rgbd ${rgbd_ds}
+           --json ${CMAKE_CURRENT_BINARY_DIR}/eval_rgbd.json)
+  set_tests_properties(cli_eval_rgbd_improved PROPERTIES FIXTURES_REQUIRED eval_rgbd_ds
+                       PASS_REGULAR_EXPRESSION "preset improved, depth from the files.*${rgbd_row}")
+  add_test(NAME cli_eval_rgbd_exact_paper COMMAND doorgeom_cli eval rgbd ${rgbd_ds} --depth exact
+           --preset paper)
+  set_tests_properties(cli_eval_rgbd_exact_paper PROPERTIES FIXTURES_REQUIRED eval_rgbd_ds
+                       PASS_REGULAR_EXPRESSION "preset paper, depth exact.*${rgbd_row}")
+  add_test(NAME cli_eval_rgbd_bad_depth
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;rgbd;${rgbd_ds};--depth;guess"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=--depth must be file or exact" -P ${rgbd_expect})
+  set_tests_properties(cli_eval_rgbd_bad_depth PROPERTIES FIXTURES_REQUIRED eval_rgbd_ds)
+endif()
