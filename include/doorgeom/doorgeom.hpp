@@ -45,6 +45,7 @@
 
 #include "doorgeom/detect/door_leaf_detector.hpp"
 #include "doorgeom/detect/line_door_detector.hpp"
+#include "doorgeom/detect/rgbd_door_detector.hpp"
 
 #include "doorgeom/eval/cluster_metrics.hpp"
 #include "doorgeom/eval/detection_metrics.hpp"

@@ -56,7 +56,7 @@ struct rgbd_frontend_params {
   double ransac_threshold_px = 1.5;  ///< RANSAC inlier distance (§4.2.5), px
   std::size_t ransac_max_iterations = 200;  ///< RANSAC iteration cap per cluster
   std::uint64_t seed = 0;                   ///< RANSAC seed (doorgeom::random_engine)
-  double min_length_px = 25.0;              ///< length filter after prototyping (§4.2.5), px
+  double min_length_px = 15.0;              ///< length filter after prototyping (§4.2.5), px
 
   void validate() const {
     DOORGEOM_CHECK(detail::finite_in(colour_canny.low_threshold, 0, 1e6) &&
