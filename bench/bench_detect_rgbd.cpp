@@ -9,7 +9,7 @@
 #include <vector>
 
 #include <doorgeom/detect/rgbd_door_detector.hpp>
-#include <doorgeom/synth/synth.hpp>
+#include <doorgeom/synth.hpp>
 #ifdef DOORGEOM_HAVE_OPENCV
 #include <opencv2/imgproc.hpp>
 #endif

@@ -24,7 +24,7 @@
 
 #include <doorgeom/detect/rgbd_door_detector.hpp>
 #include <doorgeom/eval/detection_metrics.hpp>
-#include <doorgeom/synth/synth.hpp>
+#include <doorgeom/synth.hpp>
 
 #include "cli.hpp"
 #include "depth_io.hpp"
