@@ -84,7 +84,7 @@ void bm_detect_line_doors_from_segments(benchmark::State& state) {
   dg::line_door_result<double> r;
   const dg::image_view<const std::uint8_t> e(f.edges.view());
   for (auto _ : state) {
-    dg::detect_line_doors(f.segments, e, w, h, dg::line_door_params{}, ws, r);
+    dg::detect_line_doors(f.segments, e, w, h, dg::line_door_params::paper(), ws, r);
     benchmark::DoNotOptimize(r.doors.data());
   }
   state.counters["segments"] = double(f.segments.size());
@@ -117,7 +117,7 @@ void bm_line_door_pipeline(benchmark::State& state) {
   const auto& g = corridor_gray(static_cast<int>(state.range(0)));
   const auto which = static_cast<stage>(state.range(1));
   const dg::image_view<const std::uint8_t> v(g.view());
-  const auto params = dg::line_door_params::improved();
+  const auto params = dg::line_door_params{};
   const dg::line_door_frontend_params fp;
   dg::line_door_detector_workspace ws;
   dg::line_door_result<float> r;

@@ -55,7 +55,7 @@ TEST(detect_door_leaf, full_leaf_with_floor_improved_preset) {
   s.distance = 2.6f;            // the 4 cm recess exceeds the improved slab (1.5 cm + 2.9e-3 z^2)
   s.noise_scale = 0.5f;
   const auto cloud = s.render();
-  const auto res = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::improved());
+  const auto res = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params{});
   ASSERT_FALSE(res.doors.empty());
   const auto& d = res.doors[0];
   EXPECT_NEAR(d.width, s.door_width, 0.05);
@@ -75,7 +75,7 @@ TEST(detect_door_leaf, flush_leaf_ends_at_the_casing_step) {
   s.door_x = -0.45f;
   s.door_width = 0.985f;
   const auto cloud = s.render();
-  auto p = door_leaf_params::improved();
+  auto p = door_leaf_params{};
   const auto with = doorgeom::detect_door_leaves(cloud.view(), p);
   p.leaf_edge_step = 0.0f;
   const auto without = doorgeom::detect_door_leaves(cloud.view(), p);
@@ -99,7 +99,7 @@ TEST(detect_door_leaf, handle_shadow_joined_to_a_glass_inlay) {
   s.glass_y0 = 0.95f;
   s.glass_y1 = 1.9f;
   const auto cloud = s.render();
-  auto p = door_leaf_params::improved();
+  auto p = door_leaf_params{};
   const auto with = doorgeom::detect_door_leaves(cloud.view(), p);
   p.handle_split_deviations = 0.0f;
   const auto without = doorgeom::detect_door_leaves(cloud.view(), p);
@@ -115,8 +115,8 @@ TEST(detect_door_leaf, handle_shadow_joined_to_a_glass_inlay) {
 }
 
 // Fig. 9(b): a glass pane (no depth) through the leaf's whole visible height at 0.9 m splits the
-// leaf into two strips, each narrower than min_region_width; strip_merge_angle rates the pair as
-// one leaf, whose edges are the outer edges of the strips.
+// leaf into two strips, each narrower than min_region_width; strip_merge_angle_rad rates the pair
+// as one leaf, whose edges are the outer edges of the strips.
 TEST(detect_door_leaf, glass_pane_splitting_the_leaf_into_strips) {
   doorgeom_test::door_scene s = near_scene();
   s.distance = 0.9f;  // view from 0.33 to 1.15 m above the floor: all of it beside the pane
@@ -125,7 +125,7 @@ TEST(detect_door_leaf, glass_pane_splitting_the_leaf_into_strips) {
   s.glass_y0 = 0.3f;
   s.glass_y1 = 1.8f;
   const auto cloud = s.render();
-  auto p = door_leaf_params::improved();
+  auto p = door_leaf_params{};
   doorgeom::door_leaf_workspace ws;
   const auto with = doorgeom::detect_door_leaves(cloud.view(), p, ws);
   EXPECT_EQ(ws.strip_pairs.size(), 1u) << "the two strips of the leaf, and no wall pair";
@@ -138,7 +138,7 @@ TEST(detect_door_leaf, glass_pane_splitting_the_leaf_into_strips) {
   ASSERT_TRUE(d.has_handle);
   EXPECT_NEAR(d.handle_floor, s.handle_floor, 0.05);
   EXPECT_LT(d.handle_width, 0.2) << "the pane is a hole of the leaf, not its handle";
-  p.strip_merge_angle = 0.0f;  // the paper: each strip is pruned as too narrow
+  p.strip_merge_angle_rad = 0.0f;  // the paper: each strip is pruned as too narrow
   EXPECT_TRUE(doorgeom::detect_door_leaves(cloud.view(), p, ws).candidates.empty());
   EXPECT_TRUE(ws.strip_pairs.empty());
   EXPECT_TRUE(doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::paper()).doors.empty());
@@ -152,7 +152,7 @@ TEST(detect_door_leaf, strips_beside_a_niche_are_not_merged) {
   s.recess = 0.03f;
   s.handle = false;
   const auto cloud = s.render();
-  auto p = door_leaf_params::improved();
+  auto p = door_leaf_params{};
   doorgeom::door_leaf_workspace ws;
   (void)doorgeom::detect_door_leaves(cloud.view(), p, ws);
   EXPECT_TRUE(ws.strip_pairs.empty());
@@ -166,7 +166,7 @@ TEST(detect_door_leaf, strips_beside_a_niche_are_not_merged) {
 // dropped when the minimum exceeds its height.
 TEST(detect_door_leaf, handle_holes_below_the_raster_resolution_are_dropouts) {
   const auto cloud = near_scene().render();
-  auto p = door_leaf_params::improved();
+  auto p = door_leaf_params{};
   const auto kept = doorgeom::detect_door_leaves(cloud.view(), p);
   ASSERT_FALSE(kept.doors.empty());
   ASSERT_TRUE(kept.doors[0].has_handle);
@@ -261,7 +261,7 @@ TEST(detect_door_leaf, workspace_reuse_gives_identical_results_without_growth) {
   EXPECT_EQ(ws.voxel.result.points.data(), vox);
   EXPECT_EQ(ws.refill.capacity(), cap);
   // A third call on the warmed workspace allocates nothing, with either preset.
-  for (const auto& q : {p, door_leaf_params::improved()}) {
+  for (const auto& q : {p, door_leaf_params{}}) {
     (void)doorgeom::detect_door_leaves(cloud.view(), q, ws);
     doorgeom::test::count_allocations scope;
     (void)doorgeom::detect_door_leaves(cloud.view(), q, ws);
@@ -279,7 +279,7 @@ TEST(detect_door_leaf, workspace_reuse_gives_identical_results_without_growth) {
 TEST(detect_door_leaf, two_detectors_run_concurrently_on_one_cloud) {
   const auto cloud = near_scene().render();
   const auto view = cloud.view();
-  const door_leaf_params prm[2] = {door_leaf_params::paper(), door_leaf_params::improved()};
+  const door_leaf_params prm[2] = {door_leaf_params::paper(), door_leaf_params{}};
   doorgeom::door_leaf_result ref[2];
   for (int k = 0; k < 2; ++k) ref[k] = doorgeom::detect_door_leaves(view, prm[k]);
   doorgeom::door_leaf_result out[2][2];  // [thread][preset]
@@ -323,7 +323,7 @@ TEST(detect_door_leaf, office1_real_cloud) {
   const std::string path = std::string(DOORGEOM_SHARED_DATA_DIR) + "/pcl-office1/office1.pcd";
   if (!std::ifstream(path)) GTEST_SKIP() << "shared data absent: " << path;
   const auto cloud = doorgeom::read_pcd(path);
-  const auto res = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::improved());
+  const auto res = doorgeom::detect_door_leaves(cloud.view(), door_leaf_params{});
   ASSERT_EQ(res.doors.size(), 1u) << "the framed door, once";
   const auto& d = res.doors[0];
   // The closed door straight ahead, recessed behind the wall (the cloud's own metric puts it at

@@ -17,7 +17,7 @@ struct tally {
 // Each shot is rendered once and run through both presets.
 TEST(detect_door_leaf_synth, reduced_table_two_floors) {
   tally t[2];
-  const doorgeom::door_leaf_params params[2] = {doorgeom::door_leaf_params::improved(),
+  const doorgeom::door_leaf_params params[2] = {doorgeom::door_leaf_params{},
                                                 doorgeom::door_leaf_params::paper()};
   doorgeom::door_leaf_workspace ws;
   doorgeom::synth::render_options ro;

@@ -34,7 +34,8 @@ struct frame {
       add(seg(x1 + 2, y_bot, std::min(W - 1.0, x1 + 150), y_bot));
     }
   }
-  dg::line_door_result<double> detect(const dg::line_door_params& p = {}) const {
+  dg::line_door_result<double> detect(
+      const dg::line_door_params& p = dg::line_door_params::paper()) const {
     return dg::detect_line_doors(segments, dg::image_view<const std::uint8_t>(edges.view()), p);
   }
 };
@@ -80,7 +81,7 @@ TEST(detect_line_door, fire_cabinet_without_interrupted_skirting_gets_no_extra_s
   frame f;
   f.door(250, 350, 150, 300, false);  // a cabinet: verticals do not reach the floor
   f.add(seg(0, 420, W - 1, 420));     // continuous skirting under it
-  dg::line_door_params p;
+  auto p = dg::line_door_params::paper();
   p.length_thres_ratio = 0.2;
   const auto r = f.detect(p);
   ASSERT_EQ(r.doors.size(), 1u);
@@ -116,7 +117,7 @@ TEST(detect_line_door, short_doors_are_filtered_relative_to_the_best) {
   frame f;
   f.door(100, 200, 40, 440);   // height 400
   f.door(400, 470, 180, 380);  // height 200 < 0.6 * 400
-  dg::line_door_params p;
+  auto p = dg::line_door_params::paper();
   p.length_thres_ratio = 0.1;
   const auto r = f.detect(p);
   ASSERT_EQ(r.doors.size(), 1u);
@@ -132,7 +133,7 @@ TEST(detect_line_door, broken_verticals_are_merged_first) {
   f.segments[0] = seg(250, 60, 250, 235);
   f.segments.push_back(seg(250.5, 241, 250.5, 420));
   EXPECT_EQ(f.detect().doors.size(), 1u);
-  dg::line_door_params p;
+  auto p = dg::line_door_params::paper();
   p.merge_verticals = false;  // each piece alone is too short or misses a half
   EXPECT_TRUE(f.detect(p).doors.empty());
 }
@@ -147,7 +148,7 @@ TEST(detect_line_door, head_by_delta_prefers_the_head_line_that_reaches_the_corn
   f.segments.back() = seg(250, 60, 350, 60);  // ... the segment spans it all
   f.add(seg(250, 55, 350, 55));               // the casing's edge fully drawn ...
   f.segments.back() = seg(290, 55, 350, 55);  // ... its segment only from x = 290
-  dg::line_door_params p;
+  auto p = dg::line_door_params::paper();
   p.merge_verticals = false;
   const auto by_fr = f.detect(p);
   ASSERT_EQ(by_fr.doors.size(), 1u);
@@ -159,7 +160,7 @@ TEST(detect_line_door, head_by_delta_prefers_the_head_line_that_reaches_the_corn
   EXPECT_NEAR(by_q.doors[0].head.a.y(), 60, 1e-9);
   EXPECT_NEAR(by_q.doors[0].delta, 1.0, 1e-9);
   EXPECT_GT(by_q.doors[0].basic, by_fr.doors[0].basic);
-  EXPECT_TRUE(dg::line_door_params::improved().head_by_delta);
+  EXPECT_TRUE(dg::line_door_params{}.head_by_delta);
   EXPECT_FALSE(dg::line_door_params::paper().head_by_delta);
 }
 
@@ -172,7 +173,7 @@ TEST(detect_line_door, merge_others_joins_a_broken_head_line) {
   f.add(seg(250, 60, 350, 60));  // the edge image shows the whole head line
   f.segments.back() = seg(250, 60, 297, 60);
   f.segments.push_back(seg(303, 60, 350, 60));
-  dg::line_door_params p;
+  auto p = dg::line_door_params::paper();
   p.min_confidence = 0;
   const auto apart = f.detect(p);
   ASSERT_EQ(apart.doors.size(), 1u);
@@ -181,14 +182,13 @@ TEST(detect_line_door, merge_others_joins_a_broken_head_line) {
   const auto merged = f.detect(p);
   ASSERT_EQ(merged.doors.size(), 1u);
   EXPECT_NEAR(merged.doors[0].delta, 1.0, 1e-9);
-  EXPECT_TRUE(dg::line_door_params::improved().merge_others);
+  EXPECT_TRUE(dg::line_door_params{}.merge_others);
   EXPECT_FALSE(dg::line_door_params::paper().merge_others);
 }
 TEST(detect_line_door, degenerate_inputs_give_empty_results) {
-  auto all_rules = dg::line_door_params::improved();
+  auto all_rules = dg::line_door_params{};
   all_rules.bottom_evidence = all_rules.foot_line_evidence = true;
-  for (const auto& p :
-       {dg::line_door_params::paper(), dg::line_door_params::improved(), all_rules}) {
+  for (const auto& p : {dg::line_door_params::paper(), dg::line_door_params{}, all_rules}) {
     frame empty;
     EXPECT_TRUE(empty.detect(p).doors.empty());
     frame one;
@@ -217,9 +217,9 @@ TEST(detect_line_door, doors_touching_the_border_are_handled) {
   const auto r = f.detect();
   ASSERT_EQ(r.doors.size(), 1u);
   EXPECT_NEAR(r.doors[0].corners[0].x(), 0, 1e-9);
-  auto all_rules = dg::line_door_params::improved();
+  auto all_rules = dg::line_door_params{};
   all_rules.bottom_evidence = all_rules.foot_line_evidence = true;
-  for (const auto& p : {dg::line_door_params::improved(), all_rules}) {
+  for (const auto& p : {dg::line_door_params{}, all_rules}) {
     const auto q = f.detect(p);
     ASSERT_EQ(q.doors.size(), 1u);
     for (const auto& c : q.doors[0].corners)
@@ -238,7 +238,7 @@ TEST(detect_line_door, paper_preset_keeps_the_papers_rules_only) {
   EXPECT_DOUBLE_EQ(p.converging_thres_deg, 0.0);
   EXPECT_FALSE(p.bottom_evidence);
   EXPECT_FALSE(p.bottom_from_skirting);
-  const auto q = dg::line_door_params::improved();
+  const auto q = dg::line_door_params{};
   EXPECT_TRUE(q.skirting_pair_search);
   EXPECT_GT(q.converging_thres_deg, q.parallel_thres_deg);
   EXPECT_GE(q.min_confidence, 0.75);
@@ -299,9 +299,9 @@ TEST(detect_line_door, bottom_evidence_accepts_a_door_cut_by_the_bottom_border) 
   frame cut, floating;
   cut.door(250, 350, 60, 479, false);       // no skirting in view, bottom at the border
   floating.door(250, 350, 60, 420, false);  // no skirting, bottom in the image
-  auto p = dg::line_door_params::improved();
+  auto p = dg::line_door_params{};
   p.max_aspect = 0;  // this door (100 x 419 px, aspect 4.2) is narrower than any DIN 18101 leaf
-  p.bottom_evidence = false;  // the rule alone (improved() turns it on for frontal views only,
+  p.bottom_evidence = false;  // the rule alone (the defaults turn it on for frontal views only,
   p.bottom_max_aspect = 1e9;  // border_evidence_needs_a_nearly_frontal_view)
   EXPECT_TRUE(cut.detect(p).doors.empty());  // confidence 0.5 < 0.75
   p.bottom_evidence = true;
@@ -324,7 +324,7 @@ TEST(detect_line_door, bottom_evidence_accepts_a_door_cut_by_the_bottom_border) 
 TEST(detect_line_door, invalid_parameters_throw_naming_them) {
   frame f;
   f.door(250, 350, 60, 420);
-  dg::line_door_params p;
+  auto p = dg::line_door_params::paper();
   p.fill_ratio_min = 1.5;
   try {
     (void)f.detect(p);
@@ -352,13 +352,13 @@ TEST(detect_line_door, workspace_reuse_and_float_scalar) {
   dg::line_door_workspace<double> ws;
   dg::line_door_result<double> r1, r2;
   const dg::image_view<const std::uint8_t> e(f.edges.view());
-  dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params{}, ws, r1);
-  dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params{}, ws, r2);
+  dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params::paper(), ws, r1);
+  dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params::paper(), ws, r2);
   ASSERT_EQ(r1.doors.size(), r2.doors.size());
   EXPECT_EQ(r1.doors[0].corners[2], r2.doors[0].corners[2]);
   std::vector<dg::segment<float>> sf;
   for (const auto& s : f.segments) sf.push_back(s.cast<float>());
-  const auto rf = dg::detect_line_doors(sf, e);
+  const auto rf = dg::detect_line_doors(sf, e, dg::line_door_params::paper());
   ASSERT_EQ(rf.doors.size(), 1u);
   EXPECT_NEAR(rf.doors[0].corners[2].x(), 350.f, 1e-3f);
 }
@@ -376,14 +376,14 @@ TEST(detect_line_door, same_sized_frame_allocates_nothing_after_the_first) {
   dg::line_door_workspace<double> ws;
   dg::line_door_result<double> r;
   const dg::image_view<const std::uint8_t> e(f.edges.view());
-  dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params{}, ws, r);
+  dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params::paper(), ws, r);
   {
     doorgeom::test::count_allocations scope;
-    dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params{}, ws, r);
+    dg::detect_line_doors(f.segments, e, W, H, dg::line_door_params::paper(), ws, r);
     EXPECT_EQ(scope.count(), 0u);
   }
   EXPECT_EQ(r.doors.size(), 2u);
-  auto q = dg::line_door_params::improved();  // every doorgeom rule on
+  auto q = dg::line_door_params{};  // every doorgeom rule on
   q.bottom_evidence = q.foot_line_evidence = true;
   dg::detect_line_doors(f.segments, e, W, H, q, ws, r);
   {
@@ -432,7 +432,7 @@ TEST(detect_line_door, corrected_aspect_recovers_a_rectangle_seen_at_an_angle) {
 }
 
 TEST(detect_line_door, aspect_bounds_drop_sidelights_and_wall_panels) {
-  auto p = dg::line_door_params::improved();
+  auto p = dg::line_door_params{};
   p.min_aspect = p.max_aspect = 0;
   frame narrow;  // 40 x 400 px: a sidelight, aspect 10
   narrow.door(300, 340, 40, 440);
@@ -440,7 +440,7 @@ TEST(detect_line_door, aspect_bounds_drop_sidelights_and_wall_panels) {
   wide.door(100, 500, 200, 400);
   EXPECT_EQ(narrow.detect(p).doors.size(), 1u);
   EXPECT_EQ(wide.detect(p).doors.size(), 1u);
-  const auto q = dg::line_door_params::improved();
+  const auto q = dg::line_door_params{};
   EXPECT_DOUBLE_EQ(q.max_aspect, 4.0);
   EXPECT_DOUBLE_EQ(q.min_aspect, 0.75);
   for (const frame* f : {&narrow, &wide}) {
@@ -495,7 +495,7 @@ struct box_scene {
 }  // namespace
 
 TEST(detect_line_door, frameless_glazed_box_is_dropped_framed_or_plain_ones_kept) {
-  const auto q = dg::line_door_params::improved();
+  const auto q = dg::line_door_params{};
   ASSERT_GT(q.frameless_max_step, 0.0);
   auto off = q;
   off.frameless_max_step = 0;
@@ -527,7 +527,7 @@ TEST(detect_line_door, shape_rules_are_off_in_the_paper_preset_and_validated) {
   EXPECT_DOUBLE_EQ(p.frameless_max_step, 0.0);
   frame f;
   f.door(250, 350, 60, 420);
-  auto bad = dg::line_door_params::improved();
+  auto bad = dg::line_door_params{};
   bad.min_aspect = 5;  // above max_aspect 4
   try {
     (void)f.detect(bad);
@@ -535,13 +535,13 @@ TEST(detect_line_door, shape_rules_are_off_in_the_paper_preset_and_validated) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("max_aspect"), std::string::npos);
   }
-  bad = dg::line_door_params::improved();
+  bad = dg::line_door_params{};
   bad.glazing_min_cover = 1.5;
   EXPECT_THROW((void)f.detect(bad), dg::invalid_argument);
-  bad = dg::line_door_params::improved();
+  bad = dg::line_door_params{};
   bad.casing_min_px = 0;
   EXPECT_THROW((void)f.detect(bad), dg::invalid_argument);
-  bad = dg::line_door_params::improved();
+  bad = dg::line_door_params{};
   bad.aspect_hfov_deg = 180;
   EXPECT_THROW((void)f.detect(bad), dg::invalid_argument);
 }
@@ -566,7 +566,7 @@ TEST(detect_line_door, chain_verticals_joins_a_door_edge_cut_by_a_hinge) {
   // alone (the upper ends above the middle row, the lower starts below it) and the merge gap
   // (12 px) does not bridge them; the chain does.
   frame f = door_with_hinge_gap(250);
-  auto p = dg::line_door_params::improved();
+  auto p = dg::line_door_params{};
   p.chain_verticals = false;
   EXPECT_TRUE(f.detect(p).doors.empty());
   p.chain_verticals = true;
@@ -575,7 +575,7 @@ TEST(detect_line_door, chain_verticals_joins_a_door_edge_cut_by_a_hinge) {
   EXPECT_NEAR(r.doors[0].corners[1].x(), 350, 1e-6);
   EXPECT_NEAR(r.doors[0].corners[2].y(), 420, 1e-6);
   EXPECT_DOUBLE_EQ(r.doors[0].confidence, 1.0);
-  EXPECT_TRUE(dg::line_door_params::improved().chain_verticals);
+  EXPECT_TRUE(dg::line_door_params{}.chain_verticals);
   EXPECT_FALSE(dg::line_door_params::paper().chain_verticals);
 }
 
@@ -583,7 +583,7 @@ TEST(detect_line_door, chain_gap_per_length_bridges_a_long_gap_between_long_piec
   // The right edge in two long pieces with a 35 px gap (a hinge hiding more of it), over
   // chain_max_gap 0.05 * H = 24 px; with chain_gap_per_length 0.25 the limit is 0.25 * 155 px.
   frame f = door_with_hinge_gap(265);
-  auto p = dg::line_door_params::improved();
+  auto p = dg::line_door_params{};
   p.chain_gap_per_length = 0;
   EXPECT_TRUE(f.detect(p).doors.empty());
   p.chain_gap_per_length = 0.25;
@@ -592,14 +592,14 @@ TEST(detect_line_door, chain_gap_per_length_bridges_a_long_gap_between_long_piec
   EXPECT_NEAR(r.doors[0].corners[1].x(), 350, 1e-6);
   EXPECT_NEAR(r.doors[0].corners[2].y(), 420, 1e-6);
   EXPECT_DOUBLE_EQ(dg::line_door_params::paper().chain_gap_per_length, 0.0);
-  EXPECT_DOUBLE_EQ(dg::line_door_params::improved().chain_gap_per_length, 0.25);
+  EXPECT_DOUBLE_EQ(dg::line_door_params{}.chain_gap_per_length, 0.25);
   p.chain_gap_per_length = -0.1;
   EXPECT_THROW((void)f.detect(p), dg::invalid_argument);
 }
 
 TEST(detect_line_door, border_evidence_needs_a_nearly_frontal_view) {
   // Doors whose verticals run into the bottom border (no skirting in view).
-  auto p = dg::line_door_params::improved();
+  auto p = dg::line_door_params{};
   {  // frontal, aspect 2.8: the border stands in for the skirting
     frame f;
     f.door(250, 400, 60, H - 1, false);

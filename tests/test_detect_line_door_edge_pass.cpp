@@ -53,7 +53,7 @@ TEST(detect_line_door_edge_pass, edge_verticals_join_the_pair_search_only) {
   for (const auto& s : segs) draw(edges, s);
   draw(edges, seg(250, 60, 250, 420));
   const std::vector<seg> extra = {seg(250, 420, 250, 60)};  // bottom to top: oriented inside
-  const auto p = dg::line_door_params::improved();
+  const auto p = dg::line_door_params{};
   dg::line_door_workspace<double> ws;
   dg::line_door_result<double> r;
   const dg::image_view<const std::uint8_t> e(edges.view());
@@ -120,7 +120,7 @@ TEST(detect_line_door_edge_pass, whole_pipeline_allocates_nothing_after_the_firs
   const dg::image_view<const std::uint8_t> v(g.view());
   dg::line_door_detector_workspace ws;
   dg::line_door_result<float> r;
-  const auto p = dg::line_door_params::improved();
+  const auto p = dg::line_door_params{};
   dg::detect_line_doors(v, p, dg::line_door_frontend_params{}, ws, r);
   ASSERT_FALSE(ws.edge_verticals.empty());
   {

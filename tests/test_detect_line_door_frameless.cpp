@@ -84,7 +84,7 @@ void print(const char* what, const tally& t) {
 }
 
 dg::line_door_params without_rule() {
-  auto p = dg::line_door_params::improved();
+  auto p = dg::line_door_params{};
   p.frameless_max_step = 0;
   return p;
 }
@@ -94,7 +94,7 @@ dg::line_door_params without_rule() {
 TEST(detect_line_door_frameless, improved_preset_finds_frameless_doors) {
   std::vector<std::size_t> first;
   for (std::size_t i = 0; i < 40; ++i) first.push_back(i);
-  const tally t = run(first, dg::line_door_params::improved());
+  const tally t = run(first, dg::line_door_params{});
   print("corridor_frameless seed 1, frames 0-39, improved", t);
   // the truth did not change: 13 framed, 11 frameless doors in scope
   EXPECT_EQ(t.in_scope[framed] + t.in_scope[framed_glazed], 13u);
@@ -111,10 +111,10 @@ TEST(detect_line_door_frameless, frameless_glazed_rule_cost_and_glazing_cap) {
   // glazed door that the improved preset finds without its frameless-glazed rule and loses with
   // it; frames 35, 80, 106, 116, 175: a fire cabinet the rule removes.
   const std::vector<std::size_t> set = {49, 62, 70, 119, 222, 240, 35, 80, 106, 116, 175};
-  auto cap = dg::line_door_params::improved();
+  auto cap = dg::line_door_params{};
   cap.glazing_max_cover = 0.7;
   const tally off = run(set, without_rule());
-  const tally on = run(set, dg::line_door_params::improved());
+  const tally on = run(set, dg::line_door_params{});
   const tally capped = run(set, cap);
   print("rule-cost frames, improved without the rule", off);
   print("rule-cost frames, improved", on);
@@ -135,9 +135,9 @@ TEST(detect_line_door_frameless, frameless_glazed_rule_cost_and_glazing_cap) {
 }
 
 TEST(detect_line_door_frameless, glazing_max_cover_default_is_off_and_validated) {
-  EXPECT_EQ(dg::line_door_params::improved().glazing_max_cover, 1.0);
+  EXPECT_EQ(dg::line_door_params{}.glazing_max_cover, 1.0);
   EXPECT_EQ(dg::line_door_params::paper().glazing_max_cover, 1.0);
-  auto p = dg::line_door_params::improved();
+  auto p = dg::line_door_params{};
   p.glazing_max_cover = 0.4;  // below glazing_min_cover 0.5
   EXPECT_THROW(p.validate(), dg::invalid_argument);
   p.glazing_max_cover = 1.2;

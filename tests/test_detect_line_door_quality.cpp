@@ -68,7 +68,7 @@ constexpr std::size_t kViews = 40, kCorridor = 120;
 }  // namespace
 
 TEST(detect_line_door_quality, improved_defaults_keep_precision_and_recall) {
-  const auto s = run("corridor_door_views", kViews, dg::line_door_params::improved(), "improved");
+  const auto s = run("corridor_door_views", kViews, dg::line_door_params{}, "improved");
   const auto prf = s.counts.scores();
   RecordProperty("precision", std::to_string(prf.precision));
   RecordProperty("recall", std::to_string(prf.recall));
@@ -88,7 +88,7 @@ TEST(detect_line_door_quality, paper_preset_finds_the_doors_but_keeps_look_alike
 }
 
 TEST(detect_line_door_quality, corridor_lines_improved_beats_paper_precision) {
-  const auto imp = run("corridor_lines", kCorridor, dg::line_door_params::improved(), "improved");
+  const auto imp = run("corridor_lines", kCorridor, dg::line_door_params{}, "improved");
   const auto pap = run("corridor_lines", kCorridor, dg::line_door_params::paper(), "paper");
   EXPECT_EQ(imp.counts.true_positives + imp.counts.false_negatives, 15u);
   const auto a = imp.counts.scores(), b = pap.counts.scores();
@@ -107,7 +107,7 @@ TEST(detect_line_door_quality, floor_standing_fire_cabinets_are_not_taken_for_do
   opt.depth = false;
   opt.labels = false;
   opt.segments = false;
-  auto without = dg::line_door_params::improved();
+  auto without = dg::line_door_params{};
   without.frameless_max_step = 0;
   dg::synth::door_score on, off;
   dg::line_door_detector_workspace ws;
@@ -116,7 +116,7 @@ TEST(detect_line_door_quality, floor_standing_fire_cabinets_are_not_taken_for_do
     const auto f = dg::synth::render(dg::synth::presets::corridor_lines(1, i), opt);
     const dg::image_view<const std::uint8_t> g(f.gray.view());
     for (auto* s : {&on, &off}) {
-      dg::detect_line_doors(g, s == &on ? dg::line_door_params::improved() : without, {}, ws, r);
+      dg::detect_line_doors(g, s == &on ? dg::line_door_params{} : without, {}, ws, r);
       std::vector<dg::quad<float>> q;
       for (const auto& d : r.doors) q.push_back(d.corners);
       *s += dg::synth::score_doors(q, f.truth, f.gray.width(), f.gray.height());

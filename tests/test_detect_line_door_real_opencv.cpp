@@ -92,7 +92,7 @@ TEST(detect_line_door_real, mcindoor_doors) {
   int k = 0;
   for (const bool paper : {true, false}) {
     const char* name = paper ? "paper" : "improved";
-    const auto p = paper ? dg::line_door_params::paper() : dg::line_door_params::improved();
+    const auto p = paper ? dg::line_door_params::paper() : dg::line_door_params{};
     const auto fp =
         paper ? dg::line_door_frontend_params::paper() : dg::line_door_frontend_params{};
     std::size_t images = 0;

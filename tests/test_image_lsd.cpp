@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <doorgeom/eval/segment_metrics.hpp>
@@ -164,21 +165,49 @@ TEST(image_lsd, workspace_reuse_is_deterministic) {
 
 TEST(image_lsd, rejects_bad_parameters) {
   const image<std::uint8_t> img(10, 10, 0);
-  auto bad = [&](auto mutate) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  // Each bad value throws before any work, with a message naming the field.
+  auto bad = [&](const char* field, auto mutate) {
     lsd_params p;
     mutate(p);
-    EXPECT_THROW((void)detect_line_segments<std::uint8_t>(img.view(), p),
-                 doorgeom::invalid_argument);
+    try {
+      (void)detect_line_segments<std::uint8_t>(img.view(), p);
+      ADD_FAILURE() << field << ": no exception";
+    } catch (const doorgeom::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("lsd_params.") + field), std::string::npos)
+          << e.what();
+    }
   };
-  bad([](lsd_params& p) { p.scale = 0; });
-  bad([](lsd_params& p) { p.scale = 1.5; });
-  bad([](lsd_params& p) { p.sigma_scale = 0; });
-  bad([](lsd_params& p) { p.quant = -1; });
-  bad([](lsd_params& p) { p.angle_tolerance = 0; });
-  bad([](lsd_params& p) { p.angle_tolerance = 180; });
-  bad([](lsd_params& p) { p.density_threshold = 1.5; });
-  bad([](lsd_params& p) { p.n_bins = 0; });
-  bad([](lsd_params& p) { p.log_eps = std::numeric_limits<double>::infinity(); });
+  bad("scale", [](lsd_params& p) { p.scale = 0; });
+  bad("scale", [](lsd_params& p) { p.scale = 1.5; });
+  bad("scale", [&](lsd_params& p) { p.scale = nan; });
+  bad("scale", [](lsd_params& p) { p.scale = 1e-300; });  // kernel size would overflow
+  bad("sigma_scale", [](lsd_params& p) { p.sigma_scale = 0; });
+  bad("sigma_scale", [&](lsd_params& p) { p.sigma_scale = nan; });
+  bad("sigma_scale", [](lsd_params& p) { p.sigma_scale = 1e4; });  // unbounded kernel
+  bad("quant", [](lsd_params& p) { p.quant = -1; });
+  bad("quant", [&](lsd_params& p) { p.quant = nan; });
+  bad("quant", [&](lsd_params& p) { p.quant = inf; });
+  bad("angle_tolerance_deg", [](lsd_params& p) { p.angle_tolerance_deg = 0; });
+  bad("angle_tolerance_deg", [](lsd_params& p) { p.angle_tolerance_deg = 180; });
+  bad("angle_tolerance_deg", [&](lsd_params& p) { p.angle_tolerance_deg = nan; });
+  bad("density_threshold", [](lsd_params& p) { p.density_threshold = 1.5; });
+  bad("density_threshold", [&](lsd_params& p) { p.density_threshold = nan; });
+  bad("n_bins", [](lsd_params& p) { p.n_bins = 0; });
+  bad("n_bins", [](lsd_params& p) { p.n_bins = std::numeric_limits<int>::max(); });
+  bad("log_eps", [&](lsd_params& p) { p.log_eps = inf; });
+  bad("log_eps", [&](lsd_params& p) { p.log_eps = nan; });
+  bad("endpoint_extension", [](lsd_params& p) { p.endpoint_extension = -1; });
+  bad("endpoint_extension", [&](lsd_params& p) { p.endpoint_extension = nan; });
+  // The bounds themselves are valid.
+  lsd_params edge;
+  edge.scale = 0.05;
+  edge.sigma_scale = 5;
+  edge.n_bins = 1 << 20;
+  EXPECT_NO_THROW(edge.validate());
+  EXPECT_NO_THROW(lsd_params{}.validate());
+  EXPECT_NO_THROW(lsd_params::paper().validate());
 }
 
 TEST(image_lsd, spiral_does_not_overflow) {

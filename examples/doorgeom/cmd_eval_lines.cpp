@@ -270,11 +270,11 @@ int run_eval_lines(const std::vector<std::string>& args) {
     if (preset == "paper") {
       opt.doors = line_door_params::paper();
       opt.frontend = line_door_frontend_params::paper();
-    } else if (preset == "improved" || preset == "doorgeom") {
-      opt.doors = line_door_params::improved();
+    } else if (preset == "improved") {
+      opt.doors = line_door_params{};
     } else
       throw usage_error{"--preset must be paper or improved"};
-    opt.preset = preset == "paper" ? "paper" : "doorgeom";
+    opt.preset = preset == "paper" ? "paper" : "improved";
   }
 
   const std::string index_path = dir + "/dataset.json";

@@ -80,7 +80,7 @@ std::string door_json(const doorgeom::door_leaf& d, const std::string& indent) {
 doorgeom::door_leaf_params preset(const std::vector<std::string>& args) {
   bool paper = false;
   for (const auto& a : args) paper = paper || a == "--paper";
-  return paper ? doorgeom::door_leaf_params::paper() : doorgeom::door_leaf_params::improved();
+  return paper ? doorgeom::door_leaf_params::paper() : doorgeom::door_leaf_params{};
 }
 
 int run_detect(const std::vector<std::string>& args) {

@@ -2,7 +2,7 @@
 #pragma once
 // Parameter files for the line-door tool commands: a flat JSON object, e.g.
 //   {"preset": "paper", "fill_ratio_min": 0.55, "lsd.quant": 2.0, "canny.low_threshold": 40}
-// "preset" ("paper" or "doorgeom") is applied first, then every other key overrides one field.
+// "preset" ("paper" or "improved") is applied first, then every other key overrides one field.
 // An unknown key or a non-number value is a usage error naming the key.
 
 #include <fstream>
@@ -19,8 +19,8 @@
 namespace doorgeom::tool {
 
 struct line_door_options {
-  std::string preset = "doorgeom";
-  line_door_params doors = line_door_params::improved();
+  std::string preset = "improved";
+  line_door_params doors = line_door_params{};
   line_door_frontend_params frontend{};
 };
 
@@ -38,10 +38,10 @@ inline line_door_options load_line_door_options(const std::string& path) {
   if (!doc.is_object()) throw usage_error{path + ": expected a JSON object"};
   line_door_options o;
   if (const json* p = doc.find("preset")) {
-    if (p->type != json::kind::string || (p->s != "paper" && p->s != "doorgeom"))
-      throw usage_error{path + ": preset must be \"paper\" or \"doorgeom\""};
+    if (p->type != json::kind::string || (p->s != "paper" && p->s != "improved"))
+      throw usage_error{path + ": preset must be \"paper\" or \"improved\""};
     o.preset = p->s;
-    o.doors = p->s == "paper" ? line_door_params::paper() : line_door_params::improved();
+    o.doors = p->s == "paper" ? line_door_params::paper() : line_door_params{};
     if (p->s == "paper") o.frontend = line_door_frontend_params::paper();
   }
   auto& d = o.doors;
@@ -101,7 +101,7 @@ inline line_door_options load_line_door_options(const std::string& path) {
       {"lsd.scale", &fe.lsd.scale},
       {"lsd.sigma_scale", &fe.lsd.sigma_scale},
       {"lsd.quant", &fe.lsd.quant},
-      {"lsd.angle_tolerance", &fe.lsd.angle_tolerance},
+      {"lsd.angle_tolerance_deg", &fe.lsd.angle_tolerance_deg},
       {"lsd.log_eps", &fe.lsd.log_eps},
       {"lsd.density_threshold", &fe.lsd.density_threshold},
       {"canny.low_threshold", &fe.canny.low_threshold},

@@ -40,12 +40,12 @@
 /// - Several regions refilled onto the same leaf are reported once (the best).
 /// - Without a handle candidate kwidth, kheight, dfloor and dframe rate 0 (NaN measures).
 /// - dframe is the gap between the handle box and the nearer frame line, in metres.
-/// - doorgeom additions, off in paper() and on in improved() (measured in bench/README.md):
+/// - doorgeom additions, off in paper() and on by default (measured in docs/door_leaf.md):
 ///   the leaf ends at the frame's depth step before the borders are found (leaf_edge_step: the
 ///   refill's hull margin otherwise takes the casing or jamb into the leaf), all five DIN 18101
 ///   widths of §II-C as dwidth ideals, a handle joined to a larger hole (a glass inlay) is
 ///   searched within that hole's border (handle_split_deviations), and two coplanar strips with
-///   a depth hole between them are also rated as one leaf (strip_merge_angle: a glass pane
+///   a depth hole between them are also rated as one leaf (strip_merge_angle_rad: a glass pane
 ///   through the leaf's visible height, Fig. 9b, leaves only the stiles beside it, each too
 ///   narrow for a leaf), and a hole box below 1.5 border-raster cells is no handle
 ///   (min_handle_cells: a dropout slit).
@@ -79,138 +79,203 @@
 
 namespace doorgeom {
 
-/// Parameters of detect_door_leaves. Defaults: the paper's values where it gives them (Table I,
-/// threshold 0.8, sensor height 0.74 m) and doorgeom's choices where it gives none.
+/// Parameters of detect_door_leaves. Default-constructed: doorgeom's recommended values (the
+/// paper's method with the extensions of the file comment and wider Table I deviations);
+/// `paper()`: the paper's settings (Table I, threshold 0.8, sensor height 0.74 m) with doorgeom's
+/// choices where it gives none. Why each default differs and what it measured: docs/door_leaf.md.
 struct door_leaf_params {
-  voxel_grid_params voxel{};           ///< §III-B voxel grid (leaf 0.02 m)
-  normal_params normals{};             ///< §III-B normals (radius 0.05 m)
-  region_growing_params growing{};     ///< §III-C region growing
-  float max_leaf_tilt = 0.2618f;       ///< max angle of the leaf plane from vertical, rad (15 deg)
-  float min_region_width = 0.3f;       ///< early pruning: region extent along u, metres
-  float max_region_width = 2.0f;       ///< early pruning, metres
-  float min_region_height = 0.4f;      ///< early pruning: extent along v, metres
-  float refill_depth_margin = 0.015f;  ///< §III-C "some millimeter depth in each direction", m
-  float refill_hull_margin = 0.02f;    ///< hull grown by this before the refill, metres
-  /// Depth-dependent tolerance c: the refill slab and the RANSAC threshold grow by c z^2 at the
-  /// region's range z (structured light quantizes depth in steps of about 2.85e-3 z^2 m at 1/8
-  /// pixel disparity, i.e. 7 cm at 5 m). 0 = the paper's fixed millimetres.
-  float depth_noise_coefficient = 0.0f;
-  ransac_plane_params ransac{};  ///< §III-C plane for the projection
-  boundary_params boundary{};    ///< §III-C/D border raster
-  /// The raster cell is max(boundary.cell_size, spacing_factor * s) with s = sqrt(hull area /
-  /// leaf points) the mean point spacing, so that far leaves (1 cm pixel spacing at 5 m) do not
-  /// turn into sieves of false holes.
-  float spacing_factor = 2.0f;
-  /// Leaf edges from the frame's depth step (doorgeom; 0 = off, the paper): the refilled points
-  /// are binned in vertical columns (and, for the top and bottom, rows) one raster cell wide;
-  /// walking outwards from the middle of the grown region, the leaf ends before the first column
-  /// whose mean offset towards the sensor exceeds leaf_edge_step x the slab half-width
-  /// (refill_depth_margin + c z^2) above the leaf's level (a least-squares line through the central
-  /// half of the region's columns), or that holds fewer than edge_min_fill x the region's median
-  /// column count. A closed leaf lies behind its frame: the casing, the jamb lining and the stop
-  /// stand in front of it, so the first raised column is the frame, and an empty one the shadow gap
-  /// between leaf and frame. Without it the refill's hull margin takes the frame (and, for a leaf
-  /// flush with its wall, the wall beyond the casing) into the leaf and the frame lines are
-  /// fitted outside the leaf. When the region itself was grown across a casing (a flush leaf
-  /// and its wall in one region), every run of columns between raised or empty columns that
-  /// overlaps the region and is at least min_region_width wide is rated as a leaf of its own
-  /// (duplicates of one leaf are dropped as usual).
-  float leaf_edge_step = 0.0f;
-  float edge_min_fill = 0.2f;  ///< see leaf_edge_step, fraction
-  /// Coplanar strips (doorgeom; 0 = off, the paper), rad: a glass pane that runs through the
-  /// visible height of a leaf (Fig. 9b; from close up the view holds only the part of the leaf
-  /// beside the pane) gives no returns, so the leaf is grown as two vertical strips, each
-  /// narrower than min_region_width, and pruned. Two regions are also rated as one leaf candidate
-  /// (their union, from step 5 on) when both are vertical, at least min_region_height tall and
-  /// at most max_region_width wide, at least one of them is narrower than min_region_width, their
-  /// plane-fit normals differ by at most this angle, their centroids lie in one plane (the offset
-  /// between them along the mean normal is within the refill slab, refill_depth_margin + c z^2),
-  /// they lie side by side with a gap between them, their heights overlap by at least half the
-  /// shorter one, and the union is min_region_width to max_region_width wide. With
-  /// leaf_edge_step, the leaf's left edge is found from the left strip and its right edge from
-  /// the right strip, so the empty columns of the glass do not end the leaf; the pane is then a
-  /// hole of the leaf (no handle: a hole that spans the leaf's visible height is not split).
-  /// The gap between the strips (over their common height) must be a hole in the depth image:
-  /// glass returns nothing, or the room behind it; a pair whose gap holds, within
-  /// strip_gap_band of the strips' plane, more than half the voxel centroids of a surface
-  /// filling it (one per voxel.leaf_size^2) is not merged (the wall beside a bricked-up
-  /// doorway's niche, 3 cm behind it, is two coplanar strips too).
-  float strip_merge_angle = 0.0f;
-  float strip_gap_band = 0.2f;    ///< see strip_merge_angle, metres
+  voxel_grid_params voxel = [] {  ///< §III-B voxel grid (paper: leaf 0.02 m; here 0.025 m)
+    voxel_grid_params v;
+    v.leaf_size = 0.025f;
+    return v;
+  }();
+  normal_params normals = [] {  ///< §III-B normals (paper: radius 0.05 m; here 0.06 m)
+    normal_params n;
+    n.radius = 0.06f;
+    return n;
+  }();
+  region_growing_params growing = [] {  ///< §III-C region growing (radius 0.04 m; paper pre. 0.03)
+    region_growing_params g;
+    g.radius = 0.04f;
+    return g;
+  }();
+  float max_leaf_tilt_rad = 0.2618f;   ///< max angle of the leaf plane from vertical (15 deg)
+  float min_region_width = 0.3f;       ///< early pruning (§V-A): region extent along u, m
+  float max_region_width = 2.0f;       ///< early pruning: at most this wide, m
+  float min_region_height = 0.4f;      ///< early pruning: extent along v at least this, m
+  float refill_depth_margin = 0.015f;  ///< §III-C refill slab, "some millimeter" each way, m
+  float refill_hull_margin = 0.06f;  ///< hull grown by this before the refill, m (paper pre.: 0.02)
+  float depth_noise_coefficient = 0.0029f;  ///< c: slab and RANSAC threshold + c z^2 (paper: 0)
+  ransac_plane_params ransac{};             ///< §III-C plane for the projection
+  boundary_params boundary{};               ///< §III-C/D border raster
+  float spacing_factor = 2.0f;  ///< raster cell >= this * the mean point spacing (doorgeom)
+  float leaf_edge_step = 0.4f;  ///< leaf ends at the frame's depth step, * slab (paper: 0, off)
+  float edge_min_fill = 0.2f;   ///< ... or at a column below this * the median count
+  float strip_merge_angle_rad = 0.1745f;  ///< coplanar strips as one leaf, normals within this (0)
+  float strip_gap_band = 0.2f;    ///< ... the gap must be a depth hole within this of the plane, m
   vertical_lines_params lines{};  ///< §III-C frame lines
-  /// Each side's height is the longest run (gaps <= lines.max_gap) of leaf points within
-  /// edge_band inside its frame line, metres: robust to the sparse, broken border of a far leaf
-  /// and to the rounded corners of Fig. 9(a).
-  float edge_band = 0.1f;
+  float edge_band = 0.1f;         ///< side heights from the leaf points this close to a line, m
   euclidean_cluster_params handle_cluster{0.025f, 3};  ///< §III-D clustering of inner borders
-  /// A hole cluster wider or taller than the handle ideal + handle_split_deviations deviations
-  /// (kwidth, kheight) is also searched for a handle joined to it (doorgeom; 0 = off, the paper):
-  /// its border points are binned in columns (rows) one raster cell wide, and each run of
-  /// columns (rows) whose points span at most that handle size across, short of the whole
-  /// hole, is rated as a handle candidate of its own (a lever's shadow joined to a glass inlay).
-  float handle_split_deviations = 0.0f;
-  /// A handle candidate narrower or shorter than this many border-raster cells (the raster cell
-  /// of step 7, see spacing_factor) is a sensor dropout slit at the raster's resolution, not a
-  /// handle's shadow or reflection, whose size Table I puts at 11 x 8 cm (doorgeom; 0 = off, the
-  /// paper).
-  float min_handle_cells = 0.0f;
-  door_leaf_measures<double> measures{};                    ///< Table I
-  Eigen::Vector3f up = Eigen::Vector3f(0.0f, -1.0f, 0.0f);  ///< world up in the sensor frame
-  float sensor_height = 0.74f;     ///< lens above the floor, m (§IV-A); NaN = unknown
-  float floor_max_tilt = 0.1745f;  ///< a floor region's normal within this of up, rad
-  /// When a floor is known (floor region or sensor_height) and a side of the leaf ends within
-  /// floor_snap above it, that side is taken to reach the floor (leaves stand on the floor; their
-  /// lowest centimetres are often occluded or lost in noise). 0 = off (the paper).
-  float floor_snap = 0.0f;
-  float visible_band = 0.3f;  ///< "cloud-height" band about the leaf plane, metres
-  /// A leaf side ending within this of the visible limit is cut by the field of view there; the
-  /// left/right height discrepancy is then measured at the uncut end only (at an angle, the view
-  /// cuts the two sides at different heights), metres.
-  float view_cut_tolerance = 0.05f;
-  double confidence_threshold = 0.8;  ///< §IV-B: no false positives at or above 0.8
-  std::uint64_t seed = 0;             ///< seeds the RANSAC steps
+  float handle_split_deviations = 2.0f;  ///< split a hole above ideal + this * dev (paper: 0)
+  float min_handle_cells = 1.5f;         ///< a handle spans at least this many cells (paper: 0)
+  door_leaf_measures<double> measures = recommended_measures();  ///< Table I, wider (docs)
+  Eigen::Vector3f up = Eigen::Vector3f(0.0f, -1.0f, 0.0f);       ///< world up in the sensor frame
+  float sensor_height = 0.74f;         ///< lens above the floor, m (§IV-A); NaN = unknown
+  float floor_max_tilt_rad = 0.1745f;  ///< a floor region's normal within this of up (10 deg)
+  float floor_snap = 0.3f;             ///< a side ending this close above the floor reaches it (0)
+  float visible_band = 0.3f;           ///< "cloud-height" band about the leaf plane, m
+  float view_cut_tolerance = 0.05f;    ///< a side ending this close to the view's limit is cut, m
+  double confidence_threshold = 0.8;   ///< §IV-B: no false positives at or above 0.8
+  std::uint64_t seed = 0;              ///< seeds the RANSAC steps
 
-  /// The paper's settings (Table I, threshold 0.8) with doorgeom's choices where it gives none.
-  static door_leaf_params paper() { return door_leaf_params{}; }
-  /// doorgeom's improved defaults (see bench/README.md, "Point clouds and door leaves").
-  static door_leaf_params improved() {
+  /// Table I with doorgeom's wider deviations and DIN 18101's leaf sizes (docs/door_leaf.md).
+  static door_leaf_measures<double> recommended_measures() {
+    door_leaf_measures<double> m;
+    m.handle_floor.deviation = 0.10;
+    m.handle_width.deviation = 0.10;
+    m.handle_height.deviation = 0.10;
+    m.handle_frame = gaussian_measure<double>::make({0.04}, 0.05);
+    m.door_height = gaussian_measure<double>::make({1.985, 2.11}, 0.10);
+    m.door_width = gaussian_measure<double>::make({0.61, 0.735, 0.86, 0.985, 1.11}, 0.06);
+    return m;
+  }
+
+  /// The paper's settings (Table I, threshold 0.8, voxels 2 cm, normals 5 cm) with doorgeom's
+  /// choices where it gives none; every doorgeom extension off.
+  static door_leaf_params paper() {
     door_leaf_params p;
-    // Handle heights vary by a few centimetres between doors and the floor estimate carries the
-    // sensor's depth noise: a 1 cm deviation rates a handle 3 cm off at 0.01.
-    p.measures.handle_floor.deviation = 0.10;
-    // The shadow of a lever handle is wider than the rosette Table I assumes.
-    p.measures.handle_width.deviation = 0.10;
-    // Handle sets on long backplates (about 0.2 m tall) leave taller holes than a rosette.
-    p.measures.handle_height.deviation = 0.10;
-    // The frame gap depends on the handle's backset (5-7 cm typical).
-    p.measures.handle_frame = gaussian_measure<double>::make({0.04}, 0.05);
-    // §II-C's DIN 18101 leaf heights 1.985 and 2.11 m instead of Table I's single 1.9 m, and
-    // all five DIN 18101 leaf widths (§II-C: 0.61 ... 1.11 m) instead of Table I's middle three.
-    p.measures.door_height = gaussian_measure<double>::make({1.985, 2.11}, 0.10);
-    p.measures.door_width = gaussian_measure<double>::make({0.61, 0.735, 0.86, 0.985, 1.11}, 0.06);
-    // Far-range structured light: one depth step, 2.85e-3 z^2 (see depth_noise_coefficient).
-    // Limitation: a leaf recessed less than 1.5 cm + 2.9e-3 z^2 behind its wall (4.9 cm at
-    // 3.4 m) is refilled together with the wall strip next to it.
-    p.depth_noise_coefficient = 0.0029f;
-    p.refill_hull_margin = 0.06f;
-    p.floor_snap = 0.3f;
-    // Coarser voxels and wider normals average the depth steps of far leaves (office1 at 5 m).
-    p.voxel.leaf_size = 0.025f;
-    p.normals.radius = 0.06f;
-    p.growing.radius = 0.04f;
-    // The frame's depth step ends the leaf (office1: the jamb strip made the leaf 1.05 m wide;
-    // a 12 mm casing measures 9-10 mm proud of the RANSAC plane at 1.5 m, where 0.4 x the slab
-    // is 8.7 mm).
-    p.leaf_edge_step = 0.4f;
-    // A handle's shadow joined to a glass inlay's hole.
-    p.handle_split_deviations = 2.0f;
-    // A one-cell slit is a dropout (a 1 x 2.7 cm one on a box face rated 0.81 on seed 2).
-    p.min_handle_cells = 1.5f;
-    // A leaf split by a glass pane into two strips (Fig. 9b) is rated as one leaf.
-    p.strip_merge_angle = 0.1745f;
+    p.voxel = voxel_grid_params{};
+    p.normals = normal_params{};
+    p.growing = region_growing_params{};
+    p.refill_hull_margin = 0.02f;
+    p.depth_noise_coefficient = 0.0f;
+    p.leaf_edge_step = 0.0f;
+    p.strip_merge_angle_rad = 0.0f;
+    p.handle_split_deviations = 0.0f;
+    p.min_handle_cells = 0.0f;
+    p.measures = door_leaf_measures<double>{};
+    p.floor_snap = 0.0f;
     return p;
   }
+
+  /// Throws doorgeom::invalid_argument naming the first bad field ("door_leaf_params.field must
+  /// ..."); checks every field, nested ones included: finite, in range, bounded work.
+  void validate() const;
 };
+
+namespace detail {
+inline void check_leaf_measure(const gaussian_measure<double>& m, const char* message) {
+  bool ok = m.ideal_count >= 1 && m.ideal_count <= gaussian_measure<double>::max_ideals &&
+            std::isfinite(m.deviation) && m.deviation >= 0;
+  for (std::size_t k = 0; ok && k < m.ideal_count; ++k) ok = std::isfinite(m.ideals[k]);
+  DOORGEOM_CHECK(ok, message);
+}
+}  // namespace detail
+
+inline void door_leaf_params::validate() const {
+  const auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
+  const double half_pi = 1.5707963267948966;
+  DOORGEOM_CHECK(in(voxel.leaf_size, 1e-3, 10),
+                 "door_leaf_params.voxel.leaf_size must be in [0.001, 10] m");
+  DOORGEOM_CHECK(voxel.min_points_per_voxel <= 1000000,
+                 "door_leaf_params.voxel.min_points_per_voxel must be <= 1e6");
+  DOORGEOM_CHECK(in(normals.radius, 1e-3, 10),
+                 "door_leaf_params.normals.radius must be in [0.001, 10] m");
+  DOORGEOM_CHECK(normals.min_neighbours <= 1000000,
+                 "door_leaf_params.normals.min_neighbours must be <= 1e6");
+  DOORGEOM_CHECK(normals.viewpoint.allFinite(),
+                 "door_leaf_params.normals.viewpoint must be finite");
+  DOORGEOM_CHECK(growing.radius > 0 && growing.radius <= normals.radius,
+                 "door_leaf_params.growing.radius must be in (0, normals.radius]");
+  DOORGEOM_CHECK(in(growing.angle_threshold, 0, 3.14159265),
+                 "door_leaf_params.growing.angle_threshold must be in [0, pi] rad");
+  DOORGEOM_CHECK(in(growing.curvature_threshold, 0, 1e6),
+                 "door_leaf_params.growing.curvature_threshold must be in [0, 1e6]");
+  DOORGEOM_CHECK(growing.min_region_size <= growing.max_region_size,
+                 "door_leaf_params.growing.min_region_size must be <= max_region_size");
+  DOORGEOM_CHECK(in(max_leaf_tilt_rad, 0, half_pi),
+                 "door_leaf_params.max_leaf_tilt_rad must be in [0, pi/2]");
+  DOORGEOM_CHECK(in(min_region_width, 0, 100),
+                 "door_leaf_params.min_region_width must be in [0, 100] m");
+  DOORGEOM_CHECK(in(max_region_width, min_region_width, 100),
+                 "door_leaf_params.max_region_width must be in [min_region_width, 100] m");
+  DOORGEOM_CHECK(in(min_region_height, 0, 100),
+                 "door_leaf_params.min_region_height must be in [0, 100] m");
+  DOORGEOM_CHECK(in(refill_depth_margin, 0, 10),
+                 "door_leaf_params.refill_depth_margin must be in [0, 10] m");
+  DOORGEOM_CHECK(in(refill_hull_margin, 0, 10),
+                 "door_leaf_params.refill_hull_margin must be in [0, 10] m");
+  DOORGEOM_CHECK(in(depth_noise_coefficient, 0, 1),
+                 "door_leaf_params.depth_noise_coefficient must be in [0, 1]");
+  DOORGEOM_CHECK(ransac.threshold > 0 && ransac.threshold <= 10,
+                 "door_leaf_params.ransac.threshold must be in (0, 10] m");
+  DOORGEOM_CHECK(ransac.confidence > 0 && ransac.confidence < 1,
+                 "door_leaf_params.ransac.confidence must be in (0, 1)");
+  DOORGEOM_CHECK(ransac.max_iterations >= 1 && ransac.max_iterations <= 10000000,
+                 "door_leaf_params.ransac.max_iterations must be in [1, 1e7]");
+  DOORGEOM_CHECK(in(boundary.cell_size, 1e-3, 10),
+                 "door_leaf_params.boundary.cell_size must be in [0.001, 10] m");
+  DOORGEOM_CHECK(in(spacing_factor, 0, 100), "door_leaf_params.spacing_factor must be in [0, 100]");
+  DOORGEOM_CHECK(in(leaf_edge_step, 0, 100), "door_leaf_params.leaf_edge_step must be in [0, 100]");
+  DOORGEOM_CHECK(in(edge_min_fill, 0, 1), "door_leaf_params.edge_min_fill must be in [0, 1]");
+  DOORGEOM_CHECK(in(strip_merge_angle_rad, 0, half_pi),
+                 "door_leaf_params.strip_merge_angle_rad must be in [0, pi/2]");
+  DOORGEOM_CHECK(in(strip_gap_band, 0, 10), "door_leaf_params.strip_gap_band must be in [0, 10] m");
+  DOORGEOM_CHECK(lines.inlier_threshold > 0 && lines.inlier_threshold <= 10,
+                 "door_leaf_params.lines.inlier_threshold must be in (0, 10] m");
+  DOORGEOM_CHECK(lines.max_tilt >= 0 && lines.max_tilt < 1.5f,
+                 "door_leaf_params.lines.max_tilt must be in [0, 1.5) rad");
+  DOORGEOM_CHECK(in(lines.min_separation, 0, 100),
+                 "door_leaf_params.lines.min_separation must be in [0, 100] m");
+  DOORGEOM_CHECK(lines.iterations >= 1 && lines.iterations <= 10000000,
+                 "door_leaf_params.lines.iterations must be in [1, 1e7]");
+  DOORGEOM_CHECK(in(lines.max_gap, 0, 100), "door_leaf_params.lines.max_gap must be in [0, 100] m");
+  DOORGEOM_CHECK(in(edge_band, 0, 10), "door_leaf_params.edge_band must be in [0, 10] m");
+  DOORGEOM_CHECK(handle_cluster.tolerance > 0 && handle_cluster.tolerance <= 10,
+                 "door_leaf_params.handle_cluster.tolerance must be in (0, 10] m");
+  DOORGEOM_CHECK(handle_cluster.min_size <= handle_cluster.max_size,
+                 "door_leaf_params.handle_cluster.min_size must be <= max_size");
+  DOORGEOM_CHECK(in(handle_split_deviations, 0, 100),
+                 "door_leaf_params.handle_split_deviations must be in [0, 100]");
+  DOORGEOM_CHECK(in(min_handle_cells, 0, 1e6),
+                 "door_leaf_params.min_handle_cells must be in [0, 1e6]");
+  detail::check_leaf_measure(measures.door_width,
+                             "door_leaf_params.measures.door_width must have finite ideals and "
+                             "a finite deviation >= 0");
+  detail::check_leaf_measure(measures.door_height,
+                             "door_leaf_params.measures.door_height must have finite ideals and "
+                             "a finite deviation >= 0");
+  detail::check_leaf_measure(measures.handle_width,
+                             "door_leaf_params.measures.handle_width must have finite ideals and "
+                             "a finite deviation >= 0");
+  detail::check_leaf_measure(measures.handle_height,
+                             "door_leaf_params.measures.handle_height must have finite ideals "
+                             "and a finite deviation >= 0");
+  detail::check_leaf_measure(measures.handle_floor,
+                             "door_leaf_params.measures.handle_floor must have finite ideals and "
+                             "a finite deviation >= 0");
+  detail::check_leaf_measure(measures.handle_frame,
+                             "door_leaf_params.measures.handle_frame must have finite ideals and "
+                             "a finite deviation >= 0");
+  detail::check_leaf_measure(measures.height_discrepancy,
+                             "door_leaf_params.measures.height_discrepancy must have finite "
+                             "ideals and a finite deviation >= 0");
+  detail::check_leaf_measure(measures.width_discrepancy,
+                             "door_leaf_params.measures.width_discrepancy must have finite "
+                             "ideals and a finite deviation >= 0");
+  DOORGEOM_CHECK(up.allFinite() && up.norm() > 0.0f,
+                 "door_leaf_params.up must be a finite non-zero vector");
+  DOORGEOM_CHECK(std::isnan(sensor_height) || in(sensor_height, 0, 100),
+                 "door_leaf_params.sensor_height must be in [0, 100] m or NaN (unknown)");
+  DOORGEOM_CHECK(in(floor_max_tilt_rad, 0, half_pi),
+                 "door_leaf_params.floor_max_tilt_rad must be in [0, pi/2]");
+  DOORGEOM_CHECK(in(floor_snap, 0, 10), "door_leaf_params.floor_snap must be in [0, 10] m");
+  DOORGEOM_CHECK(in(visible_band, 0, 10), "door_leaf_params.visible_band must be in [0, 10] m");
+  DOORGEOM_CHECK(in(view_cut_tolerance, 0, 10),
+                 "door_leaf_params.view_cut_tolerance must be in [0, 10] m");
+  DOORGEOM_CHECK(in(confidence_threshold, 0, 1),
+                 "door_leaf_params.confidence_threshold must be in [0, 1]");
+}
 
 /// One rated leaf candidate.
 struct door_leaf {
@@ -377,12 +442,13 @@ inline void leaf_edges_from_frame_step(
 }
 
 /// The region pairs to be rated as one leaf split by a glass pane (see
-/// door_leaf_params::strip_merge_angle), in `ws.strip_pairs`.
+/// door_leaf_params::strip_merge_angle_rad), in `ws.strip_pairs`.
 inline void find_strip_pairs(const std::vector<Eigen::Vector3f>& points,
                              const region_growing_result& rg, const door_leaf_params& prm,
                              const Eigen::Vector3f& up, door_leaf_workspace& ws) {
   ws.strip_pairs.clear();
-  const float sin_tilt = std::sin(prm.max_leaf_tilt), cos_merge = std::cos(prm.strip_merge_angle);
+  const float sin_tilt = std::sin(prm.max_leaf_tilt_rad),
+              cos_merge = std::cos(prm.strip_merge_angle_rad);
   ws.strips.assign(rg.regions(), door_leaf_workspace::strip_info{});
   bool any_narrow = false;
   for (std::size_t r = 0; r < rg.regions(); ++r) {
@@ -484,14 +550,7 @@ inline void rate_leaf(door_leaf& d, const door_leaf_measures<double>& m) {
 inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
                                                   const door_leaf_params& prm,
                                                   door_leaf_workspace& ws) {
-  DOORGEOM_CHECK(std::isfinite(prm.up.norm()) && prm.up.norm() > 0.0f,
-                 "detect_door_leaves: up must be a finite non-zero vector");
-  DOORGEOM_CHECK(prm.confidence_threshold >= 0.0 && prm.confidence_threshold <= 1.0,
-                 "detect_door_leaves: confidence_threshold must be in [0, 1]");
-  DOORGEOM_CHECK(prm.growing.radius > 0.0f && prm.growing.radius <= prm.normals.radius,
-                 "detect_door_leaves: growing.radius must be in (0, normals.radius]");
-  DOORGEOM_CHECK(std::isfinite(prm.voxel.leaf_size) && prm.voxel.leaf_size > 0.0f,
-                 "detect_door_leaves: voxel.leaf_size must be finite and > 0");
+  prm.validate();
   auto& res = ws.result;
   res.doors.clear();
   res.candidates.clear();
@@ -512,7 +571,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
   // Floor candidates: the horizontal regions (their mean height along up).
   auto& floors = ws.floor_heights;
   floors.clear();
-  const float cos_floor = std::cos(prm.floor_max_tilt);
+  const float cos_floor = std::cos(prm.floor_max_tilt_rad);
   for (std::size_t r = 0; r < rg.regions(); ++r) {
     Eigen::Vector3d nsum = Eigen::Vector3d::Zero();
     double hsum = 0;
@@ -525,10 +584,11 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
     floors.push_back(hsum / static_cast<double>(rg.region_size(r)));
   }
 
-  const float sin_tilt = std::sin(prm.max_leaf_tilt);
-  // 4a (doorgeom, see strip_merge_angle): pairs of coplanar strips, one leaf split by its glass.
+  const float sin_tilt = std::sin(prm.max_leaf_tilt_rad);
+  // 4a (doorgeom, see strip_merge_angle_rad): pairs of coplanar strips, one leaf split by its
+  // glass.
   ws.strip_pairs.clear();
-  if (prm.strip_merge_angle > 0.0f) detail::find_strip_pairs(vg.points, rg, prm, up, ws);
+  if (prm.strip_merge_angle_rad > 0.0f) detail::find_strip_pairs(vg.points, rg, prm, up, ws);
   const std::size_t units = rg.regions() + ws.strip_pairs.size();
   for (std::size_t r = 0; r < units; ++r) {
     // 4: early pruning: vertical plane, door-like extent. Units past the regions are merged

@@ -35,83 +35,50 @@
 ///   endpoints (the paper drops the foot line from the model, §3.1).
 /// - "Overlap" in the filter means an intersection of positive area (IoU > overlap_iou, 0 by
 ///   default); the height of a door is the mean length of its left and right edges.
-/// - The paper keeps every candidate that survives the filters; `min_confidence` (0 in the paper
-///   preset) lets a user demand more, e.g. the skirting-line evidence.
+/// - The paper keeps every candidate that survives the filters; `min_confidence` (0 in `paper()`,
+///   0.75 by default: s_e must be earned) demands more.
 ///
-/// doorgeom's extensions (all off in `paper()`; `improved()` turns on all but the foot line):
-/// - head line by FR * Delta (`head_by_delta`): §3.4.2 takes the segment of highest fill ratio;
-///   the top of a casing or frame fills its extension as well as the leaf's head does but sits
-///   off the leaf's corners, so among the segments with FR >= the threshold doorgeom takes the
-///   one with the highest FR * Delta.
-/// - merging the non-verticals too (`merge_others`): §3.3 merges only the verticals, "for
-///   speed"; LSD also cuts head lines and skirting lines into pieces, and a head line piece that
-///   stops short of a corner lowers Delta, a skirting piece that stops short of the door misses
-///   its rectangle. Merging them with the same rule costs little (the head and skirting searches
-///   then see fewer segments).
-/// - skirting pair search: §3.5 picks SL and SR each nearest to its bottom endpoint, which often
-///   takes a short casing foot or floor-reflection piece and then finds SL, SR not collinear;
-///   `skirting_pair_search` picks the collinear pair (one segment from each rectangle) with the
-///   smallest summed endpoint distance, falling back to the paper's choice when there is none.
-/// - converging verticals: assumption 5 (parallel verticals) fails when the camera is pitched;
-///   with `converging_thres_deg` > ParallelThres a pair up to that angle passes when its lines
-///   meet at least `vanishing_min_dist` * H from the middle row and within `vanishing_max_dx` * W
-///   of the middle column (a vertical vanishing point), which a V of two unrelated lines rarely
-///   does. lambda = cos(theta_lr) still scores the pair.
-/// - bottom evidence (`bottom_evidence`, `foot_line_evidence`): without collinear skirting lines,
-///   s_e is earned when both verticals reach the bottom border (or a foot line runs through both
-///   bottom endpoints), provided FR >= bottom_min_fill, Delta >= bottom_min_delta and the door is
-///   at least bottom_min_aspect times as tall as wide. Alone, on the synthetic sets it added
-///   more false positives (foot lines of cabinets, §3.1's own warning) than doors, so
-///   `improved()` turns only the border part on (the foot line stays off) with two more limits that
-///   keep it to doors seen nearly frontally: the head line at most `bottom_max_head_deg` (20)
-///   degrees off horizontal and the door at most `bottom_max_aspect` (3) times as tall as wide
-///   (a door cut by the border shows less than its full height). Without them the border rule
-///   took fire cabinets seen at a steep angle (head lines 20-36 degrees, aspect 3.1-5.1 on
-///   corridor_lines seed 7); with them it finds real doors photographed from close by, whose
-///   foot is out of view (README).
-/// - chained verticals (`chain_verticals`, on in `improved()`): a door edge cut by a hinge, a
-///   lock or a shadow, or bent by lens distortion, comes out of LSD in collinear pieces that the
-///   merge of §3.3 does not join (the gap is over merge.max_gap, or the far ends lie more than
-///   merge.max_line_distance off the other piece's line). `chain_collinear`
-///   (segments/merge.hpp) joins pieces whose facing ends meet (gap <= chain_max_gap * H, lateral
-///   offset <= chain_max_offset px, angle <= chain_max_angle_deg); each chain is offered to the
-///   pair search *beside* its pieces, so a door found from one piece is not lost. Loosening the
-///   merge itself instead (max_line_distance 4 px, max_gap 40 px) fused door edges with their
-///   frames and head lines with casings and lost doors everywhere.
-/// - length-scaled chain gap (`chain_gap_per_length`, 0.25 in `improved()`): a hinge or a lock
-///   hides a length of a door edge that does not shrink with the image, and a door seen from
-///   close by is cut by a longer gap than chain_max_gap * H; two *long* fragments may bridge a
-///   gap up to chain_gap_per_length times the shorter one's length (short texture pieces keep
-///   the fixed limit). Measured (improved preset, 0 -> 0.25): real photographs R 0.786 -> 0.821,
-///   P 1.000 -> 1.000 (DOR_S3_66: a 46 px gap at the lower hinge, 0.053 H, between pieces of 286
-///   and 249 px); corridor_lines seed 7 and seed 1 (300 and 1 000 frames) and corridor_door_views
-///   seed 7 unchanged; corridor_door_views seed 1 R 0.869 -> 0.863 (one door: a 37 px gap of an
-///   out-of-scope door near the camera is now bridged, that door becomes the tallest and the
-///   height filter r drops the in-scope door beside it). Any value in 0.2-0.5 measured the same.
+/// doorgeom's extensions (all off in `paper()`, on by default except the foot line; what each
+/// measured and why its default is what it is: docs/line_door.md):
+/// - head line by FR * Delta (`head_by_delta`): among the segments with FR >= the threshold, the
+///   one with the highest FR * Delta (a casing's top fills its extension as well as the leaf's
+///   head but sits off the leaf's corners); §3.4.2 takes the highest FR.
+/// - merging the non-verticals too (`merge_others`): §3.3 merges only the verticals; LSD also
+///   cuts head and skirting lines into pieces, which the same merge rule joins.
+/// - skirting pair search (`skirting_pair_search`): the collinear pair (one segment from each
+///   rectangle) with the smallest summed endpoint distance, falling back to §3.5's nearest-each
+///   choice when there is none.
+/// - converging verticals (`converging_thres_deg` > ParallelThres): a pair up to that angle
+///   passes when its lines meet at least `vanishing_min_dist` * H from the middle row and within
+///   `vanishing_max_dx` * W of the middle column (a vertical vanishing point of a pitched
+///   camera). lambda = cos(theta_lr) still scores the pair.
+/// - bottom evidence (`bottom_evidence`, `foot_line_evidence`): without collinear skirting
+///   lines, s_e is earned when both verticals reach the bottom border (or a foot line runs
+///   through both bottom endpoints), provided FR >= bottom_min_fill, Delta >= bottom_min_delta,
+///   bottom_min_aspect <= height / width <= bottom_max_aspect and the head line lies at most
+///   bottom_max_head_deg off horizontal (a door seen nearly frontally).
+/// - chained verticals (`chain_verticals`): pieces of a door edge cut by a hinge, a lock or a
+///   shadow are joined by `chain_collinear` (segments/merge.hpp: gap <= chain_max_gap * H, or
+///   chain_gap_per_length times the shorter piece, lateral offset <= chain_max_offset px, angle
+///   <= chain_max_angle_deg); each chain is offered to the pair search beside its pieces.
+/// - second LSD pass (line_door_frontend_params::edge_quant): LSD again at a lower gradient
+///   quantisation; its near-vertical segments that the first pass lacks are offered as LV, RV
+///   candidates only.
 ///
-/// doorgeom's shape and frame rules (off in `paper()`, on in `improved()`), applied to the doors
-/// the overlap filter kept and before the height filter, against the distractors the skirting
-/// cue of §3.1 does not remove (a floor-standing fire cabinet interrupts the skirting exactly
-/// like a door: the four-corner model's failure the paper names, §2):
-/// - aspect (`min_aspect`, `max_aspect`): the corners are taken as the image of a planar
-///   rectangle seen by a pinhole camera with horizontal field of view `aspect_hfov_deg` and the
-///   principal point at the image centre (detail::corrected_aspect); its height / width must lie
-///   in [min_aspect, max_aspect]. DIN 18101 leaves span 1.79 (1.11 x 1.985 m) to 3.46 (0.61 x
-///   2.11 m); the bounds are looser because the correction is only as good as the assumed field
-///   of view and the corners (a door seen at a steep angle measured 0.93). It removes wide wall
-///   panels and the narrow glazed sidelights that stand beside many real doors.
-/// - frameless-glazed (`frameless_max_step`, `glazing_min_cover`): a door hangs in a frame, whose
-///   casing or lining gives a second edge parallel to the head a few centimetres from it; a fire
-///   cabinet (or a sidelight, a display case) is a box without one, and has a window. The head's
-///   casing evidence is the strongest local maximum of the grey-value profile's central
-///   difference across the head at offsets of casing_offset_min..casing_offset_max of the door
-///   height (detail::casing_step, on the smoothed image: LSD and Canny often miss a thin casing
-///   there); the window's is the smaller share of LV and RV covered by vertical segments running
-///   parallel to them inside the door (detail::parallel_cover). A door with no casing step of
-///   `frameless_max_step` grey levels AND a window of `glazing_min_cover` goes; either alone is
-///   common on real doors (frames painted like the wall; glazed leaves), both together rarely.
-///   It needs the intensity image: the segment-level `detect_line_doors` takes it as an optional
-///   last argument and skips the rule without it.
+/// doorgeom's shape and frame rules (off in `paper()`), applied to the doors the overlap filter
+/// kept and before the height filter, against distractors the skirting cue of §3.1 does not
+/// remove (a floor-standing fire cabinet interrupts the skirting like a door, §2):
+/// - aspect (`min_aspect`, `max_aspect`): the corners are the image of a planar rectangle seen by
+///   a pinhole camera of horizontal field of view `aspect_hfov_deg`, principal point at the
+///   image centre (corrected_aspect); its height / width must lie in [min_aspect, max_aspect].
+/// - frameless-glazed (`frameless_max_step`, `glazing_min_cover`, `glazing_max_cover`): a door
+///   hangs in a frame whose casing gives a second edge parallel to the head; a cabinet is a box
+///   without one, with a window. The casing evidence is the strongest local maximum of the grey
+///   profile's central difference across the head at casing_offset_min..casing_offset_max of the
+///   door height (casing_step, on the smoothed image); the window's, the smaller share of LV and
+///   RV covered by parallel verticals inside the door (parallel_cover). A door with a step below
+///   `frameless_max_step` AND a window cover in [glazing_min_cover, glazing_max_cover] goes. It
+///   needs the intensity image; the segment-level entry point skips it without one.
 
 #include <algorithm>
 #include <array>
@@ -135,238 +102,195 @@
 
 namespace doorgeom {
 
-/// Parameters of the line-segment door detector. Defaults are the paper's values where it gives
-/// them (marked "paper") and doorgeom's documented choices elsewhere.
+/// Parameters of the line-segment door detector. Default-constructed: doorgeom's recommended
+/// values (the paper's model plus the extensions and rules of the file comment); `paper()`: the
+/// paper's method (its stated values, doorgeom's choices where it states none, extensions off).
+/// Why each default differs from the paper, and what it measured: docs/line_door.md.
 struct line_door_params {
   // §3.3 — vertical / non-vertical split and merging
   double vertical_tolerance_deg = 10.0;  ///< max angle to the image's vertical axis (assumption 1)
-  bool merge_verticals = true;           ///< merge collinear verticals (paper: yes, verticals only)
-  bool merge_others = false;             ///< also merge the collinear non-verticals (doorgeom;
-                                         ///< paper: no, "for speed", §3.3)
-  merge_params merge{};                  ///< merging thresholds
+  bool merge_verticals = true;           ///< merge collinear verticals (§3.3)
+  bool merge_others = true;              ///< also merge the non-verticals (doorgeom; paper: false)
+  merge_params merge{};                  ///< merging thresholds (§3.3)
   // §3.4.1 — pairs of verticals
-  double min_width_ratio = 0.05;    ///< D_ij >= 0.05 W_im (paper)
-  double max_width_ratio = 0.8;     ///< D_ij <= 0.8 W_im (paper)
-  double parallel_thres_deg = 4.0;  ///< ParallelThres: theta_lr below this, degrees
-  double length_thres_ratio = 0.2;  ///< LengthThres = this * image height
+  double min_width_ratio = 0.05;    ///< D_ij >= this * W_im (paper: 0.05)
+  double max_width_ratio = 0.8;     ///< D_ij <= this * W_im (paper: 0.8)
+  double parallel_thres_deg = 4.0;  ///< ParallelThres: theta_lr below this (not in the paper)
+  double length_thres_ratio = 0.2;  ///< LengthThres = this * image height (not in the paper)
   double length_similarity = 0.5;   ///< min(len_l, len_r) / max(len_l, len_r) at least this
   // §3.4.2 — head line
-  double head_margin_x = 0.15;  ///< search rectangle extends this * D_ij beyond the tops in x
-  double head_margin_y = 0.15;  ///< ... and this * mean vertical length above/below the tops
-  double fill_ratio_min = 0.6;  ///< FR threshold (paper)
-  bool head_by_delta = false;   ///< choose the head line by FR * Delta among those with FR >=
-                                ///< the threshold (doorgeom; paper: the highest FR, §3.4.2)
-  fill_ratio_params fill{};     ///< vertical reach of the FR walk (paper: the pixels above/below)
+  double head_margin_x = 0.15;  ///< search rectangle beyond the tops in x, * D_ij
+  double head_margin_y = 0.15;  ///< search rectangle above / below the tops, * mean vertical length
+  double fill_ratio_min = 0.6;  ///< FR threshold (paper: 0.6)
+  bool head_by_delta = true;    ///< head line by FR * Delta among FR >= threshold (paper: false)
+  fill_ratio_params fill{};     ///< vertical reach of the FR walk (Algorithm 2)
   // §3.5 — skirting lines
-  double skirting_margin_x = 0.25;      ///< rectangle half-width at a bottom endpoint, * door width
-  double skirting_margin_y = 0.06;      ///< rectangle half-height, * mean vertical length
-  double skirting_collinear_deg = 6.0;  ///< SL, SR collinear: angle at most this
-  double skirting_collinear_dist = 0.02;  ///< ... and endpoint offsets at most this * image height
+  double skirting_margin_x = 0.4;         ///< rectangle half-width, * door width (paper pre.: 0.25)
+  double skirting_margin_y = 0.1;         ///< rectangle half-height, * mean vertical length (0.06)
+  double skirting_collinear_deg = 6.0;    ///< SL, SR collinear: angle at most this
+  double skirting_collinear_dist = 0.02;  ///< ... and endpoint offsets at most this * H
   // §3.6 — scoring and filters
-  double basic_score = 1.0;     ///< S_b: score of a perfect basic part
-  double extra_score = 1.0;     ///< S_e: score for collinear skirting lines
-  double overlap_iou = 0.0;     ///< two doors overlap when their IoU exceeds this
-  double height_ratio = 0.6;    ///< r: doors shorter than r * the best door's height go (paper)
-  double min_confidence = 0.0;  ///< keep doors with confidence >= this (paper: no threshold)
-  double min_delta = 0.0;       ///< drop candidates with Delta below this before the overlap
-                                ///< filter (doorgeom; paper: 0, no such rule)
-  bool bottom_from_skirting = false;  ///< bottom corners on the skirting line when SL, SR are
-                                      ///< collinear (doorgeom; paper: the verticals' bottom ends)
-  // doorgeom's extensions (all off in the paper preset; see the file comment)
-  bool skirting_pair_search = false;  ///< choose SL, SR jointly: the nearest collinear pair in the
-                                      ///< two rectangles (paper: each nearest on its own, §3.5)
-  double converging_thres_deg = 0.0;  ///< theta_lr up to this passes when LV and RV converge to a
-                                      ///< vertical vanishing point (camera pitch); 0 = off, degrees
-  double vanishing_min_dist = 1.5;    ///< ... their intersection at least this * H from the
-                                      ///< image's middle row
-  double vanishing_max_dx = 0.6;      ///< ... and within this * W of the middle column (loose:
-                                      ///< photographs are often cropped off-centre)
-  bool bottom_evidence = false;       ///< without collinear SL, SR: s_e is also earned by a foot
-                                      ///< line or by both verticals reaching the bottom border,
-                                      ///< when the stricter checks below hold
-  bool foot_line_evidence = false;    ///< ... a foot line counts (else only the border does)
-  double foot_margin_y = 0.06;        ///< foot line: within this * mean vertical length of both
-                                      ///< bottom endpoints (at their x)
+  double basic_score = 1.0;          ///< S_b: score of a perfect basic part
+  double extra_score = 1.0;          ///< S_e: score for collinear skirting lines
+  double overlap_iou = 0.0;          ///< two doors overlap when their IoU exceeds this
+  double height_ratio = 0.6;         ///< r: doors below r * the best door's height go (paper: 0.6)
+  double min_confidence = 0.75;      ///< keep doors with confidence >= this (paper: 0)
+  double min_delta = 0.0;            ///< drop candidates with Delta below this (doorgeom; 0 = off)
+  bool bottom_from_skirting = true;  ///< bottom corners on collinear SL, SR (paper: false)
+  // doorgeom's extensions (file comment)
+  bool skirting_pair_search = true;  ///< SL, SR as the nearest collinear pair (paper: false)
+  double converging_thres_deg =
+      10.0;                           ///< theta_lr up to this for converging LV, RV (paper: 0, off)
+  double vanishing_min_dist = 1.5;    ///< ... their intersection >= this * H from the middle row
+  double vanishing_max_dx = 0.6;      ///< ... and within this * W of the middle column
+  bool bottom_evidence = true;        ///< s_e also from the bottom border (paper: false)
+  bool foot_line_evidence = false;    ///< ... or from a foot line (doorgeom; off)
+  double foot_margin_y = 0.06;        ///< foot line within this * mean vertical length of the ends
   double foot_coverage = 0.6;         ///< ... covering at least this share of the door's width
-  double border_margin = 0.02;        ///< bottoms within this * H of the bottom border count as
-                                      ///< "cut by the border"
-  double bottom_min_fill = 0.8;       ///< the head line's FR must reach this for bottom evidence
-  double bottom_min_delta = 0.6;      ///< ... and Delta this
-  double bottom_min_aspect = 1.6;     ///< ... and height / width this (doors are taller than
-                                      ///< wide: DIN 18101 leaves 1.79-3.4; posters, cabinets less)
-  // doorgeom's shape and frame rules against door-like distractors (file comment, "shape and
-  // frame rules"); applied to the doors the overlap filter kept, before the height filter.
-  // All off (0) in the paper preset.
-  double min_aspect = 0;             ///< drop a door whose perspective-corrected height / width is
-                                     ///< below this (0 = off; DIN 18101 leaves: 1.79 and more)
-  double max_aspect = 0;             ///< ... or above this (0 = off; DIN 18101 leaves: up to 3.46)
-  double aspect_hfov_deg = 60;       ///< horizontal field of view assumed for that correction,
-                                     ///< degrees (principal point at the image centre)
-  double frameless_max_step = 0;     ///< frameless-glazed rule: a door whose head shows no second
-                                     ///< edge (casing) stronger than this, grey levels per 2 px
-                                     ///< on the smoothed image, ... (0 = off; needs the image)
-  double glazing_min_cover = 0.5;    ///< ... and whose two inner verticals (a window's sides)
-                                     ///< each cover at least this share of LV / RV is dropped
-  double glazing_max_cover = 1;      ///< ... unless they cover more than this (doorgeom; 1 =
-                                     ///< off): a fully glazed leaf, not a cabinet's window
-                                     ///< (bench/README.md, "Frameless doors")
-  double casing_offset_min = 0.012;  ///< the second edge is looked for at offsets from the head
-                                     ///< of at least this * door height ...
-  double casing_offset_max = 0.06;   ///< ... up to this * door height (casings 4.5-8 cm, frames
-                                     ///< to 10 cm on a 2 m door: 2-5 %)
-  double casing_min_px = 3;          ///< ... and at least this many pixels (the door's own edge
-                                     ///< spreads over +-2 px after smoothing)
-  double glazing_offset_min = 0.06;  ///< inner verticals: offset inwards from LV / RV at least
-                                     ///< this * door width ...
+  double border_margin = 0.02;        ///< bottoms within this * H of the bottom border: "at it"
+  double bottom_min_fill = 0.8;       ///< bottom evidence: the head line's FR at least this
+  double bottom_min_delta = 0.6;      ///< ... and Delta at least this
+  double bottom_min_aspect = 1.6;     ///< ... and height / width at least this
+  double bottom_max_aspect = 3.0;     ///< ... and height / width at most this (paper pre.: 1e9)
+  double bottom_max_head_deg = 20.0;  ///< ... and the head line at most this off horizontal (90)
+  // doorgeom's shape and frame rules (file comment); 0 = off
+  double min_aspect = 0.75;          ///< perspective-corrected height / width at least this (0)
+  double max_aspect = 4.0;           ///< ... and at most this (paper: 0, off)
+  double aspect_hfov_deg = 60;       ///< horizontal field of view assumed for that correction
+  double frameless_max_step = 6.5;   ///< frameless-glazed: casing step below this, grey levels (0)
+  double glazing_min_cover = 0.5;    ///< ... and inner verticals covering at least this of LV, RV
+  double glazing_max_cover = 1;      ///< ... and at most this (1 = no upper limit)
+  double casing_offset_min = 0.012;  ///< casing searched from this * door height off the head ...
+  double casing_offset_max = 0.06;   ///< ... to this * door height
+  double casing_min_px = 3;          ///< ... and at least this many pixels off, px
+  double glazing_offset_min = 0.06;  ///< inner verticals at least this * door width inside ...
   double glazing_offset_max = 0.3;   ///< ... and at most this * door width
-  double glazing_max_angle_deg = 4;  ///< ... parallel to LV / RV within this angle, degrees
-  // doorgeom's recall extensions (off in the paper preset; see the file comment)
-  double bottom_max_aspect = 1e9;     ///< bottom evidence: height / width at most this (off by
-                                      ///< default; a door cut by the border shows less than its
-                                      ///< full height, so its visible aspect stays under the
-                                      ///< narrowest DIN 18101 leaf's 3.4; foreshortened boxes
-                                      ///< seen at a steep angle look narrower)
-  double bottom_max_head_deg = 90.0;  ///< bottom evidence: head line at most this many degrees
-                                      ///< off horizontal (90 = off): a door close enough to be cut
-                                      ///< by the border is accepted without skirting only when seen
-                                      ///< nearly frontally
-  bool chain_verticals = false;       ///< also offer chains of collinear vertical fragments (a
-                                      ///< door edge cut by a hinge or bent by the lens) to the
-                                      ///< pair search, beside the pieces (segments/merge.hpp,
-                                      ///< chain_collinear; paper: merged verticals only, §3.3)
-  double chain_max_gap = 0.05;        ///< ... gap between facing ends, * image height
-  double chain_max_offset = 3.0;      ///< ... lateral offset at the junction, px
-  double chain_max_angle_deg = 3.0;   ///< ... angle between consecutive fragments, degrees
-  double chain_min_length = 0.03;     ///< ... fragments shorter than this * H do not take part
-  double chain_gap_per_length = 0.0;  ///< ... the gap may also reach this * the shorter
-                                      ///< fragment's length (0 = off; file comment)
+  double glazing_max_angle_deg = 4;  ///< ... parallel to LV / RV within this angle
+  // doorgeom's chained verticals (file comment)
+  bool chain_verticals = true;       ///< offer chains of collinear verticals (paper: false)
+  double chain_max_gap = 0.05;       ///< ... gap between facing ends, * H
+  double chain_max_offset = 3.0;     ///< ... lateral offset at the junction, px
+  double chain_max_angle_deg = 3.0;  ///< ... angle between consecutive fragments
+  double chain_min_length = 0.03;    ///< ... fragments shorter than this * H do not take part
+  double chain_gap_per_length =
+      0.25;  ///< ... gap up to this * the shorter fragment (paper pre.: 0)
 
-  /// The paper's method exactly (its stated values; doorgeom's choices where it states none).
-  static line_door_params paper() { return line_door_params{}; }
-  /// doorgeom's improved defaults (see the README for the measurements behind them).
-  /// Chosen on seed 7 (corridor_door_views 150 frames, corridor_lines 300 frames), reported on
-  /// held-out seed 1 (README): the paper's model finds most in-scope doors but keeps many wall
-  /// panels and half-door pairings; demanding the skirting evidence (confidence >= 0.75 means
-  /// s_e was earned), with wider skirting rectangles for frames and casings, and putting the
-  /// bottom corners on the skirting line roughly doubles the precision for a loss of recall. Two
-  /// further rules win much of that recall back: SL and SR are searched as a collinear pair (the
-  /// nearest-each rule of §3.5 often picks a short casing foot instead of the skirting), and
-  /// verticals that converge to a vertical vanishing point (a pitched camera, theta_lr up to 10
-  /// degrees) pass the parallel test. The height filter keeps the paper's r = 0.6: 0.7 paid
-  /// before the second LSD pass and the longer chains, which now offer tall out-of-scope
-  /// candidates that 0.7 let remove shorter true doors (seed 7 tuning, 2026-12-15: corridor_lines
-  /// 1 000 frames R 0.867 -> 0.878, corridor_door_views F1 unchanged; held out seed 1 R 0.894 ->
-  /// 0.903, photographs unchanged).
-  /// Merging the collinear non-verticals as well as the verticals (head and skirting lines in
-  /// one piece) then raises precision and recall a little more, and choosing the head line by
-  /// FR * Delta (a casing's top edge can fill its extension as well as the leaf's, but reaches
-  /// the leaf's corners worse) a few doors more (README).
-  /// Against door-like distractors (README, "distractors"): a door's perspective-corrected
-  /// aspect must lie in [0.75, 4] (wide wall panels, sidelights beside a door), and a door with
-  /// no casing edge beside its head but a window inside (both inner verticals covering half of
-  /// LV, RV) goes: on corridor_lines nearly every remaining false positive was such a frameless
-  /// glazed fire cabinet. Thresholds chosen on seed 7 (corridor_lines 1 000 frames).
-  /// For recall (chosen on corridor_lines
-  /// seed 7, checked on seed 1, corridor_door_views and the photographs): door edges in several
-  /// collinear pieces are offered as one vertical (`chain_verticals`), and a door whose two
-  /// verticals run into the bottom border earns s_e without skirting when it is seen nearly
-  /// frontally (`bottom_evidence` with `bottom_max_head_deg` 20 and `bottom_max_aspect` 3; without
-  /// those two limits the border evidence kept fire cabinets seen at a steep angle).
-  static line_door_params improved() {
+  /// The paper's method: its stated values, doorgeom's choices where it states none, every
+  /// doorgeom extension and rule off.
+  static line_door_params paper() {
     line_door_params p;
-    p.min_confidence = 0.75;
-    p.bottom_from_skirting = true;
-    p.skirting_margin_x = 0.4;
-    p.skirting_margin_y = 0.1;
-    p.skirting_pair_search = true;
-    p.converging_thres_deg = 10.0;
-    p.merge_others = true;
-    p.head_by_delta = true;
-    p.min_aspect = 0.75;
-    p.max_aspect = 4.0;
-    p.frameless_max_step = 6.5;
-    p.glazing_min_cover = 0.5;
-    p.chain_verticals = true;
-    p.bottom_evidence = true;
-    p.bottom_max_aspect = 3.0;
-    p.bottom_max_head_deg = 20.0;
-    p.chain_gap_per_length = 0.25;
+    p.merge_others = false;
+    p.head_by_delta = false;
+    p.skirting_margin_x = 0.25;
+    p.skirting_margin_y = 0.06;
+    p.min_confidence = 0.0;
+    p.bottom_from_skirting = false;
+    p.skirting_pair_search = false;
+    p.converging_thres_deg = 0.0;
+    p.bottom_evidence = false;
+    p.bottom_max_aspect = 1e9;
+    p.bottom_max_head_deg = 90.0;
+    p.min_aspect = 0;
+    p.max_aspect = 0;
+    p.frameless_max_step = 0;
+    p.chain_verticals = false;
+    p.chain_gap_per_length = 0.0;
     return p;
   }
 
-  void validate() const {
-    DOORGEOM_CHECK(vertical_tolerance_deg > 0 && vertical_tolerance_deg < 45,
-                   "line_door_params: vertical_tolerance_deg must be in (0, 45)");
-    merge.validate();
-    DOORGEOM_CHECK(
-        min_width_ratio >= 0 && min_width_ratio < max_width_ratio && max_width_ratio <= 1,
-        "line_door_params: need 0 <= min_width_ratio < max_width_ratio <= 1");
-    DOORGEOM_CHECK(parallel_thres_deg >= 0 && parallel_thres_deg <= 90,
-                   "line_door_params: parallel_thres_deg must be in [0, 90]");
-    DOORGEOM_CHECK(length_thres_ratio >= 0 && length_thres_ratio <= 1,
-                   "line_door_params: length_thres_ratio must be in [0, 1]");
-    DOORGEOM_CHECK(length_similarity >= 0 && length_similarity <= 1,
-                   "line_door_params: length_similarity must be in [0, 1]");
-    DOORGEOM_CHECK(head_margin_x >= 0 && head_margin_y >= 0,
-                   "line_door_params: head_margin_x and head_margin_y must be >= 0");
-    DOORGEOM_CHECK(fill_ratio_min >= 0 && fill_ratio_min <= 1,
-                   "line_door_params: fill_ratio_min must be in [0, 1]");
-    fill.validate();
-    DOORGEOM_CHECK(skirting_margin_x >= 0 && skirting_margin_y >= 0,
-                   "line_door_params: skirting margins must be >= 0");
-    DOORGEOM_CHECK(skirting_collinear_deg >= 0 && skirting_collinear_dist >= 0,
-                   "line_door_params: skirting collinearity tolerances must be >= 0");
-    DOORGEOM_CHECK(basic_score > 0, "line_door_params: basic_score (S_b) must be > 0");
-    DOORGEOM_CHECK(extra_score >= 0, "line_door_params: extra_score (S_e) must be >= 0");
-    DOORGEOM_CHECK(overlap_iou >= 0 && overlap_iou < 1,
-                   "line_door_params: overlap_iou must be in [0, 1)");
-    DOORGEOM_CHECK(height_ratio >= 0 && height_ratio <= 1,
-                   "line_door_params: height_ratio must be in [0, 1]");
-    DOORGEOM_CHECK(min_confidence >= 0 && min_confidence <= 1,
-                   "line_door_params: min_confidence must be in [0, 1]");
-    DOORGEOM_CHECK(min_delta >= 0 && min_delta <= 1,
-                   "line_door_params: min_delta must be in [0, 1]");
-    DOORGEOM_CHECK(converging_thres_deg >= 0 && converging_thres_deg <= 45,
-                   "line_door_params: converging_thres_deg must be in [0, 45]");
-    DOORGEOM_CHECK(vanishing_min_dist >= 0 && vanishing_max_dx >= 0,
-                   "line_door_params: vanishing_min_dist and vanishing_max_dx must be >= 0");
-    DOORGEOM_CHECK(foot_margin_y >= 0 && foot_coverage >= 0 && foot_coverage <= 1,
-                   "line_door_params: foot_margin_y must be >= 0, foot_coverage in [0, 1]");
-    DOORGEOM_CHECK(border_margin >= 0 && border_margin <= 1,
-                   "line_door_params: border_margin must be in [0, 1]");
-    DOORGEOM_CHECK(bottom_min_fill >= 0 && bottom_min_fill <= 1 && bottom_min_delta >= 0 &&
-                       bottom_min_delta <= 1 && bottom_min_aspect >= 0,
-                   "line_door_params: bottom_min_fill, bottom_min_delta must be in [0, 1], "
-                   "bottom_min_aspect >= 0");
-    DOORGEOM_CHECK(
-        min_aspect >= 0 && max_aspect >= 0 && (max_aspect == 0 || max_aspect >= min_aspect),
-        "line_door_params: min_aspect and max_aspect must be >= 0, max_aspect >= min_aspect");
-    DOORGEOM_CHECK(aspect_hfov_deg > 0 && aspect_hfov_deg < 180,
-                   "line_door_params: aspect_hfov_deg must be in (0, 180)");
-    DOORGEOM_CHECK(
-        frameless_max_step >= 0 && glazing_min_cover >= 0 && glazing_min_cover <= 1 &&
-            glazing_max_cover >= glazing_min_cover && glazing_max_cover <= 1,
-        "line_door_params: frameless_max_step must be >= 0, glazing_min_cover in [0, 1], "
-        "glazing_max_cover in [glazing_min_cover, 1]");
-    DOORGEOM_CHECK(casing_offset_min >= 0 && casing_offset_max >= casing_offset_min &&
-                       casing_min_px >= 1 && casing_min_px <= 100,
-                   "line_door_params: need 0 <= casing_offset_min <= casing_offset_max, "
-                   "casing_min_px in [1, 100]");
-    DOORGEOM_CHECK(glazing_offset_min >= 0 && glazing_offset_max >= glazing_offset_min &&
-                       glazing_max_angle_deg >= 0 && glazing_max_angle_deg < 90,
-                   "line_door_params: need 0 <= glazing_offset_min <= glazing_offset_max, "
-                   "glazing_max_angle_deg in [0, 90)");
-    DOORGEOM_CHECK(
-        bottom_max_aspect >= 0 && bottom_max_head_deg >= 0 && bottom_max_head_deg <= 90,
-        "line_door_params: bottom_max_aspect must be >= 0, bottom_max_head_deg in [0, 90]");
-    DOORGEOM_CHECK(chain_max_gap >= 0 && chain_max_offset >= 0 && chain_max_angle_deg >= 0 &&
-                       chain_max_angle_deg <= 90 && chain_min_length >= 0 &&
-                       chain_gap_per_length >= 0,
-                   "line_door_params: chain_max_gap, chain_max_offset, chain_min_length, "
-                   "chain_gap_per_length must be >= 0, "
-                   "chain_max_angle_deg in [0, 90]");
-  }
+  /// Throws doorgeom::invalid_argument naming the first bad field; checks every field (finite,
+  /// in range, and bounded where it sets an amount of work).
+  void validate() const;
 };
+
+inline void line_door_params::validate() const {
+  const auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
+  DOORGEOM_CHECK(vertical_tolerance_deg > 0 && vertical_tolerance_deg < 45,
+                 "line_door_params.vertical_tolerance_deg must be in (0, 45)");
+  merge.validate();
+  DOORGEOM_CHECK(std::isfinite(merge.max_line_distance) && std::isfinite(merge.max_gap),
+                 "line_door_params.merge.max_line_distance and max_gap must be finite");
+  DOORGEOM_CHECK(in(min_width_ratio, 0, 1), "line_door_params.min_width_ratio must be in [0, 1]");
+  DOORGEOM_CHECK(in(max_width_ratio, 0, 1) && max_width_ratio > min_width_ratio,
+                 "line_door_params.max_width_ratio must be in (min_width_ratio, 1]");
+  DOORGEOM_CHECK(in(parallel_thres_deg, 0, 90),
+                 "line_door_params.parallel_thres_deg must be in [0, 90]");
+  DOORGEOM_CHECK(in(length_thres_ratio, 0, 1),
+                 "line_door_params.length_thres_ratio must be in [0, 1]");
+  DOORGEOM_CHECK(in(length_similarity, 0, 1),
+                 "line_door_params.length_similarity must be in [0, 1]");
+  DOORGEOM_CHECK(in(head_margin_x, 0, 10), "line_door_params.head_margin_x must be in [0, 10]");
+  DOORGEOM_CHECK(in(head_margin_y, 0, 10), "line_door_params.head_margin_y must be in [0, 10]");
+  DOORGEOM_CHECK(in(fill_ratio_min, 0, 1), "line_door_params.fill_ratio_min must be in [0, 1]");
+  fill.validate();
+  DOORGEOM_CHECK(fill.vertical_reach <= 64,
+                 "line_door_params.fill.vertical_reach must be in [0, 64]");
+  DOORGEOM_CHECK(in(skirting_margin_x, 0, 10),
+                 "line_door_params.skirting_margin_x must be in [0, 10]");
+  DOORGEOM_CHECK(in(skirting_margin_y, 0, 10),
+                 "line_door_params.skirting_margin_y must be in [0, 10]");
+  DOORGEOM_CHECK(in(skirting_collinear_deg, 0, 90),
+                 "line_door_params.skirting_collinear_deg must be in [0, 90]");
+  DOORGEOM_CHECK(in(skirting_collinear_dist, 0, 10),
+                 "line_door_params.skirting_collinear_dist must be in [0, 10]");
+  DOORGEOM_CHECK(basic_score > 0 && std::isfinite(basic_score),
+                 "line_door_params.basic_score must be finite and > 0");
+  DOORGEOM_CHECK(extra_score >= 0 && std::isfinite(extra_score),
+                 "line_door_params.extra_score must be finite and >= 0");
+  DOORGEOM_CHECK(overlap_iou >= 0 && overlap_iou < 1,
+                 "line_door_params.overlap_iou must be in [0, 1)");
+  DOORGEOM_CHECK(in(height_ratio, 0, 1), "line_door_params.height_ratio must be in [0, 1]");
+  DOORGEOM_CHECK(in(min_confidence, 0, 1), "line_door_params.min_confidence must be in [0, 1]");
+  DOORGEOM_CHECK(in(min_delta, 0, 1), "line_door_params.min_delta must be in [0, 1]");
+  DOORGEOM_CHECK(in(converging_thres_deg, 0, 45),
+                 "line_door_params.converging_thres_deg must be in [0, 45]");
+  DOORGEOM_CHECK(in(vanishing_min_dist, 0, 1e6),
+                 "line_door_params.vanishing_min_dist must be in [0, 1e6]");
+  DOORGEOM_CHECK(in(vanishing_max_dx, 0, 1e6),
+                 "line_door_params.vanishing_max_dx must be in [0, 1e6]");
+  DOORGEOM_CHECK(in(foot_margin_y, 0, 10), "line_door_params.foot_margin_y must be in [0, 10]");
+  DOORGEOM_CHECK(in(foot_coverage, 0, 1), "line_door_params.foot_coverage must be in [0, 1]");
+  DOORGEOM_CHECK(in(border_margin, 0, 1), "line_door_params.border_margin must be in [0, 1]");
+  DOORGEOM_CHECK(in(bottom_min_fill, 0, 1), "line_door_params.bottom_min_fill must be in [0, 1]");
+  DOORGEOM_CHECK(in(bottom_min_delta, 0, 1), "line_door_params.bottom_min_delta must be in [0, 1]");
+  DOORGEOM_CHECK(in(bottom_min_aspect, 0, 1e9),
+                 "line_door_params.bottom_min_aspect must be in [0, 1e9]");
+  DOORGEOM_CHECK(in(bottom_max_aspect, 0, 1e9),
+                 "line_door_params.bottom_max_aspect must be in [0, 1e9]");
+  DOORGEOM_CHECK(in(bottom_max_head_deg, 0, 90),
+                 "line_door_params.bottom_max_head_deg must be in [0, 90]");
+  DOORGEOM_CHECK(in(min_aspect, 0, 1e9), "line_door_params.min_aspect must be in [0, 1e9]");
+  DOORGEOM_CHECK(in(max_aspect, 0, 1e9) && (max_aspect == 0 || max_aspect >= min_aspect),
+                 "line_door_params.max_aspect must be 0 (off) or in [min_aspect, 1e9]");
+  DOORGEOM_CHECK(aspect_hfov_deg > 0 && aspect_hfov_deg < 180,
+                 "line_door_params.aspect_hfov_deg must be in (0, 180)");
+  DOORGEOM_CHECK(in(frameless_max_step, 0, 1e6),
+                 "line_door_params.frameless_max_step must be in [0, 1e6]");
+  DOORGEOM_CHECK(in(glazing_min_cover, 0, 1),
+                 "line_door_params.glazing_min_cover must be in [0, 1]");
+  DOORGEOM_CHECK(in(glazing_max_cover, glazing_min_cover, 1),
+                 "line_door_params.glazing_max_cover must be in [glazing_min_cover, 1]");
+  DOORGEOM_CHECK(in(casing_offset_min, 0, 10),
+                 "line_door_params.casing_offset_min must be in [0, 10]");
+  DOORGEOM_CHECK(in(casing_offset_max, casing_offset_min, 10),
+                 "line_door_params.casing_offset_max must be in [casing_offset_min, 10]");
+  DOORGEOM_CHECK(in(casing_min_px, 1, 100), "line_door_params.casing_min_px must be in [1, 100]");
+  DOORGEOM_CHECK(in(glazing_offset_min, 0, 10),
+                 "line_door_params.glazing_offset_min must be in [0, 10]");
+  DOORGEOM_CHECK(in(glazing_offset_max, glazing_offset_min, 10),
+                 "line_door_params.glazing_offset_max must be in [glazing_offset_min, 10]");
+  DOORGEOM_CHECK(glazing_max_angle_deg >= 0 && glazing_max_angle_deg < 90,
+                 "line_door_params.glazing_max_angle_deg must be in [0, 90)");
+  DOORGEOM_CHECK(in(chain_max_gap, 0, 10), "line_door_params.chain_max_gap must be in [0, 10]");
+  DOORGEOM_CHECK(in(chain_max_offset, 0, 1e6),
+                 "line_door_params.chain_max_offset must be in [0, 1e6]");
+  DOORGEOM_CHECK(in(chain_max_angle_deg, 0, 90),
+                 "line_door_params.chain_max_angle_deg must be in [0, 90]");
+  DOORGEOM_CHECK(in(chain_min_length, 0, 10),
+                 "line_door_params.chain_min_length must be in [0, 10]");
+  DOORGEOM_CHECK(in(chain_gap_per_length, 0, 10),
+                 "line_door_params.chain_gap_per_length must be in [0, 10]");
+}
 
 /// One detected door.
 template <class Scalar>
@@ -662,75 +586,25 @@ inline bool covered_by(const segment<Scalar>& s, const std::vector<segment<Scala
 }  // namespace detail
 
 /// The image front end of §3.2-3.3: a 5x5 Gaussian low-pass, LSD on the smoothed image, and a
-/// Canny edge map of it for the fill ratio (the paper's edge image; its thresholds are not
-/// given: `paper()` uses OpenCV's customary 50 / 150, doorgeom's default 25 / 75, see below).
+/// Canny edge map of it for the fill ratio (Algorithm 2's edge image). Default-constructed: the
+/// recommended front end; `paper()`: the published LSD, OpenCV's customary Canny thresholds and
+/// no second LSD pass. Measurements behind the defaults: docs/line_door.md, "Front end".
 struct line_door_frontend_params {
   gaussian_params blur{5, 0.0};  ///< §3.2: 5x5 Gaussian (sigma from the kernel size)
-  /// §3.3: LSD, doorgeom's default (|g|^2 rectangle moments, half-maximum segment ends; see
-  /// image/lsd.hpp). With the improved door preset (before head_by_delta) it measured, against
-  /// the published LSD with 0.5 px end extension, P 0.871 R 0.779 (was 0.892 / 0.735) on
-  /// corridor_lines seed 1, 1 000 frames; P 0.979 R 0.833 (0.986 / 0.815) on corridor_door_views;
-  /// P 0.833 R 0.536 (0.824 / 0.500) on the real photographs (README, "Line-segment door
-  /// detector").
-  /// doorgeom, this pipeline only: no LSD sub-sampling (scale S = 1; the image LSD default is
-  /// 0.8). §3.2's 5x5 Gaussian already low-passes the frame, and sub-sampling it again loses
-  /// faint and foreshortened door edges: with chain_verticals and the border evidence on, S = 1
-  /// measured F1 0.839 -> 0.860 on corridor_lines seed 1 (1 000 frames), 0.901 -> 0.906 on
-  /// corridor_door_views seed 1, 0.776 -> 0.840 on the real photographs (precision 0.905 ->
-  /// 0.955); on the tuning seed 7 0.822 -> 0.816 (corridor_lines) and 0.903 -> 0.924
-  /// (corridor_door_views, 150 frames). README, "Line-segment door detector".
-  lsd_params lsd = [] {
+  lsd_params lsd = [] {          ///< §3.3: LSD without sub-sampling (doorgeom; paper: S = 0.8)
     lsd_params l;
     l.scale = 1.0;
     return l;
   }();
-  /// Edge image img_e for Algorithm 2. doorgeom, this pipeline: hysteresis thresholds 25 / 75
-  /// (`paper()`: OpenCV's customary 50 / 150; the paper gives none). A head line of low contrast
-  /// (a pale leaf under a pale casing) loses the pixels that Algorithm 2 counts at 50 / 150 and
-  /// fails FR >= 0.6; with every other improved rule on, 25 / 75 measured F1 0.903 -> 0.903 on
-  /// corridor_lines seed 7 (1 000 frames, tuning) and 0.948 -> 0.962 on corridor_door_views
-  /// seed 7 (150), 0.896 -> 0.897 on corridor_lines seed 1 (1 000) and 0.920 -> 0.927 on
-  /// corridor_door_views seed 1 (300), 0.857 -> 0.880 on the real photographs (README).
-  canny_params canny = [] {
+  canny_params canny = [] {  ///< edge image img_e: thresholds 25 / 75 (paper: none; 50 / 150)
     canny_params c;
     c.low_threshold = 25.0;
     c.high_threshold = 75.0;
     return c;
   }();
-
-  /// doorgeom: a second LSD pass for the door edges (0 = off; `paper()`: off). The same LSD
-  /// (`lsd` above) runs again on the smoothed frame with the gradient quantisation q =
-  /// `edge_quant` (threshold rho = q / sin tau), and its near-vertical segments that the first
-  /// pass does not already give (`edge_dedup_px`) are offered to the detector as candidates for
-  /// LV and RV only (detect_line_doors' `edge_verticals`): the head line, skirting and glazing
-  /// searches still see the first pass alone.
-  /// Why (diagnosis on corridor_lines seed 7, 1 000 frames, bench/README.md): of the 10 doors found
-  /// with the ground-truth segments but not with LSD, 6 lacked a door edge: a doorway seen
-  /// obliquely whose leaf is narrower than D_ij >= 0.05 W, so the pair must be the frame's outer
-  /// edges, of frame against wall, 3-20 grey levels; after the 5x5 Gaussian their |g| (median 2-9
-  /// along the edge) hovers around rho = 5.2 of q = 2, and LSD returns nothing or pieces (best
-  /// piece 2-39 % of the edge). Lowering q for the whole front end recovers them but changes every
-  /// other segment: on the photographs, q = 1.5 lost 3 of 22 doors (a region grown into the
-  /// neighbouring texture took a door edge; more floor clutter beat the skirting pair; more
-  /// inner verticals triggered the frameless-glazed rule on the best candidate, whose overlap
-  /// then removed the right one). The second pass leaves all that unchanged and adds only
-  /// verticals. Measured (improved door preset, edge_quant 0 -> 1.5, P / R at IoU 0.5; README,
-  /// bench/README.md "Line-door segment supply"): held-out seed 1: corridor_lines 1 000 frames
-  /// 0.950 / 0.850 -> 0.953 / 0.894, 300 frames 0.968 / 0.833 -> 0.971 / 0.917,
-  /// corridor_door_views 0.993 / 0.869 -> 0.987 / 0.905; photographs 1.000 / 0.786 -> 1.000 /
-  /// 0.821; tuning seed 7: corridor_lines 1 000 0.955 / 0.857 -> 0.955 / 0.867, 300 0.870 /
-  /// 0.833 -> 0.875 / 0.875, corridor_door_views 1.000 / 0.926 -> 1.000 / 0.914. With
-  /// chain_gap_per_length on as well (improved()), the synthetic figures are the same, except
-  /// corridor_door_views seed 1 0.993 / 0.863 -> 0.987 / 0.905, and the photographs stay at
-  /// 1.000 / 0.821 (both rules recover the same door there). q = 1.5 is the
-  /// whole-front-end trial's value; 1.2 and 1.0 found more doors on seed 7 but cost precision
-  /// (q = 1.0, in an earlier variant that merged both sources' verticals: corridor_lines
-  /// seed 1 P 0.928, photographs P 0.957).
-  double edge_quant = 1.5;
-  double edge_vertical_tolerance_deg = 10.0;  ///< second pass: keep segments at most this far
-                                              ///< from the image's vertical axis, degrees
-  double edge_dedup_px = 1.5;  ///< second pass: drop a vertical that lies within this many
-                               ///< pixels of a first-pass segment along its whole length
+  double edge_quant = 1.5;  ///< second LSD pass for LV, RV at q = this (doorgeom; paper: 0, off)
+  double edge_vertical_tolerance_deg = 10.0;  ///< second pass: max angle to the vertical axis
+  double edge_dedup_px = 1.5;  ///< second pass: drop verticals this close to a first-pass one, px
 
   /// The paper's front end: the published LSD (`lsd_params::paper()`), 5x5 Gaussian, Canny
   /// with OpenCV's customary thresholds 50 / 150, no second LSD pass.
@@ -740,6 +614,27 @@ struct line_door_frontend_params {
     p.canny = canny_params{};
     p.edge_quant = 0.0;
     return p;
+  }
+
+  /// Throws doorgeom::invalid_argument naming the first bad field (nested: "...blur.ksize").
+  void validate() const {
+    DOORGEOM_CHECK(blur.ksize >= 1 && blur.ksize <= 31 && blur.ksize % 2 == 1,
+                   "line_door_frontend_params.blur.ksize must be odd and in [1, 31]");
+    DOORGEOM_CHECK(std::isfinite(blur.sigma) && blur.sigma <= 100,
+                   "line_door_frontend_params.blur.sigma must be finite and <= 100 (<= 0: auto)");
+    lsd.validate();
+    DOORGEOM_CHECK(canny.low_threshold >= 0 && canny.low_threshold <= 1e6,
+                   "line_door_frontend_params.canny.low_threshold must be in [0, 1e6]");
+    DOORGEOM_CHECK(
+        canny.high_threshold >= canny.low_threshold && canny.high_threshold <= 1e6,
+        "line_door_frontend_params.canny.high_threshold must be in [low_threshold, 1e6]");
+    DOORGEOM_CHECK(canny.aperture == 3, "line_door_frontend_params.canny.aperture must be 3");
+    DOORGEOM_CHECK(edge_quant >= 0 && edge_quant <= 255,
+                   "line_door_frontend_params.edge_quant must be in [0, 255]");
+    DOORGEOM_CHECK(edge_vertical_tolerance_deg > 0 && edge_vertical_tolerance_deg < 45,
+                   "line_door_frontend_params.edge_vertical_tolerance_deg must be in (0, 45)");
+    DOORGEOM_CHECK(edge_dedup_px >= 0 && edge_dedup_px <= 1e4,
+                   "line_door_frontend_params.edge_dedup_px must be in [0, 1e4]");
   }
 };
 
@@ -1108,12 +1003,7 @@ template <class Scalar, class E>
 inline void line_door_edge_pass(image_view<const std::uint8_t> smoothed,
                                 const line_door_frontend_params& fp,
                                 line_door_detector_workspace& ws) {
-  DOORGEOM_CHECK(fp.edge_quant >= 0 && std::isfinite(fp.edge_quant),
-                 "line_door_frontend_params: edge_quant must be >= 0");
-  DOORGEOM_CHECK(fp.edge_vertical_tolerance_deg > 0 && fp.edge_vertical_tolerance_deg < 45,
-                 "line_door_frontend_params: edge_vertical_tolerance_deg must be in (0, 45)");
-  DOORGEOM_CHECK(fp.edge_dedup_px >= 0 && std::isfinite(fp.edge_dedup_px),
-                 "line_door_frontend_params: edge_dedup_px must be >= 0");
+  fp.validate();
   ws.edge_verticals.clear();
   if (!(fp.edge_quant > 0) || smoothed.empty()) return;
   lsd_params second = fp.lsd;
@@ -1151,6 +1041,7 @@ inline void detect_line_doors(image_view<const std::uint8_t> gray, const line_do
                               const line_door_frontend_params& fp, line_door_detector_workspace& ws,
                               line_door_result<float>& out) {
   p.validate();
+  fp.validate();
   line_door_frontend(gray, fp, ws);
   detect_line_doors(ws.segments, image_view<const std::uint8_t>(ws.edges.view()), gray.width(),
                     gray.height(), p, ws.doors, out,

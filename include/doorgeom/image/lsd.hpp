@@ -13,7 +13,8 @@
 /// 2. Gradient (§4.2) on 2x2 windows: g_x = (B + D - A - C) / 2, g_y = (C + D - A - B) / 2 for
 ///    A = i(x, y), B = i(x+1, y), C = i(x, y+1), D = i(x+1, y+1), located at (x + 0.5, y + 0.5).
 ///    The level-line angle is atan2(g_x, -g_y). Pixels with |g| <= ρ = q / sin τ (q = `quant` =
-///    2, τ = `angle_tolerance` = 22.5°) are "no angle" (NOTDEF), as are the last row and column.
+///    2, τ = `angle_tolerance_deg` = 22.5°) are "no angle" (NOTDEF), as are the last row and
+///    column.
 /// 3. Pseudo-ordering (§4.3): pixels are visited by decreasing |g| in `n_bins` = 1024 bins over
 ///    [0, max |g|] (raster order within a bin).
 /// 4. Region growing (§4.4): from each unused seed, 8-connected unused pixels whose level-line
@@ -95,31 +96,21 @@
 
 namespace doorgeom {
 
-/// LSD parameters; defaults are the published ones (IPOL 2012 §4, TPAMI 2010 §4).
+/// LSD parameters. Defaults are the recommended values: the published ones (IPOL 2012 §4, TPAMI
+/// 2010 §4) with doorgeom's |g|^2 moments and half-maximum ends (file comment); `paper()` is the
+/// published method exactly.
 struct lsd_params {
-  double scale = 0.8;             ///< S: sub-sampling scale in (0, 1], 1 = none (IPOL §4.1)
-  double sigma_scale = 0.6;       ///< Σ: Gaussian sigma = Σ / S, in sub-sampled pixels (§4.1)
-  double quant = 2.0;             ///< q: gradient quantisation error bound, grey levels (§4.2)
-  double angle_tolerance = 22.5;  ///< τ: region-growing angle tolerance, degrees (§4.4); p = τ/180
-  double log_eps = 0.0;           ///< -log10 ε: detection threshold on -log10 NFA (§4.6)
+  double scale = 0.8;        ///< S: sub-sampling scale in [0.05, 1], 1 = none (IPOL §4.1)
+  double sigma_scale = 0.6;  ///< Σ: Gaussian sigma = Σ / S, in sub-sampled pixels (§4.1)
+  double quant = 2.0;        ///< q: gradient quantisation error bound, grey levels (§4.2)
+  double angle_tolerance_deg = 22.5;  ///< τ: region-growing angle tolerance (§4.4); p = τ/180
+  double log_eps = 0.0;               ///< -log10 ε: detection threshold on -log10 NFA (§4.6)
   double density_threshold = 0.7;  ///< D: minimal density of aligned points in the rectangle (§4.7)
   int n_bins = 1024;               ///< number of bins of the gradient pseudo-ordering (§4.3)
   bool refine = true;              ///< density check and region refinement of §4.7
-  /// Mass of a pixel in the rectangle's centroid and second moments (§4.5): false = |g|, the
-  /// paper's; true (doorgeom) = |g|^2, the weight of the gradient structure tensor, so that the
-  /// low-gradient flank pixels of an edge, whose membership in the region noise decides (ρ, τ),
-  /// move the centre line and its direction less. See the file comment and bench/README.md.
-  bool squared_magnitude_moments = true;
-  /// Segment ends. false (the paper): the centres of the extreme pixels along the rectangle's
-  /// axis. true (doorgeom): at each end, where the along-axis profile of the gradient component
-  /// normal to the axis, summed across the rectangle, falls to half its median over the
-  /// rectangle (the end of a blurred step edge lies at the half height of that profile whatever
-  /// its contrast); at the extreme pixel's outer edge (0.5 px beyond its centre) when that pixel
-  /// is still above half; never beyond the rectangle's middle.
-  bool half_maximum_ends = true;
-  /// Added to both ends of each output segment after the rule above, in sub-sampled pixels
-  /// (0 = none, the paper's).
-  double endpoint_extension = 0.0;
+  bool squared_magnitude_moments = true;  ///< §4.5 moments weighted by |g|^2 (doorgeom; paper: |g|)
+  bool half_maximum_ends = true;  ///< ends at the edge profile's half maximum (doorgeom; paper: no)
+  double endpoint_extension = 0.0;  ///< added to both ends, sub-sampled pixels (paper: 0)
 
   /// Exactly the published parameters (IPOL 2012, TPAMI 2010): |g| moments, endpoints at the
   /// extreme pixels' centres.
@@ -129,6 +120,23 @@ struct lsd_params {
     p.half_maximum_ends = false;
     p.endpoint_extension = 0.0;
     return p;
+  }
+
+  /// Throws doorgeom::invalid_argument naming the field. The bounds on `scale`, `sigma_scale` and
+  /// `n_bins` bound the work and memory: the sub-sampling kernel has at most 2 * ceil(3.72 *
+  /// sigma_scale / scale) + 1 <= 745 taps, the pseudo-ordering at most 2^20 bins.
+  void validate() const {
+    DOORGEOM_CHECK(scale >= 0.05 && scale <= 1, "lsd_params.scale must be in [0.05, 1]");
+    DOORGEOM_CHECK(sigma_scale > 0 && sigma_scale <= 5, "lsd_params.sigma_scale must be in (0, 5]");
+    DOORGEOM_CHECK(quant >= 0 && std::isfinite(quant), "lsd_params.quant must be finite and >= 0");
+    DOORGEOM_CHECK(angle_tolerance_deg > 0 && angle_tolerance_deg < 180,
+                   "lsd_params.angle_tolerance_deg must be in (0, 180)");
+    DOORGEOM_CHECK(std::isfinite(log_eps), "lsd_params.log_eps must be finite");
+    DOORGEOM_CHECK(density_threshold >= 0 && density_threshold <= 1,
+                   "lsd_params.density_threshold must be in [0, 1]");
+    DOORGEOM_CHECK(n_bins >= 1 && n_bins <= (1 << 20), "lsd_params.n_bins must be in [1, 2^20]");
+    DOORGEOM_CHECK(endpoint_extension >= 0 && endpoint_extension <= 1e4,
+                   "lsd_params.endpoint_extension must be in [0, 1e4]");
   }
 };
 
@@ -538,7 +546,7 @@ class lsd_engine {
   // last column were set to "no angle" once by prepare() and are never written.
   void gradient() {
     const int Ws = ws_.sub_w, Hs = ws_.sub_h, F = Ws + 2;
-    const double tau = p_.angle_tolerance * constants<double>::deg_to_rad();
+    const double tau = p_.angle_tolerance_deg * constants<double>::deg_to_rad();
     const float rho = static_cast<float>(p_.quant / std::sin(tau));
     const float rho2 = rho * rho;
     const float unit = static_cast<float>(unit_q);
@@ -1467,8 +1475,8 @@ class lsd_engine {
   }
 
   void search() {
-    const double tau = p_.angle_tolerance * constants<double>::deg_to_rad();
-    const double prob = p_.angle_tolerance / 180.0;
+    const double tau = p_.angle_tolerance_deg * constants<double>::deg_to_rad();
+    const double prob = p_.angle_tolerance_deg / 180.0;
     const int Ws = ws_.sub_w, Hs = ws_.sub_h, F = Ws + 2;
     log_nt_ = 2.5 * (std::log10(static_cast<double>(Ws)) + std::log10(static_cast<double>(Hs))) +
               std::log10(11.0);
@@ -1540,22 +1548,6 @@ class lsd_engine {
 
 }  // namespace detail
 
-/// Check `p` (throws doorgeom::invalid_argument naming the field).
-inline void check_lsd_params(const lsd_params& p) {
-  DOORGEOM_CHECK(p.scale > 0 && p.scale <= 1, "lsd: params.scale must be in (0, 1]");
-  DOORGEOM_CHECK(p.sigma_scale > 0 && std::isfinite(p.sigma_scale),
-                 "lsd: params.sigma_scale must be > 0");
-  DOORGEOM_CHECK(p.quant >= 0 && std::isfinite(p.quant), "lsd: params.quant must be >= 0");
-  DOORGEOM_CHECK(p.angle_tolerance > 0 && p.angle_tolerance < 180,
-                 "lsd: params.angle_tolerance must be in (0, 180) degrees");
-  DOORGEOM_CHECK(std::isfinite(p.log_eps), "lsd: params.log_eps must be finite");
-  DOORGEOM_CHECK(p.density_threshold >= 0 && p.density_threshold <= 1,
-                 "lsd: params.density_threshold must be in [0, 1]");
-  DOORGEOM_CHECK(p.n_bins >= 1, "lsd: params.n_bins must be >= 1");
-  DOORGEOM_CHECK(p.endpoint_extension >= 0 && std::isfinite(p.endpoint_extension),
-                 "lsd: params.endpoint_extension must be >= 0");
-}
-
 /// Detect line segments in `img` (LSD, see the file comment). The result lives in `ws` and stays
 /// valid until the next call with the same workspace; a call on an image of the size of the
 /// previous one allocates nothing. A 0x0, 1x1 or constant image gives no segment.
@@ -1566,7 +1558,7 @@ inline const std::vector<lsd_segment>& detect_line_segments(image_view<const T> 
   static_assert(std::is_same<T, std::uint8_t>::value || std::is_same<T, std::uint16_t>::value ||
                     std::is_same<T, float>::value,
                 "doorgeom: detect_line_segments supports uint8_t, uint16_t and float");
-  check_lsd_params(params);
+  params.validate();
   detail::lsd_engine(ws, params).run<T>(img);
   return ws.segments;
 }
