@@ -21,6 +21,11 @@
 ///  9. Gaussian rating of Table I's eight measures, uniform combination, threshold (§III-E)
 ///                                                           rating/gaussian_rating.hpp
 ///
+/// The stages detect_door_leaves calls live in detect/door_leaf/ (namespace door_leaf_stages):
+/// params.hpp, types.hpp, regions.hpp (floors, strip pairs, step 4), leaf_plane.hpp (steps 5-6),
+/// leaf_edges.hpp (doorgeom's frame step), frame_lines.hpp (step 7's measures), handle.hpp (step 8)
+/// and rating.hpp (step 9); docs/door_leaf.md lists them.
+///
 /// Frames and choices (the paper leaves them open):
 /// - Points are in the sensor frame; `up` is the world's up direction in that frame (default
 ///   (0, -1, 0): a level camera, y down, as in §IV-A "the vertical angle was fixed to 0").
@@ -59,6 +64,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -78,6 +84,7 @@
 #include "doorgeom/detect/door_leaf/frame_lines.hpp"
 #include "doorgeom/detect/door_leaf/handle.hpp"
 #include "doorgeom/detect/door_leaf/leaf_edges.hpp"
+#include "doorgeom/detect/door_leaf/leaf_plane.hpp"
 #include "doorgeom/detect/door_leaf/params.hpp"
 #include "doorgeom/detect/door_leaf/rating.hpp"
 #include "doorgeom/detect/door_leaf/regions.hpp"
@@ -113,65 +120,28 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
   // Floor candidates for dfloor: the horizontal regions.
   st::floor_candidates(vg, rg, up, prm, ws);
 
-  const float sin_tilt = std::sin(prm.max_leaf_tilt_rad);
   // 4a (doorgeom, see strip_merge_angle_rad): pairs of coplanar strips, one leaf split by its
   // glass.
   ws.strip_pairs.clear();
   if (prm.strip_merge_angle_rad > 0.0f) st::find_strip_pairs(vg.points, rg, prm, up, ws);
   const std::size_t units = rg.regions() + ws.strip_pairs.size();
   for (std::size_t r = 0; r < units; ++r) {
-    // 4: early pruning: vertical plane, door-like extent. Units past the regions are merged
-    // strip pairs: their first `split` points are one strip, the rest the other.
-    ws.unit_idx.clear();
-    std::size_t split = 0;
-    if (r < rg.regions()) {
-      ws.unit_idx.assign(rg.region_begin(r), rg.region_end(r));
-    } else {
-      const auto pr = ws.strip_pairs[r - rg.regions()];
-      ws.unit_idx.assign(rg.region_begin(pr.first), rg.region_end(pr.first));
-      split = ws.unit_idx.size();
-      ws.unit_idx.insert(ws.unit_idx.end(), rg.region_begin(pr.second), rg.region_end(pr.second));
-    }
-    ws.region_pts.clear();
-    for (const std::uint32_t i : ws.unit_idx) ws.region_pts.push_back(vg.points[i]);
-    const auto fit = fit_plane<float>(ws.region_pts.begin(), ws.region_pts.end());
-    if (!fit) continue;
-    if (std::abs(fit->model.normal.dot(up)) > sin_tilt) continue;
+    // 4 (§V-A): early pruning of the region (or strip pair): a vertical plane, door-like extent.
+    const std::size_t split = st::gather_unit(r, rg, vg.points, ws);
+    std::optional<plane_fit<float>> fit;
+    if (!st::early_pruning(prm, up, ws.region_pts, fit)) continue;
     const plane_frame f0 = plane_frame::make(fit->model, up, fit->centroid);
-    Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()),
-        hi = -lo;
-    for (const auto& p : ws.region_pts) {
-      const Eigen::Vector2f st = f0.to_2d(p);
-      lo = lo.cwiseMin(st);
-      hi = hi.cwiseMax(st);
-    }
-    const Eigen::Vector2f ext = hi - lo;
-    if (ext.x() < prm.min_region_width || ext.x() > prm.max_region_width ||
-        ext.y() < prm.min_region_height)
-      continue;
 
-    // 5: hull and refill from the input cloud.
+    // 5-6 (§III-C): hull, refill from the input cloud, RANSAC plane; the border raster's cell.
     const float range = fit->centroid.norm();
     const float depth_tol = prm.depth_noise_coefficient * range * range;
-    const auto& hull = region_hull(vcloud, ws.unit_idx.begin(), ws.unit_idx.end(), f0, ws.hull);
-    refill_from_hull(cloud, f0, hull, prm.refill_depth_margin + depth_tol, prm.refill_hull_margin,
-                     ws.refill);
-    if (ws.refill.size() < 3) continue;
-
-    // 6: RANSAC plane and projection.
-    ransac_plane_params rp = prm.ransac;
-    rp.threshold += depth_tol;
-    rp.seed = prm.seed ^ (0x9E3779B97F4A7C15ull * (r + 1));
-    const ransac_plane_result& rr =
-        ransac_plane(cloud, ws.refill.begin(), ws.refill.end(), rp, ws.ransac);
-    if (!rr.found || std::abs(rr.model.normal.dot(up)) > sin_tilt) continue;
-    const plane_frame frame0 = plane_frame::make(rr.model, up, fit->centroid);
-    // 7: borders and the two vertical frame lines.
     boundary_params bp = prm.boundary;
-    const double hull_area = std::abs(detail::signed_area_raw(hull.data(), hull.size()));
-    const double spacing =
-        std::sqrt(hull_area / static_cast<double>(std::max<std::size_t>(1, rr.inliers.size())));
-    bp.cell_size = std::max(bp.cell_size, static_cast<float>(prm.spacing_factor * spacing));
+    const ransac_plane_result* rrp =
+        st::refill_and_fit(cloud, vcloud, prm, up, f0, r, depth_tol, ws, bp.cell_size);
+    if (!rrp) continue;
+    const ransac_plane_result& rr = *rrp;
+    const plane_frame frame0 = plane_frame::make(rr.model, up, fit->centroid);
+    // 7 (§III-C): borders and the two vertical frame lines.
     const float inf = std::numeric_limits<float>::infinity();
     Eigen::Vector2f edge_lo(-inf, -inf), edge_hi(inf, inf);
     // doorgeom (leaf_edge_step): the leaf ends at the frame's depth step.

@@ -10,11 +10,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "doorgeom/cloud/convex_hull.hpp"
 #include "doorgeom/cloud/region_growing.hpp"
 #include "doorgeom/cloud/voxel_grid.hpp"
 #include "doorgeom/core/plane.hpp"
@@ -126,6 +128,50 @@ inline void find_strip_pairs(const std::vector<Eigen::Vector3f>& points,
       ws.strip_pairs.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
     }
   }
+}
+
+/// Unit r of the early pruning: region r, or (r >= the regions) strip pair r - regions; its
+/// point indices into ws.unit_idx, its points into ws.region_pts. Returns the number of points of
+/// a pair's first strip (0 for a region).
+inline std::size_t gather_unit(std::size_t r, const region_growing_result& rg,
+                               const std::vector<Eigen::Vector3f>& points,
+                               door_leaf_workspace& ws) {
+  ws.unit_idx.clear();
+  std::size_t split = 0;
+  if (r < rg.regions()) {
+    ws.unit_idx.assign(rg.region_begin(r), rg.region_end(r));
+  } else {
+    const auto pr = ws.strip_pairs[r - rg.regions()];
+    ws.unit_idx.assign(rg.region_begin(pr.first), rg.region_end(pr.first));
+    split = ws.unit_idx.size();
+    ws.unit_idx.insert(ws.unit_idx.end(), rg.region_begin(pr.second), rg.region_end(pr.second));
+  }
+  ws.region_pts.clear();
+  for (const std::uint32_t i : ws.unit_idx) ws.region_pts.push_back(points[i]);
+  return split;
+}
+
+/// §V-A early pruning of a unit's points: a plane fits them (into `fit`), it is within
+/// max_leaf_tilt_rad of vertical, and the points' extent in its frame is min_region_width to
+/// max_region_width wide and at least min_region_height tall.
+inline bool early_pruning(const door_leaf_params& prm, const Eigen::Vector3f& up,
+                          const std::vector<Eigen::Vector3f>& pts,
+                          std::optional<plane_fit<float>>& fit) {
+  const float sin_tilt = std::sin(prm.max_leaf_tilt_rad);
+  fit = fit_plane<float>(pts.begin(), pts.end());
+  if (!fit) return false;
+  if (std::abs(fit->model.normal.dot(up)) > sin_tilt) return false;
+  const plane_frame f0 = plane_frame::make(fit->model, up, fit->centroid);
+  Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()),
+      hi = -lo;
+  for (const auto& p : pts) {
+    const Eigen::Vector2f st = f0.to_2d(p);
+    lo = lo.cwiseMin(st);
+    hi = hi.cwiseMax(st);
+  }
+  const Eigen::Vector2f ext = hi - lo;
+  return !(ext.x() < prm.min_region_width || ext.x() > prm.max_region_width ||
+           ext.y() < prm.min_region_height);
 }
 
 }  // namespace door_leaf_stages
