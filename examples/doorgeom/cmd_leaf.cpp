@@ -70,7 +70,7 @@ json door_json(const doorgeom::door_leaf& d) {
 doorgeom::door_leaf_params preset(const std::vector<std::string>& args) {
   bool paper = false;
   for (const auto& a : args) paper = paper || a == "--paper";
-  return paper ? doorgeom::door_leaf_params::paper() : doorgeom::door_leaf_params::improved();
+  return paper ? doorgeom::door_leaf_params::paper() : doorgeom::door_leaf_params{};
 }
 
 int run_detect(const std::vector<std::string>& args) {

@@ -27,6 +27,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "doorgeom/cluster/labels.hpp"
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/image_view.hpp"
 #include "doorgeom/core/random.hpp"
@@ -154,18 +155,9 @@ inline void cluster_and_prototype(const rgbd_frontend_params& p, double px_scale
   lp.ransac.inlier_threshold = p.ransac_threshold_px * px_scale;
   lp.ransac.max_iterations = p.ransac_max_iterations;
   lp.ransac.seed = derive_seed(p.seed, vertical ? 1u : 2u);
-  // Bucket the members of each cluster (counting sort), then fit each cluster.
-  const std::size_t k = ws.labels.cluster_count;
-  ws.bucket_start.assign(k + 1, 0);
-  for (const int l : ws.labels.labels)
-    if (l >= 0) ++ws.bucket_start[static_cast<std::size_t>(l) + 1];
-  for (std::size_t c = 1; c <= k; ++c) ws.bucket_start[c] += ws.bucket_start[c - 1];
-  ws.bucket_members.resize(ws.bucket_start[k]);
-  ws.bucket_fill.assign(ws.bucket_start.begin(), ws.bucket_start.end() - 1);
-  for (std::size_t i = 0; i < ws.labels.labels.size(); ++i) {
-    const int l = ws.labels.labels[i];
-    if (l >= 0) ws.bucket_members[ws.bucket_fill[static_cast<std::size_t>(l)]++] = i;
-  }
+  // The members of each cluster (cluster/labels.hpp), then one fit per cluster.
+  group_by_label(ws.labels.labels, ws.bucket_start, ws.bucket_members, ws.bucket_fill);
+  const std::size_t k = ws.bucket_start.size() - 1;
   for (std::size_t c = 0; c < k; ++c) {
     ws.prototypes.cluster.assign(
         ws.bucket_members.begin() + static_cast<std::ptrdiff_t>(ws.bucket_start[c]),
