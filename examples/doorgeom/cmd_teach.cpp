@@ -1,0 +1,596 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Doors and drawers taught by demonstration (teaching-doors-drawers-ddd, docs/articulation.md):
+//   doorgeom teach SEQUENCE_DIR [--json MODEL.json] [--preset paper|improved]
+//     SEQUENCE_DIR holds NNNNNN_depth.(pfm|png) frames of a static camera (name order),
+//     camera.json ({"width", "height", "fx", "fy", "cx", "cy"}) and optional NNNNNN_mask.png
+//     (non-zero = ignore, e.g. the demonstrating person).
+//   doorgeom state MODEL.json DEPTH.(pfm|png) --camera camera.json [--mask M.png] [--json OUT]
+//   doorgeom fit articulation TRACK.log [--json OUT]   (one "x y z" point per line)
+//   doorgeom eval teach DATASET_DIR [--preset paper|improved] [--json OUT]
+//     on a doorgeom-synth `demonstration` dataset: zero-state front-face IoU, axis errors, the
+//     share of states within 5 deg / 5 cm (taught Theta* and DDD-SE on every frame).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <doorgeom/articulation/fit.hpp>
+#include <doorgeom/articulation/state.hpp>
+#include <doorgeom/articulation/teach.hpp>
+#include <doorgeom/core/polygon.hpp>
+
+#include "cli.hpp"
+#include "depth_io.hpp"
+#include "image_io.hpp"
+#include "output_file.hpp"
+
+namespace doorgeom::tool {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json read_json_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw usage_error{path + ": cannot read"};
+  try {
+    return json::parse(f);
+  } catch (const std::exception& e) {
+    throw usage_error{path + ": " + e.what()};
+  }
+}
+
+double number(const json& o, const char* key, const std::string& where) {
+  if (!o.is_object() || !o.contains(key) || !o[key].is_number())
+    throw usage_error{where + ": \"" + key + "\" must be a number"};
+  return o[key].get<double>();
+}
+
+pinhole_camerad read_camera(const std::string& path) {
+  if (!fs::exists(path)) throw usage_error{path + ": missing (camera.json is required)"};
+  const json j = read_json_file(path);
+  pinhole_camerad c;
+  c.width = static_cast<int>(number(j, "width", path));
+  c.height = static_cast<int>(number(j, "height", path));
+  c.fx = number(j, "fx", path);
+  c.fy = number(j, "fy", path);
+  c.cx = number(j, "cx", path);
+  c.cy = number(j, "cy", path);
+  c.validate();
+  return c;
+}
+
+image<float> load_depth(const std::string& path) {
+  image<float> d;
+  std::string error;
+  if (!read_depth(path, d, error)) throw usage_error{error};
+  return d;
+}
+
+image<std::uint8_t> load_mask(const std::string& path) {
+  loaded_image li;
+  std::string error;
+  if (!read_image(path, li, error)) throw usage_error{error};
+  return to_gray8(li);
+}
+
+json pose_json(const Eigen::Isometry3d& T) {
+  json a = json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) a.push_back(T.matrix()(r, c));
+  return a;
+}
+
+json model_json(const teach_result& t) {
+  json j;
+  j["found"] = t.found;
+  if (!t.found) return j;
+  j["type"] = to_string(t.model.type);
+  j["T_camera_joint"] = pose_json(t.model.T_camera_joint);
+  j["size"] = {t.model.size.x(), t.model.size.y(), t.model.size.z()};
+  j["r"] = {t.model.r.x(), t.model.r.y()};
+  j["o"] = t.model.o;
+  json s = json::array();
+  for (const auto& x : t.states) s.push_back({{"frame", x.frame}, {"state", x.state}});
+  j["states"] = s;
+  j["cost"] = t.cost;
+  return j;
+}
+
+part_model parse_model(const json& j, const std::string& where) {
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
+    throw usage_error{where + ": \"type\" must be \"door\" or \"drawer\""};
+  part_model m;
+  const std::string type = j["type"];
+  if (type != "door" && type != "drawer")
+    throw usage_error{where + ": \"type\" must be \"door\" or \"drawer\""};
+  m.type = type == "door" ? part_type::door : part_type::drawer;
+  auto arr = [&](const char* key, std::size_t n) {
+    if (!j.contains(key) || !j[key].is_array() || j[key].size() != n)
+      throw usage_error{where + ": \"" + key + "\" must be an array of " + std::to_string(n) +
+                        " numbers"};
+    std::vector<double> v;
+    for (const auto& x : j[key]) {
+      if (!x.is_number()) throw usage_error{where + ": \"" + key + "\" must hold numbers"};
+      v.push_back(x.get<double>());
+    }
+    return v;
+  };
+  const auto T = arr("T_camera_joint", 16);
+  Eigen::Matrix4d M;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) M(r, c) = T[static_cast<std::size_t>(4 * r + c)];
+  m.T_camera_joint.matrix() = M;
+  const auto s = arr("size", 3), r = arr("r", 2);
+  m.size = Eigen::Vector3d(s[0], s[1], s[2]);
+  m.r = Eigen::Vector2d(r[0], r[1]);
+  m.o = static_cast<int>(number(j, "o", where));
+  m.validate();
+  return m;
+}
+
+bool preset_paper(const std::string& preset) {
+  if (preset != "paper" && preset != "improved")
+    throw usage_error{"--preset must be paper or improved"};
+  return preset == "paper";
+}
+
+/// A sequence directory: frames (pfm preferred over png of the same number), masks, camera.
+struct sequence {
+  pinhole_camerad camera;
+  std::vector<std::size_t> numbers;
+  std::vector<image<float>> depth;
+  std::vector<image<std::uint8_t>> masks;
+  std::vector<depth_frame> views() const {
+    std::vector<depth_frame> v(depth.size());
+    for (std::size_t k = 0; k < depth.size(); ++k) {
+      v[k].depth = depth[k].view();
+      if (!masks[k].empty()) v[k].mask = masks[k].view();
+    }
+    return v;
+  }
+};
+
+sequence read_sequence(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw usage_error{dir + ": not a directory"};
+  sequence s;
+  s.camera = read_camera((fs::path(dir) / "camera.json").string());
+  std::map<std::size_t, std::string> files;
+  const std::regex re("^([0-9]+)_depth\\.(pfm|png)$");
+  for (const auto& e : fs::directory_iterator(dir)) {
+    std::smatch m;
+    const std::string name = e.path().filename().string();
+    if (!std::regex_match(name, m, re)) continue;
+    const std::size_t k = std::stoul(m[1].str());
+    if (!files.count(k) || m[2].str() == "pfm") files[k] = e.path().string();
+  }
+  if (files.size() < 3)
+    throw usage_error{dir + ": needs at least 3 NNNNNN_depth.(pfm|png) frames, found " +
+                      std::to_string(files.size())};
+  for (const auto& [k, path] : files) {
+    s.numbers.push_back(k);
+    s.depth.push_back(load_depth(path));
+    if (s.depth.back().width() != s.depth.front().width() ||
+        s.depth.back().height() != s.depth.front().height())
+      throw usage_error{path + ": frames of different sizes"};
+    char name[64];
+    std::snprintf(name, sizeof name, "%06zu_mask.png", k);
+    const fs::path mp = fs::path(dir) / name;
+    s.masks.push_back(fs::exists(mp) ? load_mask(mp.string()) : image<std::uint8_t>());
+    if (!s.masks.back().empty() && (s.masks.back().width() != s.depth.back().width() ||
+                                    s.masks.back().height() != s.depth.back().height()))
+      throw usage_error{mp.string() + ": mask size differs from the depth image"};
+  }
+  if (s.depth.front().width() != s.camera.width || s.depth.front().height() != s.camera.height)
+    throw usage_error{dir + "/camera.json: size differs from the depth frames"};
+  return s;
+}
+
+void write_json(const std::string& path, const json& j) {
+  if (path.empty()) return;
+  write_file_atomically(path, j.dump(2) + "\n");
+}
+
+// ---------------------------------------------------------------- teach
+int run_teach(const std::vector<std::string>& args) {
+  std::string dir, out, preset = "improved";
+  CLI::App app{"Teach a door or drawer model from a demonstration (teaching-doors-drawers-ddd)",
+               "doorgeom teach"};
+  init_app(app);
+  app.add_option("SEQUENCE_DIR", dir, "NNNNNN_depth.(pfm|png), camera.json, NNNNNN_mask.png")
+      ->required();
+  app.add_option("--json", out, "write the model here");
+  app.add_option("--preset", preset, "paper or improved");
+  if (!parse_args(app, args)) return 0;
+  const teach_params params = preset_paper(preset) ? teach_params::paper() : teach_params{};
+  const sequence s = read_sequence(dir);
+  teach_result t = teach_from_demonstration(s.views(), s.camera, params);
+  for (auto& st : t.states) st.frame = s.numbers[st.frame];
+  const json j = model_json(t);
+  write_json(out, j);
+  if (!t.found) {
+    std::printf(
+        "no hypothesis (%zu frames, %zu moving part hypotheses, %zu door/drawer hypotheses)\n",
+        s.depth.size(), t.mphs, t.hypotheses);
+    return 0;
+  }
+  std::printf("%s, size %.3f x %.3f x %.3f m, r (%.3f, %.3f), o %d, %zu states, cost %.4f\n",
+              to_string(t.model.type), t.model.size.x(), t.model.size.y(), t.model.size.z(),
+              t.model.r.x(), t.model.r.y(), t.model.o, t.states.size(), t.cost);
+  if (out.empty()) std::printf("%s\n", j.dump(2).c_str());
+  return 0;
+}
+
+// ---------------------------------------------------------------- state
+int run_state(const std::vector<std::string>& args) {
+  std::string model_path, depth_path, camera_path, mask_path, out, preset = "improved";
+  CLI::App app{"State of a taught door or drawer from one depth image (DDD-SE)", "doorgeom state"};
+  init_app(app);
+  app.add_option("MODEL", model_path, "model JSON from doorgeom teach")->required();
+  app.add_option("DEPTH", depth_path, "depth image (.pfm metres or 16-bit .png mm)")->required();
+  app.add_option("--camera", camera_path, "camera.json")->required();
+  app.add_option("--mask", mask_path, "mask PNG (non-zero = ignore)");
+  app.add_option("--json", out, "write {\"state\", \"cost\"} here");
+  app.add_option("--preset", preset, "paper or improved");
+  if (!parse_args(app, args)) return 0;
+  const state_params params = preset_paper(preset) ? state_params::paper() : state_params{};
+  const part_model m = parse_model(read_json_file(model_path), model_path);
+  const pinhole_camerad cam = read_camera(camera_path);
+  const image<float> d = load_depth(depth_path);
+  if (d.width() != cam.width || d.height() != cam.height)
+    throw usage_error{depth_path + ": size differs from " + camera_path};
+  image<std::uint8_t> mask;
+  depth_frame f;
+  f.depth = d.view();
+  if (!mask_path.empty()) {
+    mask = load_mask(mask_path);
+    f.mask = mask.view();
+  }
+  const state_result r = estimate_state(m, f, cam, params);
+  json j;
+  j["found"] = r.found;
+  j["state"] = r.found ? json(r.state) : json(nullptr);
+  j["cost"] = r.cost;
+  j["aligned"] = r.aligned;
+  write_json(out, j);
+  std::printf("%s\n", j.dump().c_str());
+  return 0;
+}
+
+// ---------------------------------------------------------------- fit articulation
+int run_fit(const std::vector<std::string>& args) {
+  std::string track, out;
+  CLI::App app{"Rigid, prismatic or revolute joint of a tracked point (least squares, BIC)",
+               "doorgeom fit articulation"};
+  init_app(app);
+  app.add_option("TRACK", track, "one \"x y z\" point per line (metres)")->required();
+  app.add_option("--json", out, "write the fit here");
+  if (!parse_args(app, args)) return 0;
+  std::ifstream f(track);
+  if (!f) throw usage_error{track + ": cannot read"};
+  std::vector<Eigen::Vector3d> q;
+  std::string line;
+  std::size_t no = 0;
+  while (std::getline(f, line)) {
+    ++no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::istringstream ss(line);
+    double x, y, z;
+    if (!(ss >> x >> y >> z))
+      throw usage_error{track + ":" + std::to_string(no) + ": expected \"x y z\""};
+    q.emplace_back(x, y, z);
+  }
+  const fit_articulation_result r = fit_articulation(q);
+  if (!r.found) throw usage_error{track + ": needs at least 3 points"};
+  json j;
+  j["model"] = to_string(r.best.kind);
+  if (r.best.kind == joint_kind::rigid)
+    j["axis"] = nullptr;
+  else
+    j["axis"] = {{"point", {r.best.point.x(), r.best.point.y(), r.best.point.z()}},
+                 {"direction", {r.best.direction.x(), r.best.direction.y(), r.best.direction.z()}}};
+  j["radius_m"] = r.best.kind == joint_kind::revolute ? json(r.best.radius_m) : json(nullptr);
+  j["range"] = r.best.range;
+  j["rms_m"] = r.best.rms_m;
+  j["points"] = q.size();
+  j["bic"] = {{"rigid", r.rigid.bic},
+              {"prismatic", r.prismatic.found ? json(r.prismatic.bic) : json(nullptr)},
+              {"revolute", r.revolute.found ? json(r.revolute.bic) : json(nullptr)}};
+  write_json(out, j);
+  std::printf("%s\n", j.dump().c_str());
+  return 0;
+}
+
+// ---------------------------------------------------------------- eval teach
+struct truth_part {
+  bool found = false;
+  part_model model;            ///< zero state
+  std::vector<double> states;  ///< per frame
+  std::string name;
+};
+
+Eigen::Isometry3d pose_from(const json& a) {
+  Eigen::Matrix4d M;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) M(r, c) = a.at(static_cast<std::size_t>(4 * r + c)).get<double>();
+  Eigen::Isometry3d T;
+  T.matrix() = M;
+  return T;
+}
+
+/// The moving part of a demonstration from its per-frame truth files.
+truth_part moving_truth(const std::vector<json>& truth) {
+  truth_part t;
+  const json& first = truth.front();
+  const json& last = truth.back();
+  const std::size_t n = truth.size();
+  std::vector<Eigen::Isometry3d> panels(n);
+  bool revolute = true;
+  if (!first["parts"].empty()) {
+    std::size_t best = 0;
+    double most = -1;
+    for (std::size_t i = 0; i < first["parts"].size(); ++i) {
+      const double d = std::abs(last["parts"][i]["state"].get<double>() -
+                                first["parts"][i]["state"].get<double>());
+      if (d > most) {
+        most = d;
+        best = i;
+      }
+    }
+    const json& p0 = first["parts"][best];
+    revolute = p0["joint"] == "revolute";
+    t.name = p0["furniture"].get<std::string>() + (revolute ? " door" : " drawer");
+    t.model.T_camera_joint = pose_from(p0["T_camera_joint"]);
+    t.model.size = Eigen::Vector3d(p0["size"][0], p0["size"][1], p0["size"][2]);
+    for (std::size_t k = 0; k < n; ++k) {
+      panels[k] = pose_from(truth[k]["parts"][best]["T_camera_panel"]);
+      t.states.push_back(truth[k]["parts"][best]["state"].get<double>());
+    }
+  } else if (!first["doors"].empty() && !first["doors"][0]["leaf_box"].is_null()) {
+    const json& d0 = first["doors"][0];
+    t.name = "room door";
+    const Eigen::Isometry3d B = pose_from(d0["leaf_box"]["T_camera_box"]);
+    t.model.size = Eigen::Vector3d(d0["leaf_box"]["size"][0], d0["leaf_box"]["size"][1],
+                                   d0["leaf_box"]["size"][2]);
+    Eigen::Vector3d a(d0["joint_axis"]["point"][0], d0["joint_axis"]["point"][1],
+                      d0["joint_axis"]["point"][2]);
+    Eigen::Vector3d z(d0["joint_axis"]["direction"][0], d0["joint_axis"]["direction"][1],
+                      d0["joint_axis"]["direction"][2]);
+    z.normalize();
+    Eigen::Vector3d x = B.linear().col(0);
+    if (x.dot(B.translation()) > 0) x = -x;  // towards the camera
+    x = (x - x.dot(z) * z).normalized();
+    Eigen::Matrix3d R;
+    R.col(0) = x;
+    R.col(1) = z.cross(x);
+    R.col(2) = z;
+    t.model.T_camera_joint.linear() = R;
+    t.model.T_camera_joint.translation() = a + z.dot(B.translation() - a) * z;
+    for (std::size_t k = 0; k < n; ++k) {
+      panels[k] = pose_from(truth[k]["doors"][0]["leaf_box"]["T_camera_box"]);
+      Eigen::Matrix3d Rk = panels[k].linear();
+      if (Rk.col(0).dot(panels[k].translation()) > 0) {
+        Rk.col(0) = -Rk.col(0);
+        Rk.col(1) = -Rk.col(1);
+      }
+      panels[k].linear() = Rk;
+    }
+  } else {
+    return t;
+  }
+  t.found = true;
+  t.model.type = revolute ? part_type::door : part_type::drawer;
+  // orient z up in the camera (-y), x towards the camera; states about that z
+  Eigen::Matrix3d R = t.model.T_camera_joint.linear();
+  if (R.col(2).y() > 0) {
+    R.col(2) = -R.col(2);
+    R.col(1) = -R.col(1);
+  }
+  if (!revolute && R.col(0).dot(t.model.T_camera_joint.translation()) > 0) {
+    R.col(0) = -R.col(0);
+    R.col(1) = -R.col(1);
+  }
+  t.model.T_camera_joint.linear() = R;
+  const Eigen::Isometry3d A_C = t.model.T_camera_joint.inverse();
+  const Eigen::Vector3d c0 = A_C * panels[0].translation();
+  t.model.r = revolute ? Eigen::Vector2d(c0.x(), c0.y()) : Eigen::Vector2d::Zero();
+  if (revolute) {
+    t.states.clear();
+    const Eigen::Vector3d x0 = R.col(0), z = R.col(2);
+    for (std::size_t k = 0; k < n; ++k) {
+      Eigen::Vector3d xk = panels[k].linear().col(0);
+      if (xk.dot(x0) < -0.99) xk = -xk;
+      xk = (xk - xk.dot(z) * z).normalized();
+      t.states.push_back(std::atan2(x0.cross(xk).dot(z), x0.dot(xk)));
+    }
+    double sum = 0;
+    for (double s : t.states) sum += s;
+    t.model.o = sum < 0 ? -1 : 1;
+  }
+  return t;
+}
+
+double front_iou(const part_model& a, const part_model& b, const pinhole_camerad& cam) {
+  auto quad = [&](const part_model& m) {
+    polygon<double> p;
+    for (const auto& q : front_face_corners(m, 0.0)) {
+      const Eigen::Vector3d v = q.z() < 0.05 ? Eigen::Vector3d(q.x(), q.y(), 0.05) : q;
+      p.push_back(vec2<double>(cam.fx * v.x() / v.z() + cam.cx, cam.fy * v.y() / v.z() + cam.cy));
+    }
+    return convex_hull(p);
+  };
+  const polygon<double> p = quad(a), q = quad(b);
+  const double i = area(intersect_convex(p, q));
+  const double u = area(p) + area(q) - i;
+  return u > 0 ? i / u : 0.0;
+}
+
+int run_eval_teach(const std::vector<std::string>& args) {
+  std::string dir, out, preset = "improved";
+  CLI::App app{"Score doorgeom teach and state on a doorgeom-synth demonstration dataset",
+               "doorgeom eval teach"};
+  init_app(app);
+  app.add_option("DATASET_DIR", dir, "doorgeom-synth --preset demonstration output")->required();
+  app.add_option("--preset", preset, "paper or improved");
+  app.add_option("--json", out, "write per-sequence figures here");
+  if (!parse_args(app, args)) return 0;
+  const bool paper = preset_paper(preset);
+  const teach_params tp = paper ? teach_params::paper() : teach_params{};
+  const state_params sp = paper ? state_params::paper() : state_params{};
+  if (!fs::is_directory(dir)) throw usage_error{dir + ": not a doorgeom-synth dataset"};
+  std::map<int, std::vector<std::string>> seqs;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 11 && name.substr(name.size() - 11) == "_truth.json")
+      seqs[0].push_back(e.path().string());
+  }
+  if (seqs[0].empty()) throw usage_error{dir + ": not a doorgeom-synth dataset (no *_truth.json)"};
+  std::sort(seqs[0].begin(), seqs[0].end());
+  std::map<int, std::vector<std::pair<std::string, json>>> by_seq;
+  for (const auto& p : seqs[0]) {
+    json t = read_json_file(p);
+    if (t.value("preset", "") != "demonstration")
+      throw usage_error{p + ": not a demonstration frame"};
+    by_seq[t["sequence"].get<int>()].emplace_back(p, std::move(t));
+  }
+  const double tol_door = 5.0 * M_PI / 180.0, tol_drawer = 0.05;
+  json rows = json::array();
+  double iou_sum = 0, teach_ms = 0, state_ms = 0;
+  std::size_t nseq = 0, type_ok = 0, se_ok = 0, se_n = 0, th_ok = 0, th_n = 0, state_calls = 0;
+  std::printf("preset %s\n%-4s %-22s %-7s %-7s %6s %8s %8s %9s %9s\n", preset.c_str(), "seq",
+              "part", "truth", "taught", "IoU", "axis_deg", "axis_cm", "teach_ok", "state_ok");
+  for (auto& [sq, frames] : by_seq) {
+    std::vector<json> truth;
+    sequence s;
+    const json& cam = frames.front().second["depth_camera"];
+    s.camera.width = cam["width"];
+    s.camera.height = cam["height"];
+    s.camera.fx = cam["fx"];
+    s.camera.fy = cam["fy"];
+    s.camera.cx = cam["cx"];
+    s.camera.cy = cam["cy"];
+    for (auto& [path, t] : frames) {
+      const std::string base = path.substr(0, path.size() - 11);
+      s.depth.push_back(load_depth(base + "_depth.pfm"));
+      s.masks.emplace_back();
+      s.numbers.push_back(s.numbers.size());
+      truth.push_back(t);
+    }
+    const truth_part tr = moving_truth(truth);
+    if (!tr.found) continue;
+    const auto views = s.views();
+    const auto t0 = std::chrono::steady_clock::now();
+    const teach_result t = teach_from_demonstration(views, s.camera, tp);
+    const auto t1 = std::chrono::steady_clock::now();
+    teach_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    ++nseq;
+    json row;
+    row["sequence"] = sq;
+    row["part"] = tr.name;
+    row["truth_type"] = to_string(tr.model.type);
+    row["found"] = t.found;
+    double iou = 0, axis_deg = 180, axis_m = 1e9;
+    std::size_t tok = 0, sok = 0;
+    const bool door = tr.model.type == part_type::door;
+    const double tol = door ? tol_door : tol_drawer;
+    if (t.found) {
+      row["type"] = to_string(t.model.type);
+      if (t.model.type == tr.model.type) ++type_ok;
+      iou = front_iou(t.model, tr.model, s.camera);
+      const Eigen::Matrix3d Rm = t.model.T_camera_joint.linear(),
+                            Rt = tr.model.T_camera_joint.linear();
+      const int col = door ? 2 : 0;
+      const double c = std::abs(Rm.col(col).dot(Rt.col(col)));
+      axis_deg = std::acos(std::min(1.0, c)) * 180.0 / M_PI;
+      const Eigen::Vector3d pm = t.model.T_camera_joint.translation(),
+                            pt = tr.model.T_camera_joint.translation();
+      if (door) {
+        const Eigen::Vector3d z = Rt.col(2), d = pm - pt;
+        axis_m = (d - d.dot(z) * z).norm();
+      } else {
+        axis_m =
+            (T_camera_panel(t.model, 0).translation() - T_camera_panel(tr.model, 0).translation())
+                .norm();
+      }
+      const double sign = door && Rm.col(2).dot(Rt.col(2)) < 0 ? -1.0 : 1.0;
+      for (const auto& st : t.states)
+        if (std::abs(sign * st.state - tr.states[st.frame]) <= tol) ++tok;
+      if (t.model.type == tr.model.type) {
+        state_workspace ws;
+        state_result r;
+        for (std::size_t k = 0; k < views.size(); ++k) {
+          const auto a = std::chrono::steady_clock::now();
+          estimate_state(t.model, views[k], s.camera, sp, ws, r);
+          state_ms +=
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a)
+                  .count();
+          ++state_calls;
+          if (r.found && std::abs(sign * r.state - tr.states[k]) <= tol) ++sok;
+        }
+      }
+    } else {
+      row["type"] = nullptr;
+    }
+    iou_sum += iou;
+    th_ok += tok;
+    th_n += views.size();
+    se_ok += sok;
+    se_n += views.size();
+    row["iou"] = iou;
+    row["axis_direction_deg"] = axis_deg;
+    row["axis_position_m"] = axis_m;
+    row["teach_states_ok"] = tok;
+    row["state_ok"] = sok;
+    row["frames"] = views.size();
+    rows.push_back(row);
+    std::printf("%-4d %-22s %-7s %-7s %6.3f %8.2f %8.1f %5zu/%-3zu %5zu/%-3zu\n", sq,
+                tr.name.c_str(), to_string(tr.model.type), t.found ? to_string(t.model.type) : "-",
+                iou, axis_deg, axis_m * 100, tok, views.size(), sok, views.size());
+    std::fflush(stdout);
+  }
+  json sum;
+  sum["preset"] = preset;
+  sum["sequences"] = nseq;
+  sum["mean_iou"] = nseq ? iou_sum / double(nseq) : 0.0;
+  sum["type_right"] = type_ok;
+  sum["teach_states_within_tolerance"] = th_n ? double(th_ok) / double(th_n) : 0.0;
+  sum["states_within_tolerance"] = se_n ? double(se_ok) / double(se_n) : 0.0;
+  sum["teach_ms_per_sequence"] = nseq ? teach_ms / double(nseq) : 0.0;
+  sum["state_ms_per_frame"] = state_calls ? state_ms / double(state_calls) : 0.0;
+  std::printf(
+      "all: %zu sequences, mean IoU %.3f, type right %zu/%zu, taught states within 5 deg / 5 cm "
+      "%.3f, DDD-SE states within 5 deg / 5 cm %.3f, teach %.0f ms/sequence, state %.1f ms/frame\n",
+      nseq, sum["mean_iou"].get<double>(), type_ok, nseq,
+      sum["teach_states_within_tolerance"].get<double>(),
+      sum["states_within_tolerance"].get<double>(), sum["teach_ms_per_sequence"].get<double>(),
+      sum["state_ms_per_frame"].get<double>());
+  json doc;
+  doc["summary"] = sum;
+  doc["sequences"] = rows;
+  write_json(out, doc);
+  return 0;
+}
+
+const register_command reg_teach{
+    {"teach", "SEQUENCE_DIR [--json MODEL.json] [--preset paper|improved]",
+     "door/drawer model from a demonstration sequence (DDD-THD)", &run_teach}};
+const register_command reg_state{{"state", "MODEL.json DEPTH --camera camera.json [--json OUT]",
+                                  "state of a taught door/drawer from one depth image (DDD-SE)",
+                                  &run_state}};
+const register_command reg_fit{{"fit articulation", "TRACK.log [--json OUT]",
+                                "rigid / prismatic / revolute joint of a tracked point", &run_fit}};
+const register_command reg_eval_teach{
+    {"eval teach", "DATASET_DIR [--preset paper|improved] [--json OUT]",
+     "score teach and state on a doorgeom-synth demonstration dataset", &run_eval_teach}};
+
+}  // namespace
+}  // namespace doorgeom::tool
