@@ -442,6 +442,10 @@ int run_eval_teach(const std::vector<std::string>& args) {
   app.add_option("DATASET_DIR", dir, "doorgeom-synth --preset demonstration output")->required();
   app.add_option("--preset", preset, "paper or improved");
   app.add_option("--json", out, "write per-sequence figures here");
+  bool debug = false;
+  int only = -1;
+  app.add_flag("--debug", debug, "print the moving part hypotheses and the chosen model");
+  app.add_option("--sequence", only, "score only this sequence number (-1: all)");
   if (!parse_args(app, args)) return 0;
   const bool paper = preset_paper(preset);
   const teach_params tp = paper ? teach_params::paper() : teach_params{};
@@ -469,6 +473,7 @@ int run_eval_teach(const std::vector<std::string>& args) {
   std::printf("preset %s\n%-4s %-22s %-7s %-7s %6s %8s %8s %9s %9s\n", preset.c_str(), "seq",
               "part", "truth", "taught", "IoU", "axis_deg", "axis_cm", "teach_ok", "state_ok");
   for (auto& [sq, frames] : by_seq) {
+    if (only >= 0 && sq != only) continue;
     std::vector<json> truth;
     sequence s;
     const json& cam = frames.front().second["depth_camera"];
@@ -492,6 +497,49 @@ int run_eval_teach(const std::vector<std::string>& args) {
     const teach_result t = teach_from_demonstration(views, s.camera, tp);
     const auto t1 = std::chrono::steady_clock::now();
     teach_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    if (debug) {
+      const moving_parts_result mp = extract_moving_parts(views, s.camera, tp.moving);
+      for (const auto& h : mp.hypotheses) {
+        const Eigen::Vector3d c = h.T_camera_panel.translation(),
+                              x = h.T_camera_panel.linear().col(0);
+        std::printf(
+            "  mph k=%2zu c=(%.3f %.3f %.3f) x=(%.3f %.3f %.3f) s=(%.3f %.3f) n=%zu d=%.3f "
+            "truth=%.3f\n",
+            h.frame, c.x(), c.y(), c.z(), x.x(), x.y(), x.z(), h.size.y(), h.size.z(), h.support,
+            h.displacement.norm(), tr.states[h.frame]);
+      }
+      const integrate_result ir = integrate_hypotheses(mp.hypotheses, tp.integration);
+      std::printf("  %zu hypotheses, %zu z clusters, %zu axis clusters\n", ir.hypotheses.size(),
+                  ir.z_clusters, ir.axis_clusters);
+      for (const auto& H : ir.hypotheses) {
+        sequence_cost sc;
+        sequence_cost_workspace sw;
+        evaluate_sequence(H, views, s.camera, tp.cost, sw, sc);
+        const Eigen::Vector3d a = H.model.T_camera_joint.translation();
+        std::printf(
+            "   H %s o=(%.3f %.3f %.3f) s=(%.3f %.3f) r=(%.3f %.3f) n=%zu psi_sigma=%.4f "
+            "chosen=%zu\n",
+            to_string(H.model.type), a.x(), a.y(), a.z(), H.model.size.y(), H.model.size.z(),
+            H.model.r.x(), H.model.r.y(), H.states.size(), sc.best.cost, sc.best.chosen.size());
+      }
+      const Eigen::Vector3d o = tr.model.T_camera_joint.translation();
+      std::printf(
+          "  truth: o=(%.3f %.3f %.3f) z=(%.3f %.3f %.3f) s=(%.3f %.3f) r=(%.3f %.3f) o=%d\n",
+          o.x(), o.y(), o.z(), tr.model.T_camera_joint.linear()(0, 2),
+          tr.model.T_camera_joint.linear()(1, 2), tr.model.T_camera_joint.linear()(2, 2),
+          tr.model.size.y(), tr.model.size.z(), tr.model.r.x(), tr.model.r.y(), tr.model.o);
+      if (t.found) {
+        const Eigen::Vector3d a = t.model.T_camera_joint.translation();
+        std::printf(
+            "  model: o=(%.3f %.3f %.3f) z=(%.3f %.3f %.3f) s=(%.3f %.3f) r=(%.3f %.3f) o=%d "
+            "cost=%.4f\n",
+            a.x(), a.y(), a.z(), t.model.T_camera_joint.linear()(0, 2),
+            t.model.T_camera_joint.linear()(1, 2), t.model.T_camera_joint.linear()(2, 2),
+            t.model.size.y(), t.model.size.z(), t.model.r.x(), t.model.r.y(), t.model.o, t.cost);
+        for (const auto& st : t.states)
+          std::printf("    k=%zu state=%.3f truth=%.3f\n", st.frame, st.state, tr.states[st.frame]);
+      }
+    }
     ++nseq;
     json row;
     row["sequence"] = sq;

@@ -25,10 +25,13 @@
 /// 1. The MPH normals x_B,i are clustered on the sphere (sign-aware: normals face the camera,
 ///    angle <= `drawer_axis_angle_deg`); each cluster's mean is the pull direction x.
 /// 2. e_i = x.c_i; a cluster whose e_i span less than `min_drawer_travel_m` is not a drawer.
-/// 3. z = the camera's up direction (-y) made perpendicular to x, y = z x x; the front's extent
-///    in y and z is the median over the cluster of each MPH rectangle's extent.
-/// 4. S_A = S_B at the zero state: the earliest MPH's e (rule as for doors), r = 0, o = 1,
-///    Theta = (e_i - e_0, k_i).
+/// 3. z = the mean of the MPH rectangles' z-axes (each turned towards the camera's up, -y) made
+///    perpendicular to x, y = z x x; the front's edges
+///    in y and z are the medians over the cluster of each MPH rectangle's edges; MPHs with an
+///    edge farther than `drawer_front_tolerance_m` from them are dropped (a closed front merged
+///    with the carcass, a parallel wall).
+/// 4. S_A = S_B at the zero state: the most retracted front e_0 = min e_i (a drawer is only
+///    pulled out of its closed position), r = 0, o = 1, Theta = (e_i - e_0, k_i).
 
 #include <algorithm>
 #include <array>
@@ -60,19 +63,20 @@ struct part_hypothesis {
 
 /// Parameters of integrate_hypotheses (§IV-B; the paper gives no values).
 struct integrate_params {
-  double min_pair_angle_deg = 10.0;    ///< pairs of MPHs closer in angle give no z candidate
-  double z_cluster_angle_deg = 5.0;    ///< z-axis clustering threshold
-  std::size_t min_z_cluster = 3;       ///< fewest z candidates of a z-axis hypothesis
-  double mppi_cluster_m = 0.05;        ///< MPPI clustering threshold, m
-  std::size_t min_mppi_cluster = 3;    ///< fewest MPPIs of a joint-axis hypothesis
-  double face_cluster_m = 0.03;        ///< face-distance clustering threshold, m
-  std::size_t min_face_cluster = 2;    ///< fewest face distances of a cluster
-  std::size_t max_face_clusters = 3;   ///< largest face clusters kept per face (bounded work)
-  double drawer_axis_angle_deg = 8.0;  ///< drawer normal clustering threshold
-  std::size_t min_drawer_cluster = 3;  ///< fewest MPHs of a drawer hypothesis
-  double min_drawer_travel_m = 0.03;   ///< least spread of the front positions, m
-  bool doors = true;                   ///< generate door hypotheses
-  bool drawers = true;                 ///< generate drawer hypotheses
+  double min_pair_angle_deg = 10.0;        ///< pairs of MPHs closer in angle give no z candidate
+  double z_cluster_angle_deg = 5.0;        ///< z-axis clustering threshold
+  std::size_t min_z_cluster = 3;           ///< fewest z candidates of a z-axis hypothesis
+  double mppi_cluster_m = 0.05;            ///< MPPI clustering threshold, m
+  std::size_t min_mppi_cluster = 3;        ///< fewest MPPIs of a joint-axis hypothesis
+  double face_cluster_m = 0.03;            ///< face-distance clustering threshold, m
+  std::size_t min_face_cluster = 2;        ///< fewest face distances of a cluster
+  std::size_t max_face_clusters = 3;       ///< largest face clusters kept per face (bounded work)
+  double drawer_axis_angle_deg = 8.0;      ///< drawer normal clustering threshold
+  std::size_t min_drawer_cluster = 3;      ///< fewest MPHs of a drawer hypothesis
+  double min_drawer_travel_m = 0.03;       ///< least spread of the front positions, m
+  double drawer_front_tolerance_m = 0.05;  ///< an MPH's front edges vs the median front, m
+  bool doors = true;                       ///< generate door hypotheses
+  bool drawers = true;                     ///< generate drawer hypotheses
 
   void validate() const {
     auto angle = [](double a) { return std::isfinite(a) && a > 0 && a < 90; };
@@ -86,6 +90,8 @@ struct integrate_params {
                    "integrate_params.mppi_cluster_m must be finite and > 0");
     DOORGEOM_CHECK(std::isfinite(face_cluster_m) && face_cluster_m > 0,
                    "integrate_params.face_cluster_m must be finite and > 0");
+    DOORGEOM_CHECK(std::isfinite(drawer_front_tolerance_m) && drawer_front_tolerance_m > 0,
+                   "integrate_params.drawer_front_tolerance_m must be finite and > 0");
     DOORGEOM_CHECK(std::isfinite(min_drawer_travel_m) && min_drawer_travel_m >= 0,
                    "integrate_params.min_drawer_travel_m must be finite and >= 0");
     DOORGEOM_CHECK(min_z_cluster >= 1, "integrate_params.min_z_cluster must be >= 1");
@@ -317,7 +323,14 @@ inline void drawer_hypotheses(const std::vector<moving_part_hypothesis>& mphs,
         members.push_back(i);
       }
     x.normalize();
-    Eigen::Vector3d z = Eigen::Vector3d(0, -1, 0) - Eigen::Vector3d(0, -1, 0).dot(x) * x;
+    // z: the mean of the members' rectangle z-axes (aligned with the camera's up, -y), made
+    // perpendicular to x
+    Eigen::Vector3d zm = Eigen::Vector3d::Zero();
+    for (std::size_t i : members) {
+      const Eigen::Vector3d zi = mphs[i].T_camera_panel.linear().col(2);
+      zm += zi.y() > 0 ? Eigen::Vector3d(-zi) : zi;
+    }
+    Eigen::Vector3d z = zm - zm.dot(x) * x;
     if (z.norm() < 1e-6) z = x.unitOrthogonal();
     z.normalize();
     const Eigen::Vector3d y = z.cross(x);
@@ -341,10 +354,28 @@ inline void drawer_hypotheses(const std::vector<moving_part_hypothesis>& mphs,
       zlo.push_back(cc);
       zhi.push_back(d);
     }
-    if (hi - lo < p.min_drawer_travel_m) continue;
-    const double e0 = x.dot(mphs[first].T_camera_panel.translation());
     const double y0 = median(ylo), y1 = median(yhi), z0 = median(zlo), z1 = median(zhi);
     if (!(y1 - y0 > 0.02) || !(z1 - z0 > 0.02)) continue;
+    // the members whose front agrees with the median front (a front merged with its
+    // surroundings, or another parallel surface, does not)
+    std::vector<std::size_t> kept;
+    for (std::size_t m = 0; m < members.size(); ++m)
+      if (std::abs(ylo[m] - y0) <= p.drawer_front_tolerance_m &&
+          std::abs(yhi[m] - y1) <= p.drawer_front_tolerance_m &&
+          std::abs(zlo[m] - z0) <= p.drawer_front_tolerance_m &&
+          std::abs(zhi[m] - z1) <= p.drawer_front_tolerance_m)
+        kept.push_back(members[m]);
+    if (kept.size() < p.min_drawer_cluster) continue;
+    members = kept;
+    lo = 1e300;
+    hi = -1e300;
+    for (std::size_t i : members) {
+      const double e = x.dot(mphs[i].T_camera_panel.translation());
+      lo = std::min(lo, e);
+      hi = std::max(hi, e);
+    }
+    if (hi - lo < p.min_drawer_travel_m) continue;
+    const double e0 = lo;
     part_hypothesis H;
     H.model.type = part_type::drawer;
     Eigen::Matrix3d R;

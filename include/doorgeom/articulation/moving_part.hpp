@@ -13,15 +13,20 @@
 /// 2. displacements: frame k is compared with frame k' = k + window (k - window near the end of
 ///    the sequence; the paper's "other images within a predefined time window"). For every point
 ///    of k the closest point of k' gives a displacement vector. Rule chosen where the paper is
-///    silent: only pixels whose depth changed by more than `min_depth_change_m` (or became
-///    (in)valid) take part, on both sides, since a static camera sees the unchanged scene at
-///    the same pixels and those zero displacements would make the static background the
-///    "dominant cluster"; closest points farther than `max_displacement_m` give none.
+///    silent: only pixels measured in both frames whose depth changed by more than
+///    `min_depth_change_m` + `depth_change_per_m2` z^2 take part, on both sides (a pixel that
+///    merely lost or gained its measurement, as pixels beside depth jumps do at random, does not),
+///    since a static camera sees the unchanged scene at the same pixels and those zero
+///    displacements would make the static background the "dominant cluster"; closest points farther
+///    than `max_displacement_m` give none.
 /// 3. dominant_displacement: the displacements are clustered by a flat-kernel mean shift of
 ///    radius `cluster_radius_m` started from the densest cell of a grid of that size; the mode
 ///    is the centre of the dominant cluster (the "dominant displacement vector").
 /// 4. The planar patch of frame k with the most points whose displacement is within `similar_m`
-///    of the dominant one (and at least `min_support`) is the front of the moving part.
+///    of the dominant one (and at least `min_support`) is the front of the moving part. Rule
+///    chosen: the MPH is made of the patch's points that have a displacement (step 2), since a
+///    closed door or drawer front is coplanar with its surroundings (a wall, a carcass, the
+///    next door) and grows into one patch with them.
 /// 5. mph_from_patch: S_B from the patch's bounding box: x_B the plane normal (total least
 ///    squares) turned towards the camera, y_B and z_B along the minimum-area bounding rectangle
 ///    of the points in the plane (z_B the side nearer the camera's up direction -y), the origin
@@ -87,13 +92,16 @@ struct planar_patch_params {
 
 /// Parameters of extract_moving_parts (§IV-A).
 struct moving_part_params {
-  planar_patch_params patches;       ///< step 1
-  int window = 2;                    ///< frames between compared images
-  float min_depth_change_m = 0.03f;  ///< a pixel takes part when its depth changed this much, m
-  float max_displacement_m = 0.4f;   ///< closest points farther away give no displacement, m
-  float cluster_radius_m = 0.03f;    ///< mean-shift radius of the displacement clustering, m
-  float similar_m = 0.04f;           ///< "sufficiently similar" to the dominant displacement, m
-  std::size_t min_support = 15;      ///< fewest similar points of the chosen patch
+  planar_patch_params patches;         ///< step 1
+  int window = 2;                      ///< frames between compared images
+  float min_depth_change_m = 0.02f;    ///< a pixel takes part when its depth changed by more
+                                       ///< than this + depth_change_per_m2 z^2, m
+  float depth_change_per_m2 = 0.008f;  ///< growth of that threshold with depth (structured-light
+                                       ///< noise grows with z^2), 1/m
+  float max_displacement_m = 0.4f;     ///< closest points farther away give no displacement, m
+  float cluster_radius_m = 0.03f;      ///< mean-shift radius of the displacement clustering, m
+  float similar_m = 0.04f;             ///< "sufficiently similar" to the dominant displacement, m
+  std::size_t min_support = 15;        ///< fewest similar points of the chosen patch
   double thickness_m = panel_thickness_m;  ///< s_x (§IV-B: 0.018 m)
 
   void validate() const {
@@ -343,8 +351,9 @@ inline void frame_displacements(const point_cloud& a, const point_cloud& b,
   ws.disp.assign(n, Eigen::Vector3f(nan, nan, nan));
   ws.q_points.clear();
   auto changed = [&](const Eigen::Vector3f& pa, const Eigen::Vector3f& pb) {
-    const bool va = std::isfinite(pa.z()), vb = std::isfinite(pb.z());
-    return va != vb || (va && std::abs(pa.z() - pb.z()) > p.min_depth_change_m);
+    return std::isfinite(pa.z()) && std::isfinite(pb.z()) &&
+           std::abs(pa.z() - pb.z()) >
+               p.min_depth_change_m + p.depth_change_per_m2 * pa.z() * pa.z();
   };
   for (std::size_t i = 0; i < n; ++i)
     if (std::isfinite(b.points[i].z()) && changed(a.points[i], b.points[i]))
@@ -459,9 +468,13 @@ inline void extract_moving_parts(const std::vector<depth_frame>& frames, const p
       }
     }
     if (best_c < p.min_support) continue;
+    // the moving points of the patch (those with a displacement): a closed door or drawer front
+    // is coplanar with its surroundings and grows into one patch with them
+    ws.nn.clear();
+    for (std::uint32_t m = A.offsets[best_r]; m < A.offsets[best_r + 1]; ++m)
+      if (std::isfinite(ws.disp[A.indices[m]].x())) ws.nn.push_back(A.indices[m]);
     moving_part_hypothesis h;
-    if (!mph_from_patch(A.cloud, A.indices.begin() + A.offsets[best_r],
-                        A.indices.begin() + A.offsets[best_r + 1], p.thickness_m, ws.plane_pts,
+    if (!mph_from_patch(A.cloud, ws.nn.begin(), ws.nn.end(), p.thickness_m, ws.plane_pts,
                         h.T_camera_panel, h.size))
       continue;
     h.frame = k;

@@ -11,10 +11,22 @@
 ///   4. the cost of every hypothesis, Psi_Sigma over its temporally consistent Theta*
 ///      (articulation/hypothesis_cost.hpp, §IV-C);
 ///   5. the hypothesis with the least cost;
+/// with two doorgeom rules (off in paper()):
+///   - zero-state refinement (before step 4): a demonstration starts with the part closed, so
+///     the zero state of each hypothesis is moved to the state, within +-`zero_search_door_deg`
+///     (+-`zero_search_drawer_m`) of the integrated one in steps of `zero_step_door_deg`
+///     (`zero_step_drawer_m`), at which the cuboid best fits the first frame (least
+///     -Omega + |Phi|); Theta and o follow. It corrects a zero state taken from an MPH of a
+///     part already slightly open, or from the most retracted drawer MPH;
+///   - a hypothesis whose Theta* spans less than `min_state_range_door_deg`
+///     (`min_state_range_drawer_m`) explains no motion (a wall, a static carcass) and is not
+///     taken;
 ///   6. its model DM (^C T_A; ^W T_A = ^W T_C ^C T_A with articulation/model.hpp's
 ///      T_world_joint) and the states of Theta*.
 /// Fewer than 3 frames, no motion, or no hypothesis with a negative cost give found = false.
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -29,21 +41,46 @@ namespace doorgeom {
 
 /// Parameters of teach_from_demonstration: those of each step.
 struct teach_params {
-  moving_part_params moving;     ///< §IV-A
-  integrate_params integration;  ///< §IV-B
-  hypothesis_cost_params cost;   ///< §IV-C
-  std::size_t min_frames = 3;    ///< fewer frames: no model
+  moving_part_params moving;           ///< §IV-A
+  integrate_params integration;        ///< §IV-B
+  hypothesis_cost_params cost;         ///< §IV-C
+  std::size_t min_frames = 3;          ///< fewer frames: no model
+  bool refine_zero_state = true;       ///< zero-state refinement on the first frame (paper: off)
+  double zero_search_door_deg = 15.0;  ///< its search range, doors, deg
+  double zero_step_door_deg = 1.0;     ///< its step, doors, deg
+  double zero_search_drawer_m = 0.1;   ///< its search range, drawers, m
+  double zero_step_drawer_m = 0.005;   ///< its step, drawers, m
+  double min_state_range_door_deg = 10.0;  ///< least span of Theta*, doors (paper: 0)
+  double min_state_range_drawer_m = 0.05;  ///< least span of Theta*, drawers (paper: 0)
 
   void validate() const {
     moving.validate();
     integration.validate();
     cost.validate();
     DOORGEOM_CHECK(min_frames >= 3, "teach_params.min_frames must be >= 3");
+    DOORGEOM_CHECK(std::isfinite(zero_search_door_deg) && zero_search_door_deg >= 0 &&
+                       zero_search_door_deg <= 90,
+                   "teach_params.zero_search_door_deg must be in [0, 90]");
+    DOORGEOM_CHECK(std::isfinite(zero_step_door_deg) && zero_step_door_deg >= 0.05,
+                   "teach_params.zero_step_door_deg must be >= 0.05");
+    DOORGEOM_CHECK(std::isfinite(zero_search_drawer_m) && zero_search_drawer_m >= 0 &&
+                       zero_search_drawer_m <= 2,
+                   "teach_params.zero_search_drawer_m must be in [0, 2]");
+    DOORGEOM_CHECK(std::isfinite(zero_step_drawer_m) && zero_step_drawer_m >= 0.0005,
+                   "teach_params.zero_step_drawer_m must be >= 0.0005");
+    DOORGEOM_CHECK(std::isfinite(min_state_range_door_deg) && min_state_range_door_deg >= 0,
+                   "teach_params.min_state_range_door_deg must be finite and >= 0");
+    DOORGEOM_CHECK(std::isfinite(min_state_range_drawer_m) && min_state_range_drawer_m >= 0,
+                   "teach_params.min_state_range_drawer_m must be finite and >= 0");
   }
-  /// The paper's printed values (tau = 3 eps); everything the paper leaves open as the defaults.
+  /// The paper's method: tau = 3 eps (§VI-B), no zero-state refinement, no motion rule;
+  /// everything the paper leaves open as the defaults.
   static teach_params paper() {
     teach_params p;
     p.cost = hypothesis_cost_params::paper();
+    p.refine_zero_state = false;
+    p.min_state_range_door_deg = 0;
+    p.min_state_range_drawer_m = 0;
     return p;
   }
 };
@@ -76,13 +113,58 @@ struct teach_workspace {
 
 namespace detail {
 
+/// The zero-state refinement (see the file comment): H's zero state moved to the best fit of
+/// frame 0.
+inline void refine_zero_state(part_hypothesis& H, const std::vector<depth_frame>& frames,
+                              const pinhole_camerad& cam, const teach_params& p,
+                              cuboid_samples& samples) {
+  const bool door = H.model.type == part_type::door;
+  const double range = door ? p.zero_search_door_deg * M_PI / 180.0 : p.zero_search_drawer_m;
+  const double step = door ? p.zero_step_door_deg * M_PI / 180.0 : p.zero_step_drawer_m;
+  sample_cuboid(H.model.size, p.cost.sample_spacing_m, p.cost.max_samples, samples);
+  const int n = static_cast<int>(std::floor(range / step));
+  double best = std::numeric_limits<double>::infinity(), best_d = 0;
+  for (int i = -n; i <= n; ++i) {
+    const double d = i * step;
+    const hypothesis_cost c = evaluate_hypothesis(H.model, d, samples, frames[0], cam, p.cost);
+    const double v = -c.omega + std::abs(c.phi);
+    if (v < best || (v == best && std::abs(d) < std::abs(best_d))) {
+      best = v;
+      best_d = d;
+    }
+  }
+  if (best_d == 0) return;
+  H.model.T_camera_joint = H.model.T_camera_joint * T_joint_panel(
+                                                        [&] {
+                                                          part_model shift = H.model;
+                                                          shift.r.setZero();
+                                                          return shift;
+                                                        }(),
+                                                        best_d);
+  double sum = 0;
+  for (auto& s : H.states) {
+    s.state -= best_d;
+    sum += s.state;
+  }
+  if (door) H.model.o = sum < 0 ? -1 : 1;
+}
+
 /// Steps 4-6: evaluate every hypothesis, keep the least Psi_Sigma.
 inline void select_hypothesis(const std::vector<depth_frame>& frames, const pinhole_camerad& cam,
                               const teach_params& p, teach_workspace& ws, teach_result& out) {
   double best = 0;
-  for (const part_hypothesis& H : ws.hyps.hypotheses) {
+  for (part_hypothesis& H : ws.hyps.hypotheses) {
+    if (p.refine_zero_state) refine_zero_state(H, frames, cam, p, ws.cost_ws.samples);
     evaluate_sequence(H, frames, cam, p.cost, ws.cost_ws, ws.cost);
     if (ws.cost.best.chosen.empty() || !(ws.cost.best.cost < best)) continue;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t i : ws.cost.best.chosen) {
+      lo = std::min(lo, H.states[i].state);
+      hi = std::max(hi, H.states[i].state);
+    }
+    const double need = H.model.type == part_type::door ? p.min_state_range_door_deg * M_PI / 180.0
+                                                        : p.min_state_range_drawer_m;
+    if (hi - lo < need) continue;
     best = ws.cost.best.cost;
     out.found = true;
     out.model = H.model;
