@@ -583,6 +583,9 @@ int run_eval_teach(const std::vector<std::string>& args) {
                   .count();
           ++state_calls;
           if (r.found && std::abs(sign * r.state - tr.states[k]) <= tol) ++sok;
+          if (debug)
+            std::printf("    SE k=%zu state=%.3f truth=%.3f cost=%.3f aligned=%d hyps=%zu\n", k,
+                        r.state, tr.states[k], r.cost, int(r.aligned), r.hypotheses);
         }
       }
     } else {

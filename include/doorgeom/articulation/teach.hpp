@@ -22,7 +22,8 @@
 ///     (`min_state_range_drawer_m`) explains no motion (a wall, a static carcass) and is not
 ///     taken;
 ///   6. its model DM (^C T_A; ^W T_A = ^W T_C ^C T_A with articulation/model.hpp's
-///      T_world_joint) and the states of Theta*.
+///      T_world_joint) and the states of Theta*; a door's o is the sign of the sum of the states
+///      of Theta* (the integrated o also counts MPHs that Theta* leaves out).
 /// Fewer than 3 frames, no motion, or no hypothesis with a negative cost give found = false.
 
 #include <algorithm>
@@ -170,7 +171,12 @@ inline void select_hypothesis(const std::vector<depth_frame>& frames, const pinh
     out.model = H.model;
     out.cost = best;
     out.states.clear();
-    for (std::size_t i : ws.cost.best.chosen) out.states.push_back(H.states[i]);
+    double sum = 0;
+    for (std::size_t i : ws.cost.best.chosen) {
+      out.states.push_back(H.states[i]);
+      sum += H.states[i].state;
+    }
+    if (out.model.type == part_type::door) out.model.o = sum < 0 ? -1 : 1;
   }
 }
 
