@@ -14,10 +14,12 @@
 ///   3. one hypothesis per patch with at least `min_patch_points` points inside the RoI (counted
 ///      at the input resolution: subsampled points x stride^2; paper 1000): x_B parallel to the
 ///      patch normal; the door state is the angle from x_A to x_B about z_A (for the normal and its
-///      opposite, keeping the ones with o theta in [-`state_slack_deg`, 180 deg]), the drawer state
-///      is the distance of the patch from the zero-state front along x_A. Patches whose normal is
-///      more than `max_normal_angle_deg` from the model's possible x_B (perpendicular to z_A for
-///      doors, parallel to x_A for drawers) are not hypotheses;
+///      opposite, keeping the ones with o theta in [-`state_slack_deg`, 180 deg -
+///      `state_slack_deg`]: at 180 deg the panel lies folded onto the wall it closes against and
+///      fits that wall), the drawer state is the distance of the patch from the zero-state front
+///      along x_A. Patches whose normal is more than `max_normal_angle_deg` from the model's
+///      possible x_B (perpendicular to z_A for doors, parallel to x_A for drawers) are not
+///      hypotheses;
 ///   4. every hypothesis gets Psi (articulation/hypothesis_cost.hpp, with zeta) in this frame;
 ///      those with Psi >= 0 are rejected, the least Psi wins;
 ///   5. its state. With no hypothesis left a door is taken to be aligned with the optical rays:
@@ -207,7 +209,7 @@ inline void estimate_state(const part_model& m, const depth_frame& f, const pinh
         const double slack = p.state_slack_deg * M_PI / 180.0;
         for (double sgn : {1.0, -1.0}) {
           const double t = door_state_from_normal(m, sgn * nrm);
-          if (std::isfinite(t) && m.o * t >= -slack && m.o * t <= M_PI) consider(t);
+          if (std::isfinite(t) && m.o * t >= -slack && m.o * t <= M_PI - slack) consider(t);
         }
       } else {
         if (std::abs(nrm.dot(xA)) < std::cos(p.max_normal_angle_deg * M_PI / 180.0)) continue;

@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// teaching-doors-drawers-ddd §IV-A MPHs, the DDD-THD pipeline and DDD-SE (§V) on hand-built
+// ray-cast sequences, bad input, and the allocation-free hot paths.
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "allocation_counter.hpp"
+#include "articulation_scene.hpp"
+#include "doorgeom/articulation/state.hpp"
+#include "doorgeom/articulation/teach.hpp"
+
+namespace {
+
+using Eigen::Vector3d;
+using namespace doorgeom;
+
+struct sequence {
+  std::vector<image<float>> depth;
+  std::vector<double> states;
+  std::vector<depth_frame> frames() const {
+    std::vector<depth_frame> f(depth.size());
+    for (std::size_t k = 0; k < depth.size(); ++k) f[k].depth = depth[k].view();
+    return f;
+  }
+};
+
+double ease(double f) {
+  return f * f * (3 - 2 * f);
+}
+
+sequence door_sequence(const part_model& m, std::size_t n, double open_rad) {
+  sequence s;
+  pinhole_camerad cam;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double th = m.o * ease(double(k) / double(n - 1)) * open_rad;
+    s.states.push_back(th);
+    s.depth.push_back(test::render(cam, test::wall_with_doorway(m, th)));
+  }
+  return s;
+}
+
+part_model cabinet_drawer() {
+  part_model m = test::wall_door();
+  m.type = part_type::drawer;
+  m.size = Vector3d(0.018, 0.7, 0.25);
+  m.r.setZero();
+  m.o = 1;
+  m.T_camera_joint.translation() = Vector3d(0.1, 0.2, 1.8 - 0.009);
+  return m;
+}
+
+std::vector<test::box> cabinet(const part_model& m, double e) {
+  std::vector<test::box> b;
+  b.push_back(test::aabb({-2, -2, 1.8}, {2, 2, 1.9}));  // the carcass front
+  b.push_back(test::panel_box(m, e));
+  return b;
+}
+
+TEST(articulation_moving_part, one_mph_per_moving_frame_on_the_door) {
+  const part_model m = test::wall_door();
+  const sequence s = door_sequence(m, 8, 1.2);
+  const moving_parts_result r = extract_moving_parts(s.frames(), pinhole_camerad{});
+  ASSERT_GE(r.hypotheses.size(), 5u);
+  for (const auto& h : r.hypotheses) {
+    // the MPH's x-axis is the panel normal of its frame
+    const Vector3d x = T_camera_panel(m, s.states[h.frame]).linear().col(0);
+    EXPECT_GT(h.T_camera_panel.linear().col(0).dot(x), std::cos(3 * M_PI / 180)) << h.frame;
+    EXPECT_NEAR(h.size.z(), 2.0, 0.3) << h.frame;  // the height (the width may be partial)
+  }
+}
+
+TEST(articulation_moving_part, planar_patches_of_a_wall_and_mask) {
+  pinhole_camerad cam;
+  const image<float> d = test::render(cam, {test::aabb({-3, -2, 2.5}, {3, 2, 2.6})});
+  planar_patches_workspace ws;
+  planar_patches_result r;
+  depth_frame f;
+  f.depth = d.view();
+  planar_patches(f, cam, planar_patch_params{}, ws, r);
+  ASSERT_EQ(r.patches(), 1u);
+  EXPECT_EQ(r.offsets[1], 160u * 120u);  // the whole subsampled image
+  image<std::uint8_t> mask(cam.width, cam.height, 0);
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width / 2; ++x) mask(x, y) = 1;
+  f.mask = mask.view();
+  planar_patches(f, cam, planar_patch_params{}, ws, r);
+  ASSERT_EQ(r.patches(), 1u);
+  EXPECT_EQ(r.offsets[1], 80u * 120u);
+  image<std::uint8_t> small(10, 10, 0);
+  f.mask = small.view();
+  EXPECT_THROW(planar_patches(f, cam, planar_patch_params{}, ws, r), invalid_argument);
+}
+
+TEST(articulation_teach, door_taught_from_a_demonstration) {
+  const part_model m = test::wall_door();
+  const sequence s = door_sequence(m, 16, 80 * M_PI / 180);
+  for (const teach_params& p : {teach_params{}, teach_params::paper()}) {
+    const teach_result t = teach_from_demonstration(s.frames(), pinhole_camerad{}, p);
+    ASSERT_TRUE(t.found);
+    EXPECT_EQ(t.model.type, part_type::door);
+    const Vector3d z = t.model.T_camera_joint.linear().col(2);
+    EXPECT_GT(z.dot(m.T_camera_joint.linear().col(2)), std::cos(2 * M_PI / 180));
+    const Vector3d d = t.model.T_camera_joint.translation() - m.T_camera_joint.translation();
+    EXPECT_LT((d - d.dot(z) * z).norm(), 0.05);
+    EXPECT_NEAR(t.model.size.y(), 0.8, 0.06);
+    EXPECT_NEAR(t.model.size.z(), 2.0, 0.06);
+    EXPECT_EQ(t.model.o, -1);
+    ASSERT_GE(t.states.size(), 10u);
+    for (const auto& st : t.states) EXPECT_NEAR(st.state, s.states[st.frame], 5 * M_PI / 180);
+  }
+  // DDD-SE on every frame (the recommended parameters); beyond 65 deg the panel is seen nearly
+  // edge-on from this camera and the state is the aligned one (§V), which may be off by more
+  const teach_result t = teach_from_demonstration(s.frames(), pinhole_camerad{});
+  for (std::size_t k = 0; k < s.depth.size(); ++k) {
+    depth_frame f;
+    f.depth = s.depth[k].view();
+    const state_result r = estimate_state(t.model, f, pinhole_camerad{});
+    ASSERT_TRUE(r.found);
+    if (std::abs(s.states[k]) <= 65 * M_PI / 180) {
+      EXPECT_NEAR(r.state, s.states[k], 5 * M_PI / 180) << k;
+      EXPECT_FALSE(r.aligned) << k;
+    } else {
+      EXPECT_NEAR(r.state, s.states[k], 15 * M_PI / 180) << k;
+    }
+  }
+}
+
+TEST(articulation_teach, drawer_taught_and_pushed_back) {
+  const part_model m = cabinet_drawer();
+  pinhole_camerad cam;
+  sequence s;
+  for (std::size_t k = 0; k < 12; ++k) {
+    const double e = 0.35 * ease(double(k) / 11.0);
+    s.states.push_back(e);
+    s.depth.push_back(test::render(cam, cabinet(m, e)));
+  }
+  const teach_result t = teach_from_demonstration(s.frames(), cam);
+  ASSERT_TRUE(t.found);
+  EXPECT_EQ(t.model.type, part_type::drawer);
+  EXPECT_GT(t.model.T_camera_joint.linear().col(0).dot(m.T_camera_joint.linear().col(0)), 0.999);
+  EXPECT_NEAR(t.model.size.y(), 0.7, 0.05);
+  EXPECT_NEAR(t.model.size.z(), 0.25, 0.05);
+  for (const auto& st : t.states) EXPECT_NEAR(st.state, s.states[st.frame], 0.05);
+  depth_frame f;
+  f.depth = s.depth[8].view();
+  const state_result r = estimate_state(t.model, f, cam);
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.state, s.states[8], 0.05);
+  // pulled and pushed back: a model or none, never a crash
+  sequence back = s;
+  for (std::size_t k = 0; k < 12; ++k) back.depth.push_back(s.depth[11 - k]);
+  const teach_result t2 = teach_from_demonstration(back.frames(), cam);
+  if (t2.found) {
+    EXPECT_EQ(t2.model.type, part_type::drawer);
+  }
+}
+
+TEST(articulation_teach, bad_input_gives_no_model_or_a_clear_error) {
+  pinhole_camerad cam;
+  const part_model m = test::wall_door();
+  const sequence s = door_sequence(m, 6, 1.0);
+  std::vector<depth_frame> f = s.frames();
+  // fewer than three frames
+  EXPECT_FALSE(teach_from_demonstration({f[0], f[1]}, cam).found);
+  EXPECT_FALSE(teach_from_demonstration({}, cam).found);
+  // no motion at all
+  EXPECT_FALSE(teach_from_demonstration({f[0], f[0], f[0], f[0]}, cam).found);
+  // frames of NaN
+  image<float> nan(cam.width, cam.height, std::numeric_limits<float>::quiet_NaN());
+  depth_frame n;
+  n.depth = nan.view();
+  EXPECT_FALSE(teach_from_demonstration({n, n, n, n}, cam).found);
+  std::vector<depth_frame> g = f;
+  g[2] = n;
+  EXPECT_NO_THROW((void)teach_from_demonstration(g, cam));
+  // frames of different sizes, a mask of the wrong size
+  image<float> small(320, 240, 2.0f);
+  g = f;
+  g[1].depth = small.view();
+  EXPECT_THROW((void)teach_from_demonstration(g, cam), invalid_argument);
+  image<std::uint8_t> mask(10, 10, 0);
+  g = f;
+  g[0].mask = mask.view();
+  EXPECT_THROW((void)teach_from_demonstration(g, cam), invalid_argument);
+  // two parts moving: the wall door and a second door beside it opening the other way
+  part_model m2 = m;
+  m2.T_camera_joint.translation().x() += 1.5;
+  m2.r.y() = -0.4;
+  m2.o = 1;
+  std::vector<image<float>> two;
+  for (std::size_t k = 0; k < 8; ++k) {
+    auto boxes = test::wall_with_doorway(m, -0.15 * double(k));
+    boxes.push_back(test::panel_box(m2, 0.15 * double(k)));
+    two.push_back(test::render(cam, boxes));
+  }
+  std::vector<depth_frame> tf(two.size());
+  for (std::size_t k = 0; k < two.size(); ++k) tf[k].depth = two[k].view();
+  EXPECT_NO_THROW((void)teach_from_demonstration(tf, cam));
+  // parameters name the field
+  teach_params p;
+  p.moving.window = 0;
+  try {
+    (void)teach_from_demonstration(f, cam, p);
+    FAIL();
+  } catch (const invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("moving_part_params.window"), std::string::npos);
+  }
+  state_params sp;
+  sp.roi_depth_m = -1;
+  depth_frame one;
+  one.depth = s.depth[0].view();
+  EXPECT_THROW((void)estimate_state(m, one, cam, sp), invalid_argument);
+}
+
+TEST(articulation_state, aligned_door_and_empty_frame) {
+  pinhole_camerad cam;
+  const part_model m = test::wall_door();
+  image<float> nan(cam.width, cam.height, std::numeric_limits<float>::quiet_NaN());
+  depth_frame f;
+  f.depth = nan.view();
+  const state_result r = estimate_state(m, f, cam);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(r.aligned);
+  // at the aligned state the panel's plane contains the camera centre
+  const Eigen::Isometry3d T = T_camera_panel(m, r.state);
+  EXPECT_NEAR(T.linear().col(0).dot(-T.translation()), 0, std::abs(m.r.x()) + 1e-9);
+  EXPECT_GE(m.o * r.state, 0);
+  part_model d = m;
+  d.type = part_type::drawer;
+  d.r.setZero();
+  d.o = 1;
+  EXPECT_FALSE(estimate_state(d, f, cam).found);
+}
+
+TEST(articulation_state, no_allocation_once_warm) {
+#ifdef DOORGEOM_NO_ALLOCATION_COUNTER
+  GTEST_SKIP() << "allocation counter not linked (sanitizer build)";
+#endif
+  pinhole_camerad cam;
+  const part_model m = test::wall_door();
+  const image<float> a = test::render(cam, test::wall_with_doorway(m, -0.5));
+  const image<float> b = test::render(cam, test::wall_with_doorway(m, -0.9));
+  depth_frame fa, fb;
+  fa.depth = a.view();
+  fb.depth = b.view();
+  state_workspace ws;
+  state_result r;
+  const state_params p;
+  estimate_state(m, fa, cam, p, ws, r);
+  estimate_state(m, fb, cam, p, ws, r);
+  std::size_t n;
+  {
+    test::count_allocations scope;
+    estimate_state(m, fa, cam, p, ws, r);
+    n = scope.count();
+  }
+  EXPECT_EQ(n, 0u);
+  EXPECT_NEAR(r.state, -0.5, 5 * M_PI / 180);
+}
+
+}  // namespace
