@@ -94,3 +94,54 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines"
                    -DEXPECT_STATUS=2 "-DEXPECT_STDERR=usage: doorgeom eval lines" -P ${expect})
 endif()
+
+# --- doorgeom teach / state / fit articulation / eval teach ---
+# (teaching-doors-drawers-ddd, docs/articulation.md): the bundled demonstration, a track, one
+# doorgeom-synth demonstration as a fixture, and the failure exits.
+if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
+  set(ddd_data ${CMAKE_CURRENT_SOURCE_DIR}/data/demonstration)
+  set(ddd_out ${CMAKE_CURRENT_BINARY_DIR}/ddd)
+  set(expect ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect_exit.cmake)
+  file(MAKE_DIRECTORY ${ddd_out})
+  add_test(NAME cli_teach_example COMMAND doorgeom_cli teach ${ddd_data} --json ${ddd_out}/model.json)
+  set_tests_properties(cli_teach_example PROPERTIES FIXTURES_SETUP ddd_model
+                       PASS_REGULAR_EXPRESSION "^door, size 0.018 x 0.4[6-9][0-9] x 0.5[6-9][0-9] m")
+  add_test(NAME cli_state_example COMMAND doorgeom_cli state ${ddd_out}/model.json
+           ${ddd_data}/000010_depth.png --camera ${ddd_data}/camera.json)
+  # the truth at frame 10: 1.133 rad
+  set_tests_properties(cli_state_example PROPERTIES FIXTURES_REQUIRED ddd_model
+                       PASS_REGULAR_EXPRESSION "\"found\":true,\"state\":1\\.(0[5-9]|1[0-9]|2[01])")
+  add_test(NAME cli_fit_articulation COMMAND doorgeom_cli fit articulation
+           ${CMAKE_CURRENT_SOURCE_DIR}/data/track_door_arc.log --json ${ddd_out}/fit.json)
+  set_tests_properties(cli_fit_articulation PROPERTIES
+                       PASS_REGULAR_EXPRESSION "\"model\":\"revolute\".*\"radius_m\":0\\.35")
+  set(ddd_ds ${CMAKE_CURRENT_BINARY_DIR}/eval_teach_dataset)
+  add_test(NAME cli_eval_teach_dataset
+           COMMAND doorgeom_synth --preset demonstration --count 16 --start 64 --seed 1 --pcd none --out ${ddd_ds})
+  set_tests_properties(cli_eval_teach_dataset PROPERTIES FIXTURES_SETUP ddd_ds)
+  add_test(NAME cli_eval_teach COMMAND doorgeom_cli eval teach ${ddd_ds})
+  set_tests_properties(cli_eval_teach PROPERTIES FIXTURES_REQUIRED ddd_ds
+                       PASS_REGULAR_EXPRESSION "wardrobe door +door +door .*all: 1 sequences")
+  add_test(NAME cli_teach_no_camera
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;teach;${ddd_ds}"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=camera.json is required" -P ${expect})
+  set_tests_properties(cli_teach_no_camera PROPERTIES FIXTURES_REQUIRED ddd_ds)
+  file(MAKE_DIRECTORY ${ddd_out}/two_frames)
+  file(WRITE ${ddd_out}/two_frames/camera.json "{\"width\": 320, \"height\": 240, \"fx\": 262.5, \"fy\": 262.5, \"cx\": 159.75, \"cy\": 119.75}\n")
+  configure_file(${ddd_data}/000000_depth.png ${ddd_out}/two_frames/000000_depth.png COPYONLY)
+  configure_file(${ddd_data}/000001_depth.png ${ddd_out}/two_frames/000001_depth.png COPYONLY)
+  add_test(NAME cli_teach_two_frames
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;teach;${ddd_out}/two_frames"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=needs at least 3" -P ${expect})
+  file(MAKE_DIRECTORY ${ddd_out}/sizes)
+  file(WRITE ${ddd_out}/sizes/camera.json "{\"width\": 320, \"height\": 240, \"fx\": 262.5, \"fy\": 262.5, \"cx\": 159.75, \"cy\": 119.75}\n")
+  configure_file(${ddd_data}/000000_depth.png ${ddd_out}/sizes/000000_depth.png COPYONLY)
+  configure_file(${ddd_data}/000001_depth.png ${ddd_out}/sizes/000001_depth.png COPYONLY)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png ${ddd_out}/sizes/000002_depth.png COPYONLY)
+  add_test(NAME cli_teach_different_sizes
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;teach;${ddd_out}/sizes"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=000002_depth.png" -P ${expect})
+  add_test(NAME cli_fit_articulation_missing
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;fit;articulation;${ddd_out}/no_such.log"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=cannot read" -P ${expect})
+endif()
