@@ -41,6 +41,15 @@
 #include "doorgeom/cloud/region_growing.hpp"
 #include "doorgeom/cloud/voxel_grid.hpp"
 
+#include "doorgeom/articulation/fit.hpp"
+#include "doorgeom/articulation/hypothesis_cost.hpp"
+#include "doorgeom/articulation/integrate.hpp"
+#include "doorgeom/articulation/joint_axis.hpp"
+#include "doorgeom/articulation/model.hpp"
+#include "doorgeom/articulation/moving_part.hpp"
+#include "doorgeom/articulation/state.hpp"
+#include "doorgeom/articulation/teach.hpp"
+
 #include "doorgeom/rating/gaussian_rating.hpp"
 
 #include "doorgeom/detect/door_leaf_detector.hpp"
