@@ -12,6 +12,8 @@
 ///    along z), clustered (1-D, `face_cluster_m`) over chi(C^z) as Algorithm 1 lines 6-9 do.
 /// 3. MPPIs of the pairs of chi(C^z), clustered in 3-D (`mppi_cluster_m`); for each cluster C^a:
 ///    p and r_x by the closed-form minimum of E(p, r_x) (fit_joint_axis).
+///    An MPH on the other side of the axis than the majority shows the panel's inner face (its
+///    x-axis, turned to the camera, is -x_B): its x-axis is turned and the axis fitted again.
 /// 4. Outer faces: d_i^o, the largest distance of a corner of h_i's front rectangle from the
 ///    axis along the panel's in-plane horizontal direction z x x~_i on the panel's side of the
 ///    axis, clustered (1-D); the inner face is at distance 0 (§IV-B).
@@ -166,13 +168,36 @@ inline void doors_for_axis(const std::vector<moving_part_hypothesis>& mphs,
     cs.push_back(mphs[i].T_camera_panel.translation());
     xs.push_back(mphs[i].T_camera_panel.linear().col(0));
   }
-  const joint_axis_fit axis = fit_joint_axis(cs, xs, z);
+  joint_axis_fit axis = fit_joint_axis(cs, xs, z);
   if (!axis.found) return;
+  // An MPH's x-axis faces the camera, but x_B is fixed to the panel: a panel turned beyond the
+  // line of sight shows its inner face and its MPH's x-axis is -x_B. The panel lies on one side
+  // of the axis in every state, so MPHs on the other side of the majority are turned and the
+  // axis fitted again.
+  {
+    std::vector<double> sd;
+    for (std::size_t m = 0; m < members.size(); ++m)
+      sd.push_back(z.cross(flat(xs[m], z).normalized()).dot(flat(cs[m], z) - axis.p));
+    const double major = median(sd) < 0 ? -1.0 : 1.0;
+    bool turned = false;
+    for (std::size_t m = 0; m < members.size(); ++m)
+      if (sd[m] * major < 0) {
+        xs[m] = -xs[m];
+        turned = true;
+      }
+    if (turned) {
+      axis = fit_joint_axis(cs, xs, z);
+      if (!axis.found) return;
+    }
+  }
   // zero state: the earliest MPH
   std::size_t first = members[0];
   for (std::size_t i : members)
     if (mphs[i].frame < mphs[first].frame) first = i;
-  const Eigen::Vector3d xA = flat(mphs[first].T_camera_panel.linear().col(0), z).normalized();
+  std::size_t first_m = 0;
+  for (std::size_t m = 0; m < members.size(); ++m)
+    if (members[m] == first) first_m = m;
+  const Eigen::Vector3d xA = flat(xs[first_m], z).normalized();
   // the side of the axis the panel lies on
   std::vector<double> side;
   for (std::size_t m = 0; m < members.size(); ++m) {
