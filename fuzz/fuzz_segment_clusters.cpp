@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: segment DBSCAN (segments/dbscan.hpp) and the RANSAC line prototypes of its
 // clusters (segments/ransac_line.hpp) on random segments. Bytes: eps (1..64 px), min_pts (1..8),
-// then 8 bytes per segment (x1, y1, x2, y2 as int16 quarter pixels; INT16_MIN = NaN). At most
-// 512 segments.
+// then 8 bytes per segment (x1, y1, x2, y2 as int16: (v % 2048) quarter pixels, so within
+// +-512 px, an image's range; INT16_MIN = NaN). At most 512 segments.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::int16_t v;
       std::memcpy(&v, data + 2 + 8 * i + 2 * k, 2);
       c[k] = v == std::numeric_limits<std::int16_t>::min() ? std::numeric_limits<float>::quiet_NaN()
-                                                           : static_cast<float>(v) * 0.25f;
+                                                           : static_cast<float>(v % 2048) * 0.25f;
     }
     segs.push_back(doorgeom::segment<float>({c[0], c[1]}, {c[2], c[3]}));
   }
