@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
+#include <vector>
 
 #include <sys/stat.h>
 
@@ -37,6 +39,31 @@ std::string failure_reason() {
   const char* r = stbi_failure_reason();
   return r && *r ? r : "corrupt or unsupported file";
 }
+bool read_file(const std::string& path, std::size_t size, std::vector<unsigned char>& out) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  out.resize(size);
+  const bool ok = std::fread(out.data(), 1, size, f) == size;
+  std::fclose(f);
+  return ok;
+}
+
+// stb's PNG reader grows its IDAT buffer to the length a chunk declares before reading it: a
+// 100-byte file declaring a 1.7 GB chunk would allocate 1.7 GB. Every chunk of a PNG must lie
+// inside the file (length + type + CRC), so the buffers can never exceed the file's size.
+bool png_chunks_fit(const std::vector<unsigned char>& b) {
+  static const unsigned char sig[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+  if (b.size() < 8 || std::memcmp(b.data(), sig, 8) != 0) return true;  // not a PNG
+  std::size_t pos = 8;
+  while (pos + 12 <= b.size()) {
+    const std::size_t len = (std::size_t(b[pos]) << 24) | (std::size_t(b[pos + 1]) << 16) |
+                            (std::size_t(b[pos + 2]) << 8) | std::size_t(b[pos + 3]);
+    if (len > b.size() - pos - 12) return false;
+    if (std::memcmp(b.data() + pos + 4, "IEND", 4) == 0) return true;
+    pos += 12 + len;
+  }
+  return pos == b.size();  // a truncated chunk header is corrupt; stb reports a missing IEND
+}
 }  // namespace
 
 bool read_image(const std::string& path, loaded_image& out, std::string& error,
@@ -51,9 +78,22 @@ bool read_image(const std::string& path, loaded_image& out, std::string& error,
     error = path + ": is a directory, not an image";
     return false;
   }
+  // The whole file in memory (its own size justifies the allocation), then every check on it.
+  std::vector<unsigned char> bytes;
+  if (!read_file(path, static_cast<std::size_t>(st.st_size), bytes)) {
+    error = path + ": cannot read image (" + std::strerror(errno) + ")";
+    return false;
+  }
+  if (!png_chunks_fit(bytes)) {
+    error = path + ": cannot read image (corrupt PNG: a chunk runs past the end of the file)";
+    return false;
+  }
+  const auto* data = bytes.data();
+  const int len = static_cast<int>(bytes.size());
   // The declared size, from the header alone, against the limits before anything is decoded.
   int w = 0, h = 0, c = 0;
-  if (!stbi_info(path.c_str(), &w, &h, &c)) {
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()) ||
+      !stbi_info_from_memory(data, len, &w, &h, &c)) {
     error = path + ": cannot read image (" + failure_reason() + ")";
     return false;
   }
@@ -64,8 +104,8 @@ bool read_image(const std::string& path, loaded_image& out, std::string& error,
             " pixels, --max-pixels; at most " + std::to_string(max_image_side) + " per side)";
     return false;
   }
-  if (stbi_is_16_bit(path.c_str())) {
-    stbi_us* p = stbi_load_16(path.c_str(), &w, &h, &c, 0);
+  if (stbi_is_16_bit_from_memory(data, len)) {
+    stbi_us* p = stbi_load_16_from_memory(data, len, &w, &h, &c, 0);
     if (!p) {
       error = path + ": cannot read image (" + failure_reason() + ")";
       return false;
@@ -74,7 +114,7 @@ bool read_image(const std::string& path, loaded_image& out, std::string& error,
     stbi_image_free(p);
     out.bit_depth = 16;
   } else {
-    stbi_uc* p = stbi_load(path.c_str(), &w, &h, &c, 0);
+    stbi_uc* p = stbi_load_from_memory(data, len, &w, &h, &c, 0);
     if (!p) {
       error = path + ": cannot read image (" + failure_reason() + ")";
       return false;

@@ -98,6 +98,14 @@ def case_png_null_failure_reason(c):  # defect 1
     c.run(["segments", bad], 2, "deflate_type3.png")
 
 
+def case_png_chunk_length(c):  # found by fuzz_image_read: stb allocates a chunk's declared length
+    head = png(64, 48, b"")[:33]  # signature and IHDR
+    bad = head + struct.pack(">I", 0x6A000058) + b"IDAT" + b"\x78\x9c" + b"\0" * 40
+    p = c.write("chunk_length.png", bad)
+    c.run(["segments", p], 2, "a chunk runs past the end of the file", timeout=10)
+    c.run(["segments", c.write("truncated.png", png(8, 8, zlib.compress(b"\0" * 72))[:-20])], 2)
+
+
 def case_pixel_limit(c):  # defect 2
     pgm = c.write("huge.pgm", b"P5\n30000 30000\n255\n" + b"\0" * 100)
     c.run(["segments", pgm], 2, "exceeds the limits", timeout=20)
