@@ -27,11 +27,12 @@ endforeach()
 
 # Every test binary links the allocation counter (tests/support), which replaces global new/delete
 # so that tests can prove a hot path allocates nothing. Under ASan the sanitizer's own allocator
-# must stay in charge, so the replacement is left out there and those checks skip.
+# (and ThreadSanitizer's) must stay in charge, so the replacement is left out there and those
+# checks skip.
 function(doorgeom_test_binary name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  if(DOORGEOM_SANITIZE MATCHES "address")
+  if(DOORGEOM_SANITIZE MATCHES "address|thread")
     target_compile_definitions(${name} PRIVATE DOORGEOM_NO_ALLOCATION_COUNTER=1)
   else()
     target_sources(${name} PRIVATE support/allocation_counter.cpp)
