@@ -156,6 +156,8 @@ if(TARGET doorgeom_synth)
            COMMAND doorgeom_cli detect hallway ${CMAKE_CURRENT_SOURCE_DIR}/data/hallway
                    --calibration ${CMAKE_CURRENT_SOURCE_DIR}/data/hallway/calibration.json)
   set_tests_properties(cli_detect_hallway_bundled PROPERTIES PASS_REGULAR_EXPRESSION "12 frames, .*1 doorway")
+endif()
+
 # --- doorgeom detect rgbd / eval rgbd ---
 # `detect rgbd` on the bundled example pair (two open doors), its failure exits, and `eval rgbd`
 # on a small open_doors_rgbd set that doorgeom-synth writes first (a fixture).
@@ -202,6 +204,8 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;rgbd;${rgbd_ds};--depth;guess"
                    -DEXPECT_STATUS=2 "-DEXPECT_STDERR=--depth must be file or exact" -P ${rgbd_expect})
   set_tests_properties(cli_eval_rgbd_bad_depth PROPERTIES FIXTURES_REQUIRED eval_rgbd_ds)
+endif()
+
 # --- doorgeom teach / state / fit articulation / eval teach ---
 # (teaching-doors-drawers-ddd, docs/articulation.md): the bundled demonstration, a track, one
 # doorgeom-synth demonstration as a fixture, and the failure exits.
