@@ -40,6 +40,19 @@ if(DOORGEOM_SYNTH_SOURCES)
   endif()
 endif()
 
+# Unit tests of the tools' own code (examples/tests/test_*.cpp), e.g. doorgeom-synth's dataset
+# format; the library's tests never include examples/.
+if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB DOORGEOM_TOOL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.cpp)
+  add_executable(doorgeom_tool_tests ${DOORGEOM_TOOL_TESTS})
+  target_include_directories(doorgeom_tool_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/synth)
+  target_link_libraries(doorgeom_tool_tests PRIVATE doorgeom_tool_io doorgeom_project_options
+                        GTest::gtest_main)
+  gtest_discover_tests(doorgeom_tool_tests DISCOVERY_TIMEOUT 120)
+endif()
+
 # CTests of the tools: `doorgeom eval lines` on a small dataset that doorgeom-synth writes first
 # (a fixture), and its failure exits.
 if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)

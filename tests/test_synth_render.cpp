@@ -10,8 +10,6 @@
 #include <doorgeom/io/pcd_write.hpp>
 #include <doorgeom/synth.hpp>
 
-#include "../examples/synth/dataset.hpp"
-
 namespace ds = doorgeom::synth;
 using ds::vec3d;
 
@@ -139,10 +137,6 @@ TEST(synth_render, same_shot_gives_identical_bytes) {
     EXPECT_EQ(0, std::memcmp(a.depth.data(), b.depth.data(), 4 * a.depth.pixels().size())) << name;
     EXPECT_EQ(a.label.pixels(), b.label.pixels()) << name;
     EXPECT_EQ(a.instance.pixels(), b.instance.pixels()) << name;
-    EXPECT_EQ(doorgeom::synth_tool::truth_json(a.truth), doorgeom::synth_tool::truth_json(b.truth))
-        << name;
-    EXPECT_EQ(doorgeom::synth_tool::pfm_string(a.depth), doorgeom::synth_tool::pfm_string(b.depth))
-        << name;
     EXPECT_EQ(doorgeom::io::pcd_string(a.cloud.view(), doorgeom::io::pcd_format::binary),
               doorgeom::io::pcd_string(b.cloud.view(), doorgeom::io::pcd_format::binary))
         << name;
@@ -226,20 +220,4 @@ TEST(synth_render, pcd_writer_layout) {
   // an empty cloud is a valid file with no points
   const std::string empty = doorgeom::io::pcd_string(doorgeom::point_cloud{}.view());
   EXPECT_NE(empty.find("POINTS 0\n"), std::string::npos);
-}
-
-TEST(synth_render, json_writer_escapes_and_formats) {
-  doorgeom::synth_tool::json_writer j;
-  j.begin_object()
-      .key("a\"b")
-      .value(1.5)
-      .key("n")
-      .value(std::nan(""))
-      .key("l")
-      .begin_array()
-      .value(1)
-      .value(true)
-      .end_array()
-      .end_object();
-  EXPECT_EQ(j.str(), "{\"a\\\"b\":1.5,\"n\":null,\"l\":[1,true]}");
 }
