@@ -254,7 +254,7 @@ TEST(articulation_cost, consistent_subsequence_equals_brute_force) {
   consistent_subsequence(st, {-1, -1, -1.5, -1}, 0.3, ws, r);
   EXPECT_EQ(r.chosen, (std::vector<std::size_t>{0, 1, 3}));
   EXPECT_DOUBLE_EQ(r.cost, -3.0);
-  EXPECT_THROW(consistent_subsequence(st, {-1.0}, 0.3, ws, r), invalid_argument);
+  EXPECT_THROW((void)consistent_subsequence(st, {-1.0}, 0.3, ws, r), invalid_argument);
 }
 
 }  // namespace

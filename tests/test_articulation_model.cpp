@@ -81,11 +81,11 @@ TEST(articulation_model, validate_names_the_field) {
   }
   m = door();
   m.size.y() = -1;
-  EXPECT_THROW(m.validate(), doorgeom::invalid_argument);
+  EXPECT_THROW((void)m.validate(), doorgeom::invalid_argument);
   m = door();
   m.type = part_type::drawer;
-  EXPECT_THROW(m.validate(), doorgeom::invalid_argument);  // r != 0
-  EXPECT_NO_THROW(door().validate());
+  EXPECT_THROW((void)m.validate(), doorgeom::invalid_argument);  // r != 0
+  EXPECT_NO_THROW((void)door().validate());
 }
 
 std::vector<Vector3d> arc(double radius, double a0, double a1, std::size_t n, double noise,
@@ -147,7 +147,7 @@ TEST(articulation_fit, degenerate_input) {
   EXPECT_EQ(r.best.kind, doorgeom::joint_kind::rigid);
   doorgeom::fit_articulation_params p;
   p.noise_floor_m = 0;
-  EXPECT_THROW(doorgeom::fit_articulation(same, p), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::fit_articulation(same, p), doorgeom::invalid_argument);
 }
 
 // Real tracks (tum-vision/articulation, ../shared/data/articulation-tracks): doors and the

@@ -91,7 +91,7 @@ TEST(articulation_moving_part, planar_patches_of_a_wall_and_mask) {
   EXPECT_EQ(r.offsets[1], 80u * 120u);
   image<std::uint8_t> small(10, 10, 0);
   f.mask = small.view();
-  EXPECT_THROW(planar_patches(f, cam, planar_patch_params{}, ws, r), invalid_argument);
+  EXPECT_THROW((void)planar_patches(f, cam, planar_patch_params{}, ws, r), invalid_argument);
 }
 
 TEST(articulation_teach, door_taught_from_a_demonstration) {

@@ -54,7 +54,7 @@ TEST(cloud_convex_hull, hull_of_region_and_refill) {
   EXPECT_EQ(out.size(), region.size() + 1);  // + the point within the slab
   doorgeom::refill_from_hull(view, f, hull, 0.005f, 0.11f, out);
   EXPECT_EQ(out.size(), 21u * 41u + 1);  // the hull grown by 11 cm takes back the whole leaf
-  EXPECT_THROW(doorgeom::refill_from_hull(view, f, hull, -1.0f, 0.0f, out),
+  EXPECT_THROW((void)doorgeom::refill_from_hull(view, f, hull, -1.0f, 0.0f, out),
                doorgeom::invalid_argument);
   // Degenerate regions: fewer than three points, collinear points.
   std::vector<std::uint32_t> two = {0, 1};

@@ -100,8 +100,9 @@ TEST(cloud_neighbours, organized_window_search) {
   EXPECT_EQ(doorgeom::organized_neighbours(v, centre, 2, 0.0f, out), 1u);     // only itself
   EXPECT_EQ(doorgeom::organized_neighbours(v, 0, 1, 1.0f, out) <= 4u, true);  // corner clipped
   std::vector<V> flat = {V(0, 0, 1), V(1, 0, 1)};
-  EXPECT_THROW(doorgeom::organized_neighbours(doorgeom::make_cloud_view(flat), 0, 1, 1.0f, out),
-               doorgeom::invalid_argument);
+  EXPECT_THROW(
+      (void)doorgeom::organized_neighbours(doorgeom::make_cloud_view(flat), 0, 1, 1.0f, out),
+      doorgeom::invalid_argument);
 }
 
 TEST(cloud_neighbours, degenerate_inputs) {
@@ -117,7 +118,7 @@ TEST(cloud_neighbours, degenerate_inputs) {
   EXPECT_EQ(di.radius_search(V(1, 1, 1), 0.0f, out), 50u);
   EXPECT_EQ(di.knn_search(V(1, 1, 1), 5, out, d2), 5u);
   EXPECT_EQ(out[0], 0u);  // ties broken by index
-  EXPECT_THROW(doorgeom::grid_index(doorgeom::make_cloud_view(dup), 0.0f),
+  EXPECT_THROW((void)doorgeom::grid_index(doorgeom::make_cloud_view(dup), 0.0f),
                doorgeom::invalid_argument);
   EXPECT_EQ(idx.radius_search(V(nan, 0, 0), 1.0f, out), 0u);
 }
@@ -161,9 +162,9 @@ TEST(cloud_neighbours, graph_and_search_with_small_cells_and_wrapped_keys) {
 TEST(cloud_neighbours, huge_coordinates_throw_and_far_queries_are_clamped) {
   const std::vector<V> far = {V(-1e30f, 0, 0), V(1, 0, 0)};
   doorgeom::grid_index g;
-  EXPECT_THROW(g.build(doorgeom::make_cloud_view(far), 0.1f), doorgeom::invalid_argument);
+  EXPECT_THROW((void)g.build(doorgeom::make_cloud_view(far), 0.1f), doorgeom::invalid_argument);
   const std::vector<V> unit = {V(0, 0, 0), V(1, 1, 1)};
-  EXPECT_THROW(g.build(doorgeom::make_cloud_view(unit), 1e-30f), doorgeom::invalid_argument);
+  EXPECT_THROW((void)g.build(doorgeom::make_cloud_view(unit), 1e-30f), doorgeom::invalid_argument);
   // A valid grid queried far outside (query cell beyond int64 before clamping) finds nothing and
   // a huge radius finds everything.
   g.build(doorgeom::make_cloud_view(unit), 0.5f);

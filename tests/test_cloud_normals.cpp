@@ -83,8 +83,9 @@ TEST(cloud_normals, organized_matches_unorganized_on_a_wall) {
   EXPECT_NEAR(org.normals[i].z(), -1.0f, 1e-4f);
   EXPECT_GT(org.valid, cloud.points.size() / 2);
   std::vector<V> flat = {V(0, 0, 1)};
-  EXPECT_THROW(doorgeom::estimate_normals_organized(doorgeom::make_cloud_view(flat), 1, {}, org),
-               doorgeom::invalid_argument);
+  EXPECT_THROW(
+      (void)doorgeom::estimate_normals_organized(doorgeom::make_cloud_view(flat), 1, {}, org),
+      doorgeom::invalid_argument);
 }
 
 TEST(cloud_normals, degenerate_inputs_give_nan_normals) {

@@ -88,13 +88,13 @@ TEST(ClusterKmeans, DegenerateData) {
   std::vector<float> one{1, 2, 3};
   EXPECT_EQ(kmeans({one.data(), 1, 3}).clusters(), 1u);
   std::vector<float> bad{1, std::nanf(""), 3};
-  EXPECT_THROW(kmeans({bad.data(), 1, 3}), invalid_argument);
+  EXPECT_THROW((void)kmeans({bad.data(), 1, 3}), invalid_argument);
   kmeans_params p;
   p.k = 0;
-  EXPECT_THROW(kmeans({one.data(), 1, 3}, p), invalid_argument);
+  EXPECT_THROW((void)kmeans({one.data(), 1, 3}, p), invalid_argument);
   p = {};
   p.tolerance = -1;
-  EXPECT_THROW(kmeans({one.data(), 1, 3}, p), invalid_argument);
+  EXPECT_THROW((void)kmeans({one.data(), 1, 3}, p), invalid_argument);
 }
 
 TEST(ClusterKmeans, WarmCallAllocatesNothing) {

@@ -49,7 +49,7 @@ TYPED_TEST(core_camera, defaults_and_validate) {
   EXPECT_EQ(c.cy, S(239.5));
   EXPECT_EQ(c.width, 640);
   EXPECT_EQ(c.height, 480);
-  EXPECT_NO_THROW(c.validate());
+  EXPECT_NO_THROW((void)c.validate());
   const S nan = std::numeric_limits<S>::quiet_NaN(), inf = std::numeric_limits<S>::infinity();
   for (const S bad : {S(0), S(-1), nan, inf}) {
     auto a = c;
@@ -64,16 +64,16 @@ TYPED_TEST(core_camera, defaults_and_validate) {
   EXPECT_NE(thrown_message([&] { d.validate(); }).find("cx"), std::string::npos);
   d = c;
   d.cy = std::numeric_limits<S>::infinity();
-  EXPECT_THROW(d.validate(), doorgeom::invalid_argument);
+  EXPECT_THROW((void)d.validate(), doorgeom::invalid_argument);
   d = c;
   d.width = -1;
   EXPECT_NE(thrown_message([&] { d.validate(); }).find("width"), std::string::npos);
   d = c;
   d.height = -5;
-  EXPECT_THROW(d.validate(), doorgeom::invalid_argument);
+  EXPECT_THROW((void)d.validate(), doorgeom::invalid_argument);
   d = c;
   d.width = d.height = 0;  // a 0x0 camera is valid (empty image)
-  EXPECT_NO_THROW(d.validate());
+  EXPECT_NO_THROW((void)d.validate());
 }
 
 TYPED_TEST(core_camera, from_hfov_and_K) {

@@ -25,8 +25,8 @@ std::string message_with_counter(int& calls) {
 TEST(core_check, exception_type_and_message) {
   static_assert(std::is_base_of<std::invalid_argument, doorgeom::invalid_argument>::value, "");
   EXPECT_EQ(checked_half(4), 2);
-  EXPECT_THROW(checked_half(3), doorgeom::invalid_argument);
-  EXPECT_THROW(checked_half(3), std::invalid_argument);  // catchable as the standard type
+  EXPECT_THROW((void)checked_half(3), doorgeom::invalid_argument);
+  EXPECT_THROW((void)checked_half(3), std::invalid_argument);  // catchable as the standard type
   try {
     checked_half(5);
     FAIL() << "no throw";
@@ -38,7 +38,7 @@ TEST(core_check, exception_type_and_message) {
 }
 
 TEST(core_check, throw_helpers_take_c_and_std_strings) {
-  EXPECT_THROW(doorgeom::detail::throw_invalid_argument("a"), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::detail::throw_invalid_argument("a"), doorgeom::invalid_argument);
   try {
     doorgeom::detail::throw_invalid_argument(std::string("width must be >= 0"));
   } catch (const doorgeom::invalid_argument& e) {
@@ -51,7 +51,7 @@ TEST(core_check, condition_once_message_lazily) {
   DOORGEOM_CHECK((++evaluated, true), message_with_counter(messages));
   EXPECT_EQ(evaluated, 1);
   EXPECT_EQ(messages, 0);  // no message built on success
-  EXPECT_THROW(DOORGEOM_CHECK((++evaluated, false), message_with_counter(messages)),
+  EXPECT_THROW((void)DOORGEOM_CHECK((++evaluated, false), message_with_counter(messages)),
                doorgeom::invalid_argument);
   EXPECT_EQ(evaluated, 2);
   EXPECT_EQ(messages, 1);

@@ -91,8 +91,8 @@ TEST(core_cloud_view, trivially_copyable_and_empty) {
   EXPECT_EQ(v.height(), 1u);
   EXPECT_FALSE(v.is_organized());
   EXPECT_THROW((void)v.at(0), doorgeom::invalid_argument);
-  EXPECT_NO_THROW(doorgeom::cloud_view(nullptr, 0, 12));
-  EXPECT_THROW(doorgeom::cloud_view(nullptr, 3, 12), doorgeom::invalid_argument);
+  EXPECT_NO_THROW((void)doorgeom::cloud_view(nullptr, 0, 12));
+  EXPECT_THROW((void)doorgeom::cloud_view(nullptr, 3, 12), doorgeom::invalid_argument);
 }
 
 TEST(core_cloud_view, packed_xyz_and_padded_pcl_layout) {
@@ -113,10 +113,11 @@ TEST(core_cloud_view, packed_xyz_and_padded_pcl_layout) {
   const auto p = doorgeom::cloud_view::from_xyz(&pts[0].x, 3, sizeof(pcl_like));
   EXPECT_EQ(p.point_stride(), 16);
   expect_point(p[2], 7, 8, 9);
-  EXPECT_THROW(doorgeom::cloud_view::from_xyz(packed, 1, 8), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::cloud_view::from_xyz(packed, 1, 8), doorgeom::invalid_argument);
   // Organized 3 x 1 is fine; a width/height that does not match the size throws.
-  EXPECT_NO_THROW(doorgeom::cloud_view::from_xyz(&pts[0].x, 3, 16, 3, 1));
-  EXPECT_THROW(doorgeom::cloud_view::from_xyz(&pts[0].x, 3, 16, 2, 2), doorgeom::invalid_argument);
+  EXPECT_NO_THROW((void)doorgeom::cloud_view::from_xyz(&pts[0].x, 3, 16, 3, 1));
+  EXPECT_THROW((void)doorgeom::cloud_view::from_xyz(&pts[0].x, 3, 16, 2, 2),
+               doorgeom::invalid_argument);
 }
 
 TEST(core_cloud_view, pointcloud2_byte_buffer_with_extra_fields) {
@@ -157,8 +158,9 @@ TEST(core_cloud_view, pointcloud2_byte_buffer_with_extra_fields) {
   EXPECT_EQ(u.width(), 6u);
   expect_point(u[1], 1, 11, 21);
   // x must leave room for y and z inside the record.
-  EXPECT_THROW(doorgeom::cloud_view::from_bytes(base, 6, step, 18), doorgeom::invalid_argument);
-  EXPECT_NO_THROW(doorgeom::cloud_view::from_bytes(base, 6, step, 17));
+  EXPECT_THROW((void)doorgeom::cloud_view::from_bytes(base, 6, step, 18),
+               doorgeom::invalid_argument);
+  EXPECT_NO_THROW((void)doorgeom::cloud_view::from_bytes(base, 6, step, 17));
   EXPECT_TRUE(doorgeom::cloud_view::from_bytes(nullptr, 0, step, x_off).empty());
 }
 
@@ -173,7 +175,7 @@ TEST(core_cloud_view, std_vector_of_eigen_points) {
   const auto o = doorgeom::make_cloud_view(pts, 2, 2);
   EXPECT_TRUE(o.is_organized());
   expect_point(o.at(std::size_t(0), std::size_t(1)), 7, 8, 9);
-  EXPECT_THROW(doorgeom::make_cloud_view(pts, 3, 2), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::make_cloud_view(pts, 3, 2), doorgeom::invalid_argument);
   EXPECT_TRUE(doorgeom::make_cloud_view(std::vector<Eigen::Vector3f>{}).empty());
   // With Eigen's aligned allocator too.
   std::vector<Eigen::Vector3f, Eigen::aligned_allocator<Eigen::Vector3f>> al{{1, 1, 1}, {2, 2, 2}};
@@ -225,7 +227,7 @@ TEST(core_cloud_view, eigen_Nx3_column_and_row_major) {
   n3 << 1, 2, 3, 4, 5, 6, 7, 8, 9;
   expect_point(doorgeom::make_cloud_view(n3)[0], 1, 2, 3);
   // Neither 3 rows nor 3 columns.
-  EXPECT_THROW(doorgeom::make_cloud_view(Eigen::MatrixXf(4, 5)), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::make_cloud_view(Eigen::MatrixXf(4, 5)), doorgeom::invalid_argument);
   // Empty matrices.
   EXPECT_TRUE(doorgeom::make_cloud_view(Eigen::Matrix3Xf(3, 0)).empty());
   EXPECT_TRUE(doorgeom::make_cloud_view(Eigen::MatrixX3f(0, 3)).empty());

@@ -61,8 +61,8 @@ TEST(core_image_view, raw_buffer_with_stride) {
   EXPECT_FALSE(v.contains(4, 2));
   EXPECT_FALSE(v.contains(0, 3));
   EXPECT_FALSE(v.contains(-1, 0));
-  EXPECT_THROW(v.at(4, 0), doorgeom::invalid_argument);
-  EXPECT_THROW(v.at(0, -1), doorgeom::invalid_argument);
+  EXPECT_THROW((void)v.at(4, 0), doorgeom::invalid_argument);
+  EXPECT_THROW((void)v.at(0, -1), doorgeom::invalid_argument);
   // Default stride = width.
   const doorgeom::image_view<int> d(buf.data(), 3, 2);
   EXPECT_EQ(d.stride(), 3);
@@ -75,13 +75,13 @@ TEST(core_image_view, raw_buffer_with_stride) {
 
 TEST(core_image_view, constructor_errors) {
   int px[4] = {};
-  EXPECT_THROW(doorgeom::image_view<int>(px, -1, 2), doorgeom::invalid_argument);
-  EXPECT_THROW(doorgeom::image_view<int>(px, 2, -1), doorgeom::invalid_argument);
-  EXPECT_THROW(doorgeom::image_view<int>(px, 4, 1, 3),
+  EXPECT_THROW((void)doorgeom::image_view<int>(px, -1, 2), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::image_view<int>(px, 2, -1), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::image_view<int>(px, 4, 1, 3),
                doorgeom::invalid_argument);  // stride < width
-  EXPECT_THROW(doorgeom::image_view<int>(nullptr, 2, 2), doorgeom::invalid_argument);
-  EXPECT_NO_THROW(doorgeom::image_view<int>(nullptr, 0, 5));  // empty: null allowed
-  EXPECT_NO_THROW(doorgeom::image_view<int>(nullptr, 5, 0));
+  EXPECT_THROW((void)doorgeom::image_view<int>(nullptr, 2, 2), doorgeom::invalid_argument);
+  EXPECT_NO_THROW((void)doorgeom::image_view<int>(nullptr, 0, 5));  // empty: null allowed
+  EXPECT_NO_THROW((void)doorgeom::image_view<int>(nullptr, 5, 0));
   try {
     doorgeom::image_view<int>(px, 4, 1, 3);
   } catch (const doorgeom::invalid_argument& e) {
@@ -102,10 +102,10 @@ TEST(core_image_view, subview) {
   EXPECT_EQ(full(4, 3), 304);
   EXPECT_TRUE(v.subview(5, 4, 0, 0).empty());  // empty at the corner is fine
   EXPECT_TRUE(v.subview(2, 1, 0, 3).empty());
-  EXPECT_THROW(v.subview(3, 0, 3, 1), doorgeom::invalid_argument);
-  EXPECT_THROW(v.subview(0, 3, 1, 2), doorgeom::invalid_argument);
-  EXPECT_THROW(v.subview(-1, 0, 1, 1), doorgeom::invalid_argument);
-  EXPECT_THROW(v.subview(0, 0, -1, 1), doorgeom::invalid_argument);
+  EXPECT_THROW((void)v.subview(3, 0, 3, 1), doorgeom::invalid_argument);
+  EXPECT_THROW((void)v.subview(0, 3, 1, 2), doorgeom::invalid_argument);
+  EXPECT_THROW((void)v.subview(-1, 0, 1, 1), doorgeom::invalid_argument);
+  EXPECT_THROW((void)v.subview(0, 0, -1, 1), doorgeom::invalid_argument);
   // Sub-view of a sub-view.
   EXPECT_EQ(s.subview(1, 1, 2, 1)(1, 0), 303);
 }
@@ -237,11 +237,11 @@ TEST(core_image_view, interleaved_rgb_and_bgr) {
   EXPECT_EQ(a.stride(), 8);
   EXPECT_EQ(a.pixel(1, 0), rgba.data() + 4);
   // Errors.
-  EXPECT_THROW(doorgeom::rgb8_view(rgb.data(), 2, 2, 0), doorgeom::invalid_argument);
-  EXPECT_THROW(doorgeom::rgb8_view(rgb.data(), 3, 2, 3, 7), doorgeom::invalid_argument);
-  EXPECT_THROW(doorgeom::rgb8_view(rgb.data(), -1, 2, 3), doorgeom::invalid_argument);
-  EXPECT_THROW(doorgeom::rgb8_view(rgb.data(), 1, -2, 3), doorgeom::invalid_argument);
-  EXPECT_THROW(doorgeom::rgb8_view(nullptr, 1, 1, 3), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::rgb8_view(rgb.data(), 2, 2, 0), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::rgb8_view(rgb.data(), 3, 2, 3, 7), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::rgb8_view(rgb.data(), -1, 2, 3), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::rgb8_view(rgb.data(), 1, -2, 3), doorgeom::invalid_argument);
+  EXPECT_THROW((void)doorgeom::rgb8_view(nullptr, 1, 1, 3), doorgeom::invalid_argument);
   EXPECT_TRUE(doorgeom::rgb8_view(nullptr, 0, 0, 3).empty());
   EXPECT_TRUE(doorgeom::rgb8_view().empty());
 }
@@ -273,7 +273,7 @@ TEST(core_image_view, owning_image) {
   EXPECT_EQ(img.data(), before);
   EXPECT_EQ(img.width(), 2);
   EXPECT_EQ(img(1, 1), 0.5f);
-  EXPECT_THROW(img.resize(-1, 2), doorgeom::invalid_argument);
+  EXPECT_THROW((void)img.resize(-1, 2), doorgeom::invalid_argument);
   img.resize(0, 0);
   EXPECT_TRUE(img.empty());
   EXPECT_TRUE(img.view().empty());

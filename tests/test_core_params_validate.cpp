@@ -44,20 +44,20 @@ std::string failure(const std::function<void(P&)>& change) {
       << #P " with " #change
 
 TEST(core_params_validate, defaults_pass) {
-  EXPECT_NO_THROW(doorgeom::ransac_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::ransac_plane_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::vertical_lines_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::boundary_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::normal_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::region_growing_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::euclidean_cluster_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::dbscan_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::segment_dbscan_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::angle_filter_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::merge_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::chain_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::gaussian_params{}.validate());
-  EXPECT_NO_THROW(doorgeom::line_prototype_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::ransac_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::ransac_plane_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::vertical_lines_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::boundary_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::normal_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::region_growing_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::euclidean_cluster_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::dbscan_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::segment_dbscan_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::angle_filter_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::merge_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::chain_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::gaussian_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::line_prototype_params{}.validate());
 }
 
 TEST(core_params_validate, each_field_is_named) {

@@ -348,7 +348,7 @@ TEST(core_random, sample_distinct_golden_distinct_and_in_range) {
   int none[1] = {-1};
   r.sample_distinct(0, 0, none);
   EXPECT_EQ(none[0], -1);
-  EXPECT_THROW(r.sample_distinct(3, 4, none), doorgeom::invalid_argument);
+  EXPECT_THROW((void)r.sample_distinct(3, 4, none), doorgeom::invalid_argument);
 }
 
 TEST(core_random, sample_distinct_inclusion_is_uniform) {

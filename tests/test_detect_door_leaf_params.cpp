@@ -34,8 +34,8 @@ void expect_rejected(const door_leaf_params& p, const std::string& field) {
 
 TEST(detect_door_leaf_params, defaults_are_the_recommended_preset_and_paper_the_papers) {
   const door_leaf_params d, p = door_leaf_params::paper();
-  EXPECT_NO_THROW(d.validate());
-  EXPECT_NO_THROW(p.validate());
+  EXPECT_NO_THROW((void)d.validate());
+  EXPECT_NO_THROW((void)p.validate());
   EXPECT_FLOAT_EQ(d.voxel.leaf_size, 0.025f);
   EXPECT_FLOAT_EQ(d.normals.radius, 0.06f);
   EXPECT_FLOAT_EQ(d.growing.radius, 0.04f);
@@ -118,7 +118,7 @@ TEST(detect_door_leaf_params, every_field_rejects_nan_negative_and_unbounded_val
   }
   P unknown;
   unknown.sensor_height = fnan;
-  EXPECT_NO_THROW(unknown.validate());
+  EXPECT_NO_THROW((void)unknown.validate());
 
   const std::vector<std::pair<std::string, std::function<void(P&)>>> nested = {
       {"voxel.leaf_size", [](P& p) { p.voxel.leaf_size = fnan; }},

@@ -134,20 +134,20 @@ TEST(DetectHallway, BadInputThrows) {
   hallway_sweep s = f.sweep();
   std::vector<std::uint8_t> small(100 * 100 * 3, 0);
   s.frames[2].colour = rgb8_view(small.data(), 100, 100, 3);
-  EXPECT_THROW(detect_hallway_doorways(s), invalid_argument);
+  EXPECT_THROW((void)detect_hallway_doorways(s), invalid_argument);
   s = f.sweep();
   image<float> d(10, 10, 0.7f);
   s.frames[1].depth = d.view();
-  EXPECT_THROW(detect_hallway_doorways(s), invalid_argument);
+  EXPECT_THROW((void)detect_hallway_doorways(s), invalid_argument);
   hallway_doorway_params p;
   p.preprocess.blur_ksize = 4;
-  EXPECT_THROW(detect_hallway_doorways(f.sweep(), p), invalid_argument);
+  EXPECT_THROW((void)detect_hallway_doorways(f.sweep(), p), invalid_argument);
   p = {};
   p.colour.edge_trim = 0.5;
-  EXPECT_THROW(detect_hallway_doorways(f.sweep(), p), invalid_argument);
+  EXPECT_THROW((void)detect_hallway_doorways(f.sweep(), p), invalid_argument);
   p = {};
   p.registration.pyramid_factor = 0;
-  EXPECT_THROW(detect_hallway_doorways(f.sweep(), p), invalid_argument);
+  EXPECT_THROW((void)detect_hallway_doorways(f.sweep(), p), invalid_argument);
 }
 
 TEST(DetectHallway, WarmCallAllocatesNothing) {

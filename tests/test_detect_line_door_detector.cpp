@@ -630,8 +630,8 @@ TEST(detect_line_door, border_evidence_needs_a_nearly_frontal_view) {
   }
   auto bad = p;
   bad.bottom_max_head_deg = 91;
-  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  EXPECT_THROW((void)bad.validate(), std::invalid_argument);
   bad = p;
   bad.chain_max_gap = -0.1;
-  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  EXPECT_THROW((void)bad.validate(), std::invalid_argument);
 }

@@ -139,9 +139,9 @@ TEST(detect_line_door_frameless, glazing_max_cover_default_is_off_and_validated)
   EXPECT_EQ(dg::line_door_params::paper().glazing_max_cover, 1.0);
   auto p = dg::line_door_params{};
   p.glazing_max_cover = 0.4;  // below glazing_min_cover 0.5
-  EXPECT_THROW(p.validate(), dg::invalid_argument);
+  EXPECT_THROW((void)p.validate(), dg::invalid_argument);
   p.glazing_max_cover = 1.2;
-  EXPECT_THROW(p.validate(), dg::invalid_argument);
+  EXPECT_THROW((void)p.validate(), dg::invalid_argument);
   p.glazing_max_cover = 0.7;
-  EXPECT_NO_THROW(p.validate());
+  EXPECT_NO_THROW((void)p.validate());
 }

@@ -102,10 +102,10 @@ TEST(detect_line_door_edge_pass, second_pass_supplies_a_low_contrast_edge_once) 
 
   // Bad parameters name themselves; an empty frame gives nothing.
   fp.edge_quant = -1;
-  EXPECT_THROW(dg::line_door_frontend(v, fp, ws), dg::invalid_argument);
+  EXPECT_THROW((void)dg::line_door_frontend(v, fp, ws), dg::invalid_argument);
   fp.edge_quant = 1.5;
   fp.edge_dedup_px = std::nan("");
-  EXPECT_THROW(dg::line_door_frontend(v, fp, ws), dg::invalid_argument);
+  EXPECT_THROW((void)dg::line_door_frontend(v, fp, ws), dg::invalid_argument);
   fp.edge_dedup_px = 1.5;
   dg::image<std::uint8_t> empty;
   dg::line_door_frontend(dg::image_view<const std::uint8_t>(empty.view()), fp, ws);

@@ -33,8 +33,8 @@ void expect_rejected(const P& p, const std::string& field) {
 
 TEST(detect_line_door_params, defaults_are_the_recommended_preset_and_paper_turns_it_off) {
   const dg::line_door_params d, p = dg::line_door_params::paper();
-  EXPECT_NO_THROW(d.validate());
-  EXPECT_NO_THROW(p.validate());
+  EXPECT_NO_THROW((void)d.validate());
+  EXPECT_NO_THROW((void)p.validate());
   // The recommended preset (docs/line_door.md, "Presets") ...
   EXPECT_TRUE(d.merge_others && d.head_by_delta && d.skirting_pair_search && d.bottom_evidence &&
               d.bottom_from_skirting && d.chain_verticals);
@@ -150,8 +150,8 @@ TEST(detect_line_door_params, every_real_field_rejects_nan_and_out_of_range) {
 
 TEST(detect_line_door_params, frontend_defaults_validate_and_bad_fields_name_themselves) {
   using F = dg::line_door_frontend_params;
-  EXPECT_NO_THROW(F{}.validate());
-  EXPECT_NO_THROW(F::paper().validate());
+  EXPECT_NO_THROW((void)F{}.validate());
+  EXPECT_NO_THROW((void)F::paper().validate());
   EXPECT_DOUBLE_EQ(F{}.lsd.scale, 1.0);
   EXPECT_DOUBLE_EQ(F{}.canny.low_threshold, 25.0);
   EXPECT_DOUBLE_EQ(F{}.edge_quant, 1.5);

@@ -91,7 +91,7 @@ TEST(detect_rgbd_front_end, luminance_uses_bt601_weights) {
   luminance(interleaved_view<const std::uint8_t>(px, 2, 1, 3), g);
   EXPECT_EQ(g(0, 0), 76);  // 0.299 * 255
   EXPECT_EQ(g(1, 0), 29);  // 0.114 * 255
-  EXPECT_THROW(luminance(interleaved_view<const std::uint8_t>(px, 3, 1, 2), g),
+  EXPECT_THROW((void)luminance(interleaved_view<const std::uint8_t>(px, 3, 1, 2), g),
                doorgeom::invalid_argument);
 }
 
@@ -164,7 +164,7 @@ TEST(detect_rgbd_front_end, paper_preset_differs_only_in_the_extensions) {
     EXPECT_EQ(q->frontend.angles.horizontal_max_deg, 30);
     EXPECT_EQ(q->frontend.dbscan_max_angle_deg, 10);
     EXPECT_EQ(q->validation.overlap, 0.9);
-    EXPECT_NO_THROW(q->validate());
+    EXPECT_NO_THROW((void)q->validate());
   }
 }
 

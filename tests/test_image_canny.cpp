@@ -78,7 +78,8 @@ TEST(image_canny, l2_norm_and_checks) {
   EXPECT_THROW((void)canny(sc.img.view(), bad), doorgeom::invalid_argument);
   image<std::uint8_t> wrong(3, 3);
   canny_workspace ws;
-  EXPECT_THROW(canny(sc.img.view(), wrong.view(), canny_params{}, ws), doorgeom::invalid_argument);
+  EXPECT_THROW((void)canny(sc.img.view(), wrong.view(), canny_params{}, ws),
+               doorgeom::invalid_argument);
 }
 
 TEST(image_canny, depth_variant) {

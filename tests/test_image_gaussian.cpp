@@ -113,7 +113,7 @@ TEST(image_gaussian, degenerate_sizes_and_checks) {
   EXPECT_EQ(gaussian_blur<std::uint8_t>(row.view(), {7, 0.0})(4, 0), 9);
   image<std::uint8_t> wrong(3, 3);
   gaussian_workspace ws;
-  EXPECT_THROW(gaussian_blur<std::uint8_t>(one.view(), wrong.view(), {}, ws),
+  EXPECT_THROW((void)gaussian_blur<std::uint8_t>(one.view(), wrong.view(), {}, ws),
                doorgeom::invalid_argument);
   EXPECT_THROW((void)gaussian_blur<std::uint8_t>(one.view(), {4, 1.0}), doorgeom::invalid_argument);
 }

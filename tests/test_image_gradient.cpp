@@ -48,5 +48,6 @@ TEST(image_gradient, sizes) {
   const image<std::uint8_t> one(1, 1, 4);
   EXPECT_EQ(sobel_gradient<std::uint8_t>(one.view()).magnitude(0, 0), 0.0f);
   image<std::int16_t> a(2, 2), b(1, 1);
-  EXPECT_THROW(sobel<std::uint8_t>(one.view(), a.view(), b.view()), doorgeom::invalid_argument);
+  EXPECT_THROW((void)sobel<std::uint8_t>(one.view(), a.view(), b.view()),
+               doorgeom::invalid_argument);
 }

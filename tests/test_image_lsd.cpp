@@ -205,9 +205,9 @@ TEST(image_lsd, rejects_bad_parameters) {
   edge.scale = 0.05;
   edge.sigma_scale = 5;
   edge.n_bins = 1 << 20;
-  EXPECT_NO_THROW(edge.validate());
-  EXPECT_NO_THROW(lsd_params{}.validate());
-  EXPECT_NO_THROW(lsd_params::paper().validate());
+  EXPECT_NO_THROW((void)edge.validate());
+  EXPECT_NO_THROW((void)lsd_params{}.validate());
+  EXPECT_NO_THROW((void)lsd_params::paper().validate());
 }
 
 TEST(image_lsd, spiral_does_not_overflow) {

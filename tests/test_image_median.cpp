@@ -47,9 +47,9 @@ TEST(ImageMedian, LowerMedianOfEvenCount) {
   const image<float> m = median_3x3(d.view());
   EXPECT_FLOAT_EQ(m(0, 0), 1.0f);
   EXPECT_FLOAT_EQ(m(0, 1), 3.0f);
-  EXPECT_THROW(median_3x3(d.view(), image<float>(2, 2).view()), invalid_argument);
+  EXPECT_THROW((void)median_3x3(d.view(), image<float>(2, 2).view()), invalid_argument);
   image<float> e;
-  EXPECT_NO_THROW(median_3x3(e.view()));
+  EXPECT_NO_THROW((void)median_3x3(e.view()));
 }
 
 TEST(ImageResizeNearest, OpenCvRule) {
@@ -65,7 +65,7 @@ TEST(ImageResizeNearest, OpenCvRule) {
   const image<float> e = resize_nearest(s.view(), 6, 4);
   EXPECT_TRUE(std::isnan(e(2, 2)) && std::isnan(e(3, 3)) && !std::isnan(e(1, 2)));
   image<float> empty;
-  EXPECT_THROW(resize_nearest(empty.view(), 2, 2), invalid_argument);
+  EXPECT_THROW((void)resize_nearest(empty.view(), 2, 2), invalid_argument);
 }
 
 }  // namespace

@@ -271,7 +271,7 @@ TEST(io_pcd_read, width_times_height_overflow_is_rejected) {
   EXPECT_NE(message_of(s).find("WIDTH * HEIGHT overflows"), std::string::npos) << message_of(s);
   // The view itself refuses such a grid as well.
   const float xyz[12] = {};
-  EXPECT_THROW(doorgeom::cloud_view(xyz, 4, 12, 4, std::size_t(4611686018427387905ull), 4),
+  EXPECT_THROW((void)doorgeom::cloud_view(xyz, 4, 12, 4, std::size_t(4611686018427387905ull), 4),
                doorgeom::invalid_argument);
 }
 

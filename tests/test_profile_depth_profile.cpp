@@ -50,7 +50,7 @@ TEST(ProfileDepth, SlidingStddevAtTheWindowMiddle) {  // §4.6
   p[4] = nan;  // {1, nan, 1}: two valid
   sliding_stddev(p, 3, s);
   EXPECT_FLOAT_EQ(s[4], 0.0f);
-  EXPECT_THROW(sliding_stddev(p, 4, s), invalid_argument);
+  EXPECT_THROW((void)sliding_stddev(p, 4, s), invalid_argument);
 }
 
 TEST(ProfileDepth, SegmentsAHandMadeRecess) {  // §4.6, §4.7.2, §5.6
@@ -92,7 +92,7 @@ TEST(ProfileDepth, DegenerateProfiles) {
   EXPECT_EQ(segment_profile(std::vector<float>(5, 0.7f)).regions.size(), 0u);  // < min_region_px
   profile_segmentation_params bad;
   bad.threshold_m = 0;
-  EXPECT_THROW(segment_profile({}, bad), invalid_argument);
+  EXPECT_THROW((void)segment_profile({}, bad), invalid_argument);
 }
 
 TEST(ProfileLineModels, LeastSquaresLine) {  // §3.3.1

@@ -142,14 +142,14 @@ TEST(ProfileNcc, DegenerateInputsAndBadParameters) {
   EXPECT_FALSE(ncc_match(im.view(), empty.view()).found);
   ncc_params p;
   p.min_x = -1;
-  EXPECT_THROW(ncc_match(im.view(), im.view(), p), invalid_argument);
+  EXPECT_THROW((void)ncc_match(im.view(), im.view(), p), invalid_argument);
   p = {};
   p.min_variance = std::nan("");
-  EXPECT_THROW(ncc_match(im.view(), im.view(), p), invalid_argument);
+  EXPECT_THROW((void)ncc_match(im.view(), im.view(), p), invalid_argument);
   p = {};
   p.max_positions = 4;
   const image<float> t(3, 3, 0.0f);
-  EXPECT_THROW(ncc_match(im.view(), t.view(), p), invalid_argument);
+  EXPECT_THROW((void)ncc_match(im.view(), t.view(), p), invalid_argument);
 }
 
 TEST(ProfileNcc, WarmCallAllocatesNothing) {

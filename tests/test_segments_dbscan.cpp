@@ -68,8 +68,8 @@ TEST(segments_dbscan, modified_distance_by_hand) {
   // min(D_perp, M): overlapping parallel segments keep their perpendicular offset.
   EXPECT_DOUBLE_EQ(d(segment2d(0, 0, 50, 0), segment2d(40, 1, 90, 1)), 1.0);
   // Parameter range.
-  EXPECT_THROW(modified_segment_distance{-1}.validate(), std::invalid_argument);
-  EXPECT_THROW(modified_segment_distance{90.5}.validate(), std::invalid_argument);
+  EXPECT_THROW((void)modified_segment_distance{-1}.validate(), std::invalid_argument);
+  EXPECT_THROW((void)modified_segment_distance{90.5}.validate(), std::invalid_argument);
 }
 
 TEST(segments_dbscan, distances_are_symmetric_and_bounded_by_the_euclidean_gap) {

@@ -177,7 +177,7 @@ TEST(segments_chain, long_fragments_bridge_a_longer_gap_with_gap_per_length) {
                       out);
   EXPECT_TRUE(out.empty());
   p.gap_per_length = -1;
-  EXPECT_THROW(dg::chain_collinear(lng, p, ws, out), dg::invalid_argument);
+  EXPECT_THROW((void)dg::chain_collinear(lng, p, ws, out), dg::invalid_argument);
 }
 
 TEST(segments_chain, parallel_neighbour_short_pieces_and_degenerate_input_are_not_chained) {
@@ -203,7 +203,7 @@ TEST(segments_chain, parallel_neighbour_short_pieces_and_degenerate_input_are_no
   dg::chain_collinear(std::vector<seg>{}, dg::chain_params{}, ws, out);
   EXPECT_TRUE(out.empty());
   p.max_gap = -1;
-  EXPECT_THROW(dg::chain_collinear(std::vector<seg>{}, p, ws, out), std::invalid_argument);
+  EXPECT_THROW((void)dg::chain_collinear(std::vector<seg>{}, p, ws, out), std::invalid_argument);
 }
 
 TEST(segments_chain, three_pieces_make_one_chain) {

@@ -193,7 +193,7 @@ TEST(synth_render, empty_and_invalid_input) {
   d.recess = 0.12;  // deeper than the wall allows
   EXPECT_THROW((void)ds::add_door(s, w, d, 2.0), doorgeom::invalid_argument);
   ds::wall_opening o1{0.5, 1.5, 0, 2}, o2{1.0, 2.0, 0, 2};
-  EXPECT_THROW(ds::build_wall(s, w, {o1, o2}, 0), doorgeom::invalid_argument);
+  EXPECT_THROW((void)ds::build_wall(s, w, {o1, o2}, 0), doorgeom::invalid_argument);
 }
 
 TEST(synth_render, pcd_writer_layout) {
