@@ -11,8 +11,8 @@
 
 #include <doorgeom/detect/door_leaf_detector.hpp>
 #include <doorgeom/detect/line_door_detector.hpp>
-#include <doorgeom/synth/corridor_views.hpp>
 #include <doorgeom/synth.hpp>
+#include <doorgeom/synth/corridor_views.hpp>
 
 namespace dg = doorgeom;
 

@@ -35,11 +35,11 @@
 #include "doorgeom/cluster/dbscan.hpp"
 #include "doorgeom/cluster/labels.hpp"
 
+#include "doorgeom/cluster/kmeans.hpp"
 #include "doorgeom/robust/line_model.hpp"
 #include "doorgeom/robust/plane_model.hpp"
 #include "doorgeom/robust/ransac.hpp"
 #include "doorgeom/robust/vertical_line_model.hpp"
-#include "doorgeom/cluster/kmeans.hpp"
 
 #include "doorgeom/profile/colour.hpp"
 #include "doorgeom/profile/depth_profile.hpp"

@@ -21,9 +21,10 @@
 namespace doorgeom {
 namespace door_leaf_stages {
 
-/// Each side's extent [t_min, t_max] along its frame line: the longest run (gaps <= lines.max_gap_m)
-/// of the leaf points ws.leaf_2d within edge_band inside the line (and lines.inlier_threshold_m
-/// outside it); robust to a far leaf's sparse border and to rounded corners (Fig. 9a).
+/// Each side's extent [t_min, t_max] along its frame line: the longest run (gaps <=
+/// lines.max_gap_m) of the leaf points ws.leaf_2d within edge_band inside the line (and
+/// lines.inlier_threshold_m outside it); robust to a far leaf's sparse border and to rounded
+/// corners (Fig. 9a).
 inline void side_heights(const door_leaf_params& prm, door_leaf_workspace& ws, vertical_line& L,
                          vertical_line& R) {
   for (int side = 0; side < 2; ++side) {

@@ -171,7 +171,8 @@ inline void door_leaf_params::validate() const {
                  "door_leaf_params.lines.min_separation_m must be in [0, 100] m");
   DOORGEOM_CHECK(lines.iterations >= 1 && lines.iterations <= 10000000,
                  "door_leaf_params.lines.iterations must be in [1, 1e7]");
-  DOORGEOM_CHECK(in(lines.max_gap_m, 0, 100), "door_leaf_params.lines.max_gap_m must be in [0, 100] m");
+  DOORGEOM_CHECK(in(lines.max_gap_m, 0, 100),
+                 "door_leaf_params.lines.max_gap_m must be in [0, 100] m");
   DOORGEOM_CHECK(in(edge_band, 0, 10), "door_leaf_params.edge_band must be in [0, 10] m");
   DOORGEOM_CHECK(handle_cluster.tolerance > 0 && handle_cluster.tolerance <= 10,
                  "door_leaf_params.handle_cluster.tolerance must be in (0, 10] m");
