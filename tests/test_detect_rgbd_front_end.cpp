@@ -184,8 +184,8 @@ TEST(detect_rgbd_front_end, validate_names_the_field) {
   p.frontend.min_length_px = std::nan("");
   expect_message(p, "rgbd_frontend_params.min_length_px");
   p = {};
-  p.frontend.angles.vertical_min_deg = 20;  // overlaps the horizontal range
-  expect_message(p, "rgbd_frontend_params.angles.");
+  p.frontend.angles.vertical_min_deg = 20;   // overlaps the horizontal range
+  expect_message(p, "angle_filter_params");  // nested params keep their own messages
   p = {};
   p.frontend.depth_smoothing.ksize = 4;
   expect_message(p, "rgbd_frontend_params.depth_smoothing.ksize");

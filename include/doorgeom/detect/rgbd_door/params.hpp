@@ -73,9 +73,8 @@ struct rgbd_frontend_params {
                        depth_smoothing.ksize % 2 == 1 && std::isfinite(depth_smoothing.sigma),
                    "rgbd_frontend_params.depth_smoothing.ksize must be odd in [1, 63] and sigma "
                    "finite");
-    DOORGEOM_CHECK(lsd.n_bins <= (1 << 20), "rgbd_frontend_params.lsd.n_bins must be <= 2^20");
-    check_lsd_params(lsd);
-    validate_angles();
+    lsd.validate();
+    angles.validate();
     DOORGEOM_CHECK(detail::finite_in(dbscan_eps_px, 1e-3, 1e3),
                    "rgbd_frontend_params.dbscan_eps_px must be in [0.001, 1000]");
     DOORGEOM_CHECK(dbscan_min_pts >= 1 && dbscan_min_pts <= 1000,
@@ -90,15 +89,6 @@ struct rgbd_frontend_params {
                    "rgbd_frontend_params.ransac_max_iterations must be in [1, 100000]");
     DOORGEOM_CHECK(detail::finite_in(min_length_px, 0, 1e5),
                    "rgbd_frontend_params.min_length_px must be in [0, 1e5]");
-  }
-
- private:
-  void validate_angles() const {
-    try {
-      doorgeom::validate(angles);
-    } catch (const invalid_argument& e) {
-      throw invalid_argument(std::string("rgbd_frontend_params.angles.") + e.what());
-    }
   }
 };
 
