@@ -102,8 +102,11 @@ endif()
 # --- The umbrella header under the strictest warnings, as an error. ------------------------------
 add_executable(doorgeom_strict_umbrella test_strict_umbrella.cpp)
 target_link_libraries(doorgeom_strict_umbrella PRIVATE doorgeom::doorgeom)
+# Clang's -Wconversion also turns on -Wsign-conversion, which GCC's does not: both compilers check
+# the same conversions.
 target_compile_options(doorgeom_strict_umbrella PRIVATE
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror>)
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror>
+  $<$<CXX_COMPILER_ID:Clang>:-Wno-sign-conversion>)
 add_test(NAME strict_umbrella COMMAND doorgeom_strict_umbrella)
 
 # --- Compile-fail tests: an unadapted or half-adapted point type gives a readable error. ---------

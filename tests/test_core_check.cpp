@@ -51,7 +51,7 @@ TEST(core_check, condition_once_message_lazily) {
   DOORGEOM_CHECK((++evaluated, true), message_with_counter(messages));
   EXPECT_EQ(evaluated, 1);
   EXPECT_EQ(messages, 0);  // no message built on success
-  EXPECT_THROW((void)DOORGEOM_CHECK((++evaluated, false), message_with_counter(messages)),
+  EXPECT_THROW(DOORGEOM_CHECK((++evaluated, false), message_with_counter(messages)),
                doorgeom::invalid_argument);
   EXPECT_EQ(evaluated, 2);
   EXPECT_EQ(messages, 1);

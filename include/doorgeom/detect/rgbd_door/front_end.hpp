@@ -119,7 +119,7 @@ inline void luminance(interleaved_view<const std::uint8_t> rgb, image<std::uint8
         continue;
       }
       const double v = 0.299 * rgb.red(x, y) + 0.587 * rgb.green(x, y) + 0.114 * rgb.blue(x, y);
-      out(x, y) = static_cast<std::uint8_t>(std::min(255.0, std::lround(v) * 1.0));
+      out(x, y) = static_cast<std::uint8_t>(std::min(255.0, std::round(v)));
     }
 }
 
