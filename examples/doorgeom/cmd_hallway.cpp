@@ -367,14 +367,12 @@ int run_eval(const std::vector<std::string>& args) {
         t1x = b + std::round(X[k] - xmin);
       }
     }
-    int within = 0;
     njson errs = njson::array();
     for (std::size_t k = 0; k < true_dx.size(); ++k) {
       const double e = k < r.offsets_px.size() ? std::fabs(r.offsets_px[k] - true_dx[k]) : 1e9;
       errors.push_back(e);
       errs.push_back(e);
       const bool ok = e <= 2.0;
-      within += ok;
       within2_markers[o.markers ? 0 : 1] += ok;
       ++pairs_markers[o.markers ? 0 : 1];
       within2_exposure[o.exposure_per_frame ? 1 : 0] += ok;
