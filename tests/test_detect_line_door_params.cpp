@@ -138,11 +138,14 @@ TEST(detect_line_door_params, every_real_field_rejects_nan_and_out_of_range) {
     }
   }
   P p;
-  p.fill.vertical_reach = 1 << 30;  // bounded work: the FR walk's reach
+  p.fill.vertical_reach = 1 << 30;  // bounded work: the FR walk's reach (nested: its own message)
+  expect_rejected(p, "fill_ratio_params.vertical_reach");
+  p = P{};
+  p.fill.vertical_reach = 65;  // within fill_ratio_params' bound, beyond the detector's
   expect_rejected(p, "line_door_params.fill.vertical_reach");
   p = P{};
   p.merge.max_gap = std::numeric_limits<double>::infinity();
-  expect_rejected(p, "line_door_params.merge.max_line_distance and max_gap");
+  expect_rejected(p, "merge_params.max_gap");  // nested params keep their own messages
   p = P{};
   p.min_aspect = 5;  // above max_aspect 4
   expect_rejected(p, "line_door_params.max_aspect");

@@ -121,8 +121,6 @@ inline void line_door_params::validate() const {
   DOORGEOM_CHECK(vertical_tolerance_deg > 0 && vertical_tolerance_deg < 45,
                  "line_door_params.vertical_tolerance_deg must be in (0, 45)");
   merge.validate();
-  DOORGEOM_CHECK(std::isfinite(merge.max_line_distance) && std::isfinite(merge.max_gap),
-                 "line_door_params.merge.max_line_distance and max_gap must be finite");
   DOORGEOM_CHECK(in(min_width_ratio, 0, 1), "line_door_params.min_width_ratio must be in [0, 1]");
   DOORGEOM_CHECK(in(max_width_ratio, 0, 1) && max_width_ratio > min_width_ratio,
                  "line_door_params.max_width_ratio must be in (min_width_ratio, 1]");
