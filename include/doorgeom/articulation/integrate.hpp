@@ -139,17 +139,7 @@ inline void face_centres(const std::vector<double>& v, const integrate_params& p
       v.size(),
       [&](std::size_t i, std::size_t j) { return std::abs(v[i] - v[j]) <= p.face_cluster_m; },
       min_size, labels, counts);
-  out.clear();
-  for (int c = 0; c < k && out.size() < p.max_face_clusters; ++c) {
-    double s = 0;
-    std::size_t m = 0;
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (labels[i] == c) {
-        s += v[i];
-        ++m;
-      }
-    out.push_back(s / double(m));
-  }
+  cluster_means(v, labels, k, p.max_face_clusters, out);
 }
 
 inline double median(std::vector<double> v) {

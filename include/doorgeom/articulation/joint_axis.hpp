@@ -160,15 +160,12 @@ inline Eigen::Vector3d cluster_direction(const std::vector<Eigen::Vector3d>& d,
   return s.norm() > 0 ? Eigen::Vector3d(s.normalized()) : s;
 }
 
-/// Centres of the 1-D clusters of `v` (greedy_clusters with |v_i - v_j| <= radius), sorted.
-inline void cluster_values(const std::vector<double>& v, double radius, std::size_t min_size,
-                           std::vector<double>& centres, std::vector<int>& labels,
-                           std::vector<std::size_t>& counts) {
-  centres.clear();
-  const int k = greedy_clusters(
-      v.size(), [&](std::size_t i, std::size_t j) { return std::abs(v[i] - v[j]) <= radius; },
-      min_size, labels, counts);
-  for (int c = 0; c < k; ++c) {
+/// Mean of the values `v` of each cluster 0, 1, ... k - 1 of `labels`, in label order, at most
+/// `max_count` of them (every cluster has at least one member).
+inline void cluster_means(const std::vector<double>& v, const std::vector<int>& labels, int k,
+                          std::size_t max_count, std::vector<double>& out) {
+  out.clear();
+  for (int c = 0; c < k && out.size() < max_count; ++c) {
     double s = 0;
     std::size_t m = 0;
     for (std::size_t i = 0; i < v.size(); ++i)
@@ -176,8 +173,18 @@ inline void cluster_values(const std::vector<double>& v, double radius, std::siz
         s += v[i];
         ++m;
       }
-    centres.push_back(s / double(m));
+    out.push_back(s / double(m));
   }
+}
+
+/// Centres of the 1-D clusters of `v` (greedy_clusters with |v_i - v_j| <= radius), sorted.
+inline void cluster_values(const std::vector<double>& v, double radius, std::size_t min_size,
+                           std::vector<double>& centres, std::vector<int>& labels,
+                           std::vector<std::size_t>& counts) {
+  const int k = greedy_clusters(
+      v.size(), [&](std::size_t i, std::size_t j) { return std::abs(v[i] - v[j]) <= radius; },
+      min_size, labels, counts);
+  cluster_means(v, labels, k, v.size(), centres);
   std::sort(centres.begin(), centres.end());
 }
 

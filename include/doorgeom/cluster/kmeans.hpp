@@ -96,6 +96,21 @@ inline double kmeans_d2(const float* a, const float* b, int dim) noexcept {
   }
   return s;
 }
+
+// The centre of `centres` (k of them, `dim` floats each) nearest to x, and its squared distance.
+inline int nearest_centre(const float* x, const float* centres, std::size_t k, int dim,
+                          double& d2) noexcept {
+  d2 = std::numeric_limits<double>::infinity();
+  int best = 0;
+  for (std::size_t c = 0; c < k; ++c) {
+    const double d = kmeans_d2(x, centres + c * static_cast<std::size_t>(dim), dim);
+    if (d < d2) {
+      d2 = d;
+      best = static_cast<int>(c);
+    }
+  }
+  return best;
+}
 }  // namespace detail
 
 /// k-means of `pts` (file comment). Non-finite coordinates are a precondition violation (throws).
@@ -146,16 +161,8 @@ inline void kmeans(point_rows_view pts, const kmeans_params& p, kmeans_workspace
     // 2. assignment
     out.cost = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      double best = std::numeric_limits<double>::infinity();
-      int bc = 0;
-      for (std::size_t c = 0; c < k; ++c) {
-        const double d = detail::kmeans_d2(point(i), out.centres.data() + c * dim, pts.dim);
-        if (d < best) {
-          best = d;
-          bc = static_cast<int>(c);
-        }
-      }
-      out.labels[i] = bc;
+      double best = 0;
+      out.labels[i] = detail::nearest_centre(point(i), out.centres.data(), k, pts.dim, best);
       out.cost += best;
     }
     // 3. update
@@ -186,15 +193,8 @@ inline void kmeans(point_rows_view pts, const kmeans_params& p, kmeans_workspace
   out.cost = 0;
   std::fill(out.counts.begin(), out.counts.end(), std::size_t(0));
   for (std::size_t i = 0; i < n; ++i) {
-    double best = std::numeric_limits<double>::infinity();
-    int bc = 0;
-    for (std::size_t c = 0; c < k; ++c) {
-      const double d = detail::kmeans_d2(point(i), out.centres.data() + c * dim, pts.dim);
-      if (d < best) {
-        best = d;
-        bc = static_cast<int>(c);
-      }
-    }
+    double best = 0;
+    const int bc = detail::nearest_centre(point(i), out.centres.data(), k, pts.dim, best);
     out.labels[i] = bc;
     ++out.counts[static_cast<std::size_t>(bc)];
     out.cost += best;
