@@ -4,6 +4,9 @@
 // ("cloud-height") and heightDis where the view does not cut the sides.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <doorgeom/detect/door_leaf/frame_lines.hpp>
@@ -47,6 +50,7 @@ TEST(detect_door_leaf_frame_lines, measures_corners_visible_height_and_discrepan
   EXPECT_NEAR(d.width, 1.045, 1e-6);
   EXPECT_NEAR(d.height_left, 2.0, 1e-6);
   EXPECT_NEAR(d.height_right, 1.8 * std::sqrt(1 + 0.05 * 0.05), 1e-5);
+  EXPECT_NEAR(d.height, 0.5 * (2.0 + 1.8 * std::sqrt(1 + 0.05 * 0.05)), 1e-5);
   EXPECT_NEAR(d.corners[2].x(), 1.09f, 1e-6f);
   EXPECT_NEAR(d.corners[3].y(), 2.0f, 1e-6f);
   // Visible points run past both ends of both sides: no side is cut by the view, so heightDis
@@ -68,4 +72,45 @@ TEST(detect_door_leaf_frame_lines, measures_corners_visible_height_and_discrepan
     if (x.z() == 0.0f && x.y() <= (x.x() < 0.5f ? 2.0f : 1.8f) + 1e-4f) cut.push_back(x);
   st::visible_extent(p, cut, L, R, d);
   EXPECT_NEAR(d.height_discrepancy, 0.0, 1e-6);
+}
+
+// "If the camera cannot see the whole height of the door" (§III-E): the leaf is cut when a top
+// corner reaches the highest elevation in view or a bottom corner the lowest (view_cut_tolerance
+// at the corner's range). A leaf 2 m ahead, its top 0.6 m above the lens and its bottom 0.5 m
+// below it (y down, up = -y).
+TEST(detect_door_leaf_frame_lines, height_cut_by_the_view_limits) {
+  const auto p = dg::door_leaf_params::paper();  // view_cut_tolerance 0.05 m
+  const Eigen::Vector3f up(0, -1, 0);
+  dg::door_leaf d;
+  d.corners = {Eigen::Vector3f(-0.4f, 0.5f, 2), Eigen::Vector3f(0.4f, 0.5f, 2),
+               Eigen::Vector3f(0.4f, -0.6f, 2), Eigen::Vector3f(-0.4f, -0.6f, 2)};
+  EXPECT_NEAR(st::elevation(d.corners[2], up), std::atan2(0.6f, std::hypot(0.4f, 2.0f)), 1e-6);
+  const auto limits = [&](float top_y, float bottom_y) {
+    std::vector<Eigen::Vector3f> pts = {Eigen::Vector3f(0, top_y, 2), Eigen::Vector3f(0, 0, 2),
+                                        Eigen::Vector3f(0, bottom_y, 2)};
+    float lo = 0, hi = 0;
+    st::view_limits(pts, up, lo, hi);
+    return std::make_pair(lo, hi);
+  };
+  // The wall above and the floor below are in view: the leaf is wholly seen.
+  auto [lo, hi] = limits(-1.0f, 0.9f);
+  EXPECT_NEAR(hi, std::atan2(1.0f, 2.0f), 1e-6);
+  st::height_cut_by_view(p, up, lo, hi, d);
+  EXPECT_FALSE(d.height_cut);
+  // The view ends 3 cm above the leaf's top (within the tolerance): cut at the top.
+  std::tie(lo, hi) = limits(-0.63f, 0.9f);
+  st::height_cut_by_view(p, up, lo, hi, d);
+  EXPECT_TRUE(d.height_cut);
+  // ... 10 cm above it: not cut; the view ends at the leaf's bottom: cut there.
+  std::tie(lo, hi) = limits(-0.7f, 0.9f);
+  st::height_cut_by_view(p, up, lo, hi, d);
+  EXPECT_FALSE(d.height_cut);
+  std::tie(lo, hi) = limits(-1.0f, 0.5f);
+  st::height_cut_by_view(p, up, lo, hi, d);
+  EXPECT_TRUE(d.height_cut);
+  // No points: both limits 0, and a leaf across the horizon is cut (degenerate but defined).
+  std::vector<Eigen::Vector3f> none;
+  st::view_limits(none, up, lo, hi);
+  EXPECT_EQ(lo, 0.0f);
+  EXPECT_EQ(hi, 0.0f);
 }

@@ -80,3 +80,24 @@ TEST(detect_door_leaf_handle, a_handle_joined_to_a_glass_hole_is_split_off) {
   ASSERT_TRUE(e.has_handle);
   EXPECT_LT(e.handle_width, 0.2);  // the handle's columns only
 }
+
+// dfloor is measured from the floor (d.floor_t), dframe to the *nearer* frame line, and of two
+// holes inside the frame lines the better rated one is the handle (§III-D, Table I).
+TEST(detect_door_leaf_handle, dfloor_from_the_floor_dframe_to_the_nearer_line_best_hole_wins) {
+  const auto p = dg::door_leaf_params::paper();
+  dg::door_leaf_workspace ws;
+  dg::boundary_result br;
+  box(ws, br, 0.3f, 0.40f);  // a hole low on the leaf (dfloor 0.64 above a floor at -0.2)
+  box(ws, br, 0.1f, 0.81f);  // the handle: 1.05 above the floor, 0.1 from the left line
+  dg::vertical_line L, R;
+  L.a = 0;
+  R.a = 1;
+  L.t_max = R.t_max = 2;
+  dg::door_leaf d;
+  d.floor_t = -0.2;
+  st::find_handle(br, L, R, 0.01f, p, ws, d);
+  ASSERT_TRUE(d.has_handle);
+  EXPECT_NEAR(d.handle_floor, 1.05, 1e-5);
+  EXPECT_NEAR(d.handle_frame, 0.1, 1e-5);  // 0.79 to the right line
+  EXPECT_NEAR(d.handle_corners[0].y(), 0.81f, 1e-6f);
+}

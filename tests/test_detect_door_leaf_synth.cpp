@@ -49,3 +49,26 @@ TEST(detect_door_leaf_synth, reduced_table_two_floors) {
   EXPECT_EQ(t[1].false_positives, 0);
   EXPECT_GE(t[1].hits, 6) << t[1].hits << " of " << t[1].doors << " doors detected (paper)";
 }
+
+// Table I's cloud-height ideal only when the view cuts the leaf: the stack of cardboard boxes of
+// door_leaf_3d (a negative, §IV-B) at 2.2 m head-on is wholly in view (1.33 m tall, the view
+// reaches 1.6 m), so its dheight is rated against the door heights alone (it rated 1.00 when
+// its own visible height was always an ideal).
+TEST(detect_door_leaf_synth, a_stack_wholly_in_view_is_rated_against_door_heights) {
+  doorgeom::synth::render_options ro;
+  ro.images = false;
+  const auto f = doorgeom::synth::render(doorgeom::synth::presets::door_leaf_3d(1, 97), ro);
+  ASSERT_EQ(doorgeom::synth::presets::decode_door_leaf_3d(97).negative_scene, 1);
+  for (const auto& params : {doorgeom::door_leaf_params{}, doorgeom::door_leaf_params::paper()}) {
+    const auto r = doorgeom::detect_door_leaves(f.cloud.view(), params);
+    EXPECT_TRUE(r.doors.empty());
+    int stacks = 0;
+    for (const auto& d : r.candidates) {
+      if (d.height < 1.0 || d.height > 1.6) continue;  // the stack's face
+      ++stacks;
+      EXPECT_FALSE(d.height_cut);
+      EXPECT_LT(d.ratings[1], 1e-3) << "height " << d.height;
+    }
+    EXPECT_GE(stacks, 1);
+  }
+}

@@ -227,22 +227,74 @@ TEST(detect_line_door, doors_touching_the_border_are_handled) {
   }
 }
 
+// The paper preset by what it does: §3.4.1's D_ij bounds decide whole doors at 0.049 / 0.051 W
+// and 0.799 / 0.801 W; a door-like box without skirting is kept (the paper keeps every survivor)
+// but earns no s_e; converging verticals do not pass; the height filter r = 0.6 decides between
+// 0.59 and 0.61 of the best door's height. The recommended preset differs where it should.
 TEST(detect_line_door, paper_preset_keeps_the_papers_rules_only) {
-  const auto p = dg::line_door_params::paper();
-  EXPECT_DOUBLE_EQ(p.min_width_ratio, 0.05);
-  EXPECT_DOUBLE_EQ(p.max_width_ratio, 0.8);
-  EXPECT_DOUBLE_EQ(p.fill_ratio_min, 0.6);
-  EXPECT_DOUBLE_EQ(p.height_ratio, 0.6);
-  EXPECT_DOUBLE_EQ(p.min_confidence, 0.0);
-  EXPECT_FALSE(p.skirting_pair_search);
-  EXPECT_DOUBLE_EQ(p.converging_thres_deg, 0.0);
-  EXPECT_FALSE(p.bottom_evidence);
-  EXPECT_FALSE(p.bottom_from_skirting);
-  const auto q = dg::line_door_params{};
-  EXPECT_TRUE(q.skirting_pair_search);
-  EXPECT_GT(q.converging_thres_deg, q.parallel_thres_deg);
-  EXPECT_GE(q.min_confidence, 0.75);
-  EXPECT_DOUBLE_EQ(q.height_ratio, 0.6);  // the paper's r (0.7 re-measured on 2026-12-15: worse)
+  const auto paper = dg::line_door_params::paper();
+  const auto doors_of = [&](double x0, double x1) {
+    frame f;
+    f.door(x0, x1, 60, 420);
+    return f.detect(paper).doors.size();
+  };
+  EXPECT_EQ(doors_of(300, 300 + 0.049 * W), 0u);
+  EXPECT_EQ(doors_of(300, 300 + 0.051 * W), 1u);
+  EXPECT_EQ(doors_of(60, 60 + 0.799 * W), 1u);
+  EXPECT_EQ(doors_of(60, 60 + 0.801 * W), 0u);
+  // A box on the wall over a continuous skirting line: kept with confidence 0.5 by the paper,
+  // dropped by the recommended preset (min_confidence 0.75: s_e must be earned).
+  frame box;
+  box.door(250, 350, 100, 300, false);
+  box.add(seg(0, 420, W - 1, 420));
+  const auto kept = box.detect(paper);
+  ASSERT_EQ(kept.doors.size(), 1u);
+  EXPECT_DOUBLE_EQ(kept.doors[0].extra, 0.0);
+  EXPECT_DOUBLE_EQ(kept.doors[0].confidence, 0.5);
+  EXPECT_TRUE(box.detect(dg::line_door_params{}).doors.empty());
+  // Converging door edges (theta_lr 6.4 deg, a pitched camera): no pair for the paper.
+  frame pitched;
+  pitched.add(seg(200, 60, 180, 420));
+  pitched.add(seg(400, 60, 420, 420));
+  pitched.add(seg(200, 60, 400, 60));
+  pitched.add(seg(30, 420, 178, 420));
+  pitched.add(seg(422, 420, 600, 420));
+  EXPECT_TRUE(pitched.detect(paper).doors.empty());
+  auto improved = dg::line_door_params{};
+  improved.frameless_max_step = 0;  // no intensity image here
+  EXPECT_EQ(pitched.detect(improved).doors.size(), 1u);
+  // The height filter: r = 0.6 of the best door's 360 px (216 px).
+  const auto with_second = [&](double height) {
+    frame f;
+    f.door(60, 160, 60, 420);
+    f.door(400, 480, 420 - height, 420);
+    auto p = paper;
+    p.length_thres_ratio = 0.1;
+    return f.detect(p).doors.size();
+  };
+  EXPECT_EQ(with_second(0.59 * 360), 1u);
+  EXPECT_EQ(with_second(0.61 * 360), 2u);
+}
+
+// A fire cabinet standing on the floor (§3.1, Fig. 1c) whose skirting rectangles do hold
+// segments: its plinth's top edge ends at LV's bottom, a slanted floor reflection starts at RV's.
+// They are not collinear, so s_e is not earned; with the collinearity test removed it would be.
+TEST(detect_line_door, cabinet_with_non_collinear_segments_in_its_skirting_rectangles) {
+  frame f;
+  f.door(250, 350, 100, 420, false);
+  f.add(seg(120, 420, 248, 420));  // SL candidate, right end 2 px from LV's bottom
+  f.add(seg(352, 421, 430, 380));  // SR candidate: 28 deg off SL's direction
+  const auto r = f.detect(dg::line_door_params::paper());
+  ASSERT_EQ(r.doors.size(), 1u);
+  ASSERT_TRUE(r.doors[0].skirting_left && r.doors[0].skirting_right);
+  EXPECT_DOUBLE_EQ(r.doors[0].extra, 0.0);
+  EXPECT_DOUBLE_EQ(r.doors[0].confidence, 0.5);
+  // The same segments made collinear (the reflection replaced by the skirting's continuation)
+  // earn it: the rectangles and the nearest-each choice work, only collinearity failed.
+  f.segments.back() = seg(352, 420, 430, 420);
+  const auto c = f.detect(dg::line_door_params::paper());
+  ASSERT_EQ(c.doors.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.doors[0].extra, 1.0);
 }
 
 TEST(detect_line_door, skirting_pair_search_prefers_the_collinear_pair) {

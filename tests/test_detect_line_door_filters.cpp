@@ -69,3 +69,26 @@ TEST(detect_line_door_filters, overlap_keeps_the_higher_score_then_height_and_co
   st::overlap_filter(loose, ws, both);
   EXPECT_EQ(both.doors.size(), 4u);
 }
+
+// "If two doors overlap, the door with lower score will be eliminated" (§3.6): any intersection
+// of positive area (IoU 0.026 here) is an overlap; doors that only touch are not. The height
+// filter r = 0.6 at its bound: 0.59 of the best door's height goes, 0.61 stays.
+TEST(detect_line_door_filters, a_small_overlap_counts_and_r_decides_at_its_bound) {
+  const auto p = dg::line_door_params::paper();
+  dg::line_door_workspace<double> ws;
+  dg::line_door_result<double> out;
+  ws.candidates = {door(100, 200, 60, 420, 0.9, 0), door(195, 295, 60, 420, 0.8, 0),
+                   door(295, 395, 60, 420, 0.7, 0)};
+  st::overlap_filter(p, ws, out);
+  ASSERT_EQ(out.doors.size(), 2u);
+  EXPECT_EQ(out.doors[0].corners[0].x(), 100.0);
+  EXPECT_EQ(out.doors[1].corners[0].x(), 295.0);  // touches the dropped one only
+  ASSERT_EQ(out.rejected.size(), 1u);
+  EXPECT_EQ(out.rejected[0].corners[0].x(), 195.0);
+  for (const double share : {0.59, 0.61}) {
+    dg::line_door_result<double> r;
+    r.doors = {door(100, 200, 60, 420, 0.9, 0), door(300, 400, 420 - share * 360, 420, 0.8, 0)};
+    st::height_and_confidence_filter(p, r);
+    EXPECT_EQ(r.doors.size(), share < 0.6 ? 1u : 2u) << share;
+  }
+}

@@ -124,3 +124,56 @@ TEST(detect_line_door_head_line, basic_part_corners_delta_lambda_and_score) {
   p.min_delta = 0.95;  // doorgeom's min_delta drops it
   EXPECT_FALSE(st::basic_part(lv, rv, m, g, p, d));
 }
+
+// Fig. 3a's search rectangle at its bounds (lv, rv 100 px apart, 360 px long: head_margin_x 0.15
+// gives x from 85 to 215, head_margin_y 0.15 gives y from 6 to 114): a fully edged head line
+// whose left endpoint lies 1 px inside is the head line, 1 px outside it is none; the same above.
+TEST(detect_line_door_head_line, head_line_just_inside_and_just_outside_the_rectangle) {
+  const seg lv(100, 60, 100, 420), rv(200, 60, 200, 420);
+  const auto g = pair_of(lv, rv);
+  dg::image<std::uint8_t> edges(W, H, 0);
+  draw(edges, seg(80, 60, 220, 60));
+  draw(edges, seg(80, 5, 220, 5));
+  draw(edges, seg(80, 7, 220, 7));
+  const dg::image_view<const std::uint8_t> e(edges.view());
+  const auto p = dg::line_door_params::paper();
+  st::head_line_match<double> m;
+  EXPECT_TRUE(st::find_head_line(lv, rv, g, std::vector<seg>{seg(86, 60, 190, 60)}, e, p, m));
+  EXPECT_FALSE(st::find_head_line(lv, rv, g, std::vector<seg>{seg(84, 60, 190, 60)}, e, p, m));
+  EXPECT_TRUE(st::find_head_line(lv, rv, g, std::vector<seg>{seg(110, 60, 214, 60)}, e, p, m));
+  EXPECT_FALSE(st::find_head_line(lv, rv, g, std::vector<seg>{seg(110, 60, 216, 60)}, e, p, m));
+  EXPECT_TRUE(st::find_head_line(lv, rv, g, std::vector<seg>{seg(110, 7, 190, 7)}, e, p, m));
+  EXPECT_FALSE(st::find_head_line(lv, rv, g, std::vector<seg>{seg(110, 5, 190, 5)}, e, p, m));
+  // One endpoint inside, the other above the rectangle: not a candidate (both must lie in it).
+  EXPECT_FALSE(st::find_head_line(lv, rv, g, std::vector<seg>{seg(110, 5, 190, 7)}, e, p, m));
+}
+
+// delta_formula::printed: §3.6's Delta = max(d_l, d_r) / w as printed (0 for a head line that
+// reaches both corners); the default complement 1 - max(d_l, d_r) / w; both feed s_b.
+TEST(detect_line_door_head_line, printed_delta_formula_on_request) {
+  const seg ext(100, 60, 200, 60);
+  using f = dg::delta_formula;
+  EXPECT_DOUBLE_EQ(dg::detail::head_delta(seg(100, 60, 180, 60), ext, f::printed), 0.2);
+  EXPECT_DOUBLE_EQ(dg::detail::head_delta(seg(110, 60, 200, 60), ext, f::printed), 0.1);
+  EXPECT_DOUBLE_EQ(dg::detail::head_delta(seg(100, 60, 200, 60), ext, f::printed), 0.0);
+  EXPECT_DOUBLE_EQ(dg::detail::head_delta(seg(100, 60, 180, 60), ext, f::complement), 0.8);
+  EXPECT_DOUBLE_EQ(dg::detail::head_delta(seg(100, 60, 180, 60), ext), 0.8);
+  const seg lv(100, 60, 100, 420), rv(200, 60, 200, 420);
+  const auto g = pair_of(lv, rv);
+  st::head_line_match<double> m;
+  const seg head(100, 60, 170, 60);
+  m.head = &head;
+  m.fr.ratio = 1.0;
+  m.fr.extended = ext;
+  auto p = dg::line_door_params::paper();
+  EXPECT_EQ(p.delta, f::complement);  // the paper preset keeps doorgeom's reading (docs)
+  dg::line_door<double> d;
+  ASSERT_TRUE(st::basic_part(lv, rv, m, g, p, d));
+  EXPECT_NEAR(d.delta, 0.7, 1e-12);
+  p.delta = f::printed;
+  ASSERT_TRUE(st::basic_part(lv, rv, m, g, p, d));
+  EXPECT_NEAR(d.delta, 0.3, 1e-12);
+  EXPECT_NEAR(d.basic, 0.3, 1e-12);
+  p.delta = static_cast<f>(7);
+  EXPECT_THROW(p.validate(), dg::invalid_argument);
+}

@@ -104,3 +104,49 @@ TEST(detect_line_door_vertical_pairs, algorithm_1_pair_test) {
   const seg crossing(300 + 180 * t, 60, 300 - 180 * t, 420);  // theta 5 deg, meet at y 812
   EXPECT_EQ(st::test_vertical_pair(lv2, crossing, p, W, H, g), st::pair_test::skip);
 }
+
+// §3.4.1 at each bound, in a 1000 x 1000 frame: D_ij in [0.05 W, 0.8 W], LengthThres 0.2 H, the
+// tops in the upper half, the bottoms in the lower half, and the lengths similar (ratio 0.5).
+TEST(detect_line_door_vertical_pairs, requirements_at_their_bounds) {
+  const double W = 1000, H = 1000;
+  const auto p = dg::line_door_params::paper();
+  st::vertical_pair g;
+  const seg lv(100, 100, 100, 900);
+  // D_ij 0.049 W is too narrow, 0.051 W passes; 0.799 W passes, 0.801 W ends the inner loop.
+  EXPECT_EQ(st::test_vertical_pair(lv, seg(149, 100, 149, 900), p, W, H, g), st::pair_test::skip);
+  EXPECT_EQ(st::test_vertical_pair(lv, seg(151, 100, 151, 900), p, W, H, g), st::pair_test::pass);
+  EXPECT_EQ(st::test_vertical_pair(lv, seg(899, 100, 899, 900), p, W, H, g), st::pair_test::pass);
+  EXPECT_EQ(st::test_vertical_pair(lv, seg(901, 100, 901, 900), p, W, H, g), st::pair_test::stop);
+  // Length ratio 0.49 fails, 0.51 passes (either side the shorter one).
+  EXPECT_EQ(st::test_vertical_pair(lv, seg(500, 100, 500, 492), p, W, H, g), st::pair_test::skip);
+  EXPECT_EQ(st::test_vertical_pair(lv, seg(500, 100, 500, 508), p, W, H, g), st::pair_test::pass);
+  EXPECT_EQ(st::test_vertical_pair(seg(100, 100, 100, 492), seg(500, 100, 500, 900), p, W, H, g),
+            st::pair_test::skip);
+  // LengthThres 0.2 H: 190 px goes, 210 px stays; a top just below the middle row (501) goes,
+  // one just above it (499) stays; a bottom just above it (499) goes, just below (501) stays.
+  std::vector<seg> v = {seg(10, 400, 10, 590), seg(20, 395, 20, 605), seg(30, 501, 30, 800),
+                        seg(40, 499, 40, 800), seg(50, 200, 50, 499), seg(60, 200, 60, 501)};
+  st::keep_door_edge_candidates(p, H, v);
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].a.x(), 20.0);
+  EXPECT_EQ(v[1].a.x(), 40.0);
+  EXPECT_EQ(v[2].a.x(), 60.0);
+}
+
+// Algorithm 1, line 1: the verticals are sorted by the x of their *top* endpoint. Two slanted
+// verticals whose tops and bottoms are in opposite order: the pair is only found with LV first.
+TEST(detect_line_door_vertical_pairs, sort_key_is_the_top_endpoint) {
+  const double W = 640, H = 480;
+  const auto p = dg::line_door_params::paper();
+  // a leans right (bottom at 160), b leans left (bottom at 140): bottoms in the other order.
+  const seg a(100, 60, 160, 420), b(200, 60, 140, 420);
+  std::vector<seg> v = {b, a};
+  st::keep_door_edge_candidates(p, H, v);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].a.x(), 100.0);  // a first: its top is further left
+  st::vertical_pair g;
+  // The pair test measures D_ij from the tops: in this order 100 px.
+  const auto t = st::test_vertical_pair(v[0], v[1], p, W, H, g);
+  EXPECT_NE(t, st::pair_test::stop);
+  EXPECT_DOUBLE_EQ(g.D, 100.0);
+}

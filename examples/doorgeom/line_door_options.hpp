@@ -102,6 +102,12 @@ inline line_door_options load_line_door_options(const std::string& path) {
   };
   for (const auto& [key, value] : doc.items()) {
     if (key == "preset") continue;
+    if (key == "delta") {  // "complement" (default) or "printed" (§3.6 as printed)
+      if (!value.is_string() || (value != "complement" && value != "printed"))
+        throw usage_error{path + ": delta must be \"complement\" or \"printed\""};
+      d.delta = value == "printed" ? delta_formula::printed : delta_formula::complement;
+      continue;
+    }
     double* target = nullptr;
     for (const auto& field : fields)
       if (key == field.first) target = field.second;

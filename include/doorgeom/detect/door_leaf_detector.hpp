@@ -12,7 +12,8 @@
 ///     (doorgeom) pairs of coplanar strips split by a glass pane join as one candidate
 ///  5. 2-D convex hull of the region, refill from the *input* cloud within a slab of
 ///     +-refill_depth_margin and hull_margin (§III-C)          cloud/convex_hull.hpp
-///  6. RANSAC plane of the refilled points, projection onto it (§III-C)  cloud/ransac_plane.hpp
+///  6. RANSAC plane of the refilled points, projection onto it (§III-C): every refilled point
+///     (project_all_points, the paper) or the plane's inliers only   cloud/ransac_plane.hpp
 ///  7. outer and inner border points; two vertical RANSAC lines on the outer border give the
 ///     leaf's width (bottom / top) and height (left / right) (§III-C)     cloud/boundary.hpp
 ///  8. Euclidean clusters of the inner border points = handle candidates (§III-D), each rated by
@@ -36,10 +37,14 @@
 ///   floor); else the bottom of the leaf.
 /// - Table I's "cloud-height" ideal of dheight is the visible extent along the frame lines: the
 ///   mean over both sides of the vertical extent of the downsampled points within
-///   `visible_band` of the leaf plane and `edge_band` inside the line. When the leaf is cut off by
-///   the field of view, that is its visible height ("the algorithm rates the leaf with the maximum
-///   visual height"). heightDis is measured where the view does not cut the sides (see
-///   view_cut_tolerance): seen at an angle, the view cuts the two sides at different heights.
+///   `visible_band` of the leaf plane and `edge_band` inside the line. It is a second ideal only
+///   when the field of view cuts the leaf ("if the camera cannot see the whole height of the door
+///   ... the algorithm rates the leaf with the maximum visual height"): when a top corner of the
+///   leaf lies at the highest elevation of the cloud's points or a bottom corner at the lowest
+///   (within view_cut_tolerance at its range; height_cut_by_view). A leaf wholly in view (a
+///   free-standing stack of boxes) is rated against the dheight ideals alone. heightDis is measured
+///   where the view does not cut the sides (see view_cut_tolerance): seen at an angle, the view
+///   cuts the two sides at different heights.
 /// - Border holes include notches inside the leaf's convex hull (boundary_params::
 ///   holes_within_hull), so that a handle shadow reaching the leaf's edge still counts (§III-D).
 /// - Several regions refilled onto the same leaf are reported once (the best).
@@ -118,7 +123,9 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
   const region_growing_result& rg = ws.regions;
   res.regions = rg.regions();
 
-  // Floor candidates for dfloor: the horizontal regions.
+  // The view's vertical limits (is a leaf cut by them? Table I's cloud-height) and the floor
+  // candidates for dfloor: the horizontal regions.
+  st::view_limits(vg.points, up, ws.view_elevation_lo, ws.view_elevation_hi);
   st::floor_candidates(vg, rg, up, prm, ws);
 
   // 4a (doorgeom, see strip_merge_angle_rad): pairs of coplanar strips, one leaf split by its
@@ -156,12 +163,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
       d.leaf_points = rr.inliers.size();
       edge_lo.x() = ws.segments[sg].first;
       edge_hi.x() = ws.segments[sg].second;
-      ws.leaf_2d.clear();
-      for (const auto i : rr.inliers) {
-        const Eigen::Vector2f st = d.frame.to_2d(cloud[i]);
-        if ((st.array() >= edge_lo.array()).all() && (st.array() <= edge_hi.array()).all())
-          ws.leaf_2d.push_back(st);
-      }
+      st::project_onto_plane(cloud, prm, rr, ws.refill, d.frame, edge_lo, edge_hi, ws.leaf_2d);
       find_borders(ws.leaf_2d, bp, ws.boundary, ws.borders);
       const boundary_result& br = ws.borders;
       vertical_lines_params lp = prm.lines;
@@ -176,6 +178,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
       st::floor_level(prm, up, ws.floor_heights, vg.points, L, R, d);
       st::leaf_measures(L, R, d);
       st::visible_extent(prm, vg.points, L, R, d);
+      st::height_cut_by_view(prm, up, ws.view_elevation_lo, ws.view_elevation_hi, d);
 
       // 8 (§III-D): the handle.
       st::find_handle(br, L, R, bp.cell_size, prm, ws, d);

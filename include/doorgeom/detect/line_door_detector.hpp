@@ -13,9 +13,11 @@
 ///      kept when D_ij, the x distance of the tops, lies in [0.05 W, 0.8 W] and the five
 ///      requirements of §3.4.1 hold (theta_lr < ParallelThres; len_l, len_r > LengthThres; tops in
 ///      the upper half, bottoms in the lower half of the image; lengths similar);
-///   3. head line (§3.4.2): among the non-vertical segments with both endpoints in the rectangle
-///      above the two tops, the one whose extension p_l p_r has the highest fill ratio FR
-///      (Algorithm 2, segments/fill_ratio.hpp), if FR >= 0.6;
+///   3. head line (§3.4.2): among the non-vertical segments with both endpoints in the search
+///      rectangle generated from the two tops (Fig. 3a: from head_margin_x D_ij left of LV's top
+///      to head_margin_x D_ij right of RV's, and from head_margin_y times the mean vertical length
+///      above the higher top to as far below the lower one), the one whose extension p_l p_r has
+///      the highest fill ratio FR (Algorithm 2, segments/fill_ratio.hpp), if FR >= 0.6;
 ///   4. skirting lines (§3.5): non-vertical segments whose right (left) endpoint lies in a
 ///      rectangle at LV's (RV's) bottom endpoint; the one nearest to that endpoint;
 ///   5. score (§3.6): s_b = S_b * Delta * lambda, lambda = cos angle(lv, rv); s_e = S_e when SL
@@ -34,10 +36,16 @@
 /// - Delta: the printed Delta = max(d_l, d_r) / w would reward a head line that falls short of
 ///   the corners, against the text ("the certainty of the up part"); doorgeom uses
 ///   Delta = 1 - max(d_l, d_r) / w clamped to [0, 1], so a head line that reaches both corners
-///   scores 1 (tested). d_l, d_r are the distances from the head segment's endpoints to the
-///   top-left / top-right corners, w the distance between those corners.
-/// - ParallelThres, LengthThres, the rectangles' sizes, S_b and S_e are not given; the values
-///   below are doorgeom's, relative to the image or door size so that they hold at any resolution.
+///   scores 1 (tested), in both presets. d_l, d_r are the distances from the head segment's
+///   endpoints to the top-left / top-right corners, w the distance between those corners. The
+///   printed formula is offered as `delta = delta_formula::printed` so that the method can be run
+///   as printed and compared (docs/line_door.md: what it measured).
+/// - Values the paper does not give, chosen by doorgeom (relative to the image or door size so
+///   that they hold at any resolution): the vertical tolerance of assumption 1 (10 degrees off
+///   the image's vertical axis), ParallelThres (4 degrees), LengthThres (0.2 H), the length
+///   similarity (the shorter vertical at least half the longer), the head-line rectangle
+///   (head_margin_x, head_margin_y: 0.15), the skirting rectangles and their collinearity test,
+///   S_b and S_e (1).
 /// - The bottom corners are the intersections of LV and RV with the line through their bottom
 ///   endpoints (the paper drops the foot line from the model, §3.1).
 /// - "Overlap" in the filter means an intersection of positive area (IoU > overlap_iou, 0 by

@@ -149,5 +149,40 @@ inline void visible_extent(const door_leaf_params& prm, const std::vector<Eigen:
   }
 }
 
+/// The elevation of point `p` seen from the sensor at the origin: the angle of its ray above the
+/// plane normal to `up` (unit), rad.
+inline float elevation(const Eigen::Vector3f& p, const Eigen::Vector3f& up) {
+  const float h = up.dot(p);
+  return std::atan2(h, (p - h * up).norm());
+}
+
+/// The view's vertical limits: the lowest and highest elevation among `points` (0, 0 when empty).
+inline void view_limits(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& up,
+                        float& lo, float& hi) {
+  lo = std::numeric_limits<float>::max();
+  hi = -lo;
+  for (const auto& p : points) {
+    const float e = elevation(p, up);
+    lo = std::min(lo, e);
+    hi = std::max(hi, e);
+  }
+  if (hi < lo) lo = hi = 0.0f;
+}
+
+/// Table I's "if the camera cannot see the whole height of the door" (§III-E): d.height_cut when
+/// a top corner of the leaf (d.corners) reaches the view's highest elevation `hi`, or a bottom
+/// corner its lowest `lo`, within view_cut_tolerance at the corner's range.
+inline void height_cut_by_view(const door_leaf_params& prm, const Eigen::Vector3f& up, float lo,
+                               float hi, door_leaf& d) {
+  const auto tol = [&](const Eigen::Vector3f& c) {
+    const float range = std::max((c - up.dot(c) * up).norm(), 1e-3f);
+    return prm.view_cut_tolerance / range;
+  };
+  bool cut = false;
+  for (int k : {2, 3}) cut = cut || elevation(d.corners[k], up) >= hi - tol(d.corners[k]);
+  for (int k : {0, 1}) cut = cut || elevation(d.corners[k], up) <= lo + tol(d.corners[k]);
+  d.height_cut = cut;
+}
+
 }  // namespace door_leaf_stages
 }  // namespace doorgeom

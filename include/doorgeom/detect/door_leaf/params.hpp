@@ -49,6 +49,7 @@ struct door_leaf_params {
   float refill_hull_margin = 0.06f;  ///< hull grown by this before the refill, m (paper pre.: 0.02)
   float depth_noise_coefficient = 0.0029f;  ///< c: slab and RANSAC threshold + c z^2 (paper: 0)
   ransac_plane_params ransac{};             ///< §III-C plane for the projection
+  bool project_all_points = false;          ///< §III-C: project every refilled point (paper: true)
   boundary_params boundary{};               ///< §III-C/D border raster
   float spacing_factor = 2.0f;  ///< raster cell >= this * the mean point spacing (doorgeom)
   float leaf_edge_step = 0.4f;  ///< leaf ends at the frame's depth step, * slab (paper: 0, off)
@@ -90,6 +91,7 @@ struct door_leaf_params {
     p.normals = normal_params{};
     p.growing = region_growing_params{};
     p.refill_hull_margin = 0.02f;
+    p.project_all_points = true;
     p.depth_noise_coefficient = 0.0f;
     p.leaf_edge_step = 0.0f;
     p.strip_merge_angle_rad = 0.0f;

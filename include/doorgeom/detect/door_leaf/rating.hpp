@@ -24,7 +24,9 @@ namespace door_leaf_stages {
 
 /// §III-E: d.measured (Table I order: dwidth, dheight, kwidth, kheight, dfloor, dframe,
 /// heightDis, widthDis; the handle's NaN without a handle), d.ratings and d.confidence, the
-/// uniform mean of the ratings.
+/// uniform mean of the ratings. dheight is rated against the visible height ("cloud-height") as
+/// well as its ideals only when the view cuts the leaf (d.height_cut: "if the camera cannot see
+/// the whole height of the door"); a leaf wholly in view is rated against the ideals alone.
 inline void rate_leaf(door_leaf& d, const door_leaf_measures<double>& m) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   d.measured = {d.width,
@@ -41,7 +43,7 @@ inline void rate_leaf(door_leaf& d, const door_leaf_measures<double>& m) {
   for (int k = 0; k < 8; ++k)
     d.ratings[static_cast<std::size_t>(k)] =
         gaussian_rate(*ms[k], d.measured[static_cast<std::size_t>(k)],
-                      k == 1 && m.visible_height_ideal ? d.visible_height : nan);
+                      k == 1 && m.visible_height_ideal && d.height_cut ? d.visible_height : nan);
   d.confidence = combine_ratings(d.ratings.begin(), d.ratings.end());
 }
 

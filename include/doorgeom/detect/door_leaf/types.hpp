@@ -33,9 +33,10 @@ struct door_leaf {
   double width_bottom = 0, width_top = 0;    ///< width at the bottom and top of the frame lines
   double height_left = 0, height_right = 0;  ///< lengths of the two frame lines
   double visible_height = 0;                 ///< Table I "cloud-height" (see the file comment)
-  double height_discrepancy = 0;             ///< heightDis as rated (see view_cut_tolerance)
-  double floor_t = 0;                        ///< floor level along frame.v, metres
-  bool has_handle = false;                   ///< a handle candidate was found (§III-D)
+  bool height_cut = false;  ///< the view cuts the leaf's top or bottom: cloud-height is an ideal
+  double height_discrepancy = 0;                    ///< heightDis as rated (see view_cut_tolerance)
+  double floor_t = 0;                               ///< floor level along frame.v, metres
+  bool has_handle = false;                          ///< a handle candidate was found (§III-D)
   std::array<Eigen::Vector3f, 4> handle_corners{};  ///< handle box in the leaf plane, metres
   double handle_width = 0, handle_height = 0;       ///< kwidth, kheight
   double handle_floor = 0, handle_frame = 0;        ///< dfloor, dframe
@@ -81,6 +82,7 @@ struct door_leaf_workspace {
   std::vector<std::pair<float, float>> segments;
   std::vector<std::uint32_t> col_cnt, col_tmp;
   std::vector<double> floor_heights;
+  float view_elevation_lo = 0, view_elevation_hi = 0;  ///< the view's vertical limits, rad
   std::vector<std::pair<std::uint32_t, std::uint32_t>> strip_pairs;  ///< merged region pairs
   std::vector<std::uint32_t> unit_idx;                               ///< a region or pair's points
   std::vector<Eigen::Vector3f> part_pts;

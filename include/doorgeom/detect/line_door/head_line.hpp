@@ -3,9 +3,11 @@
 /// \file
 /// The head line of the line-segment door detector (lsd-door-detection-indoor-vehicle, §3.4.2)
 /// and the basic part of a door (§3.6): among the non-vertical segments with both endpoints in
-/// the rectangle above the two tops, the one whose extension p_l p_r between LV and RV has the
-/// highest fill ratio FR (Algorithm 2, segments/fill_ratio.hpp), if FR >= fill_ratio_min; then
-/// the corners, Delta, lambda and s_b = S_b Delta lambda.
+/// the search rectangle around the two tops (head_margin_x D_ij beyond them in x, head_margin_y
+/// times the mean vertical length above the higher and below the lower top), the one whose
+/// extension p_l p_r between LV and RV has the highest fill ratio FR (Algorithm 2,
+/// segments/fill_ratio.hpp), if FR >= fill_ratio_min; then the corners, Delta, lambda and s_b = S_b
+/// Delta lambda.
 
 #include <algorithm>
 #include <cmath>
@@ -23,9 +25,13 @@
 namespace doorgeom {
 namespace detail {
 
-/// Delta = 1 - max(d_l, d_r) / w of head segment `h` on its extension `e` (file comment).
+/// Delta of head segment `h` on its extension `e` (file comment): 1 - max(d_l, d_r) / w clamped
+/// to [0, 1] (delta_formula::complement), or max(d_l, d_r) / w as §3.6 prints it
+/// (delta_formula::printed, clamped to [0, 1] too: d_l, d_r exceed w only for a head segment
+/// reaching beyond a corner by more than the door's width). 0 when w is 0.
 template <class Scalar>
-inline double head_delta(const segment<Scalar>& h, const segment<Scalar>& e) {
+inline double head_delta(const segment<Scalar>& h, const segment<Scalar>& e,
+                         delta_formula formula = delta_formula::complement) {
   vec2<Scalar> tl = e.a, tr = e.b;
   if (tl.x() > tr.x()) std::swap(tl, tr);
   const double w = static_cast<double>((tr - tl).norm());
@@ -33,7 +39,9 @@ inline double head_delta(const segment<Scalar>& h, const segment<Scalar>& e) {
   const vec2<Scalar>& hr = h.a.x() <= h.b.x() ? h.b : h.a;
   const double dl = static_cast<double>((hl - tl).norm()),
                dr = static_cast<double>((hr - tr).norm());
-  return w > 0 ? std::clamp(1.0 - std::max(dl, dr) / w, 0.0, 1.0) : 0.0;
+  if (!(w > 0)) return 0.0;
+  const double shortfall = std::max(dl, dr) / w;
+  return std::clamp(formula == delta_formula::printed ? shortfall : 1.0 - shortfall, 0.0, 1.0);
 }
 
 }  // namespace detail
@@ -84,7 +92,7 @@ inline void try_head_by_delta(const segment<Scalar>& s, const segment<Scalar>& l
   const auto pl = intersect(hl, line<Scalar>::through(lv));
   const auto pr = intersect(hl, line<Scalar>::through(rv));
   if (!pl || !pr) return;
-  const double delta = detail::head_delta(s, segment<Scalar>(*pl, *pr));
+  const double delta = detail::head_delta(s, segment<Scalar>(*pl, *pr), p.delta);
   if (m.head && !(delta > m.q)) return;
   const double bar = std::max(p.fill_ratio_min, m.head ? m.q / delta * (1 - 1e-9) : 0.0);
   const auto fr = fill_ratio_of(*pl, *pr, edges, p.fill, bar);
@@ -131,9 +139,9 @@ inline bool find_head_line(const segment<Scalar>& lv, const segment<Scalar>& rv,
 
 /// §3.6, the basic part of the door found by head line `m`: corners TL, TR (the ends of the
 /// extended head line) and BR, BL (LV and RV cut by the line through their bottom endpoints, the
-/// paper dropping the foot line, §3.1); Delta = 1 - max(d_l, d_r) / w (file comment of
-/// line_door_detector.hpp), lambda = cos theta_lr and s_b = S_b Delta lambda. False when the
-/// bottom corners do not exist or Delta < min_delta (doorgeom).
+/// paper dropping the foot line, §3.1); Delta by `p.delta` (1 - max(d_l, d_r) / w by default,
+/// file comment of line_door_detector.hpp), lambda = cos theta_lr and s_b = S_b Delta lambda. False
+/// when the bottom corners do not exist or Delta < min_delta (doorgeom).
 template <class Scalar>
 inline bool basic_part(const segment<Scalar>& lv, const segment<Scalar>& rv,
                        const head_line_match<Scalar>& m, const vertical_pair& g,
@@ -149,7 +157,7 @@ inline bool basic_part(const segment<Scalar>& lv, const segment<Scalar>& rv,
   vec2<Scalar> tl = m.fr.extended.a, tr = m.fr.extended.b;
   if (tl.x() > tr.x()) std::swap(tl, tr);
   d.corners = {tl, tr, *br, *bl};
-  d.delta = detail::head_delta(d.head, m.fr.extended);
+  d.delta = detail::head_delta(d.head, m.fr.extended, p.delta);
   d.lambda = std::cos(g.theta);
   d.basic = p.basic_score * d.delta * d.lambda;
   return !(d.delta < p.min_delta);

@@ -16,6 +16,13 @@
 
 namespace doorgeom {
 
+/// Which Delta of §3.6 scores the head line (file comment of line_door_detector.hpp).
+enum class delta_formula {
+  complement,  ///< Delta = 1 - max(d_l, d_r) / w, clamped to [0, 1] (doorgeom's reading)
+  printed,     ///< Delta = max(d_l, d_r) / w, as §3.6 prints it (for comparison)
+};
+
+/// Parameters of detect_line_doors. Default-constructed: doorgeom's recommended
 /// values (the paper's model plus the extensions and rules of the file comment); `paper()`: the
 /// paper's method (its stated values, doorgeom's choices where it states none, extensions off).
 /// Why each default differs from the paper, and what it measured: docs/line_door.md.
@@ -43,8 +50,9 @@ struct line_door_params {
   double skirting_collinear_deg = 6.0;    ///< SL, SR collinear: angle at most this
   double skirting_collinear_dist = 0.02;  ///< ... and endpoint offsets at most this * H
   // §3.6 — scoring and filters
-  double basic_score = 1.0;          ///< S_b: score of a perfect basic part
-  double extra_score = 1.0;          ///< S_e: score for collinear skirting lines
+  double basic_score = 1.0;                         ///< S_b: score of a perfect basic part
+  delta_formula delta = delta_formula::complement;  ///< Delta of s_b (docs/line_door.md)
+  double extra_score = 1.0;                         ///< S_e: score for collinear skirting lines
   double overlap_iou = 0.0;          ///< two doors overlap when their IoU exceeds this
   double height_ratio = 0.6;         ///< r: doors below r * the best door's height go (paper: 0.6)
   double min_confidence = 0.75;      ///< keep doors with confidence >= this (paper: 0)
@@ -144,6 +152,8 @@ inline void line_door_params::validate() const {
                  "line_door_params.skirting_collinear_deg must be in [0, 90]");
   DOORGEOM_CHECK(in(skirting_collinear_dist, 0, 10),
                  "line_door_params.skirting_collinear_dist must be in [0, 10]");
+  DOORGEOM_CHECK(delta == delta_formula::complement || delta == delta_formula::printed,
+                 "line_door_params.delta must be delta_formula::complement or printed");
   DOORGEOM_CHECK(basic_score > 0 && std::isfinite(basic_score),
                  "line_door_params.basic_score must be finite and > 0");
   DOORGEOM_CHECK(extra_score >= 0 && std::isfinite(extra_score),
