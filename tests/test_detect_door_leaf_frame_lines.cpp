@@ -74,10 +74,10 @@ TEST(detect_door_leaf_frame_lines, measures_corners_visible_height_and_discrepan
   EXPECT_NEAR(d.height_discrepancy, 0.0, 1e-6);
 }
 
-// "If the camera cannot see the whole height of the door" (§III-E): the leaf is cut when a top
-// corner reaches the highest elevation in view or a bottom corner the lowest (view_cut_tolerance
-// at the corner's range). A leaf 2 m ahead, its top 0.6 m above the lens and its bottom 0.5 m
-// below it (y down, up = -y).
+// "If the camera cannot see the whole height of the door because of the low vertical aperture
+// angle" (§III-E): the leaf is cut when a top corner reaches the highest elevation in view
+// (view_cut_tolerance at the corner's range); a bottom at the view's lower edge does not count.
+// A leaf 2 m ahead, its top 0.6 m above the lens and its bottom 0.5 m below it (y down, up = -y).
 TEST(detect_door_leaf_frame_lines, height_cut_by_the_view_limits) {
   const auto p = dg::door_leaf_params::paper();  // view_cut_tolerance 0.05 m
   const Eigen::Vector3f up(0, -1, 0);
@@ -95,22 +95,25 @@ TEST(detect_door_leaf_frame_lines, height_cut_by_the_view_limits) {
   // The wall above and the floor below are in view: the leaf is wholly seen.
   auto [lo, hi] = limits(-1.0f, 0.9f);
   EXPECT_NEAR(hi, std::atan2(1.0f, 2.0f), 1e-6);
-  st::height_cut_by_view(p, up, lo, hi, d);
+  EXPECT_NEAR(lo, std::atan2(-0.9f, 2.0f), 1e-6);
+  st::height_cut_by_view(p, up, hi, d);
   EXPECT_FALSE(d.height_cut);
   // The view ends 3 cm above the leaf's top (within the tolerance): cut at the top.
   std::tie(lo, hi) = limits(-0.63f, 0.9f);
-  st::height_cut_by_view(p, up, lo, hi, d);
+  st::height_cut_by_view(p, up, hi, d);
   EXPECT_TRUE(d.height_cut);
-  // ... 10 cm above it: not cut; the view ends at the leaf's bottom: cut there.
+  // ... 10 cm above it: not cut; the view ending at the leaf's bottom does not cut it either.
   std::tie(lo, hi) = limits(-0.7f, 0.9f);
-  st::height_cut_by_view(p, up, lo, hi, d);
+  st::height_cut_by_view(p, up, hi, d);
   EXPECT_FALSE(d.height_cut);
   std::tie(lo, hi) = limits(-1.0f, 0.5f);
-  st::height_cut_by_view(p, up, lo, hi, d);
-  EXPECT_TRUE(d.height_cut);
-  // No points: both limits 0, and a leaf across the horizon is cut (degenerate but defined).
+  st::height_cut_by_view(p, up, hi, d);
+  EXPECT_FALSE(d.height_cut);
+  // No points: both limits 0, and a leaf reaching above the horizon counts as cut.
   std::vector<Eigen::Vector3f> none;
   st::view_limits(none, up, lo, hi);
   EXPECT_EQ(lo, 0.0f);
   EXPECT_EQ(hi, 0.0f);
+  st::height_cut_by_view(p, up, hi, d);
+  EXPECT_TRUE(d.height_cut);
 }

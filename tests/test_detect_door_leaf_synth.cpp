@@ -51,9 +51,9 @@ TEST(detect_door_leaf_synth, reduced_table_two_floors) {
 }
 
 // Table I's cloud-height ideal only when the view cuts the leaf: the stack of cardboard boxes of
-// door_leaf_3d (a negative, §IV-B) at 2.2 m head-on is wholly in view (1.33 m tall, the view
-// reaches 1.6 m), so its dheight is rated against the door heights alone (it rated 1.00 when
-// its own visible height was always an ideal).
+// door_leaf_3d (a negative, §IV-B) at 2.2 m head-on has its top in view (1.33 m tall, 1.7 m from
+// the sensor, where the view reaches 1.5 m), so its dheight is rated against the door heights
+// alone (it rated 1.00 when its own visible height was always an ideal).
 TEST(detect_door_leaf_synth, a_stack_wholly_in_view_is_rated_against_door_heights) {
   doorgeom::synth::render_options ro;
   ro.images = false;

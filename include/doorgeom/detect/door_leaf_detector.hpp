@@ -40,9 +40,10 @@
 ///   `visible_band` of the leaf plane and `edge_band` inside the line. It is a second ideal only
 ///   when the field of view cuts the leaf ("if the camera cannot see the whole height of the door
 ///   ... the algorithm rates the leaf with the maximum visual height"): when a top corner of the
-///   leaf lies at the highest elevation of the cloud's points or a bottom corner at the lowest
-///   (within view_cut_tolerance at its range; height_cut_by_view). A leaf wholly in view (a
-///   free-standing stack of boxes) is rated against the dheight ideals alone. heightDis is measured
+///   leaf lies at the highest elevation of the cloud's points (within view_cut_tolerance at its
+///   range; height_cut_by_view: the low aperture cuts the top; a bottom at the view's lower edge
+///   does not count). A leaf whose top is in view (a free-standing stack of boxes) is rated
+///   against the dheight ideals alone. heightDis is measured
 ///   where the view does not cut the sides (see view_cut_tolerance): seen at an angle, the view
 ///   cuts the two sides at different heights.
 /// - Border holes include notches inside the leaf's convex hull (boundary_params::
@@ -59,6 +60,24 @@
 ///   through the leaf's visible height, Fig. 9b, leaves only the stiles beside it, each too
 ///   narrow for a leaf), and a hole box below 1.5 border-raster cells is no handle
 ///   (min_handle_cells: a dropout slit).
+///
+/// Why `paper()` detects fewer doors than the paper reports (0.72 at 0.8, §IV-B): the readings
+/// of the paper that cost detections, each changed alone in `paper()` (door_leaf_3d seed 1, its
+/// first two recordings: 168 doors, 42 negatives; paper() itself 0.250, no false positive;
+/// docs/door_leaf.md, "Why paper() finds fewer doors"):
+/// - Table I's "Var." column read as the deviation v_dev that the formula divides by (doorgeom)
+///   and not as a variance: with v_dev = sqrt(Var.) the rate is 0.768, near the paper's 0.72,
+///   but 6 of the 42 negatives pass 0.8 (the paper saw none). The largest single cost is dfloor's
+///   deviation 0.01 m (a handle hole 2 cm off 1.05 m rates 0.14): 67 of the 126 misses have
+///   dfloor as their lowest rating; dfloor's deviation alone at 0.10 m gives 0.637 (1 false
+///   positive), all four handle deviations as in the recommended preset 0.667.
+/// - No leaf at 2.2 m is found with the paper's radii (2 cm voxels, 5 cm normals, 3 cm growing):
+///   0.000 at 2.2 m in every paper variant (no candidate), against 0.167 with the recommended
+///   radii; the paper reports 0.111.
+/// - The refill's hull margin of 2 cm ("some millimeter depth"): 6 cm gives 0.286.
+/// - Projecting every refilled point onto the RANSAC plane (the paper's words, project_all_points)
+///   rather than its inliers: 0.250 against 0.280 with the inliers only.
+/// - The depth-dependent slab (depth_noise_coefficient) changes nothing at these ranges (0.244).
 ///
 /// Thread safety: a detector call only touches its own workspace; two threads with their own
 /// workspaces may run on the same cloud.
@@ -178,7 +197,7 @@ inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
       st::floor_level(prm, up, ws.floor_heights, vg.points, L, R, d);
       st::leaf_measures(L, R, d);
       st::visible_extent(prm, vg.points, L, R, d);
-      st::height_cut_by_view(prm, up, ws.view_elevation_lo, ws.view_elevation_hi, d);
+      st::height_cut_by_view(prm, up, ws.view_elevation_hi, d);
 
       // 8 (§III-D): the handle.
       st::find_handle(br, L, R, bp.cell_size, prm, ws, d);

@@ -169,18 +169,21 @@ inline void view_limits(const std::vector<Eigen::Vector3f>& points, const Eigen:
   if (hi < lo) lo = hi = 0.0f;
 }
 
-/// Table I's "if the camera cannot see the whole height of the door" (§III-E): d.height_cut when
-/// a top corner of the leaf (d.corners) reaches the view's highest elevation `hi`, or a bottom
-/// corner its lowest `lo`, within view_cut_tolerance at the corner's range.
-inline void height_cut_by_view(const door_leaf_params& prm, const Eigen::Vector3f& up, float lo,
-                               float hi, door_leaf& d) {
+/// Table I's "if the camera cannot see the whole height of the door because of the low vertical
+/// aperture angle" (§III-E): d.height_cut when a top corner of the leaf (d.corners) reaches the
+/// view's highest elevation `hi` within view_cut_tolerance at the corner's range. Only the top
+/// counts: the aperture cuts a leaf's top above a sensor mounted low (§IV-A: 0.74 m), while a
+/// bottom at the view's lower edge is most often a free-standing object's foot with the floor
+/// line just in view (the stacked boxes of door_leaf_3d at 1.7 m: 4 cm of floor in front of
+/// them).
+inline void height_cut_by_view(const door_leaf_params& prm, const Eigen::Vector3f& up, float hi,
+                               door_leaf& d) {
   const auto tol = [&](const Eigen::Vector3f& c) {
     const float range = std::max((c - up.dot(c) * up).norm(), 1e-3f);
     return prm.view_cut_tolerance / range;
   };
   bool cut = false;
   for (int k : {2, 3}) cut = cut || elevation(d.corners[k], up) >= hi - tol(d.corners[k]);
-  for (int k : {0, 1}) cut = cut || elevation(d.corners[k], up) <= lo + tol(d.corners[k]);
   d.height_cut = cut;
 }
 
