@@ -78,9 +78,12 @@ void count(benchmark::State& state, std::size_t n) {
 void bm_doorgeom_voxel_grid(benchmark::State& state) {
   const auto& f = fx();
   doorgeom::voxel_grid_workspace ws;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(doorgeom::voxel_grid(f.cloud.view(), {leaf}, ws).points.data());
-  state.counters["out"] = static_cast<double>(ws.result.points.size());
+  doorgeom::voxel_grid_result out;
+  for (auto _ : state) {
+    doorgeom::voxel_grid(f.cloud.view(), {leaf}, ws, out);
+    benchmark::DoNotOptimize(out.points.data());
+  }
+  state.counters["out"] = static_cast<double>(out.points.size());
   count(state, f.cloud.points.size());
 }
 void bm_doorgeom_normals(benchmark::State& state) {
@@ -141,10 +144,13 @@ void bm_doorgeom_pipeline(benchmark::State& state) {
   const auto& f = fx();
   doorgeom::door_leaf_workspace ws;
   const auto p = doorgeom::door_leaf_params::paper();
-  for (auto _ : state)
-    benchmark::DoNotOptimize(doorgeom::detect_door_leaves(f.cloud.view(), p, ws).doors.size());
-  state.counters["doors"] = static_cast<double>(ws.result.doors.size());
-  state.counters["confidence"] = ws.result.doors.empty() ? 0.0 : ws.result.doors[0].confidence;
+  doorgeom::door_leaf_result out;
+  for (auto _ : state) {
+    doorgeom::detect_door_leaves(f.cloud.view(), p, ws, out);
+    benchmark::DoNotOptimize(out.doors.data());
+  }
+  state.counters["doors"] = static_cast<double>(out.doors.size());
+  state.counters["confidence"] = out.doors.empty() ? 0.0 : out.doors[0].confidence;
   count(state, f.cloud.points.size());
 }
 BENCHMARK(bm_doorgeom_voxel_grid)->Unit(benchmark::kMillisecond);

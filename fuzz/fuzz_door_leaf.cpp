@@ -29,8 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const doorgeom::cloud_view view =
       organized ? doorgeom::make_cloud_view(pts, 8, n / 8) : doorgeom::make_cloud_view(pts);
   static doorgeom::door_leaf_workspace ws;
+  static doorgeom::door_leaf_result out;
   const auto params =
       (flags & 1) ? doorgeom::door_leaf_params::paper() : doorgeom::door_leaf_params{};
-  (void)doorgeom::detect_door_leaves(view, params, ws);
+  doorgeom::detect_door_leaves(view, params, ws, out);
   return 0;
 }

@@ -120,10 +120,11 @@ TEST(cloud_region_growing, reused_workspaces_allocate_nothing) {
   doorgeom::region_growing_workspace rws;
   std::vector<std::int32_t> labels;
   doorgeom::region_growing_result rg;
+  doorgeom::voxel_grid_result vg;
   std::size_t allocations = 0;
   for (int pass = 0; pass < 2; ++pass) {
     doorgeom::test::count_allocations scope;
-    const auto& vg = doorgeom::voxel_grid(cloud.view(), doorgeom::voxel_grid_params{0.02f}, vws);
+    doorgeom::voxel_grid(cloud.view(), doorgeom::voxel_grid_params{0.02f}, vws, vg);
     idx.build(vg.view(), 0.05f);
     doorgeom::estimate_normals(vg.view(), idx, doorgeom::normal_params{0.05f}, normals, &g, 0.03f,
                                sc);

@@ -103,13 +103,14 @@ TEST(cloud_voxel_grid, bad_leaf_size_throws) {
 TEST(cloud_voxel_grid, min_points_and_workspace_reuse) {
   const auto cloud = doorgeom_test::door_scene{}.render();
   doorgeom::voxel_grid_workspace ws;
-  const auto& a = voxel_grid(cloud.view(), voxel_grid_params{0.05f, 1}, ws);
+  doorgeom::voxel_grid_result a, c;
+  voxel_grid(cloud.view(), voxel_grid_params{0.05f, 1}, ws, a);
   const std::size_t na = a.points.size();
   const auto* data = a.points.data();
-  const auto& b = voxel_grid(cloud.view(), voxel_grid_params{0.05f, 1}, ws);
-  EXPECT_EQ(b.points.size(), na);
-  EXPECT_EQ(b.points.data(), data);  // no reallocation on the same input
-  const auto& c = voxel_grid(cloud.view(), voxel_grid_params{0.05f, 20}, ws);
+  voxel_grid(cloud.view(), voxel_grid_params{0.05f, 1}, ws, a);
+  EXPECT_EQ(a.points.size(), na);
+  EXPECT_EQ(a.points.data(), data);  // no reallocation on the same input
+  voxel_grid(cloud.view(), voxel_grid_params{0.05f, 20}, ws, c);
   EXPECT_LT(c.points.size(), na);
   for (auto n : c.counts) EXPECT_GE(n, 20u);
 }
@@ -123,7 +124,8 @@ TEST(cloud_voxel_grid, organized_noisy_scene_equals_reference_exactly_and_reuse_
   s.noise_scale = 0.5f;
   const auto cloud = s.render();
   doorgeom::voxel_grid_workspace ws;
-  const auto& res = voxel_grid(cloud.view(), voxel_grid_params{0.02f}, ws);
+  doorgeom::voxel_grid_result res;
+  voxel_grid(cloud.view(), voxel_grid_params{0.02f}, ws, res);
   const auto ref = reference(cloud.points, 0.02f);
   ASSERT_EQ(res.points.size(), ref.size());
   std::size_t k = 0, mismatches = 0;
@@ -140,11 +142,11 @@ TEST(cloud_voxel_grid, organized_noisy_scene_equals_reference_exactly_and_reuse_
   std::size_t allocations = 0;
   {
     doorgeom::test::count_allocations scope;
-    voxel_grid(cloud.view(), voxel_grid_params{0.02f}, ws);
+    voxel_grid(cloud.view(), voxel_grid_params{0.02f}, ws, res);
     allocations = scope.count();
   }
   EXPECT_EQ(allocations, 0u);
-  EXPECT_EQ(ws.result.points, first);
+  EXPECT_EQ(res.points, first);
 #endif
 }
 

@@ -54,13 +54,14 @@ TEST(concurrency, detectors_on_separate_workspaces_agree_with_one_thread) {
   {
     dg::line_door_detector_workspace lws;
     dg::door_leaf_workspace dws;
+    dg::door_leaf_result leaves;
     dg::line_door_result<float> out;
     for (int k = 0; k < frames; ++k) {
       dg::detect_line_doors(dg::image_view<const std::uint8_t>(grays[k].view()),
                             dg::line_door_params{}, dg::line_door_frontend_params{}, lws, out);
       lines_ref[k] = door_corners(out);
-      leaf_ref[k] =
-          leaf_summary(dg::detect_door_leaves(clouds[k].view(), dg::door_leaf_params{}, dws));
+      dg::detect_door_leaves(clouds[k].view(), dg::door_leaf_params{}, dws, leaves);
+      leaf_ref[k] = leaf_summary(leaves);
     }
   }
   std::vector<int> mismatches(threads, 0);
@@ -69,6 +70,7 @@ TEST(concurrency, detectors_on_separate_workspaces_agree_with_one_thread) {
     pool.emplace_back([&, t] {
       dg::line_door_detector_workspace lws;
       dg::door_leaf_workspace dws;
+      dg::door_leaf_result leaves;
       dg::line_door_result<float> out;
       for (int rep = 0; rep < 2; ++rep)
         for (int i = 0; i < frames; ++i) {
@@ -76,8 +78,8 @@ TEST(concurrency, detectors_on_separate_workspaces_agree_with_one_thread) {
           dg::detect_line_doors(dg::image_view<const std::uint8_t>(grays[k].view()),
                                 dg::line_door_params{}, dg::line_door_frontend_params{}, lws, out);
           mismatches[t] += door_corners(out) != lines_ref[k];
-          mismatches[t] += leaf_summary(dg::detect_door_leaves(
-                               clouds[k].view(), dg::door_leaf_params{}, dws)) != leaf_ref[k];
+          dg::detect_door_leaves(clouds[k].view(), dg::door_leaf_params{}, dws, leaves);
+          mismatches[t] += leaf_summary(leaves) != leaf_ref[k];
         }
     });
   for (auto& th : pool) th.join();

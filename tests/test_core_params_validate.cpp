@@ -13,6 +13,7 @@
 #include <doorgeom/cloud/normals.hpp>
 #include <doorgeom/cloud/ransac_plane.hpp>
 #include <doorgeom/cloud/region_growing.hpp>
+#include <doorgeom/cloud/voxel_grid.hpp>
 #include <doorgeom/cluster/dbscan.hpp>
 #include <doorgeom/image/gaussian.hpp>
 #include <doorgeom/robust/ransac.hpp>
@@ -48,6 +49,7 @@ TEST(core_params_validate, defaults_pass) {
   EXPECT_NO_THROW((void)doorgeom::ransac_plane_params{}.validate());
   EXPECT_NO_THROW((void)doorgeom::vertical_lines_params{}.validate());
   EXPECT_NO_THROW((void)doorgeom::boundary_params{}.validate());
+  EXPECT_NO_THROW((void)doorgeom::voxel_grid_params{}.validate());
   EXPECT_NO_THROW((void)doorgeom::normal_params{}.validate());
   EXPECT_NO_THROW((void)doorgeom::region_growing_params{}.validate());
   EXPECT_NO_THROW((void)doorgeom::euclidean_cluster_params{}.validate());
@@ -69,6 +71,8 @@ TEST(core_params_validate, each_field_is_named) {
   EXPECT_NAMES(ransac_plane_params, "confidence", p.confidence = 1.0);
   EXPECT_NAMES(ransac_plane_params, "max_iterations", p.max_iterations = 0);
   EXPECT_NAMES(boundary_params, "cell_size", p.cell_size = nanf);
+  EXPECT_NAMES(voxel_grid_params, "leaf_size", p.leaf_size = nanf);
+  EXPECT_NAMES(voxel_grid_params, "leaf_size", p.leaf_size = 0.0f);
   EXPECT_NAMES(normal_params, "radius", p.radius = -1.0f);
   EXPECT_NAMES(normal_params, "viewpoint", p.viewpoint.x() = nanf);
   EXPECT_NAMES(region_growing_params, "radius", p.radius = nanf);

@@ -127,7 +127,8 @@ TEST(detect_door_leaf, glass_pane_splitting_the_leaf_into_strips) {
   const auto cloud = s.render();
   auto p = door_leaf_params{};
   doorgeom::door_leaf_workspace ws;
-  const auto with = doorgeom::detect_door_leaves(cloud.view(), p, ws);
+  doorgeom::door_leaf_result with, without;
+  doorgeom::detect_door_leaves(cloud.view(), p, ws, with);
   EXPECT_EQ(ws.strip_pairs.size(), 1u) << "the two strips of the leaf, and no wall pair";
   ASSERT_FALSE(with.doors.empty());
   const auto& d = with.doors[0];
@@ -139,7 +140,8 @@ TEST(detect_door_leaf, glass_pane_splitting_the_leaf_into_strips) {
   EXPECT_NEAR(d.handle_floor, s.handle_floor, 0.05);
   EXPECT_LT(d.handle_width, 0.2) << "the pane is a hole of the leaf, not its handle";
   p.strip_merge_angle_rad = 0.0f;  // the paper: each strip is pruned as too narrow
-  EXPECT_TRUE(doorgeom::detect_door_leaves(cloud.view(), p, ws).candidates.empty());
+  doorgeom::detect_door_leaves(cloud.view(), p, ws, without);
+  EXPECT_TRUE(without.candidates.empty());
   EXPECT_TRUE(ws.strip_pairs.empty());
   EXPECT_TRUE(doorgeom::detect_door_leaves(cloud.view(), door_leaf_params::paper()).doors.empty());
 }
@@ -154,10 +156,11 @@ TEST(detect_door_leaf, strips_beside_a_niche_are_not_merged) {
   const auto cloud = s.render();
   auto p = door_leaf_params{};
   doorgeom::door_leaf_workspace ws;
-  (void)doorgeom::detect_door_leaves(cloud.view(), p, ws);
+  doorgeom::door_leaf_result res;
+  doorgeom::detect_door_leaves(cloud.view(), p, ws, res);
   EXPECT_TRUE(ws.strip_pairs.empty());
   p.strip_gap_band = 0.0f;  // without the gap test the two wall strips would be merged
-  (void)doorgeom::detect_door_leaves(cloud.view(), p, ws);
+  doorgeom::detect_door_leaves(cloud.view(), p, ws, res);
   EXPECT_EQ(ws.strip_pairs.size(), 1u);
 }
 
@@ -249,22 +252,24 @@ TEST(detect_door_leaf, workspace_reuse_gives_identical_results_without_growth) {
   const auto cloud = near_scene().render();
   doorgeom::door_leaf_workspace ws;
   const auto p = door_leaf_params::paper();
-  const auto first = doorgeom::detect_door_leaves(cloud.view(), p, ws).candidates;
-  const auto* vox = ws.voxel.result.points.data();
+  doorgeom::door_leaf_result again;
+  doorgeom::detect_door_leaves(cloud.view(), p, ws, again);
+  const auto first = again.candidates;
+  const auto* vox = ws.voxels.points.data();
   const auto cap = ws.refill.capacity();
-  const auto& again = doorgeom::detect_door_leaves(cloud.view(), p, ws);
+  doorgeom::detect_door_leaves(cloud.view(), p, ws, again);
   ASSERT_EQ(again.candidates.size(), first.size());
   for (std::size_t k = 0; k < first.size(); ++k) {
     EXPECT_EQ(again.candidates[k].confidence, first[k].confidence);
     EXPECT_EQ(again.candidates[k].corners[0], first[k].corners[0]);
   }
-  EXPECT_EQ(ws.voxel.result.points.data(), vox);
+  EXPECT_EQ(ws.voxels.points.data(), vox);
   EXPECT_EQ(ws.refill.capacity(), cap);
   // A third call on the warmed workspace allocates nothing, with either preset.
   for (const auto& q : {p, door_leaf_params{}}) {
-    (void)doorgeom::detect_door_leaves(cloud.view(), q, ws);
+    doorgeom::detect_door_leaves(cloud.view(), q, ws, again);
     doorgeom::test::count_allocations scope;
-    (void)doorgeom::detect_door_leaves(cloud.view(), q, ws);
+    doorgeom::detect_door_leaves(cloud.view(), q, ws, again);
     const std::size_t n = scope.count();
 #ifndef DOORGEOM_NO_ALLOCATION_COUNTER
     EXPECT_EQ(n, 0u);
@@ -285,7 +290,7 @@ TEST(detect_door_leaf, two_detectors_run_concurrently_on_one_cloud) {
   doorgeom::door_leaf_result out[2][2];  // [thread][preset]
   const auto run = [&](int t) {
     doorgeom::door_leaf_workspace ws;
-    for (int k = 0; k < 2; ++k) out[t][k] = doorgeom::detect_door_leaves(view, prm[k], ws);
+    for (int k = 0; k < 2; ++k) doorgeom::detect_door_leaves(view, prm[k], ws, out[t][k]);
   };
   std::thread t0(run, 0), t1(run, 1);
   t0.join();

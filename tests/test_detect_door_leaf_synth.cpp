@@ -20,6 +20,7 @@ TEST(detect_door_leaf_synth, reduced_table_two_floors) {
   const doorgeom::door_leaf_params params[2] = {doorgeom::door_leaf_params{},
                                                 doorgeom::door_leaf_params::paper()};
   doorgeom::door_leaf_workspace ws;
+  doorgeom::door_leaf_result res;
   doorgeom::synth::render_options ro;
   ro.images = false;
   for (int type = 0; type < 15; ++type)
@@ -28,7 +29,8 @@ TEST(detect_door_leaf_synth, reduced_table_two_floors) {
           static_cast<std::size_t>(type < 12 ? type * 7 + pos : 84 + (type - 12) * 7 + pos);
       const auto f = doorgeom::synth::render(doorgeom::synth::presets::door_leaf_3d(1, c), ro);
       for (int k = 0; k < 2; ++k) {
-        const bool det = !doorgeom::detect_door_leaves(f.cloud.view(), params[k], ws).doors.empty();
+        doorgeom::detect_door_leaves(f.cloud.view(), params[k], ws, res);
+        const bool det = !res.doors.empty();
         if (type < 12) {
           ++t[k].doors;
           t[k].hits += det;

@@ -94,7 +94,8 @@ int run_detect(const std::vector<std::string>& args) {
   const auto params = preset(args);
   doorgeom::door_leaf_workspace ws;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto& res = doorgeom::detect_door_leaves(cloud.view(), params, ws);
+  doorgeom::door_leaf_result res;
+  doorgeom::detect_door_leaves(cloud.view(), params, ws, res);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   json o;
@@ -220,11 +221,13 @@ int run_eval(const std::vector<std::string>& args) {
   }
   const auto params = preset(args);
   doorgeom::door_leaf_workspace ws;
+  doorgeom::door_leaf_result res;
   std::map<std::pair<long, long>, std::pair<int, int>> cell;  // (angle, distance cm) -> hit, total
   int neg = 0, fp = 0, hits = 0, pos = 0;
   for (const auto& r : rows) {
     const auto cloud = doorgeom::read_pcd((fs::path(dir) / r.file).string());
-    const bool det = !doorgeom::detect_door_leaves(cloud.view(), params, ws).doors.empty();
+    doorgeom::detect_door_leaves(cloud.view(), params, ws, res);
+    const bool det = !res.doors.empty();
     if (r.label == 0) {
       ++neg;
       fp += det;

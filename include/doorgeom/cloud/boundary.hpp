@@ -76,15 +76,20 @@ struct boundary_workspace {
   std::vector<float> hull_thr;
 };
 
-/// Outer and inner border points of the 2-D points `pts` (§III-C/D); see the file comment.
-/// Clears `out`; allocates only while the workspace and `out` grow.
-inline void find_borders(const std::vector<Eigen::Vector2f>& pts, const boundary_params& params,
-                         boundary_workspace& ws, boundary_result& out) {
-  params.validate();
-  auto& res = out;
-  res.outer.clear();
-  res.inner.clear();
-  res.hole_count = res.hole_cells = res.occupied_cells = 0;
+namespace detail {
+
+/// The border raster of find_borders: cell (x, y) covers [lo + (x - 1, y - 1) cell_size, +
+/// cell_size) in the plane, with one empty cell of rim on every side; W x H cells.
+struct border_raster {
+  Eigen::Vector2f lo = Eigen::Vector2f::Zero();
+  float inv = 1.0f;
+  std::int64_t W = 0, H = 0;
+};
+
+/// Rasterise the finite points: ws.grid holds -2 for occupied and -1 for empty cells,
+/// ws.cell_of_point each point's cell (-1 for non-finite points). False when no point is finite.
+inline bool rasterize_points(const std::vector<Eigen::Vector2f>& pts, const boundary_params& params,
+                             boundary_workspace& ws, border_raster& r, boundary_result& out) {
   Eigen::Vector2f lo(std::numeric_limits<float>::max(), std::numeric_limits<float>::max());
   Eigen::Vector2f hi = -lo;
   std::size_t finite = 0;
@@ -94,107 +99,135 @@ inline void find_borders(const std::vector<Eigen::Vector2f>& pts, const boundary
     hi = hi.cwiseMax(p);
     ++finite;
   }
-  if (finite == 0) return;
-  const float inv = 1.0f / params.cell_size;
-  const double wd = std::floor(double(hi.x() - lo.x()) * inv) + 3.0;
-  const double hd = std::floor(double(hi.y() - lo.y()) * inv) + 3.0;
-  DOORGEOM_CHECK(wd * hd < 1e8, "find_borders: cell_size too small for the region's extent");
-  const auto W = static_cast<std::int64_t>(wd), H = static_cast<std::int64_t>(hd);
-  ws.grid.assign(static_cast<std::size_t>(W * H), -1);
+  if (finite == 0) return false;
+  r.lo = lo;
+  r.inv = 1.0f / params.cell_size;
+  const double wd = std::floor(double(hi.x() - lo.x()) * r.inv) + 3.0;
+  const double hd = std::floor(double(hi.y() - lo.y()) * r.inv) + 3.0;
+  DOORGEOM_CHECK(wd * hd < 1e8,
+                 "find_borders: boundary_params.cell_size too small for the region's extent");
+  r.W = static_cast<std::int64_t>(wd);
+  r.H = static_cast<std::int64_t>(hd);
+  ws.grid.assign(static_cast<std::size_t>(r.W * r.H), -1);
   ws.cell_of_point.assign(pts.size(), -1);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const auto& p = pts[i];
     if (!std::isfinite(p.x() + p.y())) continue;
-    const auto cx = static_cast<std::int64_t>((p.x() - lo.x()) * inv) + 1;
-    const auto cy = static_cast<std::int64_t>((p.y() - lo.y()) * inv) + 1;
-    const auto c = static_cast<std::int32_t>(std::min(cy, H - 2) * W + std::min(cx, W - 2));
+    const auto cx = static_cast<std::int64_t>((p.x() - lo.x()) * r.inv) + 1;
+    const auto cy = static_cast<std::int64_t>((p.y() - lo.y()) * r.inv) + 1;
+    const auto c = static_cast<std::int32_t>(std::min(cy, r.H - 2) * r.W + std::min(cx, r.W - 2));
     ws.cell_of_point[i] = c;
-    if (ws.grid[static_cast<std::size_t>(c)] != -2) ++res.occupied_cells;
+    if (ws.grid[static_cast<std::size_t>(c)] != -2) ++out.occupied_cells;
     ws.grid[static_cast<std::size_t>(c)] = -2;
   }
-  // Flood fill the outside from the rim, then label holes.
-  auto flood = [&](std::size_t start, std::int32_t label) {
-    std::uint32_t count = 0;
-    ws.stack.clear();
-    ws.stack.push_back(static_cast<std::uint32_t>(start));
-    ws.grid[start] = label;
-    while (!ws.stack.empty()) {
-      const std::uint32_t c = ws.stack.back();
-      ws.stack.pop_back();
-      ++count;
-      const std::int64_t x = c % W, y = c / W;
-      const std::int64_t nb[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
-      for (const auto& q : nb) {
-        if (q[0] < 0 || q[1] < 0 || q[0] >= W || q[1] >= H) continue;
-        const auto k = static_cast<std::size_t>(q[1] * W + q[0]);
-        if (ws.grid[k] != -1) continue;
-        ws.grid[k] = label;
-        ws.stack.push_back(static_cast<std::uint32_t>(k));
-      }
-    }
-    return count;
-  };
-  if (params.holes_within_hull) {
-    // Mark the empty cells inside the shrunk hull so that the outside flood cannot enter them.
-    ws.hull_pts.clear();
-    for (const auto& p : pts)
-      if (std::isfinite(p.x() + p.y())) ws.hull_pts.push_back(p);
-    detail::drop_hull_interior(ws.hull_pts);  // cannot be hull vertices; speeds up the sort
-    ws.hull.resize(ws.hull_pts.size() + 1);
-    ws.hull.resize(detail::convex_hull_raw(ws.hull_pts.data(), ws.hull_pts.size(), ws.hull.data()));
-    const std::size_t h = ws.hull.size();
-    if (h >= 3) {
-      const float inset = params.cell_size;
-      // Edge vectors and thresholds once per hull (the same arithmetic as per cell).
-      ws.hull_edges.clear();
-      ws.hull_thr.clear();
-      for (std::size_t e = 0; e < h; ++e) {
-        const Eigen::Vector2f ab = ws.hull[(e + 1) % h] - ws.hull[e];
-        const float len = ab.norm();
-        ws.hull_edges.push_back(ab);
-        ws.hull_thr.push_back(len > 0.0f ? inset * len : -std::numeric_limits<float>::infinity());
-      }
-      for (std::int64_t y = 0; y < H; ++y)
-        for (std::int64_t x = 0; x < W; ++x) {
-          const auto k = static_cast<std::size_t>(y * W + x);
-          if (ws.grid[k] != -1) continue;
-          const Eigen::Vector2f c(lo.x() + (static_cast<float>(x - 1) + 0.5f) * params.cell_size,
-                                  lo.y() + (static_cast<float>(y - 1) + 0.5f) * params.cell_size);
-          bool inside = true;
-          for (std::size_t e = 0; e < h && inside; ++e)
-            inside = !(ws.hull_thr[e] > -std::numeric_limits<float>::infinity()) ||
-                     cross2<float>(ws.hull_edges[e], c - ws.hull[e]) >= ws.hull_thr[e];
-          if (inside) ws.grid[k] = -3;  // inside: not reachable from the outside
-        }
+  return true;
+}
+
+/// Give `label` to the unknown empty cells (-1) 4-connected to `start`; returns their count.
+inline std::uint32_t flood_cells(const border_raster& r, std::size_t start, std::int32_t label,
+                                 boundary_workspace& ws) {
+  std::uint32_t count = 0;
+  ws.stack.clear();
+  ws.stack.push_back(static_cast<std::uint32_t>(start));
+  ws.grid[start] = label;
+  while (!ws.stack.empty()) {
+    const std::uint32_t c = ws.stack.back();
+    ws.stack.pop_back();
+    ++count;
+    const std::int64_t x = c % r.W, y = c / r.W;
+    const std::int64_t nb[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+    for (const auto& q : nb) {
+      if (q[0] < 0 || q[1] < 0 || q[0] >= r.W || q[1] >= r.H) continue;
+      const auto k = static_cast<std::size_t>(q[1] * r.W + q[0]);
+      if (ws.grid[k] != -1) continue;
+      ws.grid[k] = label;
+      ws.stack.push_back(static_cast<std::uint32_t>(k));
     }
   }
-  flood(0, 0);  // cell (0, 0) is on the empty rim
+  return count;
+}
+
+/// holes_within_hull: mark (-3) the empty cells whose centres lie inside the points' convex hull
+/// shrunk by one cell, so that the outside flood cannot enter them.
+inline void mark_hull_interior(const std::vector<Eigen::Vector2f>& pts,
+                               const boundary_params& params, const border_raster& r,
+                               boundary_workspace& ws) {
+  ws.hull_pts.clear();
+  for (const auto& p : pts)
+    if (std::isfinite(p.x() + p.y())) ws.hull_pts.push_back(p);
+  detail::drop_hull_interior(ws.hull_pts);  // cannot be hull vertices; speeds up the sort
+  ws.hull.resize(ws.hull_pts.size() + 1);
+  ws.hull.resize(detail::convex_hull_raw(ws.hull_pts.data(), ws.hull_pts.size(), ws.hull.data()));
+  const std::size_t h = ws.hull.size();
+  if (h < 3) return;
+  const float inset = params.cell_size;
+  const float no_edge = -std::numeric_limits<float>::infinity();
+  // Edge vectors and thresholds once per hull (the same arithmetic as per cell).
+  ws.hull_edges.clear();
+  ws.hull_thr.clear();
+  for (std::size_t e = 0; e < h; ++e) {
+    const Eigen::Vector2f ab = ws.hull[(e + 1) % h] - ws.hull[e];
+    const float len = ab.norm();
+    ws.hull_edges.push_back(ab);
+    ws.hull_thr.push_back(len > 0.0f ? inset * len : no_edge);
+  }
+  for (std::int64_t y = 0; y < r.H; ++y)
+    for (std::int64_t x = 0; x < r.W; ++x) {
+      const auto k = static_cast<std::size_t>(y * r.W + x);
+      if (ws.grid[k] != -1) continue;
+      const Eigen::Vector2f c(r.lo.x() + (static_cast<float>(x - 1) + 0.5f) * params.cell_size,
+                              r.lo.y() + (static_cast<float>(y - 1) + 0.5f) * params.cell_size);
+      bool inside = true;
+      for (std::size_t e = 0; e < h && inside; ++e)
+        inside = !(ws.hull_thr[e] > no_edge) ||
+                 cross2<float>(ws.hull_edges[e], c - ws.hull[e]) >= ws.hull_thr[e];
+      if (inside) ws.grid[k] = -3;  // inside: not reachable from the outside
+    }
+}
+
+}  // namespace detail
+
+/// Outer and inner border points of the 2-D points `pts` (§III-C/D); see the file comment.
+/// Clears `out`; allocates only while the workspace and `out` grow.
+inline void find_borders(const std::vector<Eigen::Vector2f>& pts, const boundary_params& params,
+                         boundary_workspace& ws, boundary_result& out) {
+  params.validate();
+  out.outer.clear();
+  out.inner.clear();
+  out.hole_count = out.hole_cells = out.occupied_cells = 0;
+  detail::border_raster r;
+  if (!detail::rasterize_points(pts, params, ws, r, out)) return;
+  // The outside is flooded from the rim, then the remaining empty regions are the holes.
+  if (params.holes_within_hull) detail::mark_hull_interior(pts, params, r, ws);
+  detail::flood_cells(r, 0, 0, ws);  // cell (0, 0) is on the empty rim
   for (auto& g : ws.grid)
     if (g == -3) g = -1;
   ws.hole_size.assign(1, 0);
   for (std::size_t k = 0; k < ws.grid.size(); ++k)
     if (ws.grid[k] == -1)
-      ws.hole_size.push_back(flood(k, static_cast<std::int32_t>(ws.hole_size.size())));
+      ws.hole_size.push_back(
+          detail::flood_cells(r, k, static_cast<std::int32_t>(ws.hole_size.size()), ws));
   for (std::size_t h = 1; h < ws.hole_size.size(); ++h)
     if (ws.hole_size[h] >= params.min_hole_cells) {
-      ++res.hole_count;
-      res.hole_cells += ws.hole_size[h];
+      ++out.hole_count;
+      out.hole_cells += ws.hole_size[h];
     }
+  // Outer border: touches (8-neighbourhood) the outside; inner border: touches a large hole.
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const std::int32_t c = ws.cell_of_point[i];
     if (c < 0) continue;
-    const std::int64_t x = c % W, y = c / W;
+    const std::int64_t x = c % r.W, y = c / r.W;
     bool outer = false, inner = false;
     for (std::int64_t dy = -1; dy <= 1; ++dy)
       for (std::int64_t dx = -1; dx <= 1; ++dx) {
-        const std::int32_t g = ws.grid[static_cast<std::size_t>((y + dy) * W + x + dx)];
+        const std::int32_t g = ws.grid[static_cast<std::size_t>((y + dy) * r.W + x + dx)];
         if (g == 0)
           outer = true;
         else if (g > 0 && ws.hole_size[static_cast<std::size_t>(g)] >= params.min_hole_cells)
           inner = true;
       }
-    if (outer) res.outer.push_back(static_cast<std::uint32_t>(i));
-    if (inner) res.inner.push_back(static_cast<std::uint32_t>(i));
+    if (outer) out.outer.push_back(static_cast<std::uint32_t>(i));
+    if (inner) out.inner.push_back(static_cast<std::uint32_t>(i));
   }
 }
 

@@ -26,48 +26,13 @@
 
 #include <Eigen/Core>
 
-#include "doorgeom/cloud/voxel_grid.hpp"
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/cloud_view.hpp"
+#include "doorgeom/detail/cell_coords.hpp"
+#include "doorgeom/detail/cloud_lanes.hpp"
+#include "doorgeom/detail/radix_sort.hpp"
 
 namespace doorgeom {
-
-namespace detail {
-
-/// Lanes of the fixed-width inner loops over structure-of-arrays candidates (one AVX register
-/// of floats, or two SSE / NEON registers); the compiler vectorizes loops of this width. As with
-/// Eigen, build every translation unit of one program with the same target flags (-mavx or not):
-/// the lane count, and with it the padding of a cell_block, follows them.
-#if defined(__AVX__)
-inline constexpr std::size_t cloud_lanes = 8;
-#else
-inline constexpr std::size_t cloud_lanes = 4;
-#endif
-
-#if defined(__GNUC__) || defined(__clang__)
-/// GCC / Clang vector extensions for the lane loops (any target: SSE, AVX, NEON, or scalar
-/// code); other compilers run the same arithmetic lane by lane, in the same order.
-#define DOORGEOM_CLOUD_VECTOR_EXTENSIONS 1
-typedef float cloud_vf __attribute__((vector_size(cloud_lanes * sizeof(float))));
-typedef std::int32_t cloud_vi __attribute__((vector_size(cloud_lanes * sizeof(float))));
-inline cloud_vf cloud_load(const float* p) noexcept {
-  cloud_vf v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-/// Lanes of v where mask is set, 0 elsewhere (bitwise, so NaN lanes outside the mask vanish).
-inline cloud_vf cloud_select(cloud_vf v, cloud_vi mask) noexcept {
-  return (cloud_vf)((cloud_vi)v & mask);
-}
-#endif
-
-/// |d|^2 with one fixed evaluation order, shared by every radius test of this header so that
-/// all of them (scalar or vectorized, d or -d) agree on which points are within a radius.
-inline float squared_distance(float dx, float dy, float dz) noexcept {
-  return (dx * dx + dy * dy) + dz * dz;
-}
-
-}  // namespace detail
 
 /// Candidates of one cell block in structure-of-arrays form (see grid_index::for_each_cell_block):
 /// x[k], y[k], z[k] and the cloud index index[k] for k < size; from size to padded (a multiple
@@ -112,97 +77,14 @@ class grid_index {
     zs_.clear();
     cells_ = 0;
     dense_ = false;
-    const std::size_t n = cloud.size();
-    float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
-                   std::numeric_limits<float>::max()};
-    float hi[3] = {-lo[0], -lo[1], -lo[2]};
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!cloud.is_valid(i)) continue;
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], cloud.coord(i, k));
-        hi[k] = std::max(hi[k], cloud.coord(i, k));
-      }
-    }
-    if (lo[0] > hi[0]) {
+    if (!set_frame(cloud)) {
       table_.assign(1, empty_slot());
       mask_ = 0;
       return;
     }
-    for (int k = 0; k < 3; ++k) {
-      // Cell coordinates must fit before they become integers (see detail::fits_cell_range).
-      DOORGEOM_CHECK(detail::fits_cell_range(lo[k] * inv_) && detail::fits_cell_range(hi[k] * inv_),
-                     "grid_index: cell_size too small for the cloud's coordinates (|p / cell_size| "
-                     "must be < 2^61)");
-      base_[k] = static_cast<std::int64_t>(std::floor(lo[k] * inv_));
-      const auto top = static_cast<std::int64_t>(std::floor(hi[k] * inv_));
-      dim_[k] = top - base_[k] + 1;
-    }
-    // Cell keys pack the cell coordinates relative to the grid's corner with just the bits the
-    // extent needs (so the radix sort has few passes); beyond 63 bits in all they use 21 bits
-    // per axis, and wrapping then only merges far cells in a lookup bucket (distances are always
-    // checked exactly).
-    const int bx = detail::bits_for(static_cast<std::uint64_t>(dim_[0]));
-    const int by = detail::bits_for(static_cast<std::uint64_t>(dim_[1]));
-    const int bz = detail::bits_for(static_cast<std::uint64_t>(dim_[2]));
-    packed_ = bx + by + bz <= 63;
-    shift_y_ = packed_ ? bx : 21;
-    shift_z_ = packed_ ? bx + by : 42;
-    const int key_bits = packed_ ? std::max(1, bx + by + bz) : 63;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!cloud.is_valid(i)) continue;
-      keys_.emplace_back(key_of(cloud[i]), static_cast<std::uint32_t>(i));
-    }
-    detail::radix_sort_pairs(keys_, tmp_, key_bits);
-    const std::size_t m = keys_.size();
-    pts_.resize(m);
-    idx_.resize(m);
-    xs_.resize(m);
-    ys_.resize(m);
-    zs_.resize(m);
-    for (std::size_t j = 0; j < m; ++j) {
-      const Eigen::Vector3f p = cloud[keys_[j].second];
-      pts_[j] = p;
-      idx_[j] = keys_[j].second;
-      xs_[j] = p.x();
-      ys_[j] = p.y();
-      zs_[j] = p.z();
-    }
-    // Open-addressing table: cell key -> [begin, end) in pts_.
-    std::size_t occupied = 0;
-    for (std::size_t j = 0; j < m; ++j)
-      if (j == 0 || keys_[j].first != keys_[j - 1].first) ++occupied;
-    std::size_t cap = 16;
-    while (cap < 2 * occupied) cap <<= 1;
-    table_.assign(cap, empty_slot());
-    mask_ = cap - 1;
-    for (std::size_t j = 0; j < m;) {
-      std::size_t e = j;
-      while (e < m && keys_[e].first == keys_[j].first) ++e;
-      std::size_t h = hash(keys_[j].first) & mask_;
-      while (table_[h].begin != empty) h = (h + 1) & mask_;
-      table_[h] =
-          slot{keys_[j].first, static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e)};
-      j = e;
-    }
-    cells_ = occupied;
-    // A dense directory of the cells (first sorted position of each cell in z-y-x order) when
-    // the grid's box is not much larger than the cloud: a row of cells is then one contiguous
-    // range found with two reads instead of a hash lookup per cell.
-    const std::uint64_t box = static_cast<std::uint64_t>(dim_[0]) *
-                              static_cast<std::uint64_t>(dim_[1]) *
-                              static_cast<std::uint64_t>(dim_[2]);
-    dense_ = packed_ && dim_[0] <= (std::int64_t(1) << 21) && dim_[1] <= (std::int64_t(1) << 21) &&
-             dim_[2] <= (std::int64_t(1) << 21) &&
-             box <= std::max<std::uint64_t>(std::uint64_t(1) << 16, 16 * std::uint64_t(m));
-    if (dense_) {
-      dense_start_.resize(static_cast<std::size_t>(box) + 1);
-      std::size_t c = 0;
-      for (std::size_t j = 0; j < m; ++j) {
-        const std::size_t lin = linear_cell(pts_[j]);
-        while (c <= lin) dense_start_[c++] = static_cast<std::uint32_t>(j);
-      }
-      while (c <= box) dense_start_[c++] = static_cast<std::uint32_t>(m);
-    }
+    sort_points(cloud);
+    build_table();
+    build_directory();
   }
 
   std::size_t size() const noexcept { return pts_.size(); }
@@ -356,6 +238,114 @@ class grid_index {
   }
 
  private:
+  /// The grid's corner, extent and key layout from the finite points' bounding box; false when
+  /// the cloud has no finite point.
+  bool set_frame(const cloud_view& cloud) {
+    const std::size_t n = cloud.size();
+    float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
+                   std::numeric_limits<float>::max()};
+    float hi[3] = {-lo[0], -lo[1], -lo[2]};
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!cloud.is_valid(i)) continue;
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], cloud.coord(i, k));
+        hi[k] = std::max(hi[k], cloud.coord(i, k));
+      }
+    }
+    if (lo[0] > hi[0]) return false;
+    for (int k = 0; k < 3; ++k) {
+      // Cell coordinates must fit before they become integers (see detail::fits_cell_range).
+      DOORGEOM_CHECK(detail::fits_cell_range(lo[k] * inv_) && detail::fits_cell_range(hi[k] * inv_),
+                     "grid_index: cell_size too small for the cloud's coordinates (|p / cell_size| "
+                     "must be < 2^61)");
+      base_[k] = static_cast<std::int64_t>(std::floor(lo[k] * inv_));
+      const auto top = static_cast<std::int64_t>(std::floor(hi[k] * inv_));
+      dim_[k] = top - base_[k] + 1;
+    }
+    // Cell keys pack the cell coordinates relative to the grid's corner with just the bits the
+    // extent needs (so the radix sort has few passes); beyond 63 bits in all they use 21 bits
+    // per axis, and wrapping then only merges far cells in a lookup bucket (distances are always
+    // checked exactly).
+    const int bx = detail::bits_for(static_cast<std::uint64_t>(dim_[0]));
+    const int by = detail::bits_for(static_cast<std::uint64_t>(dim_[1]));
+    const int bz = detail::bits_for(static_cast<std::uint64_t>(dim_[2]));
+    packed_ = bx + by + bz <= 63;
+    shift_y_ = packed_ ? bx : 21;
+    shift_z_ = packed_ ? bx + by : 42;
+    key_bits_ = packed_ ? std::max(1, bx + by + bz) : 63;
+    return true;
+  }
+
+  /// The finite points as (cell key, index) pairs sorted by key, and their coordinates in that
+  /// order (pts_ and the structure-of-arrays copies xs_, ys_, zs_).
+  void sort_points(const cloud_view& cloud) {
+    const std::size_t n = cloud.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!cloud.is_valid(i)) continue;
+      keys_.emplace_back(key_of(cloud[i]), static_cast<std::uint32_t>(i));
+    }
+    detail::radix_sort_pairs(keys_, tmp_, key_bits_);
+    const std::size_t m = keys_.size();
+    pts_.resize(m);
+    idx_.resize(m);
+    xs_.resize(m);
+    ys_.resize(m);
+    zs_.resize(m);
+    for (std::size_t j = 0; j < m; ++j) {
+      const Eigen::Vector3f p = cloud[keys_[j].second];
+      pts_[j] = p;
+      idx_[j] = keys_[j].second;
+      xs_[j] = p.x();
+      ys_[j] = p.y();
+      zs_[j] = p.z();
+    }
+  }
+
+  /// The open-addressing table from cell key to the cell's range of sorted positions.
+  void build_table() {
+    const std::size_t m = keys_.size();
+    // slot: cell key -> [begin, end) in pts_
+    std::size_t occupied = 0;
+    for (std::size_t j = 0; j < m; ++j)
+      if (j == 0 || keys_[j].first != keys_[j - 1].first) ++occupied;
+    std::size_t cap = 16;
+    while (cap < 2 * occupied) cap <<= 1;
+    table_.assign(cap, empty_slot());
+    mask_ = cap - 1;
+    for (std::size_t j = 0; j < m;) {
+      std::size_t e = j;
+      while (e < m && keys_[e].first == keys_[j].first) ++e;
+      std::size_t h = hash(keys_[j].first) & mask_;
+      while (table_[h].begin != empty) h = (h + 1) & mask_;
+      table_[h] =
+          slot{keys_[j].first, static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(e)};
+      j = e;
+    }
+    cells_ = occupied;
+  }
+
+  /// A dense directory of the cells (first sorted position of each cell in z-y-x order) when
+  /// the grid's box is not much larger than the cloud: a row of cells is then one contiguous
+  /// range found with two reads instead of a hash lookup per cell.
+  void build_directory() {
+    const std::size_t m = keys_.size();
+    const std::uint64_t box = static_cast<std::uint64_t>(dim_[0]) *
+                              static_cast<std::uint64_t>(dim_[1]) *
+                              static_cast<std::uint64_t>(dim_[2]);
+    dense_ = packed_ && dim_[0] <= (std::int64_t(1) << 21) && dim_[1] <= (std::int64_t(1) << 21) &&
+             dim_[2] <= (std::int64_t(1) << 21) &&
+             box <= std::max<std::uint64_t>(std::uint64_t(1) << 16, 16 * std::uint64_t(m));
+    if (dense_) {
+      dense_start_.resize(static_cast<std::size_t>(box) + 1);
+      std::size_t c = 0;
+      for (std::size_t j = 0; j < m; ++j) {
+        const std::size_t lin = linear_cell(pts_[j]);
+        while (c <= lin) dense_start_[c++] = static_cast<std::uint32_t>(j);
+      }
+      while (c <= box) dense_start_[c++] = static_cast<std::uint32_t>(m);
+    }
+  }
+
   struct slot {
     std::uint64_t key;
     std::uint32_t begin, end;
@@ -423,6 +413,7 @@ class grid_index {
   std::int64_t dim_[3] = {0, 0, 0};
   bool packed_ = true, dense_ = false;
   int shift_y_ = 21, shift_z_ = 42;
+  int key_bits_ = 63;  // bits of the cell keys the radix sort orders
   std::vector<std::uint32_t> dense_start_;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keys_, tmp_;
   std::vector<Eigen::Vector3f> pts_;
@@ -445,7 +436,8 @@ struct neighbour_graph {
 };
 
 /// Caller-owned scratch of the radius-graph builders (build_radius_graph, estimate_normals with
-/// a graph): repeated calls on same-sized input do not allocate.
+/// a graph): repeated calls on same-sized input do not allocate. A builder visits the sorted
+/// positions of a grid_index in cell-block order, calls append_row for each, then finish.
 struct radius_graph_workspace {
   cell_block block;                    ///< candidates of the current cell block
   std::vector<float> d2;               ///< their squared distances from the current point
@@ -453,6 +445,56 @@ struct radius_graph_workspace {
   std::vector<std::uint32_t> row_end;  ///< end of each sorted position's row in `rows`
   std::vector<std::uint32_t> pos_of, cursor;  ///< sorted position of each point; write cursors
   std::size_t used = 0;                       ///< entries of `rows` in use
+
+  /// Start a graph over an index of `m` sorted positions.
+  void begin_rows(std::size_t m) {
+    used = 0;
+    row_end.resize(m);
+  }
+
+  /// Append the row of sorted position j: the cloud indices of the candidates with d2 <= r2
+  /// (branch-free compaction; the point itself is included and removed by finish).
+  void append_row(const cell_block& blk, const float* dist2, float r2, std::uint32_t j) {
+    if (rows.size() < used + blk.size) rows.resize(std::max(used + blk.size, 2 * rows.size()));
+    std::uint32_t* out = rows.data() + used;
+    const std::uint32_t* idx = blk.index.data();
+    std::size_t c = 0;
+    for (std::size_t k = 0; k < blk.size; ++k) {
+      out[c] = idx[k];
+      c += dist2[k] <= r2 ? 1u : 0u;
+    }
+    used += c;
+    row_end[j] = static_cast<std::uint32_t>(used);
+  }
+
+  /// The CSR graph over cloud indices from the rows appended for every sorted position of
+  /// `index`, each point's own index removed. Built as the transpose of the rows (row v receives
+  /// every point i whose row holds v, visited in increasing i), which equals the graph because
+  /// the distance test is symmetric, and leaves every row sorted by index without a sort.
+  void finish(const grid_index& index, std::size_t n, neighbour_graph& g) {
+    const std::size_t m = index.size();
+    constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+    pos_of.assign(n, none);
+    for (std::size_t j = 0; j < m; ++j)
+      pos_of[index.sorted_index(static_cast<std::uint32_t>(j))] = static_cast<std::uint32_t>(j);
+    g.offsets.assign(n + 1, 0);
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::uint32_t i = index.sorted_index(static_cast<std::uint32_t>(j));
+      for (std::uint32_t k = j == 0 ? 0u : row_end[j - 1]; k < row_end[j]; ++k)
+        if (rows[k] != i) ++g.offsets[rows[k] + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
+    g.indices.resize(g.offsets[n]);
+    cursor.assign(g.offsets.begin(), g.offsets.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t j = pos_of[i];
+      if (j == none) continue;
+      for (std::uint32_t k = j == 0 ? 0u : row_end[j - 1]; k < row_end[j]; ++k) {
+        const std::uint32_t v = rows[k];
+        if (v != i) g.indices[cursor[v]++] = static_cast<std::uint32_t>(i);
+      }
+    }
+  }
 };
 
 namespace detail {
@@ -477,53 +519,6 @@ inline void block_distances(const cell_block& blk, float px, float py, float pz,
   }
 }
 
-/// Append the row of sorted position j: the cloud indices of the candidates with d2 <= r2
-/// (branch-free compaction; the point itself is included and removed by finish_graph).
-inline void emit_row(const cell_block& blk, const float* d2, float r2, std::uint32_t j,
-                     radius_graph_workspace& ws) {
-  if (ws.rows.size() < ws.used + blk.size)
-    ws.rows.resize(std::max(ws.used + blk.size, 2 * ws.rows.size()));
-  std::uint32_t* out = ws.rows.data() + ws.used;
-  const std::uint32_t* idx = blk.index.data();
-  std::size_t c = 0;
-  for (std::size_t k = 0; k < blk.size; ++k) {
-    out[c] = idx[k];
-    c += d2[k] <= r2 ? 1u : 0u;
-  }
-  ws.used += c;
-  ws.row_end[j] = static_cast<std::uint32_t>(ws.used);
-}
-
-/// The CSR graph over cloud indices from the rows emitted for every sorted position of `index`,
-/// each point's own index removed. Built as the transpose of the emitted rows (row v receives
-/// every point i whose row holds v, visited in increasing i), which equals the graph because
-/// the distance test is symmetric, and leaves every row sorted by index without a sort.
-inline void finish_graph(const grid_index& index, std::size_t n, radius_graph_workspace& ws,
-                         neighbour_graph& g) {
-  const std::size_t m = index.size();
-  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-  ws.pos_of.assign(n, none);
-  for (std::size_t j = 0; j < m; ++j)
-    ws.pos_of[index.sorted_index(static_cast<std::uint32_t>(j))] = static_cast<std::uint32_t>(j);
-  g.offsets.assign(n + 1, 0);
-  for (std::size_t j = 0; j < m; ++j) {
-    const std::uint32_t i = index.sorted_index(static_cast<std::uint32_t>(j));
-    for (std::uint32_t k = j == 0 ? 0u : ws.row_end[j - 1]; k < ws.row_end[j]; ++k)
-      if (ws.rows[k] != i) ++g.offsets[ws.rows[k] + 1];
-  }
-  for (std::size_t i = 0; i < n; ++i) g.offsets[i + 1] += g.offsets[i];
-  g.indices.resize(g.offsets[n]);
-  ws.cursor.assign(g.offsets.begin(), g.offsets.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t j = ws.pos_of[i];
-    if (j == none) continue;
-    for (std::uint32_t k = j == 0 ? 0u : ws.row_end[j - 1]; k < ws.row_end[j]; ++k) {
-      const std::uint32_t v = ws.rows[k];
-      if (v != i) g.indices[ws.cursor[v]++] = static_cast<std::uint32_t>(i);
-    }
-  }
-}
-
 }  // namespace detail
 
 /// Build the radius graph of the `n` points indexed by `index` (n = the indexed cloud's size;
@@ -535,8 +530,7 @@ inline void build_radius_graph(const grid_index& index, std::size_t n, float rad
                  "build_radius_graph: radius must be >= 0");
   DOORGEOM_CHECK(index.size() <= n, "build_radius_graph: n must be the indexed cloud's size");
   const float r2 = radius * radius;
-  ws.used = 0;
-  ws.row_end.resize(index.size());
+  ws.begin_rows(index.size());
   index.for_each_cell_block(radius, ws.block,
                             [&](std::uint32_t b, std::uint32_t e, const cell_block& blk) {
                               if (ws.d2.size() < blk.padded)
@@ -544,10 +538,10 @@ inline void build_radius_graph(const grid_index& index, std::size_t n, float rad
                               for (std::uint32_t j = b; j < e; ++j) {
                                 const Eigen::Vector3f& p = index.sorted_point(j);
                                 detail::block_distances(blk, p.x(), p.y(), p.z(), ws.d2.data());
-                                detail::emit_row(blk, ws.d2.data(), r2, j, ws);
+                                ws.append_row(blk, ws.d2.data(), r2, j);
                               }
                             });
-  detail::finish_graph(index, n, ws, g);
+  ws.finish(index, n, g);
 }
 
 /// Convenience overload of build_radius_graph with its own scratch (allocates on every call;

@@ -30,6 +30,7 @@
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/cloud_view.hpp"
 #include "doorgeom/core/constants.hpp"
+#include "doorgeom/detail/cloud_lanes.hpp"
 
 namespace doorgeom {
 
@@ -284,8 +285,7 @@ inline void estimate_normals(const cloud_view& cloud, const grid_index& index,
   const float r2 = params.radius * params.radius;
   const float g2 = graph_radius * graph_radius;
   radius_graph_workspace& gw = scratch.graph;
-  gw.used = 0;
-  if (graph) gw.row_end.resize(index.size());
+  if (graph) gw.begin_rows(index.size());
   index.for_each_cell_block(
       params.radius, gw.block, [&](std::uint32_t b, std::uint32_t e, const cell_block& blk) {
         if (gw.d2.size() < blk.padded) gw.d2.resize(std::max(blk.padded, 2 * gw.d2.size()));
@@ -295,7 +295,7 @@ inline void estimate_normals(const cloud_view& cloud, const grid_index& index,
           float cnt = 0;
           float s[9];
           detail::block_moments(blk, p, r2, gw.d2.data(), cnt, s);
-          if (graph) detail::emit_row(blk, gw.d2.data(), g2, j, gw);
+          if (graph) gw.append_row(blk, gw.d2.data(), g2, j);
           if (!(cnt >= min_n)) continue;
           const Eigen::Vector3d s1(s[0], s[1], s[2]);
           Eigen::Matrix3d s2;
@@ -305,7 +305,7 @@ inline void estimate_normals(const cloud_view& cloud, const grid_index& index,
           if (std::isfinite(out.curvature[i])) ++out.valid;
         }
       });
-  if (graph) detail::finish_graph(index, n, gw, *graph);
+  if (graph) gw.finish(index, n, *graph);
 }
 
 /// Normals and curvature of every point of `cloud` using an index built over it (no graph).

@@ -30,10 +30,10 @@
 
 #include "doorgeom/cloud/neighbours.hpp"
 #include "doorgeom/cloud/normals.hpp"
-#include "doorgeom/cloud/voxel_grid.hpp"
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/cloud_view.hpp"
 #include "doorgeom/core/constants.hpp"
+#include "doorgeom/detail/radix_sort.hpp"
 
 namespace doorgeom {
 

@@ -22,9 +22,10 @@
 ///                                                           rating/gaussian_rating.hpp
 ///
 /// The stages detect_door_leaves calls live in detect/door_leaf/ (namespace door_leaf_stages):
-/// params.hpp, types.hpp, regions.hpp (floors, strip pairs, step 4), leaf_plane.hpp (steps 5-6),
-/// leaf_edges.hpp (doorgeom's frame step), frame_lines.hpp (step 7's measures), handle.hpp (step 8)
-/// and rating.hpp (step 9); docs/door_leaf.md lists them.
+/// params.hpp, types.hpp, regions.hpp (steps 1-3, floors, strip pairs, step 4), leaf_plane.hpp
+/// (steps 5-6), leaf_edges.hpp (doorgeom's frame step), candidate.hpp (steps 4-9 of one region),
+/// frame_lines.hpp (step 7's measures), handle.hpp (step 8) and rating.hpp (step 9);
+/// docs/door_leaf.md lists them.
 ///
 /// Frames and choices (the paper leaves them open):
 /// - Points are in the sensor frame; `up` is the world's up direction in that frame (default
@@ -81,6 +82,7 @@
 #include "doorgeom/core/check.hpp"
 #include "doorgeom/core/cloud_view.hpp"
 #include "doorgeom/core/plane.hpp"
+#include "doorgeom/detect/door_leaf/candidate.hpp"
 #include "doorgeom/detect/door_leaf/frame_lines.hpp"
 #include "doorgeom/detect/door_leaf/handle.hpp"
 #include "doorgeom/detect/door_leaf/leaf_edges.hpp"
@@ -94,108 +96,48 @@
 namespace doorgeom {
 
 /// Detect closed door leaves in `cloud` (any cloud_view, organized or not; points in metres in
-/// the sensor frame). Results in `ws.result`, returned by reference.
-inline const door_leaf_result& detect_door_leaves(const cloud_view& cloud,
-                                                  const door_leaf_params& prm,
-                                                  door_leaf_workspace& ws) {
+/// the sensor frame) into `out` (cleared first; no allocation once `ws` and `out` are warm).
+inline void detect_door_leaves(const cloud_view& cloud, const door_leaf_params& prm,
+                               door_leaf_workspace& ws, door_leaf_result& out) {
   namespace st = door_leaf_stages;
   prm.validate();
-  auto& res = ws.result;
-  res.doors.clear();
-  res.candidates.clear();
-  res.downsampled_points = res.regions = 0;
+  out.doors.clear();
+  out.candidates.clear();
+  out.downsampled_points = out.regions = 0;
   const Eigen::Vector3f up = prm.up.normalized();
 
-  // 1-3: voxel grid, normals, region growing.
-  const voxel_grid_result& vg = voxel_grid(cloud, prm.voxel, ws.voxel);
-  const cloud_view vcloud = vg.view();
-  res.downsampled_points = vg.points.size();
-  if (vg.points.size() < 3) return res;
-  ws.index.build(vcloud, prm.normals.radius);
-  estimate_normals(vcloud, ws.index, prm.normals, ws.normals, &ws.graph, prm.growing.radius,
-                   ws.normals_scratch_);
-  region_growing(ws.normals, ws.graph, prm.growing, ws.growing, ws.regions);
-  const region_growing_result& rg = ws.regions;
-  res.regions = rg.regions();
+  // 1-3 (§III-B/C): voxel grid, normals, region growing.
+  const bool grown = st::grow_regions(cloud, prm, ws);
+  out.downsampled_points = ws.voxels.points.size();
+  if (!grown) return;
+  out.regions = ws.regions.regions();
 
   // Floor candidates for dfloor: the horizontal regions.
-  st::floor_candidates(vg, rg, up, prm, ws);
+  st::floor_candidates(ws.voxels, ws.regions, up, prm, ws);
 
   // 4a (doorgeom, see strip_merge_angle_rad): pairs of coplanar strips, one leaf split by its
   // glass.
   ws.strip_pairs.clear();
-  if (prm.strip_merge_angle_rad > 0.0f) st::find_strip_pairs(vg.points, rg, prm, up, ws);
-  const std::size_t units = rg.regions() + ws.strip_pairs.size();
-  for (std::size_t r = 0; r < units; ++r) {
-    // 4 (§V-A): early pruning of the region (or strip pair): a vertical plane, door-like extent.
-    const std::size_t split = st::gather_unit(r, rg, vg.points, ws);
-    std::optional<plane_fit<float>> fit;
-    if (!st::early_pruning(prm, up, ws.region_pts, fit)) continue;
-    const plane_frame f0 = plane_frame::make(fit->model, up, fit->centroid);
+  if (prm.strip_merge_angle_rad > 0.0f)
+    st::find_strip_pairs(ws.voxels.points, ws.regions, prm, up, ws);
 
-    // 5-6 (§III-C): hull, refill from the input cloud, RANSAC plane; the border raster's cell.
-    const float range = fit->centroid.norm();
-    const float depth_tol = prm.depth_noise_coefficient * range * range;
-    boundary_params bp = prm.boundary;
-    const ransac_plane_result* rrp =
-        st::refill_and_fit(cloud, vcloud, prm, up, f0, r, depth_tol, ws, bp.cell_size);
-    if (!rrp) continue;
-    const ransac_plane_result& rr = *rrp;
-    const plane_frame frame0 = plane_frame::make(rr.model, up, fit->centroid);
-    // 7 (§III-C): borders and the two vertical frame lines.
-    const float inf = std::numeric_limits<float>::infinity();
-    Eigen::Vector2f edge_lo(-inf, -inf), edge_hi(inf, inf);
-    // doorgeom (leaf_edge_step): the leaf ends at the frame's depth step.
-    st::leaf_edges(cloud, prm, frame0, depth_tol, split, bp.cell_size, ws, edge_lo, edge_hi);
-    if (ws.segments.empty()) ws.segments.emplace_back(edge_lo.x(), edge_hi.x());
-    for (std::size_t sg = 0; sg < ws.segments.size(); ++sg) {
-      door_leaf d;
-      d.plane = rr.model;
-      d.frame = frame0;
-      d.region_points = ws.region_pts.size();
-      d.leaf_points = rr.inliers.size();
-      edge_lo.x() = ws.segments[sg].first;
-      edge_hi.x() = ws.segments[sg].second;
-      ws.leaf_2d.clear();
-      for (const auto i : rr.inliers) {
-        const Eigen::Vector2f st = d.frame.to_2d(cloud[i]);
-        if ((st.array() >= edge_lo.array()).all() && (st.array() <= edge_hi.array()).all())
-          ws.leaf_2d.push_back(st);
-      }
-      find_borders(ws.leaf_2d, bp, ws.boundary, ws.borders);
-      const boundary_result& br = ws.borders;
-      vertical_lines_params lp = prm.lines;
-      lp.seed = prm.seed ^ (0xBF58476D1CE4E5B9ull * (r + 1));
-      fit_vertical_lines(ws.leaf_2d, br.outer, lp, ws.lines, ws.frame_lines);
-      const vertical_lines_result& vl = ws.frame_lines;
-      if (!vl.found) continue;
-      vertical_line L = vl.left;
-      vertical_line R = vl.right;
-      // Side heights, floor, the leaf's measures and its visible extent (§III-C, Table I).
-      st::side_heights(prm, ws, L, R);
-      st::floor_level(prm, up, ws.floor_heights, vg.points, L, R, d);
-      st::leaf_measures(L, R, d);
-      st::visible_extent(prm, vg.points, L, R, d);
+  // 4-9 (§V-A, §III-C/D/E): each region (or strip pair) that passes the early pruning gives
+  // rated leaf candidates.
+  const std::size_t units = ws.regions.regions() + ws.strip_pairs.size();
+  for (std::size_t r = 0; r < units; ++r)
+    st::unit_candidates(cloud, prm, up, r, ws, out.candidates);
 
-      // 8 (§III-D): the handle.
-      st::find_handle(br, L, R, bp.cell_size, prm, ws, d);
-
-      // 9: rating.
-      st::rate_leaf(d, prm.measures);
-      res.candidates.push_back(d);
-    }  // segments
-  }
   // §III-E: candidates by confidence, one per leaf; the doors pass the threshold.
-  st::rank_candidates(prm, ws, res);
-  return res;
+  st::rank_candidates(prm, ws, out);
 }
 
 /// Convenience overload that allocates its own workspace.
 [[nodiscard]] inline door_leaf_result detect_door_leaves(const cloud_view& cloud,
                                                          const door_leaf_params& params = {}) {
   door_leaf_workspace ws;
-  detect_door_leaves(cloud, params, ws);
-  return std::move(ws.result);
+  door_leaf_result out;
+  detect_door_leaves(cloud, params, ws, out);
+  return out;
 }
 
 }  // namespace doorgeom

@@ -28,6 +28,82 @@
 namespace doorgeom {
 namespace door_leaf_stages {
 
+/// Rate the box [blo, bhi] (leaf-plane coordinates) as the handle of leaf `d` (§III-D): boxes
+/// outside the frame lines L and R (a shadow may touch a line: tolerance 2 inlier thresholds) or
+/// below min_handle_cells raster cells across are skipped; otherwise the uniform combination of
+/// kwidth, kheight, dfloor and dframe. The best-rated box so far (`best`) sets d's handle.
+inline void rate_handle_box(const Eigen::Vector2f& blo, const Eigen::Vector2f& bhi,
+                            const vertical_line& L, const vertical_line& R, float cell_size,
+                            const door_leaf_params& prm, door_leaf& d, double& best) {
+  const float tc = 0.5f * (blo.y() + bhi.y());
+  const float slack = 2.0f * prm.lines.inlier_threshold_m;
+  if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) return;
+  const double kw = bhi.x() - blo.x(), kh = bhi.y() - blo.y();
+  const double min_extent = double(prm.min_handle_cells) * double(cell_size);
+  if (kw < min_extent || kh < min_extent) return;
+  const double dfl = tc - d.floor_t;
+  const double dfr = std::max(0.0, double(std::min(blo.x() - L.s_at(tc), R.s_at(tc) - bhi.x())));
+  const double r4[4] = {
+      gaussian_rate(prm.measures.handle_width, kw), gaussian_rate(prm.measures.handle_height, kh),
+      gaussian_rate(prm.measures.handle_floor, dfl), gaussian_rate(prm.measures.handle_frame, dfr)};
+  const double score = combine_ratings(r4, r4 + 4);
+  if (!(score > best)) return;
+  best = score;
+  d.has_handle = true;
+  d.handle_width = kw;
+  d.handle_height = kh;
+  d.handle_floor = dfl;
+  d.handle_frame = dfr;
+  d.handle_corners = {d.frame.to_3d({blo.x(), blo.y()}), d.frame.to_3d({bhi.x(), blo.y()}),
+                      d.frame.to_3d({bhi.x(), bhi.y()}), d.frame.to_3d({blo.x(), bhi.y()})};
+}
+
+/// doorgeom (handle_split_deviations): a handle's shadow joined to a larger hole (a glass inlay
+/// next to the handle). Along `axis` (0: columns, 1: rows), the runs of raster bins of cluster c
+/// (bounding box [blo, bhi]) whose extent across is at most `across_max` are the handle's part;
+/// each run that does not span the whole hole is rated with rate_handle_box.
+inline void rate_handle_parts(std::size_t c, int axis, const Eigen::Vector2f& blo,
+                              const Eigen::Vector2f& bhi, double across_max, const vertical_line& L,
+                              const vertical_line& R, float cell, const door_leaf_params& prm,
+                              door_leaf_workspace& ws, door_leaf& d, double& best) {
+  const euclidean_cluster_result& cl = ws.handle_clusters;
+  const int other = 1 - axis;
+  const double nb = std::floor(double(bhi[axis] - blo[axis]) / cell) + 1.0;
+  if (!(nb >= 1.0 && nb < 1e5)) return;
+  const auto nbins = static_cast<std::size_t>(nb);
+  const float big = std::numeric_limits<float>::max();
+  ws.split_lo.assign(nbins, big);
+  ws.split_hi.assign(nbins, -big);
+  for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
+    const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
+    const auto bin = std::min(nbins - 1, static_cast<std::size_t>((q[axis] - blo[axis]) / cell));
+    ws.split_lo[bin] = std::min(ws.split_lo[bin], q[other]);
+    ws.split_hi[bin] = std::max(ws.split_hi[bin], q[other]);
+  }
+  const auto small = [&](std::size_t k) {
+    return ws.split_hi[k] >= ws.split_lo[k] &&
+           double(ws.split_hi[k] - ws.split_lo[k]) <= across_max;
+  };
+  for (std::size_t r0 = 0; r0 < nbins;) {
+    if (!small(r0)) {
+      ++r0;
+      continue;
+    }
+    std::size_t r1 = r0;
+    Eigen::Vector2f slo(big, big), shi(-big, -big);
+    while (r1 < nbins && small(r1)) {
+      slo[other] = std::min(slo[other], ws.split_lo[r1]);
+      shi[other] = std::max(shi[other], ws.split_hi[r1]);
+      ++r1;
+    }
+    slo[axis] = blo[axis] + float(r0) * cell;
+    shi[axis] = std::min(bhi[axis], blo[axis] + float(r1) * cell);
+    // A run that spans the whole hole is not a part of it.
+    if (r0 > 0 || r1 < nbins) rate_handle_box(slo, shi, L, R, cell, prm, d, best);
+    r0 = r1;
+  }
+}
+
 /// §III-D on leaf `d` (its frame and floor_t set): the handle candidates of the inner border
 /// points br.inner of ws.leaf_2d between the frame lines L and R; the best-rated one sets
 /// d.has_handle, the handle box and its four measures. `cell_size` is the border raster's cell.
@@ -41,32 +117,6 @@ inline void find_handle(const boundary_result& br, const vertical_line& L, const
                     ws.handle_clusters);
   const euclidean_cluster_result& cl = ws.handle_clusters;
   double best = -1;
-  const auto consider = [&](const Eigen::Vector2f& blo, const Eigen::Vector2f& bhi) {
-    const float tc = 0.5f * (blo.y() + bhi.y());
-    // Outside the frame lines (a shadow may touch a line: tolerance 2 inlier thresholds).
-    const float slack = 2.0f * prm.lines.inlier_threshold_m;
-    if (blo.x() < L.s_at(tc) - slack || bhi.x() > R.s_at(tc) + slack) return;
-    const double kw = bhi.x() - blo.x(), kh = bhi.y() - blo.y();
-    const double min_extent = double(prm.min_handle_cells) * double(cell_size);
-    if (kw < min_extent || kh < min_extent) return;
-    const double dfl = tc - d.floor_t;
-    const double dfr = std::max(0.0, double(std::min(blo.x() - L.s_at(tc), R.s_at(tc) - bhi.x())));
-    const double r4[4] = {gaussian_rate(prm.measures.handle_width, kw),
-                          gaussian_rate(prm.measures.handle_height, kh),
-                          gaussian_rate(prm.measures.handle_floor, dfl),
-                          gaussian_rate(prm.measures.handle_frame, dfr)};
-    const double score = combine_ratings(r4, r4 + 4);
-    if (score > best) {
-      best = score;
-      d.has_handle = true;
-      d.handle_width = kw;
-      d.handle_height = kh;
-      d.handle_floor = dfl;
-      d.handle_frame = dfr;
-      d.handle_corners = {d.frame.to_3d({blo.x(), blo.y()}), d.frame.to_3d({bhi.x(), blo.y()}),
-                          d.frame.to_3d({bhi.x(), bhi.y()}), d.frame.to_3d({blo.x(), bhi.y()})};
-    }
-  };
   const double kw_max = prm.measures.handle_width.ideals[0] +
                         prm.handle_split_deviations * prm.measures.handle_width.deviation;
   const double kh_max = prm.measures.handle_height.ideals[0] +
@@ -79,52 +129,13 @@ inline void find_handle(const boundary_result& br, const vertical_line& L, const
       blo = blo.cwiseMin(q);
       bhi = bhi.cwiseMax(q);
     }
-    consider(blo, bhi);
+    rate_handle_box(blo, bhi, L, R, cell_size, prm, d, best);
     if (!(prm.handle_split_deviations > 0.0f) ||
         (bhi.x() - blo.x() <= kw_max && bhi.y() - blo.y() <= kh_max))
       continue;
-    // A handle's shadow joined to a larger hole (a glass inlay next to the handle): the hole's
-    // border in columns (rows) that are handle-sized across is the handle's part.
-    for (int axis = 0; axis < 2; ++axis) {
-      const int other = 1 - axis;
-      const float cell = cell_size;
-      const double nb = std::floor(double(bhi[axis] - blo[axis]) / cell) + 1.0;
-      if (!(nb >= 1.0 && nb < 1e5)) continue;
-      const auto nbins = static_cast<std::size_t>(nb);
-      const float big = std::numeric_limits<float>::max();
-      ws.split_lo.assign(nbins, big);
-      ws.split_hi.assign(nbins, -big);
-      for (std::uint32_t k = cl.offsets[c]; k < cl.offsets[c + 1]; ++k) {
-        const Eigen::Vector2f q = ws.inner_pts[cl.indices[k]].head<2>();
-        const auto bin =
-            std::min(nbins - 1, static_cast<std::size_t>((q[axis] - blo[axis]) / cell));
-        ws.split_lo[bin] = std::min(ws.split_lo[bin], q[other]);
-        ws.split_hi[bin] = std::max(ws.split_hi[bin], q[other]);
-      }
-      const double across_max = axis == 0 ? kh_max : kw_max;
-      for (std::size_t r0 = 0; r0 < nbins;) {
-        const auto small = [&](std::size_t k) {
-          return ws.split_hi[k] >= ws.split_lo[k] &&
-                 double(ws.split_hi[k] - ws.split_lo[k]) <= across_max;
-        };
-        if (!small(r0)) {
-          ++r0;
-          continue;
-        }
-        std::size_t r1 = r0;
-        Eigen::Vector2f slo(big, big), shi(-big, -big);
-        while (r1 < nbins && small(r1)) {
-          slo[other] = std::min(slo[other], ws.split_lo[r1]);
-          shi[other] = std::max(shi[other], ws.split_hi[r1]);
-          ++r1;
-        }
-        slo[axis] = blo[axis] + float(r0) * cell;
-        shi[axis] = std::min(bhi[axis], blo[axis] + float(r1) * cell);
-        // A run that spans the whole hole is not a part of it.
-        if (r0 > 0 || r1 < nbins) consider(slo, shi);
-        r0 = r1;
-      }
-    }
+    for (int axis = 0; axis < 2; ++axis)
+      rate_handle_parts(c, axis, blo, bhi, axis == 0 ? kh_max : kw_max, L, R, cell_size, prm, ws, d,
+                        best);
   }
 }
 

@@ -17,6 +17,8 @@
 #include <Eigen/Core>
 
 #include "doorgeom/cloud/convex_hull.hpp"
+#include "doorgeom/cloud/neighbours.hpp"
+#include "doorgeom/cloud/normals.hpp"
 #include "doorgeom/cloud/region_growing.hpp"
 #include "doorgeom/cloud/voxel_grid.hpp"
 #include "doorgeom/core/plane.hpp"
@@ -25,6 +27,21 @@
 
 namespace doorgeom {
 namespace door_leaf_stages {
+
+/// Steps 1-3 (§III-B/C): the voxel grid's centroids (ws.voxels), their normals and radius graph,
+/// and the regions grown over them (ws.regions). False, with no regions, when fewer than three
+/// centroids remain.
+inline bool grow_regions(const cloud_view& cloud, const door_leaf_params& prm,
+                         door_leaf_workspace& ws) {
+  voxel_grid(cloud, prm.voxel, ws.voxel, ws.voxels);
+  if (ws.voxels.points.size() < 3) return false;
+  const cloud_view vcloud = ws.voxels.view();
+  ws.index.build(vcloud, prm.normals.radius);
+  estimate_normals(vcloud, ws.index, prm.normals, ws.normals, &ws.graph, prm.growing.radius,
+                   ws.normals_scratch_);
+  region_growing(ws.normals, ws.graph, prm.growing, ws.growing, ws.regions);
+  return true;
+}
 
 /// The floor candidates for dfloor (file comment of door_leaf_detector.hpp): the mean height
 /// along `up` of every region whose summed normal lies within floor_max_tilt_rad of up, into

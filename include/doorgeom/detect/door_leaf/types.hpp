@@ -58,6 +58,7 @@ struct door_leaf_result {
 /// Caller-owned scratch: repeated frames of the same size do not allocate (after the first).
 struct door_leaf_workspace {
   voxel_grid_workspace voxel;
+  voxel_grid_result voxels;  ///< step 1's centroids
   grid_index index;
   normals_result normals;
   normals_scratch normals_scratch_;
@@ -93,7 +94,6 @@ struct door_leaf_workspace {
   std::vector<door_leaf> cand_sorted;   ///< candidates in ranked order (swapped with the result)
   euclidean_cluster_workspace clusters;
   euclidean_cluster_result handle_clusters;
-  door_leaf_result result;
 };
 
 }  // namespace doorgeom
