@@ -33,10 +33,10 @@ struct door_leaf {
   double width_bottom = 0, width_top = 0;    ///< width at the bottom and top of the frame lines
   double height_left = 0, height_right = 0;  ///< lengths of the two frame lines
   double visible_height = 0;                 ///< Table I "cloud-height" (see the file comment)
-  bool height_cut = false;  ///< the view cuts the leaf's top or bottom: cloud-height is an ideal
-  double height_discrepancy = 0;                    ///< heightDis as rated (see view_cut_tolerance)
-  double floor_t = 0;                               ///< floor level along frame.v, metres
-  bool has_handle = false;                          ///< a handle candidate was found (§III-D)
+  bool height_cut = false;        ///< the view cuts the leaf's top: cloud-height is a dheight ideal
+  double height_discrepancy = 0;  ///< heightDis as rated (see view_cut_tolerance)
+  double floor_t = 0;             ///< floor level along frame.v, metres
+  bool has_handle = false;        ///< a handle candidate was found (§III-D)
   std::array<Eigen::Vector3f, 4> handle_corners{};  ///< handle box in the leaf plane, metres
   double handle_width = 0, handle_height = 0;       ///< kwidth, kheight
   double handle_floor = 0, handle_frame = 0;        ///< dfloor, dframe
@@ -59,6 +59,7 @@ struct door_leaf_result {
 /// Caller-owned scratch: repeated frames of the same size do not allocate (after the first).
 struct door_leaf_workspace {
   voxel_grid_workspace voxel;
+  voxel_grid_result voxels;  ///< step 1's centroids
   grid_index index;
   normals_result normals;
   normals_scratch normals_scratch_;
@@ -95,7 +96,6 @@ struct door_leaf_workspace {
   std::vector<door_leaf> cand_sorted;   ///< candidates in ranked order (swapped with the result)
   euclidean_cluster_workspace clusters;
   euclidean_cluster_result handle_clusters;
-  door_leaf_result result;
 };
 
 }  // namespace doorgeom
