@@ -177,3 +177,21 @@ TEST(detect_line_door_head_line, printed_delta_formula_on_request) {
   p.delta = static_cast<f>(7);
   EXPECT_THROW(p.validate(), dg::invalid_argument);
 }
+
+// §3.4.2 takes the head line of the *highest* fill ratio, not the first one above 0.6: a lower
+// edge filling 70 % of its extension comes first in the left-end order, the full head second.
+TEST(detect_line_door_head_line, highest_fill_ratio_wins_over_an_earlier_passing_one) {
+  const seg lv(100, 60, 100, 420), rv(200, 60, 200, 420);
+  const auto g = pair_of(lv, rv);
+  dg::image<std::uint8_t> edges(W, H, 0);
+  draw(edges, seg(100, 60, 200, 60));
+  draw(edges, seg(100, 70, 170, 70));
+  std::vector<seg> O = {seg(110, 60, 190, 60), seg(100, 70, 170, 70)};
+  st::sort_by_left_end(O);
+  ASSERT_EQ(O.front().a.y(), 70.0);  // the partial edge is tried first
+  const dg::image_view<const std::uint8_t> e(edges.view());
+  st::head_line_match<double> m;
+  ASSERT_TRUE(st::find_head_line(lv, rv, g, O, e, dg::line_door_params::paper(), m));
+  EXPECT_EQ(m.head->a.y(), 60.0);
+  EXPECT_GT(m.fr.ratio, 0.95);
+}
