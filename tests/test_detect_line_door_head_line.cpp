@@ -195,3 +195,21 @@ TEST(detect_line_door_head_line, highest_fill_ratio_wins_over_an_earlier_passing
   EXPECT_EQ(m.head->a.y(), 60.0);
   EXPECT_GT(m.fr.ratio, 0.95);
 }
+
+// Algorithm 2, lines 8-9 (Fig. 4): an edge pixel just above or below pt_i counts, so a head line
+// whose edge runs one row below its extension still fills it; without the neighbours it is none.
+TEST(detect_line_door_head_line, edge_pixels_one_row_off_the_extension_count) {
+  const seg lv(100, 60, 100, 420), rv(200, 60, 200, 420);
+  const auto g = pair_of(lv, rv);
+  dg::image<std::uint8_t> edges(W, H, 0);
+  draw(edges, seg(100, 61, 200, 61));  // the edge, one row below the segment LSD returned
+  const dg::image_view<const std::uint8_t> e(edges.view());
+  auto p = dg::line_door_params::paper();
+  EXPECT_EQ(p.fill.vertical_reach, 1);
+  st::head_line_match<double> m;
+  const std::vector<seg> O = {seg(105, 60, 195, 60)};
+  ASSERT_TRUE(st::find_head_line(lv, rv, g, O, e, p, m));
+  EXPECT_GT(m.fr.ratio, 0.95);
+  p.fill.vertical_reach = 0;
+  EXPECT_FALSE(st::find_head_line(lv, rv, g, O, e, p, m));
+}
