@@ -16,7 +16,7 @@ void bm_point_dbscan(benchmark::State& state) {
   const doorgeom::dbscan_params params{0.5, 5};
   doorgeom::point_dbscan_workspace<double, D> ws;
   doorgeom::dbscan_result r;
-  doorgeom::dbscan_points_into(pts, params, r, ws);
+  doorgeom::dbscan_points(pts, params, ws, r);
   if (std::FILE* f = doorgeom_bench::open_peer_file("points" + std::to_string(D) + "d_" +
                                                     std::to_string(pts.size()) + ".txt")) {
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -26,7 +26,7 @@ void bm_point_dbscan(benchmark::State& state) {
     std::fclose(f);
   }
   for (auto _ : state) {
-    doorgeom::dbscan_points_into(pts, params, r, ws);
+    doorgeom::dbscan_points(pts, params, ws, r);
     benchmark::DoNotOptimize(r.labels.data());
   }
   state.counters["clusters"] = double(r.cluster_count);

@@ -29,10 +29,10 @@ void bm_segment_dbscan_indexed(benchmark::State& state, const char* name) {
   const doorgeom::segment_dbscan_params params;  // eps 6 px, min_pts 2
   doorgeom::segment_dbscan_workspace<double, Distance> ws;
   doorgeom::dbscan_result r;
-  doorgeom::segment_dbscan_into(segs, params, Distance{}, r, ws);
+  doorgeom::segment_dbscan(segs, params, Distance{}, ws, r);
   dump<Distance>(segs, r, name);
   for (auto _ : state) {
-    doorgeom::segment_dbscan_into(segs, params, Distance{}, r, ws);
+    doorgeom::segment_dbscan(segs, params, Distance{}, ws, r);
     benchmark::DoNotOptimize(r.labels.data());
   }
   state.counters["clusters"] = double(r.cluster_count);

@@ -185,8 +185,8 @@ TEST(cluster_dbscan, workspace_reuse_and_far_outliers) {
   pts.push_back(v2(1e15, -1e15));  // absurd extent: clamped cells, still exact
   doorgeom::point_dbscan_workspace<double, 2> ws;
   doorgeom::dbscan_result a, b;
-  doorgeom::dbscan_points_into(pts, {0.7, 4}, a, ws);
-  doorgeom::dbscan_points_into(pts, {0.7, 4}, b, ws);
+  doorgeom::dbscan_points(pts, {0.7, 4}, ws, a);
+  doorgeom::dbscan_points(pts, {0.7, 4}, ws, b);
   EXPECT_EQ(a.labels, b.labels);
   EXPECT_EQ(a.labels, doorgeom::dbscan_points_brute_force(pts, {0.7, 4}).labels);
   EXPECT_EQ(a.labels.back(), dbscan_noise);

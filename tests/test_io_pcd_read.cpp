@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <doorgeom/io/pcd_read.hpp>
+#include <doorgeom/io/pcd_write.hpp>
 
 namespace {
 using V = Eigen::Vector3f;
@@ -329,4 +330,33 @@ TEST(io_pcd_read, read_pcd_names_the_file_and_rejects_directories) {
   tiny.max_file_bytes = 16;
   EXPECT_THROW((void)doorgeom::read_pcd(path, tiny), doorgeom::invalid_argument);
   std::remove(path.c_str());
+}
+
+// read_pcd and write_pcd share one namespace and one error style: both throw
+// doorgeom::invalid_argument naming the file. What write_pcd writes, read_pcd reads back.
+TEST(io_pcd_read, write_pcd_round_trips_and_throws_naming_the_file) {
+  const std::vector<Eigen::Vector3f> pts = {Eigen::Vector3f(1.5f, -2.0f, 3.25f),
+                                            Eigen::Vector3f(0.0f, 0.5f, 7.0f)};
+  const std::string path = ::testing::TempDir() + "/doorgeom_write_round_trip.pcd";
+  for (const auto format : {doorgeom::pcd_format::ascii, doorgeom::pcd_format::binary}) {
+    doorgeom::write_pcd(path, doorgeom::make_cloud_view(pts), format);
+    const doorgeom::point_cloud back = doorgeom::read_pcd(path);
+    ASSERT_EQ(back.points.size(), pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(back.points[i], pts[i]);
+  }
+  std::remove(path.c_str());
+  const std::string missing = ::testing::TempDir() + "/no_such_dir/x.pcd";
+  try {
+    doorgeom::write_pcd(missing, doorgeom::make_cloud_view(pts));
+    ADD_FAILURE() << "wrote into a missing directory";
+  } catch (const doorgeom::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("write_pcd: " + missing + ": cannot open"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ifstream full("/dev/full");
+  if (full.good()) {  // Linux: every write fails with ENOSPC
+    EXPECT_THROW(doorgeom::write_pcd("/dev/full", doorgeom::make_cloud_view(pts)),
+                 doorgeom::invalid_argument);
+  }
 }

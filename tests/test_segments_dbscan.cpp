@@ -243,8 +243,8 @@ TEST(segments_dbscan, workspace_reuse) {
   const auto sc = doorgeom_test::make_fragment_scene(3);
   doorgeom::segment_dbscan_workspace<double, modified_segment_distance> ws;
   doorgeom::dbscan_result a, b;
-  doorgeom::segment_dbscan_into(sc.segments, {6, 2}, modified_segment_distance{}, a, ws);
-  doorgeom::segment_dbscan_into(sc.segments, {6, 2}, modified_segment_distance{}, b, ws);
+  doorgeom::segment_dbscan(sc.segments, {6, 2}, modified_segment_distance{}, ws, a);
+  doorgeom::segment_dbscan(sc.segments, {6, 2}, modified_segment_distance{}, ws, b);
   EXPECT_EQ(a.labels, b.labels);
   EXPECT_GT(a.cluster_count, 10u);
 }
@@ -260,14 +260,14 @@ TEST(segments_dbscan, workspace_reuse_allocates_nothing) {
   doorgeom::segment_dbscan_workspace<double, doorgeom::modified_segment_distance> wm;
   doorgeom::segment_dbscan_workspace<double, doorgeom::standard_segment_distance> wst;
   doorgeom::dbscan_result rm, rs;
-  doorgeom::segment_dbscan_into(segs, {}, doorgeom::modified_segment_distance{}, rm, wm);
-  doorgeom::segment_dbscan_into(segs, {}, doorgeom::standard_segment_distance{}, rs, wst);
+  doorgeom::segment_dbscan(segs, {}, doorgeom::modified_segment_distance{}, wm, rm);
+  doorgeom::segment_dbscan(segs, {}, doorgeom::standard_segment_distance{}, wst, rs);
   const auto labels_m = rm.labels, labels_s = rs.labels;
   std::size_t allocations = 0;
   {
     doorgeom::test::count_allocations scope;
-    doorgeom::segment_dbscan_into(segs, {}, doorgeom::modified_segment_distance{}, rm, wm);
-    doorgeom::segment_dbscan_into(segs, {}, doorgeom::standard_segment_distance{}, rs, wst);
+    doorgeom::segment_dbscan(segs, {}, doorgeom::modified_segment_distance{}, wm, rm);
+    doorgeom::segment_dbscan(segs, {}, doorgeom::standard_segment_distance{}, wst, rs);
     allocations = scope.count();
   }
   EXPECT_EQ(allocations, 0u);

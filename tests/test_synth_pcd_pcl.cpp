@@ -35,11 +35,11 @@ TEST(synth_pcd_pcl, structured_light_cloud_loads_in_pcl) {
   for (const auto& p : f.cloud.points) missing += std::isnan(p.z()) ? 1u : 0u;
   ASSERT_GT(missing, 0u) << "the test wants NaN points in the file";
   const auto* rgb = reinterpret_cast<const std::uint8_t*>(f.rgb.data());
-  for (const auto format : {doorgeom::io::pcd_format::ascii, doorgeom::io::pcd_format::binary}) {
-    const std::string tag = format == doorgeom::io::pcd_format::ascii ? "ascii" : "binary";
+  for (const auto format : {doorgeom::pcd_format::ascii, doorgeom::pcd_format::binary}) {
+    const std::string tag = format == doorgeom::pcd_format::ascii ? "ascii" : "binary";
     const std::string xyz_path = temp_path("xyz_" + tag), rgb_path = temp_path("rgb_" + tag);
-    ASSERT_TRUE(doorgeom::io::write_pcd(xyz_path, f.cloud.view(), format));
-    ASSERT_TRUE(doorgeom::io::write_pcd(rgb_path, f.cloud.view(), format, rgb));
+    ASSERT_NO_THROW(doorgeom::write_pcd(xyz_path, f.cloud.view(), format));
+    ASSERT_NO_THROW(doorgeom::write_pcd(rgb_path, f.cloud.view(), format, rgb));
 
     pcl::PointCloud<pcl::PointXYZ> xyz;
     ASSERT_EQ(pcl::io::loadPCDFile(xyz_path, xyz), 0) << tag;
@@ -72,7 +72,7 @@ TEST(synth_pcd_pcl, unorganized_cloud_round_trips) {
   doorgeom::point_cloud c;
   c.points = {Eigen::Vector3f(1.5f, -2.25f, 3e-7f), Eigen::Vector3f(-1e6f, 0.1f, 7.0f)};
   const std::string path = temp_path("unorganized");
-  ASSERT_TRUE(doorgeom::io::write_pcd(path, c.view(), doorgeom::io::pcd_format::ascii));
+  ASSERT_NO_THROW(doorgeom::write_pcd(path, c.view(), doorgeom::pcd_format::ascii));
   pcl::PointCloud<pcl::PointXYZ> loaded;
   ASSERT_EQ(pcl::io::loadPCDFile(path, loaded), 0);
   ASSERT_EQ(loaded.size(), 2u);

@@ -137,11 +137,11 @@ TEST(synth_render, same_shot_gives_identical_bytes) {
     EXPECT_EQ(0, std::memcmp(a.depth.data(), b.depth.data(), 4 * a.depth.pixels().size())) << name;
     EXPECT_EQ(a.label.pixels(), b.label.pixels()) << name;
     EXPECT_EQ(a.instance.pixels(), b.instance.pixels()) << name;
-    EXPECT_EQ(doorgeom::io::pcd_string(a.cloud.view(), doorgeom::io::pcd_format::binary),
-              doorgeom::io::pcd_string(b.cloud.view(), doorgeom::io::pcd_format::binary))
+    EXPECT_EQ(doorgeom::pcd_string(a.cloud.view(), doorgeom::pcd_format::binary),
+              doorgeom::pcd_string(b.cloud.view(), doorgeom::pcd_format::binary))
         << name;
-    EXPECT_EQ(doorgeom::io::pcd_string(a.cloud.view(), doorgeom::io::pcd_format::ascii),
-              doorgeom::io::pcd_string(b.cloud.view(), doorgeom::io::pcd_format::ascii))
+    EXPECT_EQ(doorgeom::pcd_string(a.cloud.view(), doorgeom::pcd_format::ascii),
+              doorgeom::pcd_string(b.cloud.view(), doorgeom::pcd_format::ascii))
         << name;
   }
 }
@@ -203,12 +203,12 @@ TEST(synth_render, pcd_writer_layout) {
               Eigen::Vector3f(-0.5f, 0.25f, 1e-3f), Eigen::Vector3f(4, 5, 6)};
   c.width = 2;
   c.height = 2;
-  const std::string ascii = doorgeom::io::pcd_string(c.view(), doorgeom::io::pcd_format::ascii);
+  const std::string ascii = doorgeom::pcd_string(c.view(), doorgeom::pcd_format::ascii);
   EXPECT_NE(ascii.find("WIDTH 2\nHEIGHT 2\n"), std::string::npos);
   EXPECT_NE(ascii.find("POINTS 4\nDATA ascii\n1 2 3\nnan nan nan\n-0.5 0.25 0.001\n4 5 6\n"),
             std::string::npos);
   const std::uint8_t rgb[12] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 1, 2, 3};
-  const std::string bin = doorgeom::io::pcd_string(c.view(), doorgeom::io::pcd_format::binary, rgb);
+  const std::string bin = doorgeom::pcd_string(c.view(), doorgeom::pcd_format::binary, rgb);
   const std::size_t header = bin.find("DATA binary\n") + 12;
   ASSERT_EQ(bin.size(), header + 4 * 16);
   float x;
@@ -218,6 +218,6 @@ TEST(synth_render, pcd_writer_layout) {
   std::memcpy(&packed, bin.data() + header + 12, 4);
   EXPECT_EQ(packed, 0xFF0000u);
   // an empty cloud is a valid file with no points
-  const std::string empty = doorgeom::io::pcd_string(doorgeom::point_cloud{}.view());
+  const std::string empty = doorgeom::pcd_string(doorgeom::point_cloud{}.view());
   EXPECT_NE(empty.find("POINTS 0\n"), std::string::npos);
 }

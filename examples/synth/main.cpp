@@ -345,10 +345,14 @@ int main(int argc, char** argv) {
       const bool registered =
           f.depth.width() == f.rgb.width() && f.depth.height() == f.rgb.height();
       ok = ok && write_atomically(base + "_cloud.pcd", [&](const std::string& tmp) {
-             return io::write_pcd(
-                 tmp, f.cloud.view(),
-                 pcd == "ascii" ? io::pcd_format::ascii : io::pcd_format::binary,
-                 registered ? reinterpret_cast<const std::uint8_t*>(f.rgb.data()) : nullptr);
+             try {
+               write_pcd(
+                   tmp, f.cloud.view(), pcd == "ascii" ? pcd_format::ascii : pcd_format::binary,
+                   registered ? reinterpret_cast<const std::uint8_t*>(f.rgb.data()) : nullptr);
+               return true;
+             } catch (const doorgeom::invalid_argument&) {
+               return false;
+             }
            });
     }
     ok = ok && write_file(base + "_truth.json", synth_tool::truth_json(f.truth));

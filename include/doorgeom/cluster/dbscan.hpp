@@ -105,9 +105,8 @@ struct has_core_pass<Q, std::void_t<decltype(std::declval<const Q&>().mark_core(
 /// expansion skip queries that cannot label anything; the labels are the same.
 /// Throws if min_pts < 1.
 template <class Query>
-void dbscan_into(const Query& query, std::size_t min_pts, dbscan_result& out,
-                 dbscan_workspace& ws) {
-  DOORGEOM_CHECK(min_pts >= 1, "min_pts must be >= 1");
+void dbscan(const Query& query, std::size_t min_pts, dbscan_workspace& ws, dbscan_result& out) {
+  DOORGEOM_CHECK(min_pts >= 1, "dbscan: min_pts must be >= 1");
   const std::size_t n = query.size();
   out.labels.assign(n, dbscan_noise);
   out.is_core.assign(n, 0);
@@ -150,16 +149,16 @@ void dbscan_into(const Query& query, std::size_t min_pts, dbscan_result& out,
   out.cluster_count = static_cast<std::size_t>(cluster);
 }
 
-/// DBSCAN over any neighbour query; see dbscan_into.
+/// DBSCAN over any neighbour query, by value; see above.
 template <class Query>
 [[nodiscard]] dbscan_result dbscan(const Query& query, std::size_t min_pts) {
   dbscan_result out;
   dbscan_workspace ws;
-  dbscan_into(query, min_pts, out, ws);
+  dbscan(query, min_pts, ws, out);
   return out;
 }
 
-/// Precomputed neighbour lists (compressed sparse rows), a query for dbscan_into when the
+/// Precomputed neighbour lists (compressed sparse rows), a query for dbscan when the
 /// neighbour relation is expensive to evaluate: each pair is evaluated once instead of once per
 /// direction and pass. `build(n, scan)` calls `scan(i, visit)` for every i; scan must call
 /// `visit(j)` (returning bool; the result is ignored) for i itself when i is its own neighbour
@@ -206,7 +205,7 @@ class precomputed_neighbours {
       if (!visit(adj_[k])) return;
   }
 
-  /// Core flags for dbscan_into: the degree (self included) against min_pts.
+  /// Core flags for dbscan: the degree (self included) against min_pts.
   void mark_core(std::size_t min_pts, std::vector<std::uint8_t>& is_core) const {
     for (std::size_t i = 0; i < n_; ++i) is_core[i] = start_[i + 1] - start_[i] >= min_pts ? 1 : 0;
   }
@@ -258,7 +257,7 @@ brute_force_query<Distance, Valid> make_brute_force_query(std::size_t n, double 
 /// needs, last coordinate c-1..c+1, are consecutive in key order and their points consecutive in
 /// memory. Each occupied cell stores at most 3^(D-1) such runs (3 in 2-D, 9 in 3-D), found in
 /// O(cells) by one monotone cursor per row offset; a query scans those runs as flat arrays.
-/// The query also tracks unlabelled points per cell so that dbscan_into skips expanding core
+/// The query also tracks unlabelled points per cell so that dbscan skips expanding core
 /// points whose whole neighbourhood is already labelled (same labels, far fewer distance tests in
 /// dense clusters). Build is O(n) after the bounding box; memory is reused across builds.
 template <class Scalar, int D>
@@ -359,8 +358,8 @@ class point_grid_query {
     }
   }
 
-  /// Label-tracking hooks for dbscan_into (see there): per-cell counts of unlabelled points.
-  /// They mutate internal counters: one dbscan_into at a time per query object.
+  /// Label-tracking hooks for dbscan (see there): per-cell counts of unlabelled points.
+  /// They mutate internal counters: one dbscan at a time per query object.
   void reset_labels() const {
     unlabelled_.resize(cell_keys_.size());
     for (std::size_t c = 0; c < cell_keys_.size(); ++c)
@@ -380,7 +379,7 @@ class point_grid_query {
 
   std::size_t size() const noexcept { return n_; }
 
-  /// Core flags for dbscan_into: |N_eps(p)| >= min_pts, p counted, computed in the sorted
+  /// Core flags for dbscan: |N_eps(p)| >= min_pts, p counted, computed in the sorted
   /// (cell) order for locality. `is_core` has size() entries, all 0 on entry.
   void mark_core(std::size_t min_pts, std::vector<std::uint8_t>& is_core) const {
     for (std::size_t c = 0; c < cell_keys_.size(); ++c)
@@ -481,21 +480,21 @@ struct point_dbscan_workspace {
 /// equal scikit-learn's `DBSCAN(eps, min_samples=min_pts).fit(points).labels_` for finite input.
 /// Empty input gives no clusters. Throws if eps <= 0 or min_pts < 1.
 template <class Scalar, int D>
-void dbscan_points_into(const std::vector<Eigen::Matrix<Scalar, D, 1>>& points,
-                        const dbscan_params& params, dbscan_result& out,
-                        point_dbscan_workspace<Scalar, D>& ws) {
+void dbscan_points(const std::vector<Eigen::Matrix<Scalar, D, 1>>& points,
+                   const dbscan_params& params, point_dbscan_workspace<Scalar, D>& ws,
+                   dbscan_result& out) {
   params.validate();
   ws.grid.build(points.data(), points.size(), params.eps);
-  dbscan_into(ws.grid, params.min_pts, out, ws.dbscan);
+  dbscan(ws.grid, params.min_pts, ws.dbscan, out);
 }
 
-/// DBSCAN on 2-D or 3-D points; see dbscan_points_into.
+/// DBSCAN on 2-D or 3-D points, by value; see above.
 template <class Scalar, int D>
 [[nodiscard]] dbscan_result dbscan_points(const std::vector<Eigen::Matrix<Scalar, D, 1>>& points,
                                           const dbscan_params& params) {
   dbscan_result out;
   point_dbscan_workspace<Scalar, D> ws;
-  dbscan_points_into(points, params, out, ws);
+  dbscan_points(points, params, ws, out);
   return out;
 }
 

@@ -32,7 +32,7 @@
 #endif
 #endif
 
-namespace doorgeom::io {
+namespace doorgeom {
 
 enum class pcd_format { ascii, binary };
 
@@ -109,23 +109,28 @@ inline std::string pcd_string(const cloud_view& cloud, pcd_format format = pcd_f
   return out;
 }
 
-/// Write `cloud` to a stream in PCD format; returns false when the stream fails.
-inline bool write_pcd(std::ostream& os, const cloud_view& cloud,
+/// Write `cloud` to a stream in PCD format. Throws doorgeom::invalid_argument ("write_pcd: ...")
+/// when the stream fails, as read_pcd does for a file it cannot read.
+inline void write_pcd(std::ostream& os, const cloud_view& cloud,
                       pcd_format format = pcd_format::binary, const std::uint8_t* rgb = nullptr) {
   const std::string s = pcd_string(cloud, format, rgb);
   os.write(s.data(), static_cast<std::streamsize>(s.size()));
-  return static_cast<bool>(os);
+  DOORGEOM_CHECK(static_cast<bool>(os), "write_pcd: the stream failed");
 }
 
-/// Write `cloud` to the file `path`; returns false when it cannot be written (open, every write,
-/// the flush and the close are checked: a full disk is an error, not a short file).
-inline bool write_pcd(const std::string& path, const cloud_view& cloud,
+/// Write `cloud` to the file `path`. Throws doorgeom::invalid_argument naming the file when it
+/// cannot be written (open, every write, the flush and the close are checked: a full disk is an
+/// error, not a short file). A failed call may leave a partial file; write to a temporary and
+/// rename it for an atomic result.
+inline void write_pcd(const std::string& path, const cloud_view& cloud,
                       pcd_format format = pcd_format::binary, const std::uint8_t* rgb = nullptr) {
   std::ofstream f(path, std::ios::binary);
-  if (!f) return false;
-  if (!write_pcd(f, cloud, format, rgb) || !f.flush()) return false;
+  DOORGEOM_CHECK(static_cast<bool>(f), "write_pcd: " + path + ": cannot open for writing");
+  const std::string s = pcd_string(cloud, format, rgb);
+  f.write(s.data(), static_cast<std::streamsize>(s.size()));
+  f.flush();
   f.close();
-  return !f.fail();
+  DOORGEOM_CHECK(!f.fail(), "write_pcd: " + path + ": write failed");
 }
 
-}  // namespace doorgeom::io
+}  // namespace doorgeom

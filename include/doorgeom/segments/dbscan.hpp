@@ -77,7 +77,7 @@
 /// that every query scans. The cell side is max(eps, mean expanded box side). The cells are a dense
 /// array of per-cell lists (built by counting sort) unless that array would be much larger than
 /// the entries (sparse scenes, far outliers); then sorted (cell, segment) keys are searched.
-/// `segment_dbscan_into` asks the index once per segment for its neighbours j >= i only and runs
+/// `segment_dbscan` asks the index once per segment for its neighbours j >= i only and runs
 /// DBSCAN on the resulting `precomputed_neighbours` lists, so every pair's distance is evaluated
 /// once (DBSCAN itself would query each neighbourhood in both passes and from both ends).
 ///
@@ -503,9 +503,9 @@ struct segment_dbscan_workspace {
 /// ties as in cluster/dbscan.hpp; invalid (zero-length, non-finite) segments are noise. Empty
 /// input gives no clusters. Throws if eps <= 0, min_pts < 1 or the distance's parameters are bad.
 template <class Scalar, class Distance>
-void segment_dbscan_into(const std::vector<segment<Scalar>>& segments,
-                         const segment_dbscan_params& params, const Distance& distance,
-                         dbscan_result& out, segment_dbscan_workspace<Scalar, Distance>& ws) {
+void segment_dbscan(const std::vector<segment<Scalar>>& segments,
+                    const segment_dbscan_params& params, const Distance& distance,
+                    segment_dbscan_workspace<Scalar, Distance>& ws, dbscan_result& out) {
   params.validate();
   ws.index.build(segments.data(), segments.size(), params.eps, distance);
   // Each pair's distance once: the index reports i itself and its neighbours j > i, the graph
@@ -513,17 +513,17 @@ void segment_dbscan_into(const std::vector<segment<Scalar>>& segments,
   ws.graph.build(segments.size(), [&](std::size_t i, auto&& visit) {
     ws.index.for_each_neighbour_from(i, i, visit);
   });
-  dbscan_into(ws.graph, params.min_pts, out, ws.dbscan);
+  dbscan(ws.graph, params.min_pts, ws.dbscan, out);
 }
 
-/// DBSCAN on segments; see segment_dbscan_into.
+/// DBSCAN on segments, by value; see above.
 template <class Scalar, class Distance = modified_segment_distance>
 [[nodiscard]] dbscan_result segment_dbscan(const std::vector<segment<Scalar>>& segments,
                                            const segment_dbscan_params& params = {},
                                            const Distance& distance = {}) {
   dbscan_result out;
   segment_dbscan_workspace<Scalar, Distance> ws;
-  segment_dbscan_into(segments, params, distance, out, ws);
+  segment_dbscan(segments, params, distance, ws, out);
   return out;
 }
 

@@ -148,7 +148,7 @@ inline void cluster_and_prototype(const rgbd_frontend_params& p, double px_scale
   dp.min_pts = p.dbscan_min_pts;
   modified_segment_distance dist;
   dist.max_angle_deg = p.dbscan_max_angle_deg;
-  segment_dbscan_into(ws.group, dp, dist, ws.labels, ws.dbscan);
+  segment_dbscan(ws.group, dp, dist, ws.dbscan, ws.labels);
   line_prototype_params lp;
   lp.point_spacing = p.point_spacing_px * px_scale;
   lp.min_length = p.min_length_px * px_scale;
