@@ -117,7 +117,7 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES AND Python3_Interpreter_FOUND
   add_test(NAME cli_robustness_dataset
            COMMAND doorgeom_synth --preset corridor_door_views --count 2 --seed 3 --pcd none --out ${robust_ds})
   set_tests_properties(cli_robustness_dataset PROPERTIES FIXTURES_SETUP robustness_ds)
-  foreach(case png_null_failure_reason png_chunk_length pixel_limit pcd_sizes voxel_overflow json_casts write_errors
+  foreach(case png_null_failure_reason png_chunk_length pnm_header_overflow pixel_limit pcd_sizes voxel_overflow json_casts write_errors
                nothing_half_written leaf_json_escaped exit_codes json_reader_strict pcd_strict
                eval_leaf_index synth_write_errors)
     add_test(NAME cli_robustness_${case}

@@ -57,7 +57,8 @@ TEST(detect_door_leaf_regions, early_pruning_keeps_a_vertical_door_sized_region_
   EXPECT_FALSE(st::early_pruning(p, up, {V(0, 0, 2), V(0, 1, 2), V(0, 2, 2)}, fit));
 }
 
-TEST(detect_door_leaf_regions, grow_regions_separates_wall_and_floor_and_floor_candidates_find_the_floor) {
+TEST(detect_door_leaf_regions,
+     grow_regions_separates_wall_and_floor_and_floor_candidates_find_the_floor) {
   auto p = dg::door_leaf_params::paper();
   // A wall 3 m ahead (2 x 2 m) and a floor 1 m below the sensor (2 x 2 m, in front of the wall).
   std::vector<V> pts = patch(V(-1, -1, 3), right, down, 2.0f, 1.98f);

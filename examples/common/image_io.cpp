@@ -64,6 +64,31 @@ bool png_chunks_fit(const std::vector<unsigned char>& b) {
   }
   return pos == b.size();  // a truncated chunk header is corrupt; stb reports a missing IEND
 }
+
+// stb_image reads the numbers of a binary PGM / PPM header (P5, P6) into an int without an
+// overflow check: a width of ten or more digits is signed overflow inside stb. The header is
+// scanned here first, the way stb scans it (whitespace, '#' comments to the end of the line),
+// and a number that could overflow is rejected.
+bool pnm_numbers_fit(const std::vector<unsigned char>& b) {
+  if (b.size() < 2 || b[0] != 'P' || (b[1] != '5' && b[1] != '6')) return true;
+  const auto space = [](unsigned char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+  };
+  std::size_t pos = 2;
+  for (int k = 0; k < 3; ++k) {  // width, height, maximum value
+    for (;;) {
+      while (pos < b.size() && space(b[pos])) ++pos;
+      if (pos >= b.size() || b[pos] != '#') break;
+      while (pos < b.size() && b[pos] != '\n' && b[pos] != '\r') ++pos;
+    }
+    long long v = 0;
+    for (; pos < b.size() && b[pos] >= '0' && b[pos] <= '9'; ++pos) {
+      if (v > (std::numeric_limits<int>::max() - 9) / 10) return false;
+      v = v * 10 + (b[pos] - '0');
+    }
+  }
+  return true;
+}
 }  // namespace
 
 bool read_image(const std::string& path, loaded_image& out, std::string& error,
@@ -86,6 +111,10 @@ bool read_image(const std::string& path, loaded_image& out, std::string& error,
   }
   if (!png_chunks_fit(bytes)) {
     error = path + ": cannot read image (corrupt PNG: a chunk runs past the end of the file)";
+    return false;
+  }
+  if (!pnm_numbers_fit(bytes)) {
+    error = path + ": cannot read image (corrupt PGM / PPM: a header number is too large)";
     return false;
   }
   const auto* data = bytes.data();

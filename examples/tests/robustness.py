@@ -106,6 +106,15 @@ def case_png_chunk_length(c):  # found by fuzz_image_read: stb allocates a chunk
     c.run(["segments", c.write("truncated.png", png(8, 8, zlib.compress(b"\0" * 72))[:-20])], 2)
 
 
+def case_pnm_header_overflow(c):  # found by fuzz_image_read: stb's int overflows on a long number
+    bad = b"P6000000000000000000000000000008000000000000000002000000000\x01\x89PN\nG"
+    p = c.write("overflow.ppm", bad)
+    c.run(["segments", p], 2, "a header number is too large", timeout=10)
+    # Nine digits still parse (and are then refused by the size limit, not by the header scan).
+    p = c.write("nine_digits.pgm", b"P5 999999999 1 255\n" + b"\0" * 16)
+    c.run(["segments", p], 2, "exceeds the limits", timeout=10)
+
+
 def case_pixel_limit(c):  # defect 2
     pgm = c.write("huge.pgm", b"P5\n30000 30000\n255\n" + b"\0" * 100)
     c.run(["segments", pgm], 2, "exceeds the limits", timeout=20)
