@@ -129,7 +129,8 @@ void bm_line_door_pipeline(benchmark::State& state) {
         dg::gaussian_blur(v, ws.smoothed.view(), fp.blur, ws.blur);
         break;
       case lsd:
-        benchmark::DoNotOptimize(dg::detect_line_segments(smoothed, fp.lsd, ws.lsd).data());
+        dg::detect_line_segments(smoothed, fp.lsd, ws.lsd, ws.lsd_found);
+        benchmark::DoNotOptimize(ws.lsd_found.data());
         break;
       case canny:
         dg::canny(smoothed, ws.edges.view(), fp.canny, ws.canny);

@@ -61,15 +61,15 @@ void sizes(benchmark::internal::Benchmark* b) {
 void bm_lsd_doorgeom(benchmark::State& state) {
   const auto sc = bench_scene(state);
   lsd_workspace ws;
+  std::vector<lsd_segment> segs;
   std::size_t n = 0;
   for (auto _ : state) {
-    const auto& segs = detect_line_segments<std::uint8_t>(sc.img.view(), lsd_params{}, ws);
+    detect_line_segments<std::uint8_t>(sc.img.view(), lsd_params{}, ws, segs);
     n = segs.size();
     benchmark::DoNotOptimize(n);
   }
   std::vector<segment2f> found;
-  for (const auto& s : detect_line_segments<std::uint8_t>(sc.img.view(), lsd_params{}, ws))
-    found.push_back(s.segment);
+  for (const auto& s : segs) found.push_back(s.segment);
   report(state, sc, found);
 }
 BENCHMARK(bm_lsd_doorgeom)->Apply(sizes);

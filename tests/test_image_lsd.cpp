@@ -150,16 +150,18 @@ TEST(image_lsd, workspace_reuse_is_deterministic) {
   const auto sc = test_scenes::quads(sp);
   const auto fresh = detect_line_segments<std::uint8_t>(sc.img.view());
   lsd_workspace ws;
+  std::vector<lsd_segment> again{lsd_segment{}, lsd_segment{}};  // stale content: cleared
   const auto small = test_scenes::step_edge(50, 40, 20);
   for (int round = 0; round < 3; ++round) {
-    const auto& again = detect_line_segments<std::uint8_t>(sc.img.view(), lsd_params{}, ws);
+    detect_line_segments<std::uint8_t>(sc.img.view(), lsd_params{}, ws, again);
     ASSERT_EQ(again.size(), fresh.size());
     for (std::size_t i = 0; i < fresh.size(); ++i) {
       EXPECT_EQ(again[i].segment.a, fresh[i].segment.a);
       EXPECT_EQ(again[i].segment.b, fresh[i].segment.b);
     }
     // A different size in between must not leave stale state behind.
-    EXPECT_EQ(detect_line_segments<std::uint8_t>(small.view(), lsd_params{}, ws).size(), 1u);
+    detect_line_segments<std::uint8_t>(small.view(), lsd_params{}, ws, again);
+    EXPECT_EQ(again.size(), 1u);
   }
 }
 

@@ -48,20 +48,61 @@ TEST(image_alloc, lsd_same_size_allocates_nothing) {
   sp.noise_sigma = 8;
   const auto second = test_scenes::quads(sp);
   lsd_workspace ws;
+  std::vector<lsd_segment> out;
   const lsd_params p;
-  const std::size_t n1 = detect_line_segments<std::uint8_t>(first.img.view(), p, ws).size();
+  detect_line_segments<std::uint8_t>(first.img.view(), p, ws, out);  // warm ws and out
+  const std::size_t n1 = out.size();
   ASSERT_GT(n1, 0u);
   std::size_t total = 0, allocations = 0;
   {
     test::count_allocations scope;
     for (int i = 0; i < 2; ++i) {
-      total += detect_line_segments<std::uint8_t>(first.img.view(), p, ws).size();
-      total += detect_line_segments<std::uint8_t>(second.img.view(), p, ws).size();
+      detect_line_segments<std::uint8_t>(first.img.view(), p, ws, out);
+      total += out.size();
+      detect_line_segments<std::uint8_t>(second.img.view(), p, ws, out);
+      total += out.size();
     }
     allocations = scope.count();
   }
   EXPECT_EQ(allocations, 0u);
   EXPECT_GT(total, 2 * n1);
+}
+
+// Every preset's path (sub-sampling with 7 taps and the paper's ends, no sub-sampling, a wide
+// kernel, no refinement) and float input, each warm: nothing is allocated, including the result.
+TEST(image_alloc, lsd_every_path_allocates_nothing_once_warm) {
+  DOORGEOM_SKIP_WITHOUT_COUNTER();
+  test_scenes::scene_params sp;
+  sp.width = 200;
+  sp.height = 150;
+  sp.texture = 25;
+  sp.noise_sigma = 3;
+  const auto sc = test_scenes::quads(sp);
+  image<float> f(sc.img.width(), sc.img.height());
+  for (int y = 0; y < f.height(); ++y)
+    for (int x = 0; x < f.width(); ++x) f(x, y) = sc.img(x, y) * 2.5f;
+  lsd_params wide;
+  wide.scale = 0.5;
+  wide.sigma_scale = 1.2;
+  wide.refine = false;
+  lsd_params unscaled;
+  unscaled.scale = 1.0;
+  for (const lsd_params& p : {lsd_params{}, lsd_params::paper(), unscaled, wide}) {
+    lsd_workspace ws;
+    std::vector<lsd_segment> out;
+    detect_line_segments<std::uint8_t>(sc.img.view(), p, ws, out);
+    detect_line_segments<float>(f.view(), p, ws, out);
+    ASSERT_GT(out.size(), 0u);
+    std::size_t allocations = 0;
+    {
+      test::count_allocations scope;
+      detect_line_segments<std::uint8_t>(sc.img.view(), p, ws, out);
+      detect_line_segments<float>(f.view(), p, ws, out);
+      allocations = scope.count();
+    }
+    EXPECT_EQ(allocations, 0u) << "scale " << p.scale << " sigma_scale " << p.sigma_scale;
+    EXPECT_GT(out.size(), 0u);
+  }
 }
 
 TEST(image_alloc, gaussian_and_canny_same_size_allocate_nothing) {

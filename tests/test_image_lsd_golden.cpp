@@ -77,11 +77,12 @@ TEST(image_lsd_golden, output_is_bit_identical_to_the_pinned_hashes) {
       {320, true, 2, 140, 0x84022a33f83e7a1aull},
   };
   lsd_workspace ws;
+  std::vector<lsd_segment> segs;
   for (const auto& c : cases) {
     const auto sc = bench_scene(640, c.height, c.textured);
     lsd_params p = c.preset == 1 ? lsd_params::paper() : lsd_params{};
     if (c.preset == 2) p.scale = 1.0;
-    const auto& segs = detect_line_segments<std::uint8_t>(sc.img.view(), p, ws);
+    detect_line_segments<std::uint8_t>(sc.img.view(), p, ws, segs);
     EXPECT_EQ(segs.size(), c.n) << "640x" << c.height << (c.textured ? " textured" : " synthetic")
                                 << " preset " << c.preset;
     EXPECT_EQ(segments_hash(segs), c.hash)
@@ -93,7 +94,7 @@ TEST(image_lsd_golden, output_is_bit_identical_to_the_pinned_hashes) {
   image<float> f(sc.img.width(), sc.img.height());
   for (int y = 0; y < f.height(); ++y)
     for (int x = 0; x < f.width(); ++x) f(x, y) = sc.img(x, y) * 3.7f;
-  const auto& segs = detect_line_segments<float>(f.view(), lsd_params{}, ws);
+  detect_line_segments<float>(f.view(), lsd_params{}, ws, segs);
   EXPECT_EQ(segs.size(), 869u);
   EXPECT_EQ(segments_hash(segs), 0x5c8e13f054a56cd9ull) << "float input: output changed";
 }

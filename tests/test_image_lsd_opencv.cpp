@@ -48,9 +48,10 @@ std::vector<segment2f> cv_lsd(const cv::Mat& gray) {
 std::vector<segment2f> dg_lsd(const cv::Mat& gray, lsd_workspace& ws) {
   const image_view<const std::uint8_t> v(gray.ptr<std::uint8_t>(), gray.cols, gray.rows,
                                          static_cast<std::ptrdiff_t>(gray.step1()));
+  std::vector<lsd_segment> found;
+  detect_line_segments<std::uint8_t>(v, lsd_params{}, ws, found);
   std::vector<segment2f> out;
-  for (const auto& s : detect_line_segments<std::uint8_t>(v, lsd_params{}, ws))
-    out.push_back(s.segment);
+  for (const auto& s : found) out.push_back(s.segment);
   return out;
 }
 

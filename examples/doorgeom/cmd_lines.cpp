@@ -159,8 +159,8 @@ int run_detect_lines(const std::vector<std::string>& args) {
   t0 = clock_type::now();
   const image_view<const std::uint8_t> smoothed(ws.smoothed.view());
   ws.segments.clear();
-  for (const auto& s : detect_line_segments(smoothed, opt.frontend.lsd, ws.lsd))
-    ws.segments.push_back(s.segment);
+  detect_line_segments(smoothed, opt.frontend.lsd, ws.lsd, ws.lsd_found);
+  for (const auto& s : ws.lsd_found) ws.segments.push_back(s.segment);
   const double t_lsd = ms_since(t0);
   t0 = clock_type::now();
   line_door_edge_pass(smoothed, opt.frontend, ws);  // doorgeom's second pass (edge_quant)

@@ -52,9 +52,9 @@ inline void line_door_edge_pass(image_view<const std::uint8_t> smoothed,
   if (!(fp.edge_quant > 0) || smoothed.empty()) return;
   lsd_params second = fp.lsd;
   second.quant = fp.edge_quant;
-  const auto& more = detect_line_segments(smoothed, second, ws.lsd_edges);
+  detect_line_segments(smoothed, second, ws.lsd_edges, ws.lsd_found);
   const is_near_vertical vertical{fp.edge_vertical_tolerance_deg};
-  for (const auto& s : more)
+  for (const auto& s : ws.lsd_found)
     if (vertical(s.segment) && !detail::covered_by(s.segment, ws.segments, fp.edge_dedup_px))
       ws.edge_verticals.push_back(s.segment);
 }
@@ -75,8 +75,8 @@ inline void line_door_frontend(image_view<const std::uint8_t> gray,
   if (gray.empty()) return;
   gaussian_blur(gray, ws.smoothed.view(), fp.blur, ws.blur);
   const image_view<const std::uint8_t> smoothed(ws.smoothed.view());
-  const auto& found = detect_line_segments(smoothed, fp.lsd, ws.lsd);
-  for (const auto& s : found) ws.segments.push_back(s.segment);
+  detect_line_segments(smoothed, fp.lsd, ws.lsd, ws.lsd_found);
+  for (const auto& s : ws.lsd_found) ws.segments.push_back(s.segment);
   canny(smoothed, ws.edges.view(), fp.canny, ws.canny);
   line_door_edge_pass(smoothed, fp, ws);
 }

@@ -76,6 +76,7 @@ struct line_door_workspace {
 struct line_door_detector_workspace {
   gaussian_workspace blur;
   lsd_workspace lsd;
+  std::vector<lsd_segment> lsd_found;  ///< LSD's output of the current pass
   canny_workspace canny;
   image<std::uint8_t> smoothed, edges;
   std::vector<segment2f> segments;

@@ -52,7 +52,8 @@ struct rgbd_frontend_workspace {
   image<std::uint8_t> depth_edges;   ///< depth gradient image (Canny on the normalised depth)
   canny_workspace canny;
   lsd_workspace lsd;
-  std::vector<segment2f> group;  ///< the segments of one angle group
+  std::vector<lsd_segment> segments;  ///< LSD's output on one gradient image
+  std::vector<segment2f> group;       ///< the segments of one angle group
   dbscan_result labels;
   segment_dbscan_workspace<float, modified_segment_distance> dbscan;
   line_prototype_workspace<float> prototypes;
@@ -175,7 +176,8 @@ inline void cluster_and_prototype(const rgbd_frontend_params& p, double px_scale
 inline void extract_lines(image_view<const std::uint8_t> edges, const rgbd_frontend_params& p,
                           double px_scale, rgbd_frontend_workspace& ws, rgbd_lines& out) {
   out.clear();
-  const std::vector<lsd_segment>& segs = detect_line_segments<std::uint8_t>(edges, p.lsd, ws.lsd);
+  detect_line_segments<std::uint8_t>(edges, p.lsd, ws.lsd, ws.segments);
+  const std::vector<lsd_segment>& segs = ws.segments;
   for (const bool vertical : {true, false}) {
     ws.group.clear();
     const segment_orientation want =
