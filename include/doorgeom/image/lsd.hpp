@@ -171,7 +171,8 @@ namespace detail {
 
 /// Sizes every buffer of `ws` for a w x h input with `p`'s scale (only when the geometry
 /// changed), for the worst case of that size: later calls never grow a buffer. Also reserves
-/// `out` for the worst case (at most one segment per two sub-sampled pixels).
+/// `out` for the worst case: one segment per two sub-sampled pixels (a segment's region keeps
+/// at least two pixels of its own).
 inline void lsd_prepare(lsd_workspace& ws, int w, int h, const lsd_params& p,
                         std::vector<lsd_segment>& out) {
   if (prepare_scale(ws.scale, w, h, p.scale, p.sigma_scale)) {
