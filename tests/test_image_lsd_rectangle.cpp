@@ -4,6 +4,7 @@
 // level-line sum, the extent along and across it (at least 1 px wide), and §4.7's density.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -103,4 +104,26 @@ TEST(image_lsd_rectangle, axis_is_the_principal_moment_not_the_level_line) {
   EXPECT_LT(rec.width(), 1.05);
   EXPECT_GT(rec.length(), 12.99);
   EXPECT_LT(rec.length(), 13.05);
+}
+
+TEST(image_lsd_rectangle, narrow_band_is_widened_to_one_pixel_around_its_middle) {
+  // Two touching diagonals (i, i) and (i + 1, i): a band about 0.75 px wide, widened to 1 px
+  // around its middle.
+  fixture f;
+  for (int i = 2; i <= 11; ++i) {
+    f.add(i, i, 45 * deg);
+    f.add(i + 1, i, 45 * deg);
+  }
+  auto raw = detail::region_to_rect(f.g, f.r, 0.125, false);
+  EXPECT_DOUBLE_EQ(raw.width(), 1.0);
+  // The band's middle is the extent's middle: recompute the extent by hand.
+  double wmin = 0, wmax = 0;
+  for (const auto& p : f.r) {
+    const double w = -(p.x - raw.cx) * raw.dy + (p.y - raw.cy) * raw.dx;
+    wmin = std::min(wmin, w);
+    wmax = std::max(wmax, w);
+  }
+  EXPECT_GT(wmax - wmin, 0.6);
+  EXPECT_LT(wmax - wmin, 1.0);
+  EXPECT_NEAR(0.5 * (raw.wmin + raw.wmax), 0.5 * (wmin + wmax), 1e-12);
 }
