@@ -21,8 +21,8 @@ const double deg = constants<double>::deg_to_rad();
 // 20 x 10 grid at 90°, the rows in `rows` aligned (0°) for x = 6..14.
 detail::lsd_grid grid_rows(const std::vector<int>& rows) {
   auto g = test_lsd::empty_grid(20, 10);
-  for (int y = 0; y < 10; ++y)
-    for (int x = 0; x < 20; ++x) test_lsd::set_pixel(g, x, y, 90 * deg);
+  for (int y = 0; y < 9; ++y)
+    for (int x = 0; x < 19; ++x) test_lsd::set_pixel(g, x, y, 90 * deg);
   for (int y : rows)
     for (int x = 6; x <= 14; ++x) test_lsd::set_pixel(g, x, y, 0.0);
   return g;

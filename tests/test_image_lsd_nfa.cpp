@@ -37,8 +37,8 @@ double direct_log10_tail(int n, int k, double p) {
 // at 0°.
 detail::lsd_grid grid_with(const std::vector<std::pair<int, int>>& aligned) {
   auto g = test_lsd::empty_grid(20, 10);
-  for (int y = 0; y < 10; ++y)
-    for (int x = 0; x < 20; ++x) test_lsd::set_pixel(g, x, y, 90 * deg);
+  for (int y = 0; y < 9; ++y)
+    for (int x = 0; x < 19; ++x) test_lsd::set_pixel(g, x, y, 90 * deg);
   for (const auto& a : aligned) test_lsd::set_pixel(g, a.first, a.second, 0.0);
   return g;
 }

@@ -17,7 +17,7 @@ namespace {
 
 // Pixels 0..n-1 of row 0 of a grid are the candidates, with magnitudes `mags`.
 detail::lsd_grid row_of(const std::vector<float>& mags) {
-  auto g = test_lsd::empty_grid(static_cast<int>(mags.size()), 1);
+  auto g = test_lsd::empty_grid(static_cast<int>(mags.size()) + 1, 2);
   g.n_defined = mags.size();
   for (std::size_t x = 0; x < mags.size(); ++x) {
     test_lsd::set_pixel(g, static_cast<int>(x), 0, 0.0, mags[x]);

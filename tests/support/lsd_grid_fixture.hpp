@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 #include <doorgeom/detail/lsd/common.hpp>
 
@@ -18,8 +19,11 @@ inline detail::lsd_grid empty_grid(int w, int h) {
 }
 
 /// Pixel (x, y) gets the level-line angle `angle_rad` (its Q14 unit vector), |g| = mag and the
-/// status "unused".
+/// status "unused". As after the gradient (§4.2), the last row and column keep "no angle": the
+/// region growing's neighbour loads rely on it.
 inline void set_pixel(detail::lsd_grid& g, int x, int y, double angle_rad, float mag = 1.0f) {
+  if (x < 0 || y < 0 || x >= g.w - 1 || y >= g.h - 1)
+    throw std::logic_error("lsd_grid_fixture: pixel outside the gradient's pixels");
   const std::size_t i = g.index(x, y);
   g.dir[2 * i] = static_cast<std::int16_t>(std::lrint(std::cos(angle_rad) * detail::lsd_unit_q));
   g.dir[2 * i + 1] =

@@ -137,7 +137,9 @@ inline std::size_t grow_region_sse(lsd_grid& g, lsd_region_point* __restrict reg
 #endif
 
 /// LSD §4.4: the region grown from grid pixel `seed` at (sx, sy) with tolerance t given as
-/// c = cos t, into `region`; its pixels are marked used in g.status.
+/// c = cos t, into `region`; its pixels are marked used in g.status. The last row and column of
+/// the grid have no angle (compute_gradient), so no region pixel is there and the neighbour
+/// loads stay inside the framed arrays.
 inline void grow_region(lsd_grid& g, lsd_region& region, std::int32_t seed, int sx, int sy,
                         float c) {
   const int F = g.stride();
