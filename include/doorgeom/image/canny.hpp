@@ -68,14 +68,8 @@ struct canny_workspace {
 
 namespace detail {
 
-inline void canny_core(image_view<const std::uint8_t> src, image_view<std::uint8_t> dst,
-                       const canny_params& p, canny_workspace& ws) {
-  const int w = src.width(), h = src.height();
-  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  ws.dx.resize(n);
-  ws.dy.resize(n);
-  sobel<std::uint8_t>(src, image_view<std::int16_t>(ws.dx.data(), w, h),
-                      image_view<std::int16_t>(ws.dy.data(), w, h));
+/// The two thresholds as integers on the magnitude scale (L1, or squared L2), low <= high.
+inline void canny_thresholds(const canny_params& p, std::int64_t& low, std::int64_t& high) {
   double lo = p.low_threshold, hi = p.high_threshold;
   if (lo > hi) std::swap(lo, hi);
   if (p.l2_gradient) {
@@ -84,24 +78,31 @@ inline void canny_core(image_view<const std::uint8_t> src, image_view<std::uint8
     if (lo > 0) lo *= lo;
     if (hi > 0) hi *= hi;
   }
-  const std::int64_t low = static_cast<std::int64_t>(std::floor(lo));
-  const std::int64_t high = static_cast<std::int64_t>(std::floor(hi));
+  low = static_cast<std::int64_t>(std::floor(lo));
+  high = static_cast<std::int64_t>(std::floor(hi));
+}
+
+/// Gradient magnitudes of the Sobel derivatives ws.dx, ws.dy (w x h) into ws.mag, a framed
+/// (w + 2) x (h + 2) grid with a zero border: |gx| + |gy|, or gx^2 + gy^2 with l2.
+inline void canny_magnitude(int w, int h, bool l2, canny_workspace& ws) {
   const int W = w + 2;
-  const std::size_t N = static_cast<std::size_t>(W) * static_cast<std::size_t>(h + 2);
-  ws.mag.assign(N, 0);
-  ws.map.assign(N, 1);
-  if (ws.stack.capacity() < n) ws.stack.reserve(n);
-  ws.stack.clear();
   for (int y = 0; y < h; ++y) {
     const std::int16_t* gx = ws.dx.data() + static_cast<std::size_t>(y) * w;
     const std::int16_t* gy = ws.dy.data() + static_cast<std::size_t>(y) * w;
     std::int32_t* m = ws.mag.data() + static_cast<std::size_t>(y + 1) * W + 1;
-    if (p.l2_gradient) {
+    if (l2) {
       for (int x = 0; x < w; ++x) m[x] = int(gx[x]) * gx[x] + int(gy[x]) * gy[x];
     } else {
       for (int x = 0; x < w; ++x) m[x] = std::abs(int(gx[x])) + std::abs(int(gy[x]));
     }
   }
+}
+
+/// Non-maximum suppression along the gradient direction (quantised to 0, 45, 90, 135 degrees
+/// with tan 22.5 in Q15): maxima above `high` become edges (2, pushed on ws.stack), maxima above
+/// `low` weak (0); everything else stays 1.
+inline void canny_nonmax(int w, int h, std::int64_t low, std::int64_t high, canny_workspace& ws) {
+  const int W = w + 2;
   constexpr std::int32_t tg22 = 13573;  // tan(22.5 deg) * 2^15
   for (int y = 0; y < h; ++y) {
     const std::int16_t* gx = ws.dx.data() + static_cast<std::size_t>(y) * w;
@@ -138,6 +139,12 @@ inline void canny_core(image_view<const std::uint8_t> src, image_view<std::uint8
       }
     }
   }
+}
+
+/// Hysteresis: weak pixels 8-connected to an edge become edges (the frame of ws.map is 1, so
+/// the flood never leaves the grid).
+inline void canny_hysteresis(int w, canny_workspace& ws) {
+  const int W = w + 2;
   std::uint8_t* map = ws.map.data();
   const int off[8] = {-W - 1, -W, -W + 1, -1, 1, W - 1, W, W + 1};
   while (!ws.stack.empty()) {
@@ -151,8 +158,31 @@ inline void canny_core(image_view<const std::uint8_t> src, image_view<std::uint8
       }
     }
   }
+}
+
+/// Canny on an 8-bit image: Sobel, magnitude, non-maximum suppression, hysteresis; 255 on the
+/// edges of `dst`, 0 elsewhere.
+inline void canny_core(image_view<const std::uint8_t> src, image_view<std::uint8_t> dst,
+                       const canny_params& p, canny_workspace& ws) {
+  const int w = src.width(), h = src.height();
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  ws.dx.resize(n);
+  ws.dy.resize(n);
+  sobel<std::uint8_t>(src, image_view<std::int16_t>(ws.dx.data(), w, h),
+                      image_view<std::int16_t>(ws.dy.data(), w, h));
+  std::int64_t low = 0, high = 0;
+  canny_thresholds(p, low, high);
+  const int W = w + 2;
+  const std::size_t N = static_cast<std::size_t>(W) * static_cast<std::size_t>(h + 2);
+  ws.mag.assign(N, 0);
+  ws.map.assign(N, 1);
+  if (ws.stack.capacity() < n) ws.stack.reserve(n);
+  ws.stack.clear();
+  canny_magnitude(w, h, p.l2_gradient, ws);
+  canny_nonmax(w, h, low, high, ws);
+  canny_hysteresis(w, ws);
   for (int y = 0; y < h; ++y) {
-    const std::uint8_t* mp = map + static_cast<std::size_t>(y + 1) * W + 1;
+    const std::uint8_t* mp = ws.map.data() + static_cast<std::size_t>(y + 1) * W + 1;
     std::uint8_t* d = dst.row(y);
     for (int x = 0; x < w; ++x) d[x] = mp[x] == 2 ? 255 : 0;
   }
