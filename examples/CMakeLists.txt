@@ -105,7 +105,7 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
   set_tests_properties(cli_eval_lines_bad_params PROPERTIES FIXTURES_REQUIRED eval_lines_ds)
   add_test(NAME cli_eval_lines_no_dir
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;lines"
-                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=usage: doorgeom eval lines" -P ${expect})
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=DATASET_DIR is required" -P ${expect})
 endif()
 
 # --- robustness: malformed input to the tools (docs/robustness.md) ---
@@ -234,7 +234,7 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
            ${ddd_data}/000010_depth.png --camera ${ddd_data}/camera.json)
   # the truth at frame 10: 1.133 rad
   set_tests_properties(cli_state_example PROPERTIES FIXTURES_REQUIRED ddd_model
-                       PASS_REGULAR_EXPRESSION "\"found\":true,\"state\":1\\.(0[5-9]|1[0-9]|2[01])")
+                       PASS_REGULAR_EXPRESSION "\"found\":true,\"schema\":\"doorgeom.part_state.v1\",\"state\":1\\.(0[5-9]|1[0-9]|2[01])")
   add_test(NAME cli_fit_articulation COMMAND doorgeom_cli fit articulation
            ${CMAKE_CURRENT_SOURCE_DIR}/data/track_door_arc.log --json ${ddd_out}/fit.json)
   set_tests_properties(cli_fit_articulation PROPERTIES
@@ -269,3 +269,194 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;fit;articulation;${ddd_out}/no_such.log"
                    -DEXPECT_STATUS=2 "-DEXPECT_STDERR=cannot read" -P ${expect})
 endif()
+
+# --- command line: --help, unknown options, presets, --dump-params, --up (docs/cli.md) ---
+# Every command answers --help on stdout with exit status 0 and refuses an unknown option with
+# exit status 2 and one line; `doorgeom detect` / `doorgeom eval` list their commands; every
+# detect / eval command with parameter files round-trips `--dump-params` through `--params`.
+if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
+  set(expect ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect_exit.cmake)
+  set(cli $<TARGET_FILE:doorgeom_cli>)
+  # each entry: the command's words | the arguments it requires (so that only the option is wrong)
+  foreach(entry "segments|x.png" "detect;lines|" "eval;lines|" "detect;leaf|" "eval;leaf|"
+                "detect;rgbd|a.png;b.png" "eval;rgbd|d" "detect;hallway|d" "eval;hallway|d"
+                "teach|d" "state|m.json;d.png;--camera;c.json" "fit;articulation|t.log"
+                "eval;teach|d")
+    string(REGEX REPLACE "^[^|]*\\|" "" required "${entry}")
+    string(REGEX REPLACE "\\|.*" "" cmd "${entry}")
+    string(REPLACE ";" "_" name "${cmd}")
+    string(REPLACE ";" " " words "${cmd}")
+    add_test(NAME cli_help_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};${cmd};--help" -DEXPECT_STATUS=0
+                     "-DEXPECT_STDOUT=doorgeom ${words}.*OPTIONS.*--help" -DEXPECT_NO_STDERR=ON
+                     -P ${expect})
+    add_test(NAME cli_unknown_option_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};${cmd};${required};--no-such-option" -DEXPECT_STATUS=2
+                     "-DEXPECT_STDERR=--no-such-option.*doorgeom ${words} --help" -P ${expect})
+  endforeach()
+  add_test(NAME cli_help_synth
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_synth>;--help" -DEXPECT_STATUS=0
+                   "-DEXPECT_STDOUT=--count [A-Z]+=1 .*--seed [A-Z]+=0 " -DEXPECT_NO_STDERR=ON -P ${expect})
+  add_test(NAME cli_unknown_option_synth
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_synth>;--no-such-option" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=--no-such-option.*doorgeom-synth --help" -P ${expect})
+  add_test(NAME cli_synth_no_out
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_synth>;--preset;corridor_lines" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=--preset and --out are required" -P ${expect})
+  foreach(group detect eval)
+    add_test(NAME cli_group_${group}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};${group}" -DEXPECT_STATUS=0
+                     "-DEXPECT_STDOUT=doorgeom ${group} lines .*doorgeom ${group} rgbd" -DEXPECT_NO_STDERR=ON -P ${expect})
+  endforeach()
+  add_test(NAME cli_group_unknown
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;doors" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=unknown command 'detect doors'" -P ${expect})
+  add_test(NAME cli_version COMMAND doorgeom_cli --version)
+  set_tests_properties(cli_version PROPERTIES PASS_REGULAR_EXPRESSION "^doorgeom [0-9]+\\.[0-9]+")
+  # presets: the same spelling everywhere; a wrong one names the option
+  foreach(cmd "segments;${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png"
+              "detect;lines;${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png" "detect;leaf;x.pcd"
+              "eval;leaf;${CMAKE_CURRENT_BINARY_DIR}")
+    list(GET cmd 0 first)
+    list(LENGTH cmd n)
+    set(name ${first})
+    if(n GREATER 2)
+      list(GET cmd 1 second)
+      set(name ${first}_${second})
+    endif()
+    add_test(NAME cli_bad_preset_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};${cmd};--preset;fast" -DEXPECT_STATUS=2
+                     "-DEXPECT_STDERR=--preset must be paper or improved, not 'fast'" -P ${expect})
+  endforeach()
+  add_test(NAME cli_detect_leaf_old_paper_flag
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;leaf;x.pcd;--paper" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=--paper" -P ${expect})
+  add_test(NAME cli_segments_paper COMMAND doorgeom_cli segments
+           ${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png --preset paper --smooth)
+  set_tests_properties(cli_segments_paper PROPERTIES PASS_REGULAR_EXPRESSION "^[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+\n")
+  add_test(NAME cli_segments_svg COMMAND doorgeom_cli segments
+           ${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png --csv ${CMAKE_CURRENT_BINARY_DIR}/segments.csv
+           --overlay ${CMAKE_CURRENT_BINARY_DIR}/segments.svg)
+  set_tests_properties(cli_segments_svg PROPERTIES PASS_REGULAR_EXPRESSION "segments in .* \\(640x320\\)")
+  add_test(NAME cli_segments_svg_content
+           COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_CURRENT_BINARY_DIR}/segments.svg
+                   "-DPATTERN=^<svg .*<image .*<line x1=" -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/file_matches.cmake)
+  set_tests_properties(cli_segments_svg_content PROPERTIES DEPENDS cli_segments_svg)
+  add_test(NAME cli_detect_lines_preset_paper COMMAND doorgeom_cli detect lines
+           ${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png --preset paper)
+  set_tests_properties(cli_detect_lines_preset_paper PROPERTIES
+                       PASS_REGULAR_EXPRESSION "\"schema\": \"doorgeom.line_doors.v1\".*\"preset\": \"paper\"")
+  # --dump-params > FILE, then --params FILE: the same parameters (both presets, one field changed)
+  foreach(cmd "detect;lines" "eval;lines" "detect;leaf" "eval;leaf")
+    string(REPLACE ";" "_" name "${cmd}")
+    if(cmd MATCHES "lines")
+      set(field fill_ratio_min)
+      set(value 0.55)
+    else()
+      set(field confidence_threshold)
+      set(value 0.7)
+    endif()
+    add_test(NAME cli_dump_params_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};${cmd}" -DWORK=${CMAKE_CURRENT_BINARY_DIR}/dump_params_${name}
+                     -DFIELD_KEY=${field} -DFIELD_VALUE=${value} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/params_roundtrip.cmake)
+  endforeach()
+  # a file of another kind is refused by its schema; a file without one is read
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/leaf_params_for_lines.json
+       "{\"schema\": \"doorgeom.door_leaf_params.v1\", \"fill_ratio_min\": 0.5}\n")
+  add_test(NAME cli_params_wrong_schema
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;lines;--dump-params;--params;${CMAKE_CURRENT_BINARY_DIR}/leaf_params_for_lines.json"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=schema doorgeom.door_leaf_params.v1, expected doorgeom.line_door_params.v1" -P ${expect})
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/leaf_params_no_schema.json "{\"up\": [0, 0, 1], \"sensor_height\": null}\n")
+  add_test(NAME cli_params_no_schema
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;leaf;--dump-params;--params;${CMAKE_CURRENT_BINARY_DIR}/leaf_params_no_schema.json"
+                   -DEXPECT_STATUS=0 "-DEXPECT_STDOUT=\"up\": \\[\n? *0,\n? *0,\n? *1\n? *\\].*\"sensor_height\": null" -P ${expect})
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/leaf_params_bad_type.json "{\"measures.door_width\": {\"ideals\": []}}\n")
+  add_test(NAME cli_params_bad_measure
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;leaf;--dump-params;--params;${CMAKE_CURRENT_BINARY_DIR}/leaf_params_bad_type.json"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=measures.door_width.ideals must be an array of 1 to 6 numbers" -P ${expect})
+  add_test(NAME cli_params_preset_conflict
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;leaf;--dump-params;--preset;paper;--params;${CMAKE_CURRENT_BINARY_DIR}/leaf_params_no_schema.json"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=disagree" -P ${expect})
+  add_test(NAME cli_state_wrong_schema
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};state;${CMAKE_CURRENT_BINARY_DIR}/leaf_params_for_lines.json;${CMAKE_CURRENT_SOURCE_DIR}/data/demonstration/000010_depth.png;--camera;${CMAKE_CURRENT_SOURCE_DIR}/data/demonstration/camera.json"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=expected doorgeom.part_model.v1" -P ${expect})
+  add_test(NAME cli_detect_leaf_bad_up
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;leaf;x.pcd;--up;0,0" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=--up must be three numbers X,Y,Z" -P ${expect})
+  add_test(NAME cli_detect_leaf_zero_up
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;leaf;x.pcd;--up;0,0,0" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=not all zero" -P ${expect})
+  # eval commands check their inputs: a set of another preset, a set without clouds
+  set(leaf_wrong_ds ${CMAKE_CURRENT_BINARY_DIR}/eval_leaf_wrong_preset)
+  add_test(NAME cli_eval_leaf_wrong_preset_dataset
+           COMMAND doorgeom_synth --preset corridor_door_views --count 1 --seed 1 --pcd none --out ${leaf_wrong_ds})
+  set_tests_properties(cli_eval_leaf_wrong_preset_dataset PROPERTIES FIXTURES_SETUP eval_leaf_wrong_ds)
+  add_test(NAME cli_eval_leaf_wrong_preset
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};eval;leaf;${leaf_wrong_ds}" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=preset 'corridor_door_views'; eval leaf scores door_leaf_3d sets" -P ${expect})
+  set_tests_properties(cli_eval_leaf_wrong_preset PROPERTIES FIXTURES_REQUIRED eval_leaf_wrong_ds)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eval_leaf_empty)
+  add_test(NAME cli_eval_leaf_no_clouds
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};eval;leaf;${CMAKE_CURRENT_BINARY_DIR}/eval_leaf_empty" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=no .pcd files" -P ${expect})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eval_leaf_missing)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/eval_leaf_missing/index.csv "file,label,distance,angle\nnone.pcd,1,1.0,0\n")
+  add_test(NAME cli_eval_leaf_missing_file
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};eval;leaf;${CMAKE_CURRENT_BINARY_DIR}/eval_leaf_missing" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=none.pcd: no such file \\(listed in" -P ${expect})
+  add_test(NAME cli_eval_lines_progress COMMAND doorgeom_cli eval lines ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_dataset --progress)
+  set_tests_properties(cli_eval_lines_progress PROPERTIES FIXTURES_REQUIRED eval_lines_ds
+                       PASS_REGULAR_EXPRESSION "doorgeom eval lines: 1 / 4 frames\n.*doorgeom eval lines: 4 / 4 frames\n")
+  add_test(NAME cli_eval_lines_wrong_preset
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};eval;lines;${CMAKE_CURRENT_BINARY_DIR}/eval_rgbd_dataset" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=preset 'open_doors_rgbd'; eval lines scores corridor_lines sets" -P ${expect})
+  set_tests_properties(cli_eval_lines_wrong_preset PROPERTIES FIXTURES_REQUIRED eval_rgbd_ds)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_missing_frame)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_missing_frame/dataset.json
+       "{\"schema\": \"doorgeom-synth-dataset/1\", \"preset\": \"corridor_lines\", \"count\": 1, \"frames\": [\"000000\"]}\n")
+  add_test(NAME cli_eval_lines_missing_frame
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};eval;lines;${CMAKE_CURRENT_BINARY_DIR}/eval_lines_missing_frame" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=000000_rgb.png" -P ${expect})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_bad_count)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/eval_lines_bad_count/dataset.json
+       "{\"schema\": \"doorgeom-synth-dataset/1\", \"preset\": \"corridor_lines\", \"count\": 3, \"frames\": [\"000000\"]}\n")
+  add_test(NAME cli_eval_lines_bad_count
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};eval;lines;${CMAKE_CURRENT_BINARY_DIR}/eval_lines_bad_count" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=count 3 but 1 frames listed" -P ${expect})
+  # a door_leaf_3d cloud, and the same cloud turned into a z-up body frame: --up 0,0,1 finds the
+  # same door (examples/tests/leaf_up.py)
+  if(Python3_Interpreter_FOUND)
+    set(leaf_up_ds ${CMAKE_CURRENT_BINARY_DIR}/leaf_up_dataset)
+    add_test(NAME cli_leaf_up_dataset
+             COMMAND doorgeom_synth --preset door_leaf_3d --count 1 --start 8 --seed 1 --pcd ascii --out ${leaf_up_ds})
+    set_tests_properties(cli_leaf_up_dataset PROPERTIES FIXTURES_SETUP leaf_up_ds)
+    add_test(NAME cli_detect_leaf_up
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/leaf_up.py $<TARGET_FILE:doorgeom_cli>
+                     ${leaf_up_ds}/000008_cloud.pcd ${CMAKE_CURRENT_BINARY_DIR}/leaf_up)
+    set_tests_properties(cli_detect_leaf_up PROPERTIES FIXTURES_REQUIRED leaf_up_ds PASS_REGULAR_EXPRESSION "PASS leaf_up")
+  endif()
+endif()
+# --- end command line ---
+
+# --- C++ examples (examples/cpp): one small program per detector, as the README shows them ---
+# Built with the tools and run by CTest, so the README's calls cannot drift from the library.
+foreach(example line_doors door_leaf rgbd hallway articulation)
+  add_executable(example_${example} cpp/${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE doorgeom::doorgeom doorgeom::synth doorgeom_project_options)
+endforeach()
+target_link_libraries(example_line_doors PRIVATE doorgeom_tool_io)
+if(DOORGEOM_BUILD_TESTS)
+  add_test(NAME example_line_doors COMMAND example_line_doors ${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png)
+  set_tests_properties(example_line_doors PROPERTIES PASS_REGULAR_EXPRESSION "door: confidence .*\n[1-9] door\\(s\\) in 640x320")
+  add_test(NAME example_door_leaf COMMAND example_door_leaf)
+  set_tests_properties(example_door_leaf PROPERTIES PASS_REGULAR_EXPRESSION "door leaf: confidence 0\\.[89][0-9], 0\\.[6-9][0-9] x [12]\\.[0-9][0-9] m.*\n1 door leaf\\(s\\)")
+  add_test(NAME example_rgbd COMMAND example_rgbd)
+  set_tests_properties(example_rgbd PROPERTIES PASS_REGULAR_EXPRESSION "door: score .*[1-9] door\\(s\\)")
+  add_test(NAME example_hallway COMMAND example_hallway)
+  set_tests_properties(example_hallway PROPERTIES PASS_REGULAR_EXPRESSION "doorway: .*\n1 doorway\\(s\\) in 12 frames")
+  add_test(NAME example_articulation COMMAND example_articulation)
+  set_tests_properties(example_articulation PROPERTIES PASS_REGULAR_EXPRESSION "joint: revolute, rms 0\\.0000 m, radius 0\\.350 m")
+  add_test(NAME example_articulation_track COMMAND example_articulation ${CMAKE_CURRENT_SOURCE_DIR}/data/track_door_arc.log)
+  set_tests_properties(example_articulation_track PROPERTIES PASS_REGULAR_EXPRESSION "joint: revolute, .*radius 0\\.35")
+endif()
+# --- end C++ examples ---

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <doorgeom/core/types.hpp>
@@ -94,5 +95,27 @@ struct canvas {
       }
   }
 };
+
+/// Base64 (RFC 4648, with padding) of `bytes`: for embedding a PNG in an SVG overlay.
+inline std::string base64(const std::vector<unsigned char>& bytes) {
+  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string enc;
+  enc.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const unsigned v = (unsigned(bytes[i]) << 16) |
+                       (i + 1 < bytes.size() ? unsigned(bytes[i + 1]) << 8 : 0u) |
+                       (i + 2 < bytes.size() ? unsigned(bytes[i + 2]) : 0u);
+    enc += digits[(v >> 18) & 63];
+    enc += digits[(v >> 12) & 63];
+    enc += i + 1 < bytes.size() ? digits[(v >> 6) & 63] : '=';
+    enc += i + 2 < bytes.size() ? digits[v & 63] : '=';
+  }
+  return enc;
+}
+
+/// True when `path` ends in ".svg": overlays are then written as SVG, else as PNG.
+inline bool is_svg_path(const std::string& path) {
+  return path.size() > 4 && path.compare(path.size() - 4, 4, ".svg") == 0;
+}
 
 }  // namespace doorgeom::tool

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 namespace doorgeom::tool {
@@ -61,6 +63,61 @@ inline std::size_t parse_max_pixels(const std::string& v) {
   if (!ok || n == 0) throw usage_error{"--max-pixels must be a positive integer, not '" + v + "'"};
   return n;
 }
+
+/// The presets every detect and eval command offers, spelled the same everywhere.
+inline const char* preset_help() {
+  return "parameter preset: improved (doorgeom's recommended defaults) or paper (the paper's "
+         "method exactly)";
+}
+
+/// Throws usage_error unless `preset` is "paper" or "improved".
+inline void check_preset(const std::string& preset) {
+  if (preset != "paper" && preset != "improved")
+    throw usage_error{"--preset must be paper or improved, not '" + preset + "'"};
+}
+
+/// Adds the --max-pixels option (a positive integer; checked by parse_max_pixels).
+inline void add_max_pixels(CLI::App& app, std::string& value) {
+  app.add_option("--max-pixels", value,
+                 "refuse images with more pixels than this (checked before anything is decoded)");
+}
+
+/// A progress line on stderr for commands that run over many frames: shown when stderr is a
+/// terminal (rewritten in place) or when asked for (`--progress`; then one line per tenth of the
+/// run when stderr is not a terminal). Nothing is printed otherwise.
+class progress_line {
+ public:
+  progress_line(std::string command, bool asked)
+      : command_(std::move(command)), tty_(::isatty(STDERR_FILENO) == 1), on_(asked || tty_) {}
+  progress_line(const progress_line&) = delete;
+  progress_line& operator=(const progress_line&) = delete;
+  ~progress_line() { done(); }
+
+  /// `done` of `total` items finished.
+  void update(std::size_t done, std::size_t total) {
+    if (!on_ || total == 0) return;
+    const std::size_t tenth = done * 10 / total;
+    if (tty_) {
+      std::fprintf(stderr, "\rdoorgeom %s: %zu / %zu frames", command_.c_str(), done, total);
+    } else if (tenth != last_tenth_ || done == total) {
+      std::fprintf(stderr, "doorgeom %s: %zu / %zu frames\n", command_.c_str(), done, total);
+      last_tenth_ = tenth;
+    }
+    std::fflush(stderr);
+    shown_ = true;
+  }
+
+  /// Ends the line (called before the command prints its results).
+  void done() {
+    if (on_ && tty_ && shown_) std::fputs("\r\033[K", stderr);
+    shown_ = false;
+  }
+
+ private:
+  std::string command_;
+  bool tty_ = false, on_ = false, shown_ = false;
+  std::size_t last_tenth_ = 0;
+};
 
 /// Settings every command's CLI11 app shares: help shows each option's default.
 ///   CLI::App app{"Detect open doors and doorways", "doorgeom detect rgbd"};

@@ -21,6 +21,7 @@
 #include <sys/stat.h>
 
 #include <doorgeom/detect/line_door_detector.hpp>
+#include <doorgeom/synth/registry.hpp>
 #include <doorgeom/synth/score_doors.hpp>
 
 #include "cli.hpp"
@@ -200,61 +201,52 @@ json row_json(const std::string& name, const row& r) {
 }
 
 int run_eval_lines(const std::vector<std::string>& args) {
-  static const char* usage =
-      "usage: doorgeom eval lines DATASET_DIR [--preset paper|improved] [--params FILE.json] "
-      "[--iou T] [--segments lsd|truth] [--json OUT] [--by-kind] [--max-pixels N]";
-  std::string dir, params_path, preset, json_path, segments_from = "lsd";
+  CLI::App app{
+      "Score the line-segment door detector on a doorgeom-synth dataset: precision, "
+      "recall, F1 and false positives on distractors, per image size and in total",
+      "doorgeom eval lines"};
+  init_app(app);
+  std::string dir, params_path, preset = "improved", json_path, segments_from = "lsd",
+                                max_pixels_text = std::to_string(default_max_pixels);
   double iou_threshold = 0.5;
-  bool by_kind = false;
-  std::size_t max_pixels = default_max_pixels;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= args.size()) throw usage_error{std::string(flag) + " needs a value"};
-      return args[++i];
-    };
-    if (a == "--params")
-      params_path = value("--params");
-    else if (a == "--preset")
-      preset = value("--preset");
-    else if (a == "--json")
-      json_path = value("--json");
-    else if (a == "--by-kind")
-      by_kind = true;
-    else if (a == "--max-pixels")
-      max_pixels = parse_max_pixels(value("--max-pixels"));
-    else if (a == "--segments") {
-      segments_from = value("--segments");
-      if (segments_from != "lsd" && segments_from != "truth")
-        throw usage_error{"--segments must be lsd or truth"};
-    } else if (a == "--iou") {
-      const std::string v = value("--iou");
-      char* end = nullptr;
-      iou_threshold = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !(iou_threshold > 0 && iou_threshold <= 1))
-        throw usage_error{"--iou must be a number in (0, 1]"};
-    } else if (!a.empty() && a[0] == '-')
-      throw usage_error{"unknown option " + a};
-    else if (dir.empty())
-      dir = a;
-    else
-      throw usage_error{"more than one dataset directory given"};
+  bool by_kind = false, dump_params = false, progress = false;
+  app.add_option("DATASET_DIR", dir,
+                 "directory written by doorgeom-synth (dataset.json; per frame K_gray.png or "
+                 "K_rgb.png and K_truth.json)");
+  app.add_option("--preset", preset, preset_help());
+  app.add_option("--params", params_path,
+                 "parameter file (JSON, schema doorgeom.line_door_params.v1; docs/cli.md)");
+  app.add_flag("--dump-params", dump_params,
+               "print the effective parameters as a --params file and exit (no DATASET_DIR "
+               "needed)");
+  app.add_option("--iou", iou_threshold,
+                 "a detection matches a door at polygon IoU >= this, in (0, 1]");
+  app.add_option("--segments", segments_from,
+                 "lsd: the detector's own segments; truth: the frame's ground-truth segments "
+                 "(scores the door search alone)");
+  app.add_option("--json", json_path,
+                 "write the rows and, per frame, every detection with its label (tp, fp, "
+                 "distractor, ignored) here");
+  app.add_flag("--by-kind", by_kind,
+               "also print in-scope doors, true positives and recall per door kind (framed or "
+               "frameless, glazed or not)");
+  app.add_flag("--progress", progress,
+               "a progress line on stderr (default: only when stderr is a terminal)");
+  add_max_pixels(app, max_pixels_text);
+  if (!parse_args(app, args)) return 0;
+  const line_door_options opt =
+      line_door_options_from(preset, app.count("--preset") > 0, params_path);
+  if (dump_params) {
+    write_stdout(dump_json(line_door_options_json(opt), 2));
+    return 0;
   }
-  if (dir.empty()) throw usage_error{usage};
-  line_door_options opt;
-  if (!params_path.empty()) opt = load_line_door_options(params_path);
-  if (!preset.empty()) {
-    if (!params_path.empty())
-      throw usage_error{"give either --preset or --params (its \"preset\" key)"};
-    if (preset == "paper") {
-      opt.doors = line_door_params::paper();
-      opt.frontend = line_door_frontend_params::paper();
-    } else if (preset == "improved") {
-      opt.doors = line_door_params{};
-    } else
-      throw usage_error{"--preset must be paper or improved"};
-    opt.preset = preset == "paper" ? "paper" : "improved";
-  }
+  if (dir.empty()) throw usage_error{"DATASET_DIR is required (see doorgeom eval lines --help)"};
+  if (segments_from != "lsd" && segments_from != "truth")
+    throw usage_error{"--segments must be lsd or truth"};
+  if (!(iou_threshold > 0 && iou_threshold <= 1))
+    throw usage_error{"--iou must be a number in (0, 1]"};
+  const std::size_t max_pixels = parse_max_pixels(max_pixels_text);
+  progress_line bar("eval lines", progress);
 
   const std::string index_path = dir + "/dataset.json";
   struct stat st {};
@@ -266,6 +258,32 @@ int run_eval_lines(const std::vector<std::string>& args) {
     throw usage_error{index_path + ": not a doorgeom-synth-dataset/1 file"};
   const json& frames = index["frames"];
   const std::string dataset_preset = read_string(index, "preset", "?");
+  // A set of a generator preset without closed doors in view (rgbd, 3-D, hallway, ...) would
+  // score 0 / 0: refuse it. Hand-made sets (a preset name the generator does not know) are read.
+  for (const auto& e : synth::presets::registry())
+    if (dataset_preset == e.name && dataset_preset != "corridor_lines" &&
+        (e.variant_of == nullptr || std::string(e.variant_of) != "corridor_lines"))
+      throw usage_error{dir + ": a doorgeom-synth set of preset '" + dataset_preset +
+                        "'; eval lines scores corridor_lines sets and their variants"};
+  if (const auto c = index.find("count");
+      c != index.end() && c->is_number_unsigned() && c->get<std::uint64_t>() != frames.size())
+    throw usage_error{index_path + ": count " + c->dump() + " but " +
+                      std::to_string(frames.size()) + " frames listed"};
+
+  // Every frame's files first: a missing one stops the run before any work, naming the file.
+  auto is_file = [](const std::string& path) {
+    struct stat fs {};
+    return ::stat(path.c_str(), &fs) == 0 && S_ISREG(fs.st_mode);
+  };
+  for (const auto& f : frames) {
+    if (!f.is_string()) throw usage_error{index_path + ": frames must be strings"};
+    const std::string base = dir + "/" + f.get<std::string>();
+    if (!is_file(base + "_gray.png") && !is_file(base + "_rgb.png"))
+      throw usage_error{base + "_rgb.png: no such file (and no _gray.png; listed in " + index_path +
+                        ")"};
+    if (!is_file(base + "_truth.json"))
+      throw usage_error{base + "_truth.json: no such file (listed in " + index_path + ")"};
+  }
 
   synth::door_scoring scoring;
   scoring.iou_threshold = iou_threshold;
@@ -281,7 +299,9 @@ int run_eval_lines(const std::vector<std::string>& args) {
   auto kind_of = [](const synth::door_truth& d) {
     return (d.has_frame ? 0 : 2) + (d.glass ? 1 : 0);
   };
+  std::size_t frames_done = 0;
   for (const auto& f : frames) {
+    bar.update(frames_done++, frames.size());
     if (!f.is_string()) throw usage_error{index_path + ": frames must be strings"};
     const std::string frame_name = f.get<std::string>();
     const std::string base = dir + "/" + frame_name;
@@ -337,6 +357,8 @@ int run_eval_lines(const std::vector<std::string>& args) {
     }
   }
 
+  bar.update(frames.size(), frames.size());
+  bar.done();
   std::printf(
       "doorgeom eval lines: %s (%s, %zu frames), preset %s, IoU >= %.2f, segments from %s\n",
       dir.c_str(), dataset_preset.c_str(), total.frames,
@@ -356,6 +378,7 @@ int run_eval_lines(const std::vector<std::string>& args) {
 
   if (!json_path.empty()) {
     json j;
+    j["schema"] = "doorgeom.eval_lines.v1";
     j["dataset"] = dir;
     j["dataset_preset"] = dataset_preset;
     j["preset"] = opt.preset == "paper" ? "paper" : "improved";
@@ -371,8 +394,8 @@ int run_eval_lines(const std::vector<std::string>& args) {
 
 const register_command reg_eval_lines{
     {"eval lines",
-     "DATASET_DIR [--preset paper|improved] [--params FILE.json] [--iou T] [--segments lsd|truth] "
-     "[--json OUT] [--by-kind] [--max-pixels N]",
+     "DATASET_DIR [--preset improved|paper] [--params FILE] [--dump-params] [--iou T] "
+     "[--segments lsd|truth] [--json OUT] [--by-kind] [--progress] [--max-pixels N]",
      "score the line-segment door detector on a doorgeom-synth dataset (precision, recall, F1, "
      "false positives on distractors)",
      run_eval_lines}};

@@ -162,6 +162,7 @@ hallway_sweep make_sweep(const std::vector<loaded_frame>& frames) {
 
 njson result_json(const hallway_doorway_result& r) {
   njson j;
+  j["schema"] = "doorgeom.hallway_doorways.v1";
   j["offsets_px"] = r.offsets_px;
   j["offsets_y_px"] = r.offsets_y_px;
   njson scores = njson::array();
@@ -432,7 +433,8 @@ int run_eval(const std::vector<std::string>& args) {
                 t.fp, prec, rec, t.sweeps_with_detection);
   }
   if (!json_path.empty()) {
-    njson j{{"preset", preset},
+    njson j{{"schema", "doorgeom.eval_hallway.v1"},
+            {"preset", preset},
             {"dataset", set},
             {"mean_offset_error_px", mean / n},
             {"share_within_2px", within / n},

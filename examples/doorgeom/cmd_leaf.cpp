@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `doorgeom detect leaf CLOUD.pcd [--json OUT] [--paper|--improved] [--all]`: closed door leaves
-// in a PCD point cloud (door-leaf-detection-3d-sensor), printed as JSON.
-// `doorgeom eval leaf DATASET_DIR [--paper|--improved]`: detection rates in the layout of the
-// paper's Table II over a directory of PCD files.
+// `doorgeom detect leaf CLOUD.pcd [--json OUT] [--preset P] [--params FILE] [--up X,Y,Z] [--all]`:
+// closed door leaves in a PCD point cloud (door-leaf-detection-3d-sensor), printed as JSON.
+// `doorgeom eval leaf DATASET_DIR [--preset P] [--params FILE] [--up X,Y,Z]`: detection rates in
+// the layout of the paper's Table II over a directory of PCD files. docs/cli.md describes both.
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -20,6 +20,7 @@
 #include <doorgeom/io/pcd_read.hpp>
 
 #include "cli.hpp"
+#include "door_leaf_options.hpp"
 #include "json.hpp"
 #include "output_file.hpp"
 
@@ -67,43 +68,94 @@ json door_json(const doorgeom::door_leaf& d) {
   return o;
 }
 
-doorgeom::door_leaf_params preset(const std::vector<std::string>& args) {
-  bool paper = false;
-  for (const auto& a : args) paper = paper || a == "--paper";
-  return paper ? doorgeom::door_leaf_params::paper() : doorgeom::door_leaf_params{};
+/// The detector on one cloud: the one call into the library's pipeline.
+const doorgeom::door_leaf_result& detect(const doorgeom::point_cloud& cloud,
+                                         const doorgeom::door_leaf_params& params,
+                                         doorgeom::door_leaf_workspace& ws) {
+  return doorgeom::detect_door_leaves(cloud.view(), params, ws);
 }
 
+/// The value of --up: three finite numbers X,Y,Z, not all zero (normalized by the detector).
+Eigen::Vector3f parse_up(const std::string& text) {
+  const std::string rule =
+      "--up must be three numbers X,Y,Z, not all zero (e.g. 0,0,1), not '" + text + "'";
+  Eigen::Vector3f up;
+  std::stringstream ss(text);
+  std::string cell;
+  int k = 0;
+  while (std::getline(ss, cell, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(cell.c_str(), &end);
+    if (k >= 3 || cell.empty() || *end != '\0' || !std::isfinite(v)) throw usage_error{rule};
+    up[k++] = static_cast<float>(v);
+  }
+  if (k != 3 || (!text.empty() && text.back() == ',') || up.norm() == 0.0f) throw usage_error{rule};
+  return up;
+}
+
+/// The options every leaf command shares: --preset, --params, --dump-params, --up.
+struct leaf_cli {
+  std::string preset = "improved", params_path, up;
+  bool dump_params = false;
+
+  void add(CLI::App& app) {
+    app.add_option("--preset", preset, doorgeom::tool::preset_help());
+    app.add_option("--params", params_path,
+                   "parameter file (JSON, schema doorgeom.door_leaf_params.v1; docs/cli.md): its "
+                   "preset, then each key overrides one field");
+    app.add_flag("--dump-params", dump_params,
+                 "print the effective parameters as a --params file and exit (no input needed)");
+    app.add_option("--up", up,
+                   "world up in the cloud's frame as X,Y,Z (default 0,-1,0: a camera's optical "
+                   "frame, y down; 0,0,1 for a z-up body frame, ROS REP 103)");
+  }
+
+  /// The effective options (--up applied last); prints them and returns false for --dump-params.
+  bool options(const CLI::App& app, doorgeom::tool::door_leaf_options& o) const {
+    o = doorgeom::tool::door_leaf_options_from(preset, app.count("--preset") > 0, params_path);
+    if (!up.empty()) o.params.up = parse_up(up);
+    if (!dump_params) return true;
+    doorgeom::tool::write_stdout(
+        doorgeom::tool::dump_json(doorgeom::tool::door_leaf_options_json(o), 2));
+    return false;
+  }
+};
+
 int run_detect(const std::vector<std::string>& args) {
+  CLI::App app{
+      "Closed door leaves in a PCD point cloud (door-leaf-detection-3d-sensor): plane, "
+      "frame lines, handle, Table I rating; JSON on stdout or into --json",
+      "doorgeom detect leaf"};
+  doorgeom::tool::init_app(app);
   std::string in, json_out;
   bool all = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--json") {
-      if (i + 1 >= args.size()) throw usage_error{"--json needs a file name"};
-      json_out = args[++i];
-    } else if (args[i] == "--all") {
-      all = true;
-    } else if (args[i] == "--paper" || args[i] == "--improved") {
-    } else if (in.empty()) {
-      in = args[i];
-    } else {
-      throw usage_error{"unexpected argument '" + args[i] + "'"};
-    }
-  }
-  if (in.empty()) throw usage_error{"detect leaf needs a PCD file"};
+  leaf_cli common;
+  app.add_option("CLOUD", in, "PCD file (ASCII or binary; organized or not; metres)");
+  app.add_option("--json", json_out, "write the result here instead of stdout");
+  app.add_flag("--all", all,
+               "list every rated candidate, also those below the confidence threshold");
+  common.add(app);
+  if (!doorgeom::tool::parse_args(app, args)) return 0;
+  doorgeom::tool::door_leaf_options opt;
+  if (!common.options(app, opt)) return 0;
+  if (in.empty()) throw usage_error{"CLOUD is required (see doorgeom detect leaf --help)"};
+  const auto& params = opt.params;
   const doorgeom::point_cloud cloud = doorgeom::read_pcd(in);
-  const auto params = preset(args);
   doorgeom::door_leaf_workspace ws;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto& res = doorgeom::detect_door_leaves(cloud.view(), params, ws);
+  const auto& res = detect(cloud, params, ws);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   json o;
+  o["schema"] = "doorgeom.door_leaves.v1";
   o["file"] = in;  // escaped by the writer: any path is valid JSON
   o["points"] = cloud.points.size();
   o["width"] = cloud.view().width();
   o["height"] = cloud.view().height();
   o["downsampled"] = res.downsampled_points;
   o["regions"] = res.regions;
+  o["preset"] = opt.preset;
+  o["up"] = vec(params.up.normalized());
   o["milliseconds"] = num(ms);
   o["threshold"] = num(params.confidence_threshold);
   o["doors"] = json::array();
@@ -171,10 +223,24 @@ row parse_index_row(const std::string& line, const std::string& where) {
 // directory); else a doorgeom-synth directory of the door_leaf_3d preset (labels from the frame
 // index); else every *.pcd counts as a door with unknown distance and angle.
 int run_eval(const std::vector<std::string>& args) {
+  CLI::App app{
+      "Door-leaf detection rates by distance and angle (the layout of the paper's Table "
+      "II) and false positives on negative scenes, over a directory of PCD files",
+      "doorgeom eval leaf"};
+  doorgeom::tool::init_app(app);
   std::string dir;
-  for (const auto& a : args)
-    if (a != "--paper" && a != "--improved") dir = a;
-  if (dir.empty()) throw usage_error{"eval leaf needs a dataset directory"};
+  bool progress = false;
+  leaf_cli common;
+  app.add_option("DATASET_DIR", dir,
+                 "index.csv (file,label,distance,angle per row), or a doorgeom-synth "
+                 "door_leaf_3d set, or a directory of *.pcd files (each counted as a door)");
+  common.add(app);
+  app.add_flag("--progress", progress,
+               "a progress line on stderr (default: only when stderr is a terminal)");
+  if (!doorgeom::tool::parse_args(app, args)) return 0;
+  doorgeom::tool::door_leaf_options opt;
+  if (!common.options(app, opt)) return 0;
+  if (dir.empty()) throw usage_error{"DATASET_DIR is required (see doorgeom eval leaf --help)"};
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir)) throw usage_error{"'" + dir + "' is not a directory"};
   std::vector<row> rows;
@@ -191,16 +257,22 @@ int run_eval(const std::vector<std::string>& args) {
       rows.push_back(parse_index_row(line, index_path + ":" + std::to_string(line_no)));
     }
     if (idx.bad()) throw usage_error{index_path + ": read error"};
+    if (rows.empty()) throw usage_error{index_path + ": no rows"};
   } else {
-    // A doorgeom-synth directory of the door_leaf_3d preset: NNNNNN_cloud.pcd, where the frame
-    // index NNNNNN encodes the case (index % 105: 0-83 doors, type = c / 7, position = c % 7;
-    // 84-104 negatives). Other directories: every *.pcd counts as a door.
-    bool leaf3d = false;
-    {
-      std::ifstream js(fs::path(dir) / "dataset.json");
-      std::stringstream buf;
-      buf << js.rdbuf();
-      leaf3d = buf.str().find("\"door_leaf_3d\"") != std::string::npos;
+    // A doorgeom-synth directory must be of the door_leaf_3d preset: NNNNNN_cloud.pcd, where
+    // the frame index NNNNNN encodes the case (index % 105: 0-83 doors, type = c / 7, position
+    // = c % 7; 84-104 negatives). Other directories: every *.pcd counts as a door.
+    const fs::path synth_index = fs::path(dir) / "dataset.json";
+    const bool leaf3d = fs::exists(synth_index);
+    if (leaf3d) {
+      const auto doc = doorgeom::tool::read_json_file(synth_index.string());
+      const std::string name =
+          doc.is_object() && doc.contains("preset") && doc["preset"].is_string()
+              ? doc["preset"].get<std::string>()
+              : "";
+      if (name != "door_leaf_3d")
+        throw usage_error{dir + ": a doorgeom-synth set of preset '" + name +
+                          "'; eval leaf scores door_leaf_3d sets (or an index.csv)"};
     }
     static const double distances[7] = {0.9, 0.9, 0.9, 1.4, 1.4, 1.4, 2.2};
     static const double angles[7] = {-20, 0, 20, -20, 0, 20, 0};
@@ -216,15 +288,24 @@ int run_eval(const std::vector<std::string>& args) {
         rows.push_back({name, 1, NAN, NAN});
       }
     }
+    if (rows.empty())
+      throw usage_error{dir + ": no .pcd files (a doorgeom-synth set written with --pcd none?)"};
     std::sort(rows.begin(), rows.end(), [](const row& a, const row& b) { return a.file < b.file; });
   }
-  const auto params = preset(args);
+  for (const auto& r : rows)  // every file first: a missing one stops before any work
+    if (!fs::is_regular_file(fs::path(dir) / r.file))
+      throw usage_error{(fs::path(dir) / r.file).string() + ": no such file (listed in " +
+                        (idx ? index_path : dir) + ")"};
+  const auto& params = opt.params;
   doorgeom::door_leaf_workspace ws;
+  doorgeom::tool::progress_line bar("eval leaf", progress);
   std::map<std::pair<long, long>, std::pair<int, int>> cell;  // (angle, distance cm) -> hit, total
-  int neg = 0, fp = 0, hits = 0, pos = 0;
-  for (const auto& r : rows) {
+  int neg = 0, fp = 0, hits = 0, pos = 0, unknown = 0, unknown_hits = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    bar.update(i, rows.size());
+    const auto& r = rows[i];
     const auto cloud = doorgeom::read_pcd((fs::path(dir) / r.file).string());
-    const bool det = !doorgeom::detect_door_leaves(cloud.view(), params, ws).doors.empty();
+    const bool det = !detect(cloud, params, ws).doors.empty();
     if (r.label == 0) {
       ++neg;
       fp += det;
@@ -232,10 +313,17 @@ int run_eval(const std::vector<std::string>& args) {
     }
     ++pos;
     hits += det;
+    if (!std::isfinite(r.distance) || !std::isfinite(r.angle)) {  // no pose: counted apart
+      ++unknown;
+      unknown_hits += det;
+      continue;
+    }
     auto& c = cell[{std::lround(r.angle), std::lround(r.distance * 100)}];
     c.first += det;
     ++c.second;
   }
+  bar.update(rows.size(), rows.size());
+  bar.done();
   std::vector<long> angles, dists;
   for (const auto& kv : cell) {
     angles.push_back(kv.first.first);
@@ -276,16 +364,23 @@ int run_eval(const std::vector<std::string>& args) {
     std::printf("\t%.3f", t ? double(h) / t : 0.0);
   }
   std::printf("\t%.3f\n", pos ? double(hits) / pos : 0.0);
-  std::printf("negatives: %d, false positives: %d (threshold %.2f)\n", neg, fp,
-              params.confidence_threshold);
+  if (unknown > 0)
+    std::printf("doors without distance and angle: %d, detected %d (%.3f)\n", unknown, unknown_hits,
+                double(unknown_hits) / unknown);
+  std::printf("negatives: %d, false positives: %d (threshold %.2f, preset %s)\n", neg, fp,
+              params.confidence_threshold, opt.preset.c_str());
   return 0;
 }
 
 const doorgeom::tool::register_command reg_detect{
-    {"detect leaf", "CLOUD.pcd [--json OUT] [--paper|--improved] [--all]",
+    {"detect leaf",
+     "CLOUD.pcd [--json OUT] [--preset improved|paper] [--params FILE] [--dump-params] "
+     "[--up X,Y,Z] [--all]",
      "closed door leaves in a PCD cloud (3-D sensor paper), as JSON", run_detect}};
 const doorgeom::tool::register_command reg_eval{
-    {"eval leaf", "DATASET_DIR [--paper|--improved]",
+    {"eval leaf",
+     "DATASET_DIR [--preset improved|paper] [--params FILE] [--dump-params] [--up X,Y,Z] "
+     "[--progress]",
      "door-leaf detection rates by distance and angle (the paper's Table II)", run_eval}};
 
 }  // namespace

@@ -78,25 +78,13 @@ void draw_overlay(output_file& out, const loaded_image& img, const line_door_res
     for (const auto* sk : {&d.skirting_left, &d.skirting_right})
       if (*sk) c.line((*sk)->a.x(), (*sk)->a.y(), (*sk)->b.x(), (*sk)->b.y(), {255, 0, 255}, 3);
   }
-  const bool svg = path.size() > 4 && path.substr(path.size() - 4) == ".svg";
-  if (!svg) {
+  if (!is_svg_path(path)) {
     if (!write_png_rgb8(out.temp_path(), c.width, c.height, c.pixels.data()))
       throw io_error{"cannot write overlay " + path + ": " + std::strerror(errno)};
     return;
   }
   // SVG: the photo embedded as PNG, vector outlines on top.
-  const auto png = encode_png_rgb8(img.width, img.height, c.pixels.data());
-  static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string enc;
-  for (std::size_t i = 0; i < png.size(); i += 3) {
-    const unsigned v = (unsigned(png[i]) << 16) |
-                       (i + 1 < png.size() ? unsigned(png[i + 1]) << 8 : 0u) |
-                       (i + 2 < png.size() ? unsigned(png[i + 2]) : 0u);
-    enc += b64[(v >> 18) & 63];
-    enc += b64[(v >> 12) & 63];
-    enc += i + 1 < png.size() ? b64[(v >> 6) & 63] : '=';
-    enc += i + 2 < png.size() ? b64[v & 63] : '=';
-  }
+  const std::string enc = base64(encode_png_rgb8(img.width, img.height, c.pixels.data()));
   std::ostringstream f;
   f << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
        "width=\""
@@ -112,35 +100,35 @@ void draw_overlay(output_file& out, const loaded_image& img, const line_door_res
 }
 
 int run_detect_lines(const std::vector<std::string>& args) {
-  std::string image_path, json_path, overlay_path, params_path;
-  std::size_t max_pixels = default_max_pixels;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= args.size()) throw usage_error{std::string(flag) + " needs a value"};
-      return args[++i];
-    };
-    if (a == "--json")
-      json_path = value("--json");
-    else if (a == "--overlay")
-      overlay_path = value("--overlay");
-    else if (a == "--params")
-      params_path = value("--params");
-    else if (a == "--max-pixels")
-      max_pixels = parse_max_pixels(value("--max-pixels"));
-    else if (!a.empty() && a[0] == '-')
-      throw usage_error{"unknown option " + a};
-    else if (image_path.empty())
-      image_path = a;
-    else
-      throw usage_error{"more than one image given"};
+  CLI::App app{
+      "Doors in one camera image by the line-segment door model (lsd-door-detection: "
+      "LSD, vertical pairs, head line, skirting); JSON on stdout or into --json",
+      "doorgeom detect lines"};
+  init_app(app);
+  std::string image_path, json_path, overlay_path, params_path,
+      preset = "improved", max_pixels_text = std::to_string(default_max_pixels);
+  bool dump_params = false;
+  app.add_option("IMAGE", image_path, "PNG, JPEG or PGM image (colour is converted to gray)");
+  app.add_option("--json", json_path, "write the result here instead of stdout");
+  app.add_option("--overlay", overlay_path,
+                 "draw segments (blue), rejected candidates (orange), doors (green), head lines "
+                 "(red) and skirting (magenta): SVG when the name ends in .svg, else PNG");
+  app.add_option("--preset", preset, preset_help());
+  app.add_option("--params", params_path,
+                 "parameter file (JSON, schema doorgeom.line_door_params.v1; docs/cli.md): its "
+                 "preset, then each key overrides one field");
+  app.add_flag("--dump-params", dump_params,
+               "print the effective parameters as a --params file and exit (no IMAGE needed)");
+  add_max_pixels(app, max_pixels_text);
+  if (!parse_args(app, args)) return 0;
+  const line_door_options opt =
+      line_door_options_from(preset, app.count("--preset") > 0, params_path);
+  if (dump_params) {
+    write_stdout(dump_json(line_door_options_json(opt), 2));
+    return 0;
   }
-  if (image_path.empty())
-    throw usage_error{
-        "usage: doorgeom detect lines IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params "
-        "FILE.json] [--max-pixels N]"};
-  line_door_options opt;
-  if (!params_path.empty()) opt = load_line_door_options(params_path);
+  if (image_path.empty()) throw usage_error{"IMAGE is required (see doorgeom detect lines --help)"};
+  const std::size_t max_pixels = parse_max_pixels(max_pixels_text);
 
   const auto t_start = clock_type::now();
   loaded_image img;
@@ -175,6 +163,7 @@ int run_detect_lines(const std::vector<std::string>& args) {
   const double t_doors = ms_since(t0);
 
   json j;
+  j["schema"] = "doorgeom.line_doors.v1";
   j["width"] = gray.width();
   j["height"] = gray.height();
   j["preset"] = opt.preset;
@@ -219,7 +208,8 @@ int run_detect_lines(const std::vector<std::string>& args) {
 
 const register_command reg_detect_lines{
     {"detect lines",
-     "IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params FILE.json] [--max-pixels N]",
+     "IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--preset improved|paper] [--params FILE] "
+     "[--dump-params] [--max-pixels N]",
      "doors in one camera image by the line-segment door model (LSD + head line + skirting)",
      run_detect_lines}};
 

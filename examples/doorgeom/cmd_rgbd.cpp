@@ -124,6 +124,7 @@ int run_detect(const std::vector<std::string>& args) {
   const rgbd_door_result r = detect_rgbd_doors<float>(
       interleaved_view<const std::uint8_t>(rgb.data(), w, h, 3), depth.view(), p);
   njson doc;
+  doc["schema"] = "doorgeom.rgbd_doors.v1";
   doc["width"] = w;
   doc["height"] = h;
   doc["preset"] = preset;
@@ -365,8 +366,13 @@ int run_eval(const std::vector<std::string>& args) {
   print_row("all", total);
   std::printf("detector time %.1f ms per frame\n", k ? ms / double(k) : 0.0);
   if (!json_path.empty()) {
-    njson doc = {{"dataset", dir},       {"preset", preset},      {"depth", depth_mode},
-                 {"iou", iou_threshold}, {"total", total.json()}, {"frames", frames}};
+    njson doc = {{"schema", "doorgeom.eval_rgbd.v1"},
+                 {"dataset", dir},
+                 {"preset", preset},
+                 {"depth", depth_mode},
+                 {"iou", iou_threshold},
+                 {"total", total.json()},
+                 {"frames", frames}};
     for (const auto& [name, t] : by_size) doc["by_size"][name] = t.json();
     write_file_atomically(json_path, doc.dump(2) + "\n");
   }

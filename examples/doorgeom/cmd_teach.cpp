@@ -92,6 +92,7 @@ json pose_json(const Eigen::Isometry3d& T) {
 
 json model_json(const teach_result& t) {
   json j;
+  j["schema"] = "doorgeom.part_model.v1";
   j["found"] = t.found;
   if (!t.found) return j;
   j["type"] = to_string(t.model.type);
@@ -107,6 +108,9 @@ json model_json(const teach_result& t) {
 }
 
 part_model parse_model(const json& j, const std::string& where) {
+  if (j.is_object() && j.contains("schema") && j["schema"] != "doorgeom.part_model.v1")
+    throw usage_error{where + ": schema " + j["schema"].dump() +
+                      ", expected doorgeom.part_model.v1 (a model from doorgeom teach)"};
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
     throw usage_error{where + ": \"type\" must be \"door\" or \"drawer\""};
   part_model m;
@@ -257,6 +261,7 @@ int run_state(const std::vector<std::string>& args) {
   }
   const state_result r = estimate_state(m, f, cam, params);
   json j;
+  j["schema"] = "doorgeom.part_state.v1";
   j["found"] = r.found;
   j["state"] = r.found ? json(r.state) : json(nullptr);
   j["cost"] = r.cost;
@@ -292,6 +297,7 @@ int run_fit(const std::vector<std::string>& args) {
   const fit_articulation_result r = fit_articulation(q);
   if (!r.found) throw usage_error{track + ": needs at least 3 points"};
   json j;
+  j["schema"] = "doorgeom.articulation_fit.v1";
   j["model"] = to_string(r.best.kind);
   if (r.best.kind == joint_kind::rigid)
     j["axis"] = nullptr;
@@ -625,6 +631,7 @@ int run_eval_teach(const std::vector<std::string>& args) {
       sum["states_within_tolerance"].get<double>(), sum["teach_ms_per_sequence"].get<double>(),
       sum["state_ms_per_frame"].get<double>());
   json doc;
+  doc["schema"] = "doorgeom.eval_teach.v1";
   doc["summary"] = sum;
   doc["sequences"] = rows;
   write_json(out, doc);

@@ -17,12 +17,26 @@ std::vector<command>& commands() {
 }  // namespace doorgeom::tool
 
 namespace {
-void print_help() {
+/// Lists the commands whose name starts with `group` ("" = all of them) on stdout.
+void print_help(const std::string& group = "") {
   auto cmds = doorgeom::tool::commands();
   std::sort(cmds.begin(), cmds.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
-  std::printf("doorgeom %s: door-detection geometry\n\nusage:\n", DOORGEOM_VERSION_STRING);
+  if (group.empty())
+    std::printf("doorgeom %s: door-detection geometry\n\nusage:\n", DOORGEOM_VERSION_STRING);
+  else
+    std::printf("doorgeom %s: one of\n", group.c_str());
   for (const auto& c : cmds)
-    std::printf("  doorgeom %s %s\n      %s\n", c.name.c_str(), c.usage.c_str(), c.summary.c_str());
+    if (group.empty() || c.name.rfind(group + " ", 0) == 0)
+      std::printf("  doorgeom %s %s\n      %s\n", c.name.c_str(), c.usage.c_str(),
+                  c.summary.c_str());
+  std::printf("\n'doorgeom COMMAND --help' describes a command and all its options.\n");
+}
+
+/// True when `word` is the first of a two-word command ("detect", "eval", "fit").
+bool is_group(const std::string& word) {
+  for (const auto& c : doorgeom::tool::commands())
+    if (c.name.rfind(word + " ", 0) == 0) return true;
+  return false;
 }
 }  // namespace
 
@@ -51,6 +65,16 @@ int main(int argc, char** argv) {
       found = &c;
       words = 1;
     }
+  }
+  if (!found && is_group(args[0])) {
+    // `doorgeom detect` (or `doorgeom detect --help`) lists the detect commands.
+    if (args.size() == 1 || args[1] == "--help" || args[1] == "-h") {
+      print_help(args[0]);
+      return 0;
+    }
+    std::fprintf(stderr, "doorgeom: unknown command '%s %s' (see doorgeom %s --help)\n",
+                 args[0].c_str(), args[1].c_str(), args[0].c_str());
+    return 2;
   }
   if (!found) {
     std::fprintf(stderr, "doorgeom: unknown command '%s' (see doorgeom --help)\n", args[0].c_str());

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // doorgeom-synth: write a synthetic door dataset with exact ground truth.
 //
-// usage: doorgeom-synth --preset NAME --count N --seed S --out DIR
-//                       [--start K] [--pcd binary|ascii|none] [--overlay] [--noise-free]
+// usage: doorgeom-synth --preset NAME --out DIR [--count N] [--seed S] [--start K]
+//                       [--pcd binary|ascii|none] [--overlay] [--noise-free]
 //        doorgeom-synth --contact-sheet FILE.png [--seed S]
 //        doorgeom-synth --list
+// (`doorgeom-synth --help` lists every option with its default; docs/cli.md.)
 //
 // Per frame K (6 digits) it writes into DIR: K_rgb.png, K_gray.png, K_depth.png (16-bit, mm,
 // 0 = missing), K_depth.pfm (float metres, NaN = missing), K_cloud.pcd (organized, depth camera
@@ -23,6 +24,8 @@
 #include <vector>
 
 #include <sys/stat.h>
+
+#include <CLI/CLI.hpp>
 
 #include <doorgeom/io/pcd_write.hpp>
 #include <doorgeom/synth.hpp>
@@ -210,14 +213,6 @@ int contact_sheet(const std::string& path, std::uint64_t seed) {
   return 0;
 }
 
-void usage() {
-  std::fprintf(stderr,
-               "usage: doorgeom-synth --preset NAME --count N --seed S --out DIR [--start K]\n"
-               "                      [--pcd binary|ascii|none] [--overlay] [--noise-free]\n"
-               "       doorgeom-synth --contact-sheet FILE.png [--seed S]\n"
-               "       doorgeom-synth --list\n");
-}
-
 /// mkdir -p
 bool make_dirs(const std::string& path) {
   for (std::size_t i = 1; i <= path.size(); ++i) {
@@ -229,64 +224,48 @@ bool make_dirs(const std::string& path) {
   return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-bool parse_u64(const char* s, std::uint64_t& v) {
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long x = std::strtoull(s, &end, 10);
-  if (errno != 0 || end == s || *end != '\0' || s[0] == '-') return false;
-  v = x;
-  return true;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{
+      "Write a synthetic door dataset with exact ground truth (docs/synth.md): per frame "
+      "K_rgb.png, K_gray.png, K_depth.png, K_depth.pfm, K_cloud.pcd, K_label.png, "
+      "K_instance.png, K_truth.json, and DIR/dataset.json",
+      "doorgeom-synth"};
+  app.option_defaults()->always_capture_default();
   std::string preset, out_dir, sheet, pcd = "binary";
   std::uint64_t count = 1, seed = 0, start = 0;
-  bool overlay_files = false, noise_free = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "doorgeom-synth: %s needs a value\n", a.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--preset")
-      preset = next();
-    else if (a == "--out")
-      out_dir = next();
-    else if (a == "--contact-sheet")
-      sheet = next();
-    else if (a == "--pcd")
-      pcd = next();
-    else if (a == "--overlay")
-      overlay_files = true;
-    else if (a == "--noise-free")
-      noise_free = true;
-    else if (a == "--list") {
-      for (const auto& n : ds::presets::names()) std::printf("%s\n", n.c_str());
-      return 0;
-    } else if (a == "--count" || a == "--seed" || a == "--start") {
-      std::uint64_t v;
-      if (!parse_u64(next(), v)) {
-        std::fprintf(stderr, "doorgeom-synth: %s needs a non-negative integer\n", a.c_str());
-        return 2;
-      }
-      (a == "--count" ? count : (a == "--seed" ? seed : start)) = v;
-    } else if (a == "-h" || a == "--help") {
-      usage();
-      return 0;
-    } else {
-      std::fprintf(stderr, "doorgeom-synth: unknown argument %s\n", a.c_str());
-      usage();
-      return 2;
-    }
+  bool overlay_files = false, noise_free = false, list = false;
+  app.add_option("--preset", preset, "scene preset (--list names them; docs/synth.md)");
+  app.add_option("--out", out_dir, "directory to write (created when missing)");
+  app.add_option("--count", count, "number of frames");
+  app.add_option("--seed", seed,
+                 "scene seed: the same preset, seed, start and count give byte-identical files");
+  app.add_option("--start", start, "index of the first frame");
+  app.add_option("--pcd", pcd, "point-cloud files: binary, ascii or none");
+  app.add_flag("--overlay", overlay_files, "also write K_overlay.png (the ground truth drawn)");
+  app.add_flag("--noise-free", noise_free, "render without sensor noise");
+  app.add_option("--contact-sheet", sheet,
+                 "instead of a dataset: one PNG with two frames and a depth image of every preset");
+  app.add_flag("--list", list, "print the preset names and exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "doorgeom-synth: %s (see doorgeom-synth --help)\n", e.what());
+    return 2;
+  }
+  if (list) {
+    for (const auto& n : ds::presets::names()) std::printf("%s\n", n.c_str());
+    return 0;
   }
   if (!sheet.empty()) return contact_sheet(sheet, seed);
   if (preset.empty() || out_dir.empty()) {
-    usage();
+    std::fprintf(stderr,
+                 "doorgeom-synth: --preset and --out are required (see doorgeom-synth "
+                 "--help)\n");
     return 2;
   }
   const auto& names = ds::presets::names();
