@@ -342,6 +342,14 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
            COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_CURRENT_BINARY_DIR}/segments.svg
                    "-DPATTERN=^<svg .*<image .*<line x1=" -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/file_matches.cmake)
   set_tests_properties(cli_segments_svg_content PROPERTIES DEPENDS cli_segments_svg)
+  add_test(NAME cli_detect_lines_svg COMMAND doorgeom_cli detect lines
+           ${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png --rejected
+           --overlay ${CMAKE_CURRENT_BINARY_DIR}/detect_lines.svg --json ${CMAKE_CURRENT_BINARY_DIR}/detect_lines.json)
+  add_test(NAME cli_detect_lines_svg_legend
+           COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_CURRENT_BINARY_DIR}/detect_lines.svg
+                   "-DPATTERN=<polygon .*<text [^>]*>0\\.[0-9][0-9]</text>.*doors \\(confidence\\).*rejected candidates"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/file_matches.cmake)
+  set_tests_properties(cli_detect_lines_svg_legend PROPERTIES DEPENDS cli_detect_lines_svg)
   add_test(NAME cli_detect_lines_preset_paper COMMAND doorgeom_cli detect lines
            ${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png --preset paper)
   set_tests_properties(cli_detect_lines_preset_paper PROPERTIES
@@ -449,7 +457,7 @@ if(DOORGEOM_BUILD_TESTS)
   add_test(NAME example_line_doors COMMAND example_line_doors ${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png)
   set_tests_properties(example_line_doors PROPERTIES PASS_REGULAR_EXPRESSION "door: confidence .*\n[1-9] door\\(s\\) in 640x320")
   add_test(NAME example_door_leaf COMMAND example_door_leaf)
-  set_tests_properties(example_door_leaf PROPERTIES PASS_REGULAR_EXPRESSION "door leaf: confidence 0\\.[89][0-9], 0\\.[6-9][0-9] x [12]\\.[0-9][0-9] m.*\n1 door leaf\\(s\\)")
+  set_tests_properties(example_door_leaf PROPERTIES PASS_REGULAR_EXPRESSION "door leaf: confidence 0\\.[89][0-9], 0\\.9[0-9] x 0\\.8[0-9] m, handle yes\n1 door leaf\\(s\\) in 307200 points")
   add_test(NAME example_rgbd COMMAND example_rgbd)
   set_tests_properties(example_rgbd PROPERTIES PASS_REGULAR_EXPRESSION "door: score .*[1-9] door\\(s\\)")
   add_test(NAME example_hallway COMMAND example_hallway)

@@ -26,7 +26,9 @@ int main(int argc, char** argv) {
   // An 8-bit grayscale view of your image (stride in pixels), then the detector.
   dg::image_view<const std::uint8_t> gray(pixels.data(), pixels.width(), pixels.height(),
                                           pixels.width());
-  auto lines = dg::detect_line_doors(gray);  // or dg::detect_line_doors(gray, paper, frontend)
+  // The paper's method: detect_line_doors(gray, dg::line_door_params::paper(),
+  //                                        dg::line_door_frontend_params::paper())
+  auto lines = dg::detect_line_doors(gray);
   for (const auto& d : lines.doors) {
     std::printf("door: confidence %.2f, corners", d.confidence);
     for (const auto& c : d.corners) std::printf(" (%.0f, %.0f)", c.x(), c.y());

@@ -10,7 +10,7 @@
 namespace dg = doorgeom;
 
 int main() {
-  const dg::synth::frame f = dg::synth::render(dg::synth::presets::make("open_doors_rgbd", 1, 4));
+  const dg::synth::frame f = dg::synth::render(dg::synth::presets::make("open_doors_rgbd", 7, 4));
 
   // Interleaved 8-bit RGB and a depth image of the same size (float metres or uint16
   // millimetres, metric or relative; NaN / 0 = missing).

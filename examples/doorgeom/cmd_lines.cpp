@@ -61,16 +61,20 @@ const char* rejection_name(rejection r) {
   }
 }
 
-/// Draws the overlay into `out` (its temporary file; committed by the caller with the others).
+/// Draws the overlay into `out` (its temporary file; committed by the caller with the others):
+/// segments blue, doors green with their head line red and skirting magenta, the rejected
+/// candidates orange only when `rejected`. An SVG overlay adds a legend and each door's
+/// confidence as a label.
 void draw_overlay(output_file& out, const loaded_image& img, const line_door_result<float>& r,
-                  const std::vector<segment2f>& segments) {
+                  const std::vector<segment2f>& segments, bool rejected) {
   const std::string& path = out.path();
   canvas c(img.width, img.height);
   const auto rgb = to_rgb8(img);
   for (std::size_t i = 0; i < rgb.size(); ++i)  // dim the photo so the drawing stands out
     c.pixels[i] = static_cast<std::uint8_t>(rgb[i] * 3 / 5);
   for (const auto& s : segments) c.line(s.a.x(), s.a.y(), s.b.x(), s.b.y(), {90, 140, 255}, 1);
-  for (const auto& d : r.rejected) c.polygon(d.corners, {255, 170, 0}, 1);
+  if (rejected)
+    for (const auto& d : r.rejected) c.polygon(d.corners, {255, 170, 0}, 1);
   for (const auto& d : r.doors) {
     c.fill_convex(d.corners, {0, 230, 80}, 0.25);
     c.polygon(d.corners, {0, 255, 90}, 3);
@@ -94,8 +98,27 @@ void draw_overlay(output_file& out, const loaded_image& img, const line_door_res
     f << "<polygon fill=\"none\" stroke=\"#00ff5a\" stroke-width=\"2\" points=\"";
     for (const auto& p : d.corners) f << p.x() << ',' << p.y() << ' ';
     f << "\"><title>door score " << d.score << "</title></polygon>\n";
+    char label[64];
+    std::snprintf(label, sizeof label, "%.2f", d.confidence);
+    f << "<text x=\"" << d.corners[0].x() + 3 << "\" y=\"" << d.corners[0].y() + 14
+      << "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"#00ff5a\">" << label << "</text>\n";
   }
-  f << "</svg>\n";
+  // The legend: one line per colour drawn.
+  std::vector<std::pair<const char*, const char*>> legend = {{"#5a8cff", "line segments"},
+                                                             {"#00ff5a", "doors (confidence)"},
+                                                             {"#ff2828", "head lines"},
+                                                             {"#ff00ff", "skirting"}};
+  if (rejected) legend.emplace_back("#ffaa00", "rejected candidates");
+  f << "<g font-family=\"sans-serif\" font-size=\"11\">\n<rect x=\"4\" y=\"4\" width=\"150\" "
+       "height=\""
+    << 8 + 14 * legend.size() << "\" fill=\"black\" fill-opacity=\"0.6\"/>\n";
+  for (std::size_t k = 0; k < legend.size(); ++k) {
+    const std::size_t y = 16 + 14 * k;
+    f << "<line x1=\"10\" y1=\"" << y - 4 << "\" x2=\"26\" y2=\"" << y - 4 << "\" stroke=\""
+      << legend[k].first << "\" stroke-width=\"3\"/><text x=\"32\" y=\"" << y
+      << "\" fill=\"white\">" << legend[k].second << "</text>\n";
+  }
+  f << "</g>\n</svg>\n";
   out.write(f.str());
 }
 
@@ -107,12 +130,13 @@ int run_detect_lines(const std::vector<std::string>& args) {
   init_app(app);
   std::string image_path, json_path, overlay_path, params_path,
       preset = "improved", max_pixels_text = std::to_string(default_max_pixels);
-  bool dump_params = false;
+  bool dump_params = false, rejected = false;
   app.add_option("IMAGE", image_path, "PNG, JPEG or PGM image (colour is converted to gray)");
   app.add_option("--json", json_path, "write the result here instead of stdout");
   app.add_option("--overlay", overlay_path,
-                 "draw segments (blue), rejected candidates (orange), doors (green), head lines "
-                 "(red) and skirting (magenta): SVG when the name ends in .svg, else PNG");
+                 "draw segments (blue), doors (green), head lines (red) and skirting (magenta): "
+                 "SVG (with a legend and confidence labels) when the name ends in .svg, else PNG");
+  app.add_flag("--rejected", rejected, "also draw the rejected candidates (orange) on the overlay");
   app.add_option("--preset", preset, preset_help());
   app.add_option("--params", params_path,
                  "parameter file (JSON, schema doorgeom.line_door_params.v1; docs/cli.md): its "
@@ -193,7 +217,7 @@ int run_detect_lines(const std::vector<std::string>& args) {
   std::vector<output_file> outputs;
   if (!overlay_path.empty()) {
     outputs.emplace_back(overlay_path);
-    draw_overlay(outputs.back(), img, result, ws.segments);
+    draw_overlay(outputs.back(), img, result, ws.segments, rejected);
   }
   const std::string text = dump_json(j, 2);
   if (json_path.empty()) {
@@ -208,7 +232,8 @@ int run_detect_lines(const std::vector<std::string>& args) {
 
 const register_command reg_detect_lines{
     {"detect lines",
-     "IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--preset improved|paper] [--params FILE] "
+     "IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--rejected] [--preset improved|paper] "
+     "[--params FILE] "
      "[--dump-params] [--max-pixels N]",
      "doors in one camera image by the line-segment door model (LSD + head line + skirting)",
      run_detect_lines}};
