@@ -69,10 +69,9 @@ json door_json(const doorgeom::door_leaf& d) {
 }
 
 /// The detector on one cloud: the one call into the library's pipeline.
-const doorgeom::door_leaf_result& detect(const doorgeom::point_cloud& cloud,
-                                         const doorgeom::door_leaf_params& params,
-                                         doorgeom::door_leaf_workspace& ws) {
-  return doorgeom::detect_door_leaves(cloud.view(), params, ws);
+void detect(const doorgeom::point_cloud& cloud, const doorgeom::door_leaf_params& params,
+            doorgeom::door_leaf_workspace& ws, doorgeom::door_leaf_result& res) {
+  doorgeom::detect_door_leaves(cloud.view(), params, ws, res);
 }
 
 /// The value of --up: three finite numbers X,Y,Z, not all zero (normalized by the detector).
@@ -143,7 +142,8 @@ int run_detect(const std::vector<std::string>& args) {
   const doorgeom::point_cloud cloud = doorgeom::read_pcd(in);
   doorgeom::door_leaf_workspace ws;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto& res = detect(cloud, params, ws);
+  doorgeom::door_leaf_result res;
+  detect(cloud, params, ws, res);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   json o;
@@ -298,6 +298,7 @@ int run_eval(const std::vector<std::string>& args) {
                         (idx ? index_path : dir) + ")"};
   const auto& params = opt.params;
   doorgeom::door_leaf_workspace ws;
+  doorgeom::door_leaf_result res;
   doorgeom::tool::progress_line bar("eval leaf", progress);
   std::map<std::pair<long, long>, std::pair<int, int>> cell;  // (angle, distance cm) -> hit, total
   int neg = 0, fp = 0, hits = 0, pos = 0, unknown = 0, unknown_hits = 0;
@@ -305,7 +306,8 @@ int run_eval(const std::vector<std::string>& args) {
     bar.update(i, rows.size());
     const auto& r = rows[i];
     const auto cloud = doorgeom::read_pcd((fs::path(dir) / r.file).string());
-    const bool det = !detect(cloud, params, ws).doors.empty();
+    detect(cloud, params, ws, res);
+    const bool det = !res.doors.empty();
     if (r.label == 0) {
       ++neg;
       fp += det;
