@@ -61,16 +61,20 @@ const char* rejection_name(rejection r) {
   }
 }
 
-/// Draws the overlay into `out` (its temporary file; committed by the caller with the others).
+/// Draws the overlay into `out` (its temporary file; committed by the caller with the others):
+/// segments blue, doors green with their head line red and skirting magenta, the rejected
+/// candidates orange only when `rejected`. An SVG overlay adds a legend and each door's
+/// confidence as a label.
 void draw_overlay(output_file& out, const loaded_image& img, const line_door_result<float>& r,
-                  const std::vector<segment2f>& segments) {
+                  const std::vector<segment2f>& segments, bool rejected) {
   const std::string& path = out.path();
   canvas c(img.width, img.height);
   const auto rgb = to_rgb8(img);
   for (std::size_t i = 0; i < rgb.size(); ++i)  // dim the photo so the drawing stands out
     c.pixels[i] = static_cast<std::uint8_t>(rgb[i] * 3 / 5);
   for (const auto& s : segments) c.line(s.a.x(), s.a.y(), s.b.x(), s.b.y(), {90, 140, 255}, 1);
-  for (const auto& d : r.rejected) c.polygon(d.corners, {255, 170, 0}, 1);
+  if (rejected)
+    for (const auto& d : r.rejected) c.polygon(d.corners, {255, 170, 0}, 1);
   for (const auto& d : r.doors) {
     c.fill_convex(d.corners, {0, 230, 80}, 0.25);
     c.polygon(d.corners, {0, 255, 90}, 3);
@@ -78,25 +82,13 @@ void draw_overlay(output_file& out, const loaded_image& img, const line_door_res
     for (const auto* sk : {&d.skirting_left, &d.skirting_right})
       if (*sk) c.line((*sk)->a.x(), (*sk)->a.y(), (*sk)->b.x(), (*sk)->b.y(), {255, 0, 255}, 3);
   }
-  const bool svg = path.size() > 4 && path.substr(path.size() - 4) == ".svg";
-  if (!svg) {
+  if (!is_svg_path(path)) {
     if (!write_png_rgb8(out.temp_path(), c.width, c.height, c.pixels.data()))
       throw io_error{"cannot write overlay " + path + ": " + std::strerror(errno)};
     return;
   }
   // SVG: the photo embedded as PNG, vector outlines on top.
-  const auto png = encode_png_rgb8(img.width, img.height, c.pixels.data());
-  static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string enc;
-  for (std::size_t i = 0; i < png.size(); i += 3) {
-    const unsigned v = (unsigned(png[i]) << 16) |
-                       (i + 1 < png.size() ? unsigned(png[i + 1]) << 8 : 0u) |
-                       (i + 2 < png.size() ? unsigned(png[i + 2]) : 0u);
-    enc += b64[(v >> 18) & 63];
-    enc += b64[(v >> 12) & 63];
-    enc += i + 1 < png.size() ? b64[(v >> 6) & 63] : '=';
-    enc += i + 2 < png.size() ? b64[v & 63] : '=';
-  }
+  const std::string enc = base64(encode_png_rgb8(img.width, img.height, c.pixels.data()));
   std::ostringstream f;
   f << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
        "width=\""
@@ -106,41 +98,61 @@ void draw_overlay(output_file& out, const loaded_image& img, const line_door_res
     f << "<polygon fill=\"none\" stroke=\"#00ff5a\" stroke-width=\"2\" points=\"";
     for (const auto& p : d.corners) f << p.x() << ',' << p.y() << ' ';
     f << "\"><title>door score " << d.score << "</title></polygon>\n";
+    char label[64];
+    std::snprintf(label, sizeof label, "%.2f", d.confidence);
+    f << "<text x=\"" << d.corners[0].x() + 3 << "\" y=\"" << d.corners[0].y() + 14
+      << "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"#00ff5a\">" << label << "</text>\n";
   }
-  f << "</svg>\n";
+  // The legend: one line per colour drawn.
+  std::vector<std::pair<const char*, const char*>> legend = {{"#5a8cff", "line segments"},
+                                                             {"#00ff5a", "doors (confidence)"},
+                                                             {"#ff2828", "head lines"},
+                                                             {"#ff00ff", "skirting"}};
+  if (rejected) legend.emplace_back("#ffaa00", "rejected candidates");
+  f << "<g font-family=\"sans-serif\" font-size=\"11\">\n<rect x=\"4\" y=\"4\" width=\"150\" "
+       "height=\""
+    << 8 + 14 * legend.size() << "\" fill=\"black\" fill-opacity=\"0.6\"/>\n";
+  for (std::size_t k = 0; k < legend.size(); ++k) {
+    const std::size_t y = 16 + 14 * k;
+    f << "<line x1=\"10\" y1=\"" << y - 4 << "\" x2=\"26\" y2=\"" << y - 4 << "\" stroke=\""
+      << legend[k].first << "\" stroke-width=\"3\"/><text x=\"32\" y=\"" << y
+      << "\" fill=\"white\">" << legend[k].second << "</text>\n";
+  }
+  f << "</g>\n</svg>\n";
   out.write(f.str());
 }
 
 int run_detect_lines(const std::vector<std::string>& args) {
-  std::string image_path, json_path, overlay_path, params_path;
-  std::size_t max_pixels = default_max_pixels;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= args.size()) throw usage_error{std::string(flag) + " needs a value"};
-      return args[++i];
-    };
-    if (a == "--json")
-      json_path = value("--json");
-    else if (a == "--overlay")
-      overlay_path = value("--overlay");
-    else if (a == "--params")
-      params_path = value("--params");
-    else if (a == "--max-pixels")
-      max_pixels = parse_max_pixels(value("--max-pixels"));
-    else if (!a.empty() && a[0] == '-')
-      throw usage_error{"unknown option " + a};
-    else if (image_path.empty())
-      image_path = a;
-    else
-      throw usage_error{"more than one image given"};
+  CLI::App app{
+      "Doors in one camera image by the line-segment door model (lsd-door-detection: "
+      "LSD, vertical pairs, head line, skirting); JSON on stdout or into --json",
+      "doorgeom detect lines"};
+  init_app(app);
+  std::string image_path, json_path, overlay_path, params_path,
+      preset = "improved", max_pixels_text = std::to_string(default_max_pixels);
+  bool dump_params = false, rejected = false;
+  app.add_option("IMAGE", image_path, "PNG, JPEG or PGM image (colour is converted to gray)");
+  app.add_option("--json", json_path, "write the result here instead of stdout");
+  app.add_option("--overlay", overlay_path,
+                 "draw segments (blue), doors (green), head lines (red) and skirting (magenta): "
+                 "SVG (with a legend and confidence labels) when the name ends in .svg, else PNG");
+  app.add_flag("--rejected", rejected, "also draw the rejected candidates (orange) on the overlay");
+  app.add_option("--preset", preset, preset_help());
+  app.add_option("--params", params_path,
+                 "parameter file (JSON, schema doorgeom.line_door_params.v1; docs/cli.md): its "
+                 "preset, then each key overrides one field");
+  app.add_flag("--dump-params", dump_params,
+               "print the effective parameters as a --params file and exit (no IMAGE needed)");
+  add_max_pixels(app, max_pixels_text);
+  if (!parse_args(app, args)) return 0;
+  const line_door_options opt =
+      line_door_options_from(preset, app.count("--preset") > 0, params_path);
+  if (dump_params) {
+    write_stdout(dump_json(line_door_options_json(opt), 2));
+    return 0;
   }
-  if (image_path.empty())
-    throw usage_error{
-        "usage: doorgeom detect lines IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params "
-        "FILE.json] [--max-pixels N]"};
-  line_door_options opt;
-  if (!params_path.empty()) opt = load_line_door_options(params_path);
+  if (image_path.empty()) throw usage_error{"IMAGE is required (see doorgeom detect lines --help)"};
+  const std::size_t max_pixels = parse_max_pixels(max_pixels_text);
 
   const auto t_start = clock_type::now();
   loaded_image img;
@@ -175,6 +187,7 @@ int run_detect_lines(const std::vector<std::string>& args) {
   const double t_doors = ms_since(t0);
 
   json j;
+  j["schema"] = "doorgeom.line_doors.v1";
   j["width"] = gray.width();
   j["height"] = gray.height();
   j["preset"] = opt.preset;
@@ -204,7 +217,7 @@ int run_detect_lines(const std::vector<std::string>& args) {
   std::vector<output_file> outputs;
   if (!overlay_path.empty()) {
     outputs.emplace_back(overlay_path);
-    draw_overlay(outputs.back(), img, result, ws.segments);
+    draw_overlay(outputs.back(), img, result, ws.segments, rejected);
   }
   const std::string text = dump_json(j, 2);
   if (json_path.empty()) {
@@ -219,7 +232,9 @@ int run_detect_lines(const std::vector<std::string>& args) {
 
 const register_command reg_detect_lines{
     {"detect lines",
-     "IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--params FILE.json] [--max-pixels N]",
+     "IMAGE [--json OUT] [--overlay OUT.png|OUT.svg] [--rejected] [--preset improved|paper] "
+     "[--params FILE] "
+     "[--dump-params] [--max-pixels N]",
      "doors in one camera image by the line-segment door model (LSD + head line + skirting)",
      run_detect_lines}};
 
