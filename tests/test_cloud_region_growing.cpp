@@ -88,6 +88,36 @@ TEST(cloud_region_growing, thresholds_and_min_size) {
   EXPECT_THROW((void)grow(pts, p), doorgeom::invalid_argument);
 }
 
+// §III-C grows from the point of lowest curvature first. A chain of 21 points with one normal:
+// points 0-9 and 11-20 flat (curvature 0.01), point 10 a crease (0.5, above c_th). From the
+// lowest seed, region 0-9 takes the crease without growing past it (a point above c_th joins a
+// region but is not expanded), and 11-20 is a second region. Seeded from the crease first, the
+// one region would take the whole chain.
+TEST(cloud_region_growing, seeds_in_order_of_increasing_curvature) {
+  const std::size_t n = 21;
+  doorgeom::normals_result normals;
+  normals.normals.assign(n, Eigen::Vector3f(0, 0, -1));
+  normals.curvature.assign(n, 0.01f);
+  normals.curvature[10] = 0.5f;
+  normals.valid = n;
+  doorgeom::neighbour_graph g;  // i - 1 and i + 1
+  g.offsets.assign(1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) g.indices.push_back(static_cast<std::uint32_t>(i - 1));
+    if (i + 1 < n) g.indices.push_back(static_cast<std::uint32_t>(i + 1));
+    g.offsets.push_back(static_cast<std::uint32_t>(g.indices.size()));
+  }
+  doorgeom::region_growing_params p;
+  p.min_region_size = 1;
+  doorgeom::region_growing_workspace ws;
+  doorgeom::region_growing_result r;
+  doorgeom::region_growing(normals, g, p, ws, r);
+  ASSERT_EQ(r.regions(), 2u);
+  EXPECT_EQ(r.labels[0], r.labels[10]) << "the crease joins the region grown from point 0";
+  EXPECT_NE(r.labels[10], r.labels[11]) << "and is not grown past";
+  EXPECT_EQ(r.labels[11], r.labels[20]);
+}
+
 TEST(cloud_region_growing, degenerate_inputs) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::vector<V> all_nan(50, V(nan, nan, nan)), single = {V(0, 0, 1)}, line;
