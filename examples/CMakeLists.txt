@@ -246,6 +246,17 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
   add_test(NAME cli_eval_teach COMMAND doorgeom_cli eval teach ${ddd_ds})
   set_tests_properties(cli_eval_teach PROPERTIES FIXTURES_REQUIRED ddd_ds
                        PASS_REGULAR_EXPRESSION "wardrobe door +door +door .*all: 1 sequences")
+  # the same sequence with its demonstrator: doorgeom-synth writes the person's masks, eval uses them
+  set(ddd_people ${CMAKE_CURRENT_BINARY_DIR}/eval_teach_people)
+  add_test(NAME cli_eval_teach_people_dataset
+           COMMAND doorgeom_synth --preset demonstration_people --count 16 --start 64 --seed 1 --pcd none --out ${ddd_people})
+  set_tests_properties(cli_eval_teach_people_dataset PROPERTIES FIXTURES_SETUP ddd_people)
+  add_test(NAME cli_eval_teach_people_masks
+           COMMAND ${CMAKE_COMMAND} -E cat ${ddd_people}/000064_mask.png)
+  set_tests_properties(cli_eval_teach_people_masks PROPERTIES FIXTURES_REQUIRED ddd_people)
+  add_test(NAME cli_eval_teach_people COMMAND doorgeom_cli eval teach ${ddd_people})
+  set_tests_properties(cli_eval_teach_people PROPERTIES FIXTURES_REQUIRED ddd_people
+                       PASS_REGULAR_EXPRESSION "wardrobe door +door +door .*all: 1 sequences")
   add_test(NAME cli_teach_no_camera
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;teach;${ddd_ds}"
                    -DEXPECT_STATUS=2 "-DEXPECT_STDERR=camera.json is required" -P ${expect})

@@ -274,3 +274,134 @@ TEST(synth_presets, approach_drives_towards_the_door) {
   common_checks(f, "approach");
   EXPECT_FALSE(ds::visible_doors(f.truth).empty());
 }
+
+namespace {
+
+/// The handle (or hand) of the moving part of a demonstration scene: the person's hand.
+const ds::person_model& the_person(const ds::shot& sh) {
+  EXPECT_EQ(sh.world.people.size(), 1u);
+  return sh.world.people.front();
+}
+
+/// The object id of the moving part of demonstration sequence `seq` (the room door, the
+/// cabinet's drawer or the furniture's first door).
+int moving_instance(const ds::frame& f, std::size_t seq) {
+  if (seq % 5 == 0) return f.truth.doors.front().instance;
+  return f.truth.parts.at(seq % 5 == 2 ? 2 : 0).instance;
+}
+
+}  // namespace
+
+TEST(synth_presets, demonstration_people_mask_is_exactly_the_person) {
+#ifdef NDEBUG
+  const std::vector<std::size_t> sequences{0, 1, 2, 3, 4};
+  const double scale = 0.5;
+#else
+  const std::vector<std::size_t> sequences{2};
+  const double scale = 0.25;
+#endif
+  ds::render_options clean;
+  clean.noise_free = true;
+  for (std::size_t seq : sequences) {
+    for (std::size_t k : {std::size_t{0}, std::size_t{15}}) {
+      const std::size_t index = seq * ds::presets::demonstration_frames + k;
+      const ds::shot with = ds::presets::demonstration_people(7, index);
+      const ds::shot without = ds::presets::demonstration(7, index);
+      EXPECT_EQ(with.preset, "demonstration_people");
+      EXPECT_TRUE(without.world.people.empty());
+      const ds::frame a = ds::render(ds::scaled(with, scale), clean);
+      const ds::frame b = ds::render(ds::scaled(without, scale), clean);
+      EXPECT_TRUE(b.person_mask.empty());
+      EXPECT_FALSE(b.truth.people);
+      ASSERT_EQ(a.person_mask.width(), a.depth.width());
+      ASSERT_EQ(a.person_mask.height(), a.depth.height());
+      EXPECT_TRUE(a.truth.people);
+      const int part = moving_instance(b, seq);
+      std::size_t masked = 0, on_part = 0;
+      const auto person = static_cast<std::uint8_t>(ds::surface_class::person);
+      for (int v = 0; v < a.depth.height(); ++v)
+        for (int u = 0; u < a.depth.width(); ++u) {
+          const bool m = a.person_mask(u, v) != 0;
+          ASSERT_EQ(m, a.label(u, v) == person) << seq << " " << k << " " << u << " " << v;
+          if (m) {
+            ASSERT_EQ(a.person_mask(u, v), 255);
+            ++masked;
+            // the person stands in front of what the person-free frame sees there
+            EXPECT_LT(a.exact_depth(u, v), b.exact_depth(u, v));
+            on_part += b.instance(u, v) == part ? 1u : 0u;
+          } else {
+            // outside the mask the frame is the person-free one
+            ASSERT_EQ(a.label(u, v), b.label(u, v));
+            ASSERT_EQ(a.instance(u, v), b.instance(u, v));
+            const float za = a.depth(u, v), zb = b.depth(u, v);
+            ASSERT_TRUE(za == zb || (std::isnan(za) && std::isnan(zb))) << u << " " << v;
+          }
+        }
+      EXPECT_EQ(masked, a.truth.person_pixels);
+      // a visible person who covers part of the moving part (not all of it)
+      EXPECT_GT(double(masked), 0.01 * double(a.depth.width()) * a.depth.height()) << seq;
+      EXPECT_GT(on_part, 0u) << "seq " << seq << " frame " << k;
+      const auto part_pixels = [&](const ds::frame& f) {
+        std::size_t n = 0;
+        for (std::uint16_t id : f.instance.pixels()) n += id == part ? 1u : 0u;
+        return n;
+      };
+      EXPECT_GT(part_pixels(a), part_pixels(b) / 3) << seq << " " << k;
+    }
+  }
+}
+
+TEST(synth_presets, demonstration_people_hand_follows_the_handle) {
+  for (std::size_t seq : {std::size_t{1}, std::size_t{2}}) {
+    const auto with = ds::sequences::demonstration(4, seq, {true});
+    ASSERT_EQ(with.size(), ds::presets::demonstration_frames);
+    for (std::size_t k : {std::size_t{0}, std::size_t{15}}) {
+      const ds::shot& sh = with[k];
+      const ds::person_model& p = the_person(sh);
+      // the hand is on the moving part's handle box, wherever the part has moved to
+      bool on_handle = false;
+      for (const auto& b : sh.world.boxes)
+        if (b.cls == ds::surface_class::handle &&
+            (b.T_world_box.translation() - p.hand).norm() < 1e-9)
+          on_handle = true;
+      EXPECT_TRUE(on_handle) << seq << " " << k;
+      EXPECT_GE(p.height, 1.6);
+      EXPECT_LE(p.height, 1.85);
+      // deterministic, and the same scene as without the person apart from the person
+      const ds::shot again = ds::presets::demonstration_people(4, sh.index);
+      EXPECT_EQ((again.world.people.front().hand - p.hand).norm(), 0.0);
+      const ds::shot plain = ds::presets::demonstration(4, sh.index);
+      EXPECT_EQ(plain.world.parts.size(), sh.world.parts.size());
+      EXPECT_TRUE(plain.T_world_camera.isApprox(sh.T_world_camera, 0.0));
+    }
+    // the hand travels with the part (a drawer 0.3-0.4 m, a door's handle further)
+    EXPECT_GT((the_person(with[15]).hand - the_person(with[0]).hand).norm(), 0.25) << seq;
+  }
+  EXPECT_NE(ds::presets::find("demonstration_people"), nullptr);
+  EXPECT_STREQ(ds::presets::find("demonstration_people")->variant_of, "demonstration");
+}
+
+TEST(synth_presets, demonstration_people_sensor_noise_changes_only_the_mask_and_its_rim) {
+  // with the structured-light model the person's depth edges drop pixels on the 4-neighbour rim
+  // of the mask (edge dropout); every other pixel is the person-free measurement
+  const std::size_t index = 3 * ds::presets::demonstration_frames + 8;
+  const ds::frame a = ds::render(ds::scaled(ds::presets::demonstration_people(2, index), 0.5));
+  const ds::frame b = ds::render(ds::scaled(ds::presets::demonstration(2, index), 0.5));
+  const int w = a.depth.width(), h = a.depth.height();
+  std::size_t rim_changed = 0;
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      if (a.person_mask(u, v) != 0) continue;
+      const float za = a.depth(u, v), zb = b.depth(u, v);
+      if (za == zb || (std::isnan(za) && std::isnan(zb))) continue;
+      bool rim = false;
+      for (auto [du, dv] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}}) {
+        const int x = u + du, y = v + dv;
+        if (x >= 0 && y >= 0 && x < w && y < h && a.person_mask(x, y) != 0) rim = true;
+      }
+      ASSERT_TRUE(rim) << u << " " << v;
+      ASSERT_TRUE(std::isnan(za) || std::isnan(zb)) << u << " " << v;
+      ++rim_changed;
+    }
+  EXPECT_LT(rim_changed, a.truth.person_pixels);
+}

@@ -7,8 +7,9 @@
 //   doorgeom state MODEL.json DEPTH.(pfm|png) --camera camera.json [--mask M.png] [--json OUT]
 //   doorgeom fit articulation TRACK.log [--json OUT]   (one "x y z" point per line)
 //   doorgeom eval teach DATASET_DIR [--preset paper|improved] [--json OUT]
-//     on a doorgeom-synth `demonstration` dataset: zero-state front-face IoU, axis errors, the
-//     share of states within 5 deg / 5 cm (taught Theta* and DDD-SE on every frame).
+//     on a doorgeom-synth `demonstration` or `demonstration_people` dataset (its NNNNNN_mask.png
+//     are used where present): zero-state front-face IoU, axis errors, the share of states within
+//     5 deg / 5 cm (taught Theta* and DDD-SE on every frame).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -462,7 +463,8 @@ int run_eval_teach(const std::vector<std::string>& args) {
   std::map<int, std::vector<std::pair<std::string, json>>> by_seq;
   for (const auto& p : seqs[0]) {
     json t = read_json_file(p);
-    if (t.value("preset", "") != "demonstration")
+    const std::string name = t.value("preset", "");
+    if (name != "demonstration" && name != "demonstration_people")
       throw usage_error{p + ": not a demonstration frame"};
     by_seq[t["sequence"].get<int>()].emplace_back(p, std::move(t));
   }
@@ -486,7 +488,8 @@ int run_eval_teach(const std::vector<std::string>& args) {
     for (auto& [path, t] : frames) {
       const std::string base = path.substr(0, path.size() - 11);
       s.depth.push_back(load_depth(base + "_depth.pfm"));
-      s.masks.emplace_back();
+      s.masks.push_back(fs::exists(base + "_mask.png") ? load_mask(base + "_mask.png")
+                                                       : image<std::uint8_t>{});
       s.numbers.push_back(s.numbers.size());
       truth.push_back(t);
     }

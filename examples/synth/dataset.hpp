@@ -225,6 +225,7 @@ inline std::string truth_json(const synth::frame_truth& t) {
     j.end_object();
   }
   j.end_array();
+  if (t.people) j.key("person_pixels").value(t.person_pixels);
   j.key("parts").begin_array();
   for (const synth::part_truth& p : t.parts) {
     j.begin_object();

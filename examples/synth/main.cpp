@@ -9,9 +9,10 @@
 // Per frame K (6 digits) it writes into DIR: K_rgb.png, K_gray.png, K_depth.png (16-bit, mm,
 // 0 = missing), K_depth.pfm (float metres, NaN = missing), K_cloud.pcd (organized, depth camera
 // frame, with rgb when the depth is registered to the colour image), K_label.png (surface class),
-// K_instance.png (16-bit object id), K_truth.json; with --overlay also K_overlay.png (the image
-// with its ground truth drawn on it). DIR/dataset.json lists the frames. The same preset, seed,
-// start and count always give byte-identical files. File formats: docs/synth.md.
+// K_instance.png (16-bit object id), K_truth.json; in scenes with people also K_mask.png (255 on
+// the people's pixels, else 0: the mask `doorgeom teach` reads); with --overlay also K_overlay.png
+// (the image with its ground truth drawn on it). DIR/dataset.json lists the frames. The same
+// preset, seed, start and count always give byte-identical files. File formats: docs/synth.md.
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -341,6 +342,10 @@ int main(int argc, char** argv) {
     ok = ok && write_atomically(base + "_instance.png", [&](const std::string& tmp) {
            return tool::write_png_gray16(tmp, f.instance.view());
          });
+    if (!f.person_mask.empty())
+      ok = ok && write_atomically(base + "_mask.png", [&](const std::string& tmp) {
+             return tool::write_png_gray8(tmp, f.person_mask.view());
+           });
     if (pcd != "none") {
       const bool registered =
           f.depth.width() == f.rgb.width() && f.depth.height() == f.rgb.height();

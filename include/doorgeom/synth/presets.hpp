@@ -791,11 +791,151 @@ inline shot hallway_cases(std::uint64_t seed, std::size_t index) {
   return sh;
 }
 
+/// Variations of demonstration. The defaults give demonstration's own shots, byte for byte.
+struct demonstration_options {
+  bool people = false;  ///< the demonstrating person, opening the part by its handle
+};
+
+}  // namespace presets
+
+namespace detail {
+
+/// A box of class surface_class::person spanning the segment a -> b (its x axis), `half_w`
+/// half-thick in the other two directions (y horizontal where possible).
+inline box limb_box(const vec3d& a, const vec3d& b, double half_w, int material, int instance) {
+  vec3d x = b - a;
+  const double len = x.norm();
+  x = len > 1e-9 ? vec3d(x / len) : vec3d(vec3d::UnitZ());
+  vec3d y = vec3d::UnitZ().cross(x);
+  if (y.norm() < 1e-6) y = vec3d::UnitX().cross(x);
+  y.normalize();
+  mat3d R;
+  R.col(0) = x;
+  R.col(1) = y;
+  R.col(2) = x.cross(y);
+  return make_box(R, 0.5 * (a + b), vec3d(0.5 * len, half_w, half_w), material,
+                  surface_class::person, instance);
+}
+
+/// A simple articulated person of boxes (two legs, torso, head, a hanging arm and an arm reaching
+/// `hand`) standing on the floor at `feet` (z ignored), facing the hand. `rv` in [0, 1)^3 sets the
+/// height (1.60-1.85 m) and the clothing colours. The body crouches (shoulder lowered, legs
+/// shortened) when the hand is too low for a standing arm to reach. Adds a person_model.
+inline void add_person(scene& s, const vec3d& feet, const vec3d& hand, std::array<double, 3> rv) {
+  const int id = s.new_instance();
+  const double height = 1.60 + 0.25 * rv[0];
+  const int cloth = s.add_material(
+      {{0.15 + 0.6 * rv[1], 0.15 + 0.5 * rv[2], 0.2 + 0.4 * rv[0]}, finish::matte, 0.05, 0.04});
+  const int trousers = s.add_material({{0.12, 0.14, 0.2 + 0.3 * rv[2]}, finish::matte, 0.0, 0.05});
+  const int skin = s.add_material({{0.85, 0.65, 0.52}, finish::matte, 0.0, 0.05});
+  vec3d f = vec3d(hand.x() - feet.x(), hand.y() - feet.y(), 0);
+  f = f.norm() > 1e-6 ? vec3d(f.normalized()) : vec3d(vec3d::UnitX());
+  const vec3d side = vec3d::UnitZ().cross(f);  // the person's left
+  const vec3d base(feet.x(), feet.y(), 0);
+  const double arm = 0.42 * height, torso = 0.3 * height;
+  double shoulder = 0.82 * height;
+  const double reach = (vec3d(hand.x(), hand.y(), shoulder) - base).norm();
+  if (hand.z() < shoulder && reach < arm)
+    shoulder = std::max(0.75, hand.z() + std::sqrt(arm * arm - std::min(reach * reach, arm * arm)));
+  else if (hand.z() < shoulder - arm)
+    shoulder = std::max(0.75, hand.z() + 0.8 * arm);
+  const double hip = std::max(0.25, shoulder - torso);
+  mat3d R;
+  R.col(0) = f;
+  R.col(1) = side;
+  R.col(2) = vec3d::UnitZ();
+  for (double sg : {-1.0, 1.0})  // legs
+    s.boxes.push_back(make_box(R, base + vec3d(0, 0, 0.5 * hip) + sg * 0.09 * side,
+                               vec3d(0.07, 0.07, 0.5 * hip), trousers, surface_class::person, id));
+  s.boxes.push_back(make_box(R, base + vec3d(0, 0, 0.5 * (hip + shoulder + 0.04)),
+                             vec3d(0.11, 0.18, 0.5 * (shoulder + 0.04 - hip)), cloth,
+                             surface_class::person, id));
+  s.boxes.push_back(make_box(R, base + vec3d(0, 0, shoulder + 0.16) + 0.02 * f,
+                             vec3d(0.1, 0.08, 0.11), skin, surface_class::person, id));
+  const double hand_side = side.dot(hand - base) >= 0 ? 1.0 : -1.0;
+  const vec3d reach_shoulder = base + vec3d(0, 0, shoulder) + hand_side * 0.22 * side;
+  const vec3d other_shoulder = base + vec3d(0, 0, shoulder) - hand_side * 0.22 * side;
+  s.boxes.push_back(limb_box(reach_shoulder, hand, 0.045, cloth, id));
+  s.boxes.push_back(limb_box(other_shoulder,
+                             other_shoulder - vec3d(0, 0, std::min(arm, shoulder - 0.05)), 0.045,
+                             cloth, id));
+  person_model pm;
+  pm.instance = id;
+  pm.hand = hand;
+  pm.height = height;
+  s.people.push_back(pm);
+}
+
+/// The demonstrator of a demonstration shot (demonstration_options::people): the hand on the
+/// handle (or, without one, a point near the free edge at 1 m) of the moving part (scene::parts
+/// number `moving_part`, or the first door when there is no such part); a door's demonstrator
+/// stands 0.4 m beside the handle across the line of sight (on the side the closed panel's free
+/// edge points to) and 0.15 m nearer the camera, a drawer's 0.4 m in front of it and 0.3 m beyond
+/// the left or right end of its front (drawn from `prng`): the person moves with the part and
+/// covers part of it.
+inline void add_demonstrator(scene& s, std::size_t moving_part, const vec3d& eye,
+                             random_engine& prng) {
+  vec3d centre, hand, y_axis, normal;
+  double half_width = 0.2, opened = 0;  // opened: the rotation about +z from closed, rad
+  bool revolute = true;
+  int instance = 0;
+  if (moving_part < s.parts.size()) {
+    const part_model* pm = &s.parts[moving_part];
+    centre = pm->T_world_panel.translation();
+    y_axis = pm->T_world_panel.linear().col(1);
+    normal = pm->T_world_panel.linear().col(0);
+    revolute = pm->revolute;
+    instance = pm->instance;
+    half_width = 0.5 * pm->size.y();
+    opened = pm->revolute ? pm->state : 0.0;
+    hand = centre + normal * 0.03;
+    for (const box& b : s.boxes)
+      if (b.instance == instance && b.cls == surface_class::handle)
+        hand = b.T_world_box.translation();
+    if (revolute && (centre - pm->T_world_joint.translation()).dot(y_axis) < 0) y_axis = -y_axis;
+  } else if (!s.doors.empty()) {
+    const door_model& d = s.doors.front();
+    opened = d.signed_angle;
+    centre = d.T_world_leaf.translation();
+    y_axis = d.T_world_leaf.linear().col(1);
+    normal = d.T_world_leaf.linear().col(0);
+    const vec3d to_axis = d.axis_point - centre;
+    if (vec3d(to_axis.x(), to_axis.y(), 0).dot(y_axis) > 0) y_axis = -y_axis;
+    hand = d.has_handle_box ? d.T_world_handle.translation()
+                            : vec3d(centre + (0.5 * d.leaf_size.y() - 0.07) * y_axis);
+    if (!d.has_handle_box) hand.z() = 1.0;
+  } else {
+    return;
+  }
+  if (normal.dot(eye - centre) < 0) normal = -normal;
+  const std::array<double, 3> rv = three(prng);
+  if (!revolute) y_axis = prng.uniform01() < 0.5 ? y_axis : vec3d(-y_axis);
+  const vec3d n_h = vec3d(normal.x(), normal.y(), 0).normalized();
+  const vec3d y_h = vec3d(y_axis.x(), y_axis.y(), 0).normalized();
+  // a door's demonstrator stands beside the free edge as the camera sees it: sideways to the
+  // line of sight, on the side the closed panel's free edge points to, and a little nearer the
+  // camera, so that an opened panel seen edge-on is not hidden behind the body
+  const vec3d view = vec3d(centre.x() - eye.x(), centre.y() - eye.y(), 0).normalized();
+  vec3d sideways = vec3d::UnitZ().cross(view);
+  const vec3d y0 = Eigen::AngleAxisd(-opened, vec3d::UnitZ()) * y_h;
+  if (sideways.dot(y0) < 0) sideways = -sideways;
+  const vec3d feet = revolute ? vec3d(hand + 0.4 * sideways - 0.15 * view)
+                              : vec3d(hand + 0.4 * n_h + (half_width + 0.3) * y_h);
+  add_person(s, feet, hand, rv);
+}
+
+}  // namespace detail
+
+namespace presets {
+
 /// teaching-doors-drawers-ddd §VI: a static RGB-D camera watches one articulated part open from
 /// closed to fully open over 16 frames. Sequence objects cycle through the paper's four test
 /// objects: room door, kitchen cabinet (door), kitchen cabinet (drawer), nightstand, wardrobe.
-/// The demonstrating human is not modelled. index = sequence * 16 + frame.
-inline shot demonstration(std::uint64_t seed, std::size_t index) {
+/// With `o.people` the demonstrating person stands at the part and holds its handle in every
+/// frame (detail::add_demonstrator; its own random stream, so the rest of the scene is the same
+/// as without), and render() writes the person's pixels into frame::person_mask. index =
+/// sequence * 16 + frame.
+inline shot demonstration(std::uint64_t seed, std::size_t index, const demonstration_options& o) {
   const std::size_t seq = index / demonstration_frames, k = index % demonstration_frames;
   random_engine rng(detail::mix_seed(seed, seq, 5));
   shot sh = detail::new_shot("demonstration", seed, index, 105, static_cast<int>(seq),
@@ -808,6 +948,7 @@ inline shot demonstration(std::uint64_t seed, std::size_t index) {
   const double f = double(k) / double(demonstration_frames - 1);
   const double ease = f * f * (3 - 2 * f);
   const int object = static_cast<int>(seq % 5);
+  std::size_t moving_index = s.parts.size() + 1;  // the room door: not a furniture part
   vec3d target;
   double dist;
   if (object == 0) {
@@ -830,6 +971,7 @@ inline shot demonstration(std::uint64_t seed, std::size_t index) {
     const double angle = drawer ? 0.0 : ease * deg2rad(rng.uniform(75.0, 95.0));
     const double ext = drawer ? ease * rng.uniform(0.3, 0.4) : 0.0;
     const int moving = drawer ? 2 : 0;  // cabinet: doors 0, 1 then the drawer; others: door 0
+    moving_index = s.parts.size() + static_cast<std::size_t>(moving);
     add_furniture(s, w, kind, 0.5 * L, angle, ext, detail::three(rng), moving);
     const double hgt =
         kind == furniture_kind::wardrobe ? 1.0 : (kind == furniture_kind::nightstand ? 0.3 : 0.5);
@@ -848,6 +990,24 @@ inline shot demonstration(std::uint64_t seed, std::size_t index) {
   sh.sensor = sensors::structured_light();
   sh.effects.blur_sigma = 0.5;
   sh.effects.noise_sigma = 1.5;
+  if (o.people) {
+    random_engine prng(detail::mix_seed(seed, seq, 55));
+    detail::add_demonstrator(s, moving_index, eye, prng);
+  }
+  return sh;
+}
+
+/// demonstration with the default options (no people).
+inline shot demonstration(std::uint64_t seed, std::size_t index) {
+  return demonstration(seed, index, demonstration_options{});
+}
+
+/// demonstration with the demonstrating person (demonstration_options::people) and its mask.
+inline shot demonstration_people(std::uint64_t seed, std::size_t index) {
+  demonstration_options o;
+  o.people = true;
+  shot sh = demonstration(seed, index, o);
+  sh.preset = "demonstration_people";
   return sh;
 }
 
@@ -908,10 +1068,11 @@ inline shot approach(std::uint64_t seed, std::size_t index) {
 namespace sequences {
 
 /// The frames of demonstration number `sequence` (16 shots, closed to open).
-inline std::vector<shot> demonstration(std::uint64_t seed, std::size_t sequence) {
+inline std::vector<shot> demonstration(std::uint64_t seed, std::size_t sequence,
+                                       const presets::demonstration_options& o = {}) {
   std::vector<shot> out;
   for (std::size_t k = 0; k < presets::demonstration_frames; ++k)
-    out.push_back(presets::demonstration(seed, sequence * presets::demonstration_frames + k));
+    out.push_back(presets::demonstration(seed, sequence * presets::demonstration_frames + k, o));
   return out;
 }
 /// The frames of hallway sweep number `sequence` (12 overlapping shots).

@@ -28,7 +28,7 @@ struct preset_entry {
 
 /// Every preset, in the order the papers are listed (the five papers' presets, then the
 /// approach sequence, then the variants: the line-door detector's evaluation sets and the
-/// hallway sweep's cases).
+/// hallway sweep's cases, the demonstration with its demonstrator).
 inline const std::vector<preset_entry>& registry() {
   static const std::vector<preset_entry> r{
       {"corridor_lines", &corridor_lines, 1, nullptr},
@@ -42,6 +42,7 @@ inline const std::vector<preset_entry>& registry() {
        [](std::uint64_t seed, std::size_t index) { return corridor_frameless(seed, index); }, 1,
        "corridor_lines"},
       {"hallway_cases", &hallway_cases, hallway_sweep_frames, "hallway_sweep"},
+      {"demonstration_people", &demonstration_people, demonstration_frames, "demonstration"},
   };
   return r;
 }

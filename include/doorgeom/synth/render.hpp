@@ -177,6 +177,8 @@ struct frame_truth {
   std::vector<distractor_truth> distractors;
   std::vector<part_truth> parts;
   std::vector<segment_truth> segments;
+  bool people = false;            ///< the scene has people (scene::people)
+  std::size_t person_pixels = 0;  ///< pixels labelled surface_class::person
 };
 
 /// A rendered frame.
@@ -188,10 +190,12 @@ struct frame {
   pinhole_camerad depth_camera;  ///< camera of `depth` (the colour camera unless tof)
   isometry3d T_camera_depth = isometry3d::Identity();  ///< depth camera in the colour camera frame
   image<float> depth;                                  ///< z in metres, NaN = no measurement
-  point_cloud cloud;              ///< organized, depth camera frame, NaN = missing
-  image<std::uint8_t> label;      ///< surface_class per pixel (colour camera)
-  image<std::uint16_t> instance;  ///< object id per pixel (colour camera)
-  image<float> exact_depth;       ///< exact z per colour pixel (before the sensor model)
+  point_cloud cloud;                ///< organized, depth camera frame, NaN = missing
+  image<std::uint8_t> label;        ///< surface_class per pixel (colour camera)
+  image<std::uint16_t> instance;    ///< object id per pixel (colour camera)
+  image<float> exact_depth;         ///< exact z per colour pixel (before the sensor model)
+  image<std::uint8_t> person_mask;  ///< 255 where a person is seen, else 0 (colour camera);
+                                    ///< empty when the scene has no people (scene::people)
   frame_truth truth;
 };
 
@@ -753,6 +757,16 @@ inline frame render(const shot& sh, const render_options& opt = {}) {
       rgbf[3 * i + 1] = static_cast<float>(c.g * scale255);
       rgbf[3 * i + 2] = static_cast<float>(c.b * scale255);
     }
+
+  if (!s.people.empty()) {
+    f.truth.people = true;
+    f.person_mask.resize(w, h, 0);
+    for (std::size_t i = 0; i < npx; ++i)
+      if (f.label.data()[i] == static_cast<std::uint8_t>(surface_class::person)) {
+        f.person_mask.data()[i] = 255;
+        ++f.truth.person_pixels;
+      }
+  }
 
   random_engine rng(sh.noise_seed ^ 0x5DEECE66Dull);
   std::vector<float> clean_lum;

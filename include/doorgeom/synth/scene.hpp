@@ -61,6 +61,7 @@ enum class surface_class : std::uint8_t {
   furniture_drawer = 12,
   light = 13,    ///< ceiling light tube
   outside = 14,  ///< what is seen through a window
+  person = 15,   ///< a person in the scene (the demonstrator of teaching-doors-drawers-ddd §IV)
 };
 
 /// Name of a class as used in the JSON ground truth.
@@ -96,6 +97,8 @@ inline const char* to_string(surface_class c) noexcept {
       return "light";
     case surface_class::outside:
       return "outside";
+    case surface_class::person:
+      return "person";
   }
   return "none";
 }
@@ -335,6 +338,14 @@ struct part_model {
   int opening_direction = 1;  ///< o in {-1, 1}
 };
 
+/// A person standing in the scene, built of boxes of class surface_class::person (the
+/// demonstrator of teaching-doors-drawers-ddd §IV, whose pixels a per-frame mask removes).
+struct person_model {
+  int instance = 0;
+  vec3d hand = vec3d::Zero();  ///< where the reaching hand is (the handle of the moving part), m
+  double height = 1.75;        ///< standing height, m
+};
+
 /// A point light (light tubes are rows of these).
 struct light {
   vec3d position = vec3d(0, 0, 2.6);  ///< m
@@ -351,7 +362,8 @@ struct scene {
   std::vector<door_model> doors;
   std::vector<distractor_model> distractors;
   std::vector<part_model> parts;
-  double ambient = 0.25;  ///< ambient light level
+  std::vector<person_model> people;  ///< render() writes frame::person_mask when not empty
+  double ambient = 0.25;             ///< ambient light level
   double bounce =
       0.3;  ///< light reflected up from the floor onto downward-facing surfaces (ceilings)
   double floor_reflectivity =
