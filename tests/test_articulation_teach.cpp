@@ -128,6 +128,67 @@ TEST(articulation_teach, door_taught_from_a_demonstration) {
   }
 }
 
+TEST(articulation_teach, zero_state_plane_fit_recovers_the_closed_front) {
+  // a door hypothesis whose zero state is 3 deg off and whose front is 3 cm off the closed panel
+  // (inside the flat range of the first-frame grid search): the least-squares plane fit of the
+  // first frame puts x_A on the closed panel's normal
+  const part_model m = test::wall_door();
+  pinhole_camerad cam;
+  const image<float> closed = test::render(cam, test::wall_with_doorway(m, 0.0));
+  depth_frame f;
+  f.depth = closed.view();
+  const double off = 3 * M_PI / 180;
+  part_hypothesis H;
+  H.model = m;
+  H.model.T_camera_joint.rotate(Eigen::AngleAxisd(off, Vector3d::UnitZ()));
+  H.model.r.x() += 0.03;
+  H.states = {{-off, 0}, {-0.5 - off, 5}};  // as read from the turned x_A
+  std::vector<Vector3d> pts;
+  const teach_params p;
+  ASSERT_TRUE(fit_zero_state_plane(H, f, cam, p, pts));
+  EXPECT_GT(H.model.T_camera_joint.linear().col(0).dot(m.T_camera_joint.linear().col(0)),
+            std::cos(0.1 * M_PI / 180));
+  EXPECT_EQ(H.model.r.x(), m.r.x() + 0.03);  // r stays as integrated
+  // the states follow the zero state
+  EXPECT_NEAR(H.states[0].state, 0.0, 0.1 * M_PI / 180);
+  EXPECT_NEAR(H.states[1].state, -0.5, 0.1 * M_PI / 180);
+  EXPECT_EQ(H.model.o, -1);
+  // the panel's pose at every measured state is the same as before the fit
+  for (const auto& st : {std::pair{0.0, -off}, std::pair{-0.5, -0.5 - off}}) {
+    part_model before = m;
+    before.T_camera_joint.rotate(Eigen::AngleAxisd(off, Vector3d::UnitZ()));
+    before.r.x() += 0.03;
+    EXPECT_TRUE(
+        T_camera_panel(H.model, st.first).isApprox(T_camera_panel(before, st.second), 1e-3));
+  }
+
+  // a drawer whose zero state is 4 cm out: moved back onto the closed front
+  part_model d = cabinet_drawer();
+  const image<float> shut = test::render(cam, cabinet(d, 0.0));
+  f.depth = shut.view();
+  part_hypothesis D;
+  D.model = d;
+  D.model.T_camera_joint.pretranslate(0.04 * d.T_camera_joint.linear().col(0));
+  D.states = {{-0.04, 0}, {0.16, 3}};
+  ASSERT_TRUE(fit_zero_state_plane(D, f, cam, p, pts));
+  EXPECT_NEAR((D.model.T_camera_joint.translation() - d.T_camera_joint.translation()).norm(), 0.0,
+              0.002);
+  EXPECT_NEAR(D.states[0].state, 0.0, 0.002);
+  EXPECT_NEAR(D.states[1].state, 0.2, 0.002);
+
+  // nothing measured in the face: no fit, the hypothesis is unchanged
+  const image<float> empty(cam.width, cam.height, std::numeric_limits<float>::quiet_NaN());
+  f.depth = empty.view();
+  part_hypothesis E = H;
+  EXPECT_FALSE(fit_zero_state_plane(E, f, cam, p, pts));
+  EXPECT_TRUE(E.model.T_camera_joint.isApprox(H.model.T_camera_joint, 0.0));
+  // a masked-out face is not measured either
+  f.depth = closed.view();
+  const image<std::uint8_t> all(cam.width, cam.height, 255);
+  f.mask = all.view();
+  EXPECT_FALSE(fit_zero_state_plane(E, f, cam, p, pts));
+}
+
 TEST(articulation_teach, drawer_taught_and_pushed_back) {
   const part_model m = cabinet_drawer();
   pinhole_camerad cam;
