@@ -393,6 +393,15 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
   add_test(NAME cli_params_bad_measure
            COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;leaf;--dump-params;--params;${CMAKE_CURRENT_BINARY_DIR}/leaf_params_bad_type.json"
                    -DEXPECT_STATUS=2 "-DEXPECT_STDERR=measures.door_width.ideals must be an array of 1 to 6 numbers" -P ${expect})
+  # the printed Delta of §3.6 (line_door_params::delta) is read by name
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/lines_params_printed.json "{\"preset\": \"paper\", \"delta\": \"printed\"}\n")
+  add_test(NAME cli_params_delta_printed
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;lines;--dump-params;--params;${CMAKE_CURRENT_BINARY_DIR}/lines_params_printed.json"
+                   -DEXPECT_STATUS=0 "-DEXPECT_STDOUT=\"delta\": \"printed\"" -P ${expect})
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/lines_params_bad_delta.json "{\"delta\": \"max\"}\n")
+  add_test(NAME cli_params_delta_bad
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;lines;--dump-params;--params;${CMAKE_CURRENT_BINARY_DIR}/lines_params_bad_delta.json"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=delta must be \"complement\" or \"printed\"" -P ${expect})
   add_test(NAME cli_params_preset_conflict
            COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;leaf;--dump-params;--preset;paper;--params;${CMAKE_CURRENT_BINARY_DIR}/leaf_params_no_schema.json"
                    -DEXPECT_STATUS=2 "-DEXPECT_STDERR=disagree" -P ${expect})

@@ -46,6 +46,7 @@ inline std::vector<param_field> line_door_fields(line_door_options& o) {
       {"head_margin_y", &d.head_margin_y},
       {"fill_ratio_min", &d.fill_ratio_min},
       {"head_by_delta", &d.head_by_delta},
+      {"delta", &d.delta},
       {"fill.vertical_reach", &d.fill.vertical_reach},
       {"skirting_margin_x", &d.skirting_margin_x},
       {"skirting_margin_y", &d.skirting_margin_y},

@@ -8,8 +8,9 @@
 // "schema" is optional on input (when present it must match), "preset" ("paper" or "improved")
 // is applied first, then every other key overrides one field. Values: numbers (a float field
 // takes any number within float range, an integer field a whole number within its range), true /
-// false, null for NaN (a value the params define as "unknown"), [x, y, z] for vectors, and
-// {"ideals": [...], "deviation": d} for a Gaussian measure. An unknown key or a wrong type is a
+// false, null for NaN (a value the params define as "unknown"), [x, y, z] for vectors,
+// {"ideals": [...], "deviation": d} for a Gaussian measure, and a name for an enumeration
+// ("delta": "complement" or "printed"). An unknown key or a wrong type is a
 // usage error naming the file and the key.
 
 #include <cmath>
@@ -22,6 +23,7 @@
 
 #include <Eigen/Core>
 
+#include <doorgeom/detect/line_door/params.hpp>
 #include <doorgeom/rating/gaussian_rating.hpp>
 
 #include "cli.hpp"
@@ -37,7 +39,7 @@ using u64_target =
 }  // namespace detail
 
 using param_target = std::variant<double*, float*, int*, std::size_t*, detail::u64_target*, bool*,
-                                  Eigen::Vector3f*, gaussian_measure<double>*>;
+                                  Eigen::Vector3f*, gaussian_measure<double>*, delta_formula*>;
 
 struct param_field {
   const char* key;
@@ -106,6 +108,8 @@ inline json param_value(const param_target& target) {
           return json::array({detail::param_number(p->x(), true),
                               detail::param_number(p->y(), true),
                               detail::param_number(p->z(), true)});
+        } else if constexpr (std::is_same_v<T, delta_formula>) {
+          return *p == delta_formula::printed ? "printed" : "complement";
         } else if constexpr (std::is_same_v<T, gaussian_measure<double>>) {
           json ideals = json::array();
           for (std::size_t k = 0; k < p->ideal_count && k < p->ideals.size(); ++k)
@@ -166,6 +170,14 @@ inline void set_param(const param_target& target, const json& v, const std::stri
                               where + "[" + std::to_string(k) + "]");
         } else if constexpr (std::is_same_v<T, gaussian_measure<double>>) {
           detail::set_measure(p, v, where);
+        } else if constexpr (std::is_same_v<T, delta_formula>) {
+          if (v == "complement") {
+            *p = delta_formula::complement;
+          } else if (v == "printed") {
+            *p = delta_formula::printed;
+          } else {
+            throw json_error(where + " must be \"complement\" or \"printed\"");
+          }
         } else if constexpr (std::is_same_v<T, detail::no_type>) {
         } else {  // std::size_t, std::uint64_t
           *p = static_cast<T>(detail::read_unsigned(v, where, std::numeric_limits<T>::max()));
