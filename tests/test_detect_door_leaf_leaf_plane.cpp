@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <vector>
 
@@ -26,6 +27,18 @@ std::vector<V> grid(float x0, float x1, float y0, float y1, float z, float step)
   return pts;
 }
 const V up(0, -1, 0);
+
+// The whole of `region` as unit 0 (ws.unit_idx = 0 .. n-1) and its plane frame after the early
+// pruning; false when the pruning rejects it.
+bool unit_of(const std::vector<V>& region, const dg::door_leaf_params& p,
+             dg::door_leaf_workspace& ws, dg::plane_frame& f0) {
+  ws.unit_idx.resize(region.size());
+  std::iota(ws.unit_idx.begin(), ws.unit_idx.end(), 0u);
+  std::optional<dg::plane_fit<float>> fit;
+  if (!st::early_pruning(p, up, region, fit)) return false;
+  f0 = dg::plane_frame::make(fit->model, up, fit->centroid);
+  return true;
+}
 }  // namespace
 
 TEST(detect_door_leaf_leaf_plane, refill_takes_the_slab_inside_the_grown_hull_and_fits_its_plane) {
@@ -38,11 +51,8 @@ TEST(detect_door_leaf_leaf_plane, refill_takes_the_slab_inside_the_grown_hull_an
   const auto behind = grid(-0.4f, 0.4f, -0.9f, 0.9f, 2.05f, 0.01f);
   cloud.insert(cloud.end(), behind.begin(), behind.end());
   dg::door_leaf_workspace ws;
-  ws.unit_idx.resize(region.size());
-  for (std::size_t i = 0; i < region.size(); ++i) ws.unit_idx[i] = static_cast<std::uint32_t>(i);
-  std::optional<dg::plane_fit<float>> fit;
-  ASSERT_TRUE(st::early_pruning(p, up, region, fit));
-  const dg::plane_frame f0 = dg::plane_frame::make(fit->model, up, fit->centroid);
+  dg::plane_frame f0;
+  ASSERT_TRUE(unit_of(region, p, ws, f0));
   float cell = p.boundary.cell_size;
   const dg::ransac_plane_result* rr = st::refill_and_fit(
       dg::make_cloud_view(cloud), dg::make_cloud_view(region), p, up, f0, 0, 0.0f, ws, cell);
@@ -79,11 +89,8 @@ TEST(detect_door_leaf_leaf_plane, no_plane_from_too_few_points_or_a_non_vertical
   const auto p = dg::door_leaf_params::paper();
   const std::vector<V> region = grid(-0.4f, 0.4f, -0.9f, 0.9f, 2.0f, 0.02f);
   dg::door_leaf_workspace ws;
-  ws.unit_idx.resize(region.size());
-  for (std::size_t i = 0; i < region.size(); ++i) ws.unit_idx[i] = static_cast<std::uint32_t>(i);
-  std::optional<dg::plane_fit<float>> fit;
-  ASSERT_TRUE(st::early_pruning(p, up, region, fit));
-  const dg::plane_frame f0 = dg::plane_frame::make(fit->model, up, fit->centroid);
+  dg::plane_frame f0;
+  ASSERT_TRUE(unit_of(region, p, ws, f0));
   float cell = p.boundary.cell_size;
   // An input cloud with nothing in the slab: nothing refilled.
   const auto far = grid(-0.4f, 0.4f, -0.9f, 0.9f, 3.0f, 0.01f);
