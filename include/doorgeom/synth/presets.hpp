@@ -5,18 +5,20 @@
 /// hallway sweep, approach). Each preset is a function (seed, index) -> shot: the same arguments
 /// always give the same scene, camera and noise seed; render(shot) gives the frame.
 ///
-/// | preset            | paper                                  | native size          | depth
-/// sensor      |
-/// |-------------------|----------------------------------------|----------------------|-------------------|
-/// | corridor_lines    | lsd-door-detection-indoor-vehicle      | 640x480, 640x320     | ideal | |
-/// open_doors_rgbd   | monocular-depth-door-detection-thesis  | 600x400, 400x600     | monocular |
-/// | door_leaf_3d      | door-leaf-detection-3d-sensor          | 640x480              |
-/// structured_light  | | hallway_sweep     | hallway-doorway-depth-colour           | 640x480
-/// (+120x120)   | tof               | | demonstration     | teaching-doors-drawers-ddd | 640x480 |
-/// structured_light  | | approach          | (robot driving towards a door)         | 640x480 |
-/// structured_light  |
+/// The presets, each with its paper, native size and depth sensor:
+/// - corridor_lines: lsd-door-detection-indoor-vehicle; 640x480 and 640x320; ideal depth.
+/// - open_doors_rgbd: monocular-depth-door-detection-thesis; 600x400 and 400x600; monocular.
+/// - door_leaf_3d: door-leaf-detection-3d-sensor; 640x480; structured light.
+/// - hallway_sweep: hallway-doorway-depth-colour; 640x480 (+120x120); time of flight.
+/// - demonstration: teaching-doors-drawers-ddd; 640x480; structured light.
+/// - approach: a robot driving towards a door; 640x480; structured light.
 ///
 /// Sequences are indexed flat: index = sequence * frames_per_sequence + frame.
+///
+/// Order of draws: C++ leaves the order in which a call's arguments (and an operator's operands)
+/// are evaluated to the compiler, so no call here takes two random draws as arguments; each draw
+/// is a statement of its own, and a scene is the same whichever compiler built it
+/// (tests/test_synth_determinism.cpp holds fingerprints of every preset).
 
 #include <algorithm>
 #include <array>
@@ -357,9 +359,10 @@ inline shot corridor_lines_shot(std::uint64_t seed, std::size_t index, const cha
       make_wall(vec3d(0, -0.5 * W, 0), vec3d(0, 0.5 * W, 0), vec3d(1, 0, 0), H, 0.15);
   build_wall(s, start_wall, {}, dr.wall2);
   const double spacing = rng.uniform(2.5, 3.5);
+  const double tube_falloff = rng.uniform(2.0, 3.0);
+  const double tube_intensity = rng.uniform(0.7, 1.0);
   add_light_tubes(s, vec3d(1.0, 0, H), vec3d(L - 1.0, 0, H),
-                  std::max(2, static_cast<int>((L - 2.0) / spacing)), rng.uniform(0.7, 1.0),
-                  rng.uniform(2.0, 3.0));
+                  std::max(2, static_cast<int>((L - 2.0) / spacing)), tube_intensity, tube_falloff);
   // camera
   const bool landscape43 = index % 2 == 0;
   sh.camera = pinhole_camerad::from_hfov(640, landscape43 ? 480 : 320, deg2rad(60.0));
@@ -370,7 +373,8 @@ inline shot corridor_lines_shot(std::uint64_t seed, std::size_t index, const cha
   if (index % 3 == 0) {
     yaw = deg2rad(rng.uniform(-5.0, 5.0));
   } else {
-    yaw = deg2rad(rng.uniform(20.0, 45.0)) * (rng.uniform01() < 0.5 ? 1.0 : -1.0);
+    const double magnitude = deg2rad(rng.uniform(20.0, 45.0));
+    yaw = magnitude * (rng.uniform01() < 0.5 ? 1.0 : -1.0);
   }
   const double pitch = deg2rad(rng.uniform(-2.0, 8.0));
   sh.T_world_camera = camera_pose(vec3d(x, y, height), yaw, pitch, deg2rad(rng.uniform(-1.0, 1.0)));
@@ -448,9 +452,11 @@ inline shot open_doors_rgbd(std::uint64_t seed, std::size_t index) {
       make_wall(vec3d(-L, D + 4.0, 0), vec3d(2 * L, D + 4.0, 0), vec3d(0, 0, 0), H, 0.1);
   build_wall(s, back, {}, dr.wall2);
   // a cupboard in the room behind, visible through open doors
+  const auto wardrobe_rv = detail::three(rng);
+  const double wardrobe_u = L + rng.uniform(0.0, 2.0);
   add_furniture(s,
                 make_wall(vec3d(-L, D + 3.9, 0), vec3d(2 * L, D + 3.9, 0), vec3d(0, 0, 0), H, 0.01),
-                furniture_kind::wardrobe, L + rng.uniform(0.0, 2.0), 0, 0, detail::three(rng));
+                furniture_kind::wardrobe, wardrobe_u, 0, 0, wardrobe_rv);
   add_light_tubes(s, vec3d(1, 0.5 * D, H), vec3d(L - 1, 0.5 * D, H), 3, 0.8, 2.5);
   add_light_tubes(s, vec3d(1, D + 2, H), vec3d(L - 1, D + 2, H), 2, 0.8, 2.5, false);
   const bool landscape = index % 2 == 0;
@@ -637,10 +643,12 @@ inline shot door_leaf_3d(std::uint64_t seed, std::size_t index) {
       detail::furnish_wall(s, rng, w, items, dr.wall, dr.skirting, dr.skirting_height);
     } else {
       detail::furnish_wall(s, rng, w, {}, dr.wall, dr.skirting, dr.skirting_height);
-      if (neg == 1)
-        add_distractor(s, w, distractor_kind::stacked_boxes, 0.5 * L, rng.uniform(0.5, 0.7),
-                       rng.uniform(1.2, 1.7), 0, detail::three(rng));
-      else
+      if (neg == 1) {
+        const auto rv = detail::three(rng);
+        const double height = rng.uniform(1.2, 1.7);
+        const double width = rng.uniform(0.5, 0.7);
+        add_distractor(s, w, distractor_kind::stacked_boxes, 0.5 * L, width, height, 0, rv);
+      } else
         add_distractor(s, w, distractor_kind::standing_banner, 0.5 * L, 0.85, 1.95, 0.08,
                        detail::three(rng));
     }
@@ -1054,9 +1062,9 @@ inline shot approach(std::uint64_t seed, std::size_t index) {
   pos.z() = 0.74;
   const vec3d look = door_c + vec3d(0, 0, 0.74) + (1.0 - f) * 0.3 * side * w.u;
   const vec3d dir = look - pos;
-  sh.T_world_camera =
-      camera_pose(pos, std::atan2(dir.y(), dir.x()) + deg2rad(wob.uniform(-2.0, 2.0)),
-                  deg2rad(wob.uniform(-1.0, 1.0)));
+  const double pitch_wobble = deg2rad(wob.uniform(-1.0, 1.0));
+  const double yaw_wobble = deg2rad(wob.uniform(-2.0, 2.0));
+  sh.T_world_camera = camera_pose(pos, std::atan2(dir.y(), dir.x()) + yaw_wobble, pitch_wobble);
   sh.sensor = sensors::structured_light();
   sh.effects.blur_sigma = 0.6;
   sh.effects.noise_sigma = 2.0;
