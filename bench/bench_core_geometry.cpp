@@ -38,9 +38,12 @@ template <class S>
 std::vector<doorgeom::segment<S>> random_segments(std::size_t n, std::uint64_t seed) {
   doorgeom::random_engine rng(seed);
   std::vector<doorgeom::segment<S>> out;
-  for (std::size_t i = 0; i < n; ++i)
-    out.emplace_back(rng.uniform(S(0), S(640)), rng.uniform(S(0), S(480)),
-                     rng.uniform(S(0), S(640)), rng.uniform(S(0), S(480)));
+  for (std::size_t i = 0; i < n; ++i) {
+    // One draw a statement: the order of a call's argument evaluations is the compiler's.
+    const S x0 = rng.uniform(S(0), S(640)), y0 = rng.uniform(S(0), S(480));
+    const S x1 = rng.uniform(S(0), S(640)), y1 = rng.uniform(S(0), S(480));
+    out.emplace_back(x0, y0, x1, y1);
+  }
   return out;
 }
 
@@ -75,9 +78,9 @@ quad_pairs<S> random_quad_pairs(std::size_t n, bool bow_tie, std::uint64_t seed)
     const double rx = rng.uniform(20.0, 100.0), ry = rng.uniform(40.0, 200.0);
     auto a = quad_on_ellipse<S>(rng, cx, cy, rx, ry, rng.uniform(-0.2, 0.2));
     const double r = 0.5 * std::min(rx, ry);
-    auto b = quad_on_ellipse<S>(rng, cx + rng.uniform(-r, r), cy + rng.uniform(-r, r),
-                                rng.uniform(0.5, 1.5) * rx, rng.uniform(0.5, 1.5) * ry,
-                                rng.uniform(-0.2, 0.2));
+    const double bx = cx + rng.uniform(-r, r), by = cy + rng.uniform(-r, r);
+    const double brx = rng.uniform(0.5, 1.5) * rx, bry = rng.uniform(0.5, 1.5) * ry;
+    auto b = quad_on_ellipse<S>(rng, bx, by, brx, bry, rng.uniform(-0.2, 0.2));
     if (bow_tie) {  // corners 0 1 3 2: the diagonals become edges
       std::swap(a[2], a[3]);
       std::swap(b[1], b[2]);
@@ -212,8 +215,10 @@ void bm_convex_hull(benchmark::State& state) {
   const auto n = std::size_t(state.range(0));
   doorgeom::random_engine rng(10);
   doorgeom::polygon<S> pts;
-  for (std::size_t i = 0; i < n; ++i)
-    pts.emplace_back(rng.normal(S(0), S(1)), rng.normal(S(0), S(1)));
+  for (std::size_t i = 0; i < n; ++i) {
+    const S x = rng.normal(S(0), S(1)), y = rng.normal(S(0), S(1));
+    pts.emplace_back(x, y);
+  }
   std::size_t hull = 0;
   for (auto _ : state) {
     const auto h = doorgeom::convex_hull(pts);
@@ -250,9 +255,10 @@ void bm_fit_plane(benchmark::State& state) {
   const auto n = std::size_t(state.range(0));
   doorgeom::random_engine rng(12);
   std::vector<doorgeom::vec3<S>> pts;
-  for (std::size_t i = 0; i < n; ++i)
-    pts.emplace_back(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)),
-                     S(2) + rng.normal(S(0), S(0.01)));
+  for (std::size_t i = 0; i < n; ++i) {
+    const S x = rng.uniform(S(-1), S(1)), y = rng.uniform(S(-1), S(1));
+    pts.emplace_back(x, y, S(2) + rng.normal(S(0), S(0.01)));
+  }
   double rms = 0;
   for (auto _ : state) {
     const auto f = doorgeom::fit_plane<S>(pts.begin(), pts.end());

@@ -53,9 +53,9 @@ TEST(articulation_joint_axis, closed_form_equals_brute_force_minimum) {
   random_engine rng(11);
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<Vector3d> c, x;
-    const Vector3d z = Vector3d(rng.uniform(-0.2, 0.2), -1, rng.uniform(-0.3, 0.3)).normalized();
+    const Vector3d z = Vector3d{rng.uniform(-0.2, 0.2), -1.0, rng.uniform(-0.3, 0.3)}.normalized();
     for (int i = 0; i < 6; ++i) {
-      c.emplace_back(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(1.0, 3.0));
+      c.push_back(Vector3d{rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(1.0, 3.0)});
       const double a = rng.uniform(-1.5, 1.5);
       const Vector3d e1 = z.unitOrthogonal(), e2 = z.cross(e1);
       x.push_back((std::cos(a) * e1 + std::sin(a) * e2 + rng.uniform(-0.1, 0.1) * z).normalized());
@@ -67,7 +67,8 @@ TEST(articulation_joint_axis, closed_form_equals_brute_force_minimum) {
     double best = f.cost;
     const Vector3d e1 = z.unitOrthogonal(), e2 = z.cross(e1);
     for (int s = 0; s < 4000; ++s) {
-      const Vector3d p = f.p + rng.uniform(-0.3, 0.3) * e1 + rng.uniform(-0.3, 0.3) * e2;
+      const double s1 = rng.uniform(-0.3, 0.3), s2 = rng.uniform(-0.3, 0.3);
+      const Vector3d p = f.p + s1 * e1 + s2 * e2;
       const double r = f.r_x + rng.uniform(-0.3, 0.3);
       best = std::min(best, joint_cost(c, x, z, p, r));
     }

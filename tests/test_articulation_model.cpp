@@ -98,7 +98,7 @@ std::vector<Vector3d> arc(double radius, double a0, double a1, std::size_t n, do
   for (std::size_t i = 0; i < n; ++i) {
     const double a = a0 + (a1 - a0) * double(i) / double(n - 1);
     Vector3d p(radius * std::cos(a), radius * std::sin(a), 0.0);
-    p = centre + R * p + noise * Vector3d(rng.normal(), rng.normal(), rng.normal());
+    p = centre + R * p + noise * Vector3d{rng.normal(), rng.normal(), rng.normal()};
     q.push_back(p);
   }
   return q;
@@ -122,7 +122,7 @@ TEST(articulation_fit, line_and_still_points_recognised) {
   doorgeom::random_engine rng(5);
   std::vector<Vector3d> line, still;
   for (int i = 0; i < 80; ++i) {
-    const Vector3d n(rng.normal(), rng.normal(), rng.normal());
+    const Vector3d n{rng.normal(), rng.normal(), rng.normal()};
     line.push_back(Vector3d(0.1, 0.2, 0.3) + 0.004 * i * Vector3d(0.6, 0.0, -0.8) + 0.001 * n);
     still.push_back(Vector3d(0.1, 0.2, 0.3) + 0.001 * n);
   }

@@ -75,8 +75,8 @@ TEST(cloud_convex_hull, interior_prefilter_keeps_the_hull_exactly) {
     const int n = t < 5 ? 3 + t * 4 : 200 + 97 * t;
     for (int i = 0; i < n; ++i) {
       if (t % 3 == 0) {  // raster with duplicates
-        pts.emplace_back(0.01f * static_cast<float>(rng.uniform_int(0, 80)),
-                         0.01f * static_cast<float>(rng.uniform_int(0, 200)));
+        const float x = 0.01f * static_cast<float>(rng.uniform_int(0, 80));
+        pts.emplace_back(x, 0.01f * static_cast<float>(rng.uniform_int(0, 200)));
       } else if (t % 3 == 1) {  // disc around an offset centre
         const float a = rng.uniform<float>(0, 6.2831853f), r = std::sqrt(rng.uniform<float>(0, 1));
         pts.emplace_back(3.0f + r * std::cos(a), -2.0f + 0.5f * r * std::sin(a));

@@ -29,9 +29,9 @@ using v3 = doorgeom::vec3<S>;
 
 template <class S>
 doorgeom::isometry3<S> random_pose(doorgeom::random_engine& rng) {
-  const v3<double> axis(rng.normal(), rng.normal(), rng.normal());
+  const v3<double> axis{rng.normal(), rng.normal(), rng.normal()};
   const Eigen::AngleAxisd aa(rng.uniform(-3.0, 3.0), axis.normalized());
-  const v3<double> t(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+  const v3<double> t{rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)};
   return doorgeom::make_isometry<S>(aa.toRotationMatrix().cast<S>(), t.cast<S>());
 }
 
@@ -114,13 +114,13 @@ TYPED_TEST(core_plane, transform_between_frames) {
   doorgeom::random_engine rng(3);
   for (int i = 0; i < 20; ++i) {
     const auto T_b_a = random_pose<S>(rng);
-    const auto p_a = doorgeom::plane<S>::from_point_normal(
-        v3<S>(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1))),
-        v3<S>(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)), S(1)));
+    const v3<S> point{rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1))};
+    const v3<S> normal{rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)), S(1)};
+    const auto p_a = doorgeom::plane<S>::from_point_normal(point, normal);
     const auto p_b = doorgeom::transform(p_a, T_b_a);
     EXPECT_NEAR(p_b.normal.norm(), S(1), TestFixture::tol() * 4);
     for (int k = 0; k < 5; ++k) {
-      const v3<S> x_a(rng.uniform(S(-3), S(3)), rng.uniform(S(-3), S(3)), rng.uniform(S(-3), S(3)));
+      const v3<S> x_a{rng.uniform(S(-3), S(3)), rng.uniform(S(-3), S(3)), rng.uniform(S(-3), S(3))};
       // Signed distances are preserved by rigid motions.
       EXPECT_NEAR(p_b.signed_distance(T_b_a * x_a), p_a.signed_distance(x_a),
                   TestFixture::tol() * 40);
@@ -158,8 +158,8 @@ TYPED_TEST(core_plane, fit_noisy_points_against_svd_reference) {
     std::vector<v3<S>> pts;
     const double sigma = 0.01;
     for (int i = 0; i < 400; ++i) {
-      const v3<double> local(rng.uniform(-1.0, 1.0), rng.uniform(-0.5, 0.5),
-                             rng.normal(0.0, sigma));
+      const v3<double> local{rng.uniform(-1.0, 1.0), rng.uniform(-0.5, 0.5),
+                             rng.normal(0.0, sigma)};
       pts.push_back((T * (local + v3<double>(0, 0, 3))).template cast<S>());
     }
     const auto f = doorgeom::fit_plane<S>(pts.begin(), pts.end());
@@ -191,8 +191,8 @@ TYPED_TEST(core_plane, fit_is_equivariant_under_rigid_motion) {
   doorgeom::random_engine rng(19);
   std::vector<v3<S>> pts;
   for (int i = 0; i < 100; ++i)
-    pts.emplace_back(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)),
-                     S(2) + rng.normal(S(0), S(0.02)));
+    pts.push_back(v3<S>{rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)),
+                        S(2) + rng.normal(S(0), S(0.02))});
   const auto f = doorgeom::fit_plane<S>(pts.begin(), pts.end());
   ASSERT_TRUE(f.has_value());
   const auto T = random_pose<S>(rng);

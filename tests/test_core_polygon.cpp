@@ -287,8 +287,10 @@ TYPED_TEST(core_polygon, convex_hull_of_random_points_contains_them) {
   for (int trial = 0; trial < 50; ++trial) {
     poly<S> pts;
     const std::size_t n = 3 + rng.uniform_index(60);
-    for (std::size_t i = 0; i < n; ++i)
-      pts.emplace_back(rng.uniform(S(-1), S(1)), rng.uniform(S(-1), S(1)));
+    for (std::size_t i = 0; i < n; ++i) {
+      const S x = rng.uniform(S(-1), S(1));
+      pts.emplace_back(x, rng.uniform(S(-1), S(1)));
+    }
     const poly<S> h = doorgeom::convex_hull(pts);
     ASSERT_GE(h.size(), 3u) << "trial " << trial;
     EXPECT_TRUE(doorgeom::is_convex(h)) << "trial " << trial;

@@ -293,8 +293,8 @@ TYPED_TEST(eval_area_metrics, quads_in_any_order_and_single_pair_is_iou) {
   doorgeom::random_engine rng(55);
   for (int i = 0; i < 100; ++i) {
     doorgeom::quad<S> a, b;
-    for (auto& c : a) c = doorgeom::vec2<S>(rng.uniform(S(0), S(2)), rng.uniform(S(0), S(2)));
-    for (auto& c : b) c = doorgeom::vec2<S>(rng.uniform(S(0), S(2)), rng.uniform(S(0), S(2)));
+    for (auto& c : a) c = doorgeom::vec2<S>{rng.uniform(S(0), S(2)), rng.uniform(S(0), S(2))};
+    for (auto& c : b) c = doorgeom::vec2<S>{rng.uniform(S(0), S(2)), rng.uniform(S(0), S(2))};
     const auto m = doorgeom::area_metrics(Q{a}, Q{b});
     const double tol = std::is_same<S, float>::value ? 1e-4 : 1e-10;
     EXPECT_NEAR(m.accuracy, double(doorgeom::iou(a, b)), tol) << "pair " << i;

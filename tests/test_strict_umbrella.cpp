@@ -22,7 +22,8 @@ static S exercise() {
   pinhole_camera<S> cam;
   acc += cam.unproject(vec2<S>(S(10), S(20)), S(2)).z();
   random_engine rng(7);
-  acc += rng.uniform(S(0), S(1)) + rng.normal(S(0), S(1));
+  acc += rng.uniform(S(0), S(1));
+  acc += rng.normal(S(0), S(1));
   return acc;
 }
 
