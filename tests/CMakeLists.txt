@@ -25,6 +25,24 @@ foreach(src IN LISTS DOORGEOM_ALL_TESTS)
   endif()
 endforeach()
 
+# The test sources compile in batches (CMake's unity build): a header-only library's inline
+# functions are compiled once a batch rather than once a file, which halves the build. Each test
+# file keeps its names in a namespace named after the file, so files do not clash in a batch.
+# DOORGEOM_TEST_BATCH=1 compiles every file on its own (the default when DOORGEOM_SOURCE_FILTER
+# picks files, for quick rebuilds of one file while working on it).
+if(DOORGEOM_SOURCE_FILTER)
+  set(DOORGEOM_TEST_BATCH_DEFAULT 1)
+else()
+  set(DOORGEOM_TEST_BATCH_DEFAULT 8)
+endif()
+set(DOORGEOM_TEST_BATCH ${DOORGEOM_TEST_BATCH_DEFAULT} CACHE STRING
+    "Test sources compiled together in one translation unit (1: each on its own)")
+# Files that must stay alone: one defines NDEBUG before its includes, one specializes
+# doorgeom::point_traits at namespace scope.
+set_source_files_properties(test_core_check_asserts.cpp test_core_cloud_view.cpp
+                            support/allocation_counter.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 # Every test binary links the allocation counter (tests/support), which replaces global new/delete
 # so that tests can prove a hot path allocates nothing. Under ASan the sanitizer's own allocator
 # (and ThreadSanitizer's) must stay in charge, so the replacement is left out there and those
@@ -41,6 +59,9 @@ function(doorgeom_test_binary name)
   target_compile_definitions(${name} PRIVATE
     DOORGEOM_SHARED_DATA_DIR="${DOORGEOM_SHARED_DATA_DIR}"
     DOORGEOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(DOORGEOM_TEST_BATCH GREATER 1)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${DOORGEOM_TEST_BATCH})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -69,34 +90,39 @@ doorgeom_peer_test_binary(doorgeom_tests_pcl PCL DEFINE DOORGEOM_HAVE_PCL
                           SOURCES ${DOORGEOM_PCL_TESTS} LIBS ${PCL_LIBRARIES} INCLUDES ${PCL_INCLUDE_DIRS})
 
 # --- Every public header compiles on its own. ----------------------------------------------------
-file(GLOB_RECURSE DOORGEOM_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
-     ${PROJECT_SOURCE_DIR}/include/doorgeom/*.hpp)
-set(DOORGEOM_HEADER_TUS "")
-set(DOORGEOM_OPENCV_HEADER_TUS "")
-set(DOORGEOM_PCL_HEADER_TUS "")
-foreach(h IN LISTS DOORGEOM_HEADERS)
-  string(MAKE_C_IDENTIFIER "${h}" id)
-  set(tu ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
-  file(CONFIGURE OUTPUT ${tu} CONTENT "#include \"${h}\"\n#include \"${h}\"\nint ${id}_compiles() { return 0; }\n")
-  if(h MATCHES "^doorgeom/adapters/opencv")
-    list(APPEND DOORGEOM_OPENCV_HEADER_TUS ${tu})
-  elseif(h MATCHES "^doorgeom/adapters/pcl")
-    list(APPEND DOORGEOM_PCL_HEADER_TUS ${tu})
-  else()
-    list(APPEND DOORGEOM_HEADER_TUS ${tu})
+# (DOORGEOM_HEADER_CHECKS=OFF leaves these 120 translation units out, as CI's second compiler does:
+# the first one has checked them.)
+option(DOORGEOM_HEADER_CHECKS "Compile every public header on its own" ON)
+if(DOORGEOM_HEADER_CHECKS)
+  file(GLOB_RECURSE DOORGEOM_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+       ${PROJECT_SOURCE_DIR}/include/doorgeom/*.hpp)
+  set(DOORGEOM_HEADER_TUS "")
+  set(DOORGEOM_OPENCV_HEADER_TUS "")
+  set(DOORGEOM_PCL_HEADER_TUS "")
+  foreach(h IN LISTS DOORGEOM_HEADERS)
+    string(MAKE_C_IDENTIFIER "${h}" id)
+    set(tu ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+    file(CONFIGURE OUTPUT ${tu} CONTENT "#include \"${h}\"\n#include \"${h}\"\nint ${id}_compiles() { return 0; }\n")
+    if(h MATCHES "^doorgeom/adapters/opencv")
+      list(APPEND DOORGEOM_OPENCV_HEADER_TUS ${tu})
+    elseif(h MATCHES "^doorgeom/adapters/pcl")
+      list(APPEND DOORGEOM_PCL_HEADER_TUS ${tu})
+    else()
+      list(APPEND DOORGEOM_HEADER_TUS ${tu})
+    endif()
+  endforeach()
+  add_library(doorgeom_header_check OBJECT ${DOORGEOM_HEADER_TUS})
+  target_link_libraries(doorgeom_header_check PRIVATE doorgeom::doorgeom doorgeom_project_options)
+  if(OpenCV_FOUND)
+    add_library(doorgeom_header_check_opencv OBJECT ${DOORGEOM_OPENCV_HEADER_TUS})
+    target_link_libraries(doorgeom_header_check_opencv PRIVATE doorgeom::doorgeom ${OpenCV_LIBS})
+    target_include_directories(doorgeom_header_check_opencv SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   endif()
-endforeach()
-add_library(doorgeom_header_check OBJECT ${DOORGEOM_HEADER_TUS})
-target_link_libraries(doorgeom_header_check PRIVATE doorgeom::doorgeom doorgeom_project_options)
-if(OpenCV_FOUND)
-  add_library(doorgeom_header_check_opencv OBJECT ${DOORGEOM_OPENCV_HEADER_TUS})
-  target_link_libraries(doorgeom_header_check_opencv PRIVATE doorgeom::doorgeom ${OpenCV_LIBS})
-  target_include_directories(doorgeom_header_check_opencv SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-endif()
-if(PCL_FOUND)
-  add_library(doorgeom_header_check_pcl OBJECT ${DOORGEOM_PCL_HEADER_TUS})
-  target_link_libraries(doorgeom_header_check_pcl PRIVATE doorgeom::doorgeom ${PCL_LIBRARIES})
-  target_include_directories(doorgeom_header_check_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  if(PCL_FOUND)
+    add_library(doorgeom_header_check_pcl OBJECT ${DOORGEOM_PCL_HEADER_TUS})
+    target_link_libraries(doorgeom_header_check_pcl PRIVATE doorgeom::doorgeom ${PCL_LIBRARIES})
+    target_include_directories(doorgeom_header_check_pcl SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  endif()
 endif()
 
 # --- The umbrella header under the strictest warnings, as an error. ------------------------------

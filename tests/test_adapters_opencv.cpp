@@ -5,6 +5,9 @@
 
 #include <doorgeom/adapters/opencv.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_adapters_opencv {
+
 namespace dg = doorgeom;
 
 TEST(adapters_opencv, gray8_view_is_zero_copy) {
@@ -79,3 +82,5 @@ TEST(adapters_opencv, to_mat_round_trip_shares_pixels) {
   EXPECT_EQ(img(5, 3), 99);
   EXPECT_TRUE(dg::to_mat(dg::image_view<const float>()).empty());
 }
+
+}  // namespace test_adapters_opencv

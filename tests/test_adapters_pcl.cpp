@@ -6,6 +6,9 @@
 
 #include <doorgeom/adapters/pcl.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_adapters_pcl {
+
 namespace dg = doorgeom;
 
 TEST(adapters_pcl, pointxyz_view_is_zero_copy) {
@@ -46,3 +49,5 @@ TEST(adapters_pcl, empty_cloud_and_round_trip) {
   EXPECT_EQ(back.height, 2u);
   EXPECT_EQ(back.points[2].y, 8.f);
 }
+
+}  // namespace test_adapters_pcl

@@ -13,6 +13,9 @@
 #include "doorgeom/articulation/joint_axis.hpp"
 #include "doorgeom/core/random.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_articulation_integrate {
+
 namespace {
 
 using Eigen::Vector3d;
@@ -259,3 +262,5 @@ TEST(articulation_cost, consistent_subsequence_equals_brute_force) {
 }
 
 }  // namespace
+
+}  // namespace test_articulation_integrate

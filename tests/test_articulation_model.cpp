@@ -12,6 +12,9 @@
 #include "doorgeom/articulation/model.hpp"
 #include "doorgeom/core/random.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_articulation_model {
+
 namespace {
 
 using doorgeom::part_model;
@@ -179,3 +182,5 @@ TEST(articulation_fit, real_tracks) {
 }
 
 }  // namespace
+
+}  // namespace test_articulation_model

@@ -12,6 +12,9 @@
 #include "doorgeom/articulation/state.hpp"
 #include "doorgeom/articulation/teach.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_articulation_teach {
+
 namespace {
 
 using Eigen::Vector3d;
@@ -323,3 +326,5 @@ TEST(articulation_state, no_allocation_once_warm) {
 }
 
 }  // namespace
+
+}  // namespace test_articulation_teach

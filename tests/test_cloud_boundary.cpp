@@ -7,6 +7,9 @@
 
 #include <doorgeom/cloud/boundary.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cloud_boundary {
+
 namespace {
 using P = Eigen::Vector2f;
 // A 0.9 x 2.0 leaf sampled at 5 mm with a rectangular hole.
@@ -152,3 +155,5 @@ TEST(cloud_boundary, second_line_keeps_the_separation) {
   EXPECT_GE(gap, 0.3f - 0.02f);
   EXPECT_GT(l.right.s_at(1.0f), 0.85f);
 }
+
+}  // namespace test_cloud_boundary

@@ -7,6 +7,9 @@
 #include <doorgeom/cloud/convex_hull.hpp>
 #include <doorgeom/core/random.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cloud_convex_hull {
+
 namespace {
 using V = Eigen::Vector3f;
 }
@@ -95,3 +98,5 @@ TEST(cloud_convex_hull, interior_prefilter_keeps_the_hull_exactly) {
     EXPECT_EQ(h1, h2) << t;
   }
 }
+
+}  // namespace test_cloud_convex_hull

@@ -6,6 +6,9 @@
 
 #include <doorgeom/cloud/euclidean_cluster.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cloud_euclidean_cluster {
+
 namespace {
 using V = Eigen::Vector3f;
 }
@@ -39,3 +42,5 @@ TEST(cloud_euclidean_cluster, degenerate_inputs) {
   EXPECT_THROW((void)doorgeom::euclidean_cluster(doorgeom::make_cloud_view(dup), {0.0f}),
                doorgeom::invalid_argument);
 }
+
+}  // namespace test_cloud_euclidean_cluster

@@ -9,6 +9,9 @@
 
 #include "cloud_test_scene.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cloud_neighbours {
+
 namespace {
 using V = Eigen::Vector3f;
 std::vector<V> random_cloud(int n, std::uint64_t seed) {
@@ -186,3 +189,5 @@ TEST(cloud_neighbours, query_beside_the_grid_in_x_finds_nothing) {
   EXPECT_EQ(g.radius_search(V(-100, 0.5f, 0.5f), 1.0f, out), 0u);
   EXPECT_EQ(g.radius_search(V(1.2f, 1, 1), 0.5f, out), 1u);
 }
+
+}  // namespace test_cloud_neighbours

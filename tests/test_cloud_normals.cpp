@@ -15,6 +15,9 @@
 #include "cloud_test_scene.hpp"
 #include "support/allocation_counter.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cloud_normals {
+
 namespace {
 using V = Eigen::Vector3f;
 }
@@ -266,3 +269,5 @@ TEST(cloud_normals, psd_newton_eigen_matches_iterative_solver) {
   EXPECT_FALSE(
       doorgeom::detail::sym3_psd_smallest(Eigen::Matrix3d::Identity(), ev, v));  // no smallest
 }
+
+}  // namespace test_cloud_normals

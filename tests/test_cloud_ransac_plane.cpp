@@ -8,6 +8,9 @@
 
 #include "cloud_test_scene.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cloud_ransac_plane {
+
 namespace {
 using V = Eigen::Vector3f;
 }
@@ -67,3 +70,5 @@ TEST(cloud_ransac_plane, degenerate_inputs) {
   EXPECT_THROW((void)doorgeom::ransac_plane(doorgeom::make_cloud_view(line), bad),
                doorgeom::invalid_argument);
 }
+
+}  // namespace test_cloud_ransac_plane

@@ -10,6 +10,9 @@
 #include "cloud_test_scene.hpp"
 #include "support/allocation_counter.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cloud_region_growing {
+
 namespace {
 using V = Eigen::Vector3f;
 
@@ -189,3 +192,5 @@ TEST(cloud_region_growing, reused_workspaces_allocate_nothing) {
   EXPECT_EQ(std::vector<std::uint32_t>(r.region_begin(1), r.region_end(1)),
             (std::vector<std::uint32_t>{1, 3}));
 }
+
+}  // namespace test_cloud_region_growing

@@ -12,6 +12,9 @@
 #include "cloud_test_scene.hpp"
 #include "support/allocation_counter.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cloud_voxel_grid {
+
 namespace {
 using doorgeom::voxel_grid;
 using doorgeom::voxel_grid_params;
@@ -169,3 +172,5 @@ TEST(cloud_voxel_grid, huge_coordinates_or_tiny_leaf_throw_instead_of_overflowin
   cm.leaf_size = 0.01f;
   EXPECT_EQ(voxel_grid(doorgeom::make_cloud_view(km), cm).points.size(), 2u);
 }
+
+}  // namespace test_cloud_voxel_grid

@@ -25,6 +25,9 @@
 
 #include "cloud_test_scene.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cloud_voxel_grid_pcl {
+
 namespace {
 using V = Eigen::Vector3f;
 pcl::PointCloud<pcl::PointXYZ> small_scene() {
@@ -147,3 +150,5 @@ TEST(cloud_pcl, ransac_plane_agrees_with_sac_segmentation) {
   EXPECT_NEAR(double(ours.inliers.size()), double(inl.indices.size()),
               0.03 * double(inl.indices.size()));
 }
+
+}  // namespace test_cloud_voxel_grid_pcl

@@ -11,6 +11,9 @@
 #include <doorgeom/cluster/dbscan.hpp>
 #include <doorgeom/core/random.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cluster_dbscan {
+
 namespace {
 using doorgeom::dbscan_noise;
 using doorgeom::dbscan_params;
@@ -253,3 +256,5 @@ TEST(cluster_dbscan, precomputed_neighbours_equal_their_query) {
   }
   EXPECT_EQ(g.size(), pts.size());
 }
+
+}  // namespace test_cluster_dbscan

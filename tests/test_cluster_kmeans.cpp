@@ -9,6 +9,9 @@
 
 #include "allocation_counter.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_cluster_kmeans {
+
 namespace {
 using namespace doorgeom;
 
@@ -108,3 +111,5 @@ TEST(ClusterKmeans, WarmCallAllocatesNothing) {
 }
 
 }  // namespace
+
+}  // namespace test_cluster_kmeans

@@ -14,6 +14,9 @@
 #include <doorgeom/synth.hpp>
 #include <doorgeom/synth/corridor_views.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_concurrency {
+
 namespace dg = doorgeom;
 
 namespace {
@@ -85,3 +88,5 @@ TEST(concurrency, detectors_on_separate_workspaces_agree_with_one_thread) {
   for (auto& th : pool) th.join();
   for (int t = 0; t < threads; ++t) EXPECT_EQ(mismatches[t], 0) << "thread " << t;
 }
+
+}  // namespace test_concurrency

@@ -13,6 +13,9 @@
 #include <string>
 #include <vector>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_core_camera {
+
 namespace {
 
 template <class Scalar>
@@ -282,3 +285,5 @@ TYPED_TEST(core_camera, depth_to_cloud_empty_and_reuse) {
   EXPECT_EQ(r.height, 1u);
   EXPECT_EQ(r.view().size(), 5u);
 }
+
+}  // namespace test_core_camera

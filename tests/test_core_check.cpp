@@ -11,6 +11,9 @@
 #include <string>
 #include <type_traits>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_core_check {
+
 namespace {
 int checked_half(int n) {
   DOORGEOM_CHECK(n % 2 == 0, "n must be even");
@@ -83,3 +86,5 @@ TEST(core_check, assert_follows_the_build_mode) {
   EXPECT_EQ(side, 0);
 #endif
 }
+
+}  // namespace test_core_check

@@ -9,6 +9,9 @@
 #include <cmath>
 #include <limits>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_core_constants {
+
 namespace {
 template <class Scalar>
 class core_constants : public ::testing::Test {};
@@ -62,3 +65,5 @@ TYPED_TEST(core_constants, cross2_and_all_finite) {
   // The float overflow of a huge double is not at stake: all_finite tests the stored values.
   EXPECT_TRUE(doorgeom::all_finite(Eigen::Vector2d(1e300, -1e300)));
 }
+
+}  // namespace test_core_constants

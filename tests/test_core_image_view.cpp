@@ -10,6 +10,9 @@
 #include <type_traits>
 #include <vector>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_core_image_view {
+
 namespace {
 std::vector<int> iota_image(int w, int h, int stride) {
   std::vector<int> v(std::size_t(stride * h), -1);
@@ -279,3 +282,5 @@ TEST(core_image_view, owning_image) {
   EXPECT_TRUE(img.view().empty());
   EXPECT_TRUE(doorgeom::image<int>().empty());
 }
+
+}  // namespace test_core_image_view

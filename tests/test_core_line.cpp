@@ -8,6 +8,9 @@
 #include <cmath>
 #include <limits>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_core_line {
+
 namespace {
 
 template <class Scalar>
@@ -208,3 +211,5 @@ TYPED_TEST(core_line, extend_to_moves_the_nearer_endpoint) {
       doorgeom::extend_to(seg(S(1), S(1), std::numeric_limits<S>::quiet_NaN(), S(1)), right)
           .has_value());
 }
+
+}  // namespace test_core_line

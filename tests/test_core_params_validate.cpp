@@ -22,6 +22,9 @@
 #include <doorgeom/segments/merge.hpp>
 #include <doorgeom/segments/ransac_line.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_core_params_validate {
+
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -111,3 +114,5 @@ TEST(core_params_validate, nested_params_are_validated_by_their_owner) {
 }
 
 }  // namespace
+
+}  // namespace test_core_params_validate

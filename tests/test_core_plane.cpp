@@ -13,6 +13,9 @@
 #include <limits>
 #include <vector>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_core_plane {
+
 namespace {
 
 template <class Scalar>
@@ -286,3 +289,5 @@ TYPED_TEST(core_plane, ray_plane_intersection) {
   ASSERT_TRUE(back.has_value());
   EXPECT_NEAR(back->z(), S(2), TestFixture::tol() * 10);
 }
+
+}  // namespace test_core_plane

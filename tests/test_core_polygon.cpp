@@ -14,6 +14,9 @@
 #include <limits>
 #include <vector>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_core_polygon {
+
 namespace {
 
 template <class S>
@@ -658,3 +661,5 @@ TYPED_TEST(core_polygon, union_area_matches_a_fine_raster) {
   EXPECT_NEAR(union_by_scanlines(plus, 0, 3, 300), 5.0, 1e-9);
   EXPECT_NEAR(double(doorgeom::union_area(plus)), 5.0, 1e-5);
 }
+
+}  // namespace test_core_polygon

@@ -17,6 +17,9 @@
 #include <type_traits>
 #include <vector>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_core_random {
+
 namespace {
 
 using doorgeom::random_engine;
@@ -380,3 +383,5 @@ TEST(core_random, derive_seed_is_fixed_and_separates_streams) {
   EXPECT_GT(bits, 64 * 24);
   EXPECT_LT(bits, 64 * 40);
 }
+
+}  // namespace test_core_random

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <limits>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_core_segment {
+
 namespace {
 
 template <class Scalar>
@@ -269,3 +272,5 @@ TYPED_TEST(core_segment, collinearity) {
   EXPECT_FALSE(doorgeom::collinear(t, s, S(3) * deg, S(0.1)));
   EXPECT_FALSE(doorgeom::collinear(s, seg(S(0), S(0), S(10), S(0)), S(-1), S(1)));
 }
+
+}  // namespace test_core_segment

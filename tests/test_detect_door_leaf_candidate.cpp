@@ -11,6 +11,9 @@
 
 #include "cloud_test_scene.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_door_leaf_candidate {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::door_leaf_stages;
 
@@ -67,3 +70,5 @@ TEST(detect_door_leaf_candidate, a_region_failing_the_early_pruning_gives_nothin
     st::unit_candidates(dg::make_cloud_view(pts), p, p.up.normalized(), r, ws, out);
   EXPECT_TRUE(out.empty());
 }
+
+}  // namespace test_detect_door_leaf_candidate

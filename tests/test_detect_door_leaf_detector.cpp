@@ -13,6 +13,9 @@
 #include "cloud_test_scene.hpp"
 #include "support/allocation_counter.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_door_leaf_detector {
+
 namespace {
 using V = Eigen::Vector3f;
 using doorgeom::door_leaf_params;
@@ -343,3 +346,5 @@ TEST(detect_door_leaf, office1_real_cloud) {
   EXPECT_GE(d.height, 1.9);
   EXPECT_LE(d.height, 2.15);
 }
+
+}  // namespace test_detect_door_leaf_detector

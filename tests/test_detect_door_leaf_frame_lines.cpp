@@ -11,6 +11,9 @@
 
 #include <doorgeom/detect/door_leaf/frame_lines.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_door_leaf_frame_lines {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::door_leaf_stages;
 
@@ -117,3 +120,5 @@ TEST(detect_door_leaf_frame_lines, height_cut_by_the_view_limits) {
   st::height_cut_by_view(p, up, hi, d);
   EXPECT_TRUE(d.height_cut);
 }
+
+}  // namespace test_detect_door_leaf_frame_lines

@@ -8,6 +8,9 @@
 
 #include <doorgeom/detect/door_leaf/handle.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_door_leaf_handle {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::door_leaf_stages;
 
@@ -101,3 +104,5 @@ TEST(detect_door_leaf_handle, dfloor_from_the_floor_dframe_to_the_nearer_line_be
   EXPECT_NEAR(d.handle_frame, 0.1, 1e-5);  // 0.79 to the right line
   EXPECT_NEAR(d.handle_corners[0].y(), 0.81f, 1e-6f);
 }
+
+}  // namespace test_detect_door_leaf_handle

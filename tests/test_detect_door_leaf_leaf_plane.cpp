@@ -15,6 +15,9 @@
 #include <doorgeom/detect/door_leaf/leaf_plane.hpp>
 #include <doorgeom/detect/door_leaf/regions.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_door_leaf_leaf_plane {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::door_leaf_stages;
 using V = Eigen::Vector3f;
@@ -137,3 +140,5 @@ TEST(detect_door_leaf_leaf_plane, projection_of_every_refilled_point_or_the_inli
   ASSERT_EQ(out.size(), 3u);  // inliers only; the point beyond the edges is dropped either way
   for (const auto& q : out) EXPECT_LE(std::abs(q.x()), 1.0f);
 }
+
+}  // namespace test_detect_door_leaf_leaf_plane

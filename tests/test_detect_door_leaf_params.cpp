@@ -11,6 +11,9 @@
 
 #include <doorgeom/detect/door_leaf_detector.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_door_leaf_params {
+
 namespace dg = doorgeom;
 using dg::door_leaf_params;
 
@@ -164,3 +167,5 @@ TEST(detect_door_leaf_params, every_field_rejects_nan_negative_and_unbounded_val
     expect_rejected(p, c.first);
   }
 }
+
+}  // namespace test_detect_door_leaf_params

@@ -8,6 +8,9 @@
 
 #include <doorgeom/detect/door_leaf/rating.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_door_leaf_rating {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::door_leaf_stages;
 using V = Eigen::Vector3f;
@@ -176,3 +179,5 @@ TEST(detect_door_leaf_rating, cloud_height_ideal_only_when_the_view_cuts_the_lea
   st::rate_leaf(d, off);
   EXPECT_LT(d.ratings[1], 1e-6);
 }
+
+}  // namespace test_detect_door_leaf_rating

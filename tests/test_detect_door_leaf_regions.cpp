@@ -13,6 +13,9 @@
 
 #include "cloud_test_scene.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_door_leaf_regions {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::door_leaf_stages;
 using V = Eigen::Vector3f;
@@ -124,3 +127,5 @@ TEST(detect_door_leaf_regions, strip_pairs_join_coplanar_stiles_beside_a_hole_on
   st::find_strip_pairs(ws.voxels.points, ws.regions, p, up, ws);
   EXPECT_TRUE(ws.strip_pairs.empty());
 }
+
+}  // namespace test_detect_door_leaf_regions

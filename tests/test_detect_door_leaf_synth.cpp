@@ -8,6 +8,9 @@
 #include <doorgeom/detect/door_leaf_detector.hpp>
 #include <doorgeom/synth.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_door_leaf_synth {
+
 namespace {
 struct tally {
   int hits = 0, doors = 0, false_positives = 0, negatives = 0;
@@ -74,3 +77,5 @@ TEST(detect_door_leaf_synth, a_stack_wholly_in_view_is_rated_against_door_height
     EXPECT_GE(stacks, 1);
   }
 }
+
+}  // namespace test_detect_door_leaf_synth

@@ -8,6 +8,9 @@
 
 #include <doorgeom/synth/presets.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_hallway_cases {
+
 namespace {
 namespace ds = doorgeom::synth;
 
@@ -49,3 +52,5 @@ TEST(DetectHallwayCases, VariantsChangeWhatTheyName) {
 }
 
 }  // namespace
+
+}  // namespace test_detect_hallway_cases

@@ -10,6 +10,9 @@
 #include "allocation_counter.hpp"
 #include "hallway_sweep_fixture.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_hallway_detector {
+
 namespace {
 using namespace doorgeom;
 using test::hallway_fixture;
@@ -203,3 +206,5 @@ TEST(DetectHallway,
 }
 
 }  // namespace
+
+}  // namespace test_detect_hallway_detector

@@ -8,6 +8,9 @@
 #include <doorgeom/core/random.hpp>
 #include <doorgeom/profile/ncc.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_hallway_ncc_opencv {
+
 namespace {
 using namespace doorgeom;
 
@@ -41,3 +44,5 @@ TEST(DetectHallwayNccOpenCv, EqualsMatchTemplateCcoeffNormed) {
 }
 
 }  // namespace
+
+}  // namespace test_detect_hallway_ncc_opencv

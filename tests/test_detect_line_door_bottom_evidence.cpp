@@ -8,6 +8,9 @@
 
 #include <doorgeom/detect/line_door/bottom_evidence.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_bottom_evidence {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::line_door_stages;
 using seg = dg::segment<double>;
@@ -131,3 +134,5 @@ TEST(detect_line_door_bottom_evidence, bottom_corners_move_onto_the_skirting_lin
   EXPECT_NEAR(d.corners[2].y(), 420.0, 1e-9);
   EXPECT_NEAR(d.corners[2].x(), 200.0, 1e-9);
 }
+
+}  // namespace test_detect_line_door_bottom_evidence

@@ -417,6 +417,9 @@ TEST(detect_line_door, workspace_reuse_and_float_scalar) {
 
 #include "allocation_counter.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_detector {
+
 TEST(detect_line_door, same_sized_frame_allocates_nothing_after_the_first) {
 #ifdef DOORGEOM_NO_ALLOCATION_COUNTER
   GTEST_SKIP() << "allocation counter disabled in sanitizer builds";
@@ -687,3 +690,5 @@ TEST(detect_line_door, border_evidence_needs_a_nearly_frontal_view) {
   bad.chain_max_gap = -0.1;
   EXPECT_THROW((void)bad.validate(), std::invalid_argument);
 }
+
+}  // namespace test_detect_line_door_detector

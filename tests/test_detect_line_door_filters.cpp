@@ -5,6 +5,9 @@
 
 #include <doorgeom/detect/line_door/filters.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_filters {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::line_door_stages;
 using v2 = dg::vec2<double>;
@@ -92,3 +95,5 @@ TEST(detect_line_door_filters, a_small_overlap_counts_and_r_decides_at_its_bound
     EXPECT_EQ(r.doors.size(), share < 0.6 ? 1u : 2u) << share;
   }
 }
+
+}  // namespace test_detect_line_door_filters

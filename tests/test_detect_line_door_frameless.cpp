@@ -16,6 +16,9 @@
 #include <doorgeom/synth/corridor_frameless.hpp>
 #include <doorgeom/synth/score_doors.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_frameless {
+
 namespace dg = doorgeom;
 
 namespace {
@@ -145,3 +148,5 @@ TEST(detect_line_door_frameless, glazing_max_cover_default_is_off_and_validated)
   p.glazing_max_cover = 0.7;
   EXPECT_NO_THROW((void)p.validate());
 }
+
+}  // namespace test_detect_line_door_frameless

@@ -11,6 +11,9 @@
 
 #include "allocation_counter.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_frontend {
+
 namespace dg = doorgeom;
 using seg = dg::segment<double>;
 
@@ -129,3 +132,5 @@ TEST(detect_line_door_edge_pass, whole_pipeline_allocates_nothing_after_the_firs
     EXPECT_EQ(scope.count(), 0u);
   }
 }
+
+}  // namespace test_detect_line_door_frontend

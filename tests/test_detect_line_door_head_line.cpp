@@ -8,6 +8,9 @@
 
 #include <doorgeom/detect/line_door/head_line.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_head_line {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::line_door_stages;
 using seg = dg::segment<double>;
@@ -213,3 +216,5 @@ TEST(detect_line_door_head_line, edge_pixels_one_row_off_the_extension_count) {
   p.fill.vertical_reach = 0;
   EXPECT_FALSE(st::find_head_line(lv, rv, g, O, e, p, m));
 }
+
+}  // namespace test_detect_line_door_head_line

@@ -12,6 +12,9 @@
 
 #include <doorgeom/detect/line_door_detector.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_params {
+
 namespace dg = doorgeom;
 
 namespace {
@@ -189,3 +192,5 @@ TEST(detect_line_door_params, frontend_defaults_validate_and_bad_fields_name_the
         << c.first;
   }
 }
+
+}  // namespace test_detect_line_door_params

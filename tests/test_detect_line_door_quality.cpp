@@ -17,6 +17,9 @@
 #include <doorgeom/synth/corridor_views.hpp>
 #include <doorgeom/synth/score_doors.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_quality {
+
 namespace dg = doorgeom;
 
 namespace {
@@ -132,3 +135,5 @@ TEST(detect_line_door_quality, floor_standing_fire_cabinets_are_not_taken_for_do
   EXPECT_LE(on.distractor_fp, 2u);
   EXPECT_EQ(on.counts.true_positives, off.counts.true_positives);  // measured 3 and 3
 }
+
+}  // namespace test_detect_line_door_quality

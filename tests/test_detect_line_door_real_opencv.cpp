@@ -15,6 +15,9 @@
 #include <doorgeom/detect/line_door_detector.hpp>
 #include <doorgeom/eval/detection_metrics.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_real_opencv {
+
 namespace dg = doorgeom;
 namespace fs = std::filesystem;
 
@@ -113,3 +116,5 @@ TEST(detect_line_door_real, mcindoor_doors) {
   EXPECT_GE(scores[1].recall, 0.80);
   EXPECT_GT(scores[1].recall, scores[0].recall);
 }
+
+}  // namespace test_detect_line_door_real_opencv

@@ -7,6 +7,9 @@
 
 #include <doorgeom/detect/line_door/shape_rules.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_shape_rules {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::line_door_stages;
 using seg = dg::segment<double>;
@@ -94,3 +97,5 @@ TEST(detect_line_door_shape_rules, parallel_cover_and_casing_step_measure_what_t
                                            dg::image_view<const std::uint8_t>()),
                    0.0);
 }
+
+}  // namespace test_detect_line_door_shape_rules

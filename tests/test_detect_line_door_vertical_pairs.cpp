@@ -8,6 +8,9 @@
 
 #include <doorgeom/detect/line_door/vertical_pairs.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_line_door_vertical_pairs {
+
 namespace dg = doorgeom;
 namespace st = doorgeom::line_door_stages;
 using seg = dg::segment<double>;
@@ -150,3 +153,5 @@ TEST(detect_line_door_vertical_pairs, sort_key_is_the_top_endpoint) {
   EXPECT_NE(t, st::pair_test::stop);
   EXPECT_DOUBLE_EQ(g.D, 100.0);
 }
+
+}  // namespace test_detect_line_door_vertical_pairs

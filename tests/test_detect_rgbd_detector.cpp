@@ -13,6 +13,9 @@
 #include "allocation_counter.hpp"
 #include "rgbd_door_scene.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_rgbd_detector {
+
 using namespace doorgeom;
 
 #ifdef DOORGEOM_NO_ALLOCATION_COUNTER
@@ -152,3 +155,5 @@ TEST(detect_rgbd_detector, workspace_call_clears_the_result_and_allocates_nothin
   EXPECT_EQ(doors, 4u);
   expect_the_doorway(detect_rgbd_doors<float>(s.colour(), s.depth.view(), p));
 }
+
+}  // namespace test_detect_rgbd_detector

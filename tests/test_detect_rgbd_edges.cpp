@@ -8,6 +8,9 @@
 
 #include <doorgeom/detect/rgbd_door/edge_grouping.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_rgbd_edges {
+
 using namespace doorgeom;
 
 namespace {
@@ -111,3 +114,5 @@ TEST(detect_rgbd_edges, group_edges_sorts_depth_lines_into_top_left_right) {
   EXPECT_EQ(left, (std::vector<std::uint32_t>{0}));
   EXPECT_EQ(right, (std::vector<std::uint32_t>{1}));
 }
+
+}  // namespace test_detect_rgbd_edges

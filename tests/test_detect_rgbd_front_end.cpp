@@ -14,6 +14,9 @@
 
 #include "rgbd_door_scene.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_rgbd_front_end {
+
 using namespace doorgeom;
 
 namespace {
@@ -211,3 +214,5 @@ TEST(detect_rgbd_front_end, validate_names_the_field) {
   p.max_models = 0;
   expect_message(p, "rgbd_door_params.max_models");
 }
+
+}  // namespace test_detect_rgbd_front_end

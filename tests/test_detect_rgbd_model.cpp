@@ -6,6 +6,9 @@
 
 #include <doorgeom/detect/rgbd_door/model_construction.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_rgbd_model {
+
 using namespace doorgeom;
 
 namespace {
@@ -169,3 +172,5 @@ TEST(detect_rgbd_model, construct_models_pairs_left_with_right_edges_to_its_righ
   construct_models(depth, colour, {0, 1}, {0, 2}, {1, 2}, p, 1.0, 2, out);
   EXPECT_LE(out.size(), 2u);
 }
+
+}  // namespace test_detect_rgbd_model

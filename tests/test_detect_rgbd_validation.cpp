@@ -9,6 +9,9 @@
 
 #include "rgbd_door_scene.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_detect_rgbd_validation {
+
 using namespace doorgeom;
 
 namespace {
@@ -197,3 +200,5 @@ TEST(detect_rgbd_validation, final_filter_keeps_the_largest_of_overlapping_doors
   EXPECT_EQ(filter_overlapping(doors, 0.75, scratch), 1u);  // now 80 % is too much
   EXPECT_EQ(doors.size(), 2u);
 }
+
+}  // namespace test_detect_rgbd_validation

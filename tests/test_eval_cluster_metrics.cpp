@@ -9,6 +9,9 @@
 #include <cstdint>
 #include <vector>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_eval_cluster_metrics {
+
 namespace {
 doorgeom::pair_counts brute_force(const std::vector<int>& p, const std::vector<int>& t) {
   doorgeom::pair_counts c;
@@ -133,3 +136,5 @@ TEST(eval_cluster_metrics, equals_brute_force_on_random_labelings) {
     EXPECT_LE(s.f1, 1.0);
   }
 }
+
+}  // namespace test_eval_cluster_metrics

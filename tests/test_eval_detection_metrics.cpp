@@ -11,6 +11,9 @@
 #include <limits>
 #include <vector>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_eval_detection_metrics {
+
 namespace {
 template <class S = double>
 doorgeom::polygon<S> rect(double x0, double y0, double x1, double y1) {
@@ -300,3 +303,5 @@ TYPED_TEST(eval_area_metrics, quads_in_any_order_and_single_pair_is_iou) {
     EXPECT_NEAR(m.accuracy, double(doorgeom::iou(a, b)), tol) << "pair " << i;
   }
 }
+
+}  // namespace test_eval_detection_metrics

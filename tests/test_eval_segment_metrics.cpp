@@ -5,6 +5,9 @@
 
 #include <doorgeom/eval/segment_metrics.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_eval_segment_metrics {
+
 using namespace doorgeom;
 
 TEST(eval_segment_metrics, coverage_counts_close_parallel_segments) {
@@ -51,3 +54,5 @@ TEST(eval_segment_metrics, match_segments_endpoints_and_angle) {
   EXPECT_EQ(none.precision(), 1.0);
   EXPECT_EQ(none.recall(), 1.0);
 }
+
+}  // namespace test_eval_segment_metrics

@@ -9,6 +9,9 @@
 
 #include "image_scenes.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_canny {
+
 using namespace doorgeom;
 
 namespace {
@@ -131,3 +134,5 @@ TEST(image_canny, thresholds_validated_before_the_integer_conversion) {
   max.l2_gradient = true;
   EXPECT_EQ(count_edges(canny(img.view(), max)), 0);
 }
+
+}  // namespace test_image_canny

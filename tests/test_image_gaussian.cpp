@@ -8,6 +8,9 @@
 
 #include <doorgeom/image/gaussian.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_gaussian {
+
 using namespace doorgeom;
 
 TEST(image_gaussian, kernel_is_normalised_and_symmetric) {
@@ -117,3 +120,5 @@ TEST(image_gaussian, degenerate_sizes_and_checks) {
                doorgeom::invalid_argument);
   EXPECT_THROW((void)gaussian_blur<std::uint8_t>(one.view(), {4, 1.0}), doorgeom::invalid_argument);
 }
+
+}  // namespace test_image_gaussian

@@ -7,6 +7,9 @@
 
 #include <doorgeom/image/gradient.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_gradient {
+
 using namespace doorgeom;
 
 TEST(image_gradient, ramp_has_sobel_gain_eight) {
@@ -51,3 +54,5 @@ TEST(image_gradient, sizes) {
   EXPECT_THROW((void)sobel<std::uint8_t>(one.view(), a.view(), b.view()),
                doorgeom::invalid_argument);
 }
+
+}  // namespace test_image_gradient

@@ -14,6 +14,9 @@
 
 #include "image_scenes.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd {
+
 using namespace doorgeom;
 
 namespace {
@@ -287,3 +290,5 @@ TEST(image_lsd, half_maximum_end_of_a_blurred_high_contrast_edge) {
   EXPECT_LT(std::abs(hm - 99.5f), 0.4f) << hm;
   EXPECT_LT(std::abs(hm - 99.5f), std::abs(fx - 99.5f)) << hm << " vs " << fx;
 }
+
+}  // namespace test_image_lsd

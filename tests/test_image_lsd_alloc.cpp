@@ -14,6 +14,9 @@
 #include "allocation_counter.hpp"
 #include "image_scenes.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_alloc {
+
 using namespace doorgeom;
 
 namespace {
@@ -127,3 +130,5 @@ TEST(image_alloc, gaussian_and_canny_same_size_allocate_nothing) {
   }
   EXPECT_EQ(allocations, 0u);
 }
+
+}  // namespace test_image_lsd_alloc

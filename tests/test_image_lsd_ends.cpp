@@ -11,6 +11,9 @@
 
 #include "lsd_grid_fixture.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_ends {
+
 using namespace doorgeom;
 
 namespace {
@@ -102,3 +105,5 @@ TEST(image_lsd_ends, profile_sums_the_normal_gradient_per_axis_step) {
   EXPECT_DOUBLE_EQ(lo, -4.5);
   EXPECT_DOUBLE_EQ(hi, 4.5);
 }
+
+}  // namespace test_image_lsd_ends

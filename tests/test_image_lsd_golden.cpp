@@ -17,6 +17,9 @@
 
 #include "image_scenes.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_golden {
+
 using namespace doorgeom;
 
 namespace {
@@ -98,3 +101,5 @@ TEST(image_lsd_golden, output_is_bit_identical_to_the_pinned_hashes) {
   EXPECT_EQ(segs.size(), 869u);
   EXPECT_EQ(segments_hash(segs), 0x5c8e13f054a56cd9ull) << "float input: output changed";
 }
+
+}  // namespace test_image_lsd_golden

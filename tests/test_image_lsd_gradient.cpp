@@ -12,6 +12,9 @@
 
 #include "lsd_grid_fixture.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_gradient {
+
 using namespace doorgeom;
 
 namespace {
@@ -95,3 +98,5 @@ TEST(image_lsd_gradient, uses_the_2x2_window_formula) {
   EXPECT_EQ(g.dir[2 * i], static_cast<std::int16_t>(std::lrint(-4 / std::sqrt(52.0) * 16384)));
   EXPECT_EQ(g.dir[2 * i + 1], static_cast<std::int16_t>(std::lrint(6 / std::sqrt(52.0) * 16384)));
 }
+
+}  // namespace test_image_lsd_gradient

@@ -12,6 +12,9 @@
 
 #include "lsd_grid_fixture.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_improve {
+
 using namespace doorgeom;
 
 namespace {
@@ -110,3 +113,5 @@ TEST(image_lsd_improve, the_middle_row_thins_the_rectangle) {
   EXPECT_DOUBLE_EQ(rec.wmax, 0.75);
   EXPECT_DOUBLE_EQ(rec.offset, 0.0);
 }
+
+}  // namespace test_image_lsd_improve

@@ -15,6 +15,9 @@
 
 #include "lsd_grid_fixture.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_nfa {
+
 using namespace doorgeom;
 
 namespace {
@@ -153,3 +156,5 @@ TEST(image_lsd_nfa, batch_equals_single_rectangles) {
             << m << " " << j;
     }
 }
+
+}  // namespace test_image_lsd_nfa

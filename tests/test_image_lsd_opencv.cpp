@@ -28,6 +28,9 @@
 
 #include "image_scenes.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_opencv {
+
 using namespace doorgeom;
 
 namespace {
@@ -269,3 +272,5 @@ TEST(image_lsd_opencv, gaussian_agrees_with_cv_gaussian_blur) {
       worst = std::max(worst, std::abs(ours(x, y) - theirs.at<float>(y, x)));
   EXPECT_LE(worst, 1e-3f);
 }
+
+}  // namespace test_image_lsd_opencv

@@ -11,6 +11,9 @@
 
 #include "lsd_grid_fixture.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_pseudo_order {
+
 using namespace doorgeom;
 
 namespace {
@@ -50,3 +53,5 @@ TEST(image_lsd_pseudo_order, one_bin_keeps_raster_order_and_many_bins_sort) {
   // 1024 bins separate every magnitude here: a full sort by decreasing |g|.
   EXPECT_EQ(visiting_order(g, 1024), (std::vector<int>{1, 6, 3, 7, 4, 2, 0, 5}));
 }
+
+}  // namespace test_image_lsd_pseudo_order

@@ -14,6 +14,9 @@
 
 #include "lsd_grid_fixture.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_rectangle {
+
 using namespace doorgeom;
 
 namespace {
@@ -127,3 +130,5 @@ TEST(image_lsd_rectangle, narrow_band_is_widened_to_one_pixel_around_its_middle)
   EXPECT_LT(wmax - wmin, 1.0);
   EXPECT_NEAR(0.5 * (raw.wmin + raw.wmax), 0.5 * (wmin + wmax), 1e-12);
 }
+
+}  // namespace test_image_lsd_rectangle

@@ -13,6 +13,9 @@
 
 #include "lsd_grid_fixture.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_refine {
+
 using namespace doorgeom;
 
 namespace {
@@ -121,3 +124,5 @@ TEST(image_lsd_refine, shrinking_cuts_the_region_around_the_seed) {
   EXPECT_EQ(g.status[g.index(last + 1, 5)], detail::lsd_unused);
   EXPECT_EQ(g.status[g.index(last, 5)], detail::lsd_used);
 }
+
+}  // namespace test_image_lsd_refine

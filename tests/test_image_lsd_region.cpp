@@ -15,6 +15,9 @@
 
 #include "lsd_grid_fixture.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_region {
+
 using namespace doorgeom;
 
 namespace {
@@ -120,3 +123,5 @@ TEST(image_lsd_region, obtuse_tolerance_and_alignment_test) {
   EXPECT_FALSE(detail::lsd_aligned_sum(static_cast<float>(std::cos(25 * deg)), 1.0f, c, c2));
   EXPECT_FALSE(detail::lsd_aligned_sum(-1.0f, 1.0f, c, c2));  // opposite: 180°
 }
+
+}  // namespace test_image_lsd_region

@@ -9,6 +9,9 @@
 
 #include <doorgeom/detail/lsd/scale.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_lsd_scale {
+
 using namespace doorgeom;
 using detail::lsd_scale;
 
@@ -133,3 +136,5 @@ TEST(image_lsd_scale, border_samples_see_the_mirrored_image) {
   EXPECT_GT(s.sub[0], 0.5f);
   EXPECT_LT(s.sub[0], 2.0f);
 }
+
+}  // namespace test_image_lsd_scale

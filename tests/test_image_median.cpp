@@ -7,6 +7,9 @@
 #include <doorgeom/image/median.hpp>
 #include <doorgeom/image/resize_nearest.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_image_median {
+
 namespace {
 using namespace doorgeom;
 const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -69,3 +72,5 @@ TEST(ImageResizeNearest, OpenCvRule) {
 }
 
 }  // namespace
+
+}  // namespace test_image_median

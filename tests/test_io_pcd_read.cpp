@@ -12,6 +12,9 @@
 #include <doorgeom/io/pcd_read.hpp>
 #include <doorgeom/io/pcd_write.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_io_pcd_read {
+
 namespace {
 using V = Eigen::Vector3f;
 
@@ -360,3 +363,5 @@ TEST(io_pcd_read, write_pcd_round_trips_and_throws_naming_the_file) {
                  doorgeom::invalid_argument);
   }
 }
+
+}  // namespace test_io_pcd_read

@@ -5,6 +5,9 @@
 
 #include <doorgeom/profile/colour.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_profile_colour {
+
 namespace {
 using namespace doorgeom;
 
@@ -93,3 +96,5 @@ TEST(ProfileColour, Ciede2000DampsLightnessAgainstRgb) {
 }
 
 }  // namespace
+
+}  // namespace test_profile_colour

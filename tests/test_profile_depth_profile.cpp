@@ -10,6 +10,9 @@
 
 #include "allocation_counter.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_profile_depth_profile {
+
 namespace {
 using namespace doorgeom;
 const float nan = std::numeric_limits<float>::quiet_NaN();
@@ -171,3 +174,5 @@ TEST(ProfileLineModels, WarmCallAllocatesNothing) {
 }
 
 }  // namespace
+
+}  // namespace test_profile_depth_profile

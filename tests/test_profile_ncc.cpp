@@ -9,6 +9,9 @@
 
 #include "allocation_counter.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_profile_ncc {
+
 namespace {
 using namespace doorgeom;
 
@@ -165,3 +168,5 @@ TEST(ProfileNcc, WarmCallAllocatesNothing) {
 }
 
 }  // namespace
+
+}  // namespace test_profile_ncc

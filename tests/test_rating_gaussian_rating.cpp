@@ -7,6 +7,9 @@
 
 #include <doorgeom/rating/gaussian_rating.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_rating_gaussian_rating {
+
 template <class T>
 class rating_typed : public ::testing::Test {};
 using scalars = ::testing::Types<float, double>;
@@ -78,3 +81,5 @@ TEST(rating_gaussian, table_one_defaults) {
   EXPECT_STREQ(doorgeom::door_leaf_measure_names[0], "dwidth");
   EXPECT_STREQ(doorgeom::door_leaf_measure_names[7], "widthDis");
 }
+
+}  // namespace test_rating_gaussian_rating

@@ -11,6 +11,9 @@
 #include <doorgeom/core/random.hpp>
 #include <doorgeom/robust/ransac.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_robust_ransac {
+
 namespace {
 using doorgeom::index_t;
 
@@ -230,3 +233,5 @@ TEST(robust_ransac, by_value_overload_equals_workspace_overload) {
   EXPECT_EQ(r1.found, r2.found);
 }
 }  // namespace
+
+}  // namespace test_robust_ransac

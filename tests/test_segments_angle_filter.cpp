@@ -7,6 +7,9 @@
 
 #include <doorgeom/segments/angle_filter.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_segments_angle_filter {
+
 namespace {
 using doorgeom::segment2d;
 using doorgeom::segment_orientation;
@@ -100,3 +103,5 @@ TEST(segments_angle_filter, bad_bounds_throw_naming_the_parameter) {
   EXPECT_NE(message(p).find("overlap"), std::string::npos);
 }
 }  // namespace
+
+}  // namespace test_segments_angle_filter

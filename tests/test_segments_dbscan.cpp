@@ -13,6 +13,9 @@
 #include "support/allocation_counter.hpp"
 #include "support/fragmented_lines.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_segments_dbscan {
+
 namespace {
 using doorgeom::dbscan_noise;
 using doorgeom::modified_segment_distance;
@@ -276,3 +279,5 @@ TEST(segments_dbscan, workspace_reuse_allocates_nothing) {
   EXPECT_GT(rm.cluster_count, 0u);
 #endif
 }
+
+}  // namespace test_segments_dbscan

@@ -6,6 +6,9 @@
 #include <doorgeom/core/image_view.hpp>
 #include <doorgeom/segments/fill_ratio.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_segments_fill_ratio {
+
 namespace dg = doorgeom;
 using seg = dg::segment<double>;
 
@@ -86,3 +89,5 @@ TEST(segments_fill_ratio, vertical_reach_is_bounded_and_clipped_to_the_image) {
   EXPECT_EQ(a.filled, b.filled);
   EXPECT_EQ(a.length, b.length);
 }
+
+}  // namespace test_segments_fill_ratio

@@ -4,6 +4,9 @@
 #include <doorgeom/core/random.hpp>
 #include <doorgeom/segments/merge.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_segments_merge {
+
 namespace dg = doorgeom;
 using seg = dg::segment<double>;
 
@@ -215,3 +218,5 @@ TEST(segments_chain, three_pieces_make_one_chain) {
   EXPECT_NEAR(std::min(out[0].a.y(), out[0].b.y()), 0, 1e-6);
   EXPECT_NEAR(std::max(out[0].a.y(), out[0].b.y()), 300, 1e-6);
 }
+
+}  // namespace test_segments_merge

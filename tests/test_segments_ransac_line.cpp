@@ -17,6 +17,9 @@
 
 #include "support/fragmented_lines.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_segments_ransac_line {
+
 namespace {
 using doorgeom::segment2d;
 using doorgeom::vec2;
@@ -185,3 +188,5 @@ TEST(segments_ransac_line, float_instantiation) {
   EXPECT_NEAR(std::abs(p[0].fitted.direction.y()), 1.0f, 1e-4f);
 }
 }  // namespace
+
+}  // namespace test_segments_ransac_line

@@ -14,6 +14,9 @@
 
 #include "support/fragmented_lines.hpp"
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_segments_table41 {
+
 namespace {
 constexpr std::uint64_t table41_seed = 4100;  // tests use seeds 4100 .. 4104
 
@@ -54,3 +57,5 @@ TEST(segments_table41, modified_beats_standard_in_each_of_five_tests) {
   EXPECT_GT(sum[1][2], sum[0][2]);
 }
 }  // namespace
+
+}  // namespace test_segments_table41

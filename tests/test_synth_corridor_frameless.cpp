@@ -12,6 +12,9 @@
 #include <doorgeom/synth/corridor_frameless.hpp>
 #include <doorgeom/synth/corridor_views.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_synth_corridor_frameless {
+
 namespace ds = doorgeom::synth;
 
 namespace {
@@ -200,3 +203,5 @@ TEST(synth_corridor_frameless, options_all_frameless_and_invalid) {
       EXPECT_LT(r[3], 1.0);
     }
 }
+
+}  // namespace test_synth_corridor_frameless

@@ -14,6 +14,9 @@
 
 #include <doorgeom/synth.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_synth_determinism {
+
 namespace ds = doorgeom::synth;
 
 namespace {
@@ -107,3 +110,5 @@ TEST(synth_determinism, every_preset_builds_the_same_scenes_and_frames) {
                 static_cast<unsigned long long>(frame.h));
   }
 }
+
+}  // namespace test_synth_determinism

@@ -13,6 +13,9 @@
 #include <doorgeom/io/pcd_write.hpp>
 #include <doorgeom/synth.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_synth_pcd_pcl {
+
 namespace ds = doorgeom::synth;
 
 namespace {
@@ -82,3 +85,5 @@ TEST(synth_pcd_pcl, unorganized_cloud_round_trips) {
   EXPECT_EQ(loaded[1].y, 0.1f);
   std::remove(path.c_str());
 }
+
+}  // namespace test_synth_pcd_pcl

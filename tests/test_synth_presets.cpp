@@ -9,6 +9,9 @@
 
 #include <doorgeom/synth.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_synth_presets {
+
 namespace ds = doorgeom::synth;
 using ds::vec2d;
 using ds::vec3d;
@@ -405,3 +408,5 @@ TEST(synth_presets, demonstration_people_sensor_noise_changes_only_the_mask_and_
     }
   EXPECT_LT(rim_changed, a.truth.person_pixels);
 }
+
+}  // namespace test_synth_presets

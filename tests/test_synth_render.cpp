@@ -10,6 +10,9 @@
 #include <doorgeom/io/pcd_write.hpp>
 #include <doorgeom/synth.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_synth_render {
+
 namespace ds = doorgeom::synth;
 using ds::vec3d;
 
@@ -221,3 +224,5 @@ TEST(synth_render, pcd_writer_layout) {
   const std::string empty = doorgeom::pcd_string(doorgeom::point_cloud{}.view());
   EXPECT_NE(empty.find("POINTS 0\n"), std::string::npos);
 }
+
+}  // namespace test_synth_render

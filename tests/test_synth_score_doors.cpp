@@ -3,6 +3,9 @@
 
 #include <doorgeom/synth/score_doors.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_synth_score_doors {
+
 namespace dg = doorgeom;
 using poly = dg::polygon<double>;
 
@@ -83,3 +86,5 @@ TEST(synth_score_doors, reports_which_in_scope_doors_were_matched) {
   (void)dg::synth::score_doors(std::vector<q>{}, t, W, H, {}, &matched);
   EXPECT_TRUE(matched.empty());
 }
+
+}  // namespace test_synth_score_doors

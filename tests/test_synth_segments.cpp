@@ -8,6 +8,9 @@
 
 #include <doorgeom/synth.hpp>
 
+// This file's names, apart from the other test files' (the tests compile in batches).
+namespace test_synth_segments {
+
 namespace ds = doorgeom::synth;
 using ds::vec2d;
 using ds::vec3d;
@@ -191,3 +194,5 @@ TEST(synth_segments, segments_are_finite_and_inside_the_image) {
     }
   }
 }
+
+}  // namespace test_synth_segments
