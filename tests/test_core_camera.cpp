@@ -16,8 +16,6 @@
 // This file's names, apart from the other test files' (the tests compile in batches).
 namespace test_core_camera {
 
-namespace {
-
 template <class Scalar>
 class core_camera : public ::testing::Test {
  protected:
@@ -40,8 +38,6 @@ std::string thrown_message(F&& f) {
   }
   return "";
 }
-
-}  // namespace
 
 TYPED_TEST(core_camera, defaults_and_validate) {
   using S = TypeParam;

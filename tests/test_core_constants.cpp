@@ -12,12 +12,10 @@
 // This file's names, apart from the other test files' (the tests compile in batches).
 namespace test_core_constants {
 
-namespace {
 template <class Scalar>
 class core_constants : public ::testing::Test {};
 using scalar_types = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(core_constants, scalar_types);
-}  // namespace
 
 TYPED_TEST(core_constants, values) {
   using S = TypeParam;

@@ -11,8 +11,6 @@
 // This file's names, apart from the other test files' (the tests compile in batches).
 namespace test_core_line {
 
-namespace {
-
 template <class Scalar>
 class core_line : public ::testing::Test {
  protected:
@@ -23,8 +21,6 @@ class core_line : public ::testing::Test {
 };
 using scalar_types = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(core_line, scalar_types);
-
-}  // namespace
 
 TYPED_TEST(core_line, construction_and_at) {
   using S = TypeParam;

@@ -16,8 +16,6 @@
 // This file's names, apart from the other test files' (the tests compile in batches).
 namespace test_core_plane {
 
-namespace {
-
 template <class Scalar>
 class core_plane : public ::testing::Test {
  protected:
@@ -37,8 +35,6 @@ doorgeom::isometry3<S> random_pose(doorgeom::random_engine& rng) {
   const v3<double> t{rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0)};
   return doorgeom::make_isometry<S>(aa.toRotationMatrix().cast<S>(), t.cast<S>());
 }
-
-}  // namespace
 
 TYPED_TEST(core_plane, make_isometry) {
   using S = TypeParam;

@@ -17,8 +17,6 @@
 // This file's names, apart from the other test files' (the tests compile in batches).
 namespace test_core_polygon {
 
-namespace {
-
 template <class S>
 using poly = doorgeom::polygon<S>;
 template <class S>
@@ -130,8 +128,6 @@ class core_polygon : public ::testing::Test {
 };
 using scalar_types = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(core_polygon, scalar_types);
-
-}  // namespace
 
 // --- area, signed_area --------------------------------------------------------------------------
 

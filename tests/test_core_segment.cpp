@@ -11,8 +11,6 @@
 // This file's names, apart from the other test files' (the tests compile in batches).
 namespace test_core_segment {
 
-namespace {
-
 template <class Scalar>
 class core_segment : public ::testing::Test {
  protected:
@@ -25,8 +23,6 @@ class core_segment : public ::testing::Test {
 };
 using scalar_types = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(core_segment, scalar_types);
-
-}  // namespace
 
 TYPED_TEST(core_segment, construction_and_cast) {
   using S = TypeParam;

@@ -14,7 +14,6 @@
 // This file's names, apart from the other test files' (the tests compile in batches).
 namespace test_eval_detection_metrics {
 
-namespace {
 template <class S = double>
 doorgeom::polygon<S> rect(double x0, double y0, double x1, double y1) {
   using v = doorgeom::vec2<S>;
@@ -34,7 +33,6 @@ template <class Scalar>
 class eval_area_metrics : public ::testing::Test {};
 using scalar_types = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(eval_area_metrics, scalar_types);
-}  // namespace
 
 // --- prf and counts ------------------------------------------------------------------------------
 
