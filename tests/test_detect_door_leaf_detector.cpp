@@ -283,7 +283,7 @@ TEST(detect_door_leaf, workspace_reuse_gives_identical_results_without_growth) {
 }
 
 // Two detectors with their own workspaces on one shared cloud, concurrently (std::thread), give
-// exactly the sequential results (run under TSan: see bench/README.md).
+// exactly the sequential results (run under TSan: see docs/door_leaf.md).
 TEST(detect_door_leaf, two_detectors_run_concurrently_on_one_cloud) {
   const auto cloud = near_scene().render();
   const auto view = cloud.view();
@@ -335,7 +335,7 @@ TEST(detect_door_leaf, office1_real_cloud) {
   ASSERT_EQ(res.doors.size(), 1u) << "the framed door, once";
   const auto& d = res.doors[0];
   // The closed door straight ahead, recessed behind the wall (the cloud's own metric puts it at
-  // about 5.1 m; see bench/README.md).
+  // about 5.1 m; see docs/door_leaf.md).
   const V c = 0.25f * (d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
   EXPECT_NEAR(c.x(), -0.1f, 0.15f);
   EXPECT_NEAR(c.z(), 5.12f, 0.1f);

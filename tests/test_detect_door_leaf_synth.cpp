@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Reduced Table II reproduction on the door_leaf_3d preset (door-leaf-detection-3d-sensor §IV):
 // all twelve door types and the three negative scenes at 1.4 m head-on and at 0.9 m / +20 deg,
-// first recording. The full table (six recordings, seven positions) is in bench/README.md
-// (`doorgeom eval leaf`); this test keeps a floor under it.
+// first recording. The full figures (six recordings, seven positions) are in docs/door_leaf.md
+// (`doorgeom eval leaf`); this test keeps a floor under them.
 #include <gtest/gtest.h>
 
 #include <doorgeom/detect/door_leaf_detector.hpp>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The line-door detector on frameless doors: synth/corridor_frameless.hpp (corridor_door_views
 // with half the doors frameless, half of those glazed), held-out seed 1. The full-set figures
-// (300 frames) are in bench/README.md, "Frameless doors" (`doorgeom eval lines DIR --by-kind`);
+// (300 frames) are in docs/line_door.md, "Frameless doors" (`doorgeom eval lines DIR --by-kind`);
 // these reduced sets guard against regressions with floors a little under what they measure:
 // the first 40 frames per door kind, and 11 frames in which the frameless-glazed rule of the
 // improved preset drops a frameless glazed door (6) or a fire cabinet (5).

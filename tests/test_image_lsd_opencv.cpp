@@ -203,7 +203,7 @@ TEST(image_lsd_opencv, corridor_lines_precision_and_recall_against_opencv_lsd) {
   // Recall at least OpenCV LSD's in every variant (the bar). Measured with the default
   // preset: +2.2 / +0.8 / +1.2 points; the paper preset (|g| moments, ends at the extreme pixels'
   // centres) and the former default (extension 0.5) do not reach it on the noisy variant (see
-  // bench/README.md).
+  // docs/image.md).
   for (int v = 0; v < 3; ++v) EXPECT_GE(m_dg[v].recall(), m_cv[v].recall()) << names[v];
   EXPECT_GE(all_dg.recall(), all_cv.recall());
 }

@@ -4,7 +4,7 @@
 // into noisy fragments (tests/support/fragmented_lines.hpp), clustered by DBSCAN with the
 // standard and with the modified segment distance (same eps and MinPts), scored by pair-counting
 // precision / recall / F1. The modified distance must beat the standard one on F1 in each test.
-// The table is printed (and copied into bench/README.md).
+// The table is printed (and copied into docs/rgbd.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>

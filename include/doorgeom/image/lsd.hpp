@@ -52,7 +52,7 @@
 ///   a sub-sampled pixel i sits at i / S in the input. A pixel counts in a rectangle when its
 ///   centre lies inside (1e-4 px slack).
 /// - Two departures from the paper, on by default, off in `lsd_params::paper()` (measured in
-///   bench/README.md, section "Image front end"):
+///   docs/image.md, "Accuracy against OpenCV LSD"):
 ///   * Rectangle moments (§4.5) weighted by |g|^2 instead of |g|: the weight of the gradient
 ///     structure tensor, proportional to the inverse variance of a pixel's gradient direction under
 ///     additive noise. The low-gradient flank pixels of an edge, whose membership in the region

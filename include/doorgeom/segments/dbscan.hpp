@@ -228,7 +228,7 @@ struct modified_segment_distance {
 };
 
 /// Segment DBSCAN parameters. The thesis gives no values; these are doorgeom's, chosen on its
-/// Table 4.1 reproduction (tests/test_segments_table41.cpp, bench/README.md).
+/// Table 4.1 reproduction (tests/test_segments_table41.cpp, docs/rgbd.md).
 struct segment_dbscan_params {
   double eps = 6;           ///< px: neighbourhood radius eps of the segment distance; > 0
   std::size_t min_pts = 2;  ///< MinPts, the segment itself counted (sklearn min_samples); >= 1
