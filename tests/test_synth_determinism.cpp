@@ -76,6 +76,15 @@ struct expected_print {
 }  // namespace
 
 TEST(synth_determinism, every_preset_builds_the_same_scenes_and_frames) {
+  // A rendered pixel goes through thousands of floating-point operations: where the compiler may
+  // fuse multiply-adds (FMA targets, other architectures) its last bits, and so a rounded 8-bit
+  // value now and then, may differ from the x86-64 SSE2 figures below. The scenes, a few
+  // operations per value and rounded to a micro-unit, are compared everywhere.
+#if defined(__x86_64__) && !defined(__FMA__)
+  constexpr bool frame_bits_comparable = true;
+#else
+  constexpr bool frame_bits_comparable = false;
+#endif
   // Printed by this test on a mismatch (the "actual" line), taken with GCC 12 on x86-64.
   const expected_print expected[] = {
       {"corridor_lines", 0x920443b4fee4fb07ull, 0x063b5ea236b6998eull},
@@ -104,7 +113,9 @@ TEST(synth_determinism, every_preset_builds_the_same_scenes_and_frames) {
     }
     for (float z : f.depth.pixels()) frame.add(static_cast<double>(z) * 1e-2);  // 0.1 mm steps
     EXPECT_EQ(scenes.h, want.scenes) << want.preset << ": the scenes differ";
-    EXPECT_EQ(frame.h, want.frame) << want.preset << ": the rendered frame differs";
+    if (frame_bits_comparable) {
+      EXPECT_EQ(frame.h, want.frame) << want.preset << ": the rendered frame differs";
+    }
     std::printf("actual: {\"%s\", 0x%016llxull, 0x%016llxull},\n", want.preset,
                 static_cast<unsigned long long>(scenes.h),
                 static_cast<unsigned long long>(frame.h));
