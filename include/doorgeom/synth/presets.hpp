@@ -18,7 +18,8 @@
 /// Order of draws: C++ leaves the order in which a call's arguments (and an operator's operands)
 /// are evaluated to the compiler, so no call here takes two random draws as arguments; each draw
 /// is a statement of its own, and a scene is the same whichever compiler built it
-/// (tests/test_synth_determinism.cpp holds fingerprints of every preset).
+/// (tests/test_synth_determinism.cpp holds fingerprints of every preset). Where the draws below
+/// run last argument first, that is the order the published figures' scenes were built in.
 
 #include <algorithm>
 #include <array>
@@ -648,9 +649,10 @@ inline shot door_leaf_3d(std::uint64_t seed, std::size_t index) {
         const double height = rng.uniform(1.2, 1.7);
         const double width = rng.uniform(0.5, 0.7);
         add_distractor(s, w, distractor_kind::stacked_boxes, 0.5 * L, width, height, 0, rv);
-      } else
+      } else {
         add_distractor(s, w, distractor_kind::standing_banner, 0.5 * L, 0.85, 1.95, 0.08,
                        detail::three(rng));
+      }
     }
   }
   const wall_frame back =
