@@ -90,8 +90,8 @@ doorgeom_peer_test_binary(doorgeom_tests_pcl PCL DEFINE DOORGEOM_HAVE_PCL
                           SOURCES ${DOORGEOM_PCL_TESTS} LIBS ${PCL_LIBRARIES} INCLUDES ${PCL_INCLUDE_DIRS})
 
 # --- Every public header compiles on its own. ----------------------------------------------------
-# (DOORGEOM_HEADER_CHECKS=OFF leaves these 120 translation units out, as CI's second compiler does:
-# the first one has checked them.)
+# (DOORGEOM_HEADER_CHECKS=OFF leaves out these translation units, one per header, as CI's second
+# compiler does: the first one has checked them.)
 option(DOORGEOM_HEADER_CHECKS "Compile every public header on its own" ON)
 if(DOORGEOM_HEADER_CHECKS)
   file(GLOB_RECURSE DOORGEOM_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include

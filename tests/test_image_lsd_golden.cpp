@@ -15,6 +15,7 @@
 
 #include <doorgeom/image/lsd.hpp>
 
+#include "fnv1a.hpp"
 #include "image_scenes.hpp"
 
 // This file's names, apart from the other test files' (the tests compile in batches).
@@ -40,30 +41,19 @@ test_scenes::scene bench_scene(int w, int h, bool textured) {
 
 // FNV-1a (64 bit) over the bytes of a.x, a.y, b.x, b.y, width, log_nfa, precision per segment.
 std::uint64_t segments_hash(const std::vector<lsd_segment>& segs) {
-  std::uint64_t h = 1469598103934665603ull;
+  doorgeom::test::fnv1a h;
   for (const auto& s : segs) {
     const float f[7] = {s.segment.a.x(), s.segment.a.y(), s.segment.b.x(), s.segment.b.y(),
                         s.width,         s.log_nfa,       s.precision};
-    unsigned char bytes[sizeof f];
-    std::memcpy(bytes, f, sizeof f);
-    for (unsigned char c : bytes) {
-      h ^= c;
-      h *= 1099511628211ull;
-    }
+    h.add_bytes(f, sizeof f);
   }
-  return h;
+  return h.h;
 }
-
-#if defined(__x86_64__) && !defined(__FMA__)
-constexpr bool pinned_platform = true;
-#else
-constexpr bool pinned_platform = false;
-#endif
 
 }  // namespace
 
 TEST(image_lsd_golden, output_is_bit_identical_to_the_pinned_hashes) {
-  if (!pinned_platform)
+  if (!doorgeom::test::pinned_float_platform)
     GTEST_SKIP() << "hashes pinned for the x86-64 baseline without FMA contraction";
   struct expected {
     int height;

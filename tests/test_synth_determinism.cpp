@@ -14,6 +14,8 @@
 
 #include <doorgeom/synth.hpp>
 
+#include "fnv1a.hpp"
+
 // This file's names, apart from the other test files' (the tests compile in batches).
 namespace test_synth_determinism {
 
@@ -24,12 +26,12 @@ namespace {
 /// FNV-1a over values rounded to a micro-unit (metres, radians, reflectance), so that a last-bit
 /// difference in a sine does not change the fingerprint, while a different random draw does.
 struct fingerprint {
-  std::uint64_t h = 1469598103934665603ull;
-  void add(std::int64_t v) {
-    for (int i = 0; i < 8; ++i) {
-      h ^= static_cast<std::uint64_t>(v >> (8 * i)) & 0xffu;
-      h *= 1099511628211ull;
-    }
+  doorgeom::test::fnv1a hash;
+  void add(std::int64_t v) {  // little-endian bytes on every platform
+    unsigned char b[8];
+    for (int i = 0; i < 8; ++i)
+      b[i] = static_cast<unsigned char>(static_cast<std::uint64_t>(v) >> (8 * i));
+    hash.add_bytes(b, sizeof b);
   }
   void add(double v) {
     add(std::isfinite(v) ? static_cast<std::int64_t>(std::llround(v * 1e6)) : -1);
@@ -76,15 +78,10 @@ struct expected_print {
 }  // namespace
 
 TEST(synth_determinism, every_preset_builds_the_same_scenes_and_frames) {
-  // A rendered pixel goes through thousands of floating-point operations: where the compiler may
-  // fuse multiply-adds (FMA targets, other architectures) its last bits, and so a rounded 8-bit
-  // value now and then, may differ from the x86-64 SSE2 figures below. The scenes, a few
-  // operations per value and rounded to a micro-unit, are compared everywhere.
-#if defined(__x86_64__) && !defined(__FMA__)
-  constexpr bool frame_bits_comparable = true;
-#else
-  constexpr bool frame_bits_comparable = false;
-#endif
+  // A rendered pixel goes through thousands of floating-point operations, so a rounded 8-bit
+  // value may differ now and then where the compiler fuses multiply-adds: frames are compared on
+  // the platform the figures below were taken on only. The scenes, a few operations per value
+  // and rounded to a micro-unit, are compared everywhere.
   // Printed by this test on a mismatch (the "actual" line), taken with GCC 12 on x86-64.
   const expected_print expected[] = {
       {"corridor_lines", 0x920443b4fee4fb07ull, 0x063b5ea236b6998eull},
@@ -112,13 +109,13 @@ TEST(synth_determinism, every_preset_builds_the_same_scenes_and_frames) {
       frame.add(static_cast<std::int64_t>(p.b));
     }
     for (float z : f.depth.pixels()) frame.add(static_cast<double>(z) * 1e-2);  // 0.1 mm steps
-    EXPECT_EQ(scenes.h, want.scenes) << want.preset << ": the scenes differ";
-    if (frame_bits_comparable) {
-      EXPECT_EQ(frame.h, want.frame) << want.preset << ": the rendered frame differs";
+    EXPECT_EQ(scenes.hash.h, want.scenes) << want.preset << ": the scenes differ";
+    if (doorgeom::test::pinned_float_platform) {
+      EXPECT_EQ(frame.hash.h, want.frame) << want.preset << ": the rendered frame differs";
     }
     std::printf("actual: {\"%s\", 0x%016llxull, 0x%016llxull},\n", want.preset,
-                static_cast<unsigned long long>(scenes.h),
-                static_cast<unsigned long long>(frame.h));
+                static_cast<unsigned long long>(scenes.hash.h),
+                static_cast<unsigned long long>(frame.hash.h));
   }
 }
 
