@@ -234,7 +234,7 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
            ${ddd_data}/000010_depth.png --camera ${ddd_data}/camera.json)
   # the truth at frame 10: 1.133 rad
   set_tests_properties(cli_state_example PROPERTIES FIXTURES_REQUIRED ddd_model
-                       PASS_REGULAR_EXPRESSION "\"found\":true,\"schema\":\"doorgeom.part_state.v1\",\"state\":1\\.(0[5-9]|1[0-9]|2[01])")
+                       PASS_REGULAR_EXPRESSION "\"schema\":\"doorgeom.part_state.v1\",\"found\":true,\"state\":1\\.(0[5-9]|1[0-9]|2[01])")
   add_test(NAME cli_fit_articulation COMMAND doorgeom_cli fit articulation
            ${CMAKE_CURRENT_SOURCE_DIR}/data/track_door_arc.log --json ${ddd_out}/fit.json)
   set_tests_properties(cli_fit_articulation PROPERTIES
@@ -488,3 +488,161 @@ if(DOORGEOM_BUILD_TESTS)
   set_tests_properties(example_articulation_track PROPERTIES PASS_REGULAR_EXPRESSION "joint: revolute, .*radius 0\\.35")
 endif()
 # --- end C++ examples ---
+
+# --- rgbd / hallway / teach parameters and checks ---
+# `--params` / `--dump-params` of detect / eval rgbd, detect / eval hallway, teach, state and
+# eval teach (docs/cli.md): the dump of both presets reads back to the same dump and one changed
+# field reads back changed (tests/params_roundtrip.cmake); an unknown key, a wrong type, a value
+# out of range and an enumeration by name. Then the input checks of eval rgbd / hallway / teach
+# on small doorgeom-synth sets (a set of another preset, a missing depth or truth file, an empty
+# set) and their --progress line.
+if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
+  set(expect ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect_exit.cmake)
+  set(cli $<TARGET_FILE:doorgeom_cli>)
+  set(synth $<TARGET_FILE:doorgeom_synth>)
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/rht_params)
+  file(MAKE_DIRECTORY ${work})
+  # each entry: family | the command's words | a number field | a value for it | a value out of range | its message
+  foreach(entry
+      "rgbd|detect;rgbd|edges.threshold|0.05|2|rgbd_edge_test_params.threshold must be in"
+      "rgbd|eval;rgbd|model.alpha_px|12|-1|rgbd_model_params.alpha_px must be in"
+      "hallway|detect;hallway|colour.threshold|35|-1|hallway_colour_params.threshold must be"
+      "hallway|eval;hallway|registration.ambiguity_drop|0.002|3|hallway_registration_params.ambiguity_drop must be in"
+      "teach|teach|teach.cost.fit_tolerance_m|0.03|-1|hypothesis_cost_params.fit_tolerance_m"
+      "state|state|state.roi_depth_m|1.2|0|state_params.roi_depth_m must be in"
+      "teach|eval;teach|teach.zero_step_door_deg|2|0|teach_params.zero_step_door_deg must be")
+    string(REPLACE "|" ";" fields "${entry}")
+    list(GET fields 0 family)
+    string(REGEX REPLACE "^[^|]*\\|([^|]*)\\|.*" "\\1" cmd "${entry}")
+    list(LENGTH fields n)
+    math(EXPR last "${n} - 1")
+    math(EXPR key_at "${n} - 4")
+    list(GET fields ${key_at} key)
+    math(EXPR value_at "${n} - 3")
+    list(GET fields ${value_at} value)
+    math(EXPR bad_at "${n} - 2")
+    list(GET fields ${bad_at} bad)
+    list(GET fields ${last} message)
+    string(REPLACE ";" "_" name "${cmd}")
+    add_test(NAME cli_${family}_params_roundtrip_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};${cmd}" -DWORK=${work}/roundtrip_${name}
+                     -DFIELD_KEY=${key} -DFIELD_VALUE=${value} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/params_roundtrip.cmake)
+    file(WRITE ${work}/${name}_unknown.json "{\"preset\": \"paper\", \"${key}x\": 1}\n")
+    add_test(NAME cli_${family}_params_unknown_key_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};${cmd};--dump-params;--params;${work}/${name}_unknown.json"
+                     -DEXPECT_STATUS=2 "-DEXPECT_STDERR=${name}_unknown.json: unknown parameter ${key}x" -P ${expect})
+    file(WRITE ${work}/${name}_type.json "{\"${key}\": \"${value}\"}\n")
+    add_test(NAME cli_${family}_params_wrong_type_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};${cmd};--dump-params;--params;${work}/${name}_type.json"
+                     -DEXPECT_STATUS=2 "-DEXPECT_STDERR=${name}_type.json: ${key} must be a number" -P ${expect})
+    file(WRITE ${work}/${name}_range.json "{\"${key}\": ${bad}}\n")
+    add_test(NAME cli_${family}_params_out_of_range_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};${cmd};--dump-params;--params;${work}/${name}_range.json"
+                     -DEXPECT_STATUS=2 "-DEXPECT_STDERR=${message}" -P ${expect})
+  endforeach()
+  # integer fields, nested fields and the enumerations by name
+  file(WRITE ${work}/hallway_enums.json
+       "{\"schema\": \"doorgeom.hallway_params.v1\", \"lines.key\": \"intercept\", \"colour.metric\": \"rgb\", \"registration.pyramid_factor\": 2}\n")
+  add_test(NAME cli_hallway_params_enums
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;hallway;--dump-params;--params;${work}/hallway_enums.json" -DEXPECT_STATUS=0
+                   "-DEXPECT_STDOUT=\"preset\": \"improved\".*\"registration.pyramid_factor\": 2,.*\"lines.key\": \"intercept\",.*\"colour.metric\": \"rgb\"," -DEXPECT_NO_STDERR=ON -P ${expect})
+  file(WRITE ${work}/hallway_bad_enum.json "{\"colour.metric\": \"lab\"}\n")
+  add_test(NAME cli_hallway_params_bad_enum
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};eval;hallway;--dump-params;--params;${work}/hallway_bad_enum.json" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=hallway_bad_enum.json: colour.metric must be \"rgb\" or \"ciede2000\"" -P ${expect})
+  file(WRITE ${work}/hallway_fraction.json "{\"registration.strip_width_px\": 96.5}\n")
+  add_test(NAME cli_hallway_params_not_integer
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;hallway;--dump-params;--params;${work}/hallway_fraction.json" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=registration.strip_width_px must be an integer" -P ${expect})
+  # eval hallway's own overrides come after the file and are in the dump
+  add_test(NAME cli_hallway_params_overrides
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};eval;hallway;--dump-params;--params;${work}/hallway_enums.json;--strip-width;96" -DEXPECT_STATUS=0
+                   "-DEXPECT_STDOUT=\"registration.strip_width_px\": 96,.*\"lines.key\": \"intercept\"" -P ${expect})
+  file(WRITE ${work}/rgbd_nested.json "{\"preset\": \"paper\", \"frontend.lsd.n_bins\": 512, \"frontend.seed\": 7, \"validation.floor_below_check\": true}\n")
+  add_test(NAME cli_rgbd_params_nested
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};eval;rgbd;--dump-params;--params;${work}/rgbd_nested.json" -DEXPECT_STATUS=0
+                   "-DEXPECT_STDOUT=\"preset\": \"paper\".*\"frontend.lsd.n_bins\": 512,.*\"frontend.seed\": 7,.*\"validation.floor_below_check\": true," -P ${expect})
+  file(WRITE ${work}/rgbd_for_teach.json "{\"schema\": \"doorgeom.rgbd_params.v1\"}\n")
+  add_test(NAME cli_teach_params_wrong_schema
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};teach;--dump-params;--params;${work}/rgbd_for_teach.json" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=schema doorgeom.rgbd_params.v1, expected doorgeom.teach_params.v1" -P ${expect})
+  file(WRITE ${work}/teach_paper.json "{\"preset\": \"paper\", \"state.patches.stride\": 2, \"teach.integration.drawers\": false}\n")
+  add_test(NAME cli_teach_params_preset_conflict
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};state;--dump-params;--preset;improved;--params;${work}/teach_paper.json" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=--preset improved and .*teach_paper.json \\(preset paper\\) disagree" -P ${expect})
+  add_test(NAME cli_teach_params_both_steps
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};eval;teach;--dump-params;--params;${work}/teach_paper.json" -DEXPECT_STATUS=0
+                   "-DEXPECT_STDOUT=\"teach.integration.drawers\": false,.*\"state.patches.stride\": 2," -P ${expect})
+  file(WRITE ${work}/not_json.json "{\"preset\": \"paper\",}\n")
+  add_test(NAME cli_teach_params_bad_json
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};teach;--dump-params;--params;${work}/not_json.json" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=not_json.json: invalid JSON" -P ${expect})
+  # without --dump-params the inputs are required
+  add_test(NAME cli_rgbd_no_input
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;rgbd" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=RGB and DEPTH are required" -P ${expect})
+  add_test(NAME cli_state_no_camera
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};state;m.json;d.png" -DEXPECT_STATUS=2
+                   "-DEXPECT_STDERR=--camera is required" -P ${expect})
+
+  # Small sets: one of each preset, one of another preset, copies with a file removed, an empty one.
+  set(sets ${CMAKE_CURRENT_BINARY_DIR}/rht_sets)
+  foreach(entry "rgbd|open_doors_rgbd|1|0" "rgbd_empty|open_doors_rgbd|0|0" "rgbd_no_depth|open_doors_rgbd|2|0"
+                "rgbd_no_truth|open_doors_rgbd|1|0" "hallway|hallway_cases|3|0" "hallway_no_depth|hallway_cases|2|0"
+                "teach|demonstration|4|64" "teach_no_truth|demonstration|3|64" "other|corridor_lines|1|0")
+    string(REPLACE "|" ";" fields "${entry}")
+    list(GET fields 0 set_name)
+    list(GET fields 1 set_preset)
+    list(GET fields 2 set_count)
+    list(GET fields 3 set_start)
+    add_test(NAME cli_rht_set_${set_name}
+             COMMAND doorgeom_synth --preset ${set_preset} --count ${set_count} --start ${set_start} --seed 3
+                     --pcd none --out ${sets}/${set_name})
+    set_tests_properties(cli_rht_set_${set_name} PROPERTIES FIXTURES_SETUP rht_${set_name})
+  endforeach()
+  # the files a command needs, removed after the set is written
+  foreach(entry "rgbd_no_depth|000001_depth.pfm;000001_depth.png" "rgbd_no_truth|000000_truth.json"
+                "hallway_no_depth|000001_depth.pfm;000001_depth.png" "teach_no_truth|000065_truth.json")
+    string(REGEX REPLACE "\\|.*" "" set_name "${entry}")
+    string(REGEX REPLACE "^[^|]*\\|" "" removed "${entry}")
+    list(TRANSFORM removed PREPEND ${sets}/${set_name}/)
+    add_test(NAME cli_rht_remove_${set_name} COMMAND ${CMAKE_COMMAND} -E remove -f ${removed})
+    set_tests_properties(cli_rht_remove_${set_name} PROPERTIES FIXTURES_REQUIRED rht_${set_name}
+                         FIXTURES_SETUP rht_${set_name}_removed)
+  endforeach()
+  # each entry: test name | fixture | the command and its arguments | exit status | stderr
+  foreach(entry
+      "cli_rgbd_eval_other_preset|other|eval;rgbd;${sets}/other|2|a doorgeom-synth set of preset 'corridor_lines'; eval rgbd scores open_doors_rgbd sets"
+      "cli_hallway_eval_other_preset|other|eval;hallway;${sets}/other|2|preset 'corridor_lines'; eval hallway scores hallway_sweep or hallway_cases sets"
+      "cli_teach_eval_other_preset|rgbd|eval;teach;${sets}/rgbd|2|preset 'open_doors_rgbd'; eval teach scores demonstration or demonstration_people sets"
+      "cli_rgbd_eval_not_a_set|rgbd|eval;rgbd;${CMAKE_CURRENT_SOURCE_DIR}/tests|2|tests: not a doorgeom-synth dataset \\(cannot read dataset.json\\)"
+      "cli_teach_eval_not_a_set|rgbd|eval;teach;${CMAKE_CURRENT_SOURCE_DIR}/data/demonstration|2|demonstration: not a doorgeom-synth dataset \\(cannot read dataset.json\\)"
+      "cli_rgbd_eval_missing_depth|rgbd_no_depth_removed|eval;rgbd;${sets}/rgbd_no_depth|2|rgbd_no_depth/000001_depth.pfm: no such file \\(and no _depth.png\\) \\(listed in .*dataset.json\\)"
+      "cli_rgbd_eval_missing_truth|rgbd_no_truth_removed|eval;rgbd;${sets}/rgbd_no_truth|2|rgbd_no_truth/000000_truth.json: no such file \\(listed in"
+      "cli_hallway_eval_missing_depth|hallway_no_depth_removed|eval;hallway;${sets}/hallway_no_depth|2|hallway_no_depth/000001_depth.pfm: no such file"
+      "cli_teach_eval_missing_truth|teach_no_truth_removed|eval;teach;${sets}/teach_no_truth|2|teach_no_truth/000065_truth.json: no such file"
+      "cli_rgbd_eval_progress|rgbd|eval;rgbd;${sets}/rgbd;--progress|0|^doorgeom eval rgbd: 1 / 1 frames"
+      "cli_hallway_eval_progress|hallway|eval;hallway;${sets}/hallway;--progress|0|^doorgeom eval hallway: 3 / 3 frames"
+      "cli_teach_eval_progress|teach|eval;teach;${sets}/teach;--progress|0|^doorgeom eval teach: 4 / 4 frames")
+    string(REPLACE "|" ";" fields "${entry}")
+    list(GET fields 0 test_name)
+    list(GET fields 1 fixture)
+    string(REGEX REPLACE "^[^|]*\\|[^|]*\\|([^|]*)\\|.*" "\\1" args "${entry}")
+    string(REGEX REPLACE "^.*\\|([^|]*)\\|[^|]*$" "\\1" status "${entry}")
+    string(REGEX REPLACE "^.*\\|" "" message "${entry}")
+    add_test(NAME ${test_name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};${args}" -DEXPECT_STATUS=${status}
+                     "-DEXPECT_STDERR=${message}" -P ${expect})
+    set_tests_properties(${test_name} PROPERTIES FIXTURES_REQUIRED rht_${fixture})
+  endforeach()
+  # an empty set (doorgeom-synth --count 0) is scored as 0 frames, exit 0
+  add_test(NAME cli_rgbd_eval_empty_set COMMAND doorgeom_cli eval rgbd ${sets}/rgbd_empty)
+  set_tests_properties(cli_rgbd_eval_empty_set PROPERTIES FIXTURES_REQUIRED rht_rgbd_empty
+                       PASS_REGULAR_EXPRESSION "open_doors_rgbd, seed 3, 0 frames.*\nall +0 +0 +0 ")
+  # the same numbers from a parameter file as from the preset
+  add_test(NAME cli_rgbd_eval_params_file
+           COMMAND doorgeom_cli eval rgbd ${sets}/rgbd --params ${work}/rgbd_nested.json)
+  set_tests_properties(cli_rgbd_eval_params_file PROPERTIES FIXTURES_REQUIRED rht_rgbd
+                       PASS_REGULAR_EXPRESSION "preset paper, depth from the files.*\nall +1 ")
+endif()
+# --- end rgbd / hallway / teach parameters and checks ---

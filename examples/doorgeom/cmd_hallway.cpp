@@ -16,33 +16,32 @@
 // the truth's "sequence"), the registration error against the truth offsets (the x shift of the
 // same ground-truth outline between consecutive frames) and the doorways at interval IoU >= 0.5,
 // by case (synth/presets.hpp hallway_cases_options).
+//
+// Both take `--params FILE` and `--dump-params` (hallway_options.hpp, docs/cli.md).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <dirent.h>
-
-#include <nlohmann/json.hpp>
 
 #include <doorgeom/detect/hallway_doorway_detector.hpp>
 #include <doorgeom/synth/presets.hpp>
 
 #include "cli.hpp"
 #include "depth_io.hpp"
+#include "hallway_options.hpp"
 #include "image_io.hpp"
+#include "json.hpp"
 #include "output_file.hpp"
+#include "synth_dataset.hpp"
 
 namespace doorgeom::tool {
 namespace {
-
-using njson = nlohmann::json;
 
 struct loaded_frame {
   std::string name;
@@ -50,16 +49,6 @@ struct loaded_frame {
   int width = 0, height = 0;
   image<float> depth;
 };
-
-njson read_json_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw usage_error{path + ": cannot read"};
-  try {
-    return njson::parse(f);
-  } catch (const std::exception& e) {
-    throw usage_error{path + ": " + e.what()};
-  }
-}
 
 std::vector<std::string> list_dir(const std::string& dir) {
   std::vector<std::string> names;
@@ -113,8 +102,9 @@ loaded_frame load_frame(const std::string& dir, const std::string& prefix,
   return f;
 }
 
-std::optional<depth_calibration> read_calibration(const njson& j, pinhole_camerad& colour) {
-  auto cam = [](const njson& c) {
+std::optional<depth_calibration> read_calibration(const json& j, pinhole_camerad& colour,
+                                                  const std::string& where) {
+  auto cam = [](const json& c) {
     pinhole_camerad k;
     k.width = c.at("width").get<int>();
     k.height = c.at("height").get<int>();
@@ -128,22 +118,45 @@ std::optional<depth_calibration> read_calibration(const njson& j, pinhole_camera
     colour = cam(j.at("camera"));
     depth_calibration c;
     c.depth_camera = cam(j.at("depth_camera"));
-    const njson& T = j.at("T_camera_depth");
-    if (!T.is_array() || T.size() != 16) throw usage_error{"T_camera_depth must be 16 numbers"};
+    const json& T = j.at("T_camera_depth");
+    if (!T.is_array() || T.size() != 16)
+      throw usage_error{where + ": T_camera_depth must be 16 numbers"};
     Eigen::Matrix4d m;
     for (int i = 0; i < 16; ++i) m(i / 4, i % 4) = T[static_cast<std::size_t>(i)].get<double>();
     c.T_camera_depth.matrix() = m;
     return c;
-  } catch (const njson::exception& e) {
-    throw usage_error{std::string("calibration: ") + e.what()};
+  } catch (const json::exception& e) {
+    throw usage_error{where +
+                      ": not a calibration (camera, depth_camera, T_camera_depth): " + e.what()};
   }
 }
 
-hallway_doorway_params preset_params(const std::string& preset) {
-  if (preset == "paper") return hallway_doorway_params::paper();
-  if (preset == "improved") return hallway_doorway_params{};
-  throw usage_error{"--preset must be paper or improved"};
-}
+/// The options both hallway commands share: --preset, --params, --dump-params.
+struct hallway_cli {
+  std::string preset = "improved", params_path;
+  bool dump_params = false;
+
+  void add(CLI::App& app) {
+    app.add_option("--preset", preset, preset_help());
+    app.add_option("--params", params_path,
+                   "parameter file (JSON, schema doorgeom.hallway_params.v1; docs/cli.md): its "
+                   "preset, then each key overrides one field");
+    app.add_flag("--dump-params", dump_params,
+                 "print the effective parameters as a --params file and exit (no input needed)");
+  }
+
+  /// The options from --preset and --params (a command's own overrides come after).
+  hallway_options options(const CLI::App& app) const {
+    return hallway_options_from(preset, app.count("--preset") > 0, params_path);
+  }
+
+  /// Prints `o` and returns false for --dump-params.
+  bool proceed(const hallway_options& o) const {
+    if (!dump_params) return true;
+    write_stdout(dump_json(hallway_options_json(o), 2));
+    return false;
+  }
+};
 
 hallway_sweep make_sweep(const std::vector<loaded_frame>& frames) {
   hallway_sweep s;
@@ -160,13 +173,13 @@ hallway_sweep make_sweep(const std::vector<loaded_frame>& frames) {
   return s;
 }
 
-njson result_json(const hallway_doorway_result& r) {
-  njson j;
+json result_json(const hallway_doorway_result& r) {
+  json j;
   j["schema"] = "doorgeom.hallway_doorways.v1";
   j["offsets_px"] = r.offsets_px;
   j["offsets_y_px"] = r.offsets_y_px;
-  njson scores = njson::array();
-  for (double s : r.scores) scores.push_back(std::isfinite(s) ? njson(s) : njson(nullptr));
+  json scores = json::array();
+  for (double s : r.scores) scores.push_back(std::isfinite(s) ? json(s) : json(nullptr));
   j["scores"] = scores;
   j["peak_widths_px"] = r.peak_widths_px;
   j["ambiguous"] = r.ambiguous;
@@ -174,7 +187,7 @@ njson result_json(const hallway_doorway_result& r) {
       r.direction == 0 ? "none" : (r.direction > 0 ? "left_to_right" : "right_to_left");
   j["panorama"] = {{"width", r.width}, {"height", r.height}};
   j["wall_depth_m"] = r.wall_depth_m;
-  j["doorways"] = njson::array();
+  j["doorways"] = json::array();
   for (const hallway_doorway& d : r.doorways)
     j["doorways"].push_back({{"x0_px", d.x0_px},
                              {"x1_px", d.x1_px},
@@ -182,7 +195,7 @@ njson result_json(const hallway_doorway_result& r) {
                              {"x1_m", d.x1_m},
                              {"depth_offset_m", d.depth_offset_m},
                              {"delta_e", d.delta_e}});
-  j["rejected"] = njson::array();
+  j["rejected"] = json::array();
   for (const hallway_rejection& d : r.rejected)
     j["rejected"].push_back({{"x0_px", d.x0_px},
                              {"x1_px", d.x1_px},
@@ -197,28 +210,32 @@ int run_detect(const std::vector<std::string>& args) {
       "Doorways in a hallway sweep of colour + depth frames (hallway-doorway-depth-colour)",
       "doorgeom detect hallway"};
   init_app(app);
-  std::string dir, json_path, panorama_path, calibration_path, preset = "improved";
-  app.add_option("FRAMES_DIR", dir, "directory of NNNNNN_rgb.png + NNNNNN_depth.(pfm|png)")
-      ->required();
+  std::string dir, json_path, panorama_path, calibration_path;
+  hallway_cli common;
+  app.add_option("FRAMES_DIR", dir, "directory of NNNNNN_rgb.png + NNNNNN_depth.(pfm|png)");
   app.add_option("--json", json_path, "write the result as JSON here");
   app.add_option("--panorama", panorama_path, "write the colour panorama (PNG) here");
   app.add_option(
       "--calibration", calibration_path,
       "JSON with camera, depth_camera, T_camera_depth (e.g. a doorgeom-synth truth file)");
-  app.add_option("--preset", preset, "paper | improved");
+  common.add(app);
   if (!parse_args(app, args)) return 0;
-  hallway_doorway_params p = preset_params(preset);
+  const hallway_options opt = common.options(app);
+  if (!common.proceed(opt)) return 0;
+  if (dir.empty()) throw usage_error{"FRAMES_DIR is required (see doorgeom detect hallway --help)"};
+  const hallway_doorway_params& p = opt.params;
   std::vector<loaded_frame> frames;
   for (const auto& [prefix, depth] : frame_files(dir))
     frames.push_back(load_frame(dir, prefix, depth));
   hallway_sweep sweep = make_sweep(frames);
   if (!calibration_path.empty())
-    sweep.calibration = read_calibration(read_json_file(calibration_path), sweep.colour_camera);
+    sweep.calibration =
+        read_calibration(read_json_file(calibration_path), sweep.colour_camera, calibration_path);
   const hallway_doorway_result r = detect_hallway_doorways(sweep, p);
   std::optional<output_file> json_out, png_out;
   if (!json_path.empty()) {
     json_out.emplace(json_path);
-    json_out->write(result_json(r).dump(2) + "\n");
+    json_out->write(dump_json(result_json(r), 2));
   }
   if (!panorama_path.empty()) {
     png_out.emplace(panorama_path);
@@ -251,11 +268,11 @@ double interval_iou(double a0, double a1, double b0, double b1) {
 }
 
 /// x extent of a polygon [[x, y], ...] of a truth file.
-bool x_extent(const njson& poly, double& x0, double& x1) {
+bool x_extent(const json& poly, double& x0, double& x1) {
   if (!poly.is_array() || poly.empty()) return false;
   x0 = 1e300;
   x1 = -1e300;
-  for (const njson& q : poly) {
+  for (const json& q : poly) {
     x0 = std::min(x0, q.at(0).get<double>());
     x1 = std::max(x1, q.at(0).get<double>());
   }
@@ -263,70 +280,92 @@ bool x_extent(const njson& poly, double& x0, double& x1) {
 }
 
 /// The outline (door: doorway_px; else a distractor) of `instance` in a truth file.
-bool outline_of(const njson& truth, int instance, double& x0, double& x1) {
-  for (const njson& d : truth.at("doors"))
+bool outline_of(const json& truth, int instance, double& x0, double& x1) {
+  for (const json& d : truth.at("doors"))
     if (d.at("instance").get<int>() == instance) return x_extent(d.at("doorway_px"), x0, x1);
-  for (const njson& d : truth.at("distractors"))
+  for (const json& d : truth.at("distractors"))
     if (d.at("instance").get<int>() == instance) return x_extent(d.at("outline_px"), x0, x1);
   return false;
 }
 
-int run_eval(const std::vector<std::string>& args) {
+int run_eval_checked(const std::vector<std::string>& args) {
   CLI::App app{"Score the hallway doorway detector on a doorgeom-synth hallway set",
                "doorgeom eval hallway"};
   init_app(app);
-  std::string dir, preset = "improved", json_path;
+  std::string dir, json_path;
   int max_peak_width = -1, strip_width = -1;
   double ambiguity_drop = -1;
+  bool progress = false;
+  hallway_cli common;
+  app.add_option("DATASET_DIR", dir, "a doorgeom-synth hallway_sweep or hallway_cases dataset");
+  common.add(app);
   app.add_option("--max-peak-width", max_peak_width,
-                 "override registration.max_peak_width_px (-1: the preset's)");
+                 "override registration.max_peak_width_px (-1: the preset's or the file's; "
+                 "applied after --params)");
   app.add_option("--strip-width", strip_width,
-                 "override registration.strip_width_px (-1: the preset's)");
+                 "override registration.strip_width_px (-1: the preset's or the file's)");
   app.add_option("--ambiguity-drop", ambiguity_drop,
-                 "override registration.ambiguity_drop (-1: the preset's)");
-  app.add_option("DATASET_DIR", dir, "a doorgeom-synth hallway_sweep or hallway_cases dataset")
-      ->required();
-  app.add_option("--preset", preset, "paper | improved");
+                 "override registration.ambiguity_drop (-1: the preset's or the file's)");
   app.add_option("--json", json_path, "write per-sweep figures as JSON here");
+  app.add_flag("--progress", progress,
+               "a progress line on stderr (default: only when stderr is a terminal)");
   if (!parse_args(app, args)) return 0;
-  hallway_doorway_params p = preset_params(preset);
+  hallway_options opt = common.options(app);
+  hallway_doorway_params& p = opt.params;
   if (max_peak_width >= 0) p.registration.max_peak_width_px = max_peak_width;
   if (strip_width >= 0) p.registration.strip_width_px = strip_width;
   if (ambiguity_drop >= 0) p.registration.ambiguity_drop = ambiguity_drop;
-  const njson index = read_json_file(dir + "/dataset.json");
-  if (!index.is_object() || index.value("schema", "") != "doorgeom-synth-dataset/1")
-    throw usage_error{dir + ": not a doorgeom-synth dataset (dataset.json)"};
-  const std::string set = index.value("preset", "");
-  if (set != "hallway_sweep" && set != "hallway_cases")
-    throw usage_error{dir + ": preset must be hallway_sweep or hallway_cases, not " + set};
+  p.validate();  // the overrides too: doorgeom::invalid_argument naming the field, exit 2
+  if (!common.proceed(opt)) return 0;
+  if (dir.empty()) throw usage_error{"DATASET_DIR is required (see doorgeom eval hallway --help)"};
+  const std::string& preset = opt.preset;
+  const synth_dataset ds =
+      read_synth_dataset(dir, "eval hallway", {"hallway_sweep", "hallway_cases"});
+  const std::string& set = ds.preset;
+  // Every frame's files first (a missing one stops before any work), then the sweeps from the
+  // truths' "sequence".
+  struct frame_paths {
+    std::string depth, truth;
+  };
+  std::map<std::string, frame_paths> paths;
+  for (const std::string& name : ds.frames) {
+    frame_file(ds, name, {"_rgb.png"});
+    paths[name] = {frame_file(ds, name, {"_depth.pfm", "_depth.png"}),
+                   frame_file(ds, name, {"_truth.json"})};
+  }
   std::map<int, std::vector<std::string>> sweeps;
-  for (const njson& f : index.at("frames")) {
-    const std::string name = f.get<std::string>();
-    const njson t = read_json_file(dir + "/" + name + "_truth.json");
-    sweeps[t.at("sequence").get<int>()].push_back(name);
+  for (const std::string& name : ds.frames) {
+    const std::string& tp = paths[name].truth;
+    const json t = read_json_file(tp);
+    const auto seq = t.is_object() ? t.find("sequence") : t.end();
+    if (seq == t.end() || !seq->is_number_integer())
+      throw usage_error{tp + ": not a hallway truth file (no integer \"sequence\")"};
+    sweeps[seq->get<int>()].push_back(name);
   }
   const char* case_names[3] = {"recessed, coloured", "recessed, same colour", "flush poster"};
   case_tally cases[3];
   std::vector<double> errors;
   int within2_markers[2] = {0, 0}, pairs_markers[2] = {0, 0}, within2_exposure[2] = {0, 0},
       pairs_exposure[2] = {0, 0};
-  njson per_sweep = njson::array();
+  json per_sweep = json::array();
   double total_ms = 0;
+  progress_line bar("eval hallway", progress);
+  std::size_t frames_done = 0;
   for (const auto& [seq, names] : sweeps) {
+    bar.update(frames_done, ds.frames.size());
+    frames_done += names.size();
     const synth::presets::hallway_sweep_options o =
         set == "hallway_cases"
             ? synth::presets::hallway_cases_options(static_cast<std::size_t>(seq))
             : synth::presets::hallway_sweep_options{};
     std::vector<loaded_frame> frames;
-    std::vector<njson> truth;
+    std::vector<json> truth;
     for (const std::string& n : names) {
-      const std::string depth = dir + "/" + n + "_depth.pfm";
-      frames.push_back(
-          load_frame(dir, n, std::ifstream(depth).good() ? depth : dir + "/" + n + "_depth.png"));
-      truth.push_back(read_json_file(dir + "/" + n + "_truth.json"));
+      frames.push_back(load_frame(dir, n, paths[n].depth));
+      truth.push_back(read_json_file(paths[n].truth));
     }
     hallway_sweep sweep = make_sweep(frames);
-    sweep.calibration = read_calibration(truth[0], sweep.colour_camera);
+    sweep.calibration = read_calibration(truth[0], sweep.colour_camera, paths[names[0]].truth);
     const auto t0 = std::chrono::steady_clock::now();
     const hallway_doorway_result r = detect_hallway_doorways(sweep, p);
     total_ms +=
@@ -335,11 +374,11 @@ int run_eval(const std::vector<std::string>& args) {
     std::vector<double> true_dx;
     int target = -1;  // the door (or, without one, the widest poster)
     {
-      const njson& doors = truth[0].at("doors");
+      const json& doors = truth[0].at("doors");
       if (!doors.empty()) target = doors[0].at("instance").get<int>();
       double widest = 0;
       if (target < 0)
-        for (const njson& d : truth[0].at("distractors")) {
+        for (const json& d : truth[0].at("distractors")) {
           double a, b;
           if (x_extent(d.at("outline_px"), a, b) && b - a > widest) {
             widest = b - a;
@@ -368,7 +407,7 @@ int run_eval(const std::vector<std::string>& args) {
         t1x = b + std::round(X[k] - xmin);
       }
     }
-    njson errs = njson::array();
+    json errs = json::array();
     for (std::size_t k = 0; k < true_dx.size(); ++k) {
       const double e = k < r.offsets_px.size() ? std::fabs(r.offsets_px[k] - true_dx[k]) : 1e9;
       errors.push_back(e);
@@ -404,6 +443,8 @@ int run_eval(const std::vector<std::string>& args) {
                          {"truth_interval_px", {t0x, t1x}},
                          {"result", result_json(r)}});
   }
+  bar.update(ds.frames.size(), ds.frames.size());
+  bar.done();
   double mean = 0;
   int within = 0;
   for (double e : errors) {
@@ -433,24 +474,35 @@ int run_eval(const std::vector<std::string>& args) {
                 t.fp, prec, rec, t.sweeps_with_detection);
   }
   if (!json_path.empty()) {
-    njson j{{"schema", "doorgeom.eval_hallway.v1"},
-            {"preset", preset},
-            {"dataset", set},
-            {"mean_offset_error_px", mean / n},
-            {"share_within_2px", within / n},
-            {"sweeps", per_sweep}};
-    write_file_atomically(json_path, j.dump(1) + "\n");
+    json j{{"schema", "doorgeom.eval_hallway.v1"},
+           {"preset", preset},
+           {"dataset", set},
+           {"mean_offset_error_px", mean / n},
+           {"share_within_2px", within / n},
+           {"sweeps", per_sweep}};
+    write_file_atomically(json_path, dump_json(j, 1));
   }
   return 0;
+}
+
+int run_eval(const std::vector<std::string>& args) {
+  try {
+    return run_eval_checked(args);
+  } catch (const json::exception& e) {  // a truth file of another shape (a key, a type)
+    throw usage_error{std::string("eval hallway: a doorgeom-synth truth file of another shape (") +
+                      e.what() + ")"};
+  }
 }
 
 const register_command reg_detect{
     {"detect hallway",
      "FRAMES_DIR [--json OUT] [--panorama OUT.png] [--calibration FILE] "
-     "[--preset paper|improved]",
+     "[--preset paper|improved] [--params FILE] [--dump-params]",
      "doorways in a colour + depth hallway sweep (hallway paper)", run_detect}};
 const register_command reg_eval{
-    {"eval hallway", "DATASET_DIR [--preset paper|improved] [--json OUT]",
+    {"eval hallway",
+     "DATASET_DIR [--preset paper|improved] [--params FILE] [--dump-params] [--json OUT] "
+     "[--progress]",
      "score the hallway doorway detector on a doorgeom-synth set", run_eval}};
 
 }  // namespace

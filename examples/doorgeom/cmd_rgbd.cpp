@@ -10,17 +10,15 @@
 // `doorgeom eval rgbd DATASET_DIR [--preset paper|improved] [--depth file|exact] [--json OUT]`:
 // the thesis' §5.2 area metrics and detection precision / recall on a doorgeom-synth
 // open_doors_rgbd dataset (docs/rgbd.md, "Evaluation" says what is scored and how).
+//
+// Both take `--params FILE` and `--dump-params` (rgbd_options.hpp, docs/cli.md).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include <doorgeom/detect/rgbd_door_detector.hpp>
 #include <doorgeom/eval/detection_metrics.hpp>
@@ -30,18 +28,36 @@
 #include "depth_io.hpp"
 #include "draw.hpp"
 #include "image_io.hpp"
+#include "json.hpp"
 #include "output_file.hpp"
+#include "rgbd_options.hpp"
+#include "synth_dataset.hpp"
 
 namespace doorgeom::tool {
 namespace {
 
-using njson = nlohmann::json;
+/// The options both rgbd commands share: --preset, --params, --dump-params.
+struct rgbd_cli {
+  std::string preset = "improved", params_path;
+  bool dump_params = false;
 
-rgbd_door_params preset_params(const std::string& preset) {
-  if (preset == "paper") return rgbd_door_params::paper();
-  if (preset == "improved") return rgbd_door_params{};
-  throw usage_error{"--preset must be paper or improved, not '" + preset + "'"};
-}
+  void add(CLI::App& app) {
+    app.add_option("--preset", preset, preset_help());
+    app.add_option("--params", params_path,
+                   "parameter file (JSON, schema doorgeom.rgbd_params.v1; docs/cli.md): its "
+                   "preset, then each key overrides one field");
+    app.add_flag("--dump-params", dump_params,
+                 "print the effective parameters as a --params file and exit (no input needed)");
+  }
+
+  /// The effective options; prints them and returns false for --dump-params.
+  bool options(const CLI::App& app, rgbd_options& o) const {
+    o = rgbd_options_from(preset, app.count("--preset") > 0, params_path);
+    if (!dump_params) return true;
+    write_stdout(dump_json(rgbd_options_json(o), 2));
+    return false;
+  }
+};
 
 /// The colour file as interleaved 8-bit RGB; exit 2 unless it has 3 or 4 channels.
 std::vector<std::uint8_t> read_colour(const std::string& path, int& w, int& h) {
@@ -63,16 +79,16 @@ image<float> read_depth_file(const std::string& path) {
   return d;
 }
 
-njson corners(const quad<float>& q) {
-  njson a = njson::array();
+json corners(const quad<float>& q) {
+  json a = json::array();
   for (const auto& c : q) a.push_back({double(c.x()), double(c.y())});
   return a;
 }
 
-njson door_json(const rgbd_door& d) {
-  njson o;
+json door_json(const rgbd_door& d) {
+  json o;
   o["polygon"] = corners(d.polygon);
-  o["doorway"] = d.has_doorway ? corners(d.doorway) : njson(nullptr);
+  o["doorway"] = d.has_doorway ? corners(d.doorway) : json(nullptr);
   o["kind"] = d.kind();
   o["config"] = to_string(d.config);
   o["score"] = d.score;
@@ -106,14 +122,19 @@ int run_detect(const std::vector<std::string>& args) {
   CLI::App app{"Open doors and doorways in a colour and a depth image (monocular-depth thesis)",
                "doorgeom detect rgbd"};
   init_app(app);
-  std::string rgb_path, depth_path, json_path, overlay_path, preset = "improved";
-  app.add_option("RGB", rgb_path, "colour image (PNG, JPEG, ...)")->required();
-  app.add_option("DEPTH", depth_path, "depth: PFM float or 16-bit PNG millimetres")->required();
+  std::string rgb_path, depth_path, json_path, overlay_path;
+  rgbd_cli common;
+  app.add_option("RGB", rgb_path, "colour image (PNG, JPEG, ...)");
+  app.add_option("DEPTH", depth_path, "depth: PFM float or 16-bit PNG millimetres");
   app.add_option("--json", json_path, "write the detections here (default: stdout)");
   app.add_option("--overlay", overlay_path, "draw the detections on the image (PNG)");
-  app.add_option("--preset", preset, "paper (the thesis' rules) or improved (recommended)");
+  common.add(app);
   if (!parse_args(app, args)) return 0;
-  const rgbd_door_params p = preset_params(preset);
+  rgbd_options opt;
+  if (!common.options(app, opt)) return 0;
+  if (rgb_path.empty() || depth_path.empty())
+    throw usage_error{"RGB and DEPTH are required (see doorgeom detect rgbd --help)"};
+  const rgbd_door_params& p = opt.params;
   int w = 0, h = 0;
   const std::vector<std::uint8_t> rgb = read_colour(rgb_path, w, h);
   const image<float> depth = read_depth_file(depth_path);
@@ -123,17 +144,17 @@ int run_detect(const std::vector<std::string>& args) {
                       " differ in size"};
   const rgbd_door_result r = detect_rgbd_doors<float>(
       interleaved_view<const std::uint8_t>(rgb.data(), w, h, 3), depth.view(), p);
-  njson doc;
+  json doc;
   doc["schema"] = "doorgeom.rgbd_doors.v1";
   doc["width"] = w;
   doc["height"] = h;
-  doc["preset"] = preset;
-  doc["doors"] = njson::array();
+  doc["preset"] = opt.preset;
+  doc["doors"] = json::array();
   for (const auto& d : r.doors) doc["doors"].push_back(door_json(d));
-  const std::string text = doc.dump(2) + "\n";
+  const std::string text = dump_json(doc, 2);
   if (!overlay_path.empty()) draw_overlay(overlay_path, rgb, w, h, r);
   if (json_path.empty())
-    std::fputs(text.c_str(), stdout);
+    write_stdout(text);
   else
     write_file_atomically(json_path, text);
   return 0;
@@ -141,19 +162,7 @@ int run_detect(const std::vector<std::string>& args) {
 
 // ---------------------------------------------------------------- eval rgbd
 
-njson read_json_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw usage_error{path + ": cannot read"};
-  std::stringstream ss;
-  ss << f.rdbuf();
-  try {
-    return njson::parse(ss.str());
-  } catch (const std::exception& e) {
-    throw usage_error{path + ": " + e.what()};
-  }
-}
-
-polygon<double> read_poly(const njson& v) {
+polygon<double> read_poly(const json& v) {
   polygon<double> p;
   if (!v.is_array()) return p;
   for (const auto& c : v)
@@ -179,12 +188,10 @@ struct frame_truth {
   std::vector<polygon<double>> targets, ignored, windows, closed;
 };
 
-frame_truth parse_frame_truth(const njson& doc, const std::string& path, int w, int h) {
-  if (!doc.is_object() || doc.value("schema", "") != "doorgeom-synth-truth/1")
-    throw usage_error{path + ": not a doorgeom-synth-truth/1 file"};
+frame_truth parse_truth_entries(const json& doc, int w, int h) {
   frame_truth t;
-  for (const auto& d : doc.value("doors", njson::array())) {
-    const polygon<double> dw = read_poly(d.value("doorway_px", njson()));
+  for (const auto& d : doc.value("doors", json::array())) {
+    const polygon<double> dw = read_poly(d.value("doorway_px", json()));
     const polygon<double> clipped = clip_to_image(dw, w, h);
     if (area(clipped) <= 0) continue;
     const bool target = d.value("open", false) || !d.value("has_leaf", true);
@@ -201,12 +208,22 @@ frame_truth parse_frame_truth(const njson& doc, const std::string& path, int w, 
     if (!(top >= 0)) scope = false;
     (scope ? t.targets : t.ignored).push_back(clipped);
   }
-  for (const auto& x : doc.value("distractors", njson::array()))
+  for (const auto& x : doc.value("distractors", json::array()))
     if (x.value("kind", "") == "window") {
-      const polygon<double> o = clip_to_image(read_poly(x.value("outline_px", njson())), w, h);
+      const polygon<double> o = clip_to_image(read_poly(x.value("outline_px", json())), w, h);
       if (area(o) > 0) t.windows.push_back(o);
     }
   return t;
+}
+
+frame_truth parse_frame_truth(const json& doc, const std::string& path, int w, int h) {
+  if (!doc.is_object() || doc.value("schema", "") != "doorgeom-synth-truth/1")
+    throw usage_error{path + ": not a doorgeom-synth-truth/1 file"};
+  try {
+    return parse_truth_entries(doc, w, h);
+  } catch (const json::exception& e) {  // a door or distractor of another shape
+    throw usage_error{path + ": malformed doorgeom-synth-truth/1 file (" + e.what() + ")"};
+  }
 }
 
 bool mostly_on(const polygon<double>& det, const std::vector<polygon<double>>& regions) {
@@ -224,7 +241,7 @@ struct tally {
     precision += s.precision, recall += s.recall, f1 += s.f1, accuracy += s.accuracy;
     ++scored;
   }
-  njson json() const {
+  json as_json() const {
     const double n = scored ? double(scored) : 1.0;
     const prf d = counts.scores();
     return {{"frames", frames},
@@ -246,7 +263,7 @@ struct tally {
 };
 
 void print_row(const std::string& name, const tally& t) {
-  const njson j = t.json();
+  const json j = t.as_json();
   std::printf(
       "%-9s %6zu %6zu %5zu  %6.3f %6.3f %6.3f %6.3f  %4zu %4zu %4zu %6.3f %6.3f  %6zu %6zu %6zu\n",
       name.c_str(), t.frames, t.scored, t.targets, j["area_precision"].get<double>(),
@@ -260,53 +277,75 @@ int run_eval(const std::vector<std::string>& args) {
   CLI::App app{"Score the RGB + depth door detector on a doorgeom-synth open_doors_rgbd dataset",
                "doorgeom eval rgbd"};
   init_app(app);
-  std::string dir, json_path, preset = "improved", depth_mode = "file";
+  std::string dir, json_path, depth_mode = "file";
   double iou_threshold = 0.5;
-  app.add_option("DATASET_DIR", dir, "directory written by doorgeom-synth")->required();
-  app.add_option("--preset", preset, "paper (the thesis' rules) or improved (recommended)");
+  bool progress = false;
+  rgbd_cli common;
+  app.add_option("DATASET_DIR", dir,
+                 "directory written by doorgeom-synth --preset open_doors_rgbd");
+  common.add(app);
   app.add_option("--depth", depth_mode,
-                 "file: the dataset's K_depth.pfm (the preset's sensor); exact: the renderer's "
-                 "exact depth, re-rendered from dataset.json");
+                 "file: the dataset's K_depth.pfm (else K_depth.png; the preset's sensor); "
+                 "exact: the renderer's exact depth, re-rendered from dataset.json");
   app.add_option("--iou", iou_threshold, "polygon IoU of a detection match");
   app.add_option("--json", json_path, "write per-frame scores and totals here");
+  app.add_flag("--progress", progress,
+               "a progress line on stderr (default: only when stderr is a terminal)");
   if (!parse_args(app, args)) return 0;
-  const rgbd_door_params p = preset_params(preset);
+  rgbd_options opt;
+  if (!common.options(app, opt)) return 0;
+  if (dir.empty()) throw usage_error{"DATASET_DIR is required (see doorgeom eval rgbd --help)"};
+  const rgbd_door_params& p = opt.params;
+  const std::string& preset = opt.preset;
   if (depth_mode != "file" && depth_mode != "exact")
     throw usage_error{"--depth must be file or exact, not '" + depth_mode + "'"};
   if (!(iou_threshold > 0 && iou_threshold <= 1)) throw usage_error{"--iou must be in (0, 1]"};
-  const njson index = read_json_file(dir + "/dataset.json");
-  if (!index.is_object() || !index.contains("frames") || !index["frames"].is_array())
-    throw usage_error{dir + "/dataset.json: not a doorgeom-synth dataset index"};
-  const std::string preset_name = index.value("preset", "");
-  const std::uint64_t seed = index.value("seed", std::uint64_t(0));
-  const std::size_t start = index.value("start", std::size_t(0));
-  if (depth_mode == "exact" && preset_name != "open_doors_rgbd")
-    throw usage_error{"--depth exact re-renders open_doors_rgbd frames; this set is '" +
-                      preset_name + "'"};
+  const synth_dataset set = read_synth_dataset(dir, "eval rgbd", {"open_doors_rgbd"});
+  const std::string& preset_name = set.preset;
+  const auto number_of = [&](const char* key) -> std::uint64_t {
+    const auto v = set.index.find(key);
+    if (v == set.index.end()) return 0;
+    if (!v->is_number_unsigned())
+      throw usage_error{set.index_path + ": " + key + " must be a non-negative integer"};
+    return v->get<std::uint64_t>();
+  };
+  const std::uint64_t seed = number_of("seed");
+  const std::size_t start = static_cast<std::size_t>(number_of("start"));
+  // Every frame's files first: a missing one stops the run before any work, naming the file.
+  struct frame_files {
+    std::string name, rgb, depth, truth;
+  };
+  std::vector<frame_files> files;
+  for (const std::string& name : set.frames)
+    files.push_back({name, frame_file(set, name, {"_rgb.png"}),
+                     depth_mode == "exact" ? std::string()
+                                           : frame_file(set, name, {"_depth.pfm", "_depth.png"}),
+                     frame_file(set, name, {"_truth.json"})});
 
   std::map<std::string, tally> by_size;
   tally total;
-  njson frames = njson::array();
+  json frames = json::array();
   rgbd_door_workspace ws;
   rgbd_door_result r;
   double ms = 0;
   std::size_t k = 0;
-  for (const auto& f : index["frames"]) {
-    const std::string name = f.get<std::string>();
+  progress_line bar("eval rgbd", progress);
+  for (const frame_files& f : files) {
+    bar.update(k, files.size());
+    const std::string& name = f.name;
     int w = 0, h = 0;
-    const std::vector<std::uint8_t> rgb = read_colour(dir + "/" + name + "_rgb.png", w, h);
+    const std::vector<std::uint8_t> rgb = read_colour(f.rgb, w, h);
     image<float> depth;
     if (depth_mode == "exact") {
       const synth::frame fr = synth::render(synth::presets::open_doors_rgbd(seed, start + k));
       depth = fr.exact_depth;
     } else {
-      depth = read_depth_file(dir + "/" + name + "_depth.pfm");
+      depth = read_depth_file(f.depth);
     }
     ++k;
     if (depth.width() != w || depth.height() != h)
       throw usage_error{name + ": colour and depth differ in size"};
-    const frame_truth t = parse_frame_truth(read_json_file(dir + "/" + name + "_truth.json"),
-                                            dir + "/" + name + "_truth.json", w, h);
+    const frame_truth t = parse_frame_truth(read_json_file(f.truth), f.truth, w, h);
     const auto t0 = std::chrono::steady_clock::now();
     detect_rgbd_doors<float>(interleaved_view<const std::uint8_t>(rgb.data(), w, h, 3),
                              depth.view(), p, ws, r);
@@ -339,19 +378,21 @@ int run_eval(const std::vector<std::string>& args) {
       else if (!outer.empty())
         ++a->empty_fp;
     }
-    njson fj = {{"frame", name},
-                {"doors", t.targets.size()},
-                {"detections", outer.size()},
-                {"tp", m.counts.true_positives},
-                {"fp", m.counts.false_positives},
-                {"fn", m.counts.false_negatives},
-                {"window_fp", windows},
-                {"closed_door_fp", closed}};
+    json fj = {{"frame", name},
+               {"doors", t.targets.size()},
+               {"detections", outer.size()},
+               {"tp", m.counts.true_positives},
+               {"fp", m.counts.false_positives},
+               {"fn", m.counts.false_negatives},
+               {"window_fp", windows},
+               {"closed_door_fp", closed}};
     if (!t.targets.empty())
       fj["area"] = {
           {"precision", s.precision}, {"recall", s.recall}, {"f1", s.f1}, {"accuracy", s.accuracy}};
     frames.push_back(fj);
   }
+  bar.update(k, files.size());
+  bar.done();
   std::printf("doorgeom eval rgbd: %s (%s, seed %llu, %zu frames), preset %s, depth %s\n",
               dir.c_str(), preset_name.c_str(), static_cast<unsigned long long>(seed), k,
               preset.c_str(), depth_mode == "exact" ? "exact (re-rendered)" : "from the files");
@@ -366,24 +407,28 @@ int run_eval(const std::vector<std::string>& args) {
   print_row("all", total);
   std::printf("detector time %.1f ms per frame\n", k ? ms / double(k) : 0.0);
   if (!json_path.empty()) {
-    njson doc = {{"schema", "doorgeom.eval_rgbd.v1"},
-                 {"dataset", dir},
-                 {"preset", preset},
-                 {"depth", depth_mode},
-                 {"iou", iou_threshold},
-                 {"total", total.json()},
-                 {"frames", frames}};
-    for (const auto& [name, t] : by_size) doc["by_size"][name] = t.json();
-    write_file_atomically(json_path, doc.dump(2) + "\n");
+    json doc = {{"schema", "doorgeom.eval_rgbd.v1"},
+                {"dataset", dir},
+                {"preset", preset},
+                {"depth", depth_mode},
+                {"iou", iou_threshold},
+                {"total", total.as_json()},
+                {"frames", frames}};
+    for (const auto& [name, t] : by_size) doc["by_size"][name] = t.as_json();
+    write_file_atomically(json_path, dump_json(doc, 2));
   }
   return 0;
 }
 
 const register_command reg_detect{
-    {"detect rgbd", "RGB.png DEPTH.(pfm|png) [--json OUT] [--overlay OUT.png] [--preset P]",
+    {"detect rgbd",
+     "RGB.png DEPTH.(pfm|png) [--json OUT] [--overlay OUT.png] [--preset P] [--params FILE] "
+     "[--dump-params]",
      "open doors and doorways from colour + depth (monocular-depth thesis)", &run_detect}};
 const register_command reg_eval{
-    {"eval rgbd", "DATASET_DIR [--preset P] [--depth file|exact] [--json OUT]",
+    {"eval rgbd",
+     "DATASET_DIR [--preset P] [--params FILE] [--dump-params] [--depth file|exact] [--iou T] "
+     "[--json OUT] [--progress]",
      "area metrics (thesis §5.2) of detect rgbd on an open_doors_rgbd dataset", &run_eval}};
 
 }  // namespace

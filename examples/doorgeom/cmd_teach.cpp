@@ -10,6 +10,8 @@
 //     on a doorgeom-synth `demonstration` or `demonstration_people` dataset (its NNNNNN_mask.png
 //     are used where present): zero-state front-face IoU, axis errors, the share of states within
 //     5 deg / 5 cm (taught Theta* and DDD-SE on every frame).
+// teach, state and eval teach take `--params FILE` and `--dump-params` (teach_options.hpp,
+// docs/cli.md); eval teach also `--progress`.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,8 +24,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include <doorgeom/articulation/fit.hpp>
 #include <doorgeom/articulation/state.hpp>
 #include <doorgeom/articulation/teach.hpp>
@@ -32,23 +32,15 @@
 #include "cli.hpp"
 #include "depth_io.hpp"
 #include "image_io.hpp"
+#include "json.hpp"
 #include "output_file.hpp"
+#include "synth_dataset.hpp"
+#include "teach_options.hpp"
 
 namespace doorgeom::tool {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
-
-json read_json_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw usage_error{path + ": cannot read"};
-  try {
-    return json::parse(f);
-  } catch (const std::exception& e) {
-    throw usage_error{path + ": " + e.what()};
-  }
-}
 
 double number(const json& o, const char* key, const std::string& where) {
   if (!o.is_object() || !o.contains(key) || !o[key].is_number())
@@ -56,9 +48,8 @@ double number(const json& o, const char* key, const std::string& where) {
   return o[key].get<double>();
 }
 
-pinhole_camerad read_camera(const std::string& path) {
-  if (!fs::exists(path)) throw usage_error{path + ": missing (camera.json is required)"};
-  const json j = read_json_file(path);
+/// A camera {"width", "height", "fx", "fy", "cx", "cy"} (camera.json, a truth's depth_camera).
+pinhole_camerad camera_from(const json& j, const std::string& path) {
   pinhole_camerad c;
   c.width = static_cast<int>(number(j, "width", path));
   c.height = static_cast<int>(number(j, "height", path));
@@ -68,6 +59,11 @@ pinhole_camerad read_camera(const std::string& path) {
   c.cy = number(j, "cy", path);
   c.validate();
   return c;
+}
+
+pinhole_camerad read_camera(const std::string& path) {
+  if (!fs::exists(path)) throw usage_error{path + ": missing (camera.json is required)"};
+  return camera_from(read_json_file(path), path);
 }
 
 image<float> load_depth(const std::string& path) {
@@ -143,11 +139,28 @@ part_model parse_model(const json& j, const std::string& where) {
   return m;
 }
 
-bool preset_paper(const std::string& preset) {
-  if (preset != "paper" && preset != "improved")
-    throw usage_error{"--preset must be paper or improved"};
-  return preset == "paper";
-}
+/// The options the teaching commands share: --preset, --params, --dump-params.
+struct teach_cli {
+  std::string preset = "improved", params_path;
+  bool dump_params = false;
+
+  void add(CLI::App& app) {
+    app.add_option("--preset", preset, preset_help());
+    app.add_option("--params", params_path,
+                   "parameter file (JSON, schema doorgeom.teach_params.v1; docs/cli.md): its "
+                   "preset, then each key overrides one field");
+    app.add_flag("--dump-params", dump_params,
+                 "print the effective parameters as a --params file and exit (no input needed)");
+  }
+
+  /// The effective options; prints them and returns false for --dump-params.
+  bool options(const CLI::App& app, teach_options& o) const {
+    o = teach_options_from(preset, app.count("--preset") > 0, params_path);
+    if (!dump_params) return true;
+    write_stdout(dump_json(teach_options_json(o), 2));
+    return false;
+  }
+};
 
 /// A sequence directory: frames (pfm preferred over png of the same number), masks, camera.
 struct sequence {
@@ -202,21 +215,24 @@ sequence read_sequence(const std::string& dir) {
 
 void write_json(const std::string& path, const json& j) {
   if (path.empty()) return;
-  write_file_atomically(path, j.dump(2) + "\n");
+  write_file_atomically(path, dump_json(j, 2));
 }
 
 // ---------------------------------------------------------------- teach
 int run_teach(const std::vector<std::string>& args) {
-  std::string dir, out, preset = "improved";
+  std::string dir, out;
+  teach_cli common;
   CLI::App app{"Teach a door or drawer model from a demonstration (teaching-doors-drawers-ddd)",
                "doorgeom teach"};
   init_app(app);
-  app.add_option("SEQUENCE_DIR", dir, "NNNNNN_depth.(pfm|png), camera.json, NNNNNN_mask.png")
-      ->required();
+  app.add_option("SEQUENCE_DIR", dir, "NNNNNN_depth.(pfm|png), camera.json, NNNNNN_mask.png");
   app.add_option("--json", out, "write the model here");
-  app.add_option("--preset", preset, "paper or improved");
+  common.add(app);
   if (!parse_args(app, args)) return 0;
-  const teach_params params = preset_paper(preset) ? teach_params::paper() : teach_params{};
+  teach_options opt;
+  if (!common.options(app, opt)) return 0;
+  if (dir.empty()) throw usage_error{"SEQUENCE_DIR is required (see doorgeom teach --help)"};
+  const teach_params& params = opt.teach;
   const sequence s = read_sequence(dir);
   teach_result t = teach_from_demonstration(s.views(), s.camera, params);
   for (auto& st : t.states) st.frame = s.numbers[st.frame];
@@ -231,23 +247,29 @@ int run_teach(const std::vector<std::string>& args) {
   std::printf("%s, size %.3f x %.3f x %.3f m, r (%.3f, %.3f), o %d, %zu states, cost %.4f\n",
               to_string(t.model.type), t.model.size.x(), t.model.size.y(), t.model.size.z(),
               t.model.r.x(), t.model.r.y(), t.model.o, t.states.size(), t.cost);
-  if (out.empty()) std::printf("%s\n", j.dump(2).c_str());
+  if (out.empty()) write_stdout(dump_json(j, 2));
   return 0;
 }
 
 // ---------------------------------------------------------------- state
 int run_state(const std::vector<std::string>& args) {
-  std::string model_path, depth_path, camera_path, mask_path, out, preset = "improved";
+  std::string model_path, depth_path, camera_path, mask_path, out;
+  teach_cli common;
   CLI::App app{"State of a taught door or drawer from one depth image (DDD-SE)", "doorgeom state"};
   init_app(app);
-  app.add_option("MODEL", model_path, "model JSON from doorgeom teach")->required();
-  app.add_option("DEPTH", depth_path, "depth image (.pfm metres or 16-bit .png mm)")->required();
-  app.add_option("--camera", camera_path, "camera.json")->required();
+  app.add_option("MODEL", model_path, "model JSON from doorgeom teach");
+  app.add_option("DEPTH", depth_path, "depth image (.pfm metres or 16-bit .png mm)");
+  app.add_option("--camera", camera_path, "camera.json (required)");
   app.add_option("--mask", mask_path, "mask PNG (non-zero = ignore)");
   app.add_option("--json", out, "write {\"state\", \"cost\"} here");
-  app.add_option("--preset", preset, "paper or improved");
+  common.add(app);
   if (!parse_args(app, args)) return 0;
-  const state_params params = preset_paper(preset) ? state_params::paper() : state_params{};
+  teach_options opt;
+  if (!common.options(app, opt)) return 0;
+  if (model_path.empty() || depth_path.empty())
+    throw usage_error{"MODEL and DEPTH are required (see doorgeom state --help)"};
+  if (camera_path.empty()) throw usage_error{"--camera is required (see doorgeom state --help)"};
+  const state_params& params = opt.state;
   const part_model m = parse_model(read_json_file(model_path), model_path);
   const pinhole_camerad cam = read_camera(camera_path);
   const image<float> d = load_depth(depth_path);
@@ -342,36 +364,38 @@ truth_part moving_truth(const std::vector<json>& truth) {
   const std::size_t n = truth.size();
   std::vector<Eigen::Isometry3d> panels(n);
   bool revolute = true;
-  if (!first["parts"].empty()) {
+  if (!first.at("parts").empty()) {
     std::size_t best = 0;
     double most = -1;
-    for (std::size_t i = 0; i < first["parts"].size(); ++i) {
-      const double d = std::abs(last["parts"][i]["state"].get<double>() -
-                                first["parts"][i]["state"].get<double>());
+    for (std::size_t i = 0; i < first.at("parts").size(); ++i) {
+      const double d = std::abs(last.at("parts").at(i).at("state").get<double>() -
+                                first.at("parts").at(i).at("state").get<double>());
       if (d > most) {
         most = d;
         best = i;
       }
     }
-    const json& p0 = first["parts"][best];
-    revolute = p0["joint"] == "revolute";
-    t.name = p0["furniture"].get<std::string>() + (revolute ? " door" : " drawer");
-    t.model.T_camera_joint = pose_from(p0["T_camera_joint"]);
-    t.model.size = Eigen::Vector3d(p0["size"][0], p0["size"][1], p0["size"][2]);
+    const json& p0 = first.at("parts").at(best);
+    revolute = p0.at("joint") == "revolute";
+    t.name = p0.at("furniture").get<std::string>() + (revolute ? " door" : " drawer");
+    t.model.T_camera_joint = pose_from(p0.at("T_camera_joint"));
+    t.model.size = Eigen::Vector3d(p0.at("size").at(0), p0.at("size").at(1), p0.at("size").at(2));
     for (std::size_t k = 0; k < n; ++k) {
-      panels[k] = pose_from(truth[k]["parts"][best]["T_camera_panel"]);
-      t.states.push_back(truth[k]["parts"][best]["state"].get<double>());
+      panels[k] = pose_from(truth[k].at("parts").at(best).at("T_camera_panel"));
+      t.states.push_back(truth[k].at("parts").at(best).at("state").get<double>());
     }
-  } else if (!first["doors"].empty() && !first["doors"][0]["leaf_box"].is_null()) {
-    const json& d0 = first["doors"][0];
+  } else if (!first.at("doors").empty() && !first.at("doors").at(0).at("leaf_box").is_null()) {
+    const json& d0 = first.at("doors").at(0);
     t.name = "room door";
-    const Eigen::Isometry3d B = pose_from(d0["leaf_box"]["T_camera_box"]);
-    t.model.size = Eigen::Vector3d(d0["leaf_box"]["size"][0], d0["leaf_box"]["size"][1],
-                                   d0["leaf_box"]["size"][2]);
-    Eigen::Vector3d a(d0["joint_axis"]["point"][0], d0["joint_axis"]["point"][1],
-                      d0["joint_axis"]["point"][2]);
-    Eigen::Vector3d z(d0["joint_axis"]["direction"][0], d0["joint_axis"]["direction"][1],
-                      d0["joint_axis"]["direction"][2]);
+    const Eigen::Isometry3d B = pose_from(d0.at("leaf_box").at("T_camera_box"));
+    t.model.size =
+        Eigen::Vector3d(d0.at("leaf_box").at("size").at(0), d0.at("leaf_box").at("size").at(1),
+                        d0.at("leaf_box").at("size").at(2));
+    Eigen::Vector3d a(d0.at("joint_axis").at("point").at(0), d0.at("joint_axis").at("point").at(1),
+                      d0.at("joint_axis").at("point").at(2));
+    Eigen::Vector3d z(d0.at("joint_axis").at("direction").at(0),
+                      d0.at("joint_axis").at("direction").at(1),
+                      d0.at("joint_axis").at("direction").at(2));
     z.normalize();
     Eigen::Vector3d x = B.linear().col(0);
     if (x.dot(B.translation()) > 0) x = -x;  // towards the camera
@@ -383,7 +407,7 @@ truth_part moving_truth(const std::vector<json>& truth) {
     t.model.T_camera_joint.linear() = R;
     t.model.T_camera_joint.translation() = a + z.dot(B.translation() - a) * z;
     for (std::size_t k = 0; k < n; ++k) {
-      panels[k] = pose_from(truth[k]["doors"][0]["leaf_box"]["T_camera_box"]);
+      panels[k] = pose_from(truth[k].at("doors").at(0).at("leaf_box").at("T_camera_box"));
       Eigen::Matrix3d Rk = panels[k].linear();
       if (Rk.col(0).dot(panels[k].translation()) > 0) {
         Rk.col(0) = -Rk.col(0);
@@ -442,64 +466,96 @@ double front_iou(const part_model& a, const part_model& b, const pinhole_camerad
 }
 
 int run_eval_teach(const std::vector<std::string>& args) {
-  std::string dir, out, preset = "improved";
+  std::string dir, out;
+  teach_cli common;
   CLI::App app{"Score doorgeom teach and state on a doorgeom-synth demonstration dataset",
                "doorgeom eval teach"};
   init_app(app);
-  app.add_option("DATASET_DIR", dir, "doorgeom-synth --preset demonstration output")->required();
-  app.add_option("--preset", preset, "paper or improved");
+  app.add_option("DATASET_DIR", dir,
+                 "doorgeom-synth --preset demonstration (or demonstration_people) output");
+  common.add(app);
   app.add_option("--json", out, "write per-sequence figures here");
-  bool debug = false;
+  bool debug = false, progress = false;
   int only = -1;
   app.add_flag("--debug", debug, "print the moving part hypotheses and the chosen model");
   app.add_option("--sequence", only, "score only this sequence number (-1: all)");
+  app.add_flag("--progress", progress,
+               "a progress line on stderr (default: only when stderr is a terminal)");
   if (!parse_args(app, args)) return 0;
-  const bool paper = preset_paper(preset);
-  const teach_params tp = paper ? teach_params::paper() : teach_params{};
-  const state_params sp = paper ? state_params::paper() : state_params{};
-  if (!fs::is_directory(dir)) throw usage_error{dir + ": not a doorgeom-synth dataset"};
-  std::map<int, std::vector<std::string>> seqs;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.size() > 11 && name.substr(name.size() - 11) == "_truth.json")
-      seqs[0].push_back(e.path().string());
+  teach_options opt;
+  if (!common.options(app, opt)) return 0;
+  if (dir.empty()) throw usage_error{"DATASET_DIR is required (see doorgeom eval teach --help)"};
+  const std::string& preset = opt.preset;
+  const teach_params& tp = opt.teach;
+  const state_params& sp = opt.state;
+  const synth_dataset ds =
+      read_synth_dataset(dir, "eval teach", {"demonstration", "demonstration_people"});
+  // Every frame's files first (a missing one stops before any work), then the sequences from
+  // the truths' "sequence".
+  struct teach_frame {
+    std::string depth, mask, truth_path;
+    json truth;
+  };
+  std::vector<teach_frame> listed;
+  for (const std::string& name : ds.frames) {
+    const std::string mask = dir + "/" + name + "_mask.png";
+    listed.push_back({frame_file(ds, name, {"_depth.pfm", "_depth.png"}),
+                      is_regular_file(mask) ? mask : std::string(),
+                      frame_file(ds, name, {"_truth.json"}), json()});
   }
-  if (seqs[0].empty()) throw usage_error{dir + ": not a doorgeom-synth dataset (no *_truth.json)"};
-  std::sort(seqs[0].begin(), seqs[0].end());
-  std::map<int, std::vector<std::pair<std::string, json>>> by_seq;
-  for (const auto& p : seqs[0]) {
-    json t = read_json_file(p);
-    const std::string name = t.value("preset", "");
-    if (name != "demonstration" && name != "demonstration_people")
-      throw usage_error{p + ": not a demonstration frame"};
-    by_seq[t["sequence"].get<int>()].emplace_back(p, std::move(t));
+  std::map<int, std::vector<teach_frame>> by_seq;
+  for (teach_frame& f : listed) {
+    f.truth = read_json_file(f.truth_path);
+    const auto seq = f.truth.is_object() ? f.truth.find("sequence") : f.truth.end();
+    if (seq == f.truth.end() || !seq->is_number_integer())
+      throw usage_error{f.truth_path +
+                        ": not a demonstration truth file (no integer \"sequence\")"};
+    const auto cam = f.truth.find("depth_camera");
+    if (cam == f.truth.end() || !cam->is_object())
+      throw usage_error{f.truth_path + ": not a demonstration truth file (no \"depth_camera\")"};
+    for (const char* key : {"parts", "doors"})
+      if (!f.truth.contains(key) || !f.truth[key].is_array())
+        throw usage_error{f.truth_path + ": not a demonstration truth file (\"" + key +
+                          "\" must be an array)"};
+    by_seq[seq->get<int>()].push_back(std::move(f));
   }
+  std::size_t frames_total = 0, frames_done = 0;
+  for (const auto& [sq, frames] : by_seq)
+    if (only < 0 || sq == only) frames_total += frames.size();
+  progress_line bar("eval teach", progress);
   const double tol_door = 5.0 * M_PI / 180.0, tol_drawer = 0.05;
   json rows = json::array();
   double iou_sum = 0, teach_ms = 0, state_ms = 0;
   std::size_t nseq = 0, type_ok = 0, se_ok = 0, se_n = 0, th_ok = 0, th_n = 0, state_calls = 0;
   std::printf("preset %s\n%-4s %-22s %-7s %-7s %6s %8s %8s %9s %9s\n", preset.c_str(), "seq",
               "part", "truth", "taught", "IoU", "axis_deg", "axis_cm", "teach_ok", "state_ok");
+  std::fflush(stdout);
   for (auto& [sq, frames] : by_seq) {
     if (only >= 0 && sq != only) continue;
+    bar.update(frames_done, frames_total);
+    frames_done += frames.size();
     std::vector<json> truth;
     sequence s;
-    const json& cam = frames.front().second["depth_camera"];
-    s.camera.width = cam["width"];
-    s.camera.height = cam["height"];
-    s.camera.fx = cam["fx"];
-    s.camera.fy = cam["fy"];
-    s.camera.cx = cam["cx"];
-    s.camera.cy = cam["cy"];
-    for (auto& [path, t] : frames) {
-      const std::string base = path.substr(0, path.size() - 11);
-      s.depth.push_back(load_depth(base + "_depth.pfm"));
-      s.masks.push_back(fs::exists(base + "_mask.png") ? load_mask(base + "_mask.png")
-                                                       : image<std::uint8_t>{});
+    s.camera = camera_from(frames.front().truth["depth_camera"],
+                           frames.front().truth_path + ": depth_camera");
+    for (const teach_frame& f : frames) {
+      s.depth.push_back(load_depth(f.depth));
+      if (s.depth.back().width() != s.camera.width || s.depth.back().height() != s.camera.height)
+        throw usage_error{f.depth + ": size differs from the truth's depth_camera"};
+      s.masks.push_back(f.mask.empty() ? image<std::uint8_t>{} : load_mask(f.mask));
+      if (!s.masks.back().empty() &&
+          (s.masks.back().width() != s.camera.width || s.masks.back().height() != s.camera.height))
+        throw usage_error{f.mask + ": mask size differs from the depth image"};
       s.numbers.push_back(s.numbers.size());
-      truth.push_back(t);
+      truth.push_back(f.truth);
     }
-    const truth_part tr = moving_truth(truth);
+    truth_part tr;
+    try {
+      tr = moving_truth(truth);
+    } catch (const json::exception& e) {  // a part or door of another shape
+      throw usage_error{frames.front().truth_path + ": not a demonstration truth file (" +
+                        e.what() + ")"};
+    }
     if (!tr.found) continue;
     const auto views = s.views();
     const auto t0 = std::chrono::steady_clock::now();
@@ -612,11 +668,14 @@ int run_eval_teach(const std::vector<std::string>& args) {
     row["state_ok"] = sok;
     row["frames"] = views.size();
     rows.push_back(row);
+    bar.done();
     std::printf("%-4d %-22s %-7s %-7s %6.3f %8.2f %8.1f %5zu/%-3zu %5zu/%-3zu\n", sq,
                 tr.name.c_str(), to_string(tr.model.type), t.found ? to_string(t.model.type) : "-",
                 iou, axis_deg, axis_m * 100, tok, views.size(), sok, views.size());
     std::fflush(stdout);
   }
+  bar.update(frames_total, frames_total);
+  bar.done();
   json sum;
   sum["preset"] = preset;
   sum["sequences"] = nseq;
@@ -642,15 +701,21 @@ int run_eval_teach(const std::vector<std::string>& args) {
 }
 
 const register_command reg_teach{
-    {"teach", "SEQUENCE_DIR [--json MODEL.json] [--preset paper|improved]",
+    {"teach",
+     "SEQUENCE_DIR [--json MODEL.json] [--preset paper|improved] [--params FILE] "
+     "[--dump-params]",
      "door/drawer model from a demonstration sequence (DDD-THD)", &run_teach}};
-const register_command reg_state{{"state", "MODEL.json DEPTH --camera camera.json [--json OUT]",
+const register_command reg_state{{"state",
+                                  "MODEL.json DEPTH --camera camera.json [--mask M.png] "
+                                  "[--json OUT] [--preset P] [--params FILE] [--dump-params]",
                                   "state of a taught door/drawer from one depth image (DDD-SE)",
                                   &run_state}};
 const register_command reg_fit{{"fit articulation", "TRACK.log [--json OUT]",
                                 "rigid / prismatic / revolute joint of a tracked point", &run_fit}};
 const register_command reg_eval_teach{
-    {"eval teach", "DATASET_DIR [--preset paper|improved] [--json OUT]",
+    {"eval teach",
+     "DATASET_DIR [--preset paper|improved] [--params FILE] [--dump-params] [--json OUT] "
+     "[--sequence N] [--progress]",
      "score teach and state on a doorgeom-synth demonstration dataset", &run_eval_teach}};
 
 }  // namespace

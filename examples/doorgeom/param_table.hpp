@@ -10,8 +10,9 @@
 // takes any number within float range, an integer field a whole number within its range), true /
 // false, null for NaN (a value the params define as "unknown"), [x, y, z] for vectors,
 // {"ideals": [...], "deviation": d} for a Gaussian measure, and a name for an enumeration
-// ("delta": "complement" or "printed"). An unknown key or a wrong type is a
-// usage error naming the file and the key.
+// ("delta": "complement" or "printed", "colour.metric": "rgb" or "ciede2000", "lines.key":
+// "intercept" or "level"). An unknown key or a wrong type is a usage error naming the file and
+// the key.
 
 #include <cmath>
 #include <cstdint>
@@ -23,6 +24,7 @@
 
 #include <Eigen/Core>
 
+#include <doorgeom/detect/hallway_doorway/params.hpp>
 #include <doorgeom/detect/line_door/params.hpp>
 #include <doorgeom/rating/gaussian_rating.hpp>
 
@@ -38,8 +40,9 @@ using u64_target =
     std::conditional_t<std::is_same_v<std::size_t, std::uint64_t>, no_type, std::uint64_t>;
 }  // namespace detail
 
-using param_target = std::variant<double*, float*, int*, std::size_t*, detail::u64_target*, bool*,
-                                  Eigen::Vector3f*, gaussian_measure<double>*, delta_formula*>;
+using param_target =
+    std::variant<double*, float*, int*, std::size_t*, detail::u64_target*, bool*, Eigen::Vector3f*,
+                 gaussian_measure<double>*, delta_formula*, colour_metric*, merge_key*>;
 
 struct param_field {
   const char* key;
@@ -47,6 +50,40 @@ struct param_field {
 };
 
 namespace detail {
+
+/// The names of an enumeration's values, as parameter files spell them.
+struct enum_name {
+  int value;
+  const char* name;
+};
+inline std::vector<enum_name> enum_names(const colour_metric*) {
+  return {{static_cast<int>(colour_metric::rgb), "rgb"},
+          {static_cast<int>(colour_metric::ciede2000), "ciede2000"}};
+}
+inline std::vector<enum_name> enum_names(const merge_key*) {
+  return {{static_cast<int>(merge_key::intercept), "intercept"},
+          {static_cast<int>(merge_key::level), "level"}};
+}
+
+template <class E>
+json enum_value(const E* p) {
+  for (const auto& n : enum_names(p))
+    if (n.value == static_cast<int>(*p)) return n.name;
+  return static_cast<int>(*p);  // not a named value (validate() refuses it)
+}
+
+template <class E>
+void set_enum(E* p, const json& v, const std::string& where) {
+  std::string rule;
+  for (const auto& n : enum_names(p)) {
+    if (v.is_string() && v == n.name) {
+      *p = static_cast<E>(n.value);
+      return;
+    }
+    rule += std::string(rule.empty() ? "" : " or ") + "\"" + n.name + "\"";
+  }
+  throw json_error(where + " must be " + rule);
+}
 
 /// A field's value with the fewest significant digits that read back as the same bits: 0.02f
 /// is written 0.02, not 0.0199999996 (floats need at most 9 digits, doubles 17).
@@ -110,6 +147,8 @@ inline json param_value(const param_target& target) {
                               detail::param_number(p->z(), true)});
         } else if constexpr (std::is_same_v<T, delta_formula>) {
           return *p == delta_formula::printed ? "printed" : "complement";
+        } else if constexpr (std::is_enum_v<T>) {
+          return detail::enum_value(p);
         } else if constexpr (std::is_same_v<T, gaussian_measure<double>>) {
           json ideals = json::array();
           for (std::size_t k = 0; k < p->ideal_count && k < p->ideals.size(); ++k)
@@ -178,6 +217,8 @@ inline void set_param(const param_target& target, const json& v, const std::stri
           } else {
             throw json_error(where + " must be \"complement\" or \"printed\"");
           }
+        } else if constexpr (std::is_enum_v<T>) {
+          detail::set_enum(p, v, where);
         } else if constexpr (std::is_same_v<T, detail::no_type>) {
         } else {  // std::size_t, std::uint64_t
           *p = static_cast<T>(detail::read_unsigned(v, where, std::numeric_limits<T>::max()));
