@@ -182,7 +182,7 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
   add_test(NAME cli_detect_rgbd_example COMMAND doorgeom_cli detect rgbd ${rgbd_rgb} ${rgbd_depth}
            --overlay ${CMAKE_CURRENT_BINARY_DIR}/rgbd_overlay.png)
   set_tests_properties(cli_detect_rgbd_example PROPERTIES
-                       PASS_REGULAR_EXPRESSION "\"kind\": \"open_door\".*\"kind\": \"open_door\".*\"width\": 600")
+                       PASS_REGULAR_EXPRESSION "\"width\": 600.*\"kind\": \"open_door\".*\"kind\": \"open_door\"")
   add_test(NAME cli_detect_rgbd_paper COMMAND doorgeom_cli detect rgbd ${rgbd_rgb} ${rgbd_depth}
            --preset paper)
   set_tests_properties(cli_detect_rgbd_paper PROPERTIES PASS_REGULAR_EXPRESSION "\"preset\": \"paper\"")
@@ -577,6 +577,29 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
   add_test(NAME cli_teach_params_bad_json
            COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};teach;--dump-params;--params;${work}/not_json.json" -DEXPECT_STATUS=2
                    "-DEXPECT_STDERR=not_json.json: invalid JSON" -P ${expect})
+  # the fields of a parameter file are the ones run: each file turns a finding of the bundled
+  # examples off (no door wide enough, no colour difference large enough, no hypothesis kind, no
+  # patch large enough: the part is taken edge-on)
+  set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  file(WRITE ${work}/rgbd_wide.json "{\"validation.min_width_px\": 100000}\n")
+  add_test(NAME cli_rgbd_params_applied
+           COMMAND doorgeom_cli detect rgbd ${data}/open_doors_rgbd_7_4_rgb.png ${data}/open_doors_rgbd_7_4_depth.png
+                   --params ${work}/rgbd_wide.json)
+  set_tests_properties(cli_rgbd_params_applied PROPERTIES PASS_REGULAR_EXPRESSION "\"doors\": \\[\\]")
+  file(WRITE ${work}/hallway_colour.json "{\"colour.threshold\": 1000000}\n")
+  add_test(NAME cli_hallway_params_applied
+           COMMAND doorgeom_cli detect hallway ${data}/hallway --calibration ${data}/hallway/calibration.json
+                   --params ${work}/hallway_colour.json)
+  set_tests_properties(cli_hallway_params_applied PROPERTIES PASS_REGULAR_EXPRESSION "^12 frames, .* 0 doorway")
+  file(WRITE ${work}/teach_no_kinds.json "{\"teach.integration.doors\": false, \"teach.integration.drawers\": false}\n")
+  add_test(NAME cli_teach_params_applied COMMAND doorgeom_cli teach ${data}/demonstration --params ${work}/teach_no_kinds.json)
+  set_tests_properties(cli_teach_params_applied PROPERTIES PASS_REGULAR_EXPRESSION "^no hypothesis .* 0 door/drawer hypotheses")
+  file(WRITE ${work}/state_big_patches.json "{\"state.min_patch_points\": 100000000}\n")
+  add_test(NAME cli_state_params_applied
+           COMMAND doorgeom_cli state ${CMAKE_CURRENT_BINARY_DIR}/ddd/model.json ${data}/demonstration/000010_depth.png
+                   --camera ${data}/demonstration/camera.json --params ${work}/state_big_patches.json)
+  set_tests_properties(cli_state_params_applied PROPERTIES FIXTURES_REQUIRED ddd_model
+                       PASS_REGULAR_EXPRESSION "\"aligned\":true")
   # without --dump-params the inputs are required
   add_test(NAME cli_rgbd_no_input
            COMMAND ${CMAKE_COMMAND} "-DCMD=${cli};detect;rgbd" -DEXPECT_STATUS=2
@@ -589,7 +612,8 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
   set(sets ${CMAKE_CURRENT_BINARY_DIR}/rht_sets)
   foreach(entry "rgbd|open_doors_rgbd|1|0" "rgbd_empty|open_doors_rgbd|0|0" "rgbd_no_depth|open_doors_rgbd|2|0"
                 "rgbd_no_truth|open_doors_rgbd|1|0" "hallway|hallway_cases|3|0" "hallway_no_depth|hallway_cases|2|0"
-                "teach|demonstration|4|64" "teach_no_truth|demonstration|3|64" "other|corridor_lines|1|0")
+                "hallway_empty|hallway_cases|0|0" "teach|demonstration|4|64" "teach_no_truth|demonstration|3|64"
+                "teach_empty|demonstration|0|0" "other|corridor_lines|1|0")
     string(REPLACE "|" ";" fields "${entry}")
     list(GET fields 0 set_name)
     list(GET fields 1 set_preset)
@@ -639,7 +663,13 @@ if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
   add_test(NAME cli_rgbd_eval_empty_set COMMAND doorgeom_cli eval rgbd ${sets}/rgbd_empty)
   set_tests_properties(cli_rgbd_eval_empty_set PROPERTIES FIXTURES_REQUIRED rht_rgbd_empty
                        PASS_REGULAR_EXPRESSION "open_doors_rgbd, seed 3, 0 frames.*\nall +0 +0 +0 ")
-  # the same numbers from a parameter file as from the preset
+  add_test(NAME cli_hallway_eval_empty_set COMMAND doorgeom_cli eval hallway ${sets}/hallway_empty)
+  set_tests_properties(cli_hallway_eval_empty_set PROPERTIES FIXTURES_REQUIRED rht_hallway_empty
+                       PASS_REGULAR_EXPRESSION "hallway_cases, 0 sweeps, .*\nregistration: 0 pairs")
+  add_test(NAME cli_teach_eval_empty_set COMMAND doorgeom_cli eval teach ${sets}/teach_empty)
+  set_tests_properties(cli_teach_eval_empty_set PROPERTIES FIXTURES_REQUIRED rht_teach_empty
+                       PASS_REGULAR_EXPRESSION "\nall: 0 sequences")
+  # a parameter file given to eval rgbd: its preset (paper) and fields are the ones run
   add_test(NAME cli_rgbd_eval_params_file
            COMMAND doorgeom_cli eval rgbd ${sets}/rgbd --params ${work}/rgbd_nested.json)
   set_tests_properties(cli_rgbd_eval_params_file PROPERTIES FIXTURES_REQUIRED rht_rgbd

@@ -7,6 +7,7 @@
 #include <doorgeom/version.hpp>
 
 #include "cli.hpp"
+#include "json.hpp"
 #include "output_file.hpp"
 
 namespace doorgeom::tool {
@@ -87,6 +88,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "doorgeom: %s\n", e.what.c_str());
     return 2;
   } catch (const io_error& e) {  // an output that cannot be written: nothing is left behind
+    std::fprintf(stderr, "doorgeom: %s\n", e.what());
+    return 2;
+  } catch (const json_error& e) {  // an unreadable or malformed JSON input, named in the message
     std::fprintf(stderr, "doorgeom: %s\n", e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
