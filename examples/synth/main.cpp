@@ -284,19 +284,14 @@ int main(int argc, char** argv) {
   }
   ds::render_options opt;
   opt.noise_free = noise_free;
-  synth_tool::json_writer index;
-  index.begin_object();
-  index.key("schema").value("doorgeom-synth-dataset/1");
-  index.key("preset")
-      .value(preset)
-      .key("seed")
-      .value(seed)
-      .key("start")
-      .value(start)
-      .key("count")
-      .value(count);
-  index.key("noise_free").value(noise_free).key("pcd").value(pcd);
-  index.key("frames").begin_array();
+  tool::json index = {{"schema", "doorgeom-synth-dataset/1"},
+                      {"preset", preset},
+                      {"seed", seed},
+                      {"start", start},
+                      {"count", count},
+                      {"noise_free", noise_free},
+                      {"pcd", pcd},
+                      {"frames", tool::json::array()}};
   for (std::uint64_t k = start; k < start + count; ++k) {
     const ds::frame f =
         ds::render(ds::presets::make(preset, seed, static_cast<std::size_t>(k)), opt);
@@ -350,10 +345,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "doorgeom-synth: cannot write frame %s in %s\n", stem, out_dir.c_str());
       return 2;
     }
-    index.value(std::string(stem));
+    index["frames"].push_back(stem);
   }
-  index.end_array().end_object();
-  if (!write_file(out_dir + "/dataset.json", index.str() + "\n")) {
+  if (!write_file(out_dir + "/dataset.json", tool::dump_json(index, -1))) {
     std::fprintf(stderr, "doorgeom-synth: cannot write %s/dataset.json\n", out_dir.c_str());
     return 2;
   }

@@ -23,18 +23,22 @@ TEST(synth_dataset, same_shot_gives_identical_truth_and_depth_files) {
   }
 }
 
-TEST(synth_dataset, json_writer_escapes_and_formats) {
-  doorgeom::synth_tool::json_writer j;
-  j.begin_object()
-      .key("a\"b")
-      .value(1.5)
-      .key("n")
-      .value(std::nan(""))
-      .key("l")
-      .begin_array()
-      .value(1)
-      .value(true)
-      .end_array()
-      .end_object();
-  EXPECT_EQ(j.str(), "{\"a\\\"b\":1.5,\"n\":null,\"l\":[1,true]}");
+TEST(synth_dataset, truth_json_escapes_strings_and_writes_non_finite_numbers_as_null) {
+  ds::frame_truth t;
+  t.preset = "we\"ird\\name";
+  ds::door_truth d;
+  d.angle = std::nan("");
+  d.leaf_width = 0.9f;
+  d.signed_angle = -0.0;
+  d.has_leaf = false;
+  t.doors.push_back(d);
+  const std::string text = doorgeom::synth_tool::truth_json(t);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  const auto doc = nlohmann::json::parse(text);  // throws on invalid JSON
+  EXPECT_EQ(doc["preset"], "we\"ird\\name");
+  EXPECT_TRUE(doc["doors"][0]["angle"].is_null());
+  EXPECT_EQ(doc["doors"][0]["signed_angle"].dump(), "0");          // no "-0"
+  EXPECT_EQ(doc["doors"][0]["leaf_width"].dump(), "0.899999976");  // a float to 9 digits
+  EXPECT_TRUE(doc["doors"][0]["leaf_box"].is_null());              // no leaf: no box
 }
