@@ -2,7 +2,7 @@
 // doorgeom-synth: write a synthetic door dataset with exact ground truth.
 //
 // usage: doorgeom-synth --preset NAME --out DIR [--count N] [--seed S] [--start K]
-//                       [--pcd binary|ascii|none] [--overlay] [--noise-free]
+//                       [--pcd binary|ascii|none] [--overlay] [--noise-free] [--progress]
 //        doorgeom-synth --contact-sheet FILE.png [--seed S]
 //        doorgeom-synth --list
 // (`doorgeom-synth --help` lists every option with its default; docs/cli.md.)
@@ -35,6 +35,7 @@
 #include "draw.hpp"
 #include "image_io.hpp"
 #include "output_file.hpp"
+#include "progress.hpp"
 
 namespace {
 
@@ -236,7 +237,7 @@ int main(int argc, char** argv) {
   app.option_defaults()->always_capture_default();
   std::string preset, out_dir, sheet, pcd = "binary";
   std::uint64_t count = 1, seed = 0, start = 0;
-  bool overlay_files = false, noise_free = false, list = false;
+  bool overlay_files = false, noise_free = false, list = false, progress = false;
   app.add_option("--preset", preset, "scene preset (--list names them; docs/synth.md)");
   app.add_option("--out", out_dir, "directory to write (created when missing)");
   app.add_option("--count", count, "number of frames");
@@ -249,6 +250,8 @@ int main(int argc, char** argv) {
   app.add_option("--contact-sheet", sheet,
                  "instead of a dataset: one PNG with two frames and a depth image of every preset");
   app.add_flag("--list", list, "print the preset names and exit");
+  app.add_flag("--progress", progress,
+               "a progress line on stderr also when it is not a terminal (one per tenth)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -292,6 +295,7 @@ int main(int argc, char** argv) {
                       {"noise_free", noise_free},
                       {"pcd", pcd},
                       {"frames", tool::json::array()}};
+  tool::progress_line bar("doorgeom-synth", progress);
   for (std::uint64_t k = start; k < start + count; ++k) {
     const ds::frame f =
         ds::render(ds::presets::make(preset, seed, static_cast<std::size_t>(k)), opt);
@@ -346,7 +350,9 @@ int main(int argc, char** argv) {
       return 2;
     }
     index["frames"].push_back(stem);
+    bar.update(static_cast<std::size_t>(k - start + 1), static_cast<std::size_t>(count));
   }
+  bar.done();
   if (!write_file(out_dir + "/dataset.json", tool::dump_json(index, -1))) {
     std::fprintf(stderr, "doorgeom-synth: cannot write %s/dataset.json\n", out_dir.c_str());
     return 2;
