@@ -2,7 +2,9 @@
 #include "image_io.hpp"
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -238,63 +240,84 @@ std::uint32_t crc32(const unsigned char* p, std::size_t n, std::uint32_t crc = 0
 void put32(std::vector<unsigned char>& v, std::uint32_t x) {
   for (int s = 24; s >= 0; s -= 8) v.push_back(static_cast<unsigned char>(x >> s));
 }
-void chunk(std::ofstream& f, const char* type, const std::vector<unsigned char>& data) {
-  std::vector<unsigned char> buf;
-  put32(buf, static_cast<std::uint32_t>(data.size()));
-  buf.insert(buf.end(), type, type + 4);
-  buf.insert(buf.end(), data.begin(), data.end());
-  const std::uint32_t crc = crc32(buf.data() + 4, buf.size() - 4) ^ 0xFFFFFFFFu;
-  put32(buf, crc);
-  f.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+void chunk(std::vector<unsigned char>& out, const char* type,
+           const std::vector<unsigned char>& data) {
+  const std::size_t start = out.size();
+  put32(out, static_cast<std::uint32_t>(data.size()));
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data.begin(), data.end());
+  put32(out, crc32(out.data() + start + 4, out.size() - start - 4) ^ 0xFFFFFFFFu);
 }
 }  // namespace
 
-bool write_png_gray16(const std::string& path, doorgeom::image_view<const std::uint16_t> img) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) return false;
-  static const unsigned char sig[8] = {137, 80, 78, 71, 13, 10, 26, 10};
-  f.write(reinterpret_cast<const char*>(sig), 8);
-  std::vector<unsigned char> ihdr;
-  put32(ihdr, static_cast<std::uint32_t>(img.width()));
-  put32(ihdr, static_cast<std::uint32_t>(img.height()));
-  ihdr.insert(ihdr.end(), {16, 0, 0, 0, 0});  // 16-bit gray, deflate, adaptive filter, no interlace
-  chunk(f, "IHDR", ihdr);
-  // Raw scanlines: filter byte 0 then big-endian samples.
-  std::vector<unsigned char> raw;
-  raw.reserve(static_cast<std::size_t>(img.height()) *
-              (1 + 2 * static_cast<std::size_t>(img.width())));
-  for (int y = 0; y < img.height(); ++y) {
-    raw.push_back(0);
-    for (int x = 0; x < img.width(); ++x) {
-      raw.push_back(static_cast<unsigned char>(img(x, y) >> 8));
-      raw.push_back(static_cast<unsigned char>(img(x, y) & 0xFF));
+namespace {
+int paeth(int a, int b, int c) {
+  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
+/// One scanline filtered with PNG filter `type` (0 none, 1 sub, 2 up, 3 average, 4 Paeth; bpp
+/// bytes per pixel) into `out` (the filter byte first); returns the sum of the filtered bytes read
+/// as signed values, the usual heuristic for choosing a filter.
+long filter_row(int type, const unsigned char* row, const unsigned char* prev, std::size_t n,
+                std::size_t bpp, unsigned char* out) {
+  out[0] = static_cast<unsigned char>(type);
+  long cost = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int a = i >= bpp ? row[i - bpp] : 0, b = prev ? prev[i] : 0;
+    const int c = i >= bpp && prev ? prev[i - bpp] : 0;
+    const int pred = type == 1   ? a
+                     : type == 2 ? b
+                     : type == 3 ? (a + b) / 2
+                     : type == 4 ? paeth(a, b, c)
+                                 : 0;
+    const auto v = static_cast<unsigned char>(row[i] - pred);
+    out[i + 1] = v;
+    cost += v < 128 ? v : 256 - v;
+  }
+  return cost;
+}
+}  // namespace
+
+std::vector<unsigned char> encode_png_gray16(doorgeom::image_view<const std::uint16_t> img) {
+  const std::size_t w = static_cast<std::size_t>(img.width()),
+                    h = static_cast<std::size_t>(img.height()), n = 2 * w;
+  if (w == 0 || h == 0 || (n + 1) * h > static_cast<std::size_t>(INT32_MAX / 2)) return {};
+  // Scanlines of big-endian samples, each filtered by the filter with the smallest cost.
+  std::vector<unsigned char> row(n), prev(n), trial(n + 1), best(n + 1), filtered;
+  filtered.reserve((n + 1) * h);
+  for (std::size_t y = 0; y < h; ++y) {
+    for (std::size_t x = 0; x < w; ++x) {
+      const std::uint16_t v = img(static_cast<int>(x), static_cast<int>(y));
+      row[2 * x] = static_cast<unsigned char>(v >> 8);
+      row[2 * x + 1] = static_cast<unsigned char>(v & 0xFF);
     }
+    long best_cost = -1;
+    for (int type = 0; type < 5; ++type) {
+      const long cost = filter_row(type, row.data(), y ? prev.data() : nullptr, n, 2, trial.data());
+      if (best_cost < 0 || cost < best_cost) best_cost = cost, best.swap(trial);
+    }
+    filtered.insert(filtered.end(), best.begin(), best.end());
+    row.swap(prev);
   }
-  // zlib stream of stored deflate blocks (<= 65535 bytes each) and an Adler-32 trailer.
-  std::vector<unsigned char> z{0x78, 0x01};
-  std::size_t pos = 0;
-  do {
-    const std::size_t len = std::min<std::size_t>(65535, raw.size() - pos);
-    const bool last = pos + len == raw.size();
-    z.push_back(last ? 1 : 0);
-    z.push_back(static_cast<unsigned char>(len & 0xFF));
-    z.push_back(static_cast<unsigned char>(len >> 8));
-    z.push_back(static_cast<unsigned char>(~len & 0xFF));
-    z.push_back(static_cast<unsigned char>((~len >> 8) & 0xFF));
-    z.insert(z.end(), raw.begin() + static_cast<std::ptrdiff_t>(pos),
-             raw.begin() + static_cast<std::ptrdiff_t>(pos + len));
-    pos += len;
-  } while (pos < raw.size());
-  std::uint32_t a = 1, b = 0;
-  for (unsigned char c : raw) {
-    a = (a + c) % 65521u;
-    b = (b + a) % 65521u;
-  }
-  put32(z, (b << 16) | a);
-  chunk(f, "IDAT", z);
-  chunk(f, "IEND", {});
-  f.close();
-  return !f.fail();
+  int zlen = 0;
+  unsigned char* z = stbi_zlib_compress(filtered.data(), static_cast<int>(filtered.size()), &zlen,
+                                        stbi_write_png_compression_level);
+  if (!z) return {};
+  std::vector<unsigned char> out{137, 80, 78, 71, 13, 10, 26, 10};
+  std::vector<unsigned char> ihdr;
+  put32(ihdr, static_cast<std::uint32_t>(w));
+  put32(ihdr, static_cast<std::uint32_t>(h));
+  ihdr.insert(ihdr.end(), {16, 0, 0, 0, 0});  // 16-bit gray, deflate, adaptive filter, no interlace
+  chunk(out, "IHDR", ihdr);
+  chunk(out, "IDAT", std::vector<unsigned char>(z, z + zlen));
+  STBIW_FREE(z);
+  chunk(out, "IEND", {});
+  return out;
+}
+
+bool write_png_gray16(const std::string& path, doorgeom::image_view<const std::uint16_t> img) {
+  return write_bytes(path, encode_png_gray16(img));
 }
 
 }  // namespace doorgeom::tool

@@ -2,8 +2,8 @@
 #pragma once
 // Image files for doorgeom's tools (never for the library, which stays I/O-free): PNG, JPEG,
 // PGM/PPM, BMP and TGA in through stb_image (Debian's libstb-dev), 8-bit PNG out through
-// stb_image_write, and 16-bit grayscale PNG out through a small writer of our own (stb writes 8
-// bits only).
+// stb_image_write, and 16-bit grayscale PNG out through a small encoder of our own on stb's zlib
+// compressor (stb writes 8-bit PNG only).
 
 #include <cstddef>
 #include <cstdint>
@@ -46,7 +46,10 @@ bool write_png_gray8(const std::string& path, doorgeom::image_view<const std::ui
 bool write_png_rgb8(const std::string& path, int width, int height, const std::uint8_t* rgb);
 /// PNG-encode interleaved 8-bit RGB into memory (for embedding in SVG overlays).
 std::vector<unsigned char> encode_png_rgb8(int width, int height, const std::uint8_t* rgb);
-/// 16-bit grayscale PNG (big-endian samples, zlib stream of stored blocks: valid, uncompressed).
+/// 16-bit grayscale PNG: big-endian samples, each row with the PNG filter of smallest cost (sum
+/// of the filtered bytes as signed values), deflate-compressed (stb's zlib encoder at its PNG
+/// level). Empty when the image is empty or over 1 GiB of samples.
+std::vector<unsigned char> encode_png_gray16(doorgeom::image_view<const std::uint16_t> img);
 bool write_png_gray16(const std::string& path, doorgeom::image_view<const std::uint16_t> img);
 
 }  // namespace doorgeom::tool
