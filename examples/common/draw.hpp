@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <doorgeom/core/types.hpp>
@@ -15,6 +17,82 @@ namespace doorgeom::tool {
 struct rgb {
   std::uint8_t r = 0, g = 0, b = 0;
 };
+
+/// A 5 x 7 bitmap font for labels on PNG overlays: digits, capital letters (lower case is drawn
+/// in capitals), a few signs; any other character draws as '?'. Row r of a glyph is bits 4..0,
+/// left to right.
+struct glyph_font {
+  static constexpr int width = 5, height = 7, advance = 6;
+  static constexpr const char* chars = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ.,:-/()%+=_'? ";
+  static const std::uint8_t* rows(char ch) {
+    static constexpr std::uint8_t table[][7] = {
+        {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E},  // '0'
+        {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E},  // '1'
+        {0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F},  // '2'
+        {0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E},  // '3'
+        {0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02},  // '4'
+        {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E},  // '5'
+        {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E},  // '6'
+        {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08},  // '7'
+        {0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E},  // '8'
+        {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C},  // '9'
+        {0x0E, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11},  // 'A'
+        {0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E},  // 'B'
+        {0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E},  // 'C'
+        {0x1C, 0x12, 0x11, 0x11, 0x11, 0x12, 0x1C},  // 'D'
+        {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F},  // 'E'
+        {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10},  // 'F'
+        {0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F},  // 'G'
+        {0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11},  // 'H'
+        {0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E},  // 'I'
+        {0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C},  // 'J'
+        {0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11},  // 'K'
+        {0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F},  // 'L'
+        {0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11},  // 'M'
+        {0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11},  // 'N'
+        {0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E},  // 'O'
+        {0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10},  // 'P'
+        {0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D},  // 'Q'
+        {0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11},  // 'R'
+        {0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E},  // 'S'
+        {0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04},  // 'T'
+        {0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E},  // 'U'
+        {0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04},  // 'V'
+        {0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A},  // 'W'
+        {0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11},  // 'X'
+        {0x11, 0x11, 0x0A, 0x04, 0x04, 0x04, 0x04},  // 'Y'
+        {0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F},  // 'Z'
+        {0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C},  // '.'
+        {0x00, 0x00, 0x00, 0x00, 0x0C, 0x04, 0x08},  // ','
+        {0x00, 0x0C, 0x0C, 0x00, 0x0C, 0x0C, 0x00},  // ':'
+        {0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00},  // '-'
+        {0x01, 0x02, 0x02, 0x04, 0x08, 0x08, 0x10},  // '/'
+        {0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02},  // '('
+        {0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08},  // ')'
+        {0x18, 0x19, 0x02, 0x04, 0x08, 0x13, 0x03},  // '%'
+        {0x00, 0x04, 0x04, 0x1F, 0x04, 0x04, 0x00},  // '+'
+        {0x00, 0x00, 0x1F, 0x00, 0x1F, 0x00, 0x00},  // '='
+        {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x1F},  // '_'
+        {0x04, 0x04, 0x08, 0x00, 0x00, 0x00, 0x00},  // "'"
+        {0x0E, 0x11, 0x01, 0x02, 0x04, 0x00, 0x04},  // '?'
+        {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00},  // ' '
+    };
+    if (ch >= 'a' && ch <= 'z') ch = static_cast<char>(ch - 'a' + 'A');
+    const char* hit = std::strchr(chars, ch);
+    if (!hit || ch == '\0') hit = std::strchr(chars, '?');
+    return table[hit - chars];
+  }
+};
+
+/// Width in pixels of `text` drawn at `scale`.
+inline int text_width(const std::string& text, int scale) {
+  return text.empty() ? 0 : (static_cast<int>(text.size()) * glyph_font::advance - 1) * scale;
+}
+
+/// The label scale for a picture: 1 up to 400 rows, 2 up to 800, ... (readable at any size).
+inline int text_scale(int height) {
+  return std::max(1, std::min(8, height / 400 + 1));
+}
 
 struct canvas {
   int width = 0;
@@ -35,6 +113,52 @@ struct canvas {
     p[0] = c.r;
     p[1] = c.g;
     p[2] = c.b;
+  }
+  /// `text` with its top-left corner at (x, y), each font pixel a scale x scale square.
+  void text(int x, int y, const std::string& str, rgb c, int scale = 1) {
+    for (std::size_t k = 0; k < str.size(); ++k) {
+      const std::uint8_t* g = glyph_font::rows(str[k]);
+      const int gx = x + static_cast<int>(k) * glyph_font::advance * scale;
+      for (int r = 0; r < glyph_font::height; ++r)
+        for (int b = 0; b < glyph_font::width; ++b)
+          if (g[r] & (0x10 >> b))
+            for (int dy = 0; dy < scale; ++dy)
+              for (int dx = 0; dx < scale; ++dx) put(gx + b * scale + dx, y + r * scale + dy, c);
+    }
+  }
+  /// Darkens the pixels of [x0, x1) x [y0, y1) to `keep` of their value (a label background).
+  void shade(int x0, int y0, int x1, int y1, double keep) {
+    for (int y = std::max(0, y0); y < std::min(height, y1); ++y)
+      for (int x = std::max(0, x0); x < std::min(width, x1); ++x)
+        for (int k = 0; k < 3; ++k) {
+          std::uint8_t& p = pixels[3 * (std::size_t(y) * width + x) + k];
+          p = static_cast<std::uint8_t>(p * keep);
+        }
+  }
+  /// A label: `str` on a shaded box whose top-left corner is (x, y), kept inside the canvas.
+  void label(int x, int y, const std::string& str, rgb c, int scale) {
+    const int pad = scale, w = text_width(str, scale) + 2 * pad,
+              h = glyph_font::height * scale + 2 * pad;
+    x = std::max(0, std::min(x, width - w));
+    y = std::max(0, std::min(y, height - h));
+    shade(x, y, x + w, y + h, 0.35);
+    text(x + pad, y + pad, str, c, scale);
+  }
+  /// A legend in the top-left corner: per entry a swatch of its colour and its text.
+  void legend(const std::vector<std::pair<rgb, std::string>>& entries, int scale) {
+    if (entries.empty()) return;
+    const int line_h = (glyph_font::height + 4) * scale, swatch = 4 * glyph_font::advance * scale;
+    int w = 0;
+    for (const auto& e : entries) w = std::max(w, text_width(e.second, scale));
+    const int x0 = 4 * scale, y0 = 4 * scale;
+    shade(x0, y0, x0 + swatch + w + 8 * scale,
+          y0 + line_h * static_cast<int>(entries.size()) + 4 * scale, 0.3);
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      const int y = y0 + 4 * scale + static_cast<int>(k) * line_h;
+      const double ym = y + glyph_font::height * scale / 2.0;
+      line(x0 + 2 * scale, ym, x0 + swatch - 2 * scale, ym, entries[k].first, 2 * scale + 1);
+      text(x0 + swatch + 2 * scale, y, entries[k].second, {255, 255, 255}, scale);
+    }
   }
   /// A line of the given thickness (pixels) from a to b, sampled at half-pixel steps.
   void line(double x0, double y0, double x1, double y1, rgb c, int thickness = 1) {

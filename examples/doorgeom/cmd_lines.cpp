@@ -8,6 +8,7 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <doorgeom/detect/line_door_detector.hpp>
@@ -63,8 +64,7 @@ const char* rejection_name(rejection r) {
 
 /// Draws the overlay into `out` (its temporary file; committed by the caller with the others):
 /// segments blue, doors green with their head line red and skirting magenta, the rejected
-/// candidates orange only when `rejected`. An SVG overlay adds a legend and each door's
-/// confidence as a label.
+/// candidates orange only when `rejected`; a legend, and each door's confidence as a label.
 void draw_overlay(output_file& out, const loaded_image& img, const line_door_result<float>& r,
                   const std::vector<segment2f>& segments, bool rejected) {
   const std::string& path = out.path();
@@ -83,6 +83,19 @@ void draw_overlay(output_file& out, const loaded_image& img, const line_door_res
       if (*sk) c.line((*sk)->a.x(), (*sk)->a.y(), (*sk)->b.x(), (*sk)->b.y(), {255, 0, 255}, 3);
   }
   if (!is_svg_path(path)) {
+    const int scale = text_scale(c.height);
+    char label[32];
+    for (const auto& d : r.doors) {
+      std::snprintf(label, sizeof label, "%.2f", d.confidence);
+      c.label(static_cast<int>(d.corners[0].x()) + 3 * scale,
+              static_cast<int>(d.corners[0].y()) + 3 * scale, label, {0, 255, 90}, scale);
+    }
+    std::vector<std::pair<tool::rgb, std::string>> legend = {{{90, 140, 255}, "line segments"},
+                                                             {{0, 255, 90}, "doors (confidence)"},
+                                                             {{255, 40, 40}, "head lines"},
+                                                             {{255, 0, 255}, "skirting"}};
+    if (rejected) legend.push_back({{255, 170, 0}, "rejected candidates"});
+    c.legend(legend, scale);
     if (!write_png_rgb8(out.temp_path(), c.width, c.height, c.pixels.data()))
       throw io_error{"cannot write overlay " + path + ": " + std::strerror(errno)};
     return;
