@@ -19,7 +19,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -183,13 +182,15 @@ sequence read_sequence(const std::string& dir) {
   sequence s;
   s.camera = read_camera((fs::path(dir) / "camera.json").string());
   std::map<std::size_t, std::string> files;
-  const std::regex re("^([0-9]+)_depth\\.(pfm|png)$");
   for (const auto& e : fs::directory_iterator(dir)) {
-    std::smatch m;
+    // NNNNNN_depth.pfm or NNNNNN_depth.png: digits, then the suffix
     const std::string name = e.path().filename().string();
-    if (!std::regex_match(name, m, re)) continue;
-    const std::size_t k = std::stoul(m[1].str());
-    if (!files.count(k) || m[2].str() == "pfm") files[k] = e.path().string();
+    const std::size_t digits = name.find_first_not_of("0123456789");
+    if (digits == 0 || digits == std::string::npos || digits > 18) continue;
+    const std::string rest = name.substr(digits);
+    if (rest != "_depth.pfm" && rest != "_depth.png") continue;
+    const std::size_t k = std::stoul(name.substr(0, digits));
+    if (!files.count(k) || rest == "_depth.pfm") files[k] = e.path().string();
   }
   if (files.size() < 3)
     throw usage_error{dir + ": needs at least 3 NNNNNN_depth.(pfm|png) frames, found " +
