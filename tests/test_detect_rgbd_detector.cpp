@@ -156,4 +156,15 @@ TEST(detect_rgbd_detector, workspace_call_clears_the_result_and_allocates_nothin
   expect_the_doorway(detect_rgbd_doors<float>(s.colour(), s.depth.view(), p));
 }
 
+TEST(detect_rgbd_detector, final_filter_leaves_one_of_near_duplicate_models) {
+  // bottom_diff_px 0: every (left, right, top) triple whose side bottoms differ at all gives two
+  // models, one through each bottom; both pass validation and the §4.4.6 filter keeps one.
+  const test::rgbd_scene s = test::doorway_and_window();
+  rgbd_door_params p;
+  p.model.bottom_diff_px = 0;
+  const rgbd_door_result r = detect_rgbd_doors<float>(s.colour(), s.depth.view(), p);
+  EXPECT_GE(r.stats.rejected_overlap, 1u);
+  expect_the_doorway(r);
+}
+
 }  // namespace test_detect_rgbd_detector

@@ -115,4 +115,81 @@ TEST(detect_rgbd_edges, group_edges_sorts_depth_lines_into_top_left_right) {
   EXPECT_EQ(right, (std::vector<std::uint32_t>{1}));
 }
 
+TEST(detect_rgbd_edges, control_array_has_ceil_length_over_spacing_intervals) {
+  // 82 px at 4 px: ceil(20.5) = 21 intervals, 22 points with both ends.
+  edge_votes v;
+  is_horizontal_edge(step(true, 50).view(), segment2f(10, 49.5f, 92, 49.5f), ep, 1.0, 0.04, 0.6,
+                     &v);
+  EXPECT_EQ(v.samples, 22u);
+  EXPECT_EQ(v.positive, 22u);
+}
+
+TEST(detect_rgbd_edges, depth_is_read_nine_pixels_either_side) {
+  // Step at row 50. From y = 40.6 the point 9 px below is 49.6, nearest pixel row 50 (far); from
+  // y = 40.4 it is 49.4, row 49 (still the near wall).
+  const image<float> d = step(true, 50);
+  EXPECT_EQ(is_horizontal_edge(d.view(), segment2f(10, 40.6f, 90, 40.6f), ep, 1.0, ep.threshold,
+                               ep.majority),
+            horizontal_edge::top);
+  EXPECT_EQ(is_horizontal_edge(d.view(), segment2f(10, 40.4f, 90, 40.4f), ep, 1.0, ep.threshold,
+                               ep.majority),
+            horizontal_edge::none);
+  // the same 9 px on the left / right for the vertical test (step at column 50)
+  const image<float> v = step(false, 50);
+  EXPECT_EQ(is_vertical_edge(v.view(), segment2f(40.6f, 10, 40.6f, 90), ep, 1.0, ep.threshold,
+                             ep.majority),
+            vertical_edge::left);
+  EXPECT_EQ(is_vertical_edge(v.view(), segment2f(40.4f, 10, 40.4f, 90), ep, 1.0, ep.threshold,
+                             ep.majority),
+            vertical_edge::none);
+}
+
+TEST(detect_rgbd_edges, threshold_is_strict_on_both_signs) {
+  // 0.25 and 0.75 are exact in float: the difference is exactly 0.5.
+  const segment2f line(10, 49.5f, 90, 49.5f);
+  EXPECT_EQ(is_horizontal_edge(step(true, 50, 0.25f, 0.75f).view(), line, ep, 1.0, 0.5, 0.6),
+            horizontal_edge::none);
+  EXPECT_EQ(is_horizontal_edge(step(true, 50, 0.75f, 0.25f).view(), line, ep, 1.0, 0.5, 0.6),
+            horizontal_edge::none);
+  EXPECT_EQ(is_horizontal_edge(step(true, 50, 0.25f, 0.75f).view(), line, ep, 1.0, 0.499, 0.6),
+            horizontal_edge::top);
+  EXPECT_EQ(is_horizontal_edge(step(true, 50, 0.75f, 0.25f).view(), line, ep, 1.0, 0.499, 0.6),
+            horizontal_edge::bottom);
+}
+
+TEST(detect_rgbd_edges, default_threshold_is_four_hundredths) {
+  // A 0.045 step is an edge under the default 0.04, a 0.035 step is not.
+  const segment2f line(10, 49.5f, 90, 49.5f);
+  EXPECT_EQ(is_horizontal_edge(step(true, 50, 0.2f, 0.245f).view(), line, ep, 1.0, ep.threshold,
+                               ep.majority),
+            horizontal_edge::top);
+  EXPECT_EQ(is_horizontal_edge(step(true, 50, 0.2f, 0.235f).view(), line, ep, 1.0, ep.threshold,
+                               ep.majority),
+            horizontal_edge::none);
+}
+
+TEST(detect_rgbd_edges, default_majority_is_six_tenths_for_both_flags) {
+  // The step under x <= at: 12 of 21 points (0.571) is no edge under 0.6, 13 (0.619) is one.
+  auto partial = [](int at, bool down) {
+    image<float> d(100, 100, down ? 0.2f : 0.8f);
+    for (int y = 50; y < 100; ++y)
+      for (int x = 0; x <= at; ++x) d(x, y) = down ? 0.8f : 0.2f;
+    return d;
+  };
+  const segment2f line(10, 49.5f, 90, 49.5f);
+  EXPECT_EQ(is_horizontal_edge(partial(54, true).view(), line, ep, 1.0, ep.threshold, ep.majority),
+            horizontal_edge::none);
+  EXPECT_EQ(is_horizontal_edge(partial(58, true).view(), line, ep, 1.0, ep.threshold, ep.majority),
+            horizontal_edge::top);
+  EXPECT_EQ(is_horizontal_edge(partial(54, false).view(), line, ep, 1.0, ep.threshold, ep.majority),
+            horizontal_edge::none);
+  EXPECT_EQ(is_horizontal_edge(partial(58, false).view(), line, ep, 1.0, ep.threshold, ep.majority),
+            horizontal_edge::bottom);
+  // the bottom share is strict too: 11 of 21 at a majority of 11 / 21 is no edge
+  EXPECT_EQ(is_horizontal_edge(partial(50, false).view(), line, ep, 1.0, 0.04, 11.0 / 21.0),
+            horizontal_edge::none);
+  EXPECT_EQ(is_horizontal_edge(partial(50, false).view(), line, ep, 1.0, 0.04, 0.5),
+            horizontal_edge::bottom);
+}
+
 }  // namespace test_detect_rgbd_edges

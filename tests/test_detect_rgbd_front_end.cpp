@@ -89,11 +89,12 @@ TEST(detect_rgbd_front_end, constant_and_missing_depth_normalise_without_edges) 
 }
 
 TEST(detect_rgbd_front_end, luminance_uses_bt601_weights) {
-  const std::uint8_t px[6] = {255, 0, 0, 0, 0, 255};
+  const std::uint8_t px[9] = {255, 0, 0, 0, 0, 255, 0, 255, 0};
   image<std::uint8_t> g;
-  luminance(interleaved_view<const std::uint8_t>(px, 2, 1, 3), g);
-  EXPECT_EQ(g(0, 0), 76);  // 0.299 * 255
-  EXPECT_EQ(g(1, 0), 29);  // 0.114 * 255
+  luminance(interleaved_view<const std::uint8_t>(px, 3, 1, 3), g);
+  EXPECT_EQ(g(0, 0), 76);   // 0.299 * 255
+  EXPECT_EQ(g(1, 0), 29);   // 0.114 * 255
+  EXPECT_EQ(g(2, 0), 150);  // 0.587 * 255 = 149.7
   EXPECT_THROW((void)luminance(interleaved_view<const std::uint8_t>(px, 3, 1, 2), g),
                doorgeom::invalid_argument);
 }
@@ -151,6 +152,92 @@ TEST(detect_rgbd_front_end, angle_filter_sends_a_slanted_edge_to_neither_group) 
   EXPECT_TRUE(depth.vertical.empty());
   EXPECT_TRUE(depth.horizontal.empty());
   EXPECT_TRUE(colour.vertical.empty() && colour.horizontal.empty());  // constant colour
+}
+
+TEST(detect_rgbd_front_end, depth_is_low_passed_by_default_and_not_in_the_paper_preset) {
+  image<float> d(40, 40);
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) d(x, y) = x < 20 ? 2.0f : 6.0f;
+  rgbd_frontend_workspace ws;
+  smoothed_depth<float>(d.view(), rgbd_frontend_params{}, ws);
+  EXPECT_GT(ws.depth(20, 20), 0.05f);  // the 7 px Gaussian spreads the step
+  EXPECT_LT(ws.depth(20, 20), 0.95f);
+  EXPECT_GT(ws.depth(18, 20), 0.0f);
+  smoothed_depth<float>(d.view(), rgbd_door_params::paper().frontend, ws);
+  EXPECT_EQ(ws.depth(20, 20), 1.0f);
+  EXPECT_EQ(ws.depth(19, 20), 0.0f);
+}
+
+TEST(detect_rgbd_front_end, depth_gradient_image_uses_the_lower_depth_thresholds) {
+  // A weak depth step (2.0 -> 2.4 m, with a far strip at 12 m setting the range): 0.04 of the
+  // range, 10 grey levels, Sobel 40: an edge under the depth thresholds (10 / 30), none under the
+  // colour image's (50 / 150), not even joined to the strip's strong edge by the hysteresis.
+  image<float> d(100, 100);
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 100; ++x) d(x, y) = y >= 90 ? 12.0f : (x < 50 ? 2.0f : 2.4f);
+  image<std::uint8_t> rgb(300, 100, 128);
+  const interleaved_view<const std::uint8_t> colour(rgb.data(), 100, 100, 3);
+  rgbd_frontend_params p = rgbd_door_params::paper().frontend;
+  rgbd_frontend_workspace ws;
+  rgbd_lines cl, dl;
+  rgbd_front_end<float>(colour, d.view(), p, 1.0, ws, cl, dl);
+  EXPECT_TRUE(near_line(dl.vertical, true, 49.5f, 3));
+  p.depth_canny = p.colour_canny;
+  rgbd_front_end<float>(colour, d.view(), p, 1.0, ws, cl, dl);
+  EXPECT_FALSE(near_line(dl.vertical, true, 49.5f, 3));
+}
+
+TEST(detect_rgbd_front_end, angle_filter_bounds_of_the_params_are_used) {
+  // A depth step at 70 degrees to the horizontal: an outlier under the thesis' 80-90 degrees,
+  // vertical when the vertical range starts at 60.
+  image<float> d(200, 200);
+  image<std::uint8_t> rgb(600, 200, 128);
+  const double run = std::tan(20.0 * 3.14159265358979 / 180);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 200; ++x) d(x, y) = x > 60 + run * y ? 5.0f : 2.0f;
+  const interleaved_view<const std::uint8_t> colour(rgb.data(), 200, 200, 3);
+  rgbd_frontend_params p;
+  rgbd_frontend_workspace ws;
+  rgbd_lines cl, dl;
+  rgbd_front_end<float>(colour, d.view(), p, 1.0, ws, cl, dl);
+  EXPECT_TRUE(dl.vertical.empty());
+  p.angles.vertical_min_deg = 60;
+  rgbd_front_end<float>(colour, d.view(), p, 1.0, ws, cl, dl);
+  EXPECT_FALSE(dl.vertical.empty());
+}
+
+TEST(detect_rgbd_front_end, clustering_and_prototypes_scale_with_the_image) {
+  // Hand-made vertical segments into the §4.2.4-4.2.5 stage of one angle group.
+  rgbd_frontend_params p;  // eps 6, min length 15, RANSAC 1.5 px
+  rgbd_frontend_workspace ws;
+  std::vector<segment2f> out;
+  auto run = [&](std::vector<segment2f> group, double scale) {
+    ws.group = std::move(group);
+    out.clear();
+    detail::cluster_and_prototype(p, scale, true, ws, out);
+    return out.size();
+  };
+  // Collinear fragments 10 px apart: two lines at scale 1 (eps 6), one at scale 2 (eps 12).
+  const std::vector<segment2f> gap = {segment2f(100, 50, 100, 150), segment2f(100, 160, 100, 300)};
+  EXPECT_EQ(run(gap, 1.0), 2u);
+  ASSERT_EQ(run(gap, 2.0), 1u);
+  EXPECT_NEAR(out[0].a.y(), 50, 1);
+  EXPECT_NEAR(out[0].b.y(), 300, 1);
+  // A 40 px segment passes the length filter at scale 2 (30 px), not at scale 3 (45 px).
+  EXPECT_EQ(run({segment2f(100, 50, 100, 90)}, 2.0), 1u);
+  EXPECT_EQ(run({segment2f(100, 50, 100, 90)}, 3.0), 0u);
+  // Joined end to end at 15 degrees: the 10 degree gate keeps them apart (two lines).
+  const float s15 = float(std::sin(15.0 * 3.14159265358979 / 180));
+  const float c15 = float(std::cos(15.0 * 3.14159265358979 / 180));
+  EXPECT_EQ(
+      run({segment2f(100, 50, 100, 200), segment2f(100, 203, 100 + 150 * s15, 203 + 150 * c15)},
+          1.0),
+      2u);
+  // A short segment 4 px beside a long one joins its cluster; beyond the 1.5 px RANSAC threshold
+  // its points are outliers, so the prototype lies on the long one (at 4.5 px they would pull it).
+  ASSERT_EQ(run({segment2f(100, 50, 100, 300), segment2f(104, 100, 104, 140)}, 1.0), 1u);
+  EXPECT_NEAR(out[0].a.x(), 100, 0.05);
+  EXPECT_NEAR(out[0].b.x(), 100, 0.05);
 }
 
 TEST(detect_rgbd_front_end, paper_preset_differs_only_in_the_extensions) {

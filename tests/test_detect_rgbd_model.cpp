@@ -173,4 +173,110 @@ TEST(detect_rgbd_model, construct_models_pairs_left_with_right_edges_to_its_righ
   EXPECT_LE(out.size(), 2u);
 }
 
+TEST(detect_rgbd_model, search_bounds_use_the_outer_x_of_slanted_sides) {
+  // x_alpha-left from the left edge's minimum x, x_alpha-right from the right edge's maximum x.
+  const upper_edge_bounds b =
+      upper_edge_search_bounds(segment2f(96, 50, 100, 300), segment2f(200, 60, 204, 300), 15, 80);
+  EXPECT_FLOAT_EQ(b.x_alpha_left, 81);
+  EXPECT_FLOAT_EQ(b.x_beta_left, 16);
+  EXPECT_FLOAT_EQ(b.x_alpha_right, 219);
+  EXPECT_FLOAT_EQ(b.x_beta_right, 284);
+}
+
+TEST(detect_rgbd_model, upper_edge_bounds_at_their_limits) {
+  const upper_edge_bounds b = upper_edge_search_bounds(L, R, 15, 80);
+  // y_alpha-left = 65: strictly above it only
+  EXPECT_EQ(classify_upper_edge(segment2f(95, 65, 205, 50), b), rgbd_door_config::unsuitable);
+  EXPECT_EQ(classify_upper_edge(segment2f(95, 64.9f, 205, 50), b),
+            rgbd_door_config::door_equals_doorway);
+  // x_beta-left = 20 is inside the beta interval, 19.9 is past it
+  EXPECT_EQ(classify_upper_edge(segment2f(20, 48, 205, 50), b),
+            rgbd_door_config::door_right_of_doorway);
+  EXPECT_EQ(classify_upper_edge(segment2f(19.9f, 48, 205, 50), b), rgbd_door_config::unsuitable);
+  // x_beta-right = 280: 279 is configuration 3, 282 past it
+  EXPECT_EQ(classify_upper_edge(segment2f(95, 48, 279, 50), b),
+            rgbd_door_config::door_left_of_doorway);
+  EXPECT_EQ(classify_upper_edge(segment2f(95, 48, 282, 50), b), rgbd_door_config::unsuitable);
+}
+
+TEST(detect_rgbd_model, configuration_4_builds_no_model) {
+  rgbd_lines depth, colour;
+  depth.vertical = {L, R};
+  depth.horizontal = {segment2f(40, 48, 260, 50)};  // covers both x_alpha
+  std::vector<rgbd_door> out;
+  rgbd_model_params p = params();
+  p.extend_sides_with_colour = false;
+  construct_models(depth, colour, {0}, {0}, {1}, p, 1.0, 100, out);
+  EXPECT_TRUE(out.empty());
+  depth.horizontal = {segment2f(40, 48, 205, 50)};  // configuration 2 does
+  construct_models(depth, colour, {0}, {0}, {1}, p, 1.0, 100, out);
+  EXPECT_FALSE(out.empty());
+}
+
+TEST(detect_rgbd_model, doorway_top_needs_both_ends_close_and_a_similar_angle) {
+  const segment2f top(95, 50, 205, 50);
+  rgbd_lines colour;
+  // one end 1 px from the door's top, the other 20 px: not in close proximity
+  colour.horizontal = {segment2f(30, 49, 205, 30)};
+  EXPECT_FLOAT_EQ(find_doorway_top(top, colour, 2).a.y(), 50);
+  // a short line 2 - 2.25 px away but 12 degrees off loses to a parallel one 3 px away
+  colour.horizontal = {segment2f(100, 48, 120, 52.25f), segment2f(30, 47, 205, 47)};
+  EXPECT_FLOAT_EQ(find_doorway_top(top, colour, 12).a.y(), 47);
+  colour.horizontal = {segment2f(100, 48, 120, 49.5f), segment2f(30, 47, 205, 47)};  // 4 degrees
+  EXPECT_FLOAT_EQ(find_doorway_top(top, colour, 12).a.y(), 48);
+}
+
+TEST(detect_rgbd_model, doorway_side_search_radius_and_alpha_margin) {
+  rgbd_lines colour, depth;
+  const segment2f dtop(30, 50, 205, 50);         // anchor (30, 50)
+  colour.vertical = {segment2f(4, 52, 4, 300)};  // 26 px from the anchor: beyond the 25 px radius
+  EXPECT_FALSE(find_doorway_side(dtop, L, true, colour, depth, params(), 1.0).has_value());
+  colour.vertical = {segment2f(6, 52, 6, 300)};  // 24 px
+  EXPECT_TRUE(find_doorway_side(dtop, L, true, colour, depth, params(), 1.0).has_value());
+  // near the anchor but within alpha (15 px) of the door's left edge at x = 100: not the doorway's
+  const segment2f dtop2(90, 50, 205, 50);
+  colour.vertical = {segment2f(92, 52, 92, 300)};
+  EXPECT_FALSE(find_doorway_side(dtop2, L, true, colour, depth, params(), 1.0).has_value());
+  colour.vertical = {segment2f(84, 52, 84, 300)};  // 16 px left of it
+  EXPECT_TRUE(find_doorway_side(dtop2, L, true, colour, depth, params(), 1.0).has_value());
+}
+
+TEST(detect_rgbd_model, uniqueness_check_bounds) {
+  rgbd_lines colour, depth;
+  const segment2f dtop(30, 50, 205, 50);
+  colour.vertical = {segment2f(31, 52, 31, 300)};
+  depth.vertical = {segment2f(37, 100, 37, 250)};  // 6 px = unique_px: similar
+  EXPECT_FALSE(find_doorway_side(dtop, L, true, colour, depth, params(), 1.0).has_value());
+  depth.vertical = {segment2f(37.5f, 100, 37.5f, 250)};  // 6.5 px: the colour line is unique
+  EXPECT_TRUE(find_doorway_side(dtop, L, true, colour, depth, params(), 1.0).has_value());
+  depth.vertical = {segment2f(33, 310, 33, 400)};  // close but no common rows: unique
+  EXPECT_TRUE(find_doorway_side(dtop, L, true, colour, depth, params(), 1.0).has_value());
+}
+
+TEST(detect_rgbd_model, bottoms_up_to_bottom_diff_apart_give_one_model) {
+  rgbd_lines depth, colour;
+  std::vector<rgbd_door> out;
+  const segment2f top(95, 50, 205, 50);
+  assemble_models(L, segment2f(200, 60, 200, 310), top, rgbd_door_config::door_equals_doorway,
+                  colour, depth, params(), 1.0, out);
+  EXPECT_EQ(out.size(), 1u);  // 10 px: one model
+  out.clear();
+  assemble_models(L, segment2f(200, 60, 200, 311), top, rgbd_door_config::door_equals_doorway,
+                  colour, depth, params(), 1.0, out);
+  EXPECT_EQ(out.size(), 2u);  // 11 px: two
+}
+
+TEST(detect_rgbd_model, right_edge_at_least_min_pair_gap_right_of_the_left_edge) {
+  rgbd_lines depth, colour;
+  depth.vertical = {L, segment2f(115, 50, 115, 300), segment2f(121, 50, 121, 300)};
+  depth.horizontal = {segment2f(98, 48, 118, 50), segment2f(98, 48, 124, 50)};
+  std::vector<rgbd_door> out;
+  rgbd_model_params p = params();
+  p.extend_sides_with_colour = false;
+  construct_models(depth, colour, {0}, {0}, {1}, p, 1.0, 100, out);  // 15 px < 20: no pair
+  EXPECT_TRUE(out.empty());
+  construct_models(depth, colour, {1}, {0}, {2}, p, 1.0, 100, out);  // 21 px: a pair
+  EXPECT_FALSE(out.empty());
+}
+
 }  // namespace test_detect_rgbd_model

@@ -201,4 +201,135 @@ TEST(detect_rgbd_validation, final_filter_keeps_the_largest_of_overlapping_doors
   EXPECT_EQ(doors.size(), 2u);
 }
 
+TEST(detect_rgbd_validation, geometry_at_the_minimum_size_and_the_corner_order) {
+  const rgbd_validation_params vp{};
+  EXPECT_TRUE(geometric_validation(box(100, 50, 140, 300), vp, 1.0));   // exactly 40 px wide
+  EXPECT_TRUE(geometric_validation(box(100, 50, 200, 150), vp, 1.0));   // exactly 100 px high
+  EXPECT_FALSE(geometric_validation(box(100, 50, 200, 149), vp, 1.0));  // 99 px
+  // width = the shorter of top and bottom: a trapezoid 100 px on top, 30 px at the bottom
+  const quad<float> trap = {vec2<float>(100, 50), vec2<float>(200, 50), vec2<float>(165, 300),
+                            vec2<float>(135, 300)};
+  EXPECT_FALSE(geometric_validation(trap, vp, 1.0));
+  // a convex box listed right to left: the left corners must be left of the right ones
+  const quad<float> mirrored = {vec2<float>(200, 50), vec2<float>(100, 50), vec2<float>(100, 300),
+                                vec2<float>(200, 300)};
+  EXPECT_FALSE(geometric_validation(mirrored, vp, 1.0));
+  // a reflex corner at the bottom left, every size above the minimum: not convex
+  const quad<float> reflex = {vec2<float>(100, 50), vec2<float>(200, 50), vec2<float>(200, 300),
+                              vec2<float>(170, 200)};
+  EXPECT_FALSE(geometric_validation(reflex, vp, 1.0));
+}
+
+TEST(detect_rgbd_validation, reduced_majority_of_the_whole_side_is_four_tenths) {
+  // The opening right of x = 99.5 starts at row 231: 43 of the side's 101 points (0.426) see it.
+  image<float> d(400, 400, 0.2f);
+  for (int y = 231; y < 400; ++y)
+    for (int x = 100; x < 400; ++x) d(x, y) = 0.9f;
+  const segment2f side(99.5f, 0, 99.5f, 399);
+  edge_votes v;
+  is_vertical_edge(d.view(), side, ep, 1.0, ep.threshold, 0.4, &v);
+  EXPECT_EQ(v.samples, 101u);
+  EXPECT_EQ(v.positive, 43u);
+  const rgbd_validation_params vp{};
+  EXPECT_TRUE(side_validation(d.view(), side, true, ep, vp, 1.0));
+  rgbd_validation_params strict = vp;
+  strict.reduced_majority = 0.43;
+  EXPECT_FALSE(side_validation(d.view(), side, true, ep, strict, 1.0));
+}
+
+TEST(detect_rgbd_validation, lower_half_is_tested_with_the_lowered_threshold) {
+  // Right of x = 99.5: a strong step (0.7) on rows 100-199, a weak one (0.025) on rows 200-300.
+  // The whole side passes the reduced majority on the strong half; the lower half passes only
+  // under the lowered threshold 0.02, not under the default 0.04 (nor 0.03).
+  image<float> d(400, 400, 0.2f);
+  for (int y = 100; y <= 300; ++y)
+    for (int x = 100; x < 400; ++x) d(x, y) = y < 200 ? 0.9f : 0.225f;
+  const segment2f side(99.5f, 100, 99.5f, 300);
+  const rgbd_validation_params vp{};
+  EXPECT_TRUE(side_validation(d.view(), side, true, ep, vp, 1.0));
+  rgbd_validation_params higher = vp;
+  higher.half_threshold = 0.03;
+  EXPECT_FALSE(side_validation(d.view(), side, true, ep, higher, 1.0));
+}
+
+TEST(detect_rgbd_validation, bottom_check_threshold_is_one_hundredth) {
+  // A shallow floor: 0.0007 per row, 0.0126 over the 18 px of the test: above 0.01, below 0.015.
+  const image<float> d = opening(100, 200, 100, 300, true, false, 0.0007f);
+  const quad<float> q = box(100, 100, 200, 300.5f);
+  const rgbd_validation_params paper = rgbd_door_params::paper().validation;
+  EXPECT_TRUE(bottom_validation(d.view(), q, ep, paper, 1.0));
+  rgbd_validation_params higher = paper;
+  higher.bottom_threshold = 0.013;
+  EXPECT_FALSE(bottom_validation(d.view(), q, ep, higher, 1.0));
+}
+
+TEST(detect_rgbd_validation, window_test_majority_is_three_tenths) {
+  // A door on a floor whose bottom side has a strong step under 8 of its 26 points (x = 100 ...
+  // 128): 0.308 > 0.3, so the thesis' window test rejects it; 7 points (0.269) pass.
+  auto scene = [](int last_x) {
+    image<float> d = opening(100, 200, 100, 300, true);
+    for (int y = 280; y <= 300; ++y)
+      for (int x = 98; x <= last_x; ++x) d(x, y) = 0.9f;
+    return d;
+  };
+  const quad<float> q = box(100, 100, 200, 300.5f);
+  const rgbd_validation_params paper = rgbd_door_params::paper().validation;
+  EXPECT_FALSE(bottom_validation(scene(130).view(), q, ep, paper, 1.0));
+  EXPECT_TRUE(bottom_validation(scene(126).view(), q, ep, paper, 1.0));
+  rgbd_validation_params higher = paper;
+  higher.window_majority = 0.31;
+  EXPECT_TRUE(bottom_validation(scene(130).view(), q, ep, higher, 1.0));
+}
+
+TEST(detect_rgbd_validation, rectangle_bounds_of_comparable_crossing_and_near) {
+  const quad<float> q = box(100, 100, 200, 300);
+  const rgbd_validation_params vp{};  // comparable 0.5, near 8
+  rgbd_lines depth;
+  depth.horizontal = {segment2f(125, 200, 175, 200),   // 50 = 0.5 x width: comparable
+                      segment2f(126, 200, 174, 200),   // 48: not
+                      segment2f(101, 200, 180, 200),   // one end near the left side only
+                      segment2f(110, 107, 190, 107)};  // 7 px below the top: the top's own
+  depth.vertical = {segment2f(150, 40, 150, 140)};     // starts outside, ends inside
+  EXPECT_FALSE(rectangle_validation(q, depth, {0}, {}, {}, vp, 1.0));
+  EXPECT_TRUE(rectangle_validation(q, depth, {1}, {}, {}, vp, 1.0));
+  EXPECT_FALSE(rectangle_validation(q, depth, {2}, {}, {}, vp, 1.0));
+  EXPECT_TRUE(rectangle_validation(q, depth, {3}, {}, {}, vp, 1.0));
+  EXPECT_FALSE(rectangle_validation(q, depth, {}, {0}, {}, vp, 1.0));
+  rgbd_validation_params nearer = vp;
+  nearer.near_px = 6.5;  // then the line 7 px below the top is an inner, comparable edge
+  EXPECT_FALSE(rectangle_validation(q, depth, {3}, {}, {}, nearer, 1.0));
+}
+
+TEST(detect_rgbd_validation, doorway_needs_its_side_edge_and_takes_the_lowest_point) {
+  rgbd_door m = model_of(box(100, 50, 200, 300));
+  m.config = rgbd_door_config::door_left_of_doorway;
+  m.has_doorway_edges = false;  // configuration 3 without its doorway side edge: a door only
+  m.doorway_top = segment2f(95, 45, 285, 45);
+  m.doorway_side = segment2f(280, 47, 280, 310);
+  EXPECT_FALSE(assemble_doorway(m));
+  EXPECT_FALSE(m.has_doorway);
+  // the door's side line reaching below its corner and the doorway edge: its bottom is lowest
+  m.has_doorway_edges = true;
+  m.left_side = segment2f(100, 50, 100, 320);
+  ASSERT_TRUE(assemble_doorway(m));
+  EXPECT_NEAR(m.doorway[2].y(), 320, 1e-3);
+  EXPECT_NEAR(m.doorway[3].y(), 320, 1e-3);
+  // a slanted doorway top: the doorway's bottom mirrors it through the lowest point (280, 310)
+  m.left_side = m.left;
+  m.doorway_top = segment2f(95, 45, 285, 55);
+  ASSERT_TRUE(assemble_doorway(m));
+  EXPECT_NEAR(m.doorway[2].y(), 310, 1e-3);
+  EXPECT_NEAR(m.doorway[3].y(), 310 + 180.0 * 10 / 190, 1e-3);
+}
+
+TEST(detect_rgbd_validation, final_filter_removes_a_door_overlapping_by_92_percent) {
+  std::vector<rgbd_door> doors = {model_of(box(100, 100, 200, 300)),
+                                  model_of(box(108, 100, 208, 300))};  // 92 % of either
+  std::vector<double> scratch;
+  EXPECT_EQ(filter_overlapping(doors, 0.9, scratch), 1u);
+  std::vector<rgbd_door> apart = {model_of(box(100, 100, 200, 300)),
+                                  model_of(box(112, 100, 212, 300))};  // 88 %
+  EXPECT_EQ(filter_overlapping(apart, 0.9, scratch), 0u);
+}
+
 }  // namespace test_detect_rgbd_validation

@@ -67,6 +67,10 @@ TEST(segments_angle_filter, custom_bounds) {
   EXPECT_EQ(doorgeom::classify_orientation(at_angle(65), p), segment_orientation::vertical);
   EXPECT_EQ(doorgeom::classify_orientation(at_angle(20), p), segment_orientation::outlier);
   (void)doorgeom::filter_by_angle(std::vector<segment2d>{at_angle(1)}, p);
+  // Both bounds inclusive: an exactly vertical segment (90 after the clamp) with the range [90, 90]
+  p.vertical_min_deg = 90;
+  EXPECT_EQ(doorgeom::classify_orientation(segment2d(5, 5, 5, 40), p),
+            segment_orientation::vertical);
 }
 
 TEST(segments_angle_filter, bad_bounds_throw_naming_the_parameter) {

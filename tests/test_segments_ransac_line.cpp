@@ -144,6 +144,9 @@ TEST(segments_ransac_line, interpolation_is_proportional_to_length) {
   doorgeom::interpolate_segment(segment2d(0, 0, 100, 0), 1.0, pts);
   EXPECT_EQ(pts.size(), 101u);
   pts.clear();
+  doorgeom::interpolate_segment(segment2d(0, 0, 10.5, 0), 1.0, pts);  // ceil(10.5) intervals
+  EXPECT_EQ(pts.size(), 12u);
+  pts.clear();
   doorgeom::interpolate_segment(segment2d(0, 0, 0.2, 0), 1.0, pts);  // at least both endpoints
   EXPECT_EQ(pts.size(), 2u);
   pts.clear();
@@ -173,6 +176,11 @@ TEST(segments_ransac_line, several_clusters_noise_short_and_degenerate) {
   doorgeom::line_prototype_params keep_short;
   keep_short.min_length = 0;
   EXPECT_EQ(doorgeom::line_prototypes(segs, labels, keep_short).size(), 3u);
+  // The length filter at its bound: 21 px passes min_length 20, 19 px does not.
+  EXPECT_EQ(doorgeom::line_prototypes(std::vector<segment2d>{segment2d(0, 0, 21, 0)}, {0}).size(),
+            1u);
+  EXPECT_EQ(doorgeom::line_prototypes(std::vector<segment2d>{segment2d(0, 0, 19, 0)}, {0}).size(),
+            0u);
   // Duplicated segments: a cluster of identical copies gives that segment back.
   const std::vector<segment2d> dup(4, segment2d(10, 10, 110, 10));
   const auto d = doorgeom::line_prototypes(dup, {0, 0, 0, 0});
