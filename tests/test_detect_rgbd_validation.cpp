@@ -203,9 +203,11 @@ TEST(detect_rgbd_validation, final_filter_keeps_the_largest_of_overlapping_doors
 
 TEST(detect_rgbd_validation, geometry_at_the_minimum_size_and_the_corner_order) {
   const rgbd_validation_params vp{};
-  EXPECT_TRUE(geometric_validation(box(100, 50, 140, 300), vp, 1.0));   // exactly 40 px wide
-  EXPECT_TRUE(geometric_validation(box(100, 50, 200, 150), vp, 1.0));   // exactly 100 px high
-  EXPECT_FALSE(geometric_validation(box(100, 50, 200, 149), vp, 1.0));  // 99 px
+  // width and height must exceed the minimum (§4.4.1 "exceed"): exactly 40 x 100 px fails
+  EXPECT_FALSE(geometric_validation(box(100, 50, 140, 300), vp, 1.0));
+  EXPECT_TRUE(geometric_validation(box(100, 50, 141, 300), vp, 1.0));
+  EXPECT_FALSE(geometric_validation(box(100, 50, 200, 150), vp, 1.0));
+  EXPECT_TRUE(geometric_validation(box(100, 50, 200, 151), vp, 1.0));
   // width = the shorter of top and bottom: a trapezoid 100 px on top, 30 px at the bottom
   const quad<float> trap = {vec2<float>(100, 50), vec2<float>(200, 50), vec2<float>(165, 300),
                             vec2<float>(135, 300)};

@@ -156,8 +156,8 @@ struct rgbd_model_params {
 
 /// §4.4: geometric, edge, bottom-edge and rectangle validation; §4.4.6 final filter.
 struct rgbd_validation_params {
-  double min_width_px = 40.0;      ///< §4.4.1 minimum door width (top and bottom sides), px
-  double min_height_px = 100.0;    ///< §4.4.1 minimum door height (left and right sides), px
+  double min_width_px = 40.0;      ///< §4.4.1 the width must exceed this (top, bottom sides), px
+  double min_height_px = 100.0;    ///< §4.4.1 the height must exceed this (the two sides), px
   double reduced_majority = 0.4;   ///< §4.4.2 majority of the whole-side re-test
   double half_threshold = 0.02;    ///< §4.4.2 lowered threshold of the lower half-side test
   double bottom_threshold = 0.01;  ///< §4.4.2 small threshold: the floor must show (bottom flag)

@@ -4,7 +4,7 @@
 /// Model validation of the RGB + depth open-door detector (monocular-depth-door-detection-thesis
 /// §4.4.1-4.4.3):
 ///   §4.4.1 geometry: each upper corner above its lower corner, left corners left of the right
-///          ones, a convex quadrilateral, width and height at least the minimum;
+///          ones, a convex quadrilateral, width and height above the minimum;
 ///   §4.4.2 edges: each side (the model's corner-to-corner line) still a left (right) edge under
 ///          the reduced majority; its lower half (midpoint to bottom corner) still one under the
 ///          default majority with the lowered threshold; the bottom side a bottom edge under the
@@ -18,7 +18,9 @@
 /// - The half-line of §4.4.2 joins the side's midpoint to the model's bottom corner.
 /// - The sides are clipped to the image rows before their re-test (a sample outside the image
 ///   cannot vote).
-/// - Width = the shorter of the top and bottom sides, height = the shorter of the two sides.
+/// - Width = the shorter of the top and bottom sides, height = the shorter of the two sides; both
+///   must exceed the minimum (the thesis: "exceed minimum length requirements"), so a model exactly
+///   min_width_px wide is rejected.
 /// - "Inside": the segment's midpoint lies in the model; "comparable": length >= comparable_ratio
 ///   x the model's width (top edges) or height (side edges); "crosses out": one endpoint inside
 ///   the model, the other outside it; "close to a side": both endpoints within near_px of that
@@ -60,7 +62,7 @@ inline bool geometric_validation(const quad<float>& q, const rgbd_validation_par
   if (!(pos == 4 || neg == 4)) return false;
   const double width = std::min((tr - tl).norm(), (br - bl).norm());
   const double height = std::min((bl - tl).norm(), (br - tr).norm());
-  return width >= p.min_width_px * px_scale && height >= p.min_height_px * px_scale;
+  return width > p.min_width_px * px_scale && height > p.min_height_px * px_scale;
 }
 
 namespace detail {
