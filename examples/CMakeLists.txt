@@ -488,3 +488,49 @@ if(DOORGEOM_BUILD_TESTS)
   set_tests_properties(example_articulation_track PROPERTIES PASS_REGULAR_EXPRESSION "joint: revolute, .*radius 0\\.35")
 endif()
 # --- end C++ examples ---
+
+# --- eval segments / eval boxes (real, hand-labelled photographs) ---
+if(DOORGEOM_BUILD_TESTS)
+  set(expect ${CMAKE_CURRENT_SOURCE_DIR}/tests/expect_exit.cmake)
+  add_test(NAME cli_eval_real_known_scores
+           COMMAND ${CMAKE_COMMAND} -DDOORGEOM=$<TARGET_FILE:doorgeom_cli>
+                   -DIMAGE=${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/eval_real -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/real_eval.cmake)
+  set(real_bad ${CMAKE_CURRENT_BINARY_DIR}/eval_real_bad)
+  file(MAKE_DIRECTORY ${real_bad}/empty ${real_bad}/unlabelled ${real_bad}/badcsv ${real_bad}/wrongsize)
+  foreach(d unlabelled badcsv wrongsize)
+    configure_file(${CMAKE_CURRENT_SOURCE_DIR}/data/corridor_7_640x320.png ${real_bad}/${d}/a.png COPYONLY)
+  endforeach()
+  file(WRITE ${real_bad}/badcsv/a_lines.csv "x1,y1,x2,y2\n1,2,3,4\n1,2,three,4\n")
+  file(WRITE ${real_bad}/wrongsize/a.json "{\"width\": 320, \"height\": 160, \"door\": []}\n")
+  foreach(cmd segments boxes)
+    add_test(NAME cli_eval_${cmd}_no_images
+             COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;${cmd};${real_bad}/empty"
+                     -DEXPECT_STATUS=2 "-DEXPECT_STDERR=no images" -P ${expect})
+    add_test(NAME cli_eval_${cmd}_unlabelled
+             COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;${cmd};${real_bad}/unlabelled"
+                     -DEXPECT_STATUS=2 "-DEXPECT_STDERR=missing \\(the .* of a.png\\)" -P ${expect})
+  endforeach()
+  add_test(NAME cli_eval_segments_bad_row
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;segments;${real_bad}/badcsv"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=a_lines.csv:3: expected x1,y1,x2,y2" -P ${expect})
+  add_test(NAME cli_eval_boxes_wrong_size
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;boxes;${real_bad}/wrongsize"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=labels for an image of width 320, the image has 640" -P ${expect})
+  add_test(NAME cli_eval_boxes_bad_subset
+           COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:doorgeom_cli>;eval;boxes;${real_bad}/wrongsize;--subset;half"
+                   -DEXPECT_STATUS=2 "-DEXPECT_STDERR=--subset must be all, even or odd" -P ${expect})
+  # The optional real-data figures, only where ../shared/data is present.
+  foreach(set york-urban-train mcindoor-doors-dev)
+    if(IS_DIRECTORY ${DOORGEOM_SHARED_DATA_DIR}/${set})
+      if(set STREQUAL york-urban-train)
+        add_test(NAME cli_eval_segments_york COMMAND doorgeom_cli eval segments ${DOORGEOM_SHARED_DATA_DIR}/${set})
+        set_tests_properties(cli_eval_segments_york PROPERTIES PASS_REGULAR_EXPRESSION "51 images.*\n.*\nlength-weighted recall 0\\.[67]")
+      else()
+        add_test(NAME cli_eval_boxes_mcindoor COMMAND doorgeom_cli eval boxes ${DOORGEOM_SHARED_DATA_DIR}/${set})
+        set_tests_properties(cli_eval_boxes_mcindoor PROPERTIES PASS_REGULAR_EXPRESSION "27 images.*\nTP [0-9]+ ")
+      endif()
+    endif()
+  endforeach()
+endif()
+# --- end eval segments / eval boxes ---

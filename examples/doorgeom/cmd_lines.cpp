@@ -45,23 +45,6 @@ json door_json(const line_door<float>& d) {
   return o;
 }
 
-const char* rejection_name(rejection r) {
-  switch (r) {
-    case rejection::overlap:
-      return "overlap";
-    case rejection::height:
-      return "height";
-    case rejection::confidence:
-      return "confidence";
-    case rejection::aspect:
-      return "aspect";
-    case rejection::frameless:
-      return "frameless";
-    default:
-      return "none";
-  }
-}
-
 /// Draws the overlay into `out` (its temporary file; committed by the caller with the others):
 /// segments blue, doors green with their head line red and skirting magenta, the rejected
 /// candidates orange only when `rejected`; a legend, and each door's confidence as a label.
@@ -208,7 +191,7 @@ int run_detect_lines(const std::vector<std::string>& args) {
   for (const auto& d : result.doors) j["doors"].push_back(door_json(d));
   j["rejected"] = json::array();
   for (std::size_t k = 0; k < result.rejected.size(); ++k)
-    j["rejected"].push_back({{"reason", rejection_name(result.rejected_by[k])},
+    j["rejected"].push_back({{"reason", to_string(result.rejected_by[k])},
                              {"polygon", out_points(result.rejected[k].corners.begin(),
                                                     result.rejected[k].corners.end())},
                              {"score", out_number(result.rejected[k].score)}});

@@ -48,6 +48,25 @@ struct line_door {
 /// Why a candidate was dropped, for overlays and debugging.
 enum class rejection { none, overlap, height, confidence, aspect, frameless };
 
+/// The rule's name as the tools write it ("overlap", "height", ...; "none" for none).
+inline const char* to_string(rejection r) noexcept {
+  switch (r) {
+    case rejection::overlap:
+      return "overlap";
+    case rejection::height:
+      return "height";
+    case rejection::confidence:
+      return "confidence";
+    case rejection::aspect:
+      return "aspect";
+    case rejection::frameless:
+      return "frameless";
+    case rejection::none:
+      break;
+  }
+  return "none";
+}
+
 template <class Scalar>
 struct line_door_result {
   std::vector<line_door<Scalar>> doors;     ///< kept, by decreasing score
