@@ -534,3 +534,17 @@ if(DOORGEOM_BUILD_TESTS)
   endforeach()
 endif()
 # --- end eval segments / eval boxes ---
+
+# --- detect leaf --overlay ---
+if(DOORGEOM_BUILD_TESTS AND DOORGEOM_SYNTH_SOURCES)
+  set(leaf_overlay_ds ${CMAKE_CURRENT_BINARY_DIR}/leaf_overlay_dataset)
+  add_test(NAME cli_detect_leaf_overlay_dataset
+           COMMAND doorgeom_synth --preset door_leaf_3d --count 1 --seed 1 --out ${leaf_overlay_ds})
+  set_tests_properties(cli_detect_leaf_overlay_dataset PROPERTIES FIXTURES_SETUP leaf_overlay_ds)
+  add_test(NAME cli_detect_leaf_overlay
+           COMMAND ${CMAKE_COMMAND} -DDOORGEOM=$<TARGET_FILE:doorgeom_cli>
+                   -DCLOUD=${leaf_overlay_ds}/000000_cloud.pcd -DWORK=${CMAKE_CURRENT_BINARY_DIR}/leaf_overlay
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/leaf_overlay.cmake)
+  set_tests_properties(cli_detect_leaf_overlay PROPERTIES FIXTURES_REQUIRED leaf_overlay_ds)
+endif()
+# --- end detect leaf --overlay ---

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `doorgeom detect leaf CLOUD.pcd [--json OUT] [--preset P] [--params FILE] [--up X,Y,Z] [--all]`:
-// closed door leaves in a PCD point cloud (door-leaf-detection-3d-sensor), printed as JSON.
+// `doorgeom detect leaf CLOUD.pcd [--json OUT] [--overlay OUT.png] [--preset P] [--params FILE]
+// [--up X,Y,Z] [--all]`: closed door leaves in a PCD point cloud (door-leaf-detection-3d-sensor),
+// printed as JSON, and optionally drawn on the cloud's depth.
 // `doorgeom eval leaf DATASET_DIR [--preset P] [--params FILE] [--up X,Y,Z]`: detection rates in
 // the layout of the paper's Table II over a directory of PCD files. docs/cli.md describes both.
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -11,16 +13,21 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <doorgeom/detect/door_leaf_detector.hpp>
 #include <doorgeom/io/pcd_read.hpp>
 
 #include "cli.hpp"
+#include "cloud_projection.hpp"
 #include "door_leaf_options.hpp"
+#include "draw.hpp"
+#include "image_io.hpp"
 #include "json.hpp"
 #include "output_file.hpp"
 
@@ -92,6 +99,62 @@ Eigen::Vector3f parse_up(const std::string& text) {
   return up;
 }
 
+/// The picture of `detect leaf --overlay`: the cloud's depth (distance from the fitted camera
+/// centre: near bright) as the image, each door's outline projected into it (green, confidence
+/// label), its handle (red), with a legend. Organized clouds only.
+void draw_leaf_overlay(doorgeom::tool::output_file& out, const doorgeom::cloud_view& c,
+                       const std::vector<doorgeom::door_leaf>& doors) {
+  Eigen::Matrix<double, 3, 4> P;
+  if (!doorgeom::tool::fit_projection(c, P))
+    throw usage_error{
+        "--overlay needs an organized cloud from one camera (WIDTH x HEIGHT with "
+        "HEIGHT > 1); this one is not"};
+  // Camera centre: the null vector of P.
+  const Eigen::Vector3d centre = -P.leftCols<3>().inverse() * P.col(3);
+  const std::size_t w = c.width(), h = c.height();
+  std::vector<double> range(w * h, std::numeric_limits<double>::quiet_NaN());
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t v = 0; v < h; ++v)
+    for (std::size_t u = 0; u < w; ++u) {
+      const Eigen::Vector3f p = c.at(u, v);
+      if (!p.allFinite()) continue;
+      const double r = (p.cast<double>() - centre).norm();
+      range[v * w + u] = r;
+      lo = std::min(lo, r), hi = std::max(hi, r);
+    }
+  doorgeom::tool::canvas cv(static_cast<int>(w), static_cast<int>(h), {0, 0, 40});  // missing: navy
+  for (std::size_t i = 0; i < range.size(); ++i)
+    if (std::isfinite(range[i])) {
+      const double t = hi > lo ? (range[i] - lo) / (hi - lo) : 0.0;
+      const auto g = static_cast<std::uint8_t>(220 - 180 * t);
+      cv.put(static_cast<int>(i % w), static_cast<int>(i / w), {g, g, g});
+    }
+  const int scale = doorgeom::tool::text_scale(cv.height);
+  auto project = [&](const std::array<Eigen::Vector3f, 4>& corners) {
+    std::vector<Eigen::Vector2d> q;
+    for (const auto& X : corners) q.push_back((P * X.cast<double>().homogeneous()).hnormalized());
+    return q;
+  };
+  for (const auto& d : doors) {
+    const auto q = project(d.corners);
+    cv.fill_convex(q, {0, 230, 80}, 0.25);
+    cv.polygon(q, {0, 255, 90}, 1 + 2 * scale);
+    if (d.has_handle) cv.polygon(project(d.handle_corners), {255, 40, 40}, 1 + scale);
+    char label[32];
+    std::snprintf(label, sizeof label, "%.2f", d.confidence);
+    double top = 1e300, left = 1e300;
+    for (const auto& p : q) top = std::min(top, p.y()), left = std::min(left, p.x());
+    cv.label(static_cast<int>(left) + 3 * scale, static_cast<int>(top) + 3 * scale, label,
+             {0, 255, 90}, scale);
+  }
+  cv.legend({{{0, 255, 90}, "door leaves (confidence)"},
+             {{255, 40, 40}, "handles"},
+             {{220, 220, 220}, "depth: near bright"}},
+            scale);
+  if (!doorgeom::tool::write_png_rgb8(out.temp_path(), cv.width, cv.height, cv.pixels.data()))
+    throw doorgeom::tool::io_error{"cannot write " + out.path()};
+}
+
 /// The options every leaf command shares: --preset, --params, --dump-params, --up.
 struct leaf_cli {
   std::string preset = "improved", params_path, up;
@@ -126,11 +189,14 @@ int run_detect(const std::vector<std::string>& args) {
       "frame lines, handle, Table I rating; JSON on stdout or into --json",
       "doorgeom detect leaf"};
   doorgeom::tool::init_app(app);
-  std::string in, json_out;
+  std::string in, json_out, overlay;
   bool all = false;
   leaf_cli common;
   app.add_option("CLOUD", in, "PCD file (ASCII or binary; organized or not; metres)");
   app.add_option("--json", json_out, "write the result here instead of stdout");
+  app.add_option("--overlay", overlay,
+                 "a PNG of the cloud's depth with the doors and handles projected into it "
+                 "(organized clouds; the camera is fitted to the cloud)");
   app.add_flag("--all", all,
                "list every rated candidate, also those below the confidence threshold");
   common.add(app);
@@ -161,12 +227,20 @@ int run_detect(const std::vector<std::string>& args) {
   o["doors"] = json::array();
   for (const auto& d : all ? res.candidates : res.doors) o["doors"].push_back(door_json(d));
   const std::string text = doorgeom::tool::dump_json(o, 2);
+  // Every output goes to a temporary file first; all are renamed only when all are written.
+  std::vector<doorgeom::tool::output_file> outputs;
+  if (!overlay.empty()) {
+    outputs.emplace_back(overlay);
+    draw_leaf_overlay(outputs.back(), cloud.view(), all ? res.candidates : res.doors);
+  }
   if (json_out.empty()) {
     doorgeom::tool::write_stdout(text);
   } else {
-    doorgeom::tool::write_file_atomically(json_out, text);
-    std::printf("%zu door(s) -> %s\n", res.doors.size(), json_out.c_str());
+    outputs.emplace_back(json_out);
+    outputs.back().write(text);
   }
+  for (auto& f : outputs) f.commit();
+  if (!json_out.empty()) std::printf("%zu door(s) -> %s\n", res.doors.size(), json_out.c_str());
   return 0;
 }
 
@@ -376,7 +450,8 @@ int run_eval(const std::vector<std::string>& args) {
 
 const doorgeom::tool::register_command reg_detect{
     {"detect leaf",
-     "CLOUD.pcd [--json OUT] [--preset improved|paper] [--params FILE] [--dump-params] "
+     "CLOUD.pcd [--json OUT] [--overlay OUT.png] [--preset improved|paper] [--params FILE] "
+     "[--dump-params] "
      "[--up X,Y,Z] [--all]",
      "closed door leaves in a PCD cloud (3-D sensor paper), as JSON", run_detect}};
 const doorgeom::tool::register_command reg_eval{
