@@ -692,3 +692,33 @@ TEST(detect_line_door, border_evidence_needs_a_nearly_frontal_view) {
 }
 
 }  // namespace test_detect_line_door_detector
+
+TEST(detect_line_door, shape_rules_first_keeps_the_door_a_rejected_sidelight_displaced) {
+  // A sidelight 55 px wide (aspect 6.2) overlapping the door's right edge, with a perfect head
+  // line where the door's stops 5 px short: it outscores the door (s_b 1 against 0.95; no
+  // skirting, min_confidence 0), wins the overlap filter, and the aspect rule then drops it.
+  frame f;
+  f.add(seg(250, 60, 250, 420));
+  f.add(seg(350, 60, 350, 420));
+  f.add(seg(255, 60, 350, 60));
+  f.add(seg(340, 80, 340, 420));
+  f.add(seg(395, 80, 395, 420));
+  f.add(seg(340, 80, 395, 80));
+  auto p = dg::line_door_params{};
+  p.min_confidence = 0;
+  auto has_door = [](const dg::line_door_result<double>& r) {
+    for (const auto& d : r.doors)
+      if (std::abs(d.corners[0].x() - 250) < 1e-6 && std::abs(d.corners[1].x() - 350) < 1e-6)
+        return true;
+    return false;
+  };
+  const auto plain = f.detect(p);
+  EXPECT_FALSE(has_door(plain));
+  ASSERT_FALSE(plain.rejected_by.empty());
+  EXPECT_EQ(plain.rejected_by.back(), dg::rejection::aspect);  // the winner, dropped last
+  p.shape_rules_first = true;
+  const auto first = f.detect(p);
+  EXPECT_TRUE(has_door(first));
+  EXPECT_EQ(first.rejected_by.front(), dg::rejection::aspect);  // judged before the overlap
+  EXPECT_FALSE(dg::line_door_params::paper().shape_rules_first);
+}

@@ -57,6 +57,7 @@ inline std::vector<param_field> line_door_fields(line_door_options& o) {
       {"overlap_iou", &d.overlap_iou},
       {"height_ratio", &d.height_ratio},
       {"min_confidence", &d.min_confidence},
+      {"shape_rules_first", &d.shape_rules_first},
       {"min_delta", &d.min_delta},
       {"bottom_from_skirting", &d.bottom_from_skirting},
       {"skirting_pair_search", &d.skirting_pair_search},

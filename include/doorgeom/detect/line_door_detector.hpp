@@ -170,9 +170,13 @@ inline void detect_line_doors(const std::vector<segment<Scalar>>& segments,
   }
   out.candidates = ws.candidates.size();
 
-  // §3.6 filters: overlap, then (doorgeom) shape and frame rules, then height and confidence.
+  // §3.6 filters: overlap, then (doorgeom) shape and frame rules, then height and confidence;
+  // with shape_rules_first the shape and frame rules judge every candidate before the overlap.
+  if (p.shape_rules_first)
+    st::apply_shape_rules(p, width, height, gray, ws.verticals_raw, ws.candidates, out);
   st::overlap_filter(p, ws, out);
-  st::apply_shape_rules(p, width, height, gray, ws.verticals_raw, out);
+  if (!p.shape_rules_first)
+    st::apply_shape_rules(p, width, height, gray, ws.verticals_raw, out.doors, out);
   st::height_and_confidence_filter(p, out);
 }
 

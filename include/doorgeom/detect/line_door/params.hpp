@@ -57,6 +57,7 @@ struct line_door_params {
   double height_ratio = 0.6;         ///< r: doors below r * the best door's height go (paper: 0.6)
   double min_confidence = 0.75;      ///< keep doors with confidence >= this (paper: 0)
   double min_delta = 0.0;            ///< drop candidates with Delta below this (doorgeom; 0 = off)
+  bool shape_rules_first = false;    ///< shape and frame rules before the overlap (doorgeom; off)
   bool bottom_from_skirting = true;  ///< bottom corners on collinear SL, SR (paper: false)
   // doorgeom's extensions (file comment)
   bool skirting_pair_search = true;  ///< SL, SR as the nearest collinear pair (paper: false)

@@ -192,20 +192,22 @@ inline bool frameless_glazed(const line_door_params& p, image_view<const std::ui
          d.glazing <= p.glazing_max_cover;
 }
 
-/// Applies the aspect and frameless-glazed rules to out.doors (a width x height frame; the
-/// frameless rule only when `gray` is given), moving the doors they drop to out.rejected.
+/// Applies the aspect and frameless-glazed rules to `doors` (out.doors, or the candidates before
+/// the overlap filter when shape_rules_first; a width x height frame; the frameless rule only
+/// when `gray` is given), moving the doors they drop to out.rejected.
 template <class Scalar>
 inline void apply_shape_rules(const line_door_params& p, int width, int height,
                               image_view<const std::uint8_t> gray,
                               const std::vector<segment<Scalar>>& verticals,
+                              std::vector<line_door<Scalar>>& doors,
                               line_door_result<Scalar>& out) {
   const double deg = constants<double>::deg_to_rad();
   const bool aspect_rule = p.min_aspect > 0 || p.max_aspect > 0;
   const bool frameless_rule = p.frameless_max_step > 0 && !gray.empty();
   if (!aspect_rule && !frameless_rule) return;
   std::size_t keep = 0;
-  for (std::size_t k = 0; k < out.doors.size(); ++k) {
-    auto& d = out.doors[k];
+  for (std::size_t k = 0; k < doors.size(); ++k) {
+    auto& d = doors[k];
     rejection why = rejection::none;
     if (aspect_rule) {
       d.aspect = detail::corrected_aspect(d.corners, width, height, p.aspect_hfov_deg * deg);
@@ -217,9 +219,18 @@ inline void apply_shape_rules(const line_door_params& p, int width, int height,
     if (why != rejection::none)
       detail::reject_door(out, d, why);
     else
-      out.doors[keep++] = d;
+      doors[keep++] = d;
   }
-  out.doors.resize(keep);
+  doors.resize(keep);
+}
+
+/// The rules on out.doors (after the overlap filter, the default order).
+template <class Scalar>
+inline void apply_shape_rules(const line_door_params& p, int width, int height,
+                              image_view<const std::uint8_t> gray,
+                              const std::vector<segment<Scalar>>& verticals,
+                              line_door_result<Scalar>& out) {
+  apply_shape_rules(p, width, height, gray, verticals, out.doors, out);
 }
 
 }  // namespace line_door_stages
