@@ -10,7 +10,7 @@
 // file), reprojected. --json OUT writes {"offsets_px", "offsets_y_px", "scores", "direction",
 // "panorama": {"width", "height"}, "wall_depth_m", "doorways": [{"x0_px", "x1_px", "x0_m",
 // "x1_m", "depth_offset_m", "delta_e"}], "rejected": [...]}; --panorama OUT.png the colour
-// panorama.
+// panorama with the doorways (green) and rejected recesses (orange) drawn.
 //
 // eval: on a doorgeom-synth hallway_sweep or hallway_cases set, sweep by sweep (12 frames each,
 // the truth's "sequence"), the registration error against the truth offsets (the x shift of the
@@ -34,6 +34,7 @@
 
 #include "cli.hpp"
 #include "depth_io.hpp"
+#include "draw.hpp"
 #include "hallway_options.hpp"
 #include "image_io.hpp"
 #include "json.hpp"
@@ -205,6 +206,30 @@ json result_json(const hallway_doorway_result& r) {
   return j;
 }
 
+/// The colour panorama with each doorway's columns outlined (green) and labelled with its depth
+/// offset and colour difference, the rejected recesses (orange) thin, and a legend.
+canvas panorama_picture(const hallway_doorway_result& r) {
+  canvas c(r.width, r.height);
+  c.pixels.assign(r.panorama_rgb.begin(), r.panorama_rgb.end());
+  const int scale = text_scale(c.height);
+  auto columns = [&](int x0, int x1, rgb col, int thickness) {
+    const double y1 = c.height - 1 - thickness / 2, y0 = thickness / 2;
+    const std::vector<Eigen::Vector2d> box = {{x0, y0}, {x1 - 1, y0}, {x1 - 1, y1}, {x0, y1}};
+    c.polygon(box, col, thickness);
+  };
+  for (const auto& x : r.rejected) columns(x.x0_px, x.x1_px, {255, 170, 0}, 1);
+  for (const auto& d : r.doorways) {
+    columns(d.x0_px, d.x1_px, {0, 255, 90}, 1 + 2 * scale);
+    char label[64];
+    std::snprintf(label, sizeof label, "%.2f m, dE %.0f", d.depth_offset_m, d.delta_e);
+    c.label(d.x0_px + 3 * scale, c.height / 2, label, {0, 255, 90}, scale);
+  }
+  c.legend({{{0, 255, 90}, "doorways (depth offset, colour difference)"},
+            {{255, 170, 0}, "rejected recesses"}},
+           scale);
+  return c;
+}
+
 int run_detect(const std::vector<std::string>& args) {
   CLI::App app{
       "Doorways in a hallway sweep of colour + depth frames (hallway-doorway-depth-colour)",
@@ -214,7 +239,8 @@ int run_detect(const std::vector<std::string>& args) {
   hallway_cli common;
   app.add_option("FRAMES_DIR", dir, "directory of NNNNNN_rgb.png + NNNNNN_depth.(pfm|png)");
   app.add_option("--json", json_path, "write the result as JSON here");
-  app.add_option("--panorama", panorama_path, "write the colour panorama (PNG) here");
+  app.add_option("--panorama", panorama_path,
+                 "write the colour panorama with the doorways drawn and a legend (PNG) here");
   app.add_option(
       "--calibration", calibration_path,
       "JSON with camera, depth_camera, T_camera_depth (e.g. a doorgeom-synth truth file)");
@@ -239,8 +265,9 @@ int run_detect(const std::vector<std::string>& args) {
   }
   if (!panorama_path.empty()) {
     png_out.emplace(panorama_path);
-    if (r.width == 0 ||
-        !write_png_rgb8(png_out->temp_path(), r.width, r.height, r.panorama_rgb.data()))
+    if (r.width == 0) throw usage_error{"cannot write " + panorama_path + ": empty panorama"};
+    const canvas c = panorama_picture(r);
+    if (!write_png_rgb8(png_out->temp_path(), c.width, c.height, c.pixels.data()))
       throw usage_error{"cannot write " + panorama_path};
   }
   if (json_out) json_out->commit();

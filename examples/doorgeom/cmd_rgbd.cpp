@@ -95,27 +95,36 @@ json door_json(const rgbd_door& d) {
   return o;
 }
 
-void draw_overlay(const std::string& path, const std::vector<std::uint8_t>& colour, int w, int h,
+/// The overlay: the dimmed image, the depth lines (cyan), each open door (pink) and its doorway
+/// (violet) with its score, and a legend; written into `out` (committed by the caller).
+void draw_overlay(output_file& out, const std::vector<std::uint8_t>& colour, int w, int h,
                   const rgbd_door_result& r) {
   canvas c(w, h);
   for (std::size_t i = 0; i < c.pixels.size(); ++i)
     c.pixels[i] = static_cast<std::uint8_t>(colour[i] / 2 + 40);
+  const int scale = text_scale(h);
   auto quad_lines = [&](const quad<float>& q, rgb col) {
     for (std::size_t k = 0; k < 4; ++k)
-      c.line(q[k].x(), q[k].y(), q[(k + 1) % 4].x(), q[(k + 1) % 4].y(), col, 3);
+      c.line(q[k].x(), q[k].y(), q[(k + 1) % 4].x(), q[(k + 1) % 4].y(), col, 1 + 2 * scale);
   };
   for (const auto& l : r.depth_lines.vertical)
     c.line(l.a.x(), l.a.y(), l.b.x(), l.b.y(), {0, 200, 255});
   for (const auto& l : r.depth_lines.horizontal)
     c.line(l.a.x(), l.a.y(), l.b.x(), l.b.y(), {0, 200, 255});
   for (const auto& d : r.doors) {
-    if (d.has_doorway) quad_lines(d.doorway, {150, 80, 230});  // violet: doorway
-    quad_lines(d.polygon, {255, 80, 200});                     // pink: open door
+    if (d.has_doorway) quad_lines(d.doorway, {150, 80, 230});
+    quad_lines(d.polygon, {255, 80, 200});
+    char label[32];
+    std::snprintf(label, sizeof label, "%.2f", d.score);
+    c.label(static_cast<int>(d.polygon[0].x()) + 3 * scale,
+            static_cast<int>(d.polygon[0].y()) + 3 * scale, label, {255, 80, 200}, scale);
   }
-  output_file out(path);
+  c.legend({{{255, 80, 200}, "open doors (score)"},
+            {{150, 80, 230}, "doorways"},
+            {{0, 200, 255}, "depth lines"}},
+           scale);
   if (!write_png_rgb8(out.temp_path(), c.width, c.height, c.pixels.data()))
-    throw io_error{"cannot write " + path};
-  out.commit();
+    throw io_error{"cannot write " + out.path()};
 }
 
 int run_detect(const std::vector<std::string>& args) {
@@ -152,11 +161,19 @@ int run_detect(const std::vector<std::string>& args) {
   doc["doors"] = json::array();
   for (const auto& d : r.doors) doc["doors"].push_back(door_json(d));
   const std::string text = dump_json(doc, 2);
-  if (!overlay_path.empty()) draw_overlay(overlay_path, rgb, w, h, r);
-  if (json_path.empty())
+  // Every output goes to a temporary file first; all are renamed only when all are written.
+  std::vector<output_file> outputs;
+  if (!overlay_path.empty()) {
+    outputs.emplace_back(overlay_path);
+    draw_overlay(outputs.back(), rgb, w, h, r);
+  }
+  if (json_path.empty()) {
     write_stdout(text);
-  else
-    write_file_atomically(json_path, text);
+  } else {
+    outputs.emplace_back(json_path);
+    outputs.back().write(text);
+  }
+  for (auto& o : outputs) o.commit();
   return 0;
 }
 

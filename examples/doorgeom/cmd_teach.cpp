@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -612,7 +613,8 @@ int run_eval_teach(const std::vector<std::string>& args) {
     row["part"] = tr.name;
     row["truth_type"] = to_string(tr.model.type);
     row["found"] = t.found;
-    double iou = 0, axis_deg = 180, axis_m = 1e9;
+    // No model: IoU 0, no axis errors (null in the JSON, "-" in the table).
+    double iou = 0, axis_deg = std::numeric_limits<double>::quiet_NaN(), axis_m = axis_deg;
     std::size_t tok = 0, sok = 0;
     const bool door = tr.model.type == part_type::door;
     const double tol = door ? tol_door : tol_drawer;
@@ -663,16 +665,18 @@ int run_eval_teach(const std::vector<std::string>& args) {
     se_ok += sok;
     se_n += views.size();
     row["iou"] = iou;
-    row["axis_direction_deg"] = axis_deg;
-    row["axis_position_m"] = axis_m;
+    row["axis_direction_deg"] = t.found ? json(axis_deg) : json(nullptr);
+    row["axis_position_m"] = t.found ? json(axis_m) : json(nullptr);
     row["teach_states_ok"] = tok;
     row["state_ok"] = sok;
     row["frames"] = views.size();
     rows.push_back(row);
     bar.done();
-    std::printf("%-4d %-22s %-7s %-7s %6.3f %8.2f %8.1f %5zu/%-3zu %5zu/%-3zu\n", sq,
-                tr.name.c_str(), to_string(tr.model.type), t.found ? to_string(t.model.type) : "-",
-                iou, axis_deg, axis_m * 100, tok, views.size(), sok, views.size());
+    char axis[40] = "       -        -";
+    if (t.found) std::snprintf(axis, sizeof axis, "%8.2f %8.1f", axis_deg, axis_m * 100);
+    std::printf("%-4d %-22s %-7s %-7s %6.3f %s %5zu/%-3zu %5zu/%-3zu\n", sq, tr.name.c_str(),
+                to_string(tr.model.type), t.found ? to_string(t.model.type) : "-", iou, axis, tok,
+                views.size(), sok, views.size());
     std::fflush(stdout);
   }
   bar.update(frames_total, frames_total);
