@@ -71,6 +71,13 @@ TEST(DetectHallway, ExposureChangesAndNoMarkers) {  // §4.3.1 exposure normaliz
   ASSERT_EQ(r.doorways.size(), 1u);
   // gains undo the exposure: frame 1 (gain 1) vs frame 0 (0.85)
   EXPECT_NEAR(r.gains[1] / r.gains[0], 0.85, 0.03);
+  // gains multiply along the sweep: each registered pair's gain ratio undoes its exposure step
+  // (an unregistered pair, its template on the plain leaf, keeps the gain)
+  auto exposure = [](std::size_t k) { return 1 + 0.15 * (static_cast<int>(k % 3) - 1); };
+  for (std::size_t k = 0; k + 1 < r.gains.size(); ++k)
+    EXPECT_NEAR(r.gains[k + 1] / r.gains[k],
+                std::isfinite(r.scores[k]) ? exposure(k) / exposure(k + 1) : 1.0, 0.03)
+        << k;
 }
 
 TEST(DetectHallway, SameColourRecessIsRejectedFlushColourIsIgnored) {  // §6.3.2
@@ -479,6 +486,34 @@ TEST(DetectHallwayStages, FirstPairTakesTheAgreeingDirection) {  // §4.5-4.6
   dir = 0;
   EXPECT_EQ(hallway::register_pair(0, dir, {}, p, ws).dx, 40.0);
   EXPECT_EQ(dir, +1);
+}
+
+TEST(DetectHallwayStages, StitchingKeepsMeasuredDepthUnderLaterFrames) {  // §4.3.1, §5.5
+  // two 10 x 2 frames 5 px apart: the later frame paints over the earlier one, except where its
+  // depth is missing
+  const int w = 10, h = 2;
+  hallway_doorway_workspace ws;
+  ws.grey.assign(2, image<float>(w, h, 0.0f));
+  ws.depth.assign(2, image<float>(w, h, 1.0f));
+  ws.depth[1].fill(2.0f);
+  ws.depth[1](0, 0) = std::numeric_limits<float>::quiet_NaN();
+  ws.depth[1](2, 1) = std::numeric_limits<float>::quiet_NaN();
+  ws.colour.assign(2, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 3, 10));
+  std::fill(ws.colour[1].begin(), ws.colour[1].end(), std::uint8_t(20));
+  hallway_doorway_result out;
+  out.offsets_px = {5.2};
+  out.offsets_y_px = {0.0};
+  out.gains = {1.0, 1.0};
+  hallway::stitch(w, h, hallway_doorway_params{}, ws, out);
+  ASSERT_EQ(out.width, 15);
+  EXPECT_EQ(out.frame_x[1], 5);
+  EXPECT_EQ(out.panorama_depth(4, 0), 1.0f);
+  EXPECT_EQ(out.panorama_depth(5, 0), 1.0f);  // frame 1 has no depth there
+  EXPECT_EQ(out.panorama_depth(7, 1), 1.0f);
+  EXPECT_EQ(out.panorama_depth(6, 0), 2.0f);
+  EXPECT_EQ(out.panorama_depth(14, 1), 2.0f);
+  EXPECT_EQ(out.panorama_rgb[5 * 3], 20);  // colour: the later frame wins
+  EXPECT_EQ(out.panorama_rgb[4 * 3], 10);
 }
 
 }  // namespace
