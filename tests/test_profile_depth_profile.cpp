@@ -85,6 +85,45 @@ TEST(ProfileDepth, SegmentsAHandMadeRecess) {  // §4.6, §4.7.2, §5.6
   EXPECT_EQ(segment_profile(p, sp).regions.size(), 2u);
 }
 
+TEST(ProfileDepth, ThresholdAndShortestRegionAtTheirBounds) {  // §4.6, §4.7.2
+  // a 3 cm step, window 3: the windows across it have standard deviation 0.03 sqrt(2) / 3 =
+  // 0.014142 m. A threshold 2.5 % below deviates, one 2.5 % above does not
+  std::vector<float> step(40, 0.7f);
+  for (std::size_t x = 20; x < step.size(); ++x) step[x] = 0.73f;
+  profile_segmentation_params p;
+  p.window_px = 3;
+  p.min_region_px = 5;
+  p.threshold_m = 0.014142 / 1.025;
+  profile_segmentation s = segment_profile(step, p);
+  ASSERT_EQ(s.deviations.size(), 1u);
+  EXPECT_EQ(s.deviations[0].x0, 18);  // windows around columns 19 and 20
+  EXPECT_EQ(s.deviations[0].x1, 22);
+  EXPECT_EQ(s.regions.size(), 2u);
+  p.threshold_m = 0.014142 * 1.025;
+  s = segment_profile(step, p);
+  EXPECT_TRUE(s.deviations.empty());
+  EXPECT_EQ(s.regions.size(), 1u);
+  // a stretch of exactly min_region_px columns is a region, one column less is none
+  profile_segmentation_params q;
+  q.min_region_px = 24;
+  EXPECT_EQ(segment_profile(std::vector<float>(24, 0.7f), q).regions.size(), 1u);
+  EXPECT_TRUE(segment_profile(std::vector<float>(23, 0.7f), q).regions.empty());
+  // a region with no region beyond its deviation window: its extent ends at the window's middle
+  std::vector<float> tail(120, 0.7f);
+  for (std::size_t x = 100; x < tail.size(); ++x) tail[x] = 0.8f;
+  profile_segmentation_params t;
+  t.window_px = 11;
+  t.threshold_m = 0.01;
+  t.min_region_px = 15;  // the 10 columns beyond the window are no region
+  s = segment_profile(tail, t);
+  ASSERT_EQ(s.deviations.size(), 1u);
+  EXPECT_EQ(s.deviations[0].x0, 90);
+  EXPECT_EQ(s.deviations[0].x1, 110);
+  ASSERT_EQ(s.regions.size(), 1u);
+  EXPECT_EQ(s.regions[0].core.x1, 90);
+  EXPECT_EQ(s.regions[0].extent.x1, 100);
+}
+
 TEST(ProfileDepth, DegenerateProfiles) {
   EXPECT_TRUE(segment_profile({}).regions.empty());
   EXPECT_TRUE(segment_profile(std::vector<float>(100, nan)).regions.empty());
@@ -130,6 +169,29 @@ TEST(ProfileLineModels, MergesSimilarLevelsKeepingTheFlatter) {  // §4.7.3
   EXPECT_NEAR(r.merged[static_cast<std::size_t>(r.group[0])].slope, 0.0, 1e-9);  // the flatter one
   lp.merge_tolerance_m = 0.005;
   EXPECT_EQ(line_models(p, s, lp).merged.size(), 3u);
+}
+
+TEST(ProfileLineModels, MergeToleranceAtItsBound) {  // §4.7.3: "similar" keys
+  // two flat regions whose levels differ by 2.05 cm (2.5 % over the 2 cm tolerance) stay apart;
+  // 1.95 cm apart they merge
+  for (const double dz : {0.0205, 0.0195}) {
+    std::vector<float> p(110, 0.7f);
+    for (std::size_t x = 60; x < p.size(); ++x) p[x] = static_cast<float>(0.7 + dz);
+    profile_segmentation seg;
+    profile_region a, b;
+    a.core = a.extent = {0, 50};
+    b.core = b.extent = {60, 110};
+    seg.regions = {a, b};
+    const line_model_result r = line_models(p, seg, line_model_params{});
+    ASSERT_EQ(r.group.size(), 2u);
+    if (dz > 0.02) {
+      EXPECT_NE(r.group[0], r.group[1]);
+      EXPECT_EQ(r.merged.size(), 2u);
+    } else {
+      EXPECT_EQ(r.group[0], r.group[1]);
+      EXPECT_EQ(r.merged.size(), 1u);
+    }
+  }
 }
 
 TEST(ProfileLineModels, InterceptKeyIsThePapersAndSwingsWithSlope) {  // §4.7.3
