@@ -108,6 +108,18 @@ TEST(articulation_joint_axis, exact_axis_from_exact_mphs_and_degenerate_sets) {
   EXPECT_FALSE(fit_joint_axis({c[0], c[1]}, {x[0], x[1]}, z).found);
 }
 
+TEST(articulation_joint_axis, z_candidate_needs_the_least_pair_angle) {  // Algorithm 1 line 2
+  const Vector3d a(0, 0, -1);
+  auto turned = [&](double deg) {
+    return Vector3d(Eigen::AngleAxisd(deg * M_PI / 180, Vector3d::UnitY()) * a);
+  };
+  Vector3d z;
+  EXPECT_TRUE(z_axis_candidate(a, turned(10.5), 10 * M_PI / 180, z));
+  EXPECT_GT(std::abs(z.y()), 1 - 1e-12);
+  EXPECT_FALSE(z_axis_candidate(a, turned(9.5), 10 * M_PI / 180, z));
+  EXPECT_FALSE(z_axis_candidate(a, turned(-9.5), 10 * M_PI / 180, z));
+}
+
 TEST(articulation_joint_axis, greedy_clusters_densest_first) {
   const std::vector<double> v{0.0, 0.01, 0.02, 0.5, 0.51, 2.0};
   std::vector<int> labels;
@@ -156,6 +168,30 @@ TEST(articulation_integrate, door_hypothesis_recovers_the_known_model) {
             (H.model.type == part_type::door &&
              H.model.T_camera_joint.translation().isApprox(m.T_camera_joint.translation(), 1e-6));
   EXPECT_TRUE(exact);
+}
+
+TEST(articulation_integrate, z_candidates_cluster_sign_invariant) {  // Algorithm 1 line 3
+  // a flap hinged about the camera's x-axis: z candidates have no y component to orient them,
+  // and a pair's candidate is +x or -x as its later MPH is more or less open. Out-of-order
+  // states give both signs; they are one axis
+  part_model m = test::wall_door();
+  Eigen::Matrix3d R;
+  R.col(0) = Vector3d(0, 0, -1);
+  R.col(2) = Vector3d(1, 0, 0);
+  R.col(1) = R.col(2).cross(R.col(0));
+  m.T_camera_joint.linear() = R;
+  m.size = Vector3d(0.018, 0.5, 0.8);
+  m.r = Eigen::Vector2d(-0.009, 0.25);
+  m.o = 1;
+  const std::vector<double> states{0.0, 0.4, 0.1, 0.6, 0.2, 0.8, 0.3, 1.0};
+  integrate_params p;
+  p.drawers = false;
+  const integrate_result r = integrate_hypotheses(mphs_of(m, states), p);
+  EXPECT_EQ(r.z_clusters, 1u);
+  ASSERT_FALSE(r.hypotheses.empty());
+  const part_hypothesis& h = r.hypotheses[0];
+  EXPECT_GT(std::abs(h.model.T_camera_joint.linear().col(2).dot(R.col(2))), 1 - 1e-9);
+  EXPECT_EQ(h.states.size(), states.size());
 }
 
 TEST(articulation_integrate, drawer_hypothesis_from_parallel_fronts) {
@@ -208,6 +244,41 @@ TEST(articulation_cost, omega_and_phi_on_a_rendered_panel) {
   const hypothesis_cost none = evaluate_hypothesis(m, -0.6, s, f, cam, p);
   EXPECT_EQ(none.omega, 0.0);
   EXPECT_EQ(none.phi, 0.0);
+}
+
+TEST(articulation_cost, zeta_sigma_and_fit_tolerance_at_their_bounds) {  // §IV-C, §VI-B
+  const hypothesis_cost_params p;
+  // zeta = 1 + exp(-1) at one sigma: 5 deg for doors, 0.05 m for drawers
+  EXPECT_NEAR(zero_state_factor(part_type::door, 5 * M_PI / 180, p), 1 + std::exp(-1.0), 1e-12);
+  EXPECT_NEAR(zero_state_factor(part_type::door, -5 * M_PI / 180, p), 1 + std::exp(-1.0), 1e-12);
+  EXPECT_NEAR(zero_state_factor(part_type::drawer, 0.05, p), 1 + std::exp(-1.0), 1e-12);
+  EXPECT_NEAR(zero_state_factor(part_type::drawer, 0.1, p), 1 + std::exp(-4.0), 1e-12);
+  // the closed, fronto-parallel door; the measured depth moved back by a constant: a sample
+  // fits within tau (0.04 m; paper() 3 eps = 0.0204 m) and is seen through beyond it
+  pinhole_camerad cam;
+  const part_model m = test::wall_door();
+  const image<float> closed = test::render(cam, test::wall_with_doorway(m, 0.0));
+  cuboid_samples s;
+  sample_cuboid(m.size, p.sample_spacing_m, p.max_samples, s);
+  depth_frame f;
+  f.depth = closed.view();
+  const hypothesis_cost base = evaluate_hypothesis(m, 0.0, s, f, cam, p);
+  EXPECT_GT(base.omega, 1.5);  // the 0.8 x 2.0 front
+  auto moved = [&](double dz, const hypothesis_cost_params& q) {
+    image<float> d = closed;
+    for (std::size_t i = 0; i < d.pixels().size(); ++i)
+      if (std::isfinite(d.data()[i])) d.data()[i] += static_cast<float>(dz);
+    depth_frame g;
+    g.depth = d.view();
+    return evaluate_hypothesis(m, 0.0, s, g, cam, q);
+  };
+  EXPECT_NEAR(moved(0.038, p).omega, base.omega, 1e-9);
+  EXPECT_NEAR(moved(0.038, p).phi, base.phi, 1e-9);
+  EXPECT_LT(moved(0.042, p).omega, 0.01);
+  EXPECT_NEAR(moved(0.042, p).phi, base.omega + base.phi, 0.01);
+  const hypothesis_cost_params paper = hypothesis_cost_params::paper();
+  EXPECT_NEAR(moved(0.0195, paper).omega, base.omega, 1e-9);
+  EXPECT_LT(moved(0.0215, paper).omega, 0.01);
 }
 
 double brute_subsequence(const std::vector<state_sample>& st, const std::vector<double>& psi,

@@ -339,6 +339,34 @@ TEST(articulation_state, aligned_door_and_empty_frame) {
   EXPECT_FALSE(estimate_state(d, f, cam).found);
 }
 
+TEST(articulation_state, roi_of_section_v) {  // §V: s_y, s_z + 10 %, 1.1 m in x
+  const part_model d = cabinet_drawer();      // 0.7 x 0.25 m front
+  Eigen::Vector3d lo, hi;
+  const state_params p;
+  detail::roi_box(d, p, lo, hi);
+  EXPECT_NEAR(lo.x(), -0.05, 1e-12);
+  EXPECT_NEAR(hi.x(), 1.05, 1e-12);
+  EXPECT_NEAR(hi.y() - lo.y(), 0.77, 1e-12);
+  EXPECT_NEAR(hi.z() - lo.z(), 0.275, 1e-12);
+  EXPECT_NEAR(lo.z(), -0.1375, 1e-12);
+  // a door: centred on r_y, towards the side its free edge swings to (-o sign(r_y))
+  const part_model m = test::wall_door();  // o = -1, r_y = 0.4
+  detail::roi_box(m, p, lo, hi);
+  EXPECT_NEAR(lo.x(), -0.05, 1e-12);
+  EXPECT_NEAR(hi.x(), 1.05, 1e-12);
+  EXPECT_NEAR(0.5 * (lo.y() + hi.y()), 0.4, 1e-12);
+  EXPECT_NEAR(hi.y() - lo.y(), 0.88, 1e-12);
+  EXPECT_NEAR(hi.z() - lo.z(), 2.2, 1e-12);
+  // a drawer pulled out 1 m still lies in the RoI
+  pinhole_camerad cam;
+  const image<float> out = test::render(cam, cabinet(d, 1.0));
+  depth_frame f;
+  f.depth = out.view();
+  const state_result r = estimate_state(d, f, cam);
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.state, 1.0, 0.01);
+}
+
 TEST(articulation_state, no_allocation_once_warm) {
 #ifdef DOORGEOM_NO_ALLOCATION_COUNTER
   GTEST_SKIP() << "allocation counter not linked (sanitizer build)";
