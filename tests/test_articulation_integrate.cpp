@@ -274,8 +274,12 @@ TEST(articulation_cost, zeta_sigma_and_fit_tolerance_at_their_bounds) {  // §IV
   };
   EXPECT_NEAR(moved(0.038, p).omega, base.omega, 1e-9);
   EXPECT_NEAR(moved(0.038, p).phi, base.phi, 1e-9);
-  EXPECT_LT(moved(0.042, p).omega, 0.01);
-  EXPECT_NEAR(moved(0.042, p).phi, base.omega + base.phi, 0.01);
+  const hypothesis_cost through = moved(0.042, p);
+  EXPECT_LT(through.omega, 0.01);
+  EXPECT_NEAR(through.phi, base.omega + base.phi, 0.01);
+  // Psi = zeta (-Omega + |Phi|): the transparency counts in full
+  EXPECT_NEAR(through.psi, through.zeta * (-through.omega + through.phi), 1e-12);
+  EXPECT_GT(through.psi, 1.5 * through.zeta);
   const hypothesis_cost_params paper = hypothesis_cost_params::paper();
   EXPECT_NEAR(moved(0.0195, paper).omega, base.omega, 1e-9);
   EXPECT_LT(moved(0.0215, paper).omega, 0.01);
