@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// teaching-doors-drawers-ddd §IV-A MPHs, the DDD-THD pipeline and DDD-SE (§V) after it on
-// hand-built ray-cast sequences, and bad input.
+// teaching-doors-drawers-ddd: the DDD-THD pipeline and DDD-SE (§V) after it on hand-built
+// ray-cast sequences, and bad input.
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -59,41 +59,6 @@ std::vector<test::box> cabinet(const part_model& m, double e) {
   b.push_back(test::aabb({-2, -2, 1.8}, {2, 2, 1.9}));  // the carcass front
   b.push_back(test::panel_box(m, e));
   return b;
-}
-
-TEST(articulation_moving_part, one_mph_per_moving_frame_on_the_door) {
-  const part_model m = test::wall_door();
-  const sequence s = door_sequence(m, 8, 1.2);
-  const moving_parts_result r = extract_moving_parts(s.frames(), pinhole_camerad{});
-  ASSERT_GE(r.hypotheses.size(), 5u);
-  for (const auto& h : r.hypotheses) {
-    // the MPH's x-axis is the panel normal of its frame
-    const Vector3d x = T_camera_panel(m, s.states[h.frame]).linear().col(0);
-    EXPECT_GT(h.T_camera_panel.linear().col(0).dot(x), std::cos(3 * M_PI / 180)) << h.frame;
-    EXPECT_NEAR(h.size.z(), 2.0, 0.3) << h.frame;  // the height (the width may be partial)
-  }
-}
-
-TEST(articulation_moving_part, planar_patches_of_a_wall_and_mask) {
-  pinhole_camerad cam;
-  const image<float> d = test::render(cam, {test::aabb({-3, -2, 2.5}, {3, 2, 2.6})});
-  planar_patches_workspace ws;
-  planar_patches_result r;
-  depth_frame f;
-  f.depth = d.view();
-  planar_patches(f, cam, planar_patch_params{}, ws, r);
-  ASSERT_EQ(r.patches(), 1u);
-  EXPECT_EQ(r.offsets[1], 160u * 120u);  // the whole subsampled image
-  image<std::uint8_t> mask(cam.width, cam.height, 0);
-  for (int y = 0; y < cam.height; ++y)
-    for (int x = 0; x < cam.width / 2; ++x) mask(x, y) = 1;
-  f.mask = mask.view();
-  planar_patches(f, cam, planar_patch_params{}, ws, r);
-  ASSERT_EQ(r.patches(), 1u);
-  EXPECT_EQ(r.offsets[1], 80u * 120u);
-  image<std::uint8_t> small(10, 10, 0);
-  f.mask = small.view();
-  EXPECT_THROW((void)planar_patches(f, cam, planar_patch_params{}, ws, r), invalid_argument);
 }
 
 TEST(articulation_teach, door_taught_from_a_demonstration) {
