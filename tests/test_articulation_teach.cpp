@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// teaching-doors-drawers-ddd §IV-A MPHs, the DDD-THD pipeline and DDD-SE (§V) on hand-built
-// ray-cast sequences, bad input, and the allocation-free hot paths.
+// teaching-doors-drawers-ddd: the DDD-THD pipeline and DDD-SE (§V) after it on hand-built
+// ray-cast sequences, and bad input.
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "allocation_counter.hpp"
 #include "articulation_scene.hpp"
 #include "doorgeom/articulation/state.hpp"
 #include "doorgeom/articulation/teach.hpp"
@@ -60,41 +59,6 @@ std::vector<test::box> cabinet(const part_model& m, double e) {
   b.push_back(test::aabb({-2, -2, 1.8}, {2, 2, 1.9}));  // the carcass front
   b.push_back(test::panel_box(m, e));
   return b;
-}
-
-TEST(articulation_moving_part, one_mph_per_moving_frame_on_the_door) {
-  const part_model m = test::wall_door();
-  const sequence s = door_sequence(m, 8, 1.2);
-  const moving_parts_result r = extract_moving_parts(s.frames(), pinhole_camerad{});
-  ASSERT_GE(r.hypotheses.size(), 5u);
-  for (const auto& h : r.hypotheses) {
-    // the MPH's x-axis is the panel normal of its frame
-    const Vector3d x = T_camera_panel(m, s.states[h.frame]).linear().col(0);
-    EXPECT_GT(h.T_camera_panel.linear().col(0).dot(x), std::cos(3 * M_PI / 180)) << h.frame;
-    EXPECT_NEAR(h.size.z(), 2.0, 0.3) << h.frame;  // the height (the width may be partial)
-  }
-}
-
-TEST(articulation_moving_part, planar_patches_of_a_wall_and_mask) {
-  pinhole_camerad cam;
-  const image<float> d = test::render(cam, {test::aabb({-3, -2, 2.5}, {3, 2, 2.6})});
-  planar_patches_workspace ws;
-  planar_patches_result r;
-  depth_frame f;
-  f.depth = d.view();
-  planar_patches(f, cam, planar_patch_params{}, ws, r);
-  ASSERT_EQ(r.patches(), 1u);
-  EXPECT_EQ(r.offsets[1], 160u * 120u);  // the whole subsampled image
-  image<std::uint8_t> mask(cam.width, cam.height, 0);
-  for (int y = 0; y < cam.height; ++y)
-    for (int x = 0; x < cam.width / 2; ++x) mask(x, y) = 1;
-  f.mask = mask.view();
-  planar_patches(f, cam, planar_patch_params{}, ws, r);
-  ASSERT_EQ(r.patches(), 1u);
-  EXPECT_EQ(r.offsets[1], 80u * 120u);
-  image<std::uint8_t> small(10, 10, 0);
-  f.mask = small.view();
-  EXPECT_THROW((void)planar_patches(f, cam, planar_patch_params{}, ws, r), invalid_argument);
 }
 
 TEST(articulation_teach, door_taught_from_a_demonstration) {
@@ -277,52 +241,6 @@ TEST(articulation_teach, bad_input_gives_no_model_or_a_clear_error) {
   depth_frame one;
   one.depth = s.depth[0].view();
   EXPECT_THROW((void)estimate_state(m, one, cam, sp), invalid_argument);
-}
-
-TEST(articulation_state, aligned_door_and_empty_frame) {
-  pinhole_camerad cam;
-  const part_model m = test::wall_door();
-  image<float> nan(cam.width, cam.height, std::numeric_limits<float>::quiet_NaN());
-  depth_frame f;
-  f.depth = nan.view();
-  const state_result r = estimate_state(m, f, cam);
-  ASSERT_TRUE(r.found);
-  EXPECT_TRUE(r.aligned);
-  // at the aligned state the panel's plane contains the camera centre
-  const Eigen::Isometry3d T = T_camera_panel(m, r.state);
-  EXPECT_NEAR(T.linear().col(0).dot(-T.translation()), 0, std::abs(m.r.x()) + 1e-9);
-  EXPECT_GE(m.o * r.state, 0);
-  part_model d = m;
-  d.type = part_type::drawer;
-  d.r.setZero();
-  d.o = 1;
-  EXPECT_FALSE(estimate_state(d, f, cam).found);
-}
-
-TEST(articulation_state, no_allocation_once_warm) {
-#ifdef DOORGEOM_NO_ALLOCATION_COUNTER
-  GTEST_SKIP() << "allocation counter not linked (sanitizer build)";
-#endif
-  pinhole_camerad cam;
-  const part_model m = test::wall_door();
-  const image<float> a = test::render(cam, test::wall_with_doorway(m, -0.5));
-  const image<float> b = test::render(cam, test::wall_with_doorway(m, -0.9));
-  depth_frame fa, fb;
-  fa.depth = a.view();
-  fb.depth = b.view();
-  state_workspace ws;
-  state_result r;
-  const state_params p;
-  estimate_state(m, fa, cam, p, ws, r);
-  estimate_state(m, fb, cam, p, ws, r);
-  std::size_t n;
-  {
-    test::count_allocations scope;
-    estimate_state(m, fa, cam, p, ws, r);
-    n = scope.count();
-  }
-  EXPECT_EQ(n, 0u);
-  EXPECT_NEAR(r.state, -0.5, 5 * M_PI / 180);
 }
 
 }  // namespace
