@@ -82,6 +82,13 @@ TEST(articulation_state, roi_of_section_v) {  // §V: s_y, s_z + 10 %, 1.1 m in 
   const state_result r = estimate_state(d, f, cam);
   ASSERT_TRUE(r.found);
   EXPECT_NEAR(r.state, 1.0, 0.01);
+  // §V's patches of at least 1000 points: the value, and that the bound is applied (no patch of
+  // the frame holds ten million points)
+  EXPECT_EQ(state_params{}.min_patch_points, 1000u);
+  EXPECT_EQ(state_params::paper().min_patch_points, 1000u);
+  state_params huge;
+  huge.min_patch_points = 10000000;
+  EXPECT_FALSE(estimate_state(d, f, cam, huge).found);
 }
 
 TEST(articulation_state, no_allocation_once_warm) {
