@@ -317,6 +317,11 @@ TEST(DetectHallwayStages, WindowOfOneDepthPreferred) {  // §4.4-4.6: the window
   // all of one depth: the strip at the edge (184)
   const image<float> flat(320, 240, 0.7f);
   EXPECT_EQ(hallway::template_window(g, 1, flat, 320, 240, +1, {}, p).x0, 184);
+  // a strip 4 px farther from the edge with 22 % more texture (columns 180-183 at 8x the
+  // contrast) is taken: more than the 5 % margin
+  for (int y = 0; y < 240; ++y)
+    for (int x = 180; x < 184; ++x) g(x, y) = static_cast<float>((x % 2) * 800);
+  EXPECT_EQ(hallway::template_window(g, 1, flat, 320, 240, +1, {}, p).x0, 180);
 }
 
 // Workspace of two 64 x 32 frames: depth da / db, colours ca / cb over rows 0-23 and blue below.
@@ -432,6 +437,19 @@ TEST(DetectHallwayStages, DoorwayRuleAtItsBounds) {  // §4.7.3-4.7.4 with paper
   hallway_doorway_result d = three_regions(0.01, 80, false);
   hallway::classify_regions(p, 500, d);
   EXPECT_EQ(d.doorways.size(), 1u);
+  // level with its neighbours (offset exactly 0): no recess, and they are none either
+  hallway_doorway_result z = three_regions(0.0, 80, false);
+  hallway::classify_regions(p, 500, z);
+  EXPECT_TRUE(z.doorways.empty());
+  // neighbours at least min_neighbour_px wide: a right neighbour exactly that wide counts (the
+  // left one, narrower, is skipped)
+  hallway_colour_params q = p;
+  q.min_neighbour_px = 100;
+  hallway_doorway_result n = three_regions(0.1, 42, false);
+  n.lines.extents[0] = {50, 100};
+  hallway::classify_regions(q, 500, n);
+  ASSERT_EQ(n.doorways.size(), 1u);
+  EXPECT_EQ(n.doorways[0].region, 1);
   // in front of its neighbours: no recess (its neighbours, behind it, are the candidates)
   hallway_doorway_result e = three_regions(-0.05, 80, false);
   hallway::classify_regions(p, 500, e);

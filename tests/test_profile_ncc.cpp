@@ -66,6 +66,22 @@ TEST(ProfileNcc, FindsTheCropAndEqualsBruteForce) {
       EXPECT_NEAR(r.scores(x, y), ncc_at(im, t, x, y), 1e-4) << x << "," << y;
 }
 
+TEST(ProfileNcc, PeakIsTheHighestScoreNotTheFirstNearlyAsHigh) {  // §4.3.1: the maximum
+  // the template's exact copy at x 50, and a copy perturbed by +-7 grey levels (NCC about 0.995)
+  // earlier in scan order at x 10 of the same row
+  image<float> im = noise_image(80, 30, 11);
+  const image<float> t = crop(im, 50, 10, 12, 10);
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 12; ++x) im(10 + x, 10 + y) = t(x, y) + ((x + y) % 2 ? 7.0f : -7.0f);
+  const double near_copy = ncc_at(im, t, 10, 10);
+  ASSERT_GT(near_copy, 0.99);
+  ASSERT_LT(near_copy, 0.9999);
+  const ncc_result r = ncc_match(im.view(), t.view(), ncc_params::paper());
+  EXPECT_EQ(r.x, 50);
+  EXPECT_EQ(r.y, 10);
+  EXPECT_NEAR(r.score, 1.0, 1e-5);
+}
+
 TEST(ProfileNcc, GainAndOffsetCancel) {  // §3.1.3 / §4.3.1: exposure normalization
   const image<float> im = noise_image(60, 40, 5);
   image<float> t = crop(im, 30, 9, 12, 12);
