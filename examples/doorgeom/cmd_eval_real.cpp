@@ -15,6 +15,7 @@
 // precision, recall and F1 over the images; per missed door, the best box IoU of a rejected
 // candidate and why it was rejected (--json).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
