@@ -17,30 +17,8 @@ namespace {
 using Eigen::Vector3d;
 using namespace doorgeom;
 
-struct sequence {
-  std::vector<image<float>> depth;
-  std::vector<double> states;
-  std::vector<depth_frame> frames() const {
-    std::vector<depth_frame> f(depth.size());
-    for (std::size_t k = 0; k < depth.size(); ++k) f[k].depth = depth[k].view();
-    return f;
-  }
-};
-
-double ease(double f) {
-  return f * f * (3 - 2 * f);
-}
-
-sequence door_sequence(const part_model& m, std::size_t n, double open_rad) {
-  sequence s;
-  pinhole_camerad cam;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double th = m.o * ease(double(k) / double(n - 1)) * open_rad;
-    s.states.push_back(th);
-    s.depth.push_back(test::render(cam, test::wall_with_doorway(m, th)));
-  }
-  return s;
-}
+using test::door_sequence;
+using test::sequence;
 
 TEST(articulation_moving_part, one_mph_per_moving_frame_on_the_door) {
   const part_model m = test::wall_door();

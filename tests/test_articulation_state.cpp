@@ -19,22 +19,8 @@ namespace {
 using Eigen::Vector3d;
 using namespace doorgeom;
 
-part_model cabinet_drawer() {
-  part_model m = test::wall_door();
-  m.type = part_type::drawer;
-  m.size = Vector3d(0.018, 0.7, 0.25);
-  m.r.setZero();
-  m.o = 1;
-  m.T_camera_joint.translation() = Vector3d(0.1, 0.2, 1.8 - 0.009);
-  return m;
-}
-
-std::vector<test::box> cabinet(const part_model& m, double e) {
-  std::vector<test::box> b;
-  b.push_back(test::aabb({-2, -2, 1.8}, {2, 2, 1.9}));  // the carcass front
-  b.push_back(test::panel_box(m, e));
-  return b;
-}
+using test::cabinet;
+using test::cabinet_drawer;
 
 TEST(articulation_state, aligned_door_and_empty_frame) {
   pinhole_camerad cam;

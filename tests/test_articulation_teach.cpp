@@ -19,47 +19,11 @@ namespace {
 using Eigen::Vector3d;
 using namespace doorgeom;
 
-struct sequence {
-  std::vector<image<float>> depth;
-  std::vector<double> states;
-  std::vector<depth_frame> frames() const {
-    std::vector<depth_frame> f(depth.size());
-    for (std::size_t k = 0; k < depth.size(); ++k) f[k].depth = depth[k].view();
-    return f;
-  }
-};
-
-double ease(double f) {
-  return f * f * (3 - 2 * f);
-}
-
-sequence door_sequence(const part_model& m, std::size_t n, double open_rad) {
-  sequence s;
-  pinhole_camerad cam;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double th = m.o * ease(double(k) / double(n - 1)) * open_rad;
-    s.states.push_back(th);
-    s.depth.push_back(test::render(cam, test::wall_with_doorway(m, th)));
-  }
-  return s;
-}
-
-part_model cabinet_drawer() {
-  part_model m = test::wall_door();
-  m.type = part_type::drawer;
-  m.size = Vector3d(0.018, 0.7, 0.25);
-  m.r.setZero();
-  m.o = 1;
-  m.T_camera_joint.translation() = Vector3d(0.1, 0.2, 1.8 - 0.009);
-  return m;
-}
-
-std::vector<test::box> cabinet(const part_model& m, double e) {
-  std::vector<test::box> b;
-  b.push_back(test::aabb({-2, -2, 1.8}, {2, 2, 1.9}));  // the carcass front
-  b.push_back(test::panel_box(m, e));
-  return b;
-}
+using test::cabinet;
+using test::cabinet_drawer;
+using test::door_sequence;
+using test::ease;
+using test::sequence;
 
 TEST(articulation_teach, door_taught_from_a_demonstration) {
   const part_model m = test::wall_door();

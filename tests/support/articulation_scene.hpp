@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "doorgeom/articulation/model.hpp"
+#include "doorgeom/articulation/moving_part.hpp"
 #include "doorgeom/core/camera.hpp"
 #include "doorgeom/core/image_view.hpp"
 
@@ -95,6 +96,54 @@ inline std::vector<box> wall_with_doorway(const part_model& m, double state) {
   b.push_back(aabb({-3, -2, 4.5}, {3, 2, 4.6}));  // the room behind
   b.push_back(panel_box(m, state));
   return b;
+}
+
+/// A cabinet drawer: a 0.7 x 0.25 m front in a carcass face at z = 1.8 m, pulled along the
+/// camera's -z (x_A towards the camera).
+inline part_model cabinet_drawer() {
+  part_model m = wall_door();
+  m.type = part_type::drawer;
+  m.size = Eigen::Vector3d(0.018, 0.7, 0.25);
+  m.r.setZero();
+  m.o = 1;
+  m.T_camera_joint.translation() = Eigen::Vector3d(0.1, 0.2, 1.8 - 0.009);
+  return m;
+}
+
+/// The carcass front and the drawer `m` pulled out by `e` metres.
+inline std::vector<box> cabinet(const part_model& m, double e) {
+  std::vector<box> b;
+  b.push_back(aabb({-2, -2, 1.8}, {2, 2, 1.9}));  // the carcass front
+  b.push_back(panel_box(m, e));
+  return b;
+}
+
+/// Smoothstep in [0, 1]: a demonstrator's motion that starts and stops gently.
+inline double ease(double f) {
+  return f * f * (3 - 2 * f);
+}
+
+/// A rendered demonstration: the depth frames and their true states.
+struct sequence {
+  std::vector<image<float>> depth;
+  std::vector<double> states;
+  std::vector<depth_frame> frames() const {
+    std::vector<depth_frame> f(depth.size());
+    for (std::size_t k = 0; k < depth.size(); ++k) f[k].depth = depth[k].view();
+    return f;
+  }
+};
+
+/// The door `m` of wall_with_doorway opened to `open_rad` over `n` frames (eased).
+inline sequence door_sequence(const part_model& m, std::size_t n, double open_rad) {
+  sequence s;
+  pinhole_camerad cam;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double th = m.o * ease(double(k) / double(n - 1)) * open_rad;
+    s.states.push_back(th);
+    s.depth.push_back(render(cam, wall_with_doorway(m, th)));
+  }
+  return s;
 }
 
 }  // namespace doorgeom::test
